@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -146,4 +147,45 @@ TEST_CASE("simulate --help lists the scenarios and the units", "[functional][sim
     CHECK_THAT(h.out, Contains(s));
   }
   CHECK_THAT(h.out, Contains("rad/s") && Contains("m/s^2") && Contains("--duration-scale") && Contains("--seed"));
+}
+
+TEST_CASE("simulate --preset: the nonlinear preset, a file on top, conflicts", "[functional][simulate]") {
+  using Catch::Matchers::Contains;
+  const Result p = run("simulate --print-spec --preset xsens-mti-g-710-nonlinear");
+  INFO(p.err);
+  REQUIRE(p.status == 0);
+  const auto j = nlohmann::json::parse(p.out);
+  CHECK(j["preset"] == "xsens-mti-g-710-nonlinear");
+  CHECK(j["gyro"]["scale_quadratic_ppm_per_rad_s"][0] == 1000.0);
+  CHECK(j["temperature"]["warmup_delta_c"] == 12.0);
+  // The printed spec loads back (its "preset" key agrees with --preset or stands alone).
+  std::ofstream(path("nl.json")) << p.out;
+  CHECK(run("simulate --print-spec --imu " + path("nl.json")).out == p.out);
+  CHECK(run("simulate --print-spec --preset xsens-mti-g-710-nonlinear --imu " + path("nl.json")).out == p.out);
+
+  std::ofstream(path("over.json")) << R"({"temperature": {"swing_c": 0}})";
+  const Result o = run("simulate --print-spec --preset xsens-mti-g-710-nonlinear --imu " + path("over.json"));
+  REQUIRE(o.status == 0);
+  const auto jo = nlohmann::json::parse(o.out);
+  CHECK(jo["temperature"]["swing_c"] == 0.0);
+  CHECK(jo["gyro"]["bias_tempco_deg_per_h_per_c"][0] == 15.0);
+
+  std::ofstream(path("pre.json")) << R"({"preset": "xsens-mti-g-710-nonlinear"})";
+  CHECK(nlohmann::json::parse(run("simulate --print-spec --imu " + path("pre.json")).out)["sensor_id"] ==
+        "xsens-mti-g-710-nonlinear");
+  const Result c = run("simulate --print-spec --preset xsens-mti-g-710 --imu " + path("pre.json"));
+  CHECK(c.status != 0);
+  CHECK_THAT(c.err, Contains("pre.json") && Contains("'preset'") && Contains("--preset"));
+
+  const Result u = run("simulate --scenario static --preset xsens --duration 1 -o " + path("u.csv"));
+  CHECK(u.status != 0);
+  CHECK_THAT(u.err, Contains("'xsens'") && Contains("xsens-mti-g-710-nonlinear"));
+  CHECK_FALSE(fs::exists(path("u.csv")));
+
+  REQUIRE(run("simulate --scenario static --preset xsens-mti-g-710-nonlinear --duration 600 --no-noise -o " +
+              path("nl.csv")).status == 0);
+  const Recording rec = read_csv(path("nl.csv"));
+  CHECK(rec.col("temp").front() == 22.0);
+  CHECK(rec.col("temp").back() == Approx(22.0 + 12.0 * (1.0 - std::exp(-599.995 / 900.0)) + 2.0 * std::sin(2 * 3.14159265358979 * 599.995 / 1200.0)));
+  CHECK(rec.metadata.at("temperature_profile").find("reference 22") != std::string::npos);
 }

@@ -1,4 +1,4 @@
-// `imucal simulate --scenario NAME [--imu SPEC.json] [--seed N] [--duration-scale K]
+// `imucal simulate --scenario NAME [--preset NAME] [--imu SPEC.json] [--seed N] [--duration-scale K]
 //                  [--duration S] [--no-noise] [--truth CAL.json] -o OUT.csv`
 // Writes a simulated recording (sim/simulate.hpp) and optionally the true calibration of the
 // simulated IMU; `--print-spec` prints the effective IMU spec (docs/imu-spec.md) instead.
@@ -20,7 +20,7 @@ namespace imucal::host {
 namespace {
 
 struct SimulateArgs {
-  std::string scenario, imu, out, truth;
+  std::string scenario, preset, imu, out, truth;
   std::uint64_t seed = 1;
   double duration_scale = 1.0;
   double duration_s = 0.0;
@@ -35,7 +35,8 @@ std::string scenario_help() {
 }
 
 void run(const SimulateArgs& a) {
-  const sim::ImuSpec spec = a.imu.empty() ? sim::xsens_mti_g710() : sim::load_imu_spec(a.imu);
+  const sim::ImuSpec spec = a.imu.empty() ? sim::imu_preset(a.preset.empty() ? "xsens-mti-g-710" : a.preset)
+                                          : sim::load_imu_spec(a.imu, a.preset);
   if (a.print_spec) {
     std::cout << sim::imu_spec_to_json(spec).dump(2) << "\n";
     return;
@@ -78,7 +79,14 @@ void register_simulate(CLI::App& app) {
       "(rad, unwrapped yaw about Up). Site and noise values are written as '# key=value' lines.\n"
       "The same seed gives the same bytes. See docs/imu-spec.md for the spec keys and their units.");
   cmd->add_option("--scenario", args->scenario, scenario_help());
-  cmd->add_option("--imu", args->imu, "IMU spec JSON: overrides of the default (docs/imu-spec.md)");
+  std::string presets;
+  for (const auto& n : sim::imu_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  cmd->add_option("--preset", args->preset,
+                  "base IMU spec: " + presets + " (default xsens-mti-g-710; the -nonlinear one adds\n"
+                  "quadratic scale, g-sensitivity, temperature-dependent bias/scale and a warm-up)");
+  cmd->add_option("--imu", args->imu,
+                  "IMU spec JSON: overrides of the preset (docs/imu-spec.md); its \"preset\" key, if any,\n"
+                  "names the base and must agree with --preset");
   cmd->add_option("--seed", args->seed, "noise seed (unsigned 64-bit integer), default 1")
       ->check(
           [](const std::string& v) {
@@ -98,7 +106,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--truth", args->truth,
                   "also write the true calibration of the simulated IMU (imucal.calibration JSON)");
   cmd->add_flag("--print-spec", args->print_spec,
-                "print the effective IMU spec (defaults + --imu) as JSON and exit");
+                "print the effective IMU spec (preset + --imu) as JSON and exit");
   cmd->add_option("-o,--output", args->out, "output recording (csv), written atomically");
   cmd->callback([args]() { run(*args); });
 }

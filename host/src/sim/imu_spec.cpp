@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/recording.hpp"
 #include "model/earth.hpp"
 
 namespace imucal::host::sim {
@@ -91,12 +92,21 @@ struct SensorUnits {
   const char* rrw_key;
   const char* range_key;
   double range;
+  const char* quadratic_key;
+  double quadratic;
+  const char* bias_tempco_key;
+  double bias_tempco;
 };
+// Quadratic scale: gyro error 1e-6 k w^2 (w in rad/s) -> k2 = 1e-6 k; accel error in ug
+// k (f / g0)^2 -> k2 = k 1e-6 g0 / g0^2 = 1e-6 k / g0 per m/s^2.
 const SensorUnits kGyroUnits{"bias_deg_per_h", kDegPerH, "arw_deg_per_sqrt_h", kDegPerSqrtH,
                              "bias_instability_deg_per_h", kDegPerH, "rrw_rad_per_s2_per_sqrt_hz",
-                             "range_deg_per_s", kDegToRad};
+                             "range_deg_per_s", kDegToRad, "scale_quadratic_ppm_per_rad_s", kPpm,
+                             "bias_tempco_deg_per_h_per_c", kDegPerH};
 const SensorUnits kAccelUnits{"bias_ug", kMicroG, "vrw_ug_per_sqrt_hz", kMicroG, "bias_instability_ug",
-                              kMicroG, "rrw_m_per_s3_per_sqrt_hz", "range_m_per_s2", 1.0};
+                              kMicroG, "rrw_m_per_s3_per_sqrt_hz", "range_m_per_s2", 1.0,
+                              "scale_quadratic_ug_per_g2", kPpm / kStandardGravity,
+                              "bias_tempco_ug_per_c", kMicroG};
 
 void read_sensor(const json& j, const std::string& name, const SensorUnits& u, SensorSpec& s,
                  Eigen::Matrix3d* g_sens, const Reader& rd) {
@@ -134,6 +144,12 @@ void read_sensor(const json& j, const std::string& name, const SensorUnits& u, S
         rd.fail(key, "must be an integer from 0 (no quantisation) to 32");
       }
       s.adc_bits = static_cast<int>(v.get<long long>());
+    } else if (k == u.quadratic_key) {
+      s.scale_quadratic = rd.vec3(v, key, u.quadratic);
+    } else if (k == u.bias_tempco_key) {
+      s.bias_tempco = rd.vec3(v, key, u.bias_tempco);
+    } else if (k == "scale_tempco_ppm_per_c") {
+      s.scale_tempco = rd.vec3(v, key, kPpm);
     } else if (g_sens != nullptr && k == "g_sensitivity_deg_per_h_per_g") {
       *g_sens = rd.mat3(v, key, kDegPerH / kStandardGravity);
     } else {
@@ -157,8 +173,52 @@ json sensor_json(const SensorSpec& s, const SensorUnits& u) {
   j[u.rrw_key] = s.rate_random_walk;
   j[u.range_key] = in_units(s.range, u.range);
   j["adc_bits"] = s.adc_bits;
+  j[u.quadratic_key] = vec_json(s.scale_quadratic, u.quadratic);
+  j[u.bias_tempco_key] = vec_json(s.bias_tempco, u.bias_tempco);
+  j["scale_tempco_ppm_per_c"] = vec_json(s.scale_tempco, kPpm);
   return j;
 }
+
+// A temperature in deg C: finite and within what a MEMS part survives.
+double celsius(const json& v, const std::string& key, const Reader& rd) {
+  const double c = rd.number(v, key);
+  if (c < -100.0 || c > 200.0) rd.fail(key, "must be within [-100, 200] deg C");
+  return c;
+}
+
+void read_temperature(const json& j, TemperatureProfile& t, const Reader& rd) {
+  rd.object(j, "temperature");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const std::string key = "temperature." + k;
+    const json& v = it.value();
+    if (k == "start_c") {
+      t.start_c = celsius(v, key, rd);
+    } else if (k == "warmup_delta_c") {
+      t.warmup_delta_c = rd.number(v, key);
+      if (std::abs(t.warmup_delta_c) > 100.0) rd.fail(key, "must be within [-100, 100] deg C");
+    } else if (k == "warmup_tau_s") {
+      t.warmup_tau_s = rd.positive(v, key);
+    } else if (k == "swing_c") {
+      t.swing_c = rd.non_negative(v, key);
+      if (t.swing_c > 100.0) rd.fail(key, "must be <= 100 deg C");
+    } else if (k == "swing_period_s") {
+      t.swing_period_s = rd.positive(v, key);
+    } else if (k == "swing_phase_deg") {
+      t.swing_phase_deg = rd.number(v, key);
+    } else if (k == "reference_c") {
+      t.reference_c = celsius(v, key, rd);
+    } else {
+      rd.fail(key, "unknown key (see docs/imu-spec.md)");
+    }
+  }
+}
+
+struct Preset {
+  const char* name;
+  ImuSpec (*make)();
+};
+const Preset kPresets[] = {{"xsens-mti-g-710", xsens_mti_g710}, {"xsens-mti-g-710-nonlinear", xsens_mti_g710_nonlinear}};
 
 }  // namespace
 
@@ -180,6 +240,29 @@ AxisNoiseParams SensorSpec::noise() const {
   p.band = flicker;
   p.rate_random_walk = rate_random_walk;
   return p;
+}
+
+double TemperatureProfile::at(double t_s) const {
+  double c = start_c;
+  if (warmup_delta_c != 0.0) c += warmup_delta_c * (1.0 - std::exp(-t_s / warmup_tau_s));
+  if (swing_c != 0.0) c += swing_c * std::sin(2.0 * kPi * t_s / swing_period_s + swing_phase_deg * kDegToRad);
+  return c;
+}
+
+std::string TemperatureProfile::describe() const {
+  std::string s = constant() ? "constant " + format_number(start_c) + " degC"
+                             : "T(t) = " + format_number(start_c) + " + " + format_number(warmup_delta_c) +
+                                   " (1 - exp(-t / " + format_number(warmup_tau_s) + " s)) + " +
+                                   format_number(swing_c) + " sin(2 pi t / " + format_number(swing_period_s) +
+                                   " s + " + format_number(swing_phase_deg) + " deg) degC";
+  return s + ", reference " + format_number(reference_c) + " degC";
+}
+
+bool ImuSpec::has_nonlinear_terms() const {
+  for (const SensorSpec* s : {&gyro, &accel}) {
+    if (!s->scale_quadratic.isZero(0.0) || !s->bias_tempco.isZero(0.0) || !s->scale_tempco.isZero(0.0)) return true;
+  }
+  return false;
 }
 
 double ImuSpec::gravity() const {
@@ -239,13 +322,70 @@ ImuSpec xsens_mti_g710() {
   return s;
 }
 
+ImuSpec xsens_mti_g710_nonlinear() {
+  ImuSpec s = xsens_mti_g710();
+  s.preset = "xsens-mti-g-710-nonlinear";
+  s.sensor_id = "xsens-mti-g-710-nonlinear";
+  SensorSpec& g = s.gyro;
+  g.scale_quadratic = Eigen::Vector3d(1000, -800, 1200) * kPpm;  // per rad/s
+  g.bias_tempco = Eigen::Vector3d(15, -10, 12) * kDegPerH;       // per K
+  g.scale_tempco = Eigen::Vector3d(60, -40, 50) * kPpm;          // per K
+  s.g_sensitivity << 40, 10, -15,  //
+      -12, 35, 8,                  //
+      9, -11, 45;
+  s.g_sensitivity *= kDegPerH / kStandardGravity;
+  SensorSpec& a = s.accel;
+  a.scale_quadratic = Eigen::Vector3d(300, -200, 250) * (kPpm / kStandardGravity);
+  a.bias_tempco = Eigen::Vector3d(200, -150, 100) * kMicroG;
+  a.scale_tempco = Eigen::Vector3d(80, -60, 70) * kPpm;
+  TemperatureProfile& t = s.temperature;
+  t.start_c = 22.0;
+  t.warmup_delta_c = 12.0;
+  t.warmup_tau_s = 900.0;
+  t.swing_c = 2.0;
+  t.swing_period_s = 1200.0;
+  t.swing_phase_deg = 0.0;
+  t.reference_c = 22.0;
+  return s;
+}
+
+std::vector<std::string> imu_preset_names() {
+  std::vector<std::string> names;
+  for (const Preset& p : kPresets) names.emplace_back(p.name);
+  return names;
+}
+
+ImuSpec imu_preset(const std::string& name) {
+  std::string known;
+  for (const Preset& p : kPresets) {
+    if (name == p.name) return p.make();
+    known += (known.empty() ? "" : ", ") + std::string(p.name);
+  }
+  throw InputError("unknown IMU preset '" + name + "' (expected one of: " + known + ")");
+}
+
 ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) {
   const Reader rd{source};
   if (!j.is_object()) throw InputError(source + ": an IMU spec must be a JSON object");
+  if (j.contains("preset")) {
+    const json& v = j.at("preset");
+    if (!v.is_string()) rd.fail("preset", "must be a string");
+    try {
+      s = imu_preset(v.get<std::string>());
+    } catch (const InputError& e) {
+      rd.fail("preset", e.what());
+    }
+  }
+  bool site_temperature = false, start_temperature = false;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const json& v = it.value();
-    if (k == "format") {
+    if (k == "preset") {
+      // applied above, before the overrides
+    } else if (k == "temperature") {
+      read_temperature(v, s.temperature, rd);
+      start_temperature = v.contains("start_c");
+    } else if (k == "format") {
       if (v != "imucal.imu_spec") rd.fail(k, "must be \"imucal.imu_spec\"");
     } else if (k == "version") {
       if (!v.is_number_integer() || v.get<long long>() != 1) rd.fail(k, "must be 1");
@@ -274,8 +414,9 @@ ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) 
           } else {
             s.site.gravity_m_s2 = rd.positive(st.value(), key);
           }
-        } else if (st.key() == "temperature_c") {
-          s.site.temperature_c = rd.number(st.value(), key);
+        } else if (st.key() == "temperature_c") {  // alias of temperature.start_c (older files)
+          site_temperature = true;
+          s.temperature.start_c = celsius(st.value(), key, rd);
         } else {
           rd.fail(key, "unknown key (see docs/imu-spec.md)");
         }
@@ -284,10 +425,14 @@ ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) 
       rd.fail(k, "unknown key (see docs/imu-spec.md)");
     }
   }
+  if (site_temperature && start_temperature &&
+      rd.number(j["site"]["temperature_c"], "site.temperature_c") != rd.number(j["temperature"]["start_c"], "temperature.start_c")) {
+    rd.fail("site.temperature_c", "is an alias of temperature.start_c and differs from it (give one of them)");
+  }
   return s;
 }
 
-ImuSpec load_imu_spec(const std::string& path) {
+ImuSpec load_imu_spec(const std::string& path, const std::string& preset) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
   std::stringstream ss;
@@ -298,21 +443,33 @@ ImuSpec load_imu_spec(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
-  return imu_spec_from_json(j, path);
+  if (preset.empty()) return imu_spec_from_json(j, path);
+  const ImuSpec base = imu_preset(preset);
+  if (j.is_object() && j.contains("preset") && j["preset"] != preset) {
+    throw InputError(path + ": key 'preset': " + j["preset"].dump() + " differs from --preset " + preset);
+  }
+  return imu_spec_from_json(j, path, base);
 }
 
 json imu_spec_to_json(const ImuSpec& s) {
   json j;
   j["format"] = "imucal.imu_spec";
   j["version"] = 1;
+  j["preset"] = s.preset;
   j["sensor_id"] = s.sensor_id;
   j["rate_hz"] = s.rate_hz;
   j["gyro"] = sensor_json(s.gyro, kGyroUnits);
   j["gyro"]["g_sensitivity_deg_per_h_per_g"] = mat_json(s.g_sensitivity, kDegPerH / kStandardGravity);
   j["accel"] = sensor_json(s.accel, kAccelUnits);
-  j["site"] = {{"latitude_deg", s.site.latitude_deg},
-               {"heading_deg", s.site.heading_deg},
-               {"temperature_c", s.site.temperature_c}};
+  j["site"] = {{"latitude_deg", s.site.latitude_deg}, {"heading_deg", s.site.heading_deg}};
+  const TemperatureProfile& t = s.temperature;
+  j["temperature"] = {{"start_c", t.start_c},
+                      {"warmup_delta_c", t.warmup_delta_c},
+                      {"warmup_tau_s", t.warmup_tau_s},
+                      {"swing_c", t.swing_c},
+                      {"swing_period_s", t.swing_period_s},
+                      {"swing_phase_deg", t.swing_phase_deg},
+                      {"reference_c", t.reference_c}};
   if (s.site.gravity_m_s2 > 0) {
     j["site"]["gravity_m_s2"] = s.site.gravity_m_s2;
   } else {

@@ -3,18 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "imucal/error_model.hpp"
 #include "io/errors.hpp"
 #include "model/earth.hpp"
+#include "sim/deterministic_errors.hpp"
 
 namespace imucal::host::sim {
 namespace {
-
-void to_array(const Eigen::Matrix3d& m, double out[9]) {
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
-  }
-}
 
 double quantise_and_clip(double v, double lsb, double range) {
   if (lsb > 0.0) v = std::nearbyint(v / lsb) * lsb;
@@ -43,7 +37,8 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
   m["heading_deg"] = format_number(spec.site.heading_deg);
   m["gravity_m_s2"] = format_number(spec.gravity());
   m["earth_rate_rad_s"] = format_number(kEarthRateRadPerS);
-  m["temperature_c"] = format_number(spec.site.temperature_c);
+  m["temperature_c"] = format_number(spec.temperature.start_c);
+  m["temperature_profile"] = spec.temperature.describe();
   m["units"] = "t:s gyro:rad/s accel:m/s2 temp:degC true_heading:rad";
   m["gyro_units"] = "rad/s";
   m["accel_units"] = "m/s2";
@@ -71,13 +66,7 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
   TruthTrack tr = scenario_truth(spec, scenario, opt.duration_scale, opt.duration_s);
   const std::size_t n = tr.size();
 
-  double mg[9], ma[9], gs[9];
-  to_array(spec.gyro.matrix(), mg);
-  to_array(spec.accel.matrix(), ma);
-  to_array(spec.g_sensitivity, gs);
-  const double bg[3] = {spec.gyro.bias(0), spec.gyro.bias(1), spec.gyro.bias(2)};
-  const double ba[3] = {spec.accel.bias(0), spec.accel.bias(1), spec.accel.bias(2)};
-  const bool use_g = !spec.g_sensitivity.isZero(0.0);
+  const DeterministicErrors model(spec);
 
   // The scenario's name is mixed into the seed: recordings of different scenarios never share a
   // noise realisation, even with the same --seed (FNV-1a 64 of the name).
@@ -92,15 +81,15 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
   const double lsb_g = opt.noise ? spec.gyro.lsb() : 0.0;
   const double lsb_a = opt.noise ? spec.accel.lsb() : 0.0;
 
-  std::vector<double> t(n), out[6], temp(n, spec.site.temperature_c);
+  std::vector<double> t(n), out[6], temp(n);
   for (auto& c : out) c.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     t[k] = static_cast<double>(k) / spec.rate_hz;
     const double w[3] = {tr.wx[k], tr.wy[k], tr.wz[k]};
     const double f[3] = {tr.fx[k], tr.fy[k], tr.fz[k]};
+    temp[k] = spec.temperature.at(t[k]);
     double yg[3], ya[3];
-    sensor_forward(mg, bg, w, yg, use_g ? gs : nullptr, use_g ? f : nullptr);
-    sensor_forward(ma, ba, f, ya);
+    model.output(w, f, temp[k], yg, ya);
     for (int i = 0; i < 3; ++i) {
       if (opt.noise) {
         yg[i] += gyro_noise[i].next();

@@ -1,12 +1,14 @@
 // `imucal simulate` in process: a scenario's truth track (scenarios.hpp) through the IMU's error
-// model (imu_spec.hpp), per sample k, t_k = k / rate_hz:
-//   gyro  = clip(round_lsb(M_g w + G f + b_g + n_g(k)))       n = white + flicker + random walk
-//   accel = clip(round_lsb(M_a f + b_a + n_a(k)))             (noise.hpp), SI units
-// with `noise = false`: gyro = clip(M_g w + G f + b_g), accel = clip(M_a f + b_a) exactly
-// (imucal::sensor_forward, no quantisation): an oracle for the deterministic model.
+// model (imu_spec.hpp), per sample k, t_k = k / rate_hz, T_k = spec.temperature.at(t_k):
+//   gyro  = clip(round_lsb(D_g(w, f, T_k) + n_g(k)))          n = white + flicker + random walk
+//   accel = clip(round_lsb(D_a(f, T_k) + n_a(k)))             (noise.hpp), SI units
+// D = deterministic_output() (deterministic_errors.hpp): M w + G f + b plus the temperature and
+// quadratic terms; for a linear spec exactly imucal::sensor_forward. With `noise = false`:
+// gyro = clip(D_g), accel = clip(D_a), no quantisation: an oracle for the deterministic model.
 // Columns: t,gx,gy,gz,ax,ay,az,temp,label,true_gx,true_gy,true_gz,true_ax,true_ay,true_az,true_heading
-// (s, rad/s, m/s^2, deg C, text, rad/s, m/s^2, rad). Metadata "# key=value": scenario, seed,
-// sensor_id, rate_hz, latitude_deg, heading_deg, gravity_m_s2, noise terms, the truth calibration.
+// (s, rad/s, m/s^2, deg C, text, rad/s, m/s^2, rad); temp = T_k. Metadata "# key=value": scenario, seed,
+// sensor_id, rate_hz, latitude_deg, heading_deg, gravity_m_s2, temperature_c (start),
+// temperature_profile, noise terms, the scenario options, the spec and the truth calibration.
 // Same spec, scenario, seed and options -> the same bytes (gaussian_rng.hpp).
 #pragma once
 
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "io/recording.hpp"
+#include "sim/deterministic_errors.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/scenarios.hpp"
 
