@@ -189,3 +189,40 @@ TEST_CASE("simulate --preset: the nonlinear preset, a file on top, conflicts", "
   CHECK(rec.col("temp").back() == Approx(22.0 + 12.0 * (1.0 - std::exp(-599.995 / 900.0)) + 2.0 * std::sin(2 * 3.14159265358979 * 599.995 / 1200.0)));
   CHECK(rec.metadata.at("temperature_profile").find("reference 22") != std::string::npos);
 }
+
+TEST_CASE("simulate --rates / --up / --motion-seed / --motion-amplitude", "[functional][simulate]") {
+  using Catch::Matchers::Contains;
+  REQUIRE(run("simulate --scenario step-rates --rates 1:-1:5 --up y --no-noise --duration-scale 0.01 -o " +
+              path("sr.csv")).status == 0);
+  const Recording sr = read_csv(path("sr.csv"));
+  CHECK(sr.metadata.at("step_rates_rad_s") == "1 0.5 0 -0.5 -1");
+  CHECK(sr.metadata.at("up_axis") == "y");
+  CHECK(std::count(sr.text.at("label").begin(), sr.text.at("label").end(), "rot_y_cw") == 480);
+  REQUIRE(run("simulate --scenario step-rates --rates 0.25,-0.5 --duration-scale 0.01 -o " + path("sl.csv")).status == 0);
+  CHECK(read_csv(path("sl.csv")).metadata.at("step_rates_rad_s") == "0.25 -0.5");
+
+  REQUIRE(run("simulate --scenario dynamic --motion-seed 9 --motion-amplitude 0.5 --duration-scale 0.05 -o " +
+              path("d1.csv")).status == 0);
+  REQUIRE(run("simulate --scenario dynamic --motion-seed 9 --motion-amplitude 0.5 --duration-scale 0.05 -o " +
+              path("d2.csv")).status == 0);
+  REQUIRE(run("simulate --scenario dynamic --duration-scale 0.05 -o " + path("d0.csv")).status == 0);
+  CHECK(slurp(path("d1.csv")) == slurp(path("d2.csv")));
+  CHECK(slurp(path("d1.csv")) != slurp(path("d0.csv")));
+  const Recording d1 = read_csv(path("d1.csv"));
+  CHECK(d1.metadata.at("motion_seed") == "9");
+  CHECK(d1.metadata.at("motion_amplitude") == "0.5");
+
+  for (const char* bad : {"--scenario static --up x", "--scenario dynamic --rates 1:2:3",
+                          "--scenario step-rates --motion-seed 2", "--scenario step-rates --rates 1:2",
+                          "--scenario step-rates --rates 1:2:0", "--scenario step-rates --rates 1,,2",
+                          "--scenario step-rates --up w", "--scenario dynamic --motion-amplitude 0"}) {
+    INFO(bad);
+    const Result r = run(std::string("simulate ") + bad + " -o " + path("bad.csv"));
+    CHECK(r.status != 0);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(path("bad.csv")));
+  }
+  const Result h = run("simulate --help");
+  CHECK_THAT(h.out, Contains("--rates") && Contains("--up") && Contains("--motion-seed") && Contains("--motion-amplitude") &&
+                        Contains("--preset"));
+}

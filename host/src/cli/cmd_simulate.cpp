@@ -1,13 +1,18 @@
 // `imucal simulate --scenario NAME [--preset NAME] [--imu SPEC.json] [--seed N] [--duration-scale K]
-//                  [--duration S] [--no-noise] [--truth CAL.json] -o OUT.csv`
+//                  [--duration S] [--rates FROM:TO:COUNT|a,b,..] [--up x|y|z] [--motion-seed N]
+//                  [--motion-amplitude K] [--no-noise] [--truth CAL.json] -o OUT.csv`
 // Writes a simulated recording (sim/simulate.hpp) and optionally the true calibration of the
 // simulated IMU; `--print-spec` prints the effective IMU spec (docs/imu-spec.md) instead.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "io/atomic_file.hpp"
@@ -26,7 +31,48 @@ struct SimulateArgs {
   double duration_s = 0.0;
   bool no_noise = false;
   bool print_spec = false;
+  std::string rates, up = "z";
+  std::uint64_t motion_seed = 0;
+  double motion_amplitude = 1.0;
 };
+
+double parse_number(const std::string& text, const std::string& what) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v)) {
+    throw InputError("simulate: --rates: '" + text + "' is not a number (" + what + ")");
+  }
+  return v;
+}
+
+// "FROM:TO:COUNT" -> linspace, or "a,b,c" -> the list (rad/s).
+std::vector<double> parse_rates(const std::string& text) {
+  const std::size_t c1 = text.find(':');
+  if (c1 != std::string::npos) {
+    const std::size_t c2 = text.find(':', c1 + 1);
+    if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos) {
+      throw InputError("simulate: --rates must be FROM:TO:COUNT or a,b,c (rad/s), got '" + text + "'");
+    }
+    const double from = parse_number(text.substr(0, c1), "FROM");
+    const double to = parse_number(text.substr(c1 + 1, c2 - c1 - 1), "TO");
+    const std::string count_text = text.substr(c2 + 1);
+    if (count_text.empty() || count_text.find_first_not_of("0123456789") != std::string::npos ||
+        count_text.size() > 6 || std::stoi(count_text) < 1) {
+      throw InputError("simulate: --rates: COUNT must be an integer from 1 to 999999, got '" + count_text + "'");
+    }
+    return sim::linspace(from, to, std::stoi(count_text));
+  }
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    v.push_back(parse_number(text.substr(start, comma - start), "a list entry"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return v;
+}
 
 std::string scenario_help() {
   std::string s = "scenario:";
@@ -52,6 +98,11 @@ void run(const SimulateArgs& a) {
   opt.duration_scale = a.duration_scale;
   opt.duration_s = a.duration_s;
   opt.noise = !a.no_noise;
+  if (!a.rates.empty()) opt.step_rates = parse_rates(a.rates);
+  if (a.up.size() != 1) throw InputError("simulate: --up must be x, y or z, got '" + a.up + "'");
+  opt.up_axis = a.up[0];
+  opt.motion_seed = a.motion_seed;
+  opt.motion_amplitude = a.motion_amplitude;
   const Recording rec = sim::simulate(spec, a.scenario, a.seed, opt);
   // Both outputs go to temporaries first and are renamed together: never one without the other.
   AtomicFile csv(a.out);
@@ -87,19 +138,34 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--imu", args->imu,
                   "IMU spec JSON: overrides of the preset (docs/imu-spec.md); its \"preset\" key, if any,\n"
                   "names the base and must agree with --preset");
-  cmd->add_option("--seed", args->seed, "noise seed (unsigned 64-bit integer), default 1")
-      ->check(
-          [](const std::string& v) {
-            return !v.empty() && v.find_first_not_of("0123456789") == std::string::npos
-                       ? std::string()
-                       : "--seed must be an unsigned integer, got '" + v + "'";
-          },
-          "UINT64");
+  auto unsigned_check = [](const std::string& flag) {
+    return CLI::Validator(
+        [flag](const std::string& v) {
+          return !v.empty() && v.find_first_not_of("0123456789") == std::string::npos
+                     ? std::string()
+                     : flag + " must be an unsigned integer, got '" + v + "'";
+        },
+        "UINT64");
+  };
+  cmd->add_option("--seed", args->seed, "noise seed (unsigned 64-bit integer), default 1")->check(unsigned_check("--seed"));
   cmd->add_option("--duration-scale", args->duration_scale,
                   "multiply every hold time by K (> 0); transitions keep their length. Default 1")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--duration", args->duration_s, "static scenario only: length in seconds (default 3600)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--rates", args->rates,
+                  "step-rates only: the rate levels in rad/s, in order, as FROM:TO:COUNT (linspace,\n"
+                  "COUNT >= 1, FROM > TO allowed: 1:-1:119 = the thesis' halved steps) or a,b,c.\n"
+                  "Default -1:1:60. Rate 0 holds are labelled <axis>_up");
+  cmd->add_option("--up", args->up, "step-rates only: the body axis pointing up, x, y or z (default z)")
+      ->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--motion-seed", args->motion_seed,
+                  "dynamic only: 0 (default) = the fixed motion; another value draws a motion of the same\n"
+                  "kind (frequencies in the same bands, random phases and amplitudes), deterministically")
+      ->check(unsigned_check("--motion-seed"));
+  cmd->add_option("--motion-amplitude", args->motion_amplitude,
+                  "dynamic only: scales body rates and linear accelerations, (0, 10], default 1")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("--no-noise", args->no_noise,
                 "deterministic errors only (bias, scale factor, misalignment, saturation): no white,\n"
                 "flicker or random-walk noise and no quantisation");

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "io/errors.hpp"
+#include "io/recording.hpp"
 #include "model/earth.hpp"
+#include "sim/gaussian_rng.hpp"
 
 namespace imucal::host::sim {
 namespace {
@@ -16,13 +18,26 @@ struct Scenario {
 const Scenario kScenarios[] = {
     {"six-position", "SPST: z_up z_down x_up x_down y_up y_down, 120 s each, smooth tips between"},
     {"rate-test", "turntable, each axis up: -1/+1 rad/s (rot_<a>_cw / rot_<a>_ccw) reversing every 90 s, 180 s each way, 60 s rests"},
-    {"step-rates", "z up: 60 rates from -1 to +1 rad/s about Up, 120 s each"},
-    {"dynamic", "420 s of sinusoidal rates (3 axes) and linear accelerations"},
+    {"step-rates", "--up axis (default z) up: rates about Up (--rates, default 60 from -1 to +1 rad/s), 120 s each"},
+    {"dynamic", "420 s of sinusoidal rates (3 axes) and linear accelerations (--motion-seed, --motion-amplitude)"},
     {"heading-steps", "z up: heading 0..360 deg in 10 deg steps, 120 s each"},
     {"static", "one z_up hold of --duration seconds (default 3600) for Allan analysis"},
 };
 
-std::string rate_label(char axis, double w) { return std::string("rot_") + axis + (w < 0 ? "_cw" : "_ccw"); }
+std::string rate_label(char axis, double w) {
+  if (w == 0.0) return std::string(1, axis) + "_up";
+  return std::string("rot_") + axis + (w < 0 ? "_cw" : "_ccw");
+}
+
+Pose up_pose(char axis) { return axis == 'x' ? Pose::kXUp : axis == 'y' ? Pose::kYUp : Pose::kZUp; }
+
+// One term's range: amplitude in [amp_lo, amp_hi], frequency in [f_lo, f_hi] Hz (the spread of
+// the default motion's matching terms).
+struct Band {
+  double amp_lo, amp_hi, f_lo, f_hi;
+};
+const Band kRateBands[3] = {{0.6, 1.0, 0.03, 0.07}, {0.3, 0.5, 0.2, 0.45}, {0.1, 0.2, 1.1, 2.3}};   // rad/s
+const Band kAccelBands[2] = {{0.8, 1.5, 0.11, 0.17}, {0.3, 0.5, 0.9, 3.1}};                      // m/s^2
 
 void six_position(MotionEngine& e, double k) {
   for (Pose p : {Pose::kZUp, Pose::kZDown, Pose::kXUp, Pose::kXDown, Pose::kYUp, Pose::kYDown}) {
@@ -57,23 +72,45 @@ void rate_test(MotionEngine& e, double k) {
   }
 }
 
-void step_rates(MotionEngine& e, double k) {
-  const std::vector<double> levels = step_rate_levels();
-  e.hold(10.0 * k, "z_up");
+// 5 s spin-up from rest to the first level, 2 s between levels, 5 s spin-down.
+void step_rates(MotionEngine& e, double k, const std::vector<double>& levels, char axis) {
+  const std::string up = std::string(1, axis) + "_up";
+  e.hold(10.0 * k, up);
   double w_prev = 0.0;
-  for (double w : levels) {
-    e.ramp_rate(w_prev, w, w_prev == 0.0 ? 5.0 : 2.0, "");
-    e.ramp_rate(w, w, 120.0 * k, rate_label('z', w));
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const double w = levels[i];
+    e.ramp_rate(w_prev, w, i == 0 ? 5.0 : 2.0, "");
+    e.ramp_rate(w, w, 120.0 * k, rate_label(axis, w));
     w_prev = w;
   }
   e.ramp_rate(w_prev, 0.0, 5.0, "");
-  e.hold(10.0 * k, "z_up");
+  e.hold(10.0 * k, up);
 }
 
-void dynamic(MotionEngine& e, double k) {
+void dynamic(MotionEngine& e, double k, const DynamicMotion& m) {
   e.hold(10.0 * k, "z_up");
-  e.dynamic(default_dynamic_motion(), 420.0 * k, "");
+  e.dynamic(m, 420.0 * k, "");
   e.hold(10.0 * k, "");
+}
+
+void check_options(const std::string& name, const ScenarioOptions& o) {
+  const double k = o.duration_scale;
+  if (!(k > 0.0) || !std::isfinite(k)) throw InputError("duration scale must be a positive number");
+  if (!(o.duration_s >= 0.0) || !std::isfinite(o.duration_s)) throw InputError("duration must be >= 0 seconds");
+  if (o.up_axis != 'x' && o.up_axis != 'y' && o.up_axis != 'z') {
+    throw InputError(std::string("up axis must be x, y or z, got '") + o.up_axis + "'");
+  }
+  if (name != "step-rates" && o.up_axis != 'z') throw InputError("the up axis (--up) applies to the step-rates scenario only");
+  if (name != "step-rates" && !o.step_rates.empty()) throw InputError("step rates (--rates) apply to the step-rates scenario only");
+  for (double w : o.step_rates) {
+    if (!std::isfinite(w) || std::abs(w) > 100.0) throw InputError("step rates must be finite and within +-100 rad/s, got " + format_number(w));
+  }
+  if (name != "dynamic" && (o.motion_seed != 0 || o.motion_amplitude != 1.0)) {
+    throw InputError("--motion-seed and --motion-amplitude apply to the dynamic scenario only");
+  }
+  if (!(o.motion_amplitude > 0.0) || !(o.motion_amplitude <= 10.0)) {
+    throw InputError("motion amplitude must be in (0, 10], got " + format_number(o.motion_amplitude));
+  }
 }
 
 void heading_steps(MotionEngine& e, double k) {
@@ -99,10 +136,19 @@ std::string scenario_summary(const std::string& name) {
   return "";
 }
 
-std::vector<double> step_rate_levels() {
-  std::vector<double> levels;
-  for (int i = 0; i < 60; ++i) levels.push_back(-1.0 + 2.0 * i / 59.0);
-  return levels;
+std::vector<double> linspace(double from, double to, int count) {
+  if (count < 1) throw InputError("a linspace needs count >= 1, got " + std::to_string(count));
+  std::vector<double> v;
+  if (count == 1) return {from};
+  for (int i = 0; i < count - 1; ++i) v.push_back(from + (to - from) * i / (count - 1));
+  v.push_back(to);
+  return v;
+}
+
+std::vector<double> step_rate_levels() { return linspace(-1.0, 1.0, 60); }
+
+std::vector<double> step_rate_levels(const ScenarioOptions& o) {
+  return o.step_rates.empty() ? step_rate_levels() : o.step_rates;
 }
 
 DynamicMotion default_dynamic_motion() {
@@ -116,24 +162,56 @@ DynamicMotion default_dynamic_motion() {
   return m;
 }
 
-TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double k, double duration_s) {
+DynamicMotion dynamic_motion(std::uint64_t seed, double amplitude) {
+  DynamicMotion m = default_dynamic_motion();
+  if (seed != 0) {
+    GaussianRng rng(seed, 0xD7A41CULL);  // one stream, drawn in a fixed order
+    auto draw = [&](const Band& b) {
+      const double amp = b.amp_lo + (b.amp_hi - b.amp_lo) * rng.uniform_open();
+      const double f = b.f_lo + (b.f_hi - b.f_lo) * rng.uniform_open();
+      return Sinusoid{amp, f, 2.0 * kPi * rng.uniform_open()};
+    };
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int i = 0; i < 3; ++i) m.rate_b[axis][i] = draw(kRateBands[i]);
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      for (int i = 0; i < 2; ++i) m.accel_n[axis][i] = draw(kAccelBands[i]);
+    }
+  }
+  if (amplitude != 1.0) {
+    for (int axis = 0; axis < 3; ++axis) {
+      for (auto& s : m.rate_b[axis]) s.amp *= amplitude;
+      for (auto& s : m.accel_n[axis]) s.amp *= amplitude;
+    }
+  }
+  return m;
+}
+
+TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o) {
   std::string known;
   for (const auto& s : kScenarios) known += (known.empty() ? "" : ", ") + std::string(s.name);
   bool found = false;
   for (const auto& s : kScenarios) found = found || name == s.name;
   if (!found) throw InputError("unknown scenario '" + name + "' (expected one of: " + known + ")");
-  if (!(k > 0.0) || !std::isfinite(k)) throw InputError("duration scale must be a positive number");
-  if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) throw InputError("duration must be >= 0 seconds");
+  check_options(name, o);
+  const double k = o.duration_scale;
 
-  const Pose start = name == "rate-test" ? Pose::kXUp : Pose::kZUp;
+  const Pose start = name == "rate-test" ? Pose::kXUp : name == "step-rates" ? up_pose(o.up_axis) : Pose::kZUp;
   MotionEngine e(spec.rate_hz, spec.gravity(), spec.earth_rate_enu(), spec.site.heading_deg * kDegToRad, start);
   if (name == "six-position") six_position(e, k);
   if (name == "rate-test") rate_test(e, k);
-  if (name == "step-rates") step_rates(e, k);
-  if (name == "dynamic") dynamic(e, k);
+  if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis);
+  if (name == "dynamic") dynamic(e, k, dynamic_motion(o.motion_seed, o.motion_amplitude));
   if (name == "heading-steps") heading_steps(e, k);
-  if (name == "static") e.hold((duration_s > 0 ? duration_s : 3600.0) * k, "z_up");
+  if (name == "static") e.hold((o.duration_s > 0 ? o.duration_s : 3600.0) * k, "z_up");
   return std::move(e.track());
+}
+
+TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale, double duration_s) {
+  ScenarioOptions o;
+  o.duration_scale = duration_scale;
+  o.duration_s = duration_s;
+  return scenario_truth(spec, name, o);
 }
 
 }  // namespace imucal::host::sim

@@ -1,21 +1,28 @@
 // The rig motions of the thesis as truth tracks (motion.hpp). Hold times are multiplied by
 // `duration_scale`; transitions and spin-up/down ramps are not (they are a few seconds each).
+// Options of one scenario only (ScenarioOptions) are refused by the others.
 //   six-position   SPST (Eq. 3.1/3.2): z_up, z_down, x_up, x_down, y_up, y_down, 120 s each, with
 //                  smooth tips (4-6 s) between them; rig heading throughout
 //   rate-test      angle rate test (Eq. 3.3): for axis x, y, z: that axis up; rest 60 s; smooth 5 s
 //                  spin-up to -1 rad/s about Up, 90 s hold (rot_<axis>_cw); spin-down; rest 60 s;
 //                  +1 rad/s hold 90 s (rot_<axis>_ccw); spin-down; rest 60 s. Rests labelled <axis>_up
-//   step-rates     z up; 60 constant rates linspace(-1, 1, 60) rad/s about Up, 120 s each
-//                  (thesis 5.3.4), 2 s smooth ramps between; 10 s z_up rests at both ends;
-//                  holds labelled rot_z_cw (rate < 0) / rot_z_ccw (rate > 0), the rate in true_gz
+//   step-rates     <a> up (up_axis, default z); constant rates about Up, default 60 levels
+//                  linspace(-1, 1, 60) rad/s (step_rates), 120 s each (thesis 5.3.4), 5 s spin-up,
+//                  2 s smooth ramps between, 5 s spin-down; 10 s <a>_up rests at both ends; holds
+//                  labelled rot_<a>_cw (rate < 0) / rot_<a>_ccw (rate > 0) / <a>_up (rate 0), the
+//                  rate in true_g<a>
 //   dynamic        10 s z_up rest; 420 s of sinusoidal body rates (three per axis, 0.03-2.3 Hz,
 //                  up to ~1.5 rad/s) and ENU linear accelerations (two per axis, 0.1-3.1 Hz, up to
-//                  ~2 m/s^2), faded in/out over 5 s; 10 s unlabelled rest (thesis 5.3.2)
+//                  ~2 m/s^2), faded in/out over 5 s; 10 s unlabelled rest (thesis 5.3.2).
+//                  motion_seed 0: the fixed motion below; another seed draws each term's
+//                  frequency within the same band, its amplitude within the same range and its
+//                  phase in [0, 2 pi) (dynamic_motion()); motion_amplitude scales all amplitudes
 //   heading-steps  z up; heading = rig heading + 0, 10, ..., 360 deg, each held 120 s, 3 s smooth
 //                  turns between (thesis 5.5.2); holds labelled z_up
 //   static         one z_up hold of `duration_s` (default 3600 s), for Allan analysis
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,15 +31,33 @@
 
 namespace imucal::host::sim {
 
+struct ScenarioOptions {
+  double duration_scale = 1.0;     // multiplies hold times (not transitions)
+  double duration_s = 0.0;         // `static` only: hold length, 0 = 3600 s
+  bool noise = true;               // false: deterministic errors only, no quantisation (simulate())
+  std::vector<double> step_rates;  // `step-rates` only: levels in rad/s, in order; empty = linspace(-1, 1, 60)
+  char up_axis = 'z';              // `step-rates` only: the body axis pointing up ('x', 'y', 'z')
+  std::uint64_t motion_seed = 0;   // `dynamic` only: 0 = default_dynamic_motion(), else dynamic_motion(seed)
+  double motion_amplitude = 1.0;   // `dynamic` only: scales body rates and linear accelerations, (0, 10]
+};
+
 std::vector<std::string> scenario_names();
 std::string scenario_summary(const std::string& name);  // one line, for --help
 
-// Throws InputError on an unknown name.
+// Throws InputError on an unknown name or an option the scenario does not take.
+TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const ScenarioOptions& options);
 TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale,
                           double duration_s);
 
-// Step-rates levels, rad/s (also written to the metadata).
+// from + (to - from) i / (count - 1), i = 0..count-1 (count >= 1; {from} for count 1).
+std::vector<double> linspace(double from, double to, int count);
+// Step-rates levels, rad/s (also written to the metadata): the default linspace(-1, 1, 60), or
+// options.step_rates when given.
 std::vector<double> step_rate_levels();
+std::vector<double> step_rate_levels(const ScenarioOptions& options);
 DynamicMotion default_dynamic_motion();
+// seed 0: default_dynamic_motion() scaled by amplitude (exactly it for amplitude 1); otherwise
+// the same terms with frequencies, amplitudes and phases drawn from the seed (deterministic).
+DynamicMotion dynamic_motion(std::uint64_t seed, double amplitude = 1.0);
 
 }  // namespace imucal::host::sim

@@ -54,7 +54,16 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
   m["accel_bias_instability_m_s2"] = format_number(spec.accel.bias_instability);
   m["accel_rrw_m_s3_per_sqrt_hz"] = format_number(spec.accel.rate_random_walk);
   m["accel_lsb_m_s2"] = format_number(spec.accel.lsb());
-  if (scenario == "step-rates") m["step_rates_rad_s"] = levels_text(step_rate_levels());
+  // The scenario's own options (the others are refused by scenario_truth).
+  if (scenario == "step-rates") {
+    m["step_rates_rad_s"] = levels_text(step_rate_levels(opt));
+    m["up_axis"] = std::string(1, opt.up_axis);
+  }
+  if (scenario == "dynamic") {
+    m["motion_seed"] = std::to_string(opt.motion_seed);
+    m["motion_amplitude"] = format_number(opt.motion_amplitude);
+  }
+  if (scenario == "static") m["duration_s"] = format_number(opt.duration_s > 0 ? opt.duration_s : 3600.0);
   m["imu_spec"] = imu_spec_to_json(spec).dump();
   m["truth_calibration"] = calibration_to_json(spec.truth()).dump();
 }
@@ -63,7 +72,7 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
 
 Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
                    const ScenarioOptions& opt) {
-  TruthTrack tr = scenario_truth(spec, scenario, opt.duration_scale, opt.duration_s);
+  TruthTrack tr = scenario_truth(spec, scenario, opt);
   const std::size_t n = tr.size();
 
   const DeterministicErrors model(spec);

@@ -14,7 +14,6 @@
 
 #include <cstdint>
 #include <string>
-#include <vector>
 
 #include "io/recording.hpp"
 #include "sim/deterministic_errors.hpp"
@@ -22,12 +21,6 @@
 #include "sim/scenarios.hpp"
 
 namespace imucal::host::sim {
-
-struct ScenarioOptions {
-  double duration_scale = 1.0;  // multiplies hold times (not transitions)
-  double duration_s = 0.0;      // `static` only: hold length, 0 = 3600 s
-  bool noise = true;            // false: deterministic errors only, no quantisation
-};
 
 Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
                    const ScenarioOptions& options = {});
