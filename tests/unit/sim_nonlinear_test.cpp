@@ -11,6 +11,7 @@
 #include "io/errors.hpp"
 #include "model/earth.hpp"
 #include "sim/deterministic_errors.hpp"
+#include "sim/multi_position_scenario.hpp"
 #include "sim/simulate.hpp"
 
 using namespace imucal::host;
@@ -274,4 +275,26 @@ TEST_CASE("nonlinear preset simulates: temp column follows the warm-up, metadata
   CHECK(rec.metadata.at("temperature_c") == "22");
   CHECK(rec.metadata.at("temperature_profile").find("exp(-t / 900 s)") != std::string::npos);
   CHECK(rec.metadata.at("sensor_id") == "xsens-mti-g-710-nonlinear");
+}
+
+TEST_CASE("multi-position session carries the nonlinear terms too", "[sim][nonlinear]") {
+  ImuSpec spec = xsens_mti_g710();
+  spec.gyro.bias_tempco = Eigen::Vector3d(15, -10, 12) * kDegPerH;
+  spec.temperature.warmup_delta_c = 10.0;
+  spec.temperature.warmup_tau_s = 20.0;
+  MultiPositionScenario opt;
+  opt.noise = false;
+  opt.poses = 6;
+  const Recording rec = simulate_multi_position(spec, 1, opt);
+  ImuSpec linear = spec;
+  linear.gyro.bias_tempco.setZero();
+  const Recording lin = simulate_multi_position(linear, 1, opt);
+  REQUIRE(rec.rows() == lin.rows());
+  for (std::size_t k = 0; k < rec.rows(); k += 17) {
+    const double dT = spec.temperature.at(rec.col("t")[k]) - 22.0;
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(rec.col(kG[i])[k] - lin.col(kG[i])[k] == Approx(spec.gyro.bias_tempco(i) * dT).margin(1e-15));
+      REQUIRE(rec.col(kA[i])[k] == lin.col(kA[i])[k]);
+    }
+  }
 }

@@ -5,6 +5,7 @@
 
 #include "imucal/error_model.hpp"
 #include "sim/gaussian_rng.hpp"
+#include "sim/deterministic_errors.hpp"
 #include "sim/noise.hpp"
 
 namespace imucal::host::sim {
@@ -70,6 +71,9 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
     an.emplace_back(spec.accel.noise(), rate, seed, 400 + 10 * i);
   }
   Eigen::Matrix<double, 3, 3, Eigen::RowMajor> mg = spec.gyro.matrix(), ma = spec.accel.matrix(), gs = spec.g_sensitivity;
+  // The temperature and quadratic terms too (deterministic_errors.hpp) when the spec has them.
+  const bool nonlinear = spec.has_nonlinear_terms();
+  const DeterministicErrors model(spec);
   Recording rec;
   rec.source = "simulate:multi-position";
   rec.column_order = {"t", "gx", "gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"};
@@ -78,8 +82,12 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
   for (std::size_t k = 0; k < n; ++k) {
     rec.numeric["t"].push_back(double(k) / rate);
     double yg[3], ya[3];
-    sensor_forward(mg.data(), spec.gyro.bias.data(), w_true[k].data(), yg, gs.data(), f_true[k].data());
-    sensor_forward(ma.data(), spec.accel.bias.data(), f_true[k].data(), ya);
+    if (nonlinear) {
+      model.output(w_true[k].data(), f_true[k].data(), spec.temperature.at(double(k) / rate), yg, ya);
+    } else {
+      sensor_forward(mg.data(), spec.gyro.bias.data(), w_true[k].data(), yg, gs.data(), f_true[k].data());
+      sensor_forward(ma.data(), spec.accel.bias.data(), f_true[k].data(), ya);
+    }
     for (int i = 0; i < 3; ++i) {
       if (opt.noise) {
         yg[i] = quantise(yg[i] + gn[i].next(), spec.gyro.lsb(), spec.gyro.range);
