@@ -167,7 +167,8 @@ void register_simulate(CLI::App& app) {
                   "dynamic only: scales body rates and linear accelerations, (0, 10], default 1")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("--no-noise", args->no_noise,
-                "deterministic errors only (bias, scale factor, misalignment, saturation): no white,\n"
+                "deterministic errors only (bias, scale factor, misalignment, G, quadratic and temperature\n"
+                "terms, saturation): no white,\n"
                 "flicker or random-walk noise and no quantisation");
   cmd->add_option("--truth", args->truth,
                   "also write the true calibration of the simulated IMU (imucal.calibration JSON)");
