@@ -17,5 +17,6 @@ void register_apply(CLI::App& app);
 void register_demo(CLI::App& app);
 void register_allan(CLI::App& app);
 void register_train(CLI::App& app);
+void register_evaluate(CLI::App& app);
 
 }  // namespace imucal::host

@@ -147,7 +147,7 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
                           "learn_rate_schedule", "learn_rate_drop_factor", "learn_rate_drop_period", "dropout",
                           "loss", "split", "split_blocks", "validation_patience", "seed", "init_from", "shuffle", "stateful",
                           "l2_regularization", "gradient_threshold", "warmup", "mu", "mu_dec", "mu_inc",
-                          "mu_max", "log", "rate_hz"});
+                          "mu_max", "log", "rate_hz", "sample_stride"});
   if (tr.contains("optimizer")) {
     const std::string o = r.str(tr["optimizer"], "training.optimizer");
     if (o == "adam") c.optimizer = Optimizer::kAdam;
@@ -208,6 +208,15 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   if (tr.contains("mu_max")) c.mu_max = r.num(tr["mu_max"], "training.mu_max", 1e-20, 1e300);
   if (tr.contains("log")) c.log = r.str(tr["log"], "training.log");
   if (tr.contains("rate_hz")) c.rate_hz = r.num(tr["rate_hz"], "training.rate_hz", 1e-6, 1e9);
+  if (tr.contains("sample_stride")) c.sample_stride = r.integer(tr["sample_stride"], "training.sample_stride", 1, 1000000);
+  if (c.sample_stride > 1) {
+    bool dense_only = c.target == TargetKind::kRate;
+    for (const auto& l : c.layers) dense_only = dense_only && l.type == LayerType::kDense;
+    if (!dense_only) {
+      r.fail("training.sample_stride", "thins the samples of a dense-only network with a rate target; an LSTM or the "
+                                       "angle target needs every sample (the state and the integral run over them)");
+    }
+  }
   if (c.optimizer == Optimizer::kLm) {
     for (const auto& l : c.layers) {
       if (l.type == LayerType::kLstm) r.fail("training.optimizer", "lm trains feed-forward (dense-only) networks; use adam for lstm");

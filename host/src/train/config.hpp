@@ -68,6 +68,7 @@ struct TrainConfig {
   double mu = 1e-3, mu_dec = 0.1, mu_inc = 10.0, mu_max = 1e10;  // Levenberg-Marquardt
   std::string log;                         // CSV log path; "" = MODEL.train.csv beside MODEL.json
   double rate_hz = 0.0;                    // 0: from the recordings
+  int sample_stride = 1;                   // dense-only rate targets: every k-th sample of each part
 };
 
 // Throws InputError "CFG: 'training.max_epochs' must be ..." on any defect or unknown key.

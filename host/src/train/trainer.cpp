@@ -228,7 +228,16 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
   r.net = Network(layer_specs(cfg));
   const bool sequential = r.net.has_lstm() || cfg.target == TargetKind::kAngle;
   const int T = sequential ? cfg.sequence_length : 1;
-  const Windows w = split_windows(series, cfg.split, T, cfg.split_blocks);
+  Windows w = split_windows(series, cfg.split, T, cfg.split_blocks);
+  if (cfg.sample_stride > 1) {
+    // Dense-only, rate target (config.cpp checks): windows are single samples, so thinning them
+    // thins the data; neighbouring samples at 200 Hz carry nearly the same deterministic error.
+    for (auto& part : w.part) {
+      std::vector<Window> kept;
+      for (std::size_t k = 0; k < part.size(); k += static_cast<std::size_t>(cfg.sample_stride)) kept.push_back(part[k]);
+      part = std::move(kept);
+    }
+  }
   if (w.part[0].empty()) throw InputError(cfg.source + ": the training part is empty");
   r.train_samples = samples_of(w.part[0]);
   r.validation_samples = samples_of(w.part[1]);

@@ -1,0 +1,123 @@
+#include "eval/evaluation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "eval/oracle.hpp"
+#include "hil/apply_runtime.hpp"
+#include "imucal/runtime.hpp"
+#include "io/errors.hpp"
+#include "model/blob_file.hpp"
+
+namespace imucal::host::eval {
+namespace {
+
+CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source, const Recording& test,
+                         double window_s) {
+  auto rt = std::make_unique<Runtime>();
+  const imucal_status_t st = rt->load(bytes.data(), bytes.size());
+  if (st != IMUCAL_OK) throw InputError(source + ": refused by the runtime's loader: " + imucal_status_name(st));
+  return correction_error(apply_runtime(*rt, test), window_s);
+}
+
+std::vector<std::uint8_t> classical_part(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+  std::unique_ptr<Model> m = decode_blob(bytes, source);
+  m->nn = NnSection{};
+  return encode_blob(*m);
+}
+
+std::string cell(double v) {
+  char b[32];
+  if (!std::isfinite(v)) return "       -";
+  std::snprintf(b, sizeof b, v >= 9999.5 ? "%8.3g" : "%8.1f", v);
+  return b;
+}
+
+nlohmann::json channel_json(const ChannelError& c, const char* unit) {
+  return {{std::string("mean_") + unit, c.mean}, {std::string("rms_") + unit, c.rms},
+          {std::string("rms_window_") + unit, c.rms_window}};
+}
+
+nlohmann::json sensor_json(const SensorError& s, const char* unit) {
+  return {{"x", channel_json(s.axis[0], unit)}, {"y", channel_json(s.axis[1], unit)},
+          {"z", channel_json(s.axis[2], unit)}, {"all", channel_json(s.all, unit)}};
+}
+
+}  // namespace
+
+const EvaluationRow* TestEvaluation::find(const std::string& name) const {
+  for (const auto& r : rows) {
+    if (r.name == name) return &r;
+  }
+  return nullptr;
+}
+
+TestEvaluation evaluate_recording(const Recording& test, const std::vector<NamedBlob>& models,
+                                  const EvaluateOptions& opt) {
+  TestEvaluation ev;
+  ev.source = test.source;
+  if (opt.raw) ev.rows.push_back({"raw", correction_error(test, opt.window_s)});
+  for (const NamedBlob& b : models) {
+    ev.rows.push_back({b.name, run_blob(b.bytes, b.source, test, opt.window_s)});
+    if (opt.classical_part) {
+      std::unique_ptr<Model> m = decode_blob(b.bytes, b.source);
+      if (m->nn.mode != NnMode::kNone && m->nn.n_layers > 0) {
+        ev.rows.push_back({b.name + " classical", run_blob(classical_part(b.bytes, b.source), b.source, test,
+                                                           opt.window_s)});
+      }
+    }
+  }
+  if (opt.oracle && !test.metadata_or("imu_spec", "").empty()) {
+    ev.rows.push_back({"oracle", correction_error(oracle_correction(test), opt.window_s)});
+  }
+  return ev;
+}
+
+std::string evaluation_table(const TestEvaluation& ev) {
+  std::string s;
+  char line[512];
+  const CorrectionError& first = ev.rows.front().error;
+  std::snprintf(line, sizeof line, "%s: %zu samples (%zu skipped), %zu windows of %g s\n", ev.source.c_str(),
+                first.samples, first.skipped, first.windows, first.window_s);
+  s += line;
+  const EvaluationRow* oracle = ev.find("oracle");
+  std::snprintf(line, sizeof line, "%-28s %-35s %-17s %-8s %-17s\n", "",
+                "gyro RMS of window means, deg/h", "gyro per sample", oracle ? "window" : "",
+                "accel RMS, ug");
+  s += line;
+  std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %8s  %8s %8s  %8s  %8s %8s\n", "correction", "x", "y", "z",
+                "all", "all", "mean", oracle ? "/oracle" : "", "window", "sample");
+  s += line;
+  for (const EvaluationRow& r : ev.rows) {
+    const SensorError& g = r.error.gyro;
+    const double ratio = oracle ? g.all.rms_window / oracle->error.gyro.all.rms_window : NAN;
+    char ratio_text[32] = "";
+    if (oracle) std::snprintf(ratio_text, sizeof ratio_text, "%8.3f", ratio);
+    std::snprintf(line, sizeof line, "%-28s %s %s %s %s  %s %s  %8s  %s %s\n", r.name.c_str(),
+                  cell(g.axis[0].rms_window).c_str(), cell(g.axis[1].rms_window).c_str(),
+                  cell(g.axis[2].rms_window).c_str(), cell(g.all.rms_window).c_str(), cell(g.all.rms).c_str(),
+                  cell(g.all.mean).c_str(), ratio_text, cell(r.error.accel.all.rms_window).c_str(),
+                  cell(r.error.accel.all.rms).c_str());
+    s += line;
+  }
+  return s;
+}
+
+nlohmann::json evaluation_to_json(const std::vector<TestEvaluation>& evs, const EvaluateOptions& opt) {
+  nlohmann::json tests = nlohmann::json::array();
+  for (const TestEvaluation& ev : evs) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const EvaluationRow& r : ev.rows) {
+      rows.push_back({{"name", r.name},
+                      {"gyro", sensor_json(r.error.gyro, "deg_h")},
+                      {"accel", sensor_json(r.error.accel, "ug")}});
+    }
+    const CorrectionError& e = ev.rows.front().error;
+    tests.push_back({{"file", ev.source}, {"samples", e.samples}, {"skipped", e.skipped}, {"windows", e.windows},
+                     {"rows", rows}});
+  }
+  return {{"format", "imucal.evaluation"}, {"version", 1}, {"window_s", opt.window_s}, {"tests", tests}};
+}
+
+}  // namespace imucal::host::eval

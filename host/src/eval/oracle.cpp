@@ -1,0 +1,56 @@
+#include "eval/oracle.hpp"
+
+#include <Eigen/LU>
+#include <nlohmann/json.hpp>
+
+#include "io/errors.hpp"
+#include "sim/deterministic_errors.hpp"
+#include "sim/imu_spec.hpp"
+
+namespace imucal::host::eval {
+
+Recording oracle_correction(const Recording& in) {
+  const std::string spec_text = in.metadata_or("imu_spec", "");
+  if (spec_text.empty()) {
+    throw InputError(in.source + ": no imu_spec metadata: the oracle needs a recording from imucal simulate");
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(spec_text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(in.source + ": metadata imu_spec is not JSON: " + e.what());
+  }
+  const sim::ImuSpec spec = sim::imu_spec_from_json(j, in.source + " (imu_spec metadata)");
+  in.require({"gx", "gy", "gz", "ax", "ay", "az", "temp", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay",
+              "true_az"});
+  const Eigen::Matrix3d mg_inv = spec.gyro.matrix().inverse();
+  const Eigen::Matrix3d ma_inv = spec.accel.matrix().inverse();
+
+  Recording out = in;
+  static const char* kY[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
+  static const char* kT[6] = {"true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"};
+  std::vector<double>* y[6];
+  const std::vector<double>* truth[6];
+  for (int i = 0; i < 6; ++i) {
+    y[i] = &out.col(kY[i]);
+    truth[i] = &in.col(kT[i]);
+  }
+  const std::vector<double>& temp = in.col("temp");
+  for (std::size_t k = 0; k < in.rows(); ++k) {
+    const double w[3] = {(*truth[0])[k], (*truth[1])[k], (*truth[2])[k]};
+    const double f[3] = {(*truth[3])[k], (*truth[4])[k], (*truth[5])[k]};
+    double dg[3], da[3];
+    sim::deterministic_output(spec, w, f, temp[k], dg, da);
+    const Eigen::Vector3d ng((*y[0])[k] - dg[0], (*y[1])[k] - dg[1], (*y[2])[k] - dg[2]);
+    const Eigen::Vector3d na((*y[3])[k] - da[0], (*y[4])[k] - da[1], (*y[5])[k] - da[2]);
+    const Eigen::Vector3d eg = mg_inv * ng, ea = ma_inv * na;
+    for (int i = 0; i < 3; ++i) {
+      (*y[i])[k] = w[i] + eg(i);
+      (*y[3 + i])[k] = f[i] + ea(i);
+    }
+  }
+  out.source = in.source + " (oracle)";
+  return out;
+}
+
+}  // namespace imucal::host::eval
