@@ -27,6 +27,24 @@ std::vector<std::uint8_t> classical_part(const std::vector<std::uint8_t>& bytes,
   return encode_blob(*m);
 }
 
+// True when the blob's calibration changes nothing (M = I, b = 0, G = 0): its "classical part"
+// would be the raw row again (the pure network's blob).
+bool identity_calibration(const Model& m) {
+  const float eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (const SensorCalibration* c : {&m.gyro, &m.accel}) {
+    for (int i = 0; i < 9; ++i) {
+      if (c->matrix[i] != eye[i]) return false;
+    }
+    for (float b : c->bias) {
+      if (b != 0.0f) return false;
+    }
+  }
+  for (float g : m.gyro_g_sensitivity) {
+    if (g != 0.0f) return false;
+  }
+  return true;
+}
+
 std::string cell(double v) {
   char b[32];
   if (!std::isfinite(v)) return "       -";
@@ -62,7 +80,7 @@ TestEvaluation evaluate_recording(const Recording& test, const std::vector<Named
     ev.rows.push_back({b.name, run_blob(b.bytes, b.source, test, opt.window_s)});
     if (opt.classical_part) {
       std::unique_ptr<Model> m = decode_blob(b.bytes, b.source);
-      if (m->nn.mode != NnMode::kNone && m->nn.n_layers > 0) {
+      if (m->nn.mode != NnMode::kNone && m->nn.n_layers > 0 && !identity_calibration(*m)) {
         ev.rows.push_back({b.name + " classical", run_blob(classical_part(b.bytes, b.source), b.source, test,
                                                            opt.window_s)});
       }

@@ -2,7 +2,8 @@
 // (docs/evaluation.md). For every test recording the rows are:
 //   raw                 the measured samples as they are
 //   <model>             the target runtime (x86 build, float32) with that blob: Eq. 2.13/2.14 + its network
-//   <model> classical   the same blob's calibration alone (its nn section dropped), when it has a network
+//   <model> classical   the same blob's calibration alone (its nn section dropped), when it has a
+//                       network and a calibration that is not the identity
 //   oracle              the simulator's true deterministic errors removed (eval/oracle.hpp), when the
 //                       recording carries imu_spec metadata
 // each with correction_error() over the same samples.
