@@ -219,3 +219,29 @@ TEST_CASE("Levenberg-Marquardt through train_network on a dense net", "[train][e
               r.history.front().train_rmse, r.history.back().train_rmse, r.test_rmse);
   CHECK(r.history.back().train_rmse < 1e-4);  // bias + scale are smooth: a tiny net removes them
 }
+
+TEST_CASE("sample_stride thins every part of a dense-only rate target, and is refused elsewhere", "[train][config]") {
+  sim::ScenarioOptions o;
+  o.duration_scale = 0.02;
+  o.noise = false;
+  const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 7, o);
+  json j = json::parse(kIssueExample);
+  j["calibration"] = "none";
+  j["model"]["inputs"] = {"gx", "gy", "gz"};
+  j["model"]["layers"] = json::array({{{"type", "dense"}, {"out", 4}, {"activation", "tanh"}},
+                                      {{"type", "dense"}, {"out", 3}, {"activation", "none"}}});
+  j["training"] = {{"optimizer", "lm"}, {"max_epochs", 1}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
+  const TrainResult all = train_network(parse_train_config(j, "c.json"), {rec});
+  j["training"]["sample_stride"] = 5;
+  const TrainResult thin = train_network(parse_train_config(j, "c.json"), {rec});
+  CHECK(thin.train_samples == (all.train_samples + 4) / 5);
+  CHECK(thin.validation_samples == (all.validation_samples + 4) / 5);
+  CHECK(thin.test_samples == (all.test_samples + 4) / 5);
+
+  json lstm = json::parse(kIssueExample);
+  lstm["training"]["sample_stride"] = 2;
+  CHECK_THROWS_WITH(parse_train_config(lstm, "c.json"), Catch::Matchers::Contains("training.sample_stride"));
+  json zero = j;
+  zero["training"]["sample_stride"] = 0;
+  CHECK_THROWS_AS(parse_train_config(zero, "c.json"), InputError);
+}
