@@ -63,7 +63,8 @@ double ns_per_sample(std::size_t n, const Stream& st, F&& step) {
   return std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(n);
 }
 
-// The runtime's float path with a chosen activation policy (what Runtime::load prepares).
+// The runtime's float path with a chosen activation policy (what Runtime::load prepares: folded
+// biases, panel layout).
 template <typename Act>
 struct FloatPath {
   CorrectionParams<float> cal{};
@@ -76,6 +77,7 @@ struct FloatPath {
                            m->gyro_g_sensitivity, cal);
     nn::make_network_params(m->nn, net);
     nn::fold_lstm_biases(net, m->nn.weights);
+    nn::pack_network(net, m->nn.weights, state->load_scratch());  // as Runtime::load
     state->reset();
   }
   void operator()(const ImuSample& s) {

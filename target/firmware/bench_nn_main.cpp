@@ -8,6 +8,7 @@
 //   load S name
 //   insns_per_sample <which> min A median B max C samples N source systick
 //   stack_correct N
+//   nn_sample i gx gy gz ax ay az flags   (float bits; Runtime::correct from reset, all samples)
 //   status 0
 // Instructions from SysTick under -icount shift=10 (README.md); the TCG-plugin tool
 // (../shared/tools/qemu-insn-count/count.sh ELF imucal_bench_begin imucal_bench_end) counts every
@@ -87,13 +88,15 @@ imucal::CorrectionParams<float> g_cal;
 imucal::SampleLimits<float> g_lim;
 imucal::nn::NetworkParams<float> g_net;
 
-// The policy runs use the runtime's prepared parameters (folded biases in its model copy).
-__attribute__((noinline)) const float* prepare_policy_paths(const imucal::Model& m) {
+// The policy runs use the runtime's prepared parameters (folded biases and panel layout in its
+// model copy, the network plan that goes with it).
+__attribute__((noinline)) const float* prepare_policy_paths(const imucal::Runtime& rt) {
+  const imucal::Model& m = rt.model();
   imucal::make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias,
                                  m.gyro_g_sensitivity, g_cal);
   g_lim.gyro_range = m.gyro.range;
   g_lim.accel_range = m.accel.range;
-  imucal::nn::make_network_params(m.nn, g_net);
+  g_net = rt.network();
   return m.nn.weights;
 }
 
@@ -120,6 +123,35 @@ __attribute__((noinline)) void measure(F&& step) {
   }
 }
 
+// The runtime's outputs for the parity test (tests/hil/nn_firmware_parity_test.cpp): from reset,
+// the first kSamples stream samples, NaN/inf ones included, as float bits:
+//   nn_sample i gx gy gz ax ay az flags
+__attribute__((noinline)) void print_samples(imucal::Runtime& rt) {
+  rt.reset();
+  imucal_bench_stream st;
+  imucal_bench_stream_init(&st, IMUCAL_BENCH_STREAM_SEED);
+  for (std::uint32_t i = 0; i < kSamples; ++i) {
+    imucal::ImuSample in;
+    imucal::CorrectedSample out;
+    imucal_bench_stream_next(&st, in.gyro, in.accel, &in.temp);
+    const std::uint32_t flags = rt.correct(in, out);
+    fw_line l;
+    fw_line_reset(&l);
+    fw_line_str(&l, "nn_sample ");
+    fw_line_u32(&l, i);
+    for (int k = 0; k < 6; ++k) {
+      const float v = k < 3 ? out.gyro[k] : out.accel[k - 3];
+      std::uint32_t bits;
+      __builtin_memcpy(&bits, &v, sizeof bits);
+      fw_line_str(&l, " ");
+      fw_line_hex(&l, bits);
+    }
+    fw_line_str(&l, " ");
+    fw_line_u32(&l, flags);
+    fw_line_end(&l);
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -138,7 +170,7 @@ int main() {
     fw_write0("status 1\n");
     return 1;
   }
-  const float* w = prepare_policy_paths(rt->model());
+  const float* w = prepare_policy_paths(*rt);
 
   fw_systick_start();
   std::uint32_t calib = 0xFFFFFFFFu;
@@ -165,6 +197,7 @@ int main() {
     policy_step<imucal::nn::FastActivations>(w, in, out);
   });
   print_insns("fast", calib);
+  print_samples(*rt);
   fw_write0(g_sink == g_sink ? "status 0\n" : "status 0 (nan sink)\n");
   return 0;
 }

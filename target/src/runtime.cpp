@@ -29,6 +29,7 @@ imucal_status_t Runtime::load(const std::uint8_t* data, std::size_t size) noexce
   st = nn::make_network_params(model_.nn, net_);
   if (st != IMUCAL_OK) return st;
   nn::fold_lstm_biases(net_, model_.nn.weights);
+  nn::pack_network(net_, model_.nn.weights, state_.load_scratch());
   state_.reset();
   loaded_ = true;
   return IMUCAL_OK;

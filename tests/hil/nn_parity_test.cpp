@@ -88,7 +88,7 @@ struct Parity {
 using FloatStep = std::function<std::uint32_t(const ImuSample&, CorrectedSample&)>;
 
 // The runtime's float path with an explicit activation policy, on the runtime's own loaded copy
-// (folded biases): what a build with or without IMUCAL_FAST_ACTIVATIONS runs.
+// (folded biases, panel layout): what a build with or without IMUCAL_FAST_ACTIVATIONS runs.
 template <typename Act>
 FloatStep policy_path(std::shared_ptr<Runtime> rt) {
   auto cal = std::make_shared<CorrectionParams<float>>();
@@ -97,7 +97,8 @@ FloatStep policy_path(std::shared_ptr<Runtime> rt) {
   const Model& m = rt->model();
   REQUIRE(make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias,
                                  m.gyro_g_sensitivity, *cal));
-  REQUIRE(nn::make_network_params(m.nn, *net) == IMUCAL_OK);
+  *net = rt->network();  // the runtime's plan: panel layout of its weight copy
+  REQUIRE(net->packed);
   st->reset();
   const SampleLimits<float> lim{m.gyro.range, m.accel.range};
   return [rt, cal, net, st, lim](const ImuSample& s, CorrectedSample& o) {

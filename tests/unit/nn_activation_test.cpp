@@ -1,8 +1,8 @@
 // The activations' error against libm. Exact policy: std::tanh / 1/(1+std::exp(-x)) in float,
 // within a few ulp of the double values. Fast policy (IMUCAL_FAST_ACTIVATIONS): the bounds stated
 // in common/include/imucal/nn/activations.hpp, over a strided sweep of every float bit pattern
-// (one in 1021, both signs, subnormals to the largest float) plus every float in [5.5, 6.25] and
-// [11, 12] (where the exhaustive sweep finds the largest errors) and the special values.
+// (one in 1021, both signs, subnormals to the largest float) plus every float of the intervals
+// where the exhaustive sweep finds the largest errors, the cut-overs, and the special values.
 // `nn_bench --activations` sweeps all 2^32 patterns (not a test: minutes).
 #include <catch2/catch.hpp>
 
@@ -52,9 +52,16 @@ TEST_CASE("fast activations stay within their stated bound of libm", "[nn][activ
     check_one(x, w);
     check_one(-x, w);
   }
-  for (float x = 5.5f; x <= 6.25f; x = std::nextafter(x, 7.0f)) check_one(x, w);
-  for (float x = 11.0f; x <= 12.0f; x = std::nextafter(x, 13.0f)) check_one(x, w);
-  for (float x : {0.0f, -0.0f, 7.90531110763549805f, -7.90531110763549805f, 7.9f, 8.0f, 88.0f, -88.0f,
+  // Every float where the exhaustive sweep (x86, with and without -mfma) finds the largest errors,
+  // and around the cut-overs |x| = 7.75 (tanh) and 15.5 (sigmoid).
+  for (float lo : {0.70f, 2.85f, 3.45f, 3.78f, 7.6f, 15.3f}) {
+    const float hi = lo + (lo < 1.0f ? 0.1f : 0.2f);
+    for (float x = lo; x <= hi; x = std::nextafter(x, 100.0f)) {
+      check_one(x, w);
+      check_one(-x, w);
+    }
+  }
+  for (float x : {0.0f, -0.0f, 7.75f, -7.75f, 15.5f, -15.5f, 7.9f, 8.0f, 88.0f, -88.0f,
                   -104.0f, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
                   std::numeric_limits<float>::denorm_min()}) {
     check_one(x, w);
@@ -85,4 +92,20 @@ TEST_CASE("activations at the ends of the float range and NaN", "[nn][activation
   CHECK(std::isnan(fast_sigmoid(nan)));
   CHECK(std::isnan(ExactActivations::tanh(nan)));
   CHECK(std::isnan(ExactActivations::sigmoid(nan)));
+}
+
+TEST_CASE("fast activations: odd / symmetric, tiny x, and the policy switch", "[nn][activations]") {
+  // tanh(-x) == -tanh(x) and sigmoid(x) + sigmoid(-x) == 1 up to one rounding of 1/2 + ...
+  for (float x = 1e-3f; x < 20.0f; x *= 1.01f) {
+    CHECK(fast_tanh(-x) == -fast_tanh(x));
+    CHECK(std::abs(static_cast<double>(fast_sigmoid(x)) + static_cast<double>(fast_sigmoid(-x)) - 1.0) <= 1.2e-7);
+  }
+  // P(0) == Q(0): below |x| ~ 1e-19 (x^2 underflows) tanh returns x itself, subnormals included.
+  for (float x : {1e-20f, -3e-25f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min()}) {
+    CHECK(fast_tanh(x) == x);
+  }
+  CHECK(fast_sigmoid(0.0f) == 0.5f);
+  CHECK(fast_tanh(-0.0f) == 0.0f);
+  CHECK(std::signbit(fast_tanh(-0.0f)));
+  CHECK(kFastActivations == (IMUCAL_NN_FAST_ACTIVATIONS != 0));
 }

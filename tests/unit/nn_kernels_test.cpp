@@ -1,9 +1,12 @@
 // The dense and LSTM kernels (common/include/imucal/nn/kernels.hpp) against a naive long-double
 // transcription of PyTorch's nn.Linear / nn.LSTM equations, for every width 1..32 (the row blocks
-// of 8, 4 and 1 and the dot-product tail all get exercised), in double (tight) and float.
+// of 8, 4 and 1 and the dot-product tail all get exercised), in double (tight) and float; and the
+// panel-layout kernels (pack_panels, what the target runtime runs) against the row-major ones,
+// equal bit for bit.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -132,4 +135,104 @@ TEST_CASE("gemv_acc adds to what y holds", "[nn][kernels]") {
   nn::gemv_acc(w, 3, 2, x, y);
   CHECK(y[0] == 10 + 1 - 2 + 6);
   CHECK(y[1] == 20 + 4 - 5 + 12);
+}
+
+namespace {
+
+template <typename T>
+std::vector<T> packed(std::vector<T> w, std::uint32_t rows, std::uint32_t n) {
+  std::vector<T> scratch(nn::kPanelScratch);
+  nn::pack_panels(w.data(), rows, n, scratch.data());
+  return w;
+}
+
+template <typename T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+template <typename T>
+void check_dense_panels(std::uint32_t in, std::uint32_t out, Activation act, std::mt19937& rng) {
+  const auto w = random_vec<T>(rng, std::size_t{out} * in, 0.5);
+  const auto b = random_vec<T>(rng, out, 0.5);
+  const auto x = random_vec<T>(rng, in, 2.0);
+  const auto wp = packed(w, out, in);
+  std::vector<T> y(out), yp(out);
+  nn::dense_forward<T, nn::FastActivations>(w.data(), b.data(), in, out, act, x.data(), y.data());
+  nn::dense_forward_panels<T, nn::FastActivations>(wp.data(), b.data(), in, out, act, x.data(), yp.data());
+  INFO("dense " << in << " -> " << out);
+  CHECK(same_bits(y, yp));
+}
+
+template <typename T>
+void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
+  const auto wih = random_vec<T>(rng, 4u * H * I, 0.4), whh = random_vec<T>(rng, 4u * H * H, 0.4);
+  const auto bias = random_vec<T>(rng, 4u * H, 0.3);
+  const auto wihp = packed(wih, 4 * H, I), whhp = packed(whh, 4 * H, H);
+  std::vector<T> h(H, T(0)), c(H, T(0)), hp(H, T(0)), cp(H, T(0)), h2(H), c2(H), gates(4 * H);
+  for (int s = 0; s < 20; ++s) {
+    const auto x = random_vec<T>(rng, I, 2.0);
+    nn::lstm_forward<T, nn::FastActivations>(wih.data(), whh.data(), bias.data(), I, H, x.data(), h.data(),
+                                             c.data(), h2.data(), c2.data(), gates.data());
+    h.swap(h2);
+    c.swap(c2);
+    nn::lstm_forward_panels<T, nn::FastActivations>(wihp.data(), whhp.data(), bias.data(), I, H, x.data(),
+                                                    hp.data(), cp.data(), h2.data(), c2.data(), gates.data());
+    hp.swap(h2);
+    cp.swap(c2);
+  }
+  INFO("lstm " << I << " -> " << H);
+  CHECK(same_bits(h, hp));
+  CHECK(same_bits(c, cp));
+}
+
+}  // namespace
+
+TEST_CASE("pack_panels: blocks of 8, 4, then the rest, each column-major in place", "[nn][kernels]") {
+  // 15 x 3: rows 0-7 (block of 8), 8-11 (block of 4), 12-14 (block of 3).
+  std::vector<float> w(45);
+  for (std::size_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(i);  // w[r][k] = 3 r + k
+  const auto p = packed(w, 15, 3);
+  auto at = [](std::uint32_t r, std::uint32_t k) { return static_cast<float>(3 * r + k); };
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    for (std::uint32_t j = 0; j < 8; ++j) CHECK(p[k * 8 + j] == at(j, k));
+    for (std::uint32_t j = 0; j < 4; ++j) CHECK(p[24 + k * 4 + j] == at(8 + j, k));
+    for (std::uint32_t j = 0; j < 3; ++j) CHECK(p[36 + k * 3 + j] == at(12 + j, k));
+  }
+  CHECK(nn::panel_rows(13) == 8);
+  CHECK(nn::panel_rows(7) == 4);
+  CHECK(nn::panel_rows(3) == 3);
+}
+
+TEST_CASE("panel kernels equal the row-major kernels bit for bit", "[nn][kernels]") {
+  std::mt19937 rng(13);
+  for (Activation act : {Activation::kNone, Activation::kTanh, Activation::kSigmoid, Activation::kRelu}) {
+    for (std::uint32_t in = 1; in <= 32; ++in) {
+      for (std::uint32_t out : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 11u, 12u, 13u, 16u, 31u, 32u}) {
+        check_dense_panels<double>(in, out, act, rng);
+        check_dense_panels<float>(in, out, act, rng);
+      }
+    }
+  }
+  for (std::uint32_t I : {1u, 2u, 3u, 6u, 7u, 32u}) {
+    for (std::uint32_t H : {1u, 2u, 3u, 5u, 16u, 32u}) {
+      check_lstm_panels<double>(I, H, rng);
+      check_lstm_panels<float>(I, H, rng);
+    }
+  }
+}
+
+TEST_CASE("panel_gemv_block accumulates in place and from a separate y_in", "[nn][kernels]") {
+  // 8 rows x 3 columns, column-major: p[k * 8 + j] = j + 10 k.
+  float p[24];
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 8; ++j) p[k * 8 + j] = static_cast<float>(j + 10 * k);
+  }
+  const float x[3] = {1, -1, 2};
+  float y_in[8], y[8];
+  for (int j = 0; j < 8; ++j) y_in[j] = static_cast<float>(100 * j);
+  nn::panel_gemv_block<8>(p, 3, x, y_in, y);
+  for (int j = 0; j < 8; ++j) CHECK(y[j] == static_cast<float>(100 * j + j - (j + 10) + 2 * (j + 20)));
+  nn::panel_gemv_block<8>(p, 3, x, y, y);
+  for (int j = 0; j < 8; ++j) CHECK(y[j] == static_cast<float>(100 * j + 2 * (j - (j + 10) + 2 * (j + 20))));
 }

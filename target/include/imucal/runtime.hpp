@@ -17,7 +17,9 @@
 // (nn/activations.hpp states the error bound).
 //
 // After load(), model().nn.weights holds each LSTM layer's b_ih + b_hh in its bias_ih slot and
-// zeros in bias_hh (the same network, one addition fewer per gate).
+// zeros in bias_hh (the same network, one addition fewer per gate), and every weight matrix in
+// the panel layout of nn/kernels.hpp (repacked in place, no second copy): read it together with
+// network(), whose `packed` says so, not with a fresh make_network_params().
 #pragma once
 
 #include <cstddef>
@@ -54,6 +56,8 @@ class Runtime {
 
   bool loaded() const noexcept { return loaded_; }
   const Model& model() const noexcept { return model_; }
+  // The prepared network (offsets, 1/std, layout) that goes with model().nn.weights.
+  const nn::NetworkParams<float>& network() const noexcept { return net_; }
 
  private:
   Model model_;

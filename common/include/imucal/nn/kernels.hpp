@@ -9,15 +9,33 @@
 //     c' = f * c + i * g       h' = o * tanh(c')
 //   (b_ih + b_hh is summed once at load: the caller passes the combined bias.)
 //
-// Speed (Cortex-M4F, FPv4 has no register-offset VLDR): the matrix-vector product runs over blocks
-// of 8 (then 4, then 1) consecutive rows that share each load of x: 8 independent accumulators,
-// one weight load and one multiply-add per weight, the rows addressed by immediate offsets from
-// one pointer. All 4H gate rows are computed in one pass before the element-wise cell update.
+// Two weight layouts, the same arithmetic:
+//   row-major (the blob's, PyTorch's): gemv_acc, dense_forward, lstm_forward. The host's double
+//     reference path (host/src/nn/forward) runs these.
+//   panels (pack_panels, done once at load by the target runtime in its own copy of the weights,
+//     network.hpp pack_network): the rows of every matrix are cut into blocks of 8, then 4, then
+//     one block of the last 1-3 rows; each block of B rows x n columns is stored column-major
+//     ("k-major"), p[k * B + j] = W[r0 + j][k], at the offset r0 * n its rows had, so a block's
+//     weights are read front to back, B consecutive floats per column. panel_gemv_block,
+//     dense_forward_panels, lstm_forward_panels.
+// Both accumulate every row from its bias, one multiply-add per weight, in the same order: rows in
+// blocks of 8 or 4 in column order k = 0, 1, ...; the last 1-3 rows in four partial sums (k mod 4)
+// added pairwise. The same sums bit for bit wherever the compiler fuses, or does not fuse, both the
+// same way (tests/unit/nn_kernels_test.cpp); on x86 the target runtime's results are those of the
+// row-major kernels the blob layout had before packing.
+//
+// Speed (Cortex-M4F): a panel block keeps its B accumulators in registers for the whole row
+// block; on the M4F (float, FPv4) the 8- and 4-row blocks are a few lines of inline assembly
+// (GCC does not merge VFP loads into VLDM): one VLDMIA loads 16 weights (two columns of 8 rows or
+// four of 4), one VLDMIA the matching x values, then 16 VFMA: 1.25 instructions per multiply-add
+// against 2.4 for the row-major blocks (one VLDR per weight). The LSTM runs W_ih then W_hh of a
+// row block into the same accumulators, starting from the folded bias (no separate bias copy).
 #pragma once
 
 #include <cstdint>
 
 #include "imucal/blob_layout.hpp"
+#include "imucal/capacity.hpp"
 
 namespace imucal::nn {
 
@@ -120,6 +138,249 @@ inline void lstm_forward(const T* w_ih, const T* w_hh, const T* bias, std::uint3
   for (std::uint32_t r = 0; r < rows; ++r) gates[r] = bias[r];
   gemv_acc(w_ih, in, rows, x, gates);
   gemv_acc(w_hh, hidden, rows, h, gates);
+  const T* zi = gates;
+  const T* zf = gates + hidden;
+  const T* zg = gates + 2 * hidden;
+  const T* zo = gates + 3 * hidden;
+  for (std::uint32_t j = 0; j < hidden; ++j) {
+    const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
+    c_out[j] = cj;
+    h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
+  }
+}
+
+// --- Panel layout -------------------------------------------------------------------------------
+
+// Rows of the panel block that starts with `rows_left` rows still to go: 8, then 4, then the rest.
+constexpr std::uint32_t panel_rows(std::uint32_t rows_left) noexcept {
+  return rows_left >= 8 ? 8u : (rows_left >= 4 ? 4u : rows_left);
+}
+
+// Scratch pack_panels needs: one block, 8 rows of at most kMaxNnWidth columns.
+inline constexpr std::uint32_t kPanelScratch = 8u * static_cast<std::uint32_t>(kMaxNnWidth);
+
+// In place: the row-major rows x n matrix w becomes panels (above). scratch: B * n <= kPanelScratch
+// elements, must not overlap w. Applying it twice is not the identity: call once per matrix.
+template <typename T>
+inline void pack_panels(T* w, std::uint32_t rows, std::uint32_t n, T* scratch) noexcept {
+  for (std::uint32_t r = 0; r < rows;) {
+    const std::uint32_t b = panel_rows(rows - r);
+    T* blk = w + r * n;
+    for (std::uint32_t i = 0; i < b * n; ++i) scratch[i] = blk[i];
+    for (std::uint32_t j = 0; j < b; ++j) {
+      for (std::uint32_t k = 0; k < n; ++k) blk[k * b + j] = scratch[j * n + k];
+    }
+    r += b;
+  }
+}
+
+// y_out[j] = y_in[j] + sum_k p[k * B + j] * x[k], j < B, in column order. y_in may be y_out.
+template <std::uint32_t B, typename T>
+inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __restrict x,
+                             const T* y_in, T* y_out) noexcept {
+  T a[B];
+#pragma GCC unroll 8
+  for (std::uint32_t j = 0; j < B; ++j) a[j] = y_in[j];
+  for (std::uint32_t k = 0; k < n; ++k, p += B) {
+    const T xk = x[k];
+#pragma GCC unroll 8
+    for (std::uint32_t j = 0; j < B; ++j) a[j] += p[j] * xk;
+  }
+#pragma GCC unroll 8
+  for (std::uint32_t j = 0; j < B; ++j) y_out[j] = a[j];
+}
+
+#if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_ARCH_7EM__)
+#define IMUCAL_NN_PANEL_ASM 1
+// Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
+// VLDMIA for the weights and x. s0-s27 are clobbered (the compiler saves s16-s27 as the ABI wants).
+template <>
+inline void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
+                                       const float* __restrict x, const float* y_in,
+                                       float* y_out) noexcept {
+  std::uint32_t m;
+  __asm__ volatile(
+      "vldmia %[yi], {s0-s7}\n\t"
+      "lsrs %[m], %[n], #1\n\t"
+      "beq 2f\n"
+      "1:\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vldmia %[x]!, {s24-s25}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "vfma.f32 s4, s12, s24\n\t"
+      "vfma.f32 s5, s13, s24\n\t"
+      "vfma.f32 s6, s14, s24\n\t"
+      "vfma.f32 s7, s15, s24\n\t"
+      "vfma.f32 s0, s16, s25\n\t"
+      "vfma.f32 s1, s17, s25\n\t"
+      "vfma.f32 s2, s18, s25\n\t"
+      "vfma.f32 s3, s19, s25\n\t"
+      "vfma.f32 s4, s20, s25\n\t"
+      "vfma.f32 s5, s21, s25\n\t"
+      "vfma.f32 s6, s22, s25\n\t"
+      "vfma.f32 s7, s23, s25\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 1b\n"
+      "2:\n\t"
+      "tst %[n], #1\n\t"
+      "beq 3f\n\t"
+      "vldmia %[p]!, {s8-s15}\n\t"
+      "vldmia %[x]!, {s24}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "vfma.f32 s4, s12, s24\n\t"
+      "vfma.f32 s5, s13, s24\n\t"
+      "vfma.f32 s6, s14, s24\n\t"
+      "vfma.f32 s7, s15, s24\n"
+      "3:\n\t"
+      "vstmia %[yo], {s0-s7}"
+      : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
+      : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
+      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
+        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "cc",
+        "memory");
+}
+
+template <>
+inline void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
+                                       const float* __restrict x, const float* y_in,
+                                       float* y_out) noexcept {
+  std::uint32_t m;
+  __asm__ volatile(
+      "vldmia %[yi], {s0-s3}\n\t"
+      "lsrs %[m], %[n], #2\n\t"
+      "beq 2f\n"
+      "1:\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vldmia %[x]!, {s24-s27}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "vfma.f32 s0, s12, s25\n\t"
+      "vfma.f32 s1, s13, s25\n\t"
+      "vfma.f32 s2, s14, s25\n\t"
+      "vfma.f32 s3, s15, s25\n\t"
+      "vfma.f32 s0, s16, s26\n\t"
+      "vfma.f32 s1, s17, s26\n\t"
+      "vfma.f32 s2, s18, s26\n\t"
+      "vfma.f32 s3, s19, s26\n\t"
+      "vfma.f32 s0, s20, s27\n\t"
+      "vfma.f32 s1, s21, s27\n\t"
+      "vfma.f32 s2, s22, s27\n\t"
+      "vfma.f32 s3, s23, s27\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 1b\n"
+      "2:\n\t"
+      "ands %[m], %[n], #3\n\t"
+      "beq 4f\n"
+      "3:\n\t"
+      "vldmia %[p]!, {s8-s11}\n\t"
+      "vldmia %[x]!, {s24}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 3b\n"
+      "4:\n\t"
+      "vstmia %[yo], {s0-s3}"
+      : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
+      : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
+      : "s0", "s1", "s2", "s3", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17",
+        "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "cc", "memory");
+}
+#else
+#define IMUCAL_NN_PANEL_ASM 0
+#endif
+
+// The last 1-3 rows of a panel-packed matrix (a B-row block, B < 4), summed like gemv_acc's single
+// rows: per row four partial sums over the columns k = 0, 1, 2, 3 (mod 4) up to the last multiple
+// of 4, the rest into the first, then (a0 + a1) + (a2 + a3).
+template <std::uint32_t B, typename T>
+inline void panel_gemv_tail(const T* __restrict p, std::uint32_t n, const T* __restrict x,
+                            const T* y_in, T* y_out) noexcept {
+  T a0[B], a1[B], a2[B], a3[B];
+  for (std::uint32_t j = 0; j < B; ++j) {
+    a0[j] = y_in[j];
+    a1[j] = a2[j] = a3[j] = T(0);
+  }
+  std::uint32_t k = 0;
+  for (; k + 4 <= n; k += 4, p += 4 * B) {
+    const T x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+#pragma GCC unroll 4
+    for (std::uint32_t j = 0; j < B; ++j) {
+      a0[j] += p[j] * x0;
+      a1[j] += p[B + j] * x1;
+      a2[j] += p[2 * B + j] * x2;
+      a3[j] += p[3 * B + j] * x3;
+    }
+  }
+  for (; k < n; ++k, p += B) {
+    const T xk = x[k];
+#pragma GCC unroll 4
+    for (std::uint32_t j = 0; j < B; ++j) a0[j] += p[j] * xk;
+  }
+  for (std::uint32_t j = 0; j < B; ++j) y_out[j] = (a0[j] + a1[j]) + (a2[j] + a3[j]);
+}
+
+// y_out = y_in + W x over a whole panel-packed rows x n matrix (y_in may be y_out).
+template <typename T>
+inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T* x, const T* y_in,
+                       T* y_out) noexcept {
+  std::uint32_t r = 0;
+  for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
+  if (r + 4 <= rows) {
+    panel_gemv_block<4>(w + r * n, n, x, y_in + r, y_out + r);
+    r += 4;
+  }
+  switch (rows - r) {
+    case 3: panel_gemv_tail<3>(w + r * n, n, x, y_in + r, y_out + r); break;
+    case 2: panel_gemv_tail<2>(w + r * n, n, x, y_in + r, y_out + r); break;
+    case 1: panel_gemv_tail<1>(w + r * n, n, x, y_in + r, y_out + r); break;
+    default: break;
+  }
+}
+
+// dense_forward on panel-packed weights.
+template <typename T, typename Act>
+inline void dense_forward_panels(const T* w, const T* b, std::uint32_t in, std::uint32_t out,
+                                 Activation act, const T* x, T* y) noexcept {
+  panel_gemv(w, in, out, x, b, y);
+  switch (act) {
+    case Activation::kNone: break;
+    case Activation::kTanh:
+      for (std::uint32_t r = 0; r < out; ++r) y[r] = Act::tanh(y[r]);
+      break;
+    case Activation::kSigmoid:
+      for (std::uint32_t r = 0; r < out; ++r) y[r] = Act::sigmoid(y[r]);
+      break;
+    case Activation::kRelu:
+      for (std::uint32_t r = 0; r < out; ++r) y[r] = y[r] > T(0) ? y[r] : T(0);
+      break;
+  }
+}
+
+// lstm_forward on panel-packed W_ih and W_hh (4H rows: blocks of 8, and one of 4 when H is odd).
+template <typename T, typename Act>
+inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std::uint32_t in,
+                                std::uint32_t hidden, const T* x, const T* h, const T* c, T* h_out,
+                                T* c_out, T* gates) noexcept {
+  const std::uint32_t rows = 4 * hidden;
+  std::uint32_t r = 0;
+  for (; r + 8 <= rows; r += 8) {
+    panel_gemv_block<8>(w_ih + r * in, in, x, bias + r, gates + r);
+    panel_gemv_block<8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+  }
+  if (r < rows) {  // rows is a multiple of 4
+    panel_gemv_block<4>(w_ih + r * in, in, x, bias + r, gates + r);
+    panel_gemv_block<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+  }
   const T* zi = gates;
   const T* zf = gates + hidden;
   const T* zg = gates + 2 * hidden;

@@ -47,6 +47,9 @@ struct NetworkParams {
   T output_mean[kMaxNnOutputs] = {};
   T output_std[kMaxNnOutputs] = {};
   LayerPlan layers[kMaxNnLayers] = {};
+  // Layout of the weight array: false = the blob's row-major (what make_network_params leaves),
+  // true = panels (pack_network, kernels.hpp). network_forward runs the matching kernels.
+  bool packed = false;
 };
 
 template <typename T>
@@ -70,6 +73,9 @@ struct NetworkState {
     cur = 0;
   }
   void commit() noexcept { cur ^= 1u; }
+  // The h buffers as pack_network's scratch at load time (kPanelScratch elements); reset() after.
+  T* load_scratch() noexcept { return &h[0][0][0]; }
+  static_assert(2 * kMaxNnLayers * kMaxNnWidth >= kPanelScratch, "h must hold a panel block");
 };
 
 // Checks `nn` against the compiled capacity and its own consistency (blob_parse() already does for
@@ -148,6 +154,25 @@ inline void fold_lstm_biases(const NetworkParams<T>& p, T* weights) noexcept {
   }
 }
 
+// In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh) from row-major to panels
+// (kernels.hpp), and p.packed = true. Biases stay where they are. Call once, after
+// make_network_params() (and fold_lstm_biases(), which does not care about the layout); a second
+// call does nothing. scratch: kPanelScratch elements, not overlapping `weights`.
+template <typename T>
+inline void pack_network(NetworkParams<T>& p, T* weights, T* scratch) noexcept {
+  if (p.packed) return;
+  for (std::uint32_t l = 0; l < p.n_layers; ++l) {
+    const LayerPlan& L = p.layers[l];
+    if (L.type == LayerType::kLstm) {
+      pack_panels(weights + L.w_ih, 4 * L.out, L.in, scratch);
+      pack_panels(weights + L.w_hh, 4 * L.out, L.out, scratch);
+    } else {
+      pack_panels(weights + L.w_ih, L.out, L.in, scratch);
+    }
+  }
+  p.packed = true;
+}
+
 // Steps 2-4 on a classically corrected sample s (gx gy gz ax ay az temp): y = the de-normalised
 // network outputs. Writes the LSTM layers' next state; the caller commits it (or not).
 template <typename T, typename Act>
@@ -162,12 +187,22 @@ inline void network_forward(const NetworkParams<T>& p, const T* w, NetworkState<
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
     const LayerPlan& L = p.layers[l];
     if (L.type == LayerType::kLstm) {
-      lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x, st.h[cur][l],
-                           st.c[cur][l], st.h[nxt][l], st.c[nxt][l], st.gates);
+      if (p.packed) {
+        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
+                                    st.h[cur][l], st.c[cur][l], st.h[nxt][l], st.c[nxt][l],
+                                    st.gates);
+      } else {
+        lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x, st.h[cur][l],
+                             st.c[cur][l], st.h[nxt][l], st.c[nxt][l], st.gates);
+      }
       x = st.h[nxt][l];
     } else {
       T* out = x == st.buf[0] ? st.buf[1] : st.buf[0];
-      dense_forward<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
+      if (p.packed) {
+        dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
+      } else {
+        dense_forward<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
+      }
       x = out;
     }
   }
