@@ -60,7 +60,7 @@ inline T fast_tanh(T x) noexcept {
   using namespace detail;
   constexpr double s = kTanhScale;
   const T t = x * x;
-  if (!(t >= T(60.0625))) {  // |x| < 7.75
+  if (__builtin_expect(!(t >= T(60.0625)), 1)) {  // |x| < 7.75: the usual case, laid out first
     T p = t * T(kTanhP[4] * s) + T(kTanhP[3] * s);
     p = t * p + T(kTanhP[2] * s);
     p = t * p + T(kTanhP[1] * s);
@@ -79,7 +79,7 @@ inline T fast_sigmoid(T x) noexcept {
   using namespace detail;
   constexpr double s = kSigScale;
   const T t = x * x;
-  if (!(t >= T(240.25))) {  // |x| < 15.5
+  if (__builtin_expect(!(t >= T(240.25)), 1)) {  // |x| < 15.5
     T p = t * T(kTanhP[4] * s / 1024.0) + T(kTanhP[3] * s / 256.0);
     p = t * p + T(kTanhP[2] * s / 64.0);
     p = t * p + T(kTanhP[1] * s / 16.0);

@@ -329,6 +329,67 @@ inline void panel_gemv_tail(const T* __restrict p, std::uint32_t n, const T* __r
   for (std::uint32_t j = 0; j < B; ++j) y_out[j] = (a0[j] + a1[j]) + (a2[j] + a3[j]);
 }
 
+#if IMUCAL_NN_PANEL_ASM
+// Three rows (a sensor's three axes: the usual output layer), as panel_gemv_tail<3, float>: the
+// 12 partial sums in s0-s11 (s3-s11 zeroed by one VLDMIA from kPanelZeros), 4 columns per VLDMIA.
+inline constexpr float kPanelZeros[9] = {};
+template <>
+inline void panel_gemv_tail<3, float>(const float* __restrict p, std::uint32_t n,
+                                      const float* __restrict x, const float* y_in,
+                                      float* y_out) noexcept {
+  std::uint32_t m;
+  __asm__ volatile(
+      "vldmia %[yi], {s0-s2}\n\t"
+      "vldmia %[z], {s3-s11}\n\t"
+      "lsrs %[m], %[n], #2\n\t"
+      "beq 2f\n"
+      "1:\n\t"
+      "vldmia %[p]!, {s12-s23}\n\t"
+      "vldmia %[x]!, {s24-s27}\n\t"
+      "vfma.f32 s0, s12, s24\n\t"
+      "vfma.f32 s1, s13, s24\n\t"
+      "vfma.f32 s2, s14, s24\n\t"
+      "vfma.f32 s3, s15, s25\n\t"
+      "vfma.f32 s4, s16, s25\n\t"
+      "vfma.f32 s5, s17, s25\n\t"
+      "vfma.f32 s6, s18, s26\n\t"
+      "vfma.f32 s7, s19, s26\n\t"
+      "vfma.f32 s8, s20, s26\n\t"
+      "vfma.f32 s9, s21, s27\n\t"
+      "vfma.f32 s10, s22, s27\n\t"
+      "vfma.f32 s11, s23, s27\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 1b\n"
+      "2:\n\t"
+      "ands %[m], %[n], #3\n\t"
+      "beq 4f\n"
+      "3:\n\t"
+      "vldmia %[p]!, {s12-s14}\n\t"
+      "vldmia %[x]!, {s24}\n\t"
+      "vfma.f32 s0, s12, s24\n\t"
+      "vfma.f32 s1, s13, s24\n\t"
+      "vfma.f32 s2, s14, s24\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 3b\n"
+      "4:\n\t"
+      "vadd.f32 s0, s0, s3\n\t"
+      "vadd.f32 s1, s1, s4\n\t"
+      "vadd.f32 s2, s2, s5\n\t"
+      "vadd.f32 s6, s6, s9\n\t"
+      "vadd.f32 s7, s7, s10\n\t"
+      "vadd.f32 s8, s8, s11\n\t"
+      "vadd.f32 s0, s0, s6\n\t"
+      "vadd.f32 s1, s1, s7\n\t"
+      "vadd.f32 s2, s2, s8\n\t"
+      "vstmia %[yo], {s0-s2}"
+      : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
+      : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out), [z] "r"(kPanelZeros)
+      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
+        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
+        "s27", "cc", "memory");
+}
+#endif
+
 // y_out = y_in + W x over a whole panel-packed rows x n matrix (y_in may be y_out).
 template <typename T>
 inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T* x, const T* y_in,
