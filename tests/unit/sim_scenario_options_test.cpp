@@ -9,39 +9,15 @@
 #include "io/errors.hpp"
 #include "model/earth.hpp"
 #include "sim/simulate.hpp"
+#include "sim_runs.hpp"
 
 using namespace imucal::host;
 using namespace imucal::host::sim;
 
-namespace {
+using sim_test::labelled_runs;
+using sim_test::options;
+using sim_test::Run;
 
-struct Run {
-  std::string label;
-  std::size_t begin, end;  // [begin, end)
-};
-
-std::vector<Run> labelled_runs(const Recording& rec) {
-  std::vector<Run> runs;
-  const auto& lab = rec.text.at("label");
-  for (std::size_t k = 0; k < lab.size(); ++k) {
-    if (lab[k].empty()) continue;
-    if (!runs.empty() && runs.back().label == lab[k] && runs.back().end == k) {
-      runs.back().end = k + 1;
-    } else {
-      runs.push_back({lab[k], k, k + 1});
-    }
-  }
-  return runs;
-}
-
-ScenarioOptions options(double scale) {
-  ScenarioOptions o;
-  o.duration_scale = scale;
-  o.noise = false;
-  return o;
-}
-
-}  // namespace
 
 TEST_CASE("linspace: ends exact, count 1, descending", "[sim][scenario][options]") {
   CHECK(linspace(-1, 1, 60) == step_rate_levels());

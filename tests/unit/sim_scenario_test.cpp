@@ -10,38 +10,16 @@
 #include "model/earth.hpp"
 #include "sim/motion.hpp"
 #include "sim/simulate.hpp"
+#include "sim_runs.hpp"
 
 using namespace imucal::host;
 using namespace imucal::host::sim;
 
+using sim_test::labelled_runs;
+using sim_test::options;
+using sim_test::Run;
+
 namespace {
-
-struct Run {
-  std::string label;
-  std::size_t begin, end;  // [begin, end)
-};
-
-// Runs of equal labels, empty labels (transitions) left out.
-std::vector<Run> labelled_runs(const Recording& rec) {
-  std::vector<Run> runs;
-  const auto& lab = rec.text.at("label");
-  for (std::size_t k = 0; k < lab.size(); ++k) {
-    if (lab[k].empty()) continue;
-    if (!runs.empty() && runs.back().label == lab[k] && runs.back().end == k) {
-      runs.back().end = k + 1;
-    } else {
-      runs.push_back({lab[k], k, k + 1});
-    }
-  }
-  return runs;
-}
-
-ScenarioOptions options(double scale) {
-  ScenarioOptions o;
-  o.duration_scale = scale;
-  o.noise = false;
-  return o;
-}
 
 Eigen::Vector3d truth_w(const Recording& r, std::size_t k) {
   return {r.col("true_gx")[k], r.col("true_gy")[k], r.col("true_gz")[k]};

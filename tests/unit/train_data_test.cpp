@@ -29,6 +29,26 @@ const char* kIssueExample = R"({ "data": { "train": ["x_up.csv", "y_up.csv", "z_
                 "initial_learn_rate": 0.003, "learn_rate_schedule": "piecewise", "learn_rate_drop_factor": 0.5,
                 "learn_rate_drop_period": 10, "loss": "mse", "split": [0.8, 0.2], "seed": 1 } })";
 
+// 1.4 % of a noise-free step-rates run, and the issue example turned into a dense 3->hidden->3
+// residual net trained with Levenberg-Marquardt (60/20/20 split), for the LM tests below.
+Recording short_clean_step_rates() {
+  sim::ScenarioOptions o;
+  o.duration_scale = 0.02;
+  o.noise = false;
+  return sim::simulate(sim::xsens_mti_g710(), "step-rates", 7, o);
+}
+
+json dense_lm_config(int hidden, int epochs) {
+  json j = json::parse(kIssueExample);
+  j["calibration"] = "none";
+  j["model"]["inputs"] = {"gx", "gy", "gz"};
+  j["model"]["mode"] = "residual";
+  j["model"]["layers"] = json::array({{{"type", "dense"}, {"out", hidden}, {"activation", "tanh"}},
+                                      {{"type", "dense"}, {"out", 3}, {"activation", "none"}}});
+  j["training"] = {{"optimizer", "lm"}, {"max_epochs", epochs}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
+  return j;
+}
+
 Recording ramp_recording(std::size_t n) {
   Recording r;
   r.source = "ramp";
@@ -203,17 +223,8 @@ TEST_CASE("tiny end-to-end train on step-rates: deterministic, learns, exports",
 }
 
 TEST_CASE("Levenberg-Marquardt through train_network on a dense net", "[train][e2e]") {
-  sim::ScenarioOptions o;
-  o.duration_scale = 0.02;
-  o.noise = false;
-  const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 7, o);
-  json j = json::parse(kIssueExample);
-  j["calibration"] = "none";
-  j["model"]["inputs"] = {"gx", "gy", "gz"};
-  j["model"]["mode"] = "residual";
-  j["model"]["layers"] = json::array({{{"type", "dense"}, {"out", 10}, {"activation", "tanh"}},
-                                      {{"type", "dense"}, {"out", 3}, {"activation", "none"}}});
-  j["training"] = {{"optimizer", "lm"}, {"max_epochs", 20}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
+  const Recording rec = short_clean_step_rates();
+  json j = dense_lm_config(10, 20);
   const TrainResult r = train_network(parse_train_config(j, "c.json"), {rec});
   std::printf("e2e lm dense 3->10->3 noise-free: train rmse %.3e -> %.3e rad/s, test rmse %.3e\n",
               r.history.front().train_rmse, r.history.back().train_rmse, r.test_rmse);
@@ -221,16 +232,8 @@ TEST_CASE("Levenberg-Marquardt through train_network on a dense net", "[train][e
 }
 
 TEST_CASE("sample_stride thins every part of a dense-only rate target, and is refused elsewhere", "[train][config]") {
-  sim::ScenarioOptions o;
-  o.duration_scale = 0.02;
-  o.noise = false;
-  const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 7, o);
-  json j = json::parse(kIssueExample);
-  j["calibration"] = "none";
-  j["model"]["inputs"] = {"gx", "gy", "gz"};
-  j["model"]["layers"] = json::array({{{"type", "dense"}, {"out", 4}, {"activation", "tanh"}},
-                                      {{"type", "dense"}, {"out", 3}, {"activation", "none"}}});
-  j["training"] = {{"optimizer", "lm"}, {"max_epochs", 1}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
+  const Recording rec = short_clean_step_rates();
+  json j = dense_lm_config(4, 1);
   const TrainResult all = train_network(parse_train_config(j, "c.json"), {rec});
   j["training"]["sample_stride"] = 5;
   const TrainResult thin = train_network(parse_train_config(j, "c.json"), {rec});
