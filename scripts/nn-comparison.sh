@@ -68,9 +68,16 @@ thesis='{"optimizer": "lm", "max_epochs": 200, "split": [0.6, 0.2, 0.2], "sample
 sim --scenario step-rates --duration-scale "$scale" --seed 41 -o thesis_steps.csv
 config hybrid.cfg.json fit residual "$dynamic_set" "$all_inputs" "$ours"
 config pure.cfg.json none replace "$dynamic_set" "$all_inputs" "$ours"
+lstm_training='{"optimizer": "adam", "max_epochs": 40, "mini_batch_size": 16, "sequence_length": 1000,
+  "initial_learn_rate": 0.003, "learn_rate_schedule": "piecewise", "learn_rate_drop_factor": 0.5,
+  "learn_rate_drop_period": 10, "split": [0.8, 0.2], "split_blocks": 40, "validation_patience": 0, "warmup": 50, "seed": 1}'
+layers='[{"type": "lstm", "hidden_size": 16}, {"type": "dense", "out": 3, "activation": "none"}]' \
+  config hybrid_lstm.cfg.json fit residual "$dynamic_set" "$all_inputs" "$lstm_training"
 config thesis.cfg.json none replace '["thesis_steps.csv"]' '["gx", "gy", "gz"]' "$thesis"
 echo "== training: hybrid (least-squares Eq. 2.14 fit on the training set, then a residual network)"
 time "$imucal" train --config hybrid.cfg.json -o hybrid.model.json -q
+echo "== training: hybrid with the issue's LSTM 7->16 + dense 16->3 (Adam, BPTT over 5 s windows)"
+time "$imucal" train --config hybrid_lstm.cfg.json -o hybrid_lstm.model.json -q
 echo "== training: pure network on the same data (no calibration, rates out)"
 time "$imucal" train --config pure.cfg.json -o pure.model.json -q
 echo "== training: the thesis's pure network on the thesis's data"
@@ -78,6 +85,7 @@ time "$imucal" train --config thesis.cfg.json -o thesis.model.json -q
 
 echo "== evaluation (RMS of 1 s means of the gyro error, deg/h; /oracle = over the oracle's)"
 "$imucal" evaluate -i test_halved_steps.csv -i test_minus1_to_plus2.csv -i test_dynamic.csv \
-  -m hybrid.model.bin --name hybrid -m classical_turntable.bin --name "classical 6-pos+rate" \
+  -m hybrid.model.bin --name hybrid -m hybrid_lstm.model.bin --name "hybrid lstm" \
+  -m classical_turntable.bin --name "classical 6-pos+rate" \
   -m pure.model.bin --name "pure, same data" -m thesis.model.bin --name "pure, thesis recipe" \
   --json evaluation.json | tee evaluation.txt
