@@ -13,8 +13,9 @@
 // sample until reset(). A sample whose input is NaN/inf (or whose temp is, when the network reads
 // temp) is flagged, its affected outputs are NaN and the network is skipped; a sample at or beyond
 // the blob's range on any axis is corrected (network included) but flagged saturated. Neither
-// changes any state. Activations: libm (expf, tanhf) unless built with IMUCAL_FAST_ACTIVATIONS=1
-// (nn/activations.hpp states the error bound).
+// changes any state. Activations: on the Cortex-M4F the fast rational ones (nn/activations.hpp
+// states and tests their error bound against libm), on x86 libm (expf, tanhf);
+// -DIMUCAL_FAST_ACTIVATIONS=1 / =0 chooses either on either.
 //
 // After load(), model().nn.weights holds each LSTM layer's b_ih + b_hh in its bias_ih slot and
 // zeros in bias_hh (the same network, one addition fewer per gate), and every weight matrix in
