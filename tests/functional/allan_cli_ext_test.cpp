@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "io/recording.hpp"
 #include "sim/simulate.hpp"
 
@@ -23,24 +24,12 @@ using namespace imucal::host;
 
 namespace {
 
-struct Run {
-  int status;
-  std::string err;
-  std::string out;
-};
+using Run = cli::Result;
 
+// `imucal allan ARGS`, run in the test's working folder (the file names in ARGS are relative to it).
 Run run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(IMUCAL_BINARY) + " allan " + args +
-                          " >allan_cli.out 2>allan_cli.err";
-  const int rc = std::system(cmd.c_str());
-  Run r{rc, "", ""};
-  std::ifstream e("allan_cli.err"), o("allan_cli.out");
-  std::stringstream es, os;
-  es << e.rdbuf();
-  os << o.rdbuf();
-  r.err = es.str();
-  r.out = os.str();
-  return r;
+  static const cli::TempDir capture;
+  return cli::run("allan " + args, capture, env);
 }
 
 nlohmann::json load(const std::string& path) {

@@ -2,8 +2,6 @@
 // metadata, fails with one line naming the file and writes nothing on bad input.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -13,41 +11,18 @@
 #include <string>
 
 #include "../unit/calib_synth.hpp"
+#include "cli_run.hpp"
 #include "io/recording.hpp"
 #include "model/calibration.hpp"
 
 namespace fs = std::filesystem;
 using namespace imucal::host;
 
-namespace {
-
-struct Run {
-  int status;
-  std::string err;
-};
-
-Run run_imucal(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(IMUCAL_BINARY) + " " + args + " > " + (dir / "stdout.txt").string() + " 2> " +
-                          err.string();
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {rc, ss.str()};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("imucal_calibrate_cli_" + name + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-}  // namespace
+using cli::Result;
 
 TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]") {
-  const fs::path dir = scratch("ok");
+  const cli::TempDir tmp;
+  const fs::path dir = tmp.path();
   const auto truth = calib_synth::default_truth();
   calib_synth::Options so;
   Recording rec = calib_synth::make_recording(truth, so);
@@ -56,9 +31,9 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
   for (const char* method : {"lsq", "rate-test", "six-position"}) {
     INFO(method);
     const fs::path out = dir / (std::string(method) + ".json");
-    const Run r = run_imucal(std::string("calibrate --method ") + method + " -i " + (dir / "in.csv").string() + " -o " +
+    const Result r = cli::run(std::string("calibrate --method ") + method + " -i " + (dir / "in.csv").string() + " -o " +
                              out.string() + " --segments auto",
-                         dir);
+                         tmp);
     REQUIRE(r.status == 0);
     const Calibration cal = read_calibration(out.string());
     CHECK((cal.gyro.bias - truth.gyro_b).cwiseAbs().maxCoeff() < 1e-9);
@@ -68,51 +43,51 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
     CHECK(cal.quality["segment_detection"][0]["source"] == "auto");
     CHECK(cal.quality["segments"].size() == 12);
   }
-  fs::remove_all(dir);
 }
 
 TEST_CASE("imucal calibrate on bad input: one line naming the file, no output", "[cli][calibrate]") {
-  const fs::path dir = scratch("bad");
+  const cli::TempDir tmp;
+  const fs::path dir = tmp.path();
   calib_synth::Options so;
   so.poses = {"x_up", "x_down", "y_up", "z_up", "z_down"};
   write_csv((dir / "short.csv").string(), calib_synth::make_recording(calib_synth::default_truth(), so));
   const fs::path out = dir / "cal.json";
-  Run r = run_imucal("calibrate --method six-position -i " + (dir / "short.csv").string() + " -o " + out.string(), dir);
+  Result r = cli::run("calibrate --method six-position -i " + (dir / "short.csv").string() + " -o " + out.string(), tmp);
   CHECK(r.status != 0);
   CHECK_THAT(r.err, Catch::Contains("short.csv") && Catch::Contains("no y_down segment found: add a pose with -Y up"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(out));
 
   std::ofstream(dir / "nocol.csv") << "t,gx,gy,gz,ax,ay\n0,0,0,0,0,0\n0.01,0,0,0,0,0\n";
-  r = run_imucal("calibrate --method lsq -i " + (dir / "nocol.csv").string() + " -o " + out.string(), dir);
+  r = cli::run("calibrate --method lsq -i " + (dir / "nocol.csv").string() + " -o " + out.string(), tmp);
   CHECK(r.status != 0);
   CHECK_THAT(r.err, Catch::Contains("nocol.csv") && Catch::Contains("az"));
   CHECK_FALSE(fs::exists(out));
 
-  r = run_imucal("calibrate --method magic -i " + (dir / "nocol.csv").string() + " -o " + out.string(), dir);
+  r = cli::run("calibrate --method magic -i " + (dir / "nocol.csv").string() + " -o " + out.string(), tmp);
   CHECK(r.status != 0);
   CHECK_FALSE(fs::exists(out));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (noise-free)", "[cli][calibrate]") {
   // The simulator (host/src/sim) at 48.08 deg: the horizontal Earth rate is present and unmodelled,
   // so the gyro is good to ~1e-7 rad/s (static leakage M_ij Omega cos(lat)), the accel to 1e-9.
-  const fs::path dir = scratch("sim");
+  const cli::TempDir tmp;
+  const fs::path dir = tmp.path();
   const std::string d = dir.string() + "/";
-  REQUIRE(run_imucal("simulate --scenario six-position --no-noise --duration-scale 0.1 -o " + d + "sp.csv --truth " +
+  REQUIRE(cli::run("simulate --scenario six-position --no-noise --duration-scale 0.1 -o " + d + "sp.csv --truth " +
                          d + "truth.json",
-                     dir).status == 0);
+                     tmp).status == 0);
   // 0.2: the shortest rotation hold (45 s x 0.2 = 9 s) still spans a whole turn, so the horizontal
   // Earth rate averages out of it.
-  REQUIRE(run_imucal("simulate --scenario rate-test --no-noise --duration-scale 0.2 -o " + d + "rt.csv", dir).status ==
+  REQUIRE(cli::run("simulate --scenario rate-test --no-noise --duration-scale 0.2 -o " + d + "rt.csv", tmp).status ==
           0);
   const Calibration truth = read_calibration(d + "truth.json");
   for (const char* seg : {"label", "auto"}) {
     INFO(seg);
-    const Run r = run_imucal("calibrate --method lsq -i " + d + "sp.csv -i " + d + "rt.csv -o " + d + "cal.json --segments " +
+    const Result r = cli::run("calibrate --method lsq -i " + d + "sp.csv -i " + d + "rt.csv -o " + d + "cal.json --segments " +
                                  seg,
-                             dir);
+                             tmp);
     REQUIRE(r.status == 0);
     const Calibration cal = read_calibration(d + "cal.json");
     CHECK((cal.accel.matrix - truth.accel.matrix).cwiseAbs().maxCoeff() < 1e-9);
@@ -122,5 +97,4 @@ TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (n
     CHECK(cal.quality["latitude_source"] == "metadata");
     CHECK(cal.quality["gravity_source"] == "metadata");
   }
-  fs::remove_all(dir);
 }

@@ -40,10 +40,11 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// Runs `imucal ARGS` (ARGS already shell-quoted by the caller) and captures its output.
-inline Result run(const std::string& args, const TempDir& dir) {
+// Runs `imucal ARGS` (ARGS already shell-quoted by the caller) and captures its output; `env`
+// (e.g. "GNUPLOT=/nonexistent") is prefixed to the command. The output is kept in `dir`.
+inline Result run(const std::string& args, const TempDir& dir, const std::string& env = "") {
   const std::string out = dir / ".stdout", err = dir / ".stderr";
-  const std::string cmd = std::string("'") + IMUCAL_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const std::string cmd = env + " '" + IMUCAL_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
   Result r;
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
