@@ -12,8 +12,9 @@
 // firmware_parity (the LSTM state carries rounding from step to step; measured 0.25). Against the x86
 // Runtime's default (libm activations on x86) the requirement is the parity one:
 // |fw - x86| <= 1e-5 * max(|x86|, 1e-3) (tests/hil/nn_parity_test.cpp's measure).
-// Needs the firmware sub-build (build/firmware/nn_bench.elf, or $IMUCAL_NN_BENCH_ELF) and
-// qemu-system-arm; without them it says so and passes, like the other firmware tests' skip.
+// Needs the firmware sub-build (BUILD/firmware/nn_bench.elf, or $IMUCAL_NN_BENCH_ELF) and
+// qemu-system-arm. Skipped (with a warning) only when the sub-build was not configured, as the
+// other firmware tests are then not registered; a configured sub-build without the ELF fails.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -47,22 +48,26 @@ float from_bits(std::uint32_t u) {
   return f;
 }
 
+// The firmware sub-build (cmake/ImucalFirmware.cmake) lives in BUILD/firmware. When it was not
+// configured (no ARM tools, or IMUCAL_FIRMWARE=OFF) the test is skipped; when it was, a missing
+// nn_bench.elf or qemu-system-arm is a failure, not a skip.
+const std::string kFirmwareDir = std::string(IMUCAL_BUILD_DIR) + "/firmware";
+
 std::string find_elf() {
   if (const char* e = std::getenv("IMUCAL_NN_BENCH_ELF")) return e;
-  for (const char* p : {"../firmware/nn_bench.elf", "firmware/nn_bench.elf"}) {
-    if (std::filesystem::exists(p)) return p;
-  }
-  return "";
+  return kFirmwareDir + "/nn_bench.elf";
 }
 
 }  // namespace
 
 TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", "[hil][nn][firmware]") {
   const std::string elf = find_elf();
-  if (elf.empty() || std::system("command -v qemu-system-arm > /dev/null 2>&1") != 0) {
-    WARN("nn_bench.elf or qemu-system-arm not found: firmware network parity skipped");
+  if (!std::getenv("IMUCAL_NN_BENCH_ELF") && !std::filesystem::exists(kFirmwareDir + "/CMakeCache.txt")) {
+    WARN("no firmware sub-build in " << kFirmwareDir << ": firmware network parity skipped");
     return;
   }
+  REQUIRE(std::filesystem::exists(elf));
+  REQUIRE(std::system("command -v qemu-system-arm > /dev/null 2>&1") == 0);
   const std::string cmd =
       "timeout 300 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none "
       "-chardev stdio,id=semi0 -semihosting-config enable=on,target=native,chardev=semi0 "
