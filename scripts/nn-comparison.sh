@@ -48,13 +48,16 @@ sim --scenario rate-test --seed 32 -o rate.csv
 
 dynamic_set='["train_dynamic_1.csv", "train_dynamic_2.csv", "train_dynamic_3.csv", "train_dynamic_4.csv", "train_dynamic_5.csv", "train_dynamic_6.csv"]'
 all_inputs='["gx", "gy", "gz", "ax", "ay", "az", "temp"]'
-layers='[{"type": "dense", "out": 16, "activation": "tanh"}, {"type": "dense", "out": 3, "activation": "none"}]'
+layers='[{"type": "dense", "out": 16, "activation": "tanh"}, {"type": "dense", "out": 6, "activation": "none"}]'
+# Outputs: gyro and accel (6) for our models, gyro (3) for the thesis's recipe.
+outputs='["gx", "gy", "gz", "ax", "ay", "az"]'
+targets='["true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"]'
 config() {  # FILE CALIBRATION MODE DATA INPUTS TRAINING
   cat > "$1" <<JSON
 { "data": { "train": $4 },
   "calibration": "$2",
-  "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
-  "model": { "inputs": $5, "outputs": ["gx", "gy", "gz"], "mode": "$3", "layers": $layers },
+  "target": { "kind": "rate", "columns": $targets },
+  "model": { "inputs": $5, "outputs": $outputs, "mode": "$3", "layers": $layers },
   "training": $6 }
 JSON
 }
@@ -71,12 +74,14 @@ config pure.cfg.json none replace "$dynamic_set" "$all_inputs" "$ours"
 lstm_training='{"optimizer": "adam", "max_epochs": 40, "mini_batch_size": 16, "sequence_length": 1000,
   "initial_learn_rate": 0.003, "learn_rate_schedule": "piecewise", "learn_rate_drop_factor": 0.5,
   "learn_rate_drop_period": 10, "split": [0.8, 0.2], "split_blocks": 40, "validation_patience": 0, "warmup": 50, "seed": 1}'
-layers='[{"type": "lstm", "hidden_size": 16}, {"type": "dense", "out": 3, "activation": "none"}]' \
+layers='[{"type": "lstm", "hidden_size": 16}, {"type": "dense", "out": 6, "activation": "none"}]' \
   config hybrid_lstm.cfg.json fit residual "$dynamic_set" "$all_inputs" "$lstm_training"
-config thesis.cfg.json none replace '["thesis_steps.csv"]' '["gx", "gy", "gz"]' "$thesis"
+outputs='["gx", "gy", "gz"]' targets='["true_gx", "true_gy", "true_gz"]' \
+  layers='[{"type": "dense", "out": 32, "activation": "tanh"}, {"type": "dense", "out": 3, "activation": "none"}]' \
+  config thesis.cfg.json none replace '["thesis_steps.csv"]' '["gx", "gy", "gz"]' "$thesis"
 echo "== training: hybrid (least-squares Eq. 2.14 fit on the training set, then a residual network)"
 time "$imucal" train --config hybrid.cfg.json -o hybrid.model.json -q
-echo "== training: hybrid with the issue's LSTM 7->16 + dense 16->3 (Adam, BPTT over 5 s windows)"
+echo "== training: hybrid with the issue's LSTM 7->16 + dense 16->6 (Adam, BPTT over 5 s windows)"
 time "$imucal" train --config hybrid_lstm.cfg.json -o hybrid_lstm.model.json -q
 echo "== training: pure network on the same data (no calibration, rates out)"
 time "$imucal" train --config pure.cfg.json -o pure.model.json -q

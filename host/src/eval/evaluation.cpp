@@ -100,23 +100,26 @@ std::string evaluation_table(const TestEvaluation& ev) {
                 first.samples, first.skipped, first.windows, first.window_s);
   s += line;
   const EvaluationRow* oracle = ev.find("oracle");
-  std::snprintf(line, sizeof line, "%-28s %-35s %-17s %-8s %-17s\n", "",
+  std::snprintf(line, sizeof line, "%-28s %-35s %-17s %-8s  %-26s\n", "",
                 "gyro RMS of window means, deg/h", "gyro per sample", oracle ? "window" : "",
-                "accel RMS, ug");
+                "accel RMS (all axes), ug");
   s += line;
-  std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %8s  %8s %8s  %8s  %8s %8s\n", "correction", "x", "y", "z",
-                "all", "all", "mean", oracle ? "/oracle" : "", "window", "sample");
+  std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %8s  %8s %8s  %8s  %8s %8s %8s\n", "correction", "x", "y", "z",
+                "all", "all", "mean", oracle ? "/oracle" : "", "window", oracle ? "/oracle" : "", "sample");
   s += line;
   for (const EvaluationRow& r : ev.rows) {
     const SensorError& g = r.error.gyro;
-    const double ratio = oracle ? g.all.rms_window / oracle->error.gyro.all.rms_window : NAN;
-    char ratio_text[32] = "";
-    if (oracle) std::snprintf(ratio_text, sizeof ratio_text, "%8.3f", ratio);
-    std::snprintf(line, sizeof line, "%-28s %s %s %s %s  %s %s  %8s  %s %s\n", r.name.c_str(),
+    const SensorError& a = r.error.accel;
+    char gyro_ratio[32] = "", accel_ratio[32] = "";
+    if (oracle) {
+      std::snprintf(gyro_ratio, sizeof gyro_ratio, "%8.3f", g.all.rms_window / oracle->error.gyro.all.rms_window);
+      std::snprintf(accel_ratio, sizeof accel_ratio, "%8.3f", a.all.rms_window / oracle->error.accel.all.rms_window);
+    }
+    std::snprintf(line, sizeof line, "%-28s %s %s %s %s  %s %s  %8s  %s %8s %s\n", r.name.c_str(),
                   cell(g.axis[0].rms_window).c_str(), cell(g.axis[1].rms_window).c_str(),
                   cell(g.axis[2].rms_window).c_str(), cell(g.all.rms_window).c_str(), cell(g.all.rms).c_str(),
-                  cell(g.all.mean).c_str(), ratio_text, cell(r.error.accel.all.rms_window).c_str(),
-                  cell(r.error.accel.all.rms).c_str());
+                  cell(g.all.mean).c_str(), gyro_ratio, cell(a.all.rms_window).c_str(), accel_ratio,
+                  cell(a.all.rms).c_str());
     s += line;
   }
   return s;
