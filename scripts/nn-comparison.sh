@@ -4,7 +4,7 @@
 # residual network) and the thesis's pure network, plus the oracle, on unseen trajectories of the
 # thesis's 5.3.4 kinds. docs/evaluation.md explains the set-up and gives the figures.
 #   scripts/nn-comparison.sh [OUT_DIR] [DURATION_SCALE]      (defaults: build/nn-comparison, 0.25)
-# Needs build/bin/imucal. About 10 minutes on 2 cores at the default scale.
+# Needs build/bin/imucal. About 15-20 minutes on 2 cores at the default scale.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/nn-comparison}
