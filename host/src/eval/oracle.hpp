@@ -7,7 +7,8 @@
 // so what is left is exactly the noise the simulator added (white, flicker, random walk,
 // quantisation), mapped back through M^-1 the way an exact inverse of D would map it (to first
 // order; the quadratic terms change that gain by < 0.3 % at the rates simulated). No correction
-// can do better on average: this is the floor the networks are judged against.
+// can do better on average: this is the floor the networks are judged against. A sample the
+// simulator clipped at its range keeps the clipping in its oracle error (no correction can undo it).
 #pragma once
 
 #include "io/recording.hpp"
