@@ -61,24 +61,6 @@ float g_c_gyro[3 * kCApi];
 float g_c_accel[3 * kCApi];
 std::uint32_t g_c_flags[kCApi];
 
-void sort(std::uint32_t* v, std::uint32_t n) {
-  for (std::uint32_t i = 1; i < n; ++i) {
-    const std::uint32_t x = v[i];
-    std::uint32_t j = i;
-    for (; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
-    v[j] = x;
-  }
-}
-
-void print_kv(const char* key, std::uint32_t value) {
-  fw_line l;
-  fw_line_reset(&l);
-  fw_line_str(&l, key);
-  fw_line_str(&l, " ");
-  fw_line_u32(&l, value);
-  fw_line_end(&l);
-}
-
 }  // namespace
 
 int main() {
@@ -92,8 +74,8 @@ int main() {
   fw_line_str(&l, " crc32 ");
   fw_line_hex(&l, imucal::crc32(blob, blob_size));  // parity test: same blob on both sides
   fw_line_end(&l);
-  print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
-  print_kv("c_runtime_storage", static_cast<std::uint32_t>(sizeof(imucal_runtime_t)));
+  fw_print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
+  fw_print_kv("c_runtime_storage", static_cast<std::uint32_t>(sizeof(imucal_runtime_t)));
 
   auto* rt = ::new (static_cast<void*>(g_runtime_storage)) imucal::Runtime();
   const std::uint32_t sp = fw_stack_pointer();
@@ -106,7 +88,7 @@ int main() {
   fw_line_str(&l, " ");
   fw_line_str(&l, imucal_status_name(status));
   fw_line_end(&l);
-  print_kv("stack_load", stack_load);
+  fw_print_kv("stack_load", stack_load);
   if (status != IMUCAL_OK) {
     fw_write0("status 1\n");
     return 1;
@@ -145,7 +127,7 @@ int main() {
   }
   const std::uint32_t stack_correct = sp - fw_stack_lowest_used();
 
-  sort(g_insns, kSamples);
+  fw_sort_u32(g_insns, kSamples);
   fw_line_str(&l, "calib_insns min ");
   fw_line_u32(&l, calib_min);
   fw_line_str(&l, " max ");
@@ -161,7 +143,7 @@ int main() {
   fw_line_u32(&l, kSamples);
   fw_line_str(&l, " source systick");
   fw_line_end(&l);
-  print_kv("stack_correct", stack_correct);
+  fw_print_kv("stack_correct", stack_correct);
 
   // The same first samples through the C API, from C (c_api_check.c): must agree bit for bit.
   int c_status = imucal_fw_c_api_run(blob, blob_size, kCApi, g_c_gyro, g_c_accel, g_c_flags);

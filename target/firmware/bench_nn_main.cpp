@@ -37,27 +37,9 @@ imucal::nn::NetworkState<float> g_state;  // for the policy runs (the runtime's 
 std::uint32_t g_insns[kSamples];
 float g_sink;
 
-void sort(std::uint32_t* v, std::uint32_t n) {
-  for (std::uint32_t i = 1; i < n; ++i) {
-    const std::uint32_t x = v[i];
-    std::uint32_t j = i;
-    for (; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
-    v[j] = x;
-  }
-}
-
-void print_kv(const char* key, std::uint32_t value) {
-  fw_line l;
-  fw_line_reset(&l);
-  fw_line_str(&l, key);
-  fw_line_str(&l, " ");
-  fw_line_u32(&l, value);
-  fw_line_end(&l);
-}
-
 void print_insns(const char* which, std::uint32_t calib) {
   for (std::uint32_t i = 0; i < kSamples; ++i) g_insns[i] = g_insns[i] > calib ? g_insns[i] - calib : 0u;
-  sort(g_insns, kSamples);
+  fw_sort_u32(g_insns, kSamples);
   fw_line l;
   fw_line_reset(&l);
   fw_line_str(&l, "insns_per_sample ");
@@ -156,7 +138,7 @@ __attribute__((noinline)) void print_samples(imucal::Runtime& rt) {
 
 int main() {
   fw_write0("imucal-bench-nn 1 mps2-an386 cortex-m4f\n");
-  print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
+  fw_print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
   auto* rt = ::new (static_cast<void*>(g_runtime_storage)) imucal::Runtime();
   const imucal_status_t status = rt->load(imucal_reference_model_blob, imucal_reference_model_blob_size);
   fw_line l;
@@ -185,7 +167,7 @@ int main() {
   measure([&](const imucal::ImuSample& in, imucal::CorrectedSample& out) { rt->correct(in, out); });
   const std::uint32_t stack_correct = sp - fw_stack_lowest_used();
   print_insns(imucal::nn::kFastActivations ? "runtime_fast" : "runtime_libm", calib);
-  print_kv("stack_correct", stack_correct);
+  fw_print_kv("stack_correct", stack_correct);
 
   g_state.reset();
   measure([&](const imucal::ImuSample& in, imucal::CorrectedSample& out) {

@@ -42,6 +42,10 @@ void fw_line_u32(fw_line* l, uint32_t v);   /* decimal */
 void fw_line_i32(fw_line* l, int32_t v);
 void fw_line_hex(fw_line* l, uint32_t v);   /* 8 lower-case hex digits, no prefix */
 void fw_line_end(fw_line* l);               /* appends '\n' and writes the line */
+void fw_print_kv(const char* key, uint32_t value);  /* one line "key value" */
+
+/* ---- bench statistics ---- */
+void fw_sort_u32(uint32_t* v, uint32_t n);  /* ascending, in place (insertion sort: no heap, no libc) */
 
 #ifdef __cplusplus
 }

@@ -158,6 +158,24 @@ void fw_line_end(fw_line* l) {
   fw_line_reset(l);
 }
 
+void fw_print_kv(const char* key, uint32_t value) {
+  fw_line l;
+  fw_line_reset(&l);
+  fw_line_str(&l, key);
+  fw_line_str(&l, " ");
+  fw_line_u32(&l, value);
+  fw_line_end(&l);
+}
+
+void fw_sort_u32(uint32_t* v, uint32_t n) {
+  for (uint32_t i = 1; i < n; ++i) {
+    const uint32_t x = v[i];
+    uint32_t j = i;
+    for (; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+
 /* ---- exceptions ---- */
 static __attribute__((noreturn)) void fault(const char* name) {
   fw_write0("fault ");

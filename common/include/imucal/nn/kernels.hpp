@@ -108,12 +108,13 @@ inline T activate(Activation a, T v) noexcept {
   }
 }
 
-// Dense layer: y = act(W x + b). w: out x in row-major, b: out. y must not overlap x.
+// Shared by the row-major and the panel paths below. Forced inline: as calls they cost the M4F
+// reference model 7 instructions per sample (GCC 12 -O2 does not inline the second user).
+#define IMUCAL_NN_INLINE inline __attribute__((always_inline))
+
+// y[r] = act(y[r]) for r < out, the switch hoisted out of the loop.
 template <typename T, typename Act>
-inline void dense_forward(const T* w, const T* b, std::uint32_t in, std::uint32_t out,
-                          Activation act, const T* x, T* y) noexcept {
-  for (std::uint32_t r = 0; r < out; ++r) y[r] = b[r];
-  gemv_acc(w, in, out, x, y);
+IMUCAL_NN_INLINE void activate_all(Activation act, T* y, std::uint32_t out) noexcept {
   switch (act) {
     case Activation::kNone: break;
     case Activation::kTanh:
@@ -128,6 +129,30 @@ inline void dense_forward(const T* w, const T* b, std::uint32_t in, std::uint32_
   }
 }
 
+// The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
+//   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
+template <typename T, typename Act>
+IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out, T* c_out) noexcept {
+  const T* zi = gates;
+  const T* zf = gates + hidden;
+  const T* zg = gates + 2 * hidden;
+  const T* zo = gates + 3 * hidden;
+  for (std::uint32_t j = 0; j < hidden; ++j) {
+    const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
+    c_out[j] = cj;
+    h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
+  }
+}
+
+// Dense layer: y = act(W x + b). w: out x in row-major, b: out. y must not overlap x.
+template <typename T, typename Act>
+inline void dense_forward(const T* w, const T* b, std::uint32_t in, std::uint32_t out,
+                          Activation act, const T* x, T* y) noexcept {
+  for (std::uint32_t r = 0; r < out; ++r) y[r] = b[r];
+  gemv_acc(w, in, out, x, y);
+  activate_all<T, Act>(act, y, out);
+}
+
 // One LSTM step. w_ih: 4H x in, w_hh: 4H x H (rows i, f, g, o), bias: 4H (b_ih + b_hh).
 // Reads x, h, c; writes h_out, c_out (must not overlap h, c or x); gates: 4H scratch.
 template <typename T, typename Act>
@@ -138,15 +163,7 @@ inline void lstm_forward(const T* w_ih, const T* w_hh, const T* bias, std::uint3
   for (std::uint32_t r = 0; r < rows; ++r) gates[r] = bias[r];
   gemv_acc(w_ih, in, rows, x, gates);
   gemv_acc(w_hh, hidden, rows, h, gates);
-  const T* zi = gates;
-  const T* zf = gates + hidden;
-  const T* zg = gates + 2 * hidden;
-  const T* zo = gates + 3 * hidden;
-  for (std::uint32_t j = 0; j < hidden; ++j) {
-    const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
-    c_out[j] = cj;
-    h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
-  }
+  lstm_cell<T, Act>(gates, c, hidden, h_out, c_out);
 }
 
 // --- Panel layout -------------------------------------------------------------------------------
@@ -413,18 +430,7 @@ template <typename T, typename Act>
 inline void dense_forward_panels(const T* w, const T* b, std::uint32_t in, std::uint32_t out,
                                  Activation act, const T* x, T* y) noexcept {
   panel_gemv(w, in, out, x, b, y);
-  switch (act) {
-    case Activation::kNone: break;
-    case Activation::kTanh:
-      for (std::uint32_t r = 0; r < out; ++r) y[r] = Act::tanh(y[r]);
-      break;
-    case Activation::kSigmoid:
-      for (std::uint32_t r = 0; r < out; ++r) y[r] = Act::sigmoid(y[r]);
-      break;
-    case Activation::kRelu:
-      for (std::uint32_t r = 0; r < out; ++r) y[r] = y[r] > T(0) ? y[r] : T(0);
-      break;
-  }
+  activate_all<T, Act>(act, y, out);
 }
 
 // lstm_forward on panel-packed W_ih and W_hh (4H rows: blocks of 8, and one of 4 when H is odd).
@@ -442,15 +448,7 @@ inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std
     panel_gemv_block<4>(w_ih + r * in, in, x, bias + r, gates + r);
     panel_gemv_block<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
   }
-  const T* zi = gates;
-  const T* zf = gates + hidden;
-  const T* zg = gates + 2 * hidden;
-  const T* zo = gates + 3 * hidden;
-  for (std::uint32_t j = 0; j < hidden; ++j) {
-    const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
-    c_out[j] = cj;
-    h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
-  }
+  lstm_cell<T, Act>(gates, c, hidden, h_out, c_out);
 }
 
 }  // namespace imucal::nn
