@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.hpp"
 #include "eval/evaluation.hpp"
@@ -19,12 +20,6 @@ struct EvaluateArgs {
   bool no_classical = false, no_oracle = false;
 };
 
-std::string stem(const std::string& path) {
-  std::string s = path.substr(path.find_last_of('/') + 1);
-  const auto dot = s.find_last_of('.');
-  return dot == std::string::npos || dot == 0 ? s : s.substr(0, dot);
-}
-
 void run_evaluate(const EvaluateArgs& a) {
   if (!a.names.empty() && a.names.size() != a.models.size()) {
     throw InputError("--name given " + std::to_string(a.names.size()) + " times for " +
@@ -32,7 +27,7 @@ void run_evaluate(const EvaluateArgs& a) {
   }
   std::vector<eval::NamedBlob> blobs;
   for (std::size_t i = 0; i < a.models.size(); ++i) {
-    blobs.push_back({a.names.empty() ? stem(a.models[i]) : a.names[i], read_blob_file(a.models[i]), a.models[i]});
+    blobs.push_back({a.names.empty() ? std::filesystem::path(a.models[i]).stem().string() : a.names[i], read_blob_file(a.models[i]), a.models[i]});
   }
   eval::EvaluateOptions opt;
   opt.window_s = a.window_s;

@@ -21,12 +21,6 @@ CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::stri
   return correction_error(apply_runtime(*rt, test), window_s);
 }
 
-std::vector<std::uint8_t> classical_part(const std::vector<std::uint8_t>& bytes, const std::string& source) {
-  std::unique_ptr<Model> m = decode_blob(bytes, source);
-  m->nn = NnSection{};
-  return encode_blob(*m);
-}
-
 // True when the blob's calibration changes nothing (M = I, b = 0, G = 0): its "classical part"
 // would be the raw row again (the pure network's blob).
 bool identity_calibration(const Model& m) {
@@ -78,13 +72,11 @@ TestEvaluation evaluate_recording(const Recording& test, const std::vector<Named
   if (opt.raw) ev.rows.push_back({"raw", correction_error(test, opt.window_s)});
   for (const NamedBlob& b : models) {
     ev.rows.push_back({b.name, run_blob(b.bytes, b.source, test, opt.window_s)});
-    if (opt.classical_part) {
-      std::unique_ptr<Model> m = decode_blob(b.bytes, b.source);
-      if (m->nn.mode != NnMode::kNone && m->nn.n_layers > 0 && !identity_calibration(*m)) {
-        ev.rows.push_back({b.name + " classical", run_blob(classical_part(b.bytes, b.source), b.source, test,
-                                                           opt.window_s)});
-      }
-    }
+    if (!opt.classical_part) continue;
+    std::unique_ptr<Model> m = decode_blob(b.bytes, b.source);
+    if (m->nn.mode == NnMode::kNone || m->nn.n_layers == 0 || identity_calibration(*m)) continue;
+    m->nn = NnSection{};  // the same calibration, its network dropped
+    ev.rows.push_back({b.name + " classical", run_blob(encode_blob(*m), b.source, test, opt.window_s)});
   }
   if (opt.oracle && !test.metadata_or("imu_spec", "").empty()) {
     ev.rows.push_back({"oracle", correction_error(oracle_correction(test), opt.window_s)});
