@@ -40,6 +40,16 @@ struct Header {
     }
     return i;
   }
+  // The gyro and accel columns PREFIX_G{x,y,z} / PREFIX_A{x,y,z}, e.g. ("gyr_", "acc_") or ("g", "a").
+  void need_axes(const LineSource& src, const std::string& gyro_prefix, const std::string& accel_prefix,
+                 const std::string& format, int ig[3], int ia[3]) const {
+    static const char* const kAxes[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+      const std::string g = gyro_prefix + kAxes[i], a = accel_prefix + kAxes[i];
+      ig[i] = need(src, {g.c_str()}, format);
+      ia[i] = need(src, {a.c_str()}, format);
+    }
+  }
 };
 
 Header make_header(const std::vector<std::string_view>& f) {
@@ -125,12 +135,7 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
       d = guess_delimiter(t);
       split_fields(t, d, f);
       h = make_header(f);
-      const char* g[] = {"gyr_x", "gyr_y", "gyr_z"};
-      const char* a[] = {"acc_x", "acc_y", "acc_z"};
-      for (int i = 0; i < 3; ++i) {
-        ig[i] = h.need(src, {g[i]}, "imucal");
-        ia[i] = h.need(src, {a[i]}, "imucal");
-      }
+      h.need_axes(src, "gyr_", "acc_", "imucal", ig, ia);
       ipart = h.find({"part", "label"});
       isamp = h.find({"samples", "n_samples", "sample"});
       b = std::make_unique<RecordingBuilder>(path, false, ipart >= 0);
@@ -172,12 +177,7 @@ Recording read_cuyo(const std::string& path, std::optional<double> rate_hz, cons
     if (!b) {
       if (lower(f[0]) == "ax" || lower(f[0]) == "gx") {
         h = make_header(f);
-        const char* g[] = {"gx", "gy", "gz"};
-        const char* a[] = {"ax", "ay", "az"};
-        for (int i = 0; i < 3; ++i) {
-          ig[i] = h.need(src, {g[i]}, "cuyo");
-          ia[i] = h.need(src, {a[i]}, "cuyo");
-        }
+        h.need_axes(src, "g", "a", "cuyo", ig, ia);
         if (rate_hz) fs = rate_hz;
         rate = positive_rate(fs, path, "cuyo file has no 'Fs,HZ' row: pass --rate HZ");
         b = std::make_unique<RecordingBuilder>(path, false, false);
@@ -244,12 +244,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
       d = guess_delimiter(t);
       split_fields(t, d, f);
       h = make_header(f);
-      const char* g[] = {"gyr_x", "gyr_y", "gyr_z"};
-      const char* a[] = {"acc_x", "acc_y", "acc_z"};
-      for (int i = 0; i < 3; ++i) {
-        ig[i] = h.need(src, {g[i]}, "xsens");
-        ia[i] = h.need(src, {a[i]}, "xsens");
-      }
+      h.need_axes(src, "gyr_", "acc_", "xsens", ig, ia);
       itemp = h.find({"temperature", "temp"});
       ifine = h.find({"sampletimefine"});
       ipc = h.find({"packetcounter"});
