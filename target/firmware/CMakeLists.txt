@@ -33,7 +33,7 @@ foreach(lib imucal_common imucal_runtime)
 endforeach()
 
 # Board support: startup, semihosting, stack paint, SysTick, line output.
-add_library(imucal_fw_board STATIC startup.c bench_markers.c)
+add_library(imucal_fw_board STATIC startup.c fw_support.c bench_markers.c)
 target_include_directories(imucal_fw_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(imucal_fw_board PUBLIC imucal_cortex_m4f PRIVATE imucal_embedded_flags)
 set_source_files_properties(c_api_check.c PROPERTIES COMPILE_OPTIONS "-std=c11;-pedantic-errors")

@@ -1,5 +1,5 @@
 /* Bare-metal support for the imucal benchmark firmware on QEMU mps2-an386 (Cortex-M4F):
- * semihosting output and exit (startup.c, by hand: bkpt 0xAB, no rdimon, no syscalls), stack
+ * semihosting output and exit (fw_support.c, by hand: bkpt 0xAB, no rdimon, no syscalls), stack
  * painting for a high-water mark, SysTick as an instruction counter under QEMU -icount, and
  * line formatting without printf. */
 #ifndef IMUCAL_FW_SUPPORT_H
