@@ -1,4 +1,4 @@
-// Training time per epoch (printed, not a timed test), issue #5:
+// Training time per epoch (printed, not a timed test; docs/training.md):
 //   1. LSTM 3->16 + dense 16->3 (Adam, BPTT over 1000-sample windows, mini-batches of 32) on the
 //      step-rates scenario (thesis 5.3.4), full length by default;
 //   2. the thesis's 60-neuron FNN 3->60->3 (tanh) with Levenberg-Marquardt (5.3.3) on step-rates

@@ -13,6 +13,8 @@
 #                              size, stack, instructions per sample; output kept for the next test
 #   firmware_parity            the same blob and stream through the x86 imucal::Runtime, compared
 #                              with the firmware's corrected samples (tests/hil/firmware_parity.cpp)
+#   nn_firmware_parity         nn_bench.elf (the reference network) under QEMU against the x86
+#                              runtime (tests/hil/nn_firmware_parity.cpp)
 #   firmware_insn_count        the TCG-plugin count (../shared/tools/qemu-insn-count/count.sh)
 #                              agrees with SysTick; only when that tool and a host gcc exist
 #   *_fixture                  the same three for bench_fixture.elf (tests/hil/fixture_blob.c),
@@ -106,6 +108,12 @@ foreach(probe malloc printf new throw)
   set_tests_properties(firmware_link_rejects_${probe} PROPERTIES LABELS hil TIMEOUT 180
                        RESOURCE_LOCK imucal_firmware_build)
 endforeach()
+
+# The network path on the firmware against the x86 runtime (tests/hil/nn_firmware_parity.cpp):
+# nn_bench.elf under QEMU, registered here so that it exists exactly when the firmware does.
+imucal_add_test(NAME nn_firmware_parity LABEL hil SOURCES ${_fw_hil}/nn_firmware_parity.cpp)
+add_dependencies(nn_firmware_parity imucal_firmware)
+set_tests_properties(nn_firmware_parity PROPERTIES TIMEOUT 600)
 
 get_filename_component(_fw_count_sh ${PROJECT_SOURCE_DIR}/../shared/tools/qemu-insn-count/count.sh ABSOLUTE)
 find_program(IMUCAL_HOST_GCC gcc)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Monte Carlo of the demo's least-squares calibration over seeds: per parameter class, the RMS and
-# worst |estimate - truth| against the fit's white-noise 1-sigma and issue #2's goal.
+# worst |estimate - truth| against the fit's white-noise 1-sigma and the accuracy goal (docs/calibration.md, "Accuracy").
 # Usage: scripts/calibration-monte-carlo.sh [SEEDS (default 60)] [IMUCAL (default build/bin/imucal)]
 # Each seed runs `imucal demo --seed N` (about 2 s); the output is a table on stdout.
 set -euo pipefail

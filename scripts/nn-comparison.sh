@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue #5's three-way comparison on the simulated sensor with nonlinear errors
+# The three-way comparison (docs/evaluation.md) on the simulated sensor with nonlinear errors
 # (preset xsens-mti-g-710-nonlinear, docs/imu-spec.md): classical only, hybrid (classical +
 # residual network) and the thesis's pure network, plus the oracle, on unseen trajectories of the
 # thesis's 5.3.4 kinds. docs/evaluation.md explains the set-up and gives the figures.
@@ -81,7 +81,7 @@ outputs='["gx", "gy", "gz"]' targets='["true_gx", "true_gy", "true_gz"]' \
   config thesis.cfg.json none replace '["thesis_steps.csv"]' '["gx", "gy", "gz"]' "$thesis"
 echo "== training: hybrid (least-squares Eq. 2.14 fit on the training set, then a residual network)"
 time "$imucal" train --config hybrid.cfg.json -o hybrid.model.json -q
-echo "== training: hybrid with the issue's LSTM 7->16 + dense 16->6 (Adam, BPTT over 5 s windows)"
+echo "== training: hybrid with the example LSTM 7->16 + dense 16->6 (Adam, BPTT over 5 s windows)"
 time "$imucal" train --config hybrid_lstm.cfg.json -o hybrid_lstm.model.json -q
 echo "== training: pure network on the same data (no calibration, rates out)"
 time "$imucal" train --config pure.cfg.json -o pure.model.json -q

@@ -105,7 +105,7 @@ __attribute__((noinline)) void measure(F&& step) {
   }
 }
 
-// The runtime's outputs for the parity test (tests/hil/nn_firmware_parity_test.cpp): from reset,
+// The runtime's outputs for the parity test (tests/hil/nn_firmware_parity.cpp): from reset,
 // the first kSamples stream samples, NaN/inf ones included, as float bits:
 //   nn_sample i gx gy gz ax ay az flags
 __attribute__((noinline)) void print_samples(imucal::Runtime& rt) {

@@ -13,8 +13,8 @@
 // Runtime's default (libm activations on x86) the requirement is the parity one:
 // |fw - x86| <= 1e-5 * max(|x86|, 1e-3) (tests/hil/nn_parity_test.cpp's measure).
 // Needs the firmware sub-build (BUILD/firmware/nn_bench.elf, or $IMUCAL_NN_BENCH_ELF) and
-// qemu-system-arm. Skipped (with a warning) only when the sub-build was not configured, as the
-// other firmware tests are then not registered; a configured sub-build without the ELF fails.
+// qemu-system-arm; cmake/ImucalFirmware.cmake registers it with the other firmware tests, so
+// without the ARM tools it is not registered (and says so at configure), never a silent pass.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -48,9 +48,9 @@ float from_bits(std::uint32_t u) {
   return f;
 }
 
-// The firmware sub-build (cmake/ImucalFirmware.cmake) lives in BUILD/firmware. When it was not
-// configured (no ARM tools, or IMUCAL_FIRMWARE=OFF) the test is skipped; when it was, a missing
-// nn_bench.elf or qemu-system-arm is a failure, not a skip.
+// The firmware sub-build (cmake/ImucalFirmware.cmake) lives in BUILD/firmware. The test is
+// registered only when that sub-build is (ARM tools and QEMU found, IMUCAL_FIRMWARE=ON), so a
+// missing nn_bench.elf or qemu-system-arm is a failure, never a silent pass.
 const std::string kFirmwareDir = std::string(IMUCAL_BUILD_DIR) + "/firmware";
 
 std::string find_elf() {
@@ -62,10 +62,6 @@ std::string find_elf() {
 
 TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", "[hil][nn][firmware]") {
   const std::string elf = find_elf();
-  if (!std::getenv("IMUCAL_NN_BENCH_ELF") && !std::filesystem::exists(kFirmwareDir + "/CMakeCache.txt")) {
-    WARN("no firmware sub-build in " << kFirmwareDir << ": firmware network parity skipped");
-    return;
-  }
   REQUIRE(std::filesystem::exists(elf));
   REQUIRE(std::system("command -v qemu-system-arm > /dev/null 2>&1") == 0);
   const std::string cmd =
