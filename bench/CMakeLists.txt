@@ -1,14 +1,14 @@
 # bench/: printed benchmarks (not ctest tests). Build: cmake --build build --target allan_bench,
 # run: build/bin/allan_bench [samples per axis, default 1e7].
 add_executable(allan_bench allan_bench.cpp)
-target_link_libraries(allan_bench PRIVATE imucal_host)
+target_link_libraries(allan_bench PRIVATE imucal::noise)
 target_compile_options(allan_bench PRIVATE -Wall -Wextra)
 
 # nn_bench: ns per sample of the runtime on the reference model (models/golden), x86;
 # `nn_bench --activations` sweeps every float for the fast activations' error.
 add_executable(nn_bench nn_bench.cpp)
-target_link_libraries(nn_bench PRIVATE imucal_host)
+target_link_libraries(nn_bench PRIVATE imucal::model imucal::reference)
 target_compile_options(nn_bench PRIVATE -Wall -Wextra)
 target_compile_definitions(nn_bench PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(train_bench train_bench.cpp)  # training time per epoch: LSTM 3->16 Adam, FNN 60 LM
-target_link_libraries(train_bench PRIVATE imucal_host)
+target_link_libraries(train_bench PRIVATE imucal::train)

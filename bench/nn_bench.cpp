@@ -22,7 +22,7 @@
 #include "imucal/runtime.hpp"
 #include "model/blob_file.hpp"
 #include "model/model_json.hpp"
-#include "nn/forward.hpp"
+#include "reference/forward_pass.hpp"
 
 using namespace imucal;
 

@@ -111,7 +111,7 @@ endforeach()
 
 # The network path on the firmware against the x86 runtime (tests/hil/nn_firmware_parity.cpp):
 # nn_bench.elf under QEMU, registered here so that it exists exactly when the firmware does.
-imucal_add_test(NAME nn_firmware_parity LABEL hil SOURCES ${_fw_hil}/nn_firmware_parity.cpp)
+imucal_add_test(NAME nn_firmware_parity LABEL hil SOURCES ${_fw_hil}/nn_firmware_parity.cpp LIBS imucal::runtime)
 add_dependencies(nn_firmware_parity imucal_firmware)
 set_tests_properties(nn_firmware_parity PROPERTIES TIMEOUT 600)
 

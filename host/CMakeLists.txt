@@ -1,17 +1,52 @@
 # host/: the trainer and the `imucal` command. Exceptions are fine here; they stop at main().
+#
+# One static library per folder of host/src (a module), linked along the include graph, which is
+# acyclic (a module includes only the modules it links):
+#
+#   io          readers, the Recording, atomic files, errors, units and names    (no dependency)
+#   model       the calibration and model JSON files, blob files                  io, runtime
+#   sim         the simulated IMU (Table 5.1), scenarios                          io, model
+#   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
+#   noise       Allan deviations and the noise fit                                io
+#   train       the network trainer                                               io, model, sim, calib
+#   apply       the target runtime over a recording (`imucal apply`)              io, runtime
+#   reference   the double-precision forward pass the float runtime is held to    io, common
+#   eval        corrections side by side against truth, the oracle                io, model, sim, apply
+#   demo        the whole chain on the simulated default                          calib, sim, apply
+#   cli         the `imucal` command: flags, one call into a module, printing     all of the above, CLI11
+#
+# Each test links the modules it tests (tests/CMakeLists.txt); CLI11 reaches only the command.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
-# Every host source except main.cpp goes into one library that the tests link too.
-file(GLOB_RECURSE IMUCAL_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(REMOVE_ITEM IMUCAL_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
-add_library(imucal_host STATIC ${IMUCAL_HOST_SOURCES})
-target_include_directories(imucal_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(imucal_host PRIVATE -Wall -Wextra)
-target_link_libraries(imucal_host PUBLIC imucal_runtime imucal_common Eigen3::Eigen Ceres::ceres
-                      nlohmann_json::nlohmann_json CLI11::CLI11)
+# imucal_host_module(NAME [DEPS target ...]): imucal_<NAME> (alias imucal::<NAME>) from
+# src/<NAME>/**/*.cpp; the include root is src/, so a module's headers are "<NAME>/file.hpp".
+function(imucal_host_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(imucal_${name} STATIC ${srcs})
+  add_library(imucal::${name} ALIAS imucal_${name})
+  target_include_directories(imucal_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(imucal_${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(imucal_${name} PUBLIC ${M_DEPS})
+endfunction()
 
-add_executable(imucal src/cli/main.cpp)
-target_link_libraries(imucal PRIVATE imucal_host)
+imucal_host_module(io DEPS imucal::common)
+imucal_host_module(model DEPS imucal::io imucal::runtime Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(sim DEPS imucal::io imucal::model)
+imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)
+imucal_host_module(noise DEPS imucal::io Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(train DEPS imucal::io imucal::model imucal::sim imucal::calib)
+imucal_host_module(apply DEPS imucal::io imucal::runtime)
+imucal_host_module(reference DEPS imucal::io imucal::common)
+imucal_host_module(eval DEPS imucal::io imucal::model imucal::sim imucal::apply)
+imucal_host_module(demo DEPS imucal::calib imucal::sim imucal::apply)
+
+# The command: cli/ is not a library; its sources are the executable.
+file(GLOB IMUCAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(imucal ${IMUCAL_CLI_SOURCES})
+target_compile_options(imucal PRIVATE -Wall -Wextra)
+target_link_libraries(imucal PRIVATE imucal::calib imucal::noise imucal::train imucal::eval imucal::demo
+                      imucal::apply CLI11::CLI11)

@@ -4,3 +4,4 @@ add_library(imucal_runtime STATIC
   src/runtime_c.cpp)
 target_include_directories(imucal_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(imucal_runtime PUBLIC imucal_common PRIVATE imucal_embedded_flags)
+add_library(imucal::runtime ALIAS imucal_runtime)

@@ -5,12 +5,86 @@ find_package(Catch2 2.13 REQUIRED)
 add_library(imucal_catch_main STATIC catch_main.cpp)
 target_link_libraries(imucal_catch_main PUBLIC Catch2::Catch2)
 
+# What each test links: the modules it tests, i.e. the host modules (host/CMakeLists.txt) or the
+# runtime whose headers it includes; a module brings the ones it depends on. A test that only
+# runs the `imucal` binary (cli_run.hpp) links none of them and is not listed.
+set(IMUCAL_TEST_LINKS
+  allan_cli_ext_test                 imucal::sim
+  allan_column_reader_test           imucal::io
+  allan_deviation_test               imucal::noise
+  allan_simulated_fit_test           imucal::noise imucal::sim
+  allan_tau_grid_test                imucal::noise
+  blob_format_freeze_test            imucal::runtime
+  blob_test                          imucal::runtime
+  calib_ceres_test                   imucal::calib
+  calib_errors_test                  imucal::calib
+  calib_methods_test                 imucal::calib
+  calibrate_cli_test                 imucal::calib
+  calibrate_glitch_test              imucal::calib imucal::sim
+  calibrate_multi_position_cli_test  imucal::sim
+  cuyo_mpu6050_ext_test              imucal::calib
+  demo_test                          imucal::demo
+  error_model_test                   imucal::runtime
+  eval_test                          imucal::eval
+  ferraris_test                      imucal::calib
+  imucal_ferraris_ext_test           imucal::calib
+  imutk_xsens_ext_test               imucal::calib
+  multi_position_test                imucal::calib imucal::sim
+  nn_activation_test                 imucal::runtime
+  nn_hybrid_comparison_test          imucal::eval imucal::train
+  nn_kernels_test                    imucal::runtime
+  nn_parity_test                     imucal::model imucal::reference
+  nn_runtime_no_alloc_test           imucal::runtime
+  nn_runtime_test                    imucal::runtime
+  noise_fit_test                     imucal::noise
+  readers_errors_test                imucal::io
+  readers_formats_test               imucal::io
+  runtime_no_alloc_test              imucal::runtime
+  runtime_test                       imucal::model
+  segments_test                      imucal::calib
+  sim_model_test                     imucal::sim
+  sim_noise_test                     imucal::sim
+  sim_nonlinear_test                 imucal::sim
+  sim_scenario_options_test          imucal::sim
+  sim_scenario_test                  imucal::sim
+  sim_spec_test                      imucal::sim
+  simulate_cli_test                  imucal::sim
+  static_detector_test               imucal::calib imucal::sim
+  train_cli_test                     imucal::model
+  train_data_test                    imucal::train
+  train_export_parity_test           imucal::reference imucal::train
+  train_gradient_test                imucal::train
+  train_optim_test                   imucal::train
+)
+
+# imucal_test_links(test out_var): the libraries IMUCAL_TEST_LINKS lists for that test.
+function(imucal_test_links test out)
+  set(libs "")
+  set(in_entry OFF)
+  foreach(item ${IMUCAL_TEST_LINKS})
+    if(item MATCHES "^imucal::")
+      if(in_entry)
+        list(APPEND libs ${item})
+      endif()
+    else()
+      set(in_entry OFF)
+      if(item STREQUAL test)
+        set(in_entry ON)
+      endif()
+    endif()
+  endforeach()
+  set(${out} ${libs} PARENT_SCOPE)
+endfunction()
+
 # imucal_add_test(NAME name LABEL unit|functional|hil SOURCES a.cpp ... [LIBS ...])
-# One executable per test file, registered with ctest under its label.
+# One executable per test file, registered with ctest under its label; it links LIBS and its
+# IMUCAL_TEST_LINKS entry.
 function(imucal_add_test)
   cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE imucal_catch_main imucal_host ${T_LIBS})
+  imucal_test_links(${T_NAME} links)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/host/src)
+  target_link_libraries(${T_NAME} PRIVATE imucal_catch_main ${links} ${T_LIBS})
   target_compile_definitions(${T_NAME} PRIVATE
     IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMUCAL_BINARY="$<TARGET_FILE:imucal>"

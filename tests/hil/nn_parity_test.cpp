@@ -1,5 +1,5 @@
 // Parity of the two builds of the per-sample path: the target runtime (imucal::Runtime, float32,
-// the firmware's source) against the host's double-precision forward pass (host/src/nn/forward,
+// the firmware's source) against the host's double-precision forward pass (host/src/reference/forward_pass,
 // the same correct_sample() template in double, libm activations). Over 5000 steps of a random
 // walk with NaN samples sprinkled in, every output of every step must agree to 1e-5 relative,
 // with equal flags. "Relative" is |float - double| / max(|double|, floor_k): a network output near
@@ -24,7 +24,7 @@
 #include "../unit/blob_fixtures.hpp"
 #include "imucal/runtime.hpp"
 #include "model/model_json.hpp"
-#include "nn/forward.hpp"
+#include "reference/forward_pass.hpp"
 
 using namespace imucal;
 using nlohmann::json;

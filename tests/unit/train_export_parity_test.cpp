@@ -1,7 +1,7 @@
 // The trainer's forward pass and the exported model agree: a network built by the trainer (LSTM ->
 // dense, dense -> LSTM -> dense; residual and replace; a full calibration with g-sensitivity) is
 // exported with to_model() and run sample by sample by the host's reference forward pass
-// (host/src/nn/forward.hpp, the runtime's per-sample path in double) over 1000 steps from a reset.
+// (host/src/reference/forward_pass.hpp, the runtime's per-sample path in double) over 1000 steps from a reset.
 // Parameters are rounded to float first (the model stores float), so both sides compute with the
 // same numbers and must agree to ~1e-12 (relative 1e-9 asserted).
 #include <catch2/catch.hpp>
@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "nn/forward.hpp"
+#include "reference/forward_pass.hpp"
 #include "sim/simulate.hpp"
 #include "train/trainer.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
-#include "hil/apply_runtime.hpp"
+#include "apply/apply_runtime.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "hil/apply_runtime.hpp"
+#include "apply/apply_runtime.hpp"
 #include "imucal/runtime.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"

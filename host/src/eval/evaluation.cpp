@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "eval/oracle.hpp"
-#include "hil/apply_runtime.hpp"
+#include "apply/apply_runtime.hpp"
 #include "imucal/runtime.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"

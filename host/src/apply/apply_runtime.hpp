@@ -1,5 +1,5 @@
 // Runs the target runtime (its x86 build: the same source as the firmware) over a recording,
-// sample by sample: the hardware-in-loop path behind `imucal apply` and `imucal demo`.
+// sample by sample: the path behind `imucal apply`, `imucal evaluate` and `imucal demo`.
 // Input gx..az are rounded to float32 as a device would deliver them; outputs are the runtime's
 // float32 results. Every other column passes through unchanged; a `status` column carries the
 // IMUCAL_SAMPLE_* flags of each sample (0 = normal).

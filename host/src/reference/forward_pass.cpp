@@ -1,4 +1,4 @@
-#include "nn/forward.hpp"
+#include "reference/forward_pass.hpp"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "hil/apply_runtime.hpp"
+#include "apply/apply_runtime.hpp"
 
 #include <cmath>
 #include <limits>
