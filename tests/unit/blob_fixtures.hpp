@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "imucal/byte_io.hpp"
@@ -55,10 +57,12 @@ inline imucal::Model network_model() {
   return m;
 }
 
+// Throws when the fixture does not encode, so no test goes on to patch bytes of an empty blob.
 inline std::vector<std::uint8_t> encode(const imucal::Model& m) {
   std::vector<std::uint8_t> buf(imucal::kMaxBlobBytes);
   std::size_t n = 0;
-  if (imucal::blob_write(m, buf.data(), buf.size(), &n) != IMUCAL_OK) return {};
+  const imucal_status_t st = imucal::blob_write(m, buf.data(), buf.size(), &n);
+  if (st != IMUCAL_OK) throw std::runtime_error(std::string("fixture blob_write: ") + imucal_status_name(st));
   buf.resize(n);
   return buf;
 }
