@@ -1,18 +1,23 @@
 # tests/: Catch2 v2 suites by level: unit/, functional/ (the imucal command end to end),
 # hil/ (the target runtime's x86 build fed by host-made streams, and the firmware under QEMU).
 find_package(Catch2 2.13 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)      # tests that include Eigen or JSON without a module
+find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(imucal_catch_main STATIC catch_main.cpp)
 target_link_libraries(imucal_catch_main PUBLIC Catch2::Catch2)
 
 # What each test links: the modules it tests, i.e. the host modules (host/CMakeLists.txt) or the
-# runtime whose headers it includes; a module brings the ones it depends on. A test that only
-# runs the `imucal` binary (cli_run.hpp) links none of them and is not listed.
+# runtime whose headers it includes (a module brings the ones it depends on), and a library it
+# includes directly when no module brings it. A test that only runs the `imucal` binary
+# (cli_run.hpp) links none of them and is not listed.
 set(IMUCAL_TEST_LINKS
   allan_cli_ext_test                 imucal::sim
   allan_column_reader_test           imucal::io
   allan_deviation_test               imucal::noise
+  allan_ocxo_ext_test                nlohmann_json::nlohmann_json
   allan_simulated_fit_test           imucal::noise imucal::sim
+  allan_stable32_ext_test            nlohmann_json::nlohmann_json
   allan_tau_grid_test                imucal::noise
   blob_format_freeze_test            imucal::runtime
   blob_test                          imucal::runtime
@@ -26,11 +31,14 @@ set(IMUCAL_TEST_LINKS
   demo_test                          imucal::demo
   error_model_test                   imucal::runtime
   eval_test                          imucal::eval
+  evaluate_cli_test                  nlohmann_json::nlohmann_json
+  export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
   ferraris_test                      imucal::calib
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   multi_position_test                imucal::calib imucal::sim
   nn_activation_test                 imucal::runtime
+  nn_golden_cli_test                 nlohmann_json::nlohmann_json
   nn_hybrid_comparison_test          imucal::eval imucal::train
   nn_kernels_test                    imucal::runtime
   nn_parity_test                     imucal::model imucal::reference
@@ -62,7 +70,7 @@ function(imucal_test_links test out)
   set(libs "")
   set(in_entry OFF)
   foreach(item ${IMUCAL_TEST_LINKS})
-    if(item MATCHES "^imucal::")
+    if(item MATCHES "::")
       if(in_entry)
         list(APPEND libs ${item})
       endif()
