@@ -12,6 +12,8 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib      # firmware: C, C++ headers
   binutils-arm-none-eabi qemu-system-arm                                     # firmware: tools, QEMU
   gnuplot-nox                               # Allan deviation plots
+  clang-format                              # the source_format test (clang-format 14)
+  git                                       # the source_format test lists the tracked sources
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -124,3 +124,15 @@ foreach(level unit functional hil)
     imucal_add_test(NAME ${name} LABEL ${level} SOURCES ${src})
   endforeach()
 endforeach()
+
+# The sources keep the project's clang-format style (.clang-format; scripts/format.sh applies it).
+# Needs a git checkout (the file list) and clang-format 14, Debian 12's, which bootstrap.sh installs:
+# other versions format some constructs differently.
+find_program(IMUCAL_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(IMUCAL_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME source_format COMMAND ${CMAKE_COMMAND} -E env CLANG_FORMAT=${IMUCAL_CLANG_FORMAT}
+           bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+  set_tests_properties(source_format PROPERTIES LABELS unit)
+else()
+  message(STATUS "imucal: source_format test not registered (needs clang-format and a git checkout)")
+endif()
