@@ -19,6 +19,8 @@
 // qualifies, the best-conditioned k below condition_refuse is used with a warning in the quality
 // notes naming the orientations to add; when none is below it (or too few poses), the error says
 // which orientations to add ("add a pose with -Y up") instead of returning NaN.
+// Parts: multi_position_threshold (the search), multi_position_accel, multi_position_motions (the
+// integration between poses), multi_position_gyro, multi_position_quality (the CAL.json report).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,12 +32,13 @@
 #include "calib/static_detector.hpp"
 #include "io/recording.hpp"
 #include "model/calibration.hpp"
+#include "model/earth.hpp"
 
 namespace imucal::host::calib {
 
 struct MultiPositionOptions {
   StaticDetectOptions detect;
-  double gravity = 9.80665;  // m/s^2
+  double gravity = kStandardGravity;  // m/s^2
   std::vector<double> multipliers = {1.5, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 15, 20, 25, 30, 40, 50};
   std::size_t min_poses = 10;
   double condition_limit = 200.0;   // well conditioned below this (pose geometry, static_detector.hpp)

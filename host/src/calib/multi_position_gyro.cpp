@@ -1,0 +1,147 @@
+#include "calib/multi_position_gyro.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "calib/inverse_sigma.hpp"
+#include "calib/multi_position_solver.hpp"
+#include "io/errors.hpp"
+
+namespace imucal::host::calib {
+namespace {
+
+// u_end - R^T u_start with R the integrated gyro rotation over one motion.
+struct GravityDirectionResidual {
+  Motion motion;
+  template <typename T>
+  bool operator()(const T* c, const T* bias, T* r) const {
+    gravity_direction_residual(motion, c, bias, r);
+    return true;
+  }
+  static ceres::CostFunction* Create(const Motion& m) {
+    return new ceres::AutoDiffCostFunction<GravityDirectionResidual, 3, 9, 3>(
+        new GravityDirectionResidual{m});
+  }
+};
+
+// (b_g - gbar_0) / sigma_0.
+struct BiasPrior {
+  Eigen::Vector3d b0, sigma;
+  template <typename T>
+  bool operator()(const T* bias, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = (bias[i] - T(b0(i))) / T(sigma(i));
+    return true;
+  }
+  static ceres::CostFunction* Create(const Eigen::Vector3d& b0, const Eigen::Vector3d& sigma) {
+    return new ceres::AutoDiffCostFunction<BiasPrior, 3, 3>(new BiasPrior{b0, sigma});
+  }
+};
+
+// b_g and C_g (row-major): the Ceres parameter blocks. ceres::Covariance orders the blocks by
+// address, which sets the last bits of the 1-sigma: b_g first, as the fit has always had them.
+struct GyroParams {
+  double bias[3];
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> c;
+};
+
+GyroBiasPrior bias_prior_from(const StaticPose& p0) {
+  GyroBiasPrior prior;
+  prior.mean = p0.gyro_mean;
+  for (int i = 0; i < 3; ++i) {
+    prior.sigma(i) = std::sqrt(p0.gyro_var(i) / double(p0.samples()));
+    prior.sigma(i) = std::max(prior.sigma(i), 1e-9 * (std::abs(prior.mean(i)) + 1e-6));
+  }
+  return prior;
+}
+
+// C_g = s D (D = diag of signs), s and D by a scan on the integrated-rotation residual.
+Eigen::Matrix3d scale_and_sign_start(const std::vector<Motion>& motions, const Eigen::Vector3d& b0) {
+  Eigen::Matrix3d cg0 = Eigen::Matrix3d::Identity();
+  double best = std::numeric_limits<double>::infinity();
+  for (int signs = 0; signs < 8; ++signs) {
+    Eigen::Vector3d d(signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1);
+    for (double e = -9.0; e <= 3.0; e += 0.05) {
+      const Eigen::Matrix3d c = std::pow(10.0, e) * d.asDiagonal().toDenseMatrix();
+      const double cost = motion_cost(motions, c, b0);
+      if (cost < best) {
+        best = cost;
+        cg0 = c;
+      }
+    }
+  }
+  return cg0;
+}
+
+std::string axis_advice(const Eigen::Vector3d& turned) {
+  std::string s;
+  const double top = turned.maxCoeff();
+  for (int i = 0; i < 3; ++i) {
+    if (turned(i) < 0.2 * top) {
+      s += (s.empty() ? "" : "; ") + std::string("turn the unit about its ") + "XYZ"[i] +
+           " axis between poses (tilt it so that " + "XYZ"[(i + 1) % 3] + " or " + "XYZ"[(i + 2) % 3] +
+           " goes up)";
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+GyroResult fit_gyro(const std::string& source, const StaticPose& initial,
+                    const std::vector<Motion>& motions) {
+  GyroResult res;
+  res.prior = bias_prior_from(initial);
+  const Eigen::Vector3d& b0 = res.prior.mean;
+  GyroParams gp;
+  gp.c = scale_and_sign_start(motions, b0);
+  for (int i = 0; i < 3; ++i) gp.bias[i] = b0(i);
+  ceres::Problem gpb;
+  for (const auto& m : motions) {
+    gpb.AddResidualBlock(GravityDirectionResidual::Create(m), nullptr, gp.c.data(), gp.bias);
+  }
+  gpb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
+  ceres::Solver::Summary gsum;
+  ceres::Solve(multi_position_solver_options(), &gpb, &gsum);
+  res.iterations = gsum.iterations.size();
+  const Eigen::Vector3d bgv(gp.bias[0], gp.bias[1], gp.bias[2]);
+  const double gyro_ssr = motion_cost(motions, gp.c, bgv);
+  const std::size_t nm = motions.size();
+  res.motions = nm;
+  res.residual_rms = nm ? std::sqrt(gyro_ssr / double(3 * nm)) : 0.0;
+  const double gyro_s2 = 3 * nm > 12 ? 2.0 * gsum.final_cost / double(3 * nm + 3 - 12) : 1.0;
+  const Eigen::Matrix3d cgm = gp.c;
+  res.estimate.matrix = cgm.inverse();
+  res.estimate.bias = bgv;
+  res.turned = turned_about_axes(motions, cgm, bgv);
+  res.turn_advice = axis_advice(res.turned);
+  bool gyro_cov_ok = false;
+  {
+    ceres::Covariance::Options co;
+    ceres::Covariance cov(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{gp.c.data(), gp.c.data()},
+                                                                   {gp.bias, gp.bias}};
+    if (cov.Compute(blocks, &gpb)) {
+      double cc[81], cb[9];
+      cov.GetCovarianceBlock(gp.c.data(), gp.c.data(), cc);
+      cov.GetCovarianceBlock(gp.bias, gp.bias, cb);
+      Eigen::Matrix<double, 9, 9> full;
+      for (int i = 0; i < 81; ++i) full(i / 9, i % 9) = cc[i] * gyro_s2;
+      res.estimate.matrix_sigma = inverse_sigma(cgm, full);
+      for (int i = 0; i < 3; ++i) res.estimate.bias_sigma(i) = std::sqrt(std::max(0.0, cb[4 * i] * gyro_s2));
+      gyro_cov_ok = res.estimate.matrix_sigma.allFinite();
+    }
+  }
+  if (!gyro_cov_ok || !res.estimate.matrix.allFinite() || nm < 4) {
+    throw InputError(source + ": multi-position: the gyro is not observable from " + std::to_string(nm) +
+                     " motions between poses" +
+                     (res.turn_advice.empty() ? std::string() : ": " + res.turn_advice));
+  }
+  return res;
+}
+
+}  // namespace imucal::host::calib

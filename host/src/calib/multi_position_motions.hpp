@@ -1,0 +1,67 @@
+// The motions of the multi-position calibration (multi_position.hpp): the raw gyro samples from
+// the last sample of static pose p to the first of pose p+1, and what the gyro fit
+// (multi_position_gyro.hpp) does with them. With w = C_g (y - b_g) (C_g row-major 3 x 3, b_g in
+// the recording's units, w in rad/s), per sample step dt_k = t_k+1 - t_k (s, timestamps honoured):
+//   rate (w_k + w_k+1) / 2,   q <- q (x) exp(w dt / 2)   (unit quaternion, from q = 1)
+// gives R_p (body at p+1 to body at p); the residual is u_end - R_p^T u_start (dimensionless,
+// "rad"), u the unit calibrated gravity direction of the pose (StaticPose::gravity_dir).
+#pragma once
+
+#include <ceres/rotation.h>
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "calib/static_detector.hpp"
+#include "imucal/error_model.hpp"
+#include "io/recording.hpp"
+
+namespace imucal::host::calib {
+
+struct Motion {
+  std::vector<Eigen::Vector3d> y;  // raw gyro, samples a..b
+  std::vector<double> dt;          // y.size() - 1 steps, s
+  Eigen::Vector3d u_start, u_end;  // unit gravity at the poses before and after
+};
+
+// One motion between each pair of consecutive poses (their gravity_dir set).
+std::vector<Motion> motions_between_poses(const Recording& rec, const std::vector<StaticPose>& poses);
+
+// r = u_end - R^T u_start for one motion, R integrated from the gyro with C_g = c (row-major 9)
+// and b_g = bias; T is double or a ceres::Jet.
+template <typename T>
+void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r) {
+  T q[4] = {T(1), T(0), T(0), T(0)};
+  T w_prev[3];
+  {
+    const T y0[3] = {T(m.y[0](0)), T(m.y[0](1)), T(m.y[0](2))};
+    imucal::sensor_inverse(c, bias, y0, w_prev);
+  }
+  for (std::size_t k = 0; k + 1 < m.y.size(); ++k) {
+    const T yk[3] = {T(m.y[k + 1](0)), T(m.y[k + 1](1)), T(m.y[k + 1](2))};
+    T w[3];
+    imucal::sensor_inverse(c, bias, yk, w);
+    const T h = T(0.5 * m.dt[k]);
+    const T aa[3] = {(w[0] + w_prev[0]) * h, (w[1] + w_prev[1]) * h, (w[2] + w_prev[2]) * h};
+    T dq[4], qn[4];
+    ceres::AngleAxisToQuaternion(aa, dq);
+    ceres::QuaternionProduct(q, dq, qn);
+    for (int i = 0; i < 4; ++i) q[i] = qn[i];
+    for (int i = 0; i < 3; ++i) w_prev[i] = w[i];
+  }
+  const T qc[4] = {q[0], -q[1], -q[2], -q[3]};
+  const T us[3] = {T(m.u_start(0)), T(m.u_start(1)), T(m.u_start(2))};
+  T pred[3];
+  ceres::QuaternionRotatePoint(qc, us, pred);
+  for (int i = 0; i < 3; ++i) r[i] = T(m.u_end(i)) - pred[i];
+}
+
+// sum over the motions of |r|^2 at C_g = c, b_g = b.
+double motion_cost(const std::vector<Motion>& motions, const Eigen::Matrix3d& c, const Eigen::Vector3d& b);
+
+// How far the unit turned about each calibrated axis: sum over the motions of
+// |sum_k C_g (y_k - b_g) dt_k| per axis, rad.
+Eigen::Vector3d turned_about_axes(const std::vector<Motion>& motions, const Eigen::Matrix3d& c,
+                                  const Eigen::Vector3d& b);
+
+}  // namespace imucal::host::calib
