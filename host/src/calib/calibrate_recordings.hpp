@@ -1,0 +1,44 @@
+// `imucal calibrate` behind its flags: reads the recordings (any --format, io/readers/) and runs the
+// method asked for -- six-position | rate-test | lsq (calibrate.hpp), multi-position
+// (multi_position.hpp) or ferraris (ferraris.hpp) -- and renders the console summary.
+// Gravity, m/s^2: --gravity, else the recording's metadata gravity_m_s2, else per method
+// (multi-position and ferraris: kStandardGravity; the classical methods: see calibrate.hpp).
+// Multi-position's initial static time, s: --init-static, else metadata init_static_s, else 0.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/calibration.hpp"
+
+namespace imucal::host::calib {
+
+struct CalibrateRequest {
+  std::string method;                  // six-position | rate-test | lsq | multi-position | ferraris
+  std::vector<std::string> inputs;     // recordings (-i)
+  std::string output;                  // CAL.json, named in the summary
+  std::optional<double> latitude_deg;  // deg
+  std::optional<double> gravity_m_s2;  // m/s^2
+  double rate_ref_rad_s = 1.0;         // rate test K
+  std::string segments;                // "" (labels if present) | auto | label
+  std::string format = "csv";          // csv | imutk | imucal | cuyo | xsens | euroc
+  std::string acc, gyro;               // imutk: the two files
+  std::string gyro_units, accel_units; // "": the format's
+  std::optional<double> rate_hz;       // Hz
+  std::optional<double> init_static_s; // multi-position, s
+  double min_pose_s = 1.0;             // multi-position, s
+  double window_s = 1.0;               // multi-position, s
+  double rotation_deg = -360.0;        // ferraris, deg
+  std::string sections;                // ferraris: JSON section list ("": the labels)
+};
+
+struct CalibrateOutcome {
+  Calibration calibration;  // to write to `output`
+  std::string summary;      // the lines to print once it is written
+};
+
+// Throws InputError (one line naming the file) on unreadable input or a failed calibration.
+CalibrateOutcome calibrate_recordings(const CalibrateRequest& req);
+
+}  // namespace imucal::host::calib
