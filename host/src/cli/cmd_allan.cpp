@@ -1,111 +1,20 @@
 // `imucal allan`: Allan-family deviations (OADEV, ADEV, MDEV, HDEV, OHDEV, TDEV, TOTDEV) of a
 // static recording, the IEEE Std 952 five-term noise fit with units, a gnuplot PNG and a Kalibr
-// imu.yaml. Equations: noise/deviation.hpp (deviations), noise/noise_fit.hpp (model).
+// imu.yaml. Equations: noise/deviation.hpp (deviations), noise/noise_fit.hpp (model). The work is
+// noise/allan_pipeline.hpp; this file declares the flags and prints its report.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "cli/commands.hpp"
-#include "io/atomic_file.hpp"
-#include "io/errors.hpp"
-#include "noise/allan_analysis.hpp"
-#include "noise/allan_input.hpp"
-#include "noise/allan_plot.hpp"
-#include "noise/allan_report.hpp"
-#include "noise/phase.hpp"
+#include "noise/allan_pipeline.hpp"
 
 namespace imucal::host {
-namespace {
-
-struct AllanArgs {
-  std::string input, output, output_format, kalibr, plot;
-  std::string data_type = "rate";
-  std::string taus = "octave";
-  std::vector<std::string> deviations;
-  bool no_fit = false;
-  noise::AllanInputOptions in;
-  double rate = 0.0, tau0 = 0.0;
-};
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::string output_format(const AllanArgs& a) {
-  if (!a.output_format.empty()) return a.output_format;
-  if (ends_with(a.output, ".csv")) return "csv";
-  return "json";
-}
-
-void run_allan(AllanArgs a) {
-  noise::AllanOptions opt;
-  opt.taus = noise::parse_tau_spec(a.taus);
-  opt.fit = !a.no_fit;
-  if (!a.deviations.empty()) {
-    opt.deviations.clear();
-    for (const std::string& d : a.deviations) {
-      const auto dev = noise::parse_deviation(d);
-      if (!dev) throw InputError("--deviation: unknown '" + d + "' (oadev adev mdev hdev ohdev tdev totdev)");
-      bool seen = false;
-      for (auto e : opt.deviations) seen = seen || e == *dev;
-      if (!seen) opt.deviations.push_back(*dev);
-    }
-  }
-  if ((!a.kalibr.empty()) && a.no_fit) throw InputError("--kalibr needs the noise fit (drop --no-fit)");
-  if (a.rate > 0.0) a.in.rate_hz = a.rate;
-  if (a.tau0 > 0.0) a.in.tau0_s = a.tau0;
-  noise::AllanInput input = noise::load_allan_input(a.input, a.in);
-  opt.tau0 = input.tau0;
-
-  noise::AllanRun run;
-  run.source = input.source;
-  run.data_type = a.data_type;
-  run.taus = opt.taus.kind == noise::TauSpec::Kind::list ? "list" : a.taus;
-  run.tau0 = input.tau0;
-  run.deviations = opt.deviations;
-  for (auto& [axis, values] : input.axes) {
-    // The phase overwrites the axis' values: no second copy of the data is held.
-    std::vector<double> phase = std::move(values);
-    if (a.data_type != "angle") noise::rate_to_phase_in_place(phase, input.tau0);
-    if (phase.size() < 3) throw InputError(a.input + ": axis '" + axis + "' has too few samples");
-    try {
-      run.axes.push_back(noise::analyze_axis(axis, phase, opt));
-    } catch (const InputError& e) {
-      throw InputError(a.input + ": axis '" + axis + "': " + e.what());
-    }
-    std::vector<double>().swap(phase);
-  }
-
-  const std::string fmt = output_format(a);
-  std::string text;
-  if (fmt == "json") {
-    text = noise::allan_json(run).dump(1) + "\n";
-  } else if (fmt == "csv") {
-    text = noise::allan_csv(run);
-  } else {
-    throw InputError("--output-format: expected json or csv, got '" + fmt + "'");
-  }
-  // Render everything first, then move the files into place, so a failure leaves none behind.
-  std::unique_ptr<AtomicFile> out, yaml;
-  if (!a.output.empty()) {
-    out = std::make_unique<AtomicFile>(a.output);
-    out->write(text);
-  }
-  if (!a.kalibr.empty()) {
-    yaml = std::make_unique<AtomicFile>(a.kalibr);
-    yaml->write(noise::kalibr_yaml(run));
-  }
-  if (!a.plot.empty()) noise::write_allan_plot(a.plot, run);
-  if (out) out->commit();
-  if (yaml) yaml->commit();
-  if (a.output.empty()) std::fputs(text.c_str(), stdout);
-}
-
-}  // namespace
 
 void register_allan(CLI::App& app) {
-  auto args = std::make_shared<AllanArgs>();
+  auto args = std::make_shared<noise::AllanPipelineOptions>();
   CLI::App* cmd = app.add_subcommand(
       "allan",
       "Allan-family deviations of a static recording, each with its number of terms n, and the\n"
@@ -164,7 +73,10 @@ void register_allan(CLI::App& app) {
                   "walks rad/s^2/sqrt(Hz), m/s^3/sqrt(Hz); update_rate Hz)");
   cmd->add_option("--plot", args->plot, "write a log-log PNG of the first deviation and the fit (needs gnuplot)");
   cmd->add_flag("--no-fit", args->no_fit, "skip the five-term noise fit");
-  cmd->callback([args] { run_allan(*args); });
+  cmd->callback([args] {
+    const std::string report = noise::run_allan(*args);
+    std::fputs(report.c_str(), stdout);
+  });
 }
 
 }  // namespace imucal::host
