@@ -1,12 +1,12 @@
 // `imucal apply`: the x86 build of the target runtime over a recording (hardware-in-loop path).
+// The work is hil/apply_file.hpp; this file declares the flags and prints the count.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <memory>
 
 #include "cli/commands.hpp"
-#include "hil/apply_runtime.hpp"
-#include "io/errors.hpp"
-#include "model/blob_file.hpp"
+#include "hil/apply_file.hpp"
 
 namespace imucal::host {
 namespace {
@@ -16,18 +16,7 @@ struct ApplyArgs {
 };
 
 void run_apply(const ApplyArgs& a) {
-  const std::vector<std::uint8_t> bytes = read_blob_file(a.model);
-  auto rt = std::make_unique<Runtime>();
-  const imucal_status_t st = rt->load(bytes.data(), bytes.size());
-  if (st != IMUCAL_OK) {
-    throw InputError(a.model + ": refused by the runtime's loader: " + imucal_status_name(st));
-  }
-  CsvReadOptions opt;
-  opt.allow_non_finite = true;  // the runtime flags NaN/inf samples itself
-  const Recording in = read_csv(a.input, opt);
-  ApplyStats stats;
-  const Recording out = apply_runtime(*rt, in, &stats);
-  write_csv(a.output, out);
+  const ApplyStats stats = apply_blob_to_csv(a.model, a.input, a.output);
   std::printf("corrected %zu samples (%zu flagged: see the status column) -> %s\n", stats.samples,
               stats.flagged, a.output.c_str());
 }

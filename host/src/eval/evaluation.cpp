@@ -6,8 +6,8 @@
 
 #include "eval/oracle.hpp"
 #include "hil/apply_runtime.hpp"
+#include "hil/load_runtime.hpp"
 #include "imucal/runtime.hpp"
-#include "io/errors.hpp"
 #include "model/blob_file.hpp"
 
 namespace imucal::host::eval {
@@ -15,9 +15,7 @@ namespace {
 
 CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source, const Recording& test,
                          double window_s) {
-  auto rt = std::make_unique<Runtime>();
-  const imucal_status_t st = rt->load(bytes.data(), bytes.size());
-  if (st != IMUCAL_OK) throw InputError(source + ": refused by the runtime's loader: " + imucal_status_name(st));
+  const std::unique_ptr<Runtime> rt = load_runtime(bytes, source);
   return correction_error(apply_runtime(*rt, test), window_s);
 }
 
