@@ -1,14 +1,13 @@
 // `imucal evaluate`: corrections side by side against a recording's truth columns (docs/evaluation.md).
+// The work is eval/evaluate_files.hpp; this file declares the flags and prints the tables.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <filesystem>
+#include <memory>
+#include <string>
 
 #include "cli/commands.hpp"
-#include "eval/evaluation.hpp"
-#include "io/atomic_file.hpp"
-#include "io/errors.hpp"
-#include "model/blob_file.hpp"
+#include "eval/evaluate_files.hpp"
 
 namespace imucal::host {
 namespace {
@@ -21,31 +20,15 @@ struct EvaluateArgs {
 };
 
 void run_evaluate(const EvaluateArgs& a) {
-  if (!a.names.empty() && a.names.size() != a.models.size()) {
-    throw InputError("--name given " + std::to_string(a.names.size()) + " times for " +
-                     std::to_string(a.models.size()) + " --model files: give one name per model or none");
-  }
-  std::vector<eval::NamedBlob> blobs;
-  for (std::size_t i = 0; i < a.models.size(); ++i) {
-    blobs.push_back({a.names.empty() ? std::filesystem::path(a.models[i]).stem().string() : a.names[i], read_blob_file(a.models[i]), a.models[i]});
-  }
-  eval::EvaluateOptions opt;
-  opt.window_s = a.window_s;
-  opt.classical_part = !a.no_classical;
-  opt.oracle = !a.no_oracle;
-  CsvReadOptions csv;
-  csv.allow_non_finite = true;
-  std::vector<eval::TestEvaluation> evs;
-  for (const std::string& in : a.inputs) {
-    evs.push_back(eval::evaluate_recording(read_csv(in, csv), blobs, opt));
-    std::fputs(eval::evaluation_table(evs.back()).c_str(), stdout);
-    if (&in != &a.inputs.back()) std::fputs("\n", stdout);
-  }
-  if (!a.json.empty()) {
-    AtomicFile f(a.json);
-    f.write(eval::evaluation_to_json(evs, opt).dump(2) + "\n");
-    f.commit();
-  }
+  eval::EvaluateFilesOptions opt;
+  opt.inputs = a.inputs;
+  opt.models = a.models;
+  opt.names = a.names;
+  opt.json = a.json;
+  opt.eval.window_s = a.window_s;
+  opt.eval.classical_part = !a.no_classical;
+  opt.eval.oracle = !a.no_oracle;
+  eval::evaluate_files(opt, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
 }
 
 }  // namespace

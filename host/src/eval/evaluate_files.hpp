@@ -1,0 +1,27 @@
+// `imucal evaluate` behind its flags: the blob files (named by --name, else their file stem),
+// each recording read (NaN/inf samples kept) and evaluated in turn (evaluation.hpp), its table
+// handed to the caller as soon as it is ready (a blank line between tables), and the
+// `imucal.evaluation` v1 JSON written atomically at the end, only when every recording succeeded.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "eval/evaluation.hpp"
+
+namespace imucal::host::eval {
+
+struct EvaluateFilesOptions {
+  std::vector<std::string> inputs;  // csv recordings with truth columns
+  std::vector<std::string> models;  // blob files
+  std::vector<std::string> names;   // one per model, or none (file stems)
+  std::string json;                 // "": no JSON
+  EvaluateOptions eval;
+};
+
+// Throws InputError on a --name count that does not match the models, a refused blob or a bad
+// recording; the tables of the recordings before it have been handed to `print` by then.
+void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(const std::string&)>& print);
+
+}  // namespace imucal::host::eval
