@@ -1,13 +1,14 @@
 // `imucal inspect`: blob -> JSON (imucal.model), validated by the runtime's own loader.
+// The work is model/blob_inspect.hpp; this file declares the flags and prints (or writes) the JSON.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <memory>
+#include <string>
 
 #include "cli/commands.hpp"
-#include "imucal/byte_io.hpp"
 #include "io/atomic_file.hpp"
-#include "model/blob_file.hpp"
-#include "model/model_json.hpp"
+#include "model/blob_inspect.hpp"
 
 namespace imucal::host {
 namespace {
@@ -17,16 +18,7 @@ struct InspectArgs {
 };
 
 void run_inspect(const InspectArgs& a) {
-  const std::vector<std::uint8_t> bytes = read_blob_file(a.input);
-  const auto model = decode_blob(bytes, a.input);
-  nlohmann::json j = model_to_json(*model);
-  j["blob"] = {{"format_version", model->format_version},
-               {"header_bytes", kHeaderSize},
-               {"payload_bytes", read_u32_le(bytes.data() + header_offset::kPayloadSize)},
-               {"total_bytes", bytes.size()},
-               {"payload_crc32", read_u32_le(bytes.data() + header_offset::kPayloadCrc)},
-               {"header_crc32", read_u32_le(bytes.data() + header_offset::kHeaderCrc)}};
-  const std::string text = j.dump(2) + "\n";
+  const std::string text = inspect_blob_file(a.input).dump(2) + "\n";
   if (a.output.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
