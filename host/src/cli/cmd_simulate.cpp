@@ -3,6 +3,7 @@
 //                  [--motion-amplitude K] [--no-noise] [--truth CAL.json] -o OUT.csv`
 // Writes a simulated recording (sim/simulate.hpp) and optionally the true calibration of the
 // simulated IMU; `--print-spec` prints the effective IMU spec (docs/imu-spec.md) instead.
+// The work is sim/simulate_to_files.hpp; this file parses and checks the flags.
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
@@ -15,11 +16,9 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "io/atomic_file.hpp"
 #include "io/errors.hpp"
-#include "io/recording.hpp"
-#include "model/calibration.hpp"
-#include "sim/simulate.hpp"
+#include "sim/scenarios.hpp"
+#include "sim/simulate_to_files.hpp"
 
 namespace imucal::host {
 namespace {
@@ -81,8 +80,7 @@ std::string scenario_help() {
 }
 
 void run(const SimulateArgs& a) {
-  const sim::ImuSpec spec = a.imu.empty() ? sim::imu_preset(a.preset.empty() ? "xsens-mti-g-710" : a.preset)
-                                          : sim::load_imu_spec(a.imu, a.preset);
+  const sim::ImuSpec spec = sim::effective_imu_spec(a.imu, a.preset);
   if (a.print_spec) {
     std::cout << sim::imu_spec_to_json(spec).dump(2) << "\n";
     return;
@@ -103,17 +101,7 @@ void run(const SimulateArgs& a) {
   opt.up_axis = a.up[0];
   opt.motion_seed = a.motion_seed;
   opt.motion_amplitude = a.motion_amplitude;
-  const Recording rec = sim::simulate(spec, a.scenario, a.seed, opt);
-  // Both outputs go to temporaries first and are renamed together: never one without the other.
-  AtomicFile csv(a.out);
-  csv.write(to_csv(rec));
-  std::unique_ptr<AtomicFile> truth;
-  if (!a.truth.empty()) {
-    truth = std::make_unique<AtomicFile>(a.truth);
-    truth->write(calibration_to_json(spec.truth()).dump(2) + "\n");
-  }
-  csv.commit();
-  if (truth) truth->commit();
+  sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
 }
 
 }  // namespace
