@@ -9,7 +9,7 @@
 #   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
 #   noise       Allan deviations and the noise fit                                io
 #   train       the network trainer                                               io, model, sim, calib
-#   apply       the target runtime over a recording (`imucal apply`)              io, runtime
+#   apply       the target runtime over a recording (`imucal apply`)              io, model, runtime
 #   reference   the double-precision forward pass the float runtime is held to    io, common
 #   eval        corrections side by side against truth, the oracle                io, model, sim, apply
 #   demo        the whole chain on the simulated default                          calib, sim, apply
@@ -39,7 +39,7 @@ imucal_host_module(sim DEPS imucal::io imucal::model)
 imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)
 imucal_host_module(noise DEPS imucal::io Eigen3::Eigen nlohmann_json::nlohmann_json)
 imucal_host_module(train DEPS imucal::io imucal::model imucal::sim imucal::calib)
-imucal_host_module(apply DEPS imucal::io imucal::runtime)
+imucal_host_module(apply DEPS imucal::io imucal::model imucal::runtime)
 imucal_host_module(reference DEPS imucal::io imucal::common)
 imucal_host_module(eval DEPS imucal::io imucal::model imucal::sim imucal::apply)
 imucal_host_module(demo DEPS imucal::calib imucal::sim imucal::apply)
