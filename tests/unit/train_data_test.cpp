@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "calib/truth_calibration.hpp"
 #include "io/errors.hpp"
 #include "sim/simulate.hpp"
 #include "train/config.hpp"
@@ -153,7 +154,7 @@ TEST_CASE("fit calibration recovers the simulator's truth on dynamic data", "[tr
   o.duration_scale = 0.1;
   o.noise = false;
   const Recording rec = sim::simulate(spec, "dynamic", 3, o);
-  const Calibration cal = fit_truth_calibration({rec}, "test");
+  const Calibration cal = calib::fit_truth_calibration({rec}, "test");
   const Calibration truth = spec.truth();
   std::printf("fit calibration: |dM_g| %.2e |db_g| %.2e |dM_a| %.2e |db_a| %.2e\n",
               (cal.gyro.matrix - truth.gyro.matrix).norm(), (cal.gyro.bias - truth.gyro.bias).norm(),

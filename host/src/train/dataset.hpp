@@ -56,10 +56,6 @@ struct Batch {
 // The classical correction of one sample (gyro, accel in place), Eq. 2.13 then 2.14.
 void correct_sample(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel);
 
-// Least squares of measured = M true + b (+ G true_accel for the gyro) over every sample of the
-// recordings, from the truth columns true_gx..true_az (the "fit" calibration).
-Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std::string& source);
-
 Series build_series(const Recording& rec, const Calibration& cal, const TrainConfig& cfg);
 // blocks > 1: every recording is first cut into `blocks` equal chunks and each chunk is split, so
 // validation and test interleave with training (e.g. every step level of a step-rates run seen).

@@ -6,6 +6,7 @@
 #include <memory>
 #include <numeric>
 
+#include "calib/truth_calibration.hpp"
 #include "imucal/capacity.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
@@ -206,7 +207,7 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
   if (cfg.calibration == "none") {
     r.calibration = Calibration{};
   } else if (cfg.calibration == "fit") {
-    r.calibration = fit_truth_calibration(recs, cfg.source);
+    r.calibration = calib::fit_truth_calibration(recs, cfg.source);
   } else {
     r.calibration = read_calibration(resolve_path(cfg, cfg.calibration));
   }
