@@ -158,18 +158,50 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
   }
 }
 
-json floats(const float* v, std::size_t n) {
+template <typename T>
+json numbers_of(const T* v, std::size_t n) {
   json a = json::array();
   for (std::size_t i = 0; i < n; ++i) a.push_back(static_cast<double>(v[i]));
   return a;
 }
-json float_matrix(const float* v, std::size_t rows, std::size_t cols) {
+template <typename T>
+json matrix_of(const T* v, std::size_t rows, std::size_t cols) {
   json a = json::array();
-  for (std::size_t r = 0; r < rows; ++r) a.push_back(floats(v + r * cols, cols));
+  for (std::size_t r = 0; r < rows; ++r) a.push_back(numbers_of(v + r * cols, cols));
   return a;
 }
 
+template <typename T>
+json layer_of(LayerType type, std::uint32_t in, std::uint32_t out, Activation activation, const T* w) {
+  json L;
+  if (type == LayerType::kDense) {
+    L = {{"type", "dense"}, {"in", in}, {"out", out}, {"activation", activation_name(activation)}};
+    L["weight"] = matrix_of(w, out, in);
+    L["bias"] = numbers_of(w + out * in, out);
+  } else {
+    const std::size_t h4 = 4u * out;
+    L = {{"type", "lstm"}, {"input_size", in}, {"hidden_size", out}};
+    L["weight_ih"] = matrix_of(w, h4, in);
+    L["weight_hh"] = matrix_of(w + h4 * in, h4, out);
+    L["bias_ih"] = numbers_of(w + h4 * (in + out), h4);
+    L["bias_hh"] = numbers_of(w + h4 * (in + out) + h4, h4);
+  }
+  return L;
+}
+
 }  // namespace
+
+json numbers_json(const float* v, std::size_t n) { return numbers_of(v, n); }
+json numbers_json(const double* v, std::size_t n) { return numbers_of(v, n); }
+
+json layer_json(LayerType type, std::uint32_t in, std::uint32_t out, Activation activation, const float* w) {
+  return layer_of(type, in, out, activation, w);
+}
+json layer_json(LayerType type, std::uint32_t in, std::uint32_t out, Activation activation, const double* w) {
+  return layer_of(type, in, out, activation, w);
+}
+
+const char* nn_mode_name(NnMode mode) { return mode == NnMode::kResidual ? "residual" : "replace"; }
 
 const char* channel_name(Channel c) {
   const auto i = static_cast<std::uint32_t>(c);
@@ -192,31 +224,17 @@ json model_to_json(const Model& m) {
   const NnSection& nn = m.nn;
   if (nn.mode == NnMode::kNone) return j;
   json n;
-  n["mode"] = nn.mode == NnMode::kResidual ? "residual" : "replace";
+  n["mode"] = nn_mode_name(nn.mode);
   for (std::uint32_t i = 0; i < nn.n_inputs; ++i) n["inputs"].push_back(channel_name(nn.input_channel[i]));
-  n["input_mean"] = floats(nn.input_mean, nn.n_inputs);
-  n["input_std"] = floats(nn.input_std, nn.n_inputs);
+  n["input_mean"] = numbers_json(nn.input_mean, nn.n_inputs);
+  n["input_std"] = numbers_json(nn.input_std, nn.n_inputs);
   for (std::uint32_t i = 0; i < nn.n_outputs; ++i) n["outputs"].push_back(channel_name(nn.output_channel[i]));
-  n["output_mean"] = floats(nn.output_mean, nn.n_outputs);
-  n["output_std"] = floats(nn.output_std, nn.n_outputs);
+  n["output_mean"] = numbers_json(nn.output_mean, nn.n_outputs);
+  n["output_std"] = numbers_json(nn.output_std, nn.n_outputs);
   n["layers"] = json::array();
   for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
     const NnLayerDesc& d = nn.layers[l];
-    const float* w = nn.weights + d.weight_offset;
-    json L;
-    if (d.type == LayerType::kDense) {
-      L = {{"type", "dense"}, {"in", d.in}, {"out", d.out}, {"activation", activation_name(d.activation)}};
-      L["weight"] = float_matrix(w, d.out, d.in);
-      L["bias"] = floats(w + d.out * d.in, d.out);
-    } else {
-      const std::size_t h4 = 4u * d.out;
-      L = {{"type", "lstm"}, {"input_size", d.in}, {"hidden_size", d.out}};
-      L["weight_ih"] = float_matrix(w, h4, d.in);
-      L["weight_hh"] = float_matrix(w + h4 * d.in, h4, d.out);
-      L["bias_ih"] = floats(w + h4 * (d.in + d.out), h4);
-      L["bias_hh"] = floats(w + h4 * (d.in + d.out) + h4, h4);
-    }
-    n["layers"].push_back(L);
+    n["layers"].push_back(layer_json(d.type, d.in, d.out, d.activation, nn.weights + d.weight_offset));
   }
   j["nn"] = n;
   return j;

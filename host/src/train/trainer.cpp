@@ -440,24 +440,6 @@ Model to_model(const TrainResult& r, const TrainConfig& cfg) {
 
 namespace {
 
-nlohmann::json vec(const double* v, Index n) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Index i = 0; i < n; ++i) a.push_back(v[i]);
-  return a;
-}
-nlohmann::json mat(const double* v, Index rows, Index cols) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Index r = 0; r < rows; ++r) a.push_back(vec(v + r * cols, cols));
-  return a;
-}
-const char* act_name(Activation a) {
-  switch (a) {
-    case Activation::kTanh: return "tanh";
-    case Activation::kSigmoid: return "sigmoid";
-    case Activation::kRelu: return "relu";
-    default: return "none";
-  }
-}
 double json_number(double v) { return std::isfinite(v) ? v : 0.0; }
 
 }  // namespace
@@ -473,31 +455,18 @@ nlohmann::json to_model_json(const TrainResult& r, const TrainConfig& cfg) {
     calib_only->sample_rate_hz = static_cast<float>(r.rate_hz);
     j = model_to_json(*calib_only);
     nlohmann::json n;
-    n["mode"] = cfg.mode == NnMode::kResidual ? "residual" : "replace";
+    n["mode"] = nn_mode_name(cfg.mode);
     n["inputs"] = cfg.inputs;
-    n["input_mean"] = vec(r.norm.in_mean.data(), r.norm.in_mean.size());
-    n["input_std"] = vec(r.norm.in_std.data(), r.norm.in_std.size());
+    n["input_mean"] = numbers_json(r.norm.in_mean.data(), static_cast<std::size_t>(r.norm.in_mean.size()));
+    n["input_std"] = numbers_json(r.norm.in_std.data(), static_cast<std::size_t>(r.norm.in_std.size()));
     n["outputs"] = cfg.outputs;
-    n["output_mean"] = vec(r.norm.out_mean.data(), r.norm.out_mean.size());
-    n["output_std"] = vec(r.norm.out_std.data(), r.norm.out_std.size());
+    n["output_mean"] = numbers_json(r.norm.out_mean.data(), static_cast<std::size_t>(r.norm.out_mean.size()));
+    n["output_std"] = numbers_json(r.norm.out_std.data(), static_cast<std::size_t>(r.norm.out_std.size()));
     n["layers"] = nlohmann::json::array();
     for (std::size_t l = 0; l < r.net.layers().size(); ++l) {
       const LayerSpec& s = r.net.layers()[l];
-      const double* w = r.net.params.data() + r.net.offset(l);
-      nlohmann::json L;
-      if (s.type == LayerType::kDense) {
-        L = {{"type", "dense"}, {"in", s.in}, {"out", s.out}, {"activation", act_name(s.activation)}};
-        L["weight"] = mat(w, s.out, s.in);
-        L["bias"] = vec(w + s.out * s.in, s.out);
-      } else {
-        const Index h4 = 4 * s.out;
-        L = {{"type", "lstm"}, {"input_size", s.in}, {"hidden_size", s.out}};
-        L["weight_ih"] = mat(w, h4, s.in);
-        L["weight_hh"] = mat(w + h4 * s.in, h4, s.out);
-        L["bias_ih"] = vec(w + h4 * (s.in + s.out), h4);
-        L["bias_hh"] = vec(w + h4 * (s.in + s.out) + h4, h4);
-      }
-      n["layers"].push_back(L);
+      const auto in = static_cast<std::uint32_t>(s.in), out = static_cast<std::uint32_t>(s.out);
+      n["layers"].push_back(layer_json(s.type, in, out, s.activation, r.net.params.data() + r.net.offset(l)));
     }
     j["nn"] = n;
   }
