@@ -12,6 +12,7 @@
 #include "eval/evaluation.hpp"
 #include "model/blob_file.hpp"
 #include "sim/simulate.hpp"
+#include "train/model_export.hpp"
 #include "train/trainer.hpp"
 
 using namespace imucal::host;

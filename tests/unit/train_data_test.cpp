@@ -11,6 +11,7 @@
 #include "sim/simulate.hpp"
 #include "train/config.hpp"
 #include "train/dataset.hpp"
+#include "train/model_export.hpp"
 #include "train/trainer.hpp"
 
 using namespace imucal;

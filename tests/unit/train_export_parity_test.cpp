@@ -12,6 +12,7 @@
 
 #include "nn/forward.hpp"
 #include "sim/simulate.hpp"
+#include "train/model_export.hpp"
 #include "train/trainer.hpp"
 
 using namespace imucal;

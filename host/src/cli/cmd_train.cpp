@@ -15,6 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
+#include "train/model_export.hpp"
 #include "train/trainer.hpp"
 
 namespace imucal::host {
