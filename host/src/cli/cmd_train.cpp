@@ -10,12 +10,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
+#include "train/epoch_csv_log.hpp"
 #include "train/model_export.hpp"
+#include "train/progress_bar.hpp"
 #include "train/trainer.hpp"
 
 namespace imucal::host {
@@ -31,38 +34,22 @@ std::string sibling(const std::string& path, const std::string& suffix) {
   return (p.parent_path() / (p.stem().string() + suffix)).string();
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-
 void run_train(const TrainArgs& a) {
   const train::TrainConfig cfg = train::read_train_config(a.config);
   const std::string log_path = !a.log.empty() ? a.log : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
                                                                           : sibling(a.output, ".train.csv");
-  std::string log = "epoch,learn_rate,train_loss,train_rmse,validation_loss,validation_rmse\n";
-  std::FILE* live = std::fopen(log_path.c_str(), "w");
-  if (live == nullptr) throw InputError(log_path + ": cannot write the training log");
-  std::fputs(log.c_str(), live);
-  std::fflush(live);
+  train::EpochCsvLog log(log_path);
   train::TrainHooks hooks;
+  hooks.on_epoch = [&](const train::EpochLog& e) { log.on_epoch(e); };
+  std::optional<train::ProgressBar> bar;
   const bool tty = ::isatty(::fileno(stdout)) != 0;
-  if (tty && !a.quiet) hooks.progress = stdout;
-  hooks.on_epoch = [&](const train::EpochLog& e) {
-    std::fprintf(live, "%d,%s,%s,%s,%s,%s\n", e.epoch, num(e.learn_rate).c_str(), num(e.train_loss).c_str(),
-                 num(e.train_rmse).c_str(), num(e.validation_loss).c_str(), num(e.validation_rmse).c_str());
-    std::fflush(live);
-  };
-  train::TrainResult r;
-  try {
-    r = train::train_from_config(cfg, hooks);
-  } catch (...) {
-    std::fclose(live);
-    throw;
+  if (tty && !a.quiet) {
+    bar.emplace(stdout, cfg.max_epochs);
+    hooks.on_batch = [&](const train::BatchProgress& p) { bar->on_batch(p); };
   }
-  std::fclose(live);
+  const train::TrainResult r = train::train_from_config(cfg, hooks);
+  if (bar) bar->finish();
+  log.close();
   const nlohmann::json j = train::to_model_json(r, cfg);
   write_file_atomic(a.output, j.dump(2) + "\n");
   std::string why, blob_note;
@@ -79,11 +66,11 @@ void run_train(const TrainArgs& a) {
     const train::EpochLog& b = r.best_epoch > 0 ? r.history[static_cast<std::size_t>(r.best_epoch - 1)] : r.history.front();
     const std::string best = r.best_epoch > 0 ? "best epoch " + std::to_string(r.best_epoch)
                                               : "kept the initial weights (no epoch improved validation)";
-    const std::string test = std::isfinite(r.test_rmse) ? ", test rmse " + num(r.test_rmse) : "";
+    const std::string test = std::isfinite(r.test_rmse) ? ", test rmse " + train::log_number(r.test_rmse) : "";
     std::printf("imucal train: %zu epochs (%s), %s: train rmse %.4g, validation rmse %s%s -> %s%s, log %s\n",
                 r.history.size(), r.stop_reason.c_str(), best.c_str(), b.train_rmse,
-                std::isfinite(b.validation_rmse) ? num(b.validation_rmse).c_str() : "-", test.c_str(), a.output.c_str(),
-                blob_note.c_str(), log_path.c_str());
+                std::isfinite(b.validation_rmse) ? train::log_number(b.validation_rmse).c_str() : "-", test.c_str(),
+                a.output.c_str(), blob_note.c_str(), log_path.c_str());
   }
 }
 

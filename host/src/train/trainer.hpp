@@ -1,28 +1,22 @@
 // `imucal train` in process (docs/training.md): recordings -> calibration (none / fit / file) ->
 // series -> contiguous split -> z-score on the training part -> windows -> Adam mini-batches with
 // BPTT (or Levenberg-Marquardt epochs for dense-only nets) -> early stopping on the validation
-// loss (thesis Fig. 4.1; the best epoch's weights are kept) -> the model (imucal::Model).
-// Deterministic for a seed: initial weights, shuffling and dropout draw from sim::GaussianRng
-// streams of training.seed. Losses are in the network's z-scored units; RMSE in physical units
-// (rad/s for rate targets, rad for the angle target). Training loss / RMSE of an epoch are the
-// averages over its mini-batches (with dropout); validation and test are full passes without.
+// loss (thesis Fig. 4.1; the best epoch's weights are kept) -> TrainResult (train/train_result.hpp),
+// which train/model_export.hpp turns into the model. The parts: the objective (train/objective.hpp),
+// the optimisers behind one run_epoch (train/epoch_optimiser.hpp), the starting weights
+// (train/initial_weights.hpp), early stopping (train/early_stopping.hpp) and the hooks
+// (train/train_hooks.hpp). Deterministic for a seed: initial weights, shuffling and dropout draw
+// from sim::GaussianRng streams 1, 2, 3 of training.seed.
 #pragma once
 
-#include <cstdio>
-#include <functional>
-#include <string>
 #include <vector>
 
 #include "io/recording.hpp"
 #include "train/config.hpp"
+#include "train/train_hooks.hpp"
 #include "train/train_result.hpp"
 
 namespace imucal::host::train {
-
-struct TrainHooks {
-  std::function<void(const EpochLog&)> on_epoch;  // after every epoch
-  std::FILE* progress = nullptr;                  // a terminal: a progress bar is drawn here
-};
 
 // Throws InputError on bad data or options.
 TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs, const TrainHooks& hooks = {});
