@@ -3,13 +3,11 @@
 #include <cmath>
 #include <vector>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::eval {
 namespace {
-
-const char* kMeasured[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
-const char* kTruth[6] = {"true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"};
 
 double sample_rate(const Recording& r) {
   if (r.has("t") && r.rows() > 1) {
@@ -35,9 +33,7 @@ void finish_sensor(SensorError& s) {
 }  // namespace
 
 CorrectionError correction_error(const Recording& rec, double window_s) {
-  std::vector<std::string> need(kMeasured, kMeasured + 6);
-  need.insert(need.end(), kTruth, kTruth + 6);
-  rec.require(need);
+  rec.require(sensor_and_truth_columns());
   if (!(window_s > 0.0)) throw InputError(rec.source + ": the averaging window must be > 0 s");
   const double fs = sample_rate(rec);
   const long per_window = std::lround(window_s * fs);
@@ -49,8 +45,8 @@ CorrectionError correction_error(const Recording& rec, double window_s) {
   const std::vector<double>* y[6];
   const std::vector<double>* truth[6];
   for (int i = 0; i < 6; ++i) {
-    y[i] = &rec.col(kMeasured[i]);
-    truth[i] = &rec.col(kTruth[i]);
+    y[i] = &rec.col(kSensorColumns[i]);
+    truth[i] = &rec.col(kTruthColumns[i]);
   }
   double sum[6] = {}, sum2[6] = {}, win_sum[6] = {}, win2[6] = {};
   long in_window = 0;

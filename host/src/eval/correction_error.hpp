@@ -18,6 +18,7 @@
 #include <string>
 
 #include "io/recording.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host::eval {
 
@@ -38,8 +39,9 @@ struct CorrectionError {
   double window_s = 1.0;
 };
 
-inline constexpr double kDegPerHourPerRadPerS = 180.0 / 3.14159265358979323846 * 3600.0;
-inline constexpr double kUgPerMPerS2 = 1.0 / 9.80665e-6;
+// The report units' factors (io/units.hpp).
+using host::kDegPerHourPerRadPerS;
+using host::kUgPerMPerS2;
 
 // `corrected` needs t (or rate_hz metadata), gx..az and true_gx..true_az; throws InputError naming
 // the recording otherwise, or when window_s is not positive or shorter than one sample.

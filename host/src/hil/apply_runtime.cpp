@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "io/channels.hpp"
+
 namespace imucal::host {
 namespace {
 
@@ -18,11 +20,11 @@ float to_device_float(double v) {
 }  // namespace
 
 Recording apply_runtime(Runtime& rt, const Recording& in, ApplyStats* stats) {
-  in.require({"t", "gx", "gy", "gz", "ax", "ay", "az"});
-  static const char* const names[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
+  in.require(time_and_sensor_columns());
+  const auto& names = kSensorColumns;
   const std::vector<double>* src[6];
   for (int k = 0; k < 6; ++k) src[k] = &in.col(names[k]);
-  const std::vector<double>* temp = in.has("temp") ? &in.col("temp") : nullptr;
+  const std::vector<double>* temp = in.has(kTempColumn) ? &in.col(kTempColumn) : nullptr;
   const std::size_t n = in.rows();
   Recording out = in;
   std::vector<double>* dst[6];

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "io/atomic_file.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host {
@@ -60,9 +61,12 @@ void parse_metadata(const std::string& comment, std::map<std::string, std::strin
 }  // namespace
 
 bool is_numeric_column(const std::string& n) {
-  static const std::set<std::string> names = {
-      "t", "gx", "gy", "gz", "ax", "ay", "az", "temp", "true_gx", "true_gy", "true_gz",
-      "true_ax", "true_ay", "true_az", "true_heading", "true_temp"};
+  static const std::set<std::string> names = [] {
+    std::set<std::string> s{kTimeColumn, kTrueHeadingColumn, kTrueTempColumn};
+    s.insert(kSampleColumns.begin(), kSampleColumns.end());
+    s.insert(kTruthColumns.begin(), kTruthColumns.end());
+    return s;
+  }();
   return names.count(n) != 0;
 }
 
@@ -161,7 +165,7 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
         if (!std::isfinite(v) && !opt.allow_non_finite) {
           throw InputError(where(path, lineno) + "column '" + header[i] + "': value is " + cells[i] + " (not finite)");
         }
-        if (header[i] == "t") {
+        if (header[i] == kTimeColumn) {
           if (!std::isfinite(v)) throw InputError(where(path, lineno) + "column 't': time is not finite");
           if (opt.require_increasing_time && !(v > last_t)) {
             throw InputError(where(path, lineno) + "column 't': time goes backwards or repeats (" + cells[i] + " after " + format_number(last_t) + ")");

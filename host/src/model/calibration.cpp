@@ -7,58 +7,34 @@
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/json_read.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host {
 namespace {
 
 using nlohmann::json;
 
-
-double num(const json& j, const std::string& src, const std::string& key) {
-  if (!j.is_number()) throw InputError(src + ": '" + key + "' must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw InputError(src + ": '" + key + "' is not finite");
-  return v;
-}
-
-Eigen::Vector3d read_vec(const json& j, const std::string& src, const std::string& key) {
-  if (!j.is_array() || j.size() != 3) throw InputError(src + ": '" + key + "' must be an array of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v(i) = num(j[i], src, key + "[" + std::to_string(i) + "]");
-  return v;
-}
-
-Eigen::Matrix3d read_mat(const json& j, const std::string& src, const std::string& key) {
-  if (!j.is_array() || j.size() != 3) throw InputError(src + ": '" + key + "' must be 3 rows of 3 numbers");
-  Eigen::Matrix3d m;
-  for (int r = 0; r < 3; ++r) m.row(r) = read_vec(j[r], src, key + "[" + std::to_string(r) + "]").transpose();
-  return m;
-}
-
-SensorCal read_sensor(const json& j, const std::string& src, const std::string& name,
+SensorCal read_sensor(const json& j, const JsonReader& r, const std::string& name,
                       const std::string& default_units) {
-  if (!j.is_object()) throw InputError(src + ": '" + name + "' must be an object with bias and matrix");
-  if (!j.contains("bias") || !j.contains("matrix")) throw InputError(src + ": '" + name + "' needs 'bias' and 'matrix'");
+  if (!j.is_object()) r.fail(name, "must be an object with bias and matrix");
+  if (!j.contains("bias") || !j.contains("matrix")) r.fail(name, "needs 'bias' and 'matrix'");
   SensorCal s;
-  s.bias = read_vec(j["bias"], src, name + ".bias");
-  s.matrix = read_mat(j["matrix"], src, name + ".matrix");
+  s.bias = r.vec3(j["bias"], name + ".bias");
+  s.matrix = r.mat3(j["matrix"], name + ".matrix");
   s.units = j.value("units", default_units);
-  if (j.contains("range")) s.range = num(j["range"], src, name + ".range");
-  if (std::abs(s.matrix.determinant()) < 1e-9) throw InputError(src + ": '" + name + ".matrix' is singular");
+  if (j.contains("range")) s.range = r.finite(j["range"], name + ".range");
+  if (std::abs(s.matrix.determinant()) < 1e-9) r.fail(name + ".matrix", "is singular");
   return s;
 }
 
 std::uint32_t gyro_units_code(const std::string& u, const std::string& src) {
-  if (u == "rad/s") return static_cast<std::uint32_t>(GyroUnits::kRadPerS);
-  if (u == "deg/s") return static_cast<std::uint32_t>(GyroUnits::kDegPerS);
-  if (u == "counts") return static_cast<std::uint32_t>(GyroUnits::kCounts);
-  throw InputError(src + ": gyro units '" + u + "' (expected rad/s, deg/s or counts)");
+  if (const auto code = gyro_unit_from_name(u)) return static_cast<std::uint32_t>(*code);
+  throw InputError(src + ": gyro units '" + u + "' (expected " + gyro_unit_names_text() + ")");
 }
 std::uint32_t accel_units_code(const std::string& u, const std::string& src) {
-  if (u == "m/s2") return static_cast<std::uint32_t>(AccelUnits::kMPerS2);
-  if (u == "g") return static_cast<std::uint32_t>(AccelUnits::kG);
-  if (u == "counts") return static_cast<std::uint32_t>(AccelUnits::kCounts);
-  throw InputError(src + ": accel units '" + u + "' (expected m/s2, g or counts)");
+  if (const auto code = accel_unit_from_name(u)) return static_cast<std::uint32_t>(*code);
+  throw InputError(src + ": accel units '" + u + "' (expected " + accel_unit_names_text() + ")");
 }
 
 }  // namespace
@@ -104,14 +80,15 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
   if (version > 1) throw InputError(src + ": version " + std::to_string(version) + " is newer than this imucal (1)");
   Calibration cal;
   if (!j.contains("gyro") || !j.contains("accel")) throw InputError(src + ": needs 'gyro' and 'accel'");
-  cal.gyro = read_sensor(j["gyro"], src, "gyro", "rad/s");
-  cal.accel = read_sensor(j["accel"], src, "accel", "m/s2");
+  const JsonReader r(src);
+  cal.gyro = read_sensor(j["gyro"], r, "gyro", unit_name(GyroUnit::kRadPerS));
+  cal.accel = read_sensor(j["accel"], r, "accel", unit_name(AccelUnit::kMPerS2));
   if (j["gyro"].contains("g_sensitivity")) {
-    cal.g_sensitivity = read_mat(j["gyro"]["g_sensitivity"], src, "gyro.g_sensitivity");
+    cal.g_sensitivity = r.mat3(j["gyro"]["g_sensitivity"], "gyro.g_sensitivity");
     cal.has_g_sensitivity = true;
   }
   cal.sensor_id = j.value("sensor_id", std::string("unknown"));
-  if (j.contains("rate_hz")) cal.rate_hz = num(j["rate_hz"], src, "rate_hz");
+  if (j.contains("rate_hz")) cal.rate_hz = r.finite(j["rate_hz"], "rate_hz");
   if (j.contains("quality")) cal.quality = j["quality"];
   gyro_units_code(cal.gyro.units, src);
   accel_units_code(cal.accel.units, src);
@@ -162,10 +139,8 @@ Calibration model_to_calibration(const Model& m) {
   Calibration cal;
   cal.sensor_id = std::string(m.sensor_id, strnlen(m.sensor_id, kSensorIdBytes));
   cal.rate_hz = static_cast<double>(m.sample_rate_hz);
-  static const char* gyro_units[] = {"rad/s", "deg/s", "counts"};
-  static const char* accel_units[] = {"m/s2", "g", "counts"};
-  cal.gyro.units = gyro_units[m.gyro.units];
-  cal.accel.units = accel_units[m.accel.units];
+  cal.gyro.units = unit_name(static_cast<GyroUnit>(m.gyro.units));
+  cal.accel.units = unit_name(static_cast<AccelUnit>(m.accel.units));
   bool any_g = false;
   for (int r = 0; r < 3; ++r) {
     cal.gyro.bias(r) = static_cast<double>(m.gyro.bias[r]);

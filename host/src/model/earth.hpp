@@ -3,16 +3,16 @@
 //   in the local ENU frame:      omega_ie^n = Omega * [0, cos(lat), sin(lat)]
 //   normal gravity (Somigliana): g(lat) = g_e (1 + k sin^2 lat) / sqrt(1 - e^2 sin^2 lat), m/s^2
 // At 48 deg latitude the vertical component Omega sin(lat) is 11.2 deg/h and g = 9.8089 m/s^2.
+// kPi, kDegToRad and kStandardGravity (the standard 9.80665 m/s^2) come with io/units.hpp.
 #pragma once
 
 #include <cmath>
 
+#include "io/units.hpp"
+
 namespace imucal::host {
 
-inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kEarthRateRadPerS = 7.2921150e-5;
-inline constexpr double kStandardGravity = 9.80665;  // m/s^2, the definition of 1 g
-inline constexpr double kDegToRad = kPi / 180.0;
 
 inline double normal_gravity(double latitude_deg) {
   const double ge = 9.7803253359;   // equatorial normal gravity, m/s^2

@@ -1,8 +1,12 @@
 #include "model/model_json.hpp"
 
 #include <cmath>
+#include <optional>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/json_read.hpp"
+#include "model/activation_names.hpp"
 #include "model/calibration.hpp"
 
 namespace imucal::host {
@@ -10,46 +14,25 @@ namespace {
 
 using nlohmann::json;
 
-const char* const kChannelNames[] = {"gx", "gy", "gz", "ax", "ay", "az", "temp"};
-
 Channel channel_from_name(const std::string& n, const std::string& src, const std::string& key,
                           bool allow_temp) {
-  for (int i = 0; i < 7; ++i) {
-    if (n == kChannelNames[i] && (allow_temp || i < 6)) return static_cast<Channel>(i);
-  }
-  throw InputError(src + ": '" + key + "': unknown channel '" + n + "' (expected gx gy gz ax ay az" +
-                   (allow_temp ? " temp)" : ")"));
+  const std::optional<Channel> c = host::channel_from_name(n);
+  if (c && (allow_temp || *c != Channel::kTemp)) return *c;
+  std::string expected;
+  for (const char* name : kSensorColumns) expected += (expected.empty() ? "" : " ") + std::string(name);
+  if (allow_temp) expected += " " + std::string(kTempColumn);
+  throw InputError(src + ": '" + key + "': unknown channel '" + n + "' (expected " + expected + ")");
 }
 
+// parse_nn's number arrays and matrices: the checks of io/json_read.hpp.
 std::vector<double> numbers(const json& j, const std::string& src, const std::string& key,
                             std::size_t expect) {
-  if (!j.is_array()) throw InputError(src + ": '" + key + "' must be an array");
-  if (j.size() != expect) {
-    throw InputError(src + ": '" + key + "' has " + std::to_string(j.size()) + " entries, expected " +
-                     std::to_string(expect));
-  }
-  std::vector<double> v;
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    if (!j[i].is_number()) throw InputError(src + ": '" + key + "[" + std::to_string(i) + "]' must be a number");
-    const double x = j[i].get<double>();
-    if (!std::isfinite(x)) throw InputError(src + ": '" + key + "' has a non-finite value");
-    v.push_back(x);
-  }
-  return v;
+  return JsonReader(src).numbers(j, key, expect);
 }
 
 std::vector<double> matrix(const json& j, const std::string& src, const std::string& key,
                            std::size_t rows, std::size_t cols) {
-  if (!j.is_array() || j.size() != rows) {
-    throw InputError(src + ": '" + key + "' must be " + std::to_string(rows) + " rows of " +
-                     std::to_string(cols));
-  }
-  std::vector<double> out;
-  for (std::size_t r = 0; r < rows; ++r) {
-    auto row = numbers(j[r], src, key + "[" + std::to_string(r) + "]", cols);
-    out.insert(out.end(), row.begin(), row.end());
-  }
-  return out;
+  return JsonReader(src).number_rows(j, key, rows, cols);
 }
 
 std::uint32_t dim(const json& layer, const char* name, const std::string& src, const std::string& key) {
@@ -65,20 +48,9 @@ std::uint32_t dim(const json& layer, const char* name, const std::string& src, c
 }
 
 Activation activation_from(const std::string& a, const std::string& src, const std::string& key) {
-  if (a == "none" || a == "linear") return Activation::kNone;
-  if (a == "tanh") return Activation::kTanh;
-  if (a == "sigmoid") return Activation::kSigmoid;
-  if (a == "relu") return Activation::kRelu;
-  throw InputError(src + ": '" + key + ".activation' = '" + a + "' (expected none, tanh, sigmoid, relu)");
-}
-
-const char* activation_name(Activation a) {
-  switch (a) {
-    case Activation::kTanh: return "tanh";
-    case Activation::kSigmoid: return "sigmoid";
-    case Activation::kRelu: return "relu";
-    default: return "none";
-  }
+  if (const std::optional<Activation> act = activation_from_name(a)) return *act;
+  throw InputError(src + ": '" + key + ".activation' = '" + a + "' (expected " + activation_names_text() +
+                   ")");
 }
 
 void append(NnSection& nn, const std::vector<double>& v, const std::string& src) {
@@ -170,11 +142,6 @@ json float_matrix(const float* v, std::size_t rows, std::size_t cols) {
 }
 
 }  // namespace
-
-const char* channel_name(Channel c) {
-  const auto i = static_cast<std::uint32_t>(c);
-  return i < 7 ? kChannelNames[i] : "?";
-}
 
 Model model_from_json(const json& j, const std::string& src) {
   const Calibration cal = calibration_from_json(j, src);

@@ -15,7 +15,4 @@ namespace imucal::host {
 Model model_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::json model_to_json(const Model& m);
 
-// Channel names as in recordings: gx gy gz ax ay az temp.
-const char* channel_name(Channel c);
-
 }  // namespace imucal::host

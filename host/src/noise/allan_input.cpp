@@ -4,27 +4,28 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "io/channels.hpp"
 #include "io/column_reader.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
+#include "io/units.hpp"
 #include "noise/noise_units.hpp"
 
 namespace imucal::host::noise {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
+// SI per unit of --gyro-units / --accel-units; counts are refused (they have no SI factor).
 double unit_factor(const std::string& axis, const AllanInputOptions& opt) {
   const SensorKind k = kind_of_axis(axis);
   if (k == SensorKind::gyro) {
-    if (opt.gyro_units == "rad/s") return 1.0;
-    if (opt.gyro_units == "deg/s") return kPi / 180.0;
+    const std::optional<GyroUnit> u = gyro_unit_from_name(opt.gyro_units);
+    if (u && *u != GyroUnit::kCounts) return si_factor(*u);
     throw InputError("--gyro-units: expected rad/s or deg/s, got '" + opt.gyro_units +
                      "' (raw counts: give --scale in rad/s per count)");
   }
   if (k == SensorKind::accel) {
-    if (opt.accel_units == "m/s2") return 1.0;
-    if (opt.accel_units == "g") return 9.80665;
+    const std::optional<AccelUnit> u = accel_unit_from_name(opt.accel_units);
+    if (u && *u != AccelUnit::kCounts) return si_factor(*u);
     throw InputError("--accel-units: expected m/s2 or g, got '" + opt.accel_units +
                      "' (raw counts: give --scale in m/s^2 per count)");
   }
@@ -68,7 +69,7 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
     Recording rec = read_csv(path);
     std::vector<std::string> names = opt.columns;
     if (names.empty()) {
-      for (const char* a : {"gx", "gy", "gz", "ax", "ay", "az"}) {
+      for (const char* a : kSensorColumns) {
         if (rec.has(a)) names.emplace_back(a);
       }
       if (names.empty()) {

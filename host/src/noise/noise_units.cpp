@@ -3,11 +3,11 @@
 
 #include <cmath>
 
+#include "io/channels.hpp"
+#include "io/units.hpp"
+
 namespace imucal::host::noise {
 namespace {
-
-constexpr double kDeg = 180.0 / 3.14159265358979323846;
-constexpr double kG = 9.80665;  // m/s^2 per g (standard gravity)
 
 nlohmann::ordered_json term(double value, const char* unit, double discrete, const char* discrete_unit) {
   return {{"value", value}, {"unit", unit}, {"discrete", discrete}, {"discrete_unit", discrete_unit}};
@@ -21,8 +21,8 @@ void customary(nlohmann::ordered_json& t, double value, const char* unit) {
 }  // namespace
 
 SensorKind kind_of_axis(const std::string& a) {
-  if (a == "gx" || a == "gy" || a == "gz") return SensorKind::gyro;
-  if (a == "ax" || a == "ay" || a == "az") return SensorKind::accel;
+  if (is_one_of(a, kGyroColumns)) return SensorKind::gyro;
+  if (is_one_of(a, kAccelColumns)) return SensorKind::accel;
   return SensorKind::generic;
 }
 
@@ -34,28 +34,28 @@ nlohmann::ordered_json noise_json(const NoiseTerms& t, SensorKind kind, double f
   nlohmann::ordered_json j;
   if (kind == SensorKind::gyro) {
     j["quantization"] = term(t.quantization, "rad", q_step, "rad/s");
-    customary(j["quantization"], t.quantization * kDeg, "deg");
+    customary(j["quantization"], t.quantization * kRadToDeg, "deg");
     j["white"] = term(t.white, "rad/s/sqrt(Hz)", n_d, "rad/s");
-    customary(j["white"], t.white * kDeg * 60.0, "deg/sqrt(h)");
+    customary(j["white"], t.white * kRadToDeg * 60.0, "deg/sqrt(h)");
     j["bias_instability"] = term(t.bias_instability, "rad/s", t.bias_instability, "rad/s");
-    customary(j["bias_instability"], t.bias_instability * kDeg * 3600.0, "deg/h");
+    customary(j["bias_instability"], t.bias_instability * kRadToDeg * 3600.0, "deg/h");
     j["random_walk"] = term(t.random_walk, "rad/s^2/sqrt(Hz)", k_d, "rad/s");
-    customary(j["random_walk"], t.random_walk * kDeg * 3600.0 * 60.0, "deg/h/sqrt(h)");
+    customary(j["random_walk"], t.random_walk * kRadToDeg * 3600.0 * 60.0, "deg/h/sqrt(h)");
     j["ramp"] = term(t.ramp, "rad/s^2", r_d, "rad/s");
-    customary(j["ramp"], t.ramp * kDeg * 3600.0 * 3600.0, "deg/h^2");
+    customary(j["ramp"], t.ramp * kRadToDeg * 3600.0 * 3600.0, "deg/h^2");
   } else if (kind == SensorKind::accel) {
     j["quantization"] = term(t.quantization, "m/s", q_step, "m/s^2");
     customary(j["quantization"], t.quantization * 1e3, "mm/s");
     j["white"] = term(t.white, "m/s^2/sqrt(Hz)", n_d, "m/s^2");
-    customary(j["white"], t.white / kG * 1e6, "ug/sqrt(Hz)");
+    customary(j["white"], t.white / kStandardGravity * 1e6, "ug/sqrt(Hz)");
     j["white"]["velocity_random_walk"] = t.white * 60.0;
     j["white"]["velocity_random_walk_unit"] = "m/s/sqrt(h)";
     j["bias_instability"] = term(t.bias_instability, "m/s^2", t.bias_instability, "m/s^2");
-    customary(j["bias_instability"], t.bias_instability / kG * 1e6, "ug");
+    customary(j["bias_instability"], t.bias_instability / kStandardGravity * 1e6, "ug");
     j["random_walk"] = term(t.random_walk, "m/s^3/sqrt(Hz)", k_d, "m/s^2");
-    customary(j["random_walk"], t.random_walk / kG * 1e6, "ug/sqrt(s)");
+    customary(j["random_walk"], t.random_walk / kStandardGravity * 1e6, "ug/sqrt(s)");
     j["ramp"] = term(t.ramp, "m/s^3", r_d, "m/s^2");
-    customary(j["ramp"], t.ramp / kG * 1e6, "ug/s");
+    customary(j["ramp"], t.ramp / kStandardGravity * 1e6, "ug/s");
   } else {
     j["quantization"] = term(t.quantization, "u*s", q_step, "u");
     j["white"] = term(t.white, "u/sqrt(Hz)", n_d, "u");
@@ -63,7 +63,7 @@ nlohmann::ordered_json noise_json(const NoiseTerms& t, SensorKind kind, double f
     j["random_walk"] = term(t.random_walk, "u/s/sqrt(Hz)", k_d, "u");
     j["ramp"] = term(t.ramp, "u/s", r_d, "u");
   }
-  j["bias_instability"]["allan_floor"] = std::sqrt(2.0 * std::log(2.0) / 3.14159265358979323846) *
+  j["bias_instability"]["allan_floor"] = std::sqrt(2.0 * std::log(2.0) / kPi) *
                                          t.bias_instability;
   j["bias_instability"]["note"] =
       "B of IEEE Std 952: the Allan deviation floor is sqrt(2 ln2/pi) B = 0.664 B";

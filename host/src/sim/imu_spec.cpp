@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/json_read.hpp"
 #include "io/recording.hpp"
+#include "io/units.hpp"
 #include "model/earth.hpp"
 
 namespace imucal::host::sim {
@@ -20,50 +22,6 @@ constexpr double kDegPerSqrtH = kDegToRad / 60.0;        // deg/sqrt(h) -> rad/s
 constexpr double kMicroG = 1e-6 * kStandardGravity;      // ug -> m/s^2
 constexpr double kPpm = 1e-6;
 constexpr double kMrad = 1e-3;
-
-// Reads one JSON value with messages naming the file and the key path.
-struct Reader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(source + ": key '" + key + "': " + what);
-  }
-  double number(const json& j, const std::string& key) const {
-    if (!j.is_number()) fail(key, "must be a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) fail(key, "must be finite");
-    return v;
-  }
-  double non_negative(const json& j, const std::string& key) const {
-    const double v = number(j, key);
-    if (v < 0) fail(key, "must be >= 0");
-    return v;
-  }
-  double positive(const json& j, const std::string& key) const {
-    const double v = number(j, key);
-    if (!(v > 0)) fail(key, "must be > 0");
-    return v;
-  }
-  Eigen::Vector3d vec3(const json& j, const std::string& key, double scale) const {
-    if (!j.is_array() || j.size() != 3) fail(key, "must be an array of 3 numbers [x, y, z]");
-    Eigen::Vector3d v;
-    for (int i = 0; i < 3; ++i) v(i) = number(j[i], key + "[" + std::to_string(i) + "]") * scale;
-    return v;
-  }
-  Eigen::Matrix3d mat3(const json& j, const std::string& key, double scale) const {
-    if (!j.is_array() || j.size() != 3) fail(key, "must be 3 rows of 3 numbers");
-    Eigen::Matrix3d m;
-    for (int r = 0; r < 3; ++r) {
-      const std::string row = key + "[" + std::to_string(r) + "]";
-      if (!j[r].is_array() || j[r].size() != 3) fail(row, "must be a row of 3 numbers");
-      for (int c = 0; c < 3; ++c) m(r, c) = number(j[r][c], row + "[" + std::to_string(c) + "]") * scale;
-    }
-    return m;
-  }
-  void object(const json& j, const std::string& key) const {
-    if (!j.is_object()) fail(key, "must be an object");
-  }
-};
 
 // SI value back in file units, rounded to 12 significant digits (hides conversion rounding).
 double in_units(double si, double scale) {
@@ -109,18 +67,18 @@ const SensorUnits kAccelUnits{"bias_ug", kMicroG, "vrw_ug_per_sqrt_hz", kMicroG,
                               "bias_tempco_ug_per_c", kMicroG};
 
 void read_sensor(const json& j, const std::string& name, const SensorUnits& u, SensorSpec& s,
-                 Eigen::Matrix3d* g_sens, const Reader& rd) {
+                 Eigen::Matrix3d* g_sens, const JsonReader& rd) {
   rd.object(j, name);
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     const std::string key = name + "." + k;
     const json& v = it.value();
     if (k == u.bias_key) {
-      s.bias = rd.vec3(v, key, u.bias);
+      s.bias = rd.vec3(v, key) * u.bias;
     } else if (k == "scale_factor_ppm") {
-      s.scale_factor = rd.vec3(v, key, kPpm);
+      s.scale_factor = rd.vec3(v, key) * kPpm;
     } else if (k == "misalignment_mrad") {
-      s.misalignment = rd.mat3(v, key, kMrad);
+      s.misalignment = rd.mat3(v, key) * kMrad;
       for (int i = 0; i < 3; ++i) {
         if (s.misalignment(i, i) != 0.0) rd.fail(key, "diagonal entries must be 0 (scale errors go in scale_factor_ppm)");
       }
@@ -145,13 +103,13 @@ void read_sensor(const json& j, const std::string& name, const SensorUnits& u, S
       }
       s.adc_bits = static_cast<int>(v.get<long long>());
     } else if (k == u.quadratic_key) {
-      s.scale_quadratic = rd.vec3(v, key, u.quadratic);
+      s.scale_quadratic = rd.vec3(v, key) * u.quadratic;
     } else if (k == u.bias_tempco_key) {
-      s.bias_tempco = rd.vec3(v, key, u.bias_tempco);
+      s.bias_tempco = rd.vec3(v, key) * u.bias_tempco;
     } else if (k == "scale_tempco_ppm_per_c") {
-      s.scale_tempco = rd.vec3(v, key, kPpm);
+      s.scale_tempco = rd.vec3(v, key) * kPpm;
     } else if (g_sens != nullptr && k == "g_sensitivity_deg_per_h_per_g") {
-      *g_sens = rd.mat3(v, key, kDegPerH / kStandardGravity);
+      *g_sens = rd.mat3(v, key) * (kDegPerH / kStandardGravity);
     } else {
       rd.fail(key, "unknown key (see docs/imu-spec.md)");
     }
@@ -180,13 +138,13 @@ json sensor_json(const SensorSpec& s, const SensorUnits& u) {
 }
 
 // A temperature in deg C: finite and within what a MEMS part survives.
-double celsius(const json& v, const std::string& key, const Reader& rd) {
-  const double c = rd.number(v, key);
+double celsius(const json& v, const std::string& key, const JsonReader& rd) {
+  const double c = rd.finite(v, key);
   if (c < -100.0 || c > 200.0) rd.fail(key, "must be within [-100, 200] deg C");
   return c;
 }
 
-void read_temperature(const json& j, TemperatureProfile& t, const Reader& rd) {
+void read_temperature(const json& j, TemperatureProfile& t, const JsonReader& rd) {
   rd.object(j, "temperature");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
@@ -195,7 +153,7 @@ void read_temperature(const json& j, TemperatureProfile& t, const Reader& rd) {
     if (k == "start_c") {
       t.start_c = celsius(v, key, rd);
     } else if (k == "warmup_delta_c") {
-      t.warmup_delta_c = rd.number(v, key);
+      t.warmup_delta_c = rd.finite(v, key);
       if (std::abs(t.warmup_delta_c) > 100.0) rd.fail(key, "must be within [-100, 100] deg C");
     } else if (k == "warmup_tau_s") {
       t.warmup_tau_s = rd.positive(v, key);
@@ -205,7 +163,7 @@ void read_temperature(const json& j, TemperatureProfile& t, const Reader& rd) {
     } else if (k == "swing_period_s") {
       t.swing_period_s = rd.positive(v, key);
     } else if (k == "swing_phase_deg") {
-      t.swing_phase_deg = rd.number(v, key);
+      t.swing_phase_deg = rd.finite(v, key);
     } else if (k == "reference_c") {
       t.reference_c = celsius(v, key, rd);
     } else {
@@ -278,11 +236,11 @@ Calibration ImuSpec::truth() const {
   Calibration cal;
   cal.gyro.matrix = gyro.matrix();
   cal.gyro.bias = gyro.bias;
-  cal.gyro.units = "rad/s";
+  cal.gyro.units = unit_name(GyroUnit::kRadPerS);
   cal.gyro.range = gyro.range;
   cal.accel.matrix = accel.matrix();
   cal.accel.bias = accel.bias;
-  cal.accel.units = "m/s2";
+  cal.accel.units = unit_name(AccelUnit::kMPerS2);
   cal.accel.range = accel.range;
   cal.g_sensitivity = g_sensitivity;
   cal.has_g_sensitivity = !g_sensitivity.isZero(0.0);
@@ -365,13 +323,12 @@ ImuSpec imu_preset(const std::string& name) {
 }
 
 ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) {
-  const Reader rd{source};
+  const JsonReader rd(source, JsonReader::KeyStyle::kLabelled);
   if (!j.is_object()) throw InputError(source + ": an IMU spec must be a JSON object");
   if (j.contains("preset")) {
-    const json& v = j.at("preset");
-    if (!v.is_string()) rd.fail("preset", "must be a string");
+    const std::string preset = rd.string(j.at("preset"), "preset");
     try {
-      s = imu_preset(v.get<std::string>());
+      s = imu_preset(preset);
     } catch (const InputError& e) {
       rd.fail("preset", e.what());
     }
@@ -404,10 +361,10 @@ ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) 
       for (auto st = v.begin(); st != v.end(); ++st) {
         const std::string key = "site." + st.key();
         if (st.key() == "latitude_deg") {
-          s.site.latitude_deg = rd.number(st.value(), key);
+          s.site.latitude_deg = rd.finite(st.value(), key);
           if (std::abs(s.site.latitude_deg) > 90) rd.fail(key, "must be within [-90, 90]");
         } else if (st.key() == "heading_deg") {
-          s.site.heading_deg = rd.number(st.value(), key);
+          s.site.heading_deg = rd.finite(st.value(), key);
         } else if (st.key() == "gravity_m_s2") {
           if (st.value().is_null()) {
             s.site.gravity_m_s2 = 0.0;
@@ -426,7 +383,7 @@ ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) 
     }
   }
   if (site_temperature && start_temperature &&
-      rd.number(j["site"]["temperature_c"], "site.temperature_c") != rd.number(j["temperature"]["start_c"], "temperature.start_c")) {
+      rd.finite(j["site"]["temperature_c"], "site.temperature_c") != rd.finite(j["temperature"]["start_c"], "temperature.start_c")) {
     rd.fail("site.temperature_c", "is an alias of temperature.start_c and differs from it (give one of them)");
   }
   return s;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/units.hpp"
 #include "model/earth.hpp"
 #include "sim/deterministic_errors.hpp"
 
@@ -40,8 +42,8 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
   m["temperature_c"] = format_number(spec.temperature.start_c);
   m["temperature_profile"] = spec.temperature.describe();
   m["units"] = "t:s gyro:rad/s accel:m/s2 temp:degC true_heading:rad";
-  m["gyro_units"] = "rad/s";
-  m["accel_units"] = "m/s2";
+  m["gyro_units"] = unit_name(GyroUnit::kRadPerS);
+  m["accel_units"] = unit_name(AccelUnit::kMPerS2);
   m["heading_convention"] = "yaw right-handed about Up (ccw from above), unwrapped; 0 = body x East when z up";
   // Noise terms, continuous and per-sample side by side (DESIGN note 15).
   m["gyro_arw_rad_s_per_sqrt_hz"] = format_number(spec.gyro.white_density);
@@ -111,20 +113,18 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
 
   Recording rec;
   rec.source = "simulate:" + scenario;
-  rec.column_order = {"t",  "gx",      "gy",      "gz",      "ax",      "ay",      "az",      "temp",
-                      "label", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az", "true_heading"};
-  rec.numeric["t"] = std::move(t);
-  static const char* names[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
-  for (int i = 0; i < 6; ++i) rec.numeric[names[i]] = std::move(out[i]);
-  rec.numeric["temp"] = std::move(temp);
-  rec.text["label"] = std::move(tr.label);
-  rec.numeric["true_gx"] = std::move(tr.wx);
-  rec.numeric["true_gy"] = std::move(tr.wy);
-  rec.numeric["true_gz"] = std::move(tr.wz);
-  rec.numeric["true_ax"] = std::move(tr.fx);
-  rec.numeric["true_ay"] = std::move(tr.fy);
-  rec.numeric["true_az"] = std::move(tr.fz);
-  rec.numeric["true_heading"] = std::move(tr.heading);
+  // t gx gy gz ax ay az temp label true_gx .. true_az true_heading
+  rec.column_order = time_and_sensor_columns();
+  for (const char* c : {kTempColumn, kLabelColumn}) rec.column_order.emplace_back(c);
+  rec.column_order.insert(rec.column_order.end(), kTruthColumns.begin(), kTruthColumns.end());
+  rec.column_order.emplace_back(kTrueHeadingColumn);
+  rec.numeric[kTimeColumn] = std::move(t);
+  for (int i = 0; i < 6; ++i) rec.numeric[kSensorColumns[i]] = std::move(out[i]);
+  rec.numeric[kTempColumn] = std::move(temp);
+  rec.text[kLabelColumn] = std::move(tr.label);
+  std::vector<double>* truth[6] = {&tr.wx, &tr.wy, &tr.wz, &tr.fx, &tr.fy, &tr.fz};
+  for (int i = 0; i < 6; ++i) rec.numeric[kTruthColumns[i]] = std::move(*truth[i]);
+  rec.numeric[kTrueHeadingColumn] = std::move(tr.heading);
   add_metadata(rec, spec, scenario, seed, opt);
   return rec;
 }

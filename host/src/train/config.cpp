@@ -1,58 +1,22 @@
 #include "train/config.hpp"
 
 #include <filesystem>
-#include <set>
+#include <optional>
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/json_read.hpp"
+#include "model/activation_names.hpp"
 
 namespace imucal::host::train {
 namespace {
 
 using nlohmann::json;
 
-struct Reader {
-  const std::string& src;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(src + ": '" + key + "' " + what);
-  }
-  void only(const json& j, const std::string& key, std::set<std::string> allowed) const {
-    if (!j.is_object()) fail(key, "must be an object");
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (!allowed.count(it.key())) fail(key.empty() ? it.key() : key + "." + it.key(), "is not a known key");
-    }
-  }
-  std::string str(const json& j, const std::string& key) const {
-    if (!j.is_string()) fail(key, "must be a string");
-    return j.get<std::string>();
-  }
-  std::vector<std::string> strings(const json& j, const std::string& key) const {
-    if (!j.is_array() || j.empty()) fail(key, "must be a non-empty array of strings");
-    std::vector<std::string> v;
-    for (const auto& e : j) v.push_back(str(e, key));
-    return v;
-  }
-  double num(const json& j, const std::string& key, double lo, double hi) const {
-    if (!j.is_number()) fail(key, "must be a number");
-    const double v = j.get<double>();
-    if (!(v >= lo && v <= hi)) fail(key, "= " + j.dump() + " is outside [" + json(lo).dump() + ", " + json(hi).dump() + "]");
-    return v;
-  }
-  int integer(const json& j, const std::string& key, long long lo, long long hi) const {
-    if (!j.is_number_integer()) fail(key, "must be an integer");
-    const long long v = j.get<long long>();
-    if (v < lo || v > hi) fail(key, "= " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return static_cast<int>(v);
-  }
-};
-
-Activation activation(const Reader& r, const json& j, const std::string& key) {
-  const std::string a = r.str(j, key);
-  if (a == "none" || a == "linear") return Activation::kNone;
-  if (a == "tanh") return Activation::kTanh;
-  if (a == "sigmoid") return Activation::kSigmoid;
-  if (a == "relu") return Activation::kRelu;
-  r.fail(key, "= '" + a + "' (expected none, tanh, sigmoid, relu)");
+Activation activation(const JsonReader& r, const json& j, const std::string& key) {
+  const std::string a = r.string(j, key);
+  if (const std::optional<Activation> act = activation_from_name(a)) return *act;
+  r.fail(key, "= '" + a + "' (expected " + activation_names_text() + ")");
 }
 
 }  // namespace
@@ -61,48 +25,48 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   TrainConfig c;
   c.source = src;
   c.base_dir = std::filesystem::path(src).parent_path().string();
-  const Reader r{src};
-  r.only(j, "", {"data", "calibration", "target", "model", "training"});
+  const JsonReader r(src);
+  r.known_keys(j, "", {"data", "calibration", "target", "model", "training"});
   if (!j.contains("data")) r.fail("data", "is required");
   const json& d = j["data"];
-  r.only(d, "data", {"train", "format"});
+  r.known_keys(d, "data", {"train", "format"});
   if (!d.contains("train")) r.fail("data.train", "is required");
   c.train_files = d["train"].is_string() ? std::vector<std::string>{d["train"].get<std::string>()}
                                          : r.strings(d["train"], "data.train");
-  if (d.contains("format")) c.format = r.str(d["format"], "data.format");
+  if (d.contains("format")) c.format = r.string(d["format"], "data.format");
   if (c.format != "csv") r.fail("data.format", "= '" + c.format + "' (only csv is supported)");
-  if (j.contains("calibration")) c.calibration = r.str(j["calibration"], "calibration");
+  if (j.contains("calibration")) c.calibration = r.string(j["calibration"], "calibration");
 
   if (!j.contains("target")) r.fail("target", "is required");
   const json& t = j["target"];
-  r.only(t, "target", {"kind", "columns", "column", "axis", "mask", "still_threshold", "mask_margin"});
-  const std::string kind = t.contains("kind") ? r.str(t["kind"], "target.kind") : "rate";
+  r.known_keys(t, "target", {"kind", "columns", "column", "axis", "mask", "still_threshold", "mask_margin"});
+  const std::string kind = t.contains("kind") ? r.string(t["kind"], "target.kind") : "rate";
   if (kind == "rate") {
     c.target = TargetKind::kRate;
     if (!t.contains("columns")) r.fail("target.columns", "is required for kind 'rate'");
     c.target_columns = r.strings(t["columns"], "target.columns");
   } else if (kind == "angle") {
     c.target = TargetKind::kAngle;
-    if (t.contains("column")) c.angle_column = r.str(t["column"], "target.column");
-    if (t.contains("axis")) c.angle_axis = r.str(t["axis"], "target.axis");
-    if (t.contains("mask")) c.mask = r.str(t["mask"], "target.mask");
+    if (t.contains("column")) c.angle_column = r.string(t["column"], "target.column");
+    if (t.contains("axis")) c.angle_axis = r.string(t["axis"], "target.axis");
+    if (t.contains("mask")) c.mask = r.string(t["mask"], "target.mask");
     if (c.mask != "auto" && c.mask != "label" && c.mask != "still" && c.mask != "none") {
       r.fail("target.mask", "= '" + c.mask + "' (expected auto, label, still, none)");
     }
-    if (t.contains("still_threshold")) c.still_threshold = r.num(t["still_threshold"], "target.still_threshold", 0, 1e3);
-    if (t.contains("mask_margin")) c.mask_margin = r.integer(t["mask_margin"], "target.mask_margin", 0, 1000000);
+    if (t.contains("still_threshold")) c.still_threshold = r.number_in(t["still_threshold"], "target.still_threshold", 0, 1e3);
+    if (t.contains("mask_margin")) c.mask_margin = r.integer_in(t["mask_margin"], "target.mask_margin", 0, 1000000);
   } else {
     r.fail("target.kind", "= '" + kind + "' (expected rate or angle)");
   }
 
   if (!j.contains("model")) r.fail("model", "is required");
   const json& m = j["model"];
-  r.only(m, "model", {"inputs", "outputs", "mode", "layers"});
+  r.known_keys(m, "model", {"inputs", "outputs", "mode", "layers"});
   if (!m.contains("inputs")) r.fail("model.inputs", "is required");
   if (!m.contains("outputs")) r.fail("model.outputs", "is required");
   c.inputs = r.strings(m["inputs"], "model.inputs");
   c.outputs = r.strings(m["outputs"], "model.outputs");
-  const std::string mode = m.contains("mode") ? r.str(m["mode"], "model.mode") : "residual";
+  const std::string mode = m.contains("mode") ? r.string(m["mode"], "model.mode") : "residual";
   if (mode == "residual") c.mode = NnMode::kResidual;
   else if (mode == "replace") c.mode = NnMode::kReplace;
   else r.fail("model.mode", "= '" + mode + "' (expected residual or replace)");
@@ -110,24 +74,24 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   for (std::size_t l = 0; l < m["layers"].size(); ++l) {
     const json& L = m["layers"][l];
     const std::string key = "model.layers[" + std::to_string(l) + "]";
-    r.only(L, key, {"type", "out", "hidden_size", "activation", "dropout"});
+    r.known_keys(L, key, {"type", "out", "hidden_size", "activation", "dropout"});
     LayerConfig lc;
-    const std::string type = L.contains("type") ? r.str(L["type"], key + ".type") : "";
+    const std::string type = L.contains("type") ? r.string(L["type"], key + ".type") : "";
     if (type == "dense") {
       lc.type = LayerType::kDense;
       if (!L.contains("out")) r.fail(key + ".out", "is required");
-      lc.size = r.integer(L["out"], key + ".out", 1, 100000);
+      lc.size = r.integer_in(L["out"], key + ".out", 1, 100000);
       if (L.contains("activation")) lc.activation = activation(r, L["activation"], key + ".activation");
       if (L.contains("hidden_size")) r.fail(key + ".hidden_size", "belongs to lstm layers");
     } else if (type == "lstm") {
       lc.type = LayerType::kLstm;
       if (!L.contains("hidden_size")) r.fail(key + ".hidden_size", "is required");
-      lc.size = r.integer(L["hidden_size"], key + ".hidden_size", 1, 100000);
+      lc.size = r.integer_in(L["hidden_size"], key + ".hidden_size", 1, 100000);
       if (L.contains("activation") || L.contains("out")) r.fail(key, "an lstm layer takes hidden_size (and dropout) only");
     } else {
       r.fail(key + ".type", "= '" + type + "' (expected dense or lstm)");
     }
-    if (L.contains("dropout")) lc.dropout = r.num(L["dropout"], key + ".dropout", 0, 0.95);
+    if (L.contains("dropout")) lc.dropout = r.number_in(L["dropout"], key + ".dropout", 0, 0.95);
     c.layers.push_back(lc);
   }
   if (c.layers.back().size != static_cast<int>(c.outputs.size())) {
@@ -143,32 +107,32 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   }
 
   const json tr = j.value("training", json::object());
-  r.only(tr, "training", {"optimizer", "max_epochs", "mini_batch_size", "sequence_length", "initial_learn_rate",
-                          "learn_rate_schedule", "learn_rate_drop_factor", "learn_rate_drop_period", "dropout",
-                          "loss", "split", "split_blocks", "validation_patience", "seed", "init_from", "shuffle", "stateful",
-                          "l2_regularization", "gradient_threshold", "warmup", "mu", "mu_dec", "mu_inc",
-                          "mu_max", "log", "rate_hz", "sample_stride"});
+  r.known_keys(tr, "training", {"optimizer", "max_epochs", "mini_batch_size", "sequence_length", "initial_learn_rate",
+                                "learn_rate_schedule", "learn_rate_drop_factor", "learn_rate_drop_period", "dropout",
+                                "loss", "split", "split_blocks", "validation_patience", "seed", "init_from", "shuffle", "stateful",
+                                "l2_regularization", "gradient_threshold", "warmup", "mu", "mu_dec", "mu_inc",
+                                "mu_max", "log", "rate_hz", "sample_stride"});
   if (tr.contains("optimizer")) {
-    const std::string o = r.str(tr["optimizer"], "training.optimizer");
+    const std::string o = r.string(tr["optimizer"], "training.optimizer");
     if (o == "adam") c.optimizer = Optimizer::kAdam;
     else if (o == "lm" || o == "levenberg-marquardt" || o == "trainlm") c.optimizer = Optimizer::kLm;
     else r.fail("training.optimizer", "= '" + o + "' (expected adam or lm)");
   }
-  if (tr.contains("max_epochs")) c.max_epochs = r.integer(tr["max_epochs"], "training.max_epochs", 1, 100000000);
-  if (tr.contains("mini_batch_size")) c.mini_batch_size = r.integer(tr["mini_batch_size"], "training.mini_batch_size", 1, 100000000);
-  if (tr.contains("sequence_length")) c.sequence_length = r.integer(tr["sequence_length"], "training.sequence_length", 1, 100000000);
-  if (tr.contains("initial_learn_rate")) c.initial_learn_rate = r.num(tr["initial_learn_rate"], "training.initial_learn_rate", 1e-12, 10);
+  if (tr.contains("max_epochs")) c.max_epochs = r.integer_in(tr["max_epochs"], "training.max_epochs", 1, 100000000);
+  if (tr.contains("mini_batch_size")) c.mini_batch_size = r.integer_in(tr["mini_batch_size"], "training.mini_batch_size", 1, 100000000);
+  if (tr.contains("sequence_length")) c.sequence_length = r.integer_in(tr["sequence_length"], "training.sequence_length", 1, 100000000);
+  if (tr.contains("initial_learn_rate")) c.initial_learn_rate = r.number_in(tr["initial_learn_rate"], "training.initial_learn_rate", 1e-12, 10);
   if (tr.contains("learn_rate_schedule")) {
-    const std::string s = r.str(tr["learn_rate_schedule"], "training.learn_rate_schedule");
+    const std::string s = r.string(tr["learn_rate_schedule"], "training.learn_rate_schedule");
     if (s == "piecewise") c.piecewise = true;
     else if (s != "none") r.fail("training.learn_rate_schedule", "= '" + s + "' (expected none or piecewise)");
   }
-  if (tr.contains("learn_rate_drop_factor")) c.learn_rate_drop_factor = r.num(tr["learn_rate_drop_factor"], "training.learn_rate_drop_factor", 0, 1);
-  if (tr.contains("learn_rate_drop_period")) c.learn_rate_drop_period = r.integer(tr["learn_rate_drop_period"], "training.learn_rate_drop_period", 1, 100000000);
-  if (tr.contains("dropout")) c.dropout = r.num(tr["dropout"], "training.dropout", 0, 0.95);
+  if (tr.contains("learn_rate_drop_factor")) c.learn_rate_drop_factor = r.number_in(tr["learn_rate_drop_factor"], "training.learn_rate_drop_factor", 0, 1);
+  if (tr.contains("learn_rate_drop_period")) c.learn_rate_drop_period = r.integer_in(tr["learn_rate_drop_period"], "training.learn_rate_drop_period", 1, 100000000);
+  if (tr.contains("dropout")) c.dropout = r.number_in(tr["dropout"], "training.dropout", 0, 0.95);
   if (tr.contains("loss")) {
     try {
-      c.loss = parse_loss(r.str(tr["loss"], "training.loss"));
+      c.loss = parse_loss(r.string(tr["loss"], "training.loss"));
     } catch (const InputError& e) {
       r.fail("training.loss", e.what());
     }
@@ -179,36 +143,30 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
     c.split.clear();
     double sum = 0;
     for (std::size_t k = 0; k < s.size(); ++k) {
-      c.split.push_back(r.num(s[k], "training.split", 0, 1));
+      c.split.push_back(r.number_in(s[k], "training.split", 0, 1));
       sum += c.split.back();
     }
     if (std::abs(sum - 1.0) > 1e-9 || c.split[0] <= 0) r.fail("training.split", "fractions must be positive and sum to 1");
   }
-  if (tr.contains("split_blocks")) c.split_blocks = r.integer(tr["split_blocks"], "training.split_blocks", 1, 1000000);
-  if (tr.contains("validation_patience")) c.validation_patience = r.integer(tr["validation_patience"], "training.validation_patience", 0, 100000000);
+  if (tr.contains("split_blocks")) c.split_blocks = r.integer_in(tr["split_blocks"], "training.split_blocks", 1, 1000000);
+  if (tr.contains("validation_patience")) c.validation_patience = r.integer_in(tr["validation_patience"], "training.validation_patience", 0, 100000000);
   if (tr.contains("seed")) {
     if (!tr["seed"].is_number_unsigned() && !(tr["seed"].is_number_integer() && tr["seed"].get<long long>() >= 0)) r.fail("training.seed", "must be a non-negative integer");
     c.seed = tr["seed"].get<std::uint64_t>();
   }
-  if (tr.contains("init_from")) c.init_from = r.str(tr["init_from"], "training.init_from");
-  if (tr.contains("shuffle")) {
-    if (!tr["shuffle"].is_boolean()) r.fail("training.shuffle", "must be true or false");
-    c.shuffle = tr["shuffle"].get<bool>();
-  }
-  if (tr.contains("stateful")) {
-    if (!tr["stateful"].is_boolean()) r.fail("training.stateful", "must be true or false");
-    c.stateful = tr["stateful"].get<bool>();
-  }
-  if (tr.contains("l2_regularization")) c.l2_regularization = r.num(tr["l2_regularization"], "training.l2_regularization", 0, 1e6);
-  if (tr.contains("gradient_threshold")) c.gradient_threshold = r.num(tr["gradient_threshold"], "training.gradient_threshold", 0, 1e300);
-  if (tr.contains("warmup")) c.warmup = r.integer(tr["warmup"], "training.warmup", 0, 100000000);
-  if (tr.contains("mu")) c.mu = r.num(tr["mu"], "training.mu", 1e-20, 1e20);
-  if (tr.contains("mu_dec")) c.mu_dec = r.num(tr["mu_dec"], "training.mu_dec", 1e-6, 1);
-  if (tr.contains("mu_inc")) c.mu_inc = r.num(tr["mu_inc"], "training.mu_inc", 1, 1e6);
-  if (tr.contains("mu_max")) c.mu_max = r.num(tr["mu_max"], "training.mu_max", 1e-20, 1e300);
-  if (tr.contains("log")) c.log = r.str(tr["log"], "training.log");
-  if (tr.contains("rate_hz")) c.rate_hz = r.num(tr["rate_hz"], "training.rate_hz", 1e-6, 1e9);
-  if (tr.contains("sample_stride")) c.sample_stride = r.integer(tr["sample_stride"], "training.sample_stride", 1, 1000000);
+  if (tr.contains("init_from")) c.init_from = r.string(tr["init_from"], "training.init_from");
+  if (tr.contains("shuffle")) c.shuffle = r.boolean(tr["shuffle"], "training.shuffle");
+  if (tr.contains("stateful")) c.stateful = r.boolean(tr["stateful"], "training.stateful");
+  if (tr.contains("l2_regularization")) c.l2_regularization = r.number_in(tr["l2_regularization"], "training.l2_regularization", 0, 1e6);
+  if (tr.contains("gradient_threshold")) c.gradient_threshold = r.number_in(tr["gradient_threshold"], "training.gradient_threshold", 0, 1e300);
+  if (tr.contains("warmup")) c.warmup = r.integer_in(tr["warmup"], "training.warmup", 0, 100000000);
+  if (tr.contains("mu")) c.mu = r.number_in(tr["mu"], "training.mu", 1e-20, 1e20);
+  if (tr.contains("mu_dec")) c.mu_dec = r.number_in(tr["mu_dec"], "training.mu_dec", 1e-6, 1);
+  if (tr.contains("mu_inc")) c.mu_inc = r.number_in(tr["mu_inc"], "training.mu_inc", 1, 1e6);
+  if (tr.contains("mu_max")) c.mu_max = r.number_in(tr["mu_max"], "training.mu_max", 1e-20, 1e300);
+  if (tr.contains("log")) c.log = r.string(tr["log"], "training.log");
+  if (tr.contains("rate_hz")) c.rate_hz = r.number_in(tr["rate_hz"], "training.rate_hz", 1e-6, 1e9);
+  if (tr.contains("sample_stride")) c.sample_stride = r.integer_in(tr["sample_stride"], "training.sample_stride", 1, 1000000);
   if (c.sample_stride > 1) {
     bool dense_only = c.target == TargetKind::kRate;
     for (const auto& l : c.layers) dense_only = dense_only && l.type == LayerType::kDense;

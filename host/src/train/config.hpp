@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "imucal/blob_layout.hpp"
+#include "io/channels.hpp"
 #include "train/loss.hpp"
 
 namespace imucal::host::train {
@@ -34,8 +35,8 @@ struct TrainConfig {
   // target
   TargetKind target = TargetKind::kRate;
   std::vector<std::string> target_columns;  // rate: one per output, e.g. true_gx true_gy true_gz
-  std::string angle_column = "true_heading";  // angle: the heading, rad
-  std::string angle_axis = "gz";              // angle: the output whose integral is the heading
+  std::string angle_column = kTrueHeadingColumn;  // angle: the heading, rad
+  std::string angle_axis = kGyroColumns[2];        // angle: the output whose integral is the heading (gz)
   std::string mask = "auto";  // angle: "auto" (label if present, else still target), "label", "still", "none"
   double still_threshold = 1e-3;  // rad/s: |d theta/dt| below this is a held angle ("still")
   int mask_margin = 0;            // samples dropped at each edge of a held-angle segment

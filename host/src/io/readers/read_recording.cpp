@@ -1,7 +1,6 @@
 #include "io/readers/read_recording.hpp"
 
-#include <cmath>
-
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::readers {
@@ -10,15 +9,8 @@ namespace {
 // The csv format (io/recording.hpp) with the units flags applied: SI unless told otherwise.
 Recording read_csv_with_units(const std::string& path, const Units& u) {
   Recording r = read_csv(path);
-  r.require({"t", "gx", "gy", "gz", "ax", "ay", "az"});
-  const GyroUnit g = u.gyro.value_or(GyroUnit::kRadPerS);
-  const AccelUnit a = u.accel.value_or(AccelUnit::kMPerS2);
-  const double gk = g == GyroUnit::kDegPerS ? M_PI / 180.0 : 1.0;
-  const double ak = a == AccelUnit::kG ? 9.80665 : 1.0;
-  for (const char* c : {"gx", "gy", "gz"}) if (gk != 1.0) for (double& v : r.col(c)) v *= gk;
-  for (const char* c : {"ax", "ay", "az"}) if (ak != 1.0) for (double& v : r.col(c)) v *= ak;
-  r.metadata["gyro_units"] = g == GyroUnit::kCounts ? "counts" : "rad/s";
-  r.metadata["accel_units"] = a == AccelUnit::kCounts ? "counts" : "m/s2";
+  r.require(time_and_sensor_columns());
+  convert_to_held_units(r, u.gyro.value_or(GyroUnit::kRadPerS), u.accel.value_or(AccelUnit::kMPerS2));
   r.metadata["format"] = "csv";
   return r;
 }

@@ -2,45 +2,45 @@
 
 #include <cmath>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::readers {
 
 GyroUnit parse_gyro_unit(const std::string& s) {
-  if (s == "rad/s") return GyroUnit::kRadPerS;
-  if (s == "deg/s") return GyroUnit::kDegPerS;
-  if (s == "counts") return GyroUnit::kCounts;
-  throw InputError("--gyro-units '" + s + "': expected rad/s, deg/s or counts");
+  if (const auto u = gyro_unit_from_name(s)) return *u;
+  throw InputError("--gyro-units '" + s + "': expected " + gyro_unit_names_text());
 }
 
 AccelUnit parse_accel_unit(const std::string& s) {
-  if (s == "m/s2") return AccelUnit::kMPerS2;
-  if (s == "g") return AccelUnit::kG;
-  if (s == "counts") return AccelUnit::kCounts;
-  throw InputError("--accel-units '" + s + "': expected m/s2, g or counts");
+  if (const auto u = accel_unit_from_name(s)) return *u;
+  throw InputError("--accel-units '" + s + "': expected " + accel_unit_names_text());
 }
 
-std::string unit_name(GyroUnit u) {
-  return u == GyroUnit::kRadPerS ? "rad/s" : u == GyroUnit::kDegPerS ? "deg/s" : "counts";
+void convert_to_held_units(Recording& rec, GyroUnit gyro, AccelUnit accel) {
+  const double gk = si_factor(gyro);
+  const double ak = si_factor(accel);
+  if (gk != 1.0) for (const char* c : kGyroColumns) for (double& v : rec.col(c)) v *= gk;
+  if (ak != 1.0) for (const char* c : kAccelColumns) for (double& v : rec.col(c)) v *= ak;
+  rec.metadata["gyro_units"] = unit_name(held_unit(gyro));
+  rec.metadata["accel_units"] = unit_name(held_unit(accel));
 }
-std::string unit_name(AccelUnit u) { return u == AccelUnit::kMPerS2 ? "m/s2" : u == AccelUnit::kG ? "g" : "counts"; }
 
 RecordingBuilder::RecordingBuilder(const std::string& source, bool with_temp, bool with_label) : last_t_(-INFINITY) {
   rec_.source = source;
-  const char* names[] = {"t", "gx", "gy", "gz", "ax", "ay", "az"};
-  for (const char* n : names) rec_.column_order.push_back(n);
-  t_ = &rec_.numeric["t"];
+  rec_.column_order = time_and_sensor_columns();
+  t_ = &rec_.numeric[kTimeColumn];
   for (int i = 0; i < 3; ++i) {
-    g_[i] = &rec_.numeric[names[1 + i]];
-    a_[i] = &rec_.numeric[names[4 + i]];
+    g_[i] = &rec_.numeric[kGyroColumns[i]];
+    a_[i] = &rec_.numeric[kAccelColumns[i]];
   }
   if (with_temp) {
-    rec_.column_order.push_back("temp");
-    temp_ = &rec_.numeric["temp"];
+    rec_.column_order.push_back(kTempColumn);
+    temp_ = &rec_.numeric[kTempColumn];
   }
   if (with_label) {
-    rec_.column_order.push_back("label");
-    label_ = &rec_.text["label"];
+    rec_.column_order.push_back(kLabelColumn);
+    label_ = &rec_.text[kLabelColumn];
   }
 }
 
@@ -63,14 +63,7 @@ void RecordingBuilder::add(double t, const double gyro[3], const double accel[3]
 
 Recording RecordingBuilder::finish(GyroUnit gyro, AccelUnit accel) {
   if (rec_.line.empty()) throw InputError(rec_.source + ": no data rows");
-  const double gk = gyro == GyroUnit::kDegPerS ? M_PI / 180.0 : 1.0;
-  const double ak = accel == AccelUnit::kG ? 9.80665 : 1.0;
-  for (int i = 0; i < 3; ++i) {
-    if (gk != 1.0) for (double& v : *g_[i]) v *= gk;
-    if (ak != 1.0) for (double& v : *a_[i]) v *= ak;
-  }
-  rec_.metadata["gyro_units"] = gyro == GyroUnit::kCounts ? "counts" : "rad/s";
-  rec_.metadata["accel_units"] = accel == AccelUnit::kCounts ? "counts" : "m/s2";
+  convert_to_held_units(rec_, gyro, accel);
   rec_.metadata["gyro_units_in_file"] = unit_name(gyro);
   rec_.metadata["accel_units_in_file"] = unit_name(accel);
   return std::move(rec_);

@@ -2,9 +2,8 @@
 // columns imucal uses: t (s), gx gy gz, ax ay az, optionally temp (deg C) and label (text), and
 // the source line of each row. Memory is ~8 bytes per kept number, whatever the file holds.
 // Units: the readers hand over the file's values; finish() converts them to the units the
-// recording declares (metadata gyro_units / accel_units):
-//   gyro  rad/s  <- deg/s * pi/180, or counts kept as counts (M then in counts per rad/s)
-//   accel m/s2   <- g * 9.80665 (standard gravity), or counts kept as counts
+// recording declares (metadata gyro_units / accel_units): SI, or counts kept as counts
+// (io/units.hpp holds the names and the factors).
 #pragma once
 
 #include <cstddef>
@@ -13,16 +12,21 @@
 #include <string_view>
 
 #include "io/recording.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host::readers {
 
-enum class GyroUnit { kRadPerS, kDegPerS, kCounts };
-enum class AccelUnit { kMPerS2, kG, kCounts };
+using host::AccelUnit;
+using host::GyroUnit;
+using host::unit_name;
 
-GyroUnit parse_gyro_unit(const std::string& s);    // "rad/s" | "deg/s" | "counts", else InputError
-AccelUnit parse_accel_unit(const std::string& s);  // "m/s2" | "g" | "counts", else InputError
-std::string unit_name(GyroUnit u);
-std::string unit_name(AccelUnit u);
+// The --gyro-units / --accel-units flags: a name of io/units.hpp, else InputError naming the flag.
+GyroUnit parse_gyro_unit(const std::string& s);
+AccelUnit parse_accel_unit(const std::string& s);
+
+// Multiplies the gyro and accel columns read in `gyro` / `accel` by their SI factors and records
+// the units they are then held in (metadata gyro_units, accel_units: rad/s | counts, m/s2 | counts).
+void convert_to_held_units(Recording& rec, GyroUnit gyro, AccelUnit accel);
 
 class RecordingBuilder {
  public:
