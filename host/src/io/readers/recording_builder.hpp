@@ -37,7 +37,6 @@ class RecordingBuilder {
   std::size_t rows() const { return rec_.line.size(); }
   // Converts to rad/s | counts and m/s2 | counts, records the units in the metadata and returns.
   Recording finish(GyroUnit gyro, AccelUnit accel);
-  Recording& recording() { return rec_; }
 
  private:
   Recording rec_;
