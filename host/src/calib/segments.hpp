@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "io/recording.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host::calib {
 
@@ -66,7 +67,7 @@ enum class SegmentSource { kDefault, kAuto, kLabel };  // kDefault: labels when 
 struct DetectOptions {
   double window_s = 1.0;          // window length, s
   double rate_ref = 1.0;          // K, rad/s
-  double gravity = 9.80665;       // g, m/s^2
+  double gravity = kStandardGravity;  // g, m/s^2
   double noise_percentile = 0.1;  // which window std is taken as the noise floor
   double steady_factor = 4.0;     // steady: window std < factor * noise floor
   bool whole_turns = true;        // cut rate segments to whole turns of 2 pi / rate_ref

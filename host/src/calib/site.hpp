@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "io/recording.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host::calib {
 
 struct Site {
-  double gravity = 9.80665;                 // m/s^2
+  double gravity = kStandardGravity;        // m/s^2
   std::string gravity_source = "standard";  // "--gravity", "metadata", "WGS84 normal gravity", "standard"
   std::optional<double> latitude_deg;       // deg
   std::string latitude_source = "none";     // "--latitude", "metadata", "none"
