@@ -17,9 +17,6 @@ namespace imucal::host {
 Model model_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::json model_to_json(const Model& m);
 
-// Channel names as in recordings: gx gy gz ax ay az temp.
-const char* channel_name(Channel c);
-
 // The writer's parts, also used by the trainer to write a network beyond the runtime's capacity
 // from its double weights (train/model_export.cpp), so both give the same keys and layouts.
 // An array of n numbers (float values widened to double):

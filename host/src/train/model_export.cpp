@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "imucal/capacity.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/calibration.hpp"
 #include "model/model_json.hpp"
@@ -39,9 +41,7 @@ Model to_model(const TrainResult& r, const TrainConfig& cfg) {
   nn.n_inputs = static_cast<std::uint32_t>(cfg.inputs.size());
   nn.n_outputs = static_cast<std::uint32_t>(cfg.outputs.size());
   auto channel = [&](const std::string& s) {
-    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(Channel::kCount); ++i) {
-      if (s == channel_name(static_cast<Channel>(i))) return static_cast<Channel>(i);
-    }
+    if (const std::optional<Channel> c = channel_from_name(s)) return *c;
     throw InputError(cfg.source + ": unknown channel '" + s + "'");
   };
   for (std::uint32_t i = 0; i < nn.n_inputs; ++i) {
