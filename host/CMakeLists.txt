@@ -3,7 +3,7 @@
 # One static library per folder of host/src (a module), linked along the include graph, which is
 # acyclic (a module includes only the modules it links):
 #
-#   io          readers, the Recording, atomic files, errors, units and names    (no dependency)
+#   io          readers, the Recording, atomic files, errors, units, names, JSON  common, Eigen, JSON
 #   model       the calibration and model JSON files, blob files                  io, runtime
 #   sim         the simulated IMU (Table 5.1), scenarios                          io, model
 #   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
@@ -33,11 +33,11 @@ function(imucal_host_module name)
   target_link_libraries(imucal_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-imucal_host_module(io DEPS imucal::common)
-imucal_host_module(model DEPS imucal::io imucal::runtime Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(model DEPS imucal::io imucal::runtime)
 imucal_host_module(sim DEPS imucal::io imucal::model)
 imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)
-imucal_host_module(noise DEPS imucal::io Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(noise DEPS imucal::io)
 imucal_host_module(train DEPS imucal::io imucal::model imucal::sim imucal::calib)
 imucal_host_module(apply DEPS imucal::io imucal::model imucal::runtime)
 imucal_host_module(reference DEPS imucal::io imucal::common)

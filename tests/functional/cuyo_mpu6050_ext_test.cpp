@@ -39,7 +39,7 @@ TEST_CASE("cuyo-mpu6050: the 10-pose log calibrates and reports", "[ext][multi_p
   CHECK_THAT(r.warning, Catch::Contains("add a pose with"));
 }
 
-TEST_CASE("cuyo-mpu6050: the issue's imucal calibrate command (init static from the metadata)", "[ext][cli][multi_position]") {
+TEST_CASE("cuyo-mpu6050: the documented imucal calibrate command (init static from the metadata)", "[ext][cli][multi_position]") {
   cli::TempDir d;
   const cli::Result r = cli::run("calibrate --method multi-position --format cuyo -i '" + std::string(IMUCAL_EXT_DATA) +
                                      "/cuyo-mpu6050/example_data_calibration.csv' --gravity 9.80665 -o '" + d / "cal.json" + "'",

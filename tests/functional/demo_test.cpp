@@ -1,5 +1,5 @@
 // `imucal demo`: the committed models/ files are exactly what it produces (a format- and
-// result-freeze test), and on the simulated default grade it meets issue #2's accuracy goals:
+// result-freeze test), and on the simulated default grade it meets the accuracy goals of docs/calibration.md:
 // accel bias <= 50 ug, gyro bias <= 10 deg/h, scale factors <= 100 ppm, non-orthogonality
 // <= 0.2 mrad, and the runtime's corrected error is at the noise floor.
 #include <catch2/catch.hpp>

@@ -90,7 +90,7 @@ TEST_CASE("imucal-ferraris session B (SI and deg/s, section list) runs", "[ext][
   }
 }
 
-TEST_CASE("imucal-ferraris: the issue's imucal calibrate commands (sessions A and B)", "[ext][cli][ferraris]") {
+TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A and B)", "[ext][cli][ferraris]") {
   cli::TempDir d;
   cli::Result r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir +
                                "annotated_session.csv' --rate 204.8 --gravity 9.81 --rotation-deg -360 -o '" +

@@ -44,7 +44,7 @@ TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datashe
   CHECK(r.accel_residual_rms < 0.05);
 }
 
-TEST_CASE("imutk-xsens: the issue's imucal calibrate command", "[ext][cli][multi_position]") {
+TEST_CASE("imutk-xsens: the documented imucal calibrate command", "[ext][cli][multi_position]") {
   cli::TempDir d;
   const cli::Result r = cli::run("calibrate --method multi-position --format imutk --acc '" + kDir +
                                      "xsens_acc.mat' --gyro '" + kDir + "xsens_gyro.mat' --gravity 9.81744 "

@@ -1,4 +1,4 @@
-// Issue #5's comparison at test size (scripts/nn-comparison.sh is the full one, docs/evaluation.md):
+// The three-way comparison of docs/evaluation.md at test size (scripts/nn-comparison.sh is the full one, docs/evaluation.md):
 // on the simulated sensor with nonlinear and temperature errors, a hybrid model (least-squares
 // Eq. 2.14 fit + residual FNN 7->32->3 trained with Levenberg-Marquardt on dynamic motion)
 // corrects unseen trajectories of the thesis's 5.3.4 kinds (-1..+2 rad/s steps, another dynamic

@@ -1,4 +1,4 @@
-// `imucal train` end to end: the issue #5 example config (LSTM 7->16 -> dense 16->3, residual over
+// `imucal train` end to end: the example config of docs/training.md (LSTM 7->16 -> dense 16->3, residual over
 // a fitted calibration) on short simulated recordings writes MODEL.json (imucal.model v1, read
 // back by the shared model_json parser), MODEL.bin and the CSV log; a bad config fails with one
 // line naming the file and the key, and writes no model.
@@ -14,7 +14,7 @@
 
 namespace {
 
-std::string issue_config(const std::string& train_files, int epochs) {
+std::string example_config(const std::string& train_files, int epochs) {
   return R"({ "data": { "train": )" + train_files + R"(, "format": "csv" },
   "calibration": "fit",
   "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
@@ -27,10 +27,10 @@ std::string issue_config(const std::string& train_files, int epochs) {
 
 }  // namespace
 
-TEST_CASE("imucal train: issue example config -> model JSON, blob and log", "[functional][train]") {
+TEST_CASE("imucal train: the documented example config -> model JSON, blob and log", "[functional][train]") {
   cli::TempDir dir;
   REQUIRE(cli::run("simulate --scenario dynamic --duration-scale 0.05 --seed 3 -o '" + (dir / "dyn.csv") + "'", dir).status == 0);
-  cli::write_text(dir / "cfg.json", issue_config(R"(["dyn.csv"])", 3));
+  cli::write_text(dir / "cfg.json", example_config(R"(["dyn.csv"])", 3));
   const cli::Result r = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -62,7 +62,7 @@ TEST_CASE("imucal train: issue example config -> model JSON, blob and log", "[fu
   REQUIRE(cli::run("train -q --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m2.json") + "'", dir).status == 0);
   CHECK(cli::slurp(dir / "m.json") == cli::slurp(dir / "m2.json"));
   // init_from retrains the model with new options (thesis 5.5.2).
-  nlohmann::json c2 = nlohmann::json::parse(issue_config(R"(["dyn.csv"])", 1));
+  nlohmann::json c2 = nlohmann::json::parse(example_config(R"(["dyn.csv"])", 1));
   c2["training"]["init_from"] = "m.json";
   c2["training"]["initial_learn_rate"] = 0.001;
   cli::write_text(dir / "cfg2.json", c2.dump());
@@ -73,7 +73,7 @@ TEST_CASE("imucal train: issue example config -> model JSON, blob and log", "[fu
 
 TEST_CASE("imucal train: bad config is one line naming file and key, no model written", "[functional][train]") {
   cli::TempDir dir;
-  nlohmann::json c = nlohmann::json::parse(issue_config(R"(["missing.csv"])", 1));
+  nlohmann::json c = nlohmann::json::parse(example_config(R"(["missing.csv"])", 1));
   c["training"]["learn_rate_drop_factr"] = 0.5;
   cli::write_text(dir / "cfg.json", c.dump());
   const cli::Result r = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
@@ -94,7 +94,7 @@ TEST_CASE("imucal train: bad config is one line naming file and key, no model wr
 TEST_CASE("imucal train: a network beyond the runtime's capacity gets MODEL.json, no blob, a warning", "[functional][train]") {
   cli::TempDir dir;
   REQUIRE(cli::run("simulate --scenario step-rates --duration-scale 0.01 --seed 3 -o '" + (dir / "sr.csv") + "'", dir).status == 0);
-  nlohmann::json c = nlohmann::json::parse(issue_config(R"(["sr.csv"])", 2));
+  nlohmann::json c = nlohmann::json::parse(example_config(R"(["sr.csv"])", 2));
   c["calibration"] = "none";
   c["model"]["inputs"] = {"gx", "gy", "gz"};
   c["model"]["layers"] = nlohmann::json::array({{{"type", "dense"}, {"out", 40}, {"activation", "tanh"}},

@@ -1,4 +1,4 @@
-// Issue #4: on a simulated 6 h static record with Table 5.1's budget (the simulator's
+// docs/allan.md's noise fit on a simulated 6 h static record with Table 5.1's budget (the simulator's
 // xsens_mti_g710(): gyro ARW 1 deg/sqrt(h), BI 10 deg/h; accel VRW 60 ug/sqrt(Hz), BI 15 ug), the
 // five-term fit of the overlapping Allan variance recovers ARW/VRW and bias instability within
 // 10 %. To keep the suite fast the record is simulated at 20 Hz instead of the spec's 200 Hz

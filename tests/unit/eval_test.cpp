@@ -1,4 +1,4 @@
-// The evaluation behind `imucal evaluate` (issue #5's comparison): the error figures on a
+// The evaluation behind `imucal evaluate` (docs/evaluation.md): the error figures on a
 // recording with known errors, the oracle (the simulator's deterministic errors removed exactly:
 // noise-free it leaves nothing, noisy it leaves the white noise of the spec), and a truth-calibration
 // blob through the runtime matching the oracle on a sensor with linear errors only.

@@ -1,4 +1,4 @@
-// Trainer data handling: the config schema of issue #5, contiguous splits, z-score statistics
+// Trainer data handling: the config schema of docs/training.md, contiguous splits, z-score statistics
 // fitted on the training part only, the classical "fit" calibration, the strapdown mask, and
 // determinism (same seed, same weights) of a tiny end-to-end train on simulated step-rates data.
 #include <catch2/catch.hpp>
@@ -21,8 +21,8 @@ using nlohmann::json;
 
 namespace {
 
-// The example of issue #5 (docs/training.md).
-const char* kIssueExample = R"({ "data": { "train": ["x_up.csv", "y_up.csv", "z_up.csv"], "format": "csv" },
+// The example config of docs/training.md.
+const char* kDocsExample = R"({ "data": { "train": ["x_up.csv", "y_up.csv", "z_up.csv"], "format": "csv" },
   "calibration": "fit",
   "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
   "model": { "inputs": ["gx","gy","gz","ax","ay","az","temp"], "outputs": ["gx","gy","gz"], "mode": "residual",
@@ -31,7 +31,7 @@ const char* kIssueExample = R"({ "data": { "train": ["x_up.csv", "y_up.csv", "z_
                 "initial_learn_rate": 0.003, "learn_rate_schedule": "piecewise", "learn_rate_drop_factor": 0.5,
                 "learn_rate_drop_period": 10, "loss": "mse", "split": [0.8, 0.2], "seed": 1 } })";
 
-// 1.4 % of a noise-free step-rates run, and the issue example turned into a dense 3->hidden->3
+// 1.4 % of a noise-free step-rates run, and the example config turned into a dense 3->hidden->3
 // residual net trained with Levenberg-Marquardt (60/20/20 split), for the LM tests below.
 Recording short_clean_step_rates() {
   sim::ScenarioOptions o;
@@ -41,7 +41,7 @@ Recording short_clean_step_rates() {
 }
 
 json dense_lm_config(int hidden, int epochs) {
-  json j = json::parse(kIssueExample);
+  json j = json::parse(kDocsExample);
   j["calibration"] = "none";
   j["model"]["inputs"] = {"gx", "gy", "gz"};
   j["model"]["mode"] = "residual";
@@ -71,8 +71,8 @@ Recording ramp_recording(std::size_t n) {
 
 }  // namespace
 
-TEST_CASE("the issue #5 example config parses with every key", "[train][config]") {
-  const TrainConfig c = parse_train_config(json::parse(kIssueExample), "dir/cfg.json");
+TEST_CASE("the docs/training.md example config parses with every key", "[train][config]") {
+  const TrainConfig c = parse_train_config(json::parse(kDocsExample), "dir/cfg.json");
   CHECK(c.train_files.size() == 3);
   CHECK(c.calibration == "fit");
   CHECK(c.target == TargetKind::kRate);
@@ -95,25 +95,25 @@ TEST_CASE("the issue #5 example config parses with every key", "[train][config]"
 }
 
 TEST_CASE("config errors name the key", "[train][config]") {
-  json j = json::parse(kIssueExample);
+  json j = json::parse(kDocsExample);
   j["training"]["max_epoch"] = 3;
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("'training.max_epoch' is not a known key"));
-  j = json::parse(kIssueExample);
+  j = json::parse(kDocsExample);
   j["training"]["split"] = {0.5, 0.2};
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("training.split"));
-  j = json::parse(kIssueExample);
+  j = json::parse(kDocsExample);
   j["training"]["optimizer"] = "lm";
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("lm trains feed-forward"));
-  j = json::parse(kIssueExample);
+  j = json::parse(kDocsExample);
   j["model"]["layers"][1]["out"] = 2;
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("model.layers"));
-  j = json::parse(kIssueExample);
+  j = json::parse(kDocsExample);
   j["target"] = {{"kind", "angle"}, {"column", "true_heading"}, {"axis", "gz"}};
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("model.outputs"));
 }
 
 TEST_CASE("split: contiguous blocks; z-score fitted on the training block only", "[train][data]") {
-  json j = json::parse(kIssueExample);
+  json j = json::parse(kDocsExample);
   j["model"]["inputs"] = {"gz"};
   j["model"]["outputs"] = {"gz"};
   j["model"]["mode"] = "replace";
@@ -170,7 +170,7 @@ TEST_CASE("strapdown mask: held angles from labels, transitions out", "[train][d
   sim::ScenarioOptions o;
   o.duration_scale = 0.02;
   const Recording rec = sim::simulate(sim::xsens_mti_g710(), "heading-steps", 1, o);
-  json j = json::parse(kIssueExample);
+  json j = json::parse(kDocsExample);
   j["target"] = {{"kind", "angle"}, {"column", "true_heading"}, {"axis", "gz"}};
   j["model"]["inputs"] = {"gx", "gy", "gz"};
   j["model"]["outputs"] = {"gz"};
@@ -191,7 +191,7 @@ TEST_CASE("tiny end-to-end train on step-rates: deterministic, learns, exports",
   sim::ScenarioOptions o;
   o.duration_scale = 0.02;  // 60 holds of 2.4 s at 200 Hz
   const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 7, o);
-  json j = json::parse(kIssueExample);
+  json j = json::parse(kDocsExample);
   j["data"]["train"] = {"step-rates"};
   j["calibration"] = "none";
   j["model"]["inputs"] = {"gx", "gy", "gz"};
@@ -243,7 +243,7 @@ TEST_CASE("sample_stride thins every part of a dense-only rate target, and is re
   CHECK(thin.validation_samples == (all.validation_samples + 4) / 5);
   CHECK(thin.test_samples == (all.test_samples + 4) / 5);
 
-  json lstm = json::parse(kIssueExample);
+  json lstm = json::parse(kDocsExample);
   lstm["training"]["sample_stride"] = 2;
   CHECK_THROWS_WITH(parse_train_config(lstm, "c.json"), Catch::Matchers::Contains("training.sample_stride"));
   json zero = j;

@@ -1,5 +1,5 @@
 // `imucal train --config CFG.json -o MODEL.json [--log LOG.csv] [--quiet]`: trains the network
-// correction of issue #5 (host/src/train/, docs/training.md) and writes MODEL.json (`imucal.model`
+// correction (host/src/train/, docs/training.md) and writes MODEL.json (`imucal.model`
 // version 1) and, when the network fits the runtime's capacity, its blob MODEL.bin beside it.
 // A CSV log (epoch, learn_rate, train_loss, train_rmse, validation_loss, validation_rmse) goes to
 // --log, else training.log, else MODEL.train.csv. A progress bar is drawn only on a terminal.

@@ -1,4 +1,4 @@
-// How far a corrected recording is from its truth (issue #5's comparison, docs/evaluation.md).
+// How far a corrected recording is from its truth (docs/evaluation.md).
 // Per sample k and channel i (gx gy gz: rad/s against true_gx..; ax ay az: m/s^2 against true_ax..):
 //   e_k = corrected_k - true_k
 // and per channel:

@@ -1,4 +1,4 @@
-// The `imucal train` configuration (docs/training.md, issue #5): which recordings, which
+// The `imucal train` configuration (docs/training.md): which recordings, which
 // calibration, which target, the network and the training options of thesis Tables 5.3, 5.5, 5.6
 // and 5.8 under MATLAB's names in snake_case. Relative paths are relative to the config file.
 #pragma once
