@@ -2,10 +2,10 @@
 // Load checks everything so the per-sample path can run blind (DESIGN note 3).
 #include <cmath>
 
+#include "imucal/blob_codec.hpp"
 #include "imucal/byte_io.hpp"
 #include "imucal/crc32.hpp"
 #include "imucal/error_model.hpp"
-#include "imucal/model.hpp"
 
 namespace imucal {
 namespace {
@@ -61,9 +61,8 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
     return IMUCAL_OK;
   }
   if (nn.n_inputs == 0 || nn.n_outputs == 0 || nn.n_layers == 0) return IMUCAL_ERR_BAD_VALUE;
-  if (nn.n_inputs > kMaxNnInputs || nn.n_outputs > kMaxNnOutputs || nn.n_layers > kMaxNnLayers) {
-    return IMUCAL_ERR_CAPACITY;
-  }
+  const NnDims dims{nn.n_layers, nn.n_inputs, nn.n_outputs, 0};
+  if (check_nn_capacity(dims) != IMUCAL_OK) return IMUCAL_ERR_CAPACITY;
   imucal_status_t st =
       read_channels(r, nn.input_channel, nn.n_inputs, static_cast<std::uint32_t>(Channel::kCount));
   if (st != IMUCAL_OK) return st;
@@ -93,10 +92,10 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
     d.type = static_cast<LayerType>(type);
     d.activation = static_cast<Activation>(act);
     if (d.in == 0 || d.out == 0) return IMUCAL_ERR_BAD_VALUE;
-    if (d.in > kMaxNnWidth || d.out > kMaxNnWidth) return IMUCAL_ERR_CAPACITY;
+    // Widths, and the weights of layers 0..l, before any of layer l's weights is read.
+    if (check_nn_capacity(dims, nn.layers, l + 1) != IMUCAL_OK) return IMUCAL_ERR_CAPACITY;
     if (d.in != width) return IMUCAL_ERR_BAD_VALUE;  // layers chain: in == previous out
     const std::size_t count = layer_weight_count(d.type, d.in, d.out);
-    if (count > kMaxNnWeights - used) return IMUCAL_ERR_CAPACITY;
     d.weight_offset = used;
     finite_ok = read_floats(r, nn.weights + used, count) && finite_ok;
     used += static_cast<std::uint32_t>(count);

@@ -1,8 +1,8 @@
 // blob_write(): encodes a Model as a version-1 blob (layout in blob_layout.hpp), the exact
 // inverse of blob_parse() for every model blob_parse() accepts.
+#include "imucal/blob_codec.hpp"
 #include "imucal/byte_io.hpp"
 #include "imucal/crc32.hpp"
-#include "imucal/model.hpp"
 
 namespace imucal {
 namespace {
@@ -26,19 +26,18 @@ class ByteWriter {
   std::uint8_t* p_;
 };
 
+// Within capacity, and the weight offsets and total what blob_parse() will recompute from the layers.
 bool dims_fit(const NnSection& nn) noexcept {
   if (nn.mode == NnMode::kNone) return true;
-  if (nn.n_inputs > kMaxNnInputs || nn.n_outputs > kMaxNnOutputs || nn.n_layers > kMaxNnLayers) {
-    return false;
-  }
+  const NnDims dims{nn.n_layers, nn.n_inputs, nn.n_outputs, nn.n_weights};
+  if (check_nn_capacity(dims, nn.layers, nn.n_layers) != IMUCAL_OK) return false;
   std::size_t used = 0;
   for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
     const NnLayerDesc& d = nn.layers[l];
-    if (d.in > kMaxNnWidth || d.out > kMaxNnWidth) return false;
     if (d.weight_offset != used) return false;
     used += layer_weight_count(d.type, d.in, d.out);
   }
-  return used <= kMaxNnWeights && used == nn.n_weights;
+  return used == nn.n_weights;
 }
 
 }  // namespace

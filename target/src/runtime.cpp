@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "imucal/blob_codec.hpp"
+
 namespace imucal {
 namespace {
 

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "imucal/model.hpp"
+#include "imucal/blob_codec.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <cstring>
 #include <vector>
 
+#include "imucal/blob_codec.hpp"
 #include "imucal/byte_io.hpp"
 #include "imucal/crc32.hpp"
-#include "imucal/model.hpp"
 
 namespace fixtures {
 

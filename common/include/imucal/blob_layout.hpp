@@ -25,8 +25,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "imucal/capacity.hpp"
-
 namespace imucal {
 
 inline constexpr std::uint8_t kMagic[4] = {'I', 'M', 'U', 'C'};

@@ -1,5 +1,6 @@
-// The decoded contents of a blob, at fixed capacity (no heap): what blob_parse() fills and what
-// the runtime and the host's `imucal inspect` read. Units as in error_model.hpp.
+// The decoded contents of a blob, at fixed capacity (capacity.hpp, no heap): what blob_parse() fills
+// and blob_write() encodes (blob_codec.hpp), what the runtime and the host's `imucal inspect` read.
+// Units as in error_model.hpp.
 #pragma once
 
 #include <cstddef>
@@ -7,11 +8,8 @@
 
 #include "imucal/blob_layout.hpp"
 #include "imucal/capacity.hpp"
-#include "imucal/status.h"
 
 namespace imucal {
-
-inline constexpr std::size_t kMaxNnWeights = 4096;  // floats over all layers (16 KiB)
 
 struct SensorCalibration {
   std::uint32_t units = 0;
@@ -53,23 +51,5 @@ struct Model {
   SensorCalibration accel;
   NnSection nn;
 };
-
-// Validates and decodes a blob of exactly `size` bytes into `out`. Checks, in order: size vs
-// header, magic, version (0 and newer are refused), header size, header CRC, total size, payload
-// CRC, reserved fields, sensor id, then every section's codes, dimensions against the compiled
-// capacity, finiteness, and that both matrices M have a finite inverse. On failure `out` is left in an unspecified but valid state.
-imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept;
-
-// Exact payload size for a model's nn dimensions (calibration + nn section), for writers.
-std::size_t blob_payload_size(const NnSection& nn) noexcept;
-
-}  // namespace imucal
-
-namespace imucal {
-
-// Encodes `model` as a version-1 blob into buf (capacity cap). On success *written is the blob's
-// size. Refuses (without writing past cap) a model that blob_parse would refuse for its dimensions.
-imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t cap,
-                           std::size_t* written) noexcept;
 
 }  // namespace imucal

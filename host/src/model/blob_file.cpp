@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "imucal/blob_codec.hpp"
 #include "imucal/runtime.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"

@@ -1,5 +1,7 @@
 #include "model/model_json.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 #include "io/errors.hpp"
@@ -52,16 +54,35 @@ std::vector<double> matrix(const json& j, const std::string& src, const std::str
   return out;
 }
 
+// A positive integer, clamped to the u32 range (require_capacity refuses anything that wide).
 std::uint32_t dim(const json& layer, const char* name, const std::string& src, const std::string& key) {
   if (!layer.contains(name) || !layer[name].is_number_integer() || layer[name].get<long long>() <= 0) {
     throw InputError(src + ": '" + key + "." + name + "' must be a positive integer");
   }
-  const long long v = layer[name].get<long long>();
-  if (v > static_cast<long long>(kMaxNnWidth)) {
-    throw InputError(src + ": '" + key + "." + name + "' = " + std::to_string(v) +
-                     " exceeds the runtime's capacity " + std::to_string(kMaxNnWidth));
+  return static_cast<std::uint32_t>(std::min<long long>(layer[name].get<long long>(), UINT32_MAX));
+}
+
+// imucal::check_nn_capacity (capacity.hpp) on what parse_nn has read so far, in this reader's words:
+// the counts, then nn.layers[0, n_layers_read) -- `layer` (key `key`) the last of them, whose widths
+// are named in_name and out_name.
+void require_capacity(const NnDims& dims, const NnSection& nn, std::size_t n_layers_read,
+                      const std::string& src, const json& layer = json(), const std::string& key = "",
+                      const char* in_name = "", const char* out_name = "") {
+  CapacityFault f;
+  if (check_nn_capacity(dims, nn.layers, n_layers_read, &f) == IMUCAL_OK) return;
+  const std::string cap = std::to_string(f.capacity);
+  switch (f.limit) {
+    case CapacityLimit::kInputs: throw InputError(src + ": 'nn.inputs' has more than " + cap + " channels");
+    case CapacityLimit::kOutputs: throw InputError(src + ": 'nn.outputs' has more than " + cap + " channels");
+    case CapacityLimit::kLayers: throw InputError(src + ": 'nn.layers' has more than " + cap + " layers");
+    case CapacityLimit::kWidth: {
+      const char* name = f.input_side ? in_name : out_name;
+      const long long asked = layer[name].get<long long>();  // f.value is clamped to u32
+      throw InputError(src + ": '" + key + "." + name + "' = " + std::to_string(asked) +
+                       " exceeds the runtime's capacity " + cap);
+    }
+    default: throw InputError(src + ": the network has more weights than the runtime's capacity " + cap);
   }
-  return static_cast<std::uint32_t>(v);
 }
 
 Activation activation_from(const std::string& a, const std::string& src, const std::string& key) {
@@ -81,11 +102,9 @@ const char* activation_name(Activation a) {
   }
 }
 
-void append(NnSection& nn, const std::vector<double>& v, const std::string& src) {
-  if (nn.n_weights + v.size() > kMaxNnWeights) {
-    throw InputError(src + ": the network has more weights than the runtime's capacity " +
-                     std::to_string(kMaxNnWeights));
-  }
+// Within capacity: require_capacity() has checked the layer's weight count, the arrays have its shape.
+// (The source name is unused since that check moved out; the parameter stays until the callers change.)
+void append(NnSection& nn, const std::vector<double>& v, const std::string& /*src*/) {
   for (double x : v) nn.weights[nn.n_weights++] = static_cast<float>(x);
 }
 
@@ -96,8 +115,8 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
   else throw InputError(src + ": 'nn.mode' = '" + mode + "' (expected residual or replace)");
   if (!j.contains("inputs") || !j["inputs"].is_array() || j["inputs"].empty()) throw InputError(src + ": 'nn.inputs' must be a non-empty array of channel names");
   if (!j.contains("outputs") || !j["outputs"].is_array() || j["outputs"].empty()) throw InputError(src + ": 'nn.outputs' must be a non-empty array of channel names");
-  if (j["inputs"].size() > kMaxNnInputs) throw InputError(src + ": 'nn.inputs' has more than " + std::to_string(kMaxNnInputs) + " channels");
-  if (j["outputs"].size() > kMaxNnOutputs) throw InputError(src + ": 'nn.outputs' has more than " + std::to_string(kMaxNnOutputs) + " channels");
+  NnDims dims{0, j["inputs"].size(), j["outputs"].size(), 0};
+  require_capacity(dims, nn, 0, src);
   nn.n_inputs = static_cast<std::uint32_t>(j["inputs"].size());
   nn.n_outputs = static_cast<std::uint32_t>(j["outputs"].size());
   for (std::uint32_t i = 0; i < nn.n_inputs; ++i) nn.input_channel[i] = channel_from_name(j["inputs"][i].get<std::string>(), src, "nn.inputs", true);
@@ -117,7 +136,8 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
     nn.output_std[i] = static_cast<float>(os[i]);
   }
   if (!j.contains("layers") || !j["layers"].is_array() || j["layers"].empty()) throw InputError(src + ": 'nn.layers' must be a non-empty array");
-  if (j["layers"].size() > kMaxNnLayers) throw InputError(src + ": 'nn.layers' has more than " + std::to_string(kMaxNnLayers) + " layers");
+  dims.n_layers = j["layers"].size();
+  require_capacity(dims, nn, 0, src);
   std::uint32_t width = nn.n_inputs;
   for (std::size_t l = 0; l < j["layers"].size(); ++l) {
     const json& L = j["layers"][l];
@@ -129,6 +149,7 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
       d.type = LayerType::kDense;
       d.in = dim(L, "in", src, key);
       d.out = dim(L, "out", src, key);
+      require_capacity(dims, nn, l + 1, src, L, key, "in", "out");
       d.activation = activation_from(L.value("activation", "none"), src, key);
       append(nn, matrix(L.value("weight", json()), src, key + ".weight", d.out, d.in), src);
       append(nn, numbers(L.value("bias", json()), src, key + ".bias", d.out), src);
@@ -136,6 +157,7 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
       d.type = LayerType::kLstm;
       d.in = dim(L, "input_size", src, key);
       d.out = dim(L, "hidden_size", src, key);
+      require_capacity(dims, nn, l + 1, src, L, key, "input_size", "hidden_size");
       d.activation = Activation::kNone;
       const std::size_t h4 = 4u * d.out;
       append(nn, matrix(L.value("weight_ih", json()), src, key + ".weight_ih", h4, d.in), src);

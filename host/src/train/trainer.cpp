@@ -381,19 +381,21 @@ TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks) {
 }
 
 bool fits_runtime(const TrainResult& r, const TrainConfig& cfg, std::string* why) {
-  auto fail = [&](const std::string& s) {
-    if (why) *why = s;
-    return false;
-  };
   const auto& L = r.net.layers();
-  if (L.size() > kMaxNnLayers) return fail(std::to_string(L.size()) + " layers > " + std::to_string(kMaxNnLayers));
-  if (cfg.inputs.size() > kMaxNnInputs) return fail("more than " + std::to_string(kMaxNnInputs) + " inputs");
-  if (cfg.outputs.size() > kMaxNnOutputs) return fail("more than " + std::to_string(kMaxNnOutputs) + " outputs");
-  for (const auto& l : L) {
-    if (l.out > static_cast<int>(kMaxNnWidth)) return fail("a layer of width " + std::to_string(l.out) + " > " + std::to_string(kMaxNnWidth));
+  const NnDims dims{L.size(), cfg.inputs.size(), cfg.outputs.size(), 0};
+  CapacityFault f;
+  if (check_nn_capacity(dims, L.data(), L.size(), &f) == IMUCAL_OK) return true;
+  if (why) {
+    const std::string cap = std::to_string(f.capacity);
+    switch (f.limit) {
+      case CapacityLimit::kLayers: *why = std::to_string(f.value) + " layers > " + cap; break;
+      case CapacityLimit::kInputs: *why = "more than " + cap + " inputs"; break;
+      case CapacityLimit::kOutputs: *why = "more than " + cap + " outputs"; break;
+      case CapacityLimit::kWidth: *why = "a layer of width " + std::to_string(f.value) + " > " + cap; break;
+      default: *why = std::to_string(r.net.n_params()) + " weights > " + cap; break;
+    }
   }
-  if (r.net.n_params() > kMaxNnWeights) return fail(std::to_string(r.net.n_params()) + " weights > " + std::to_string(kMaxNnWeights));
-  return true;
+  return false;
 }
 
 Model to_model(const TrainResult& r, const TrainConfig& cfg) {

@@ -87,10 +87,8 @@ inline imucal_status_t make_network_params(const NnSection& nn, NetworkParams<T>
   if (nn.mode == NnMode::kNone) return IMUCAL_OK;
   if (nn.mode != NnMode::kResidual && nn.mode != NnMode::kReplace) return IMUCAL_ERR_BAD_VALUE;
   if (nn.n_inputs == 0 || nn.n_outputs == 0 || nn.n_layers == 0) return IMUCAL_ERR_BAD_VALUE;
-  if (nn.n_inputs > kMaxNnInputs || nn.n_outputs > kMaxNnOutputs || nn.n_layers > kMaxNnLayers ||
-      nn.n_weights > kMaxNnWeights) {
-    return IMUCAL_ERR_CAPACITY;
-  }
+  const NnDims dims{nn.n_layers, nn.n_inputs, nn.n_outputs, nn.n_weights};
+  if (check_nn_capacity(dims) != IMUCAL_OK) return IMUCAL_ERR_CAPACITY;
   p.mode = nn.mode;
   p.n_inputs = nn.n_inputs;
   p.n_outputs = nn.n_outputs;
@@ -116,11 +114,10 @@ inline imucal_status_t make_network_params(const NnSection& nn, NetworkParams<T>
     const NnLayerDesc& d = nn.layers[l];
     LayerPlan& L = p.layers[l];
     if (d.in == 0 || d.out == 0) return IMUCAL_ERR_BAD_VALUE;
-    if (d.in > kMaxNnWidth || d.out > kMaxNnWidth) return IMUCAL_ERR_CAPACITY;
+    if (check_nn_capacity(dims, nn.layers, l + 1) != IMUCAL_OK) return IMUCAL_ERR_CAPACITY;
     if (d.in != width || d.weight_offset != used) return IMUCAL_ERR_BAD_VALUE;
     if (d.type != LayerType::kDense && d.type != LayerType::kLstm) return IMUCAL_ERR_BAD_VALUE;
     const std::size_t count = layer_weight_count(d.type, d.in, d.out);
-    if (count > kMaxNnWeights - used) return IMUCAL_ERR_CAPACITY;
     L.type = d.type;
     L.activation = d.type == LayerType::kDense ? d.activation : Activation::kNone;
     L.in = d.in;

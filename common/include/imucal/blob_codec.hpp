@@ -1,0 +1,30 @@
+// The blob codec: a version-1 blob (byte map in blob_layout.hpp) to a Model (model.hpp) and back,
+// noexcept and allocation-free; blob_write() is the exact inverse of blob_parse() for every model
+// blob_parse() accepts. Defined in common/src/blob_parse.cpp (blob_parse, blob_payload_size) and
+// common/src/blob_write.cpp (blob_write).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "imucal/model.hpp"
+#include "imucal/status.h"
+
+namespace imucal {
+
+// Validates and decodes a blob of exactly `size` bytes into `out`. Checks, in order: size vs
+// header, magic, version (0 and newer are refused), header size, header CRC, total size, payload
+// CRC, reserved fields, sensor id, then every section's codes, dimensions against the compiled
+// capacity (check_nn_capacity, capacity.hpp), finiteness, and that both matrices M have a finite
+// inverse. On failure `out` is left in an unspecified but valid state.
+imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept;
+
+// Exact payload size for a model's nn dimensions (calibration + nn section), for writers.
+std::size_t blob_payload_size(const NnSection& nn) noexcept;
+
+// Encodes `model` as a version-1 blob into buf (capacity cap). On success *written is the blob's
+// size. Refuses (without writing past cap) a model that blob_parse would refuse for its dimensions.
+imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t cap,
+                           std::size_t* written) noexcept;
+
+}  // namespace imucal
