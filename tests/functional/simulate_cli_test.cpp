@@ -14,6 +14,7 @@
 
 #include "io/recording.hpp"
 #include "model/calibration.hpp"
+#include "model/classical_params.hpp"
 #include "sim/imu_spec.hpp"
 
 using namespace imucal::host;
@@ -115,7 +116,10 @@ TEST_CASE("simulate --no-noise gives the deterministic model", "[functional][sim
   const Recording rec = read_csv(path("n.csv"));
   const Calibration truth = sim::xsens_mti_g710().truth();
   const Eigen::Vector3d f(rec.col("true_ax")[0], rec.col("true_ay")[0], rec.col("true_az")[0]);
-  CHECK(rec.col("az")[0] == Approx(truth.accel.forward(f)(2)).margin(1e-12));
+  const imucal::ClassicalModel<double> m = classical_model(truth);
+  double a[3];
+  imucal::sensor_forward(m.accel_matrix, m.accel_bias, f.data(), a);
+  CHECK(rec.col("az")[0] == Approx(a[2]).margin(1e-12));
   CHECK(rec.metadata.at("noise") == "off");
 }
 

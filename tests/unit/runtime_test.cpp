@@ -13,6 +13,7 @@
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
 #include "model/calibration.hpp"
+#include "model/classical_params.hpp"
 
 using namespace imucal;
 
@@ -29,6 +30,7 @@ TEST_CASE("float runtime matches the double-precision host correction", "[runtim
   const Model m = fixtures::calibration_model();
   auto rt = loaded(m);
   const host::Calibration cal = host::model_to_calibration(m);
+  const CorrectionParams<double> host_cal = host::correction_params(cal);
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> g(-5.0f, 5.0f), a(-20.0f, 20.0f);
   double worst_g = 0, worst_a = 0;
@@ -38,7 +40,8 @@ TEST_CASE("float runtime matches the double-precision host correction", "[runtim
     REQUIRE(rt->correct(s, out) == IMUCAL_SAMPLE_OK);
     const Eigen::Vector3d gm(s.gyro[0], s.gyro[1], s.gyro[2]);
     const Eigen::Vector3d am(s.accel[0], s.accel[1], s.accel[2]);
-    const Eigen::Vector3d gt = cal.gyro.inverse(gm), at = cal.accel.inverse(am);
+    Eigen::Vector3d gt, at;
+    correct_classical(host_cal, gm.data(), am.data(), gt.data(), at.data());
     for (int i = 0; i < 3; ++i) {
       worst_g = std::max(worst_g, std::abs(static_cast<double>(out.gyro[i]) - gt(i)) / (1.0 + std::abs(gt(i))));
       worst_a = std::max(worst_a, std::abs(static_cast<double>(out.accel[i]) - at(i)) / (1.0 + std::abs(at(i))));

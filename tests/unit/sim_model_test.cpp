@@ -9,6 +9,7 @@
 
 #include "imucal/error_model.hpp"
 #include "io/errors.hpp"
+#include "model/classical_params.hpp"
 #include "model/earth.hpp"
 #include "sim/simulate.hpp"
 
@@ -92,8 +93,9 @@ TEST_CASE("static truth is g up and the Earth rate projected by latitude and hea
     CHECK(rec.col(ta[i]).back() == Approx(f_true(i)).margin(1e-12));
   }
   // Measured means: M x + b within the noise (white over 600 s plus flicker, < ~5 sigma).
-  const Eigen::Vector3d g_expect = spec.truth().gyro.forward(w_true);
-  const Eigen::Vector3d a_expect = spec.truth().accel.forward(f_true);
+  Eigen::Vector3d g_expect, a_expect;
+  imucal::forward_classical(classical_model(spec.truth()), w_true.data(), f_true.data(), g_expect.data(),
+                            a_expect.data());
   for (int i = 0; i < 3; ++i) {
     double mg = 0.0, ma = 0.0;
     for (std::size_t k = 0; k < rec.rows(); ++k) {

@@ -1,13 +1,17 @@
-// The per-sample order of operations, defined once (DESIGN note 2) and used by the target runtime
-// (float) and by the host's double-precision reference path:
-//   1. accelerometer, Eq. 2.13:  f = M_a^-1 (f_hat - b_a)
-//   2. gyroscope,     Eq. 2.14:  w = M_g^-1 (w_hat - b_g - G f)   (G f only with g-sensitivity)
+// The per-sample order of operations, defined and numbered once (DESIGN note 2; docs/nn-runtime.md
+// lists the same steps), and the classical model's forward direction beside its inverse:
+//   1. classical correction, Eq. 2.13 then 2.14 (the inverse of Eq. 2.11/2.12, error_model.hpp):
+//        f = M_a^-1 (f_hat - b_a),   w = M_g^-1 (w_hat - b_g - G f)   (G f only with g-sensitivity)
 //   when the model has a network (nn/network.hpp, nn/kernels.hpp):
-//   3. pick `inputs` from the corrected sample (gx gy gz ax ay az temp), u = (x - mean) / std
-//   4. the layers in list order, LSTM state (h, c) carried from sample to sample until reset
-//   5. y = v * output_std + output_mean; residual: named outputs = corrected + y; replace: = y
+//   2. pick `inputs` from the corrected sample (gx gy gz ax ay az temp), u = (x - mean) / std
+//   3. the layers in list order, LSTM state (h, c) carried from sample to sample until reset
+//   4. y = v * output_std + output_mean
+//   5. residual: named outputs = corrected + y; replace: = y
 // correct_sample() below is the whole per-sample path, flags included; the target runtime calls it
-// in float, the host's reference forward pass (host/src/nn/forward.hpp) in double.
+// in float, the host's reference forward pass (host/src/nn/forward.hpp) in double. The host's other
+// users of step 1 call correct_classical() in double, and the simulator's linear part is
+// forward_classical() (true -> measured, Eq. 2.11/2.12), on the same M, b, G (ClassicalModel;
+// host/src/model/classical_params.hpp fills it from a host Calibration). Units: the calibration's.
 // The matrix inverses, 1/std and b_ih + b_hh are computed once at load, never per sample.
 //
 // Flags and state: a sample with non-finite gyro or accel input, or non-finite temp while the
@@ -26,6 +30,19 @@
 
 namespace imucal {
 
+// The classical model as a calibration states it (Eq. 2.11/2.12): M and b of each sensor and the
+// gyro's g-sensitivity G (rad/s per m/s^2), 3x3 row-major. use_g_sens: G is not all zero.
+template <typename T>
+struct ClassicalModel {
+  T accel_bias[3];
+  T accel_matrix[9];  // M_a
+  T gyro_bias[3];
+  T gyro_matrix[9];   // M_g
+  T gyro_g_sens[9];
+  bool use_g_sens;
+};
+
+// Step 1 prepared: the same layout with M^-1 in place of M.
 template <typename T>
 struct CorrectionParams {
   T accel_bias[3];
@@ -63,7 +80,14 @@ inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const
   return true;
 }
 
-// Steps 1 and 2: measured gyro/accel in, corrected out (units of the calibration).
+// The same from a ClassicalModel.
+template <typename T, typename S>
+inline bool make_correction_params(const ClassicalModel<S>& m, CorrectionParams<T>& p) noexcept {
+  return make_correction_params(m.accel_matrix, m.accel_bias, m.gyro_matrix, m.gyro_bias, m.gyro_g_sens, p);
+}
+
+// Step 1: measured gyro/accel in, corrected out (units of the calibration). Each output may be its
+// own input (in place).
 template <typename T>
 inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
                               const T accel_meas[3], T gyro_out[3], T accel_out[3]) noexcept {
@@ -72,7 +96,17 @@ inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3]
                  p.use_g_sens ? p.gyro_g_sens : nullptr, accel_out);
 }
 
-// Steps 3-5 on a corrected sample s (gx gy gz ax ay az temp, in place): the network's named
+// The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f + b_g
+// (G f only when use_g_sens). Outputs must not alias the inputs.
+template <typename T>
+inline void forward_classical(const ClassicalModel<T>& m, const T gyro_true[3], const T accel_true[3],
+                              T gyro_out[3], T accel_out[3]) noexcept {
+  sensor_forward(m.gyro_matrix, m.gyro_bias, gyro_true, gyro_out,
+                 m.use_g_sens ? m.gyro_g_sens : nullptr, accel_true);
+  sensor_forward(m.accel_matrix, m.accel_bias, accel_true, accel_out);
+}
+
+// Steps 2-5 on a corrected sample s (gx gy gz ax ay az temp, in place): the network's named
 // outputs replaced by corrected + y (residual) or y (replace). commit: advance the LSTM state.
 template <typename T, typename Act>
 inline void correct_network(const nn::NetworkParams<T>& p, const T* weights,
@@ -94,7 +128,7 @@ struct SampleLimits {
   T accel_range = T(0);
 };
 
-// The whole per-sample path: flags, steps 1-2, then 3-5 when p.mode != kNone. Returns the
+// The whole per-sample path: flags, step 1, then 2-5 when net.mode != kNone. Returns the
 // IMUCAL_SAMPLE_* flags. Runs blind: everything was validated when p and net were made.
 template <typename T, typename Act>
 inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLimits<T>& lim,

@@ -9,6 +9,7 @@
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
+#include "model/classical_params.hpp"
 #include "model/earth.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/simulate.hpp"
@@ -48,20 +49,17 @@ Recording correct_with_truth(const Recording& meas, const Calibration& truth) {
   Recording out = meas;
   const char* gn[3] = {"gx", "gy", "gz"};
   const char* an[3] = {"ax", "ay", "az"};
-  const Eigen::Matrix3d gi = truth.gyro.matrix.inverse(), ai = truth.accel.matrix.inverse();
+  const CorrectionParams<double> p = correction_params(truth);
   for (std::size_t i = 0; i < meas.rows(); ++i) {
-    Eigen::Vector3d g, a;
+    double g[3], a[3], w[3], f[3];
     for (int k = 0; k < 3; ++k) {
-      g(k) = meas.col(gn[k])[i];
-      a(k) = meas.col(an[k])[i];
+      g[k] = meas.col(gn[k])[i];
+      a[k] = meas.col(an[k])[i];
     }
-    const Eigen::Vector3d f = ai * (a - truth.accel.bias);
-    Eigen::Vector3d w = g - truth.gyro.bias;
-    if (truth.has_g_sensitivity) w -= truth.g_sensitivity * f;
-    w = gi * w;
+    correct_classical(p, g, a, w, f);
     for (int k = 0; k < 3; ++k) {
-      out.col(gn[k])[i] = w(k);
-      out.col(an[k])[i] = f(k);
+      out.col(gn[k])[i] = w[k];
+      out.col(an[k])[i] = f[k];
     }
   }
   return out;

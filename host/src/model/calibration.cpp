@@ -71,10 +71,6 @@ json matrix3_json(const Eigen::Matrix3d& m) {
   return rows;
 }
 
-Eigen::Vector3d SensorCal::inverse(const Eigen::Vector3d& measured) const {
-  return matrix.inverse() * (measured - bias);
-}
-
 json calibration_to_json(const Calibration& cal) {
   json j;
   j["format"] = "imucal.calibration";

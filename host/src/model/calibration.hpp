@@ -3,7 +3,8 @@
 //   measured = M * true + b            (accelerometer, Eq. 2.11)
 //   measured = M * true + G * f + b    (gyroscope, Eq. 2.12; G the g-sensitivity, rad/s per m/s^2)
 // M = I + S + N: S the scale-factor errors on the diagonal, N the off-diagonal non-orthogonality
-// / misalignment / cross-coupling terms. Values are in the recording's units (`units`).
+// / misalignment / cross-coupling terms. Values are in the recording's units (`units`). The model
+// in both directions is common/'s (model/classical_params.hpp hands a Calibration to it).
 #pragma once
 
 #include <Eigen/Core>
@@ -20,9 +21,6 @@ struct SensorCal {
   std::string units;                                     // "rad/s", "deg/s", "m/s2", "g", "counts"
   double range = 0.0;  // |measured| at which the sensor saturates (0: unknown), same units
 
-  // Forward (true -> measured) and inverse (measured -> true) of Eq. 2.11-2.14, without G.
-  Eigen::Vector3d forward(const Eigen::Vector3d& truth) const { return matrix * truth + bias; }
-  Eigen::Vector3d inverse(const Eigen::Vector3d& measured) const;
   Eigen::Vector3d scale_factor() const { return matrix.diagonal() - Eigen::Vector3d::Ones(); }
 };
 

@@ -1,17 +1,8 @@
 #include "sim/deterministic_errors.hpp"
 
-#include "imucal/error_model.hpp"
+#include "model/classical_params.hpp"
 
 namespace imucal::host::sim {
-namespace {
-
-void to_array(const Eigen::Matrix3d& m, double out[9]) {
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
-  }
-}
-
-}  // namespace
 
 DeterministicErrors::Extra DeterministicErrors::extra_of(const SensorSpec& s) {
   Extra e;
@@ -25,18 +16,10 @@ DeterministicErrors::Extra DeterministicErrors::extra_of(const SensorSpec& s) {
 }
 
 DeterministicErrors::DeterministicErrors(const ImuSpec& spec)
-    : use_g_(!spec.g_sensitivity.isZero(0.0)),
+    : linear_(classical_model(spec.truth())),
       reference_c_(spec.temperature.reference_c),
       gyro_(extra_of(spec.gyro)),
-      accel_(extra_of(spec.accel)) {
-  to_array(spec.gyro.matrix(), mg_);
-  to_array(spec.accel.matrix(), ma_);
-  to_array(spec.g_sensitivity, gs_);
-  for (int i = 0; i < 3; ++i) {
-    bg_[i] = spec.gyro.bias(i);
-    ba_[i] = spec.accel.bias(i);
-  }
-}
+      accel_(extra_of(spec.accel)) {}
 
 void DeterministicErrors::add_extra(const Extra& e, const double x[3], double dT, double y[3]) {
   for (int i = 0; i < 3; ++i) {
@@ -48,8 +31,7 @@ void DeterministicErrors::add_extra(const Extra& e, const double x[3], double dT
 
 void DeterministicErrors::output(const double w[3], const double f[3], double temp_c, double gyro_out[3],
                                  double accel_out[3]) const {
-  sensor_forward(mg_, bg_, w, gyro_out, use_g_ ? gs_ : nullptr, use_g_ ? f : nullptr);
-  sensor_forward(ma_, ba_, f, accel_out);
+  forward_classical(linear_, w, f, gyro_out, accel_out);
   const double dT = temp_c - reference_c_;
   if (gyro_.any) add_extra(gyro_, w, dT, gyro_out);
   if (accel_.any) add_extra(accel_, f, dT, accel_out);

@@ -3,11 +3,13 @@
 //   gyro_i  = [M_g w]_i + [G f]_i + b_g,i + bias_tempco_g,i dT + scale_tempco_g,i dT w_i + scale_quadratic_g,i w_i^2
 //   accel_i = [M_a f]_i           + b_a,i + bias_tempco_a,i dT + scale_tempco_a,i dT f_i + scale_quadratic_a,i f_i^2
 // w: true inertial rate in the body frame (rad/s), f: true specific force (m/s^2), temp_c: deg C.
-// No noise, no quantisation, no clipping. The linear part is imucal::sensor_forward (G f only when G
-// is non-zero); the other terms are added only when non-zero, so a linear spec gives exactly
+// No noise, no quantisation, no clipping. The linear part is common/'s imucal::forward_classical
+// (correction.hpp: imucal::sensor_forward per sensor, G f only when G is non-zero) on the spec's
+// truth(); the other terms are added only when non-zero, so a linear spec gives exactly
 // sensor_forward's bits.
 #pragma once
 
+#include "imucal/correction.hpp"
 #include "sim/imu_spec.hpp"
 
 namespace imucal::host::sim {
@@ -26,8 +28,7 @@ class DeterministicErrors {
   static Extra extra_of(const SensorSpec& s);
   static void add_extra(const Extra& e, const double x[3], double dT, double y[3]);
 
-  double mg_[9], ma_[9], gs_[9], bg_[3], ba_[3];
-  bool use_g_;
+  ClassicalModel<double> linear_;  // M, b, G of the spec at reference_c
   double reference_c_;
   Extra gyro_, accel_;
 };

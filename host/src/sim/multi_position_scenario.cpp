@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "imucal/error_model.hpp"
 #include "sim/gaussian_rng.hpp"
 #include "sim/deterministic_errors.hpp"
 #include "sim/noise.hpp"
@@ -70,9 +69,7 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
     gn.emplace_back(spec.gyro.noise(), rate, seed, 300 + 10 * i);
     an.emplace_back(spec.accel.noise(), rate, seed, 400 + 10 * i);
   }
-  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> mg = spec.gyro.matrix(), ma = spec.accel.matrix(), gs = spec.g_sensitivity;
-  // The temperature and quadratic terms too (deterministic_errors.hpp) when the spec has them.
-  const bool nonlinear = spec.has_nonlinear_terms();
+  // M w + G f + b, and the temperature and quadratic terms when the spec has them (deterministic_errors.hpp).
   const DeterministicErrors model(spec);
   Recording rec;
   rec.source = "simulate:multi-position";
@@ -82,12 +79,7 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
   for (std::size_t k = 0; k < n; ++k) {
     rec.numeric["t"].push_back(double(k) / rate);
     double yg[3], ya[3];
-    if (nonlinear) {
-      model.output(w_true[k].data(), f_true[k].data(), spec.temperature.at(double(k) / rate), yg, ya);
-    } else {
-      sensor_forward(mg.data(), spec.gyro.bias.data(), w_true[k].data(), yg, gs.data(), f_true[k].data());
-      sensor_forward(ma.data(), spec.accel.bias.data(), f_true[k].data(), ya);
-    }
+    model.output(w_true[k].data(), f_true[k].data(), spec.temperature.at(double(k) / rate), yg, ya);
     for (int i = 0; i < 3; ++i) {
       if (opt.noise) {
         yg[i] = quantise(yg[i] + gn[i].next(), spec.gyro.lsb(), spec.gyro.range);

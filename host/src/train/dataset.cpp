@@ -29,14 +29,18 @@ double finite_or_zero(double v, double& mask) {
   return 0.0;
 }
 
-}  // namespace
-
-void correct_sample(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel) {
+// Eq. 2.13 then 2.14 of one sample, in place, by LU solves. Not yet common's correct_classical
+// (correction.hpp: M^-1 by the adjugate, then M^-1 d): the two differ in the last bit, and the
+// trained weights follow those bits, so switching changes every trained model: kept until that is
+// accepted.
+void correct_by_lu_solve(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel) {
   accel = cal.accel.matrix.partialPivLu().solve(accel - cal.accel.bias);
   Eigen::Vector3d g = gyro - cal.gyro.bias;
   if (cal.has_g_sensitivity) g -= cal.g_sensitivity * accel;
   gyro = cal.gyro.matrix.partialPivLu().solve(g);
 }
+
+}  // namespace
 
 Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std::string& source) {
   const std::vector<std::string> need = {"gx", "gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz",
@@ -142,7 +146,7 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     double& m = s.mask(k);
     Eigen::Vector3d g(finite_or_zero(gx[k], m), finite_or_zero(gy[k], m), finite_or_zero(gz[k], m));
     Eigen::Vector3d a(finite_or_zero(ax[k], m), finite_or_zero(ay[k], m), finite_or_zero(az[k], m));
-    correct_sample(cal, g, a);
+    correct_by_lu_solve(cal, g, a);
     double v[7] = {g(0), g(1), g(2), a(0), a(1), a(2), temp ? finite_or_zero((*temp)[k], m) : 0.0};
     for (std::size_t i = 0; i < in_idx.size(); ++i) s.x(static_cast<Index>(i), k) = v[in_idx[i]];
     for (std::size_t i = 0; i < out_idx.size(); ++i) s.base(static_cast<Index>(i), k) = v[out_idx[i]];

@@ -53,9 +53,6 @@ struct Batch {
   Eigen::VectorXd theta, dt, mask;
 };
 
-// The classical correction of one sample (gyro, accel in place), Eq. 2.13 then 2.14.
-void correct_sample(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel);
-
 // Least squares of measured = M true + b (+ G true_accel for the gyro) over every sample of the
 // recordings, from the truth columns true_gx..true_az (the "fit" calibration).
 Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std::string& source);

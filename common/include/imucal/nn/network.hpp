@@ -1,11 +1,10 @@
 // The network of a model (NnSection) prepared for inference, for every scalar type: what load()
 // precomputes (1/std per input, b_ih + b_hh per LSTM layer, the weight offsets of every layer) and
-// the recurrent state, at fixed capacity (capacity.hpp). Steps 2-4 of the per-sample order live
-// here (network_forward); correction.hpp strings them together with steps 1 and 5.
-//
-//   step 2: u_k = (s[input_channel[k]] - input_mean[k]) * (1 / input_std[k])   (1/std at load)
-//   step 3: the layers in list order (kernels.hpp); LSTM (h, c) carried between samples
-//   step 4: y_o = v_o * output_std[o] + output_mean[o]
+// the recurrent state, at fixed capacity (capacity.hpp). network_forward() is steps 2-4 of the
+// per-sample order, which correction.hpp numbers and strings together with steps 1 and 5:
+//   u_k = (s[input_channel[k]] - input_mean[k]) * (1 / input_std[k])   (1/std at load)
+//   the layers in list order (kernels.hpp); LSTM (h, c) carried between samples
+//   y_o = v_o * output_std[o] + output_mean[o]
 //
 // State: every LSTM layer's (h, c) is double-buffered. A step reads buffer `cur` and writes the
 // other; commit() makes the new one current. A sample that must not change the state is simply
