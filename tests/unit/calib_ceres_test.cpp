@@ -1,7 +1,7 @@
-// The least-squares calibration (thesis Eq. 3.6-3.10) checked with Ceres over the common error
-// model (imucal::sensor_forward_params, templated for ceres::Jet): (a) the autodiff Jacobian
-// matches central finite differences, (b) a Levenberg-Marquardt solve of the weighted residuals
-// sqrt(n_k) (M x_k + b - y_k) lands on the linear solution of calib::fit_rows.
+// The least-squares calibration (thesis Eq. 3.6-3.10) checked with Ceres over the error model in
+// its fitter form (imucal::sensor_forward_params of fitter_params.hpp, templated for ceres::Jet):
+// (a) the autodiff Jacobian matches central finite differences, (b) a Levenberg-Marquardt solve of
+// the weighted residuals sqrt(n_k) (M x_k + b - y_k) lands on the linear solution of calib::fit_rows.
 #include <catch2/catch.hpp>
 
 #include <ceres/ceres.h>
@@ -12,7 +12,7 @@
 #include "calib/calibrate.hpp"
 #include "calib/linear_fit.hpp"
 #include "calib_synth.hpp"
-#include "imucal/error_model.hpp"
+#include "fitter_params.hpp"
 
 using namespace imucal::host;
 using namespace imucal::host::calib;

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "fitter_params.hpp"
 #include "imucal/correction.hpp"
 #include "imucal/error_model.hpp"
 

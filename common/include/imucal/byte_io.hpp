@@ -51,7 +51,6 @@ class ByteReader {
     return read_f32_le(data_ + pos_ - 4);
   }
   bool ok() const noexcept { return !overrun_; }
-  std::size_t position() const noexcept { return pos_; }
   std::size_t remaining() const noexcept { return overrun_ ? 0 : size_ - pos_; }
 
  private:

@@ -12,16 +12,11 @@
 //     w = M_g^-1 (w_hat - b_g - G f)
 // Units: whatever the recording's units are (rad/s and m/s^2 in SI; with raw counts b is in counts
 // and M in counts per SI unit). Matrices are 3x3 row-major arrays: m[3 * row + col].
-//
-// Parameterisation for fitters (DESIGN note 1): all-zero parameters mean identity. A sensor's
-// parameter vector is p = [E(9, row-major), b(3)] with M = I + E, so E = S + N.
+// Both directions for both sensors at once, on a calibration's M, b, G: correction.hpp
+// (forward_classical, correct_classical).
 #pragma once
 
-#include <cstddef>
-
 namespace imucal {
-
-inline constexpr std::size_t kSensorParams = 12;  // E (9) then b (3)
 
 // y = M x
 template <typename T>
@@ -83,20 +78,6 @@ inline void sensor_inverse(const T m_inv[9], const T b[3], const T y[3], T x[3],
     for (int i = 0; i < 3; ++i) d[i] -= gf[i];
   }
   mat3_mul_vec(m_inv, d, x);
-}
-
-// Fitter form (Ceres-style functor body): p = [E(9), b(3)], M = I + E. measured = (I + E) x + b.
-template <typename T>
-inline void sensor_forward_params(const T* p, const T x[3], T y[3]) noexcept {
-  for (int r = 0; r < 3; ++r) {
-    y[r] = x[r] + p[3 * r + 0] * x[0] + p[3 * r + 1] * x[1] + p[3 * r + 2] * x[2] + p[9 + r];
-  }
-}
-
-// Matrix M = I + E from a fitter parameter vector.
-template <typename T>
-inline void params_to_matrix(const T* p, T m[9]) noexcept {
-  for (int i = 0; i < 9; ++i) m[i] = p[i] + ((i % 4 == 0) ? T(1) : T(0));
 }
 
 }  // namespace imucal

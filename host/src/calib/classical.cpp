@@ -24,8 +24,9 @@ void require(const std::vector<Pose>& poses, const std::vector<SegmentLabel>& wa
   if (!missing.empty()) throw InputError(files + ": " + method + ": " + missing);
 }
 
-// Accel bias and scale (Eq. 3.1, 3.2) and gyro bias (Eq. 3.1), all from the static poses.
-void spst(const std::vector<Pose>& poses, ClassicalResult& r) {
+// The six-position static test: accel bias and scale (Eq. 3.1, 3.2) and gyro bias (Eq. 3.1) from
+// the up/down static pose of each axis.
+void fit_six_position_static_test(const std::vector<Pose>& poses, ClassicalResult& r) {
   for (int a = 0; a < 3; ++a) {
     const Pose& up = need(poses, {Motion::kStatic, a, 1});
     const Pose& dn = need(poses, {Motion::kStatic, a, -1});
@@ -61,7 +62,7 @@ bool gyro_column(const std::vector<Pose>& poses, int j, bool off_diagonal, Senso
 ClassicalResult six_position(const std::vector<Pose>& poses, const std::string& files) {
   require(poses, all_static_labels(), "six-position", files);
   ClassicalResult r;
-  spst(poses, r);
+  fit_six_position_static_test(poses, r);
   for (int j = 0; j < 3; ++j) {
     if (!gyro_column(poses, j, false, r.gyro)) {
       r.notes.push_back(std::string("gyro scale factor ") + "xyz"[j] + " not estimated (set to 0): " +
@@ -77,7 +78,7 @@ ClassicalResult rate_test(const std::vector<Pose>& poses, const std::string& fil
   for (const auto& l : all_rate_labels()) wanted.push_back(l);
   require(poses, wanted, "rate-test", files);
   ClassicalResult r;
-  spst(poses, r);
+  fit_six_position_static_test(poses, r);
   for (int j = 0; j < 3; ++j) {
     gyro_column(poses, j, true, r.gyro);
     const Pose& up = need(poses, {Motion::kStatic, j, 1});

@@ -98,16 +98,6 @@ inline void gemv_acc(const T* __restrict w, std::uint32_t n, std::uint32_t rows,
   }
 }
 
-template <typename T, typename Act>
-inline T activate(Activation a, T v) noexcept {
-  switch (a) {
-    case Activation::kTanh: return Act::tanh(v);
-    case Activation::kSigmoid: return Act::sigmoid(v);
-    case Activation::kRelu: return v > T(0) ? v : T(0);
-    default: return v;
-  }
-}
-
 // Shared by the row-major and the panel paths below. Forced inline: as calls they cost the M4F
 // reference model 7 instructions per sample (GCC 12 -O2 does not inline the second user).
 #define IMUCAL_NN_INLINE inline __attribute__((always_inline))
