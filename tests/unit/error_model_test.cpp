@@ -73,3 +73,34 @@ TEST_CASE("float correction agrees with double to float rounding", "[error_model
     REQUIRE(static_cast<double>(aof[i]) == Approx(ao[i]).margin(1e-5));
   }
 }
+
+TEST_CASE("forward_classical then correct_classical is identity, with g-sensitivity", "[error_model]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    ClassicalModel<double> m{};
+    for (int i = 0; i < 9; ++i) {
+      m.accel_matrix[i] = (i % 4 == 0 ? 1.0 : 0.0) + 0.02 * u(rng);
+      m.gyro_matrix[i] = (i % 4 == 0 ? 1.0 : 0.0) + 0.002 * u(rng);
+      m.gyro_g_sens[i] = 1e-4 * u(rng);
+    }
+    m.use_g_sens = true;
+    double w[3], f[3];
+    for (int i = 0; i < 3; ++i) {
+      m.accel_bias[i] = 0.1 * u(rng);
+      m.gyro_bias[i] = 0.01 * u(rng);
+      w[i] = 5.0 * u(rng);
+      f[i] = 9.8 * u(rng);
+    }
+    CorrectionParams<double> p{};
+    REQUIRE(make_correction_params(m, p));
+    REQUIRE(p.use_g_sens);
+    double gm[3], am[3], gb[3], ab[3];
+    forward_classical(m, w, f, gm, am);
+    correct_classical(p, gm, am, gb, ab);
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(gb[i] == Approx(w[i]).margin(1e-12));
+      REQUIRE(ab[i] == Approx(f[i]).margin(1e-12));
+    }
+  }
+}
