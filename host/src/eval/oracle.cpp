@@ -23,6 +23,10 @@ Recording oracle_correction(const Recording& in) {
   const sim::ImuSpec spec = sim::imu_spec_from_json(j, in.source + " (imu_spec metadata)");
   in.require({"gx", "gy", "gz", "ax", "ay", "az", "temp", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay",
               "true_az"});
+  const sim::DeterministicErrors model(spec);
+  // M^-1 applied with Eigen, not through common's correct_classical: Eigen sums the z row of M^-1 x
+  // as a0 + (a1 + a2) where common's mat3_mul_vec sums (a0 + a1) + a2, and the oracle's numbers would
+  // move in the last bit.
   const Eigen::Matrix3d mg_inv = spec.gyro.matrix().inverse();
   const Eigen::Matrix3d ma_inv = spec.accel.matrix().inverse();
 
@@ -40,7 +44,7 @@ Recording oracle_correction(const Recording& in) {
     const double w[3] = {(*truth[0])[k], (*truth[1])[k], (*truth[2])[k]};
     const double f[3] = {(*truth[3])[k], (*truth[4])[k], (*truth[5])[k]};
     double dg[3], da[3];
-    sim::deterministic_output(spec, w, f, temp[k], dg, da);
+    model.output(w, f, temp[k], dg, da);
     const Eigen::Vector3d ng((*y[0])[k] - dg[0], (*y[1])[k] - dg[1], (*y[2])[k] - dg[2]);
     const Eigen::Vector3d na((*y[3])[k] - da[0], (*y[4])[k] - da[1], (*y[5])[k] - da[2]);
     const Eigen::Vector3d eg = mg_inv * ng, ea = ma_inv * na;
