@@ -57,7 +57,9 @@ TEST_CASE("each limit is named, with the value, the capacity and the layer", "[c
   REQUIRE(check_nn_capacity({2, 8, 3, 0}, heavy, 2, &f) == IMUCAL_ERR_CAPACITY);
   CHECK(f.limit == CapacityLimit::kWeights);
   CHECK(f.layer == 1);
-  CHECK(f.value == layer_weight_count(LayerType::kLstm, 8, 16) + layer_weight_count(LayerType::kLstm, 16, 32));
+  const std::size_t total =
+      layer_weight_count(LayerType::kLstm, 8, 16) + layer_weight_count(LayerType::kLstm, 16, 32);
+  CHECK(f.value == total);
   CHECK(f.capacity == kMaxNnWeights);
 }
 
