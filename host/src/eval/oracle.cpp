@@ -1,9 +1,9 @@
 #include "eval/oracle.hpp"
 
-#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include "io/errors.hpp"
+#include "model/classical_params.hpp"
 #include "sim/deterministic_errors.hpp"
 #include "sim/imu_spec.hpp"
 
@@ -24,11 +24,13 @@ Recording oracle_correction(const Recording& in) {
   in.require({"gx", "gy", "gz", "ax", "ay", "az", "temp", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay",
               "true_az"});
   const sim::DeterministicErrors model(spec);
-  // M^-1 applied with Eigen, not through common's correct_classical: Eigen sums the z row of M^-1 x
-  // as a0 + (a1 + a2) where common's mat3_mul_vec sums (a0 + a1) + a2, and the oracle's numbers would
-  // move in the last bit.
-  const Eigen::Matrix3d mg_inv = spec.gyro.matrix().inverse();
-  const Eigen::Matrix3d ma_inv = spec.accel.matrix().inverse();
+  // The residual y - D mapped back through M^-1 alone: step 1 of correction.hpp on the spec's linear
+  // part with b = 0 and no G.
+  Calibration linear = spec.truth();
+  linear.gyro.bias.setZero();
+  linear.accel.bias.setZero();
+  linear.has_g_sensitivity = false;
+  const CorrectionParams<double> m_inv = correction_params(linear);
 
   Recording out = in;
   static const char* kY[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
@@ -45,12 +47,13 @@ Recording oracle_correction(const Recording& in) {
     const double f[3] = {(*truth[3])[k], (*truth[4])[k], (*truth[5])[k]};
     double dg[3], da[3];
     model.output(w, f, temp[k], dg, da);
-    const Eigen::Vector3d ng((*y[0])[k] - dg[0], (*y[1])[k] - dg[1], (*y[2])[k] - dg[2]);
-    const Eigen::Vector3d na((*y[3])[k] - da[0], (*y[4])[k] - da[1], (*y[5])[k] - da[2]);
-    const Eigen::Vector3d eg = mg_inv * ng, ea = ma_inv * na;
+    const double ng[3] = {(*y[0])[k] - dg[0], (*y[1])[k] - dg[1], (*y[2])[k] - dg[2]};
+    const double na[3] = {(*y[3])[k] - da[0], (*y[4])[k] - da[1], (*y[5])[k] - da[2]};
+    double eg[3], ea[3];
+    correct_classical(m_inv, ng, na, eg, ea);
     for (int i = 0; i < 3; ++i) {
-      (*y[i])[k] = w[i] + eg(i);
-      (*y[3 + i])[k] = f[i] + ea(i);
+      (*y[i])[k] = w[i] + eg[i];
+      (*y[3 + i])[k] = f[i] + ea[i];
     }
   }
   out.source = in.source + " (oracle)";

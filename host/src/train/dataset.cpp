@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/errors.hpp"
+#include "model/classical_params.hpp"
 
 namespace imucal::host::train {
 
@@ -27,17 +28,6 @@ double finite_or_zero(double v, double& mask) {
   if (std::isfinite(v)) return v;
   mask = 0.0;
   return 0.0;
-}
-
-// Eq. 2.13 then 2.14 of one sample, in place, by LU solves. Not yet common's correct_classical
-// (correction.hpp: M^-1 by the adjugate, then M^-1 d): the two differ in the last bit, and the
-// trained weights follow those bits, so switching changes every trained model: kept until that is
-// accepted.
-void correct_by_lu_solve(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel) {
-  accel = cal.accel.matrix.partialPivLu().solve(accel - cal.accel.bias);
-  Eigen::Vector3d g = gyro - cal.gyro.bias;
-  if (cal.has_g_sensitivity) g -= cal.g_sensitivity * accel;
-  gyro = cal.gyro.matrix.partialPivLu().solve(g);
 }
 
 }  // namespace
@@ -142,12 +132,13 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     if (!rec.has(cfg.angle_column)) throw InputError(rec.source + ": target column '" + cfg.angle_column + "' is missing");
     s.theta.resize(N);
   }
+  const CorrectionParams<double> classical = correction_params(cal);
   for (Index k = 0; k < N; ++k) {
     double& m = s.mask(k);
-    Eigen::Vector3d g(finite_or_zero(gx[k], m), finite_or_zero(gy[k], m), finite_or_zero(gz[k], m));
-    Eigen::Vector3d a(finite_or_zero(ax[k], m), finite_or_zero(ay[k], m), finite_or_zero(az[k], m));
-    correct_by_lu_solve(cal, g, a);
-    double v[7] = {g(0), g(1), g(2), a(0), a(1), a(2), temp ? finite_or_zero((*temp)[k], m) : 0.0};
+    double g[3] = {finite_or_zero(gx[k], m), finite_or_zero(gy[k], m), finite_or_zero(gz[k], m)};
+    double a[3] = {finite_or_zero(ax[k], m), finite_or_zero(ay[k], m), finite_or_zero(az[k], m)};
+    correct_classical(classical, g, a, g, a);  // Eq. 2.13 then 2.14, in place
+    double v[7] = {g[0], g[1], g[2], a[0], a[1], a[2], temp ? finite_or_zero((*temp)[k], m) : 0.0};
     for (std::size_t i = 0; i < in_idx.size(); ++i) s.x(static_cast<Index>(i), k) = v[in_idx[i]];
     for (std::size_t i = 0; i < out_idx.size(); ++i) s.base(static_cast<Index>(i), k) = v[out_idx[i]];
     if (cfg.target == TargetKind::kRate) {
