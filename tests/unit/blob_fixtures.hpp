@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "imucal/blob_codec.hpp"
 #include "imucal/byte_io.hpp"
 #include "imucal/crc32.hpp"
-#include "imucal/model.hpp"
 
 namespace fixtures {
 

@@ -53,8 +53,6 @@ struct Batch {
   Eigen::VectorXd theta, dt, mask;
 };
 
-// The classical correction of one sample (gyro, accel in place), Eq. 2.13 then 2.14.
-void correct_sample(const Calibration& cal, Eigen::Vector3d& gyro, Eigen::Vector3d& accel);
 
 Series build_series(const Recording& rec, const Calibration& cal, const TrainConfig& cfg);
 // blocks > 1: every recording is first cut into `blocks` equal chunks and each chunk is split, so
