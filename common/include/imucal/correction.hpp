@@ -8,7 +8,7 @@
 //   4. y = v * output_std + output_mean
 //   5. residual: named outputs = corrected + y; replace: = y
 // correct_sample() below is the whole per-sample path, flags included; the target runtime calls it
-// in float, the host's reference forward pass (host/src/nn/forward.hpp) in double. The host's other
+// in float, the host's reference forward pass (host/src/reference/forward_pass.hpp) in double. The host's other
 // users of step 1 call correct_classical() in double, and the simulator's linear part is
 // forward_classical() (true -> measured, Eq. 2.11/2.12), on the same M, b, G (ClassicalModel;
 // host/src/model/classical_params.hpp fills it from a host Calibration). Units: the calibration's.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "io/channels.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 
@@ -83,7 +84,7 @@ Sections read_section_list(const std::string& path) {
 }
 
 Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const FerrarisOptions& opt) {
-  rec.require({"t", "gx", "gy", "gz", "ax", "ay", "az"});
+  rec.require(time_and_sensor_columns());
   const std::size_t n = rec.rows();
   std::string missing;
   for (const char* name : kStatic) if (!sec.count(name)) missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);

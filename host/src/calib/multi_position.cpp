@@ -7,12 +7,13 @@
 #include "calib/multi_position_motions.hpp"
 #include "calib/multi_position_quality.hpp"
 #include "calib/multi_position_threshold.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
 
 MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPositionOptions& opt) {
-  rec.require({"t", "gx", "gy", "gz", "ax", "ay", "az"});
+  rec.require(time_and_sensor_columns());
   if (!(opt.gravity > 0)) throw InputError(rec.source + ": gravity must be positive");
   const StaticNoise noise = static_noise(rec, opt.detect);
   MultiPositionResult res;

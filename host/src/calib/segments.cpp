@@ -4,13 +4,13 @@
 #include <array>
 #include <cmath>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
 namespace {
 
 const char* kAxisNames = "xyz";
-const std::array<const char*, 6> kChannels = {"gx", "gy", "gz", "ax", "ay", "az"};
 
 double median_dt(const std::vector<double>& t) {
   if (t.size() < 2) return 0.0;
@@ -83,7 +83,7 @@ Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel&
   s.t_end = t[end - 1];
   const double n = double(end - begin);
   for (int c = 0; c < 6; ++c) {
-    const auto& x = rec.col(kChannels[c]);
+    const auto& x = rec.col(kSensorColumns[c]);
     double sum = 0.0;
     for (std::size_t i = begin; i < end; ++i) sum += x[i];
     const double mean = sum / n;
@@ -105,7 +105,7 @@ Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel&
 // (1.4826 MAD) from the run's median on any channel is a glitch or a wrong label, and pooling it
 // would silently bias the fit, so it is refused with its line.
 static void check_labelled_run(const Recording& rec, const std::string& label, std::size_t b, std::size_t e) {
-  for (const char* ch : kChannels) {
+  for (const char* ch : kSensorColumns) {
     const std::vector<double>& x = rec.col(ch);
     std::vector<double> v(x.begin() + static_cast<std::ptrdiff_t>(b), x.begin() + static_cast<std::ptrdiff_t>(e));
     const double med = percentile(v, 0.5);
@@ -160,7 +160,7 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file,
   const std::size_t h = w / 2;
   const std::size_t stride = std::max<std::size_t>(1, w / 8);
   std::array<const std::vector<double>*, 6> ch;
-  for (int c = 0; c < 6; ++c) ch[c] = &rec.col(kChannels[c]);
+  for (int c = 0; c < 6; ++c) ch[c] = &rec.col(kSensorColumns[c]);
 
   // Windows [k stride, k stride + w), centred on row k stride + h.
   const std::size_t m = (n - w) / stride + 1;
@@ -242,7 +242,7 @@ Segment whole_turns(const Recording& rec, const Segment& s, double rate_ref) {
 
 std::vector<Segment> find_segments(const Recording& rec, std::size_t file, SegmentSource source,
                                    const DetectOptions& opt, std::string* used, DetectReport* report) {
-  rec.require({"t", "gx", "gy", "gz", "ax", "ay", "az"});
+  rec.require(time_and_sensor_columns());
   const bool has_labels = rec.text.count("label") != 0;
   const bool use_labels = source == SegmentSource::kLabel || (source == SegmentSource::kDefault && has_labels);
   if (used) *used = use_labels ? "label" : "auto";

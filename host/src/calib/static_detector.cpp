@@ -4,13 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
 namespace {
 
-const char* kAxes[3] = {"gx", "gy", "gz"};
-const char* kAcc[3] = {"ax", "ay", "az"};
 
 void fill_stats(const Recording& rec, StaticPose& p) {
   const auto& t = rec.col("t");
@@ -18,8 +17,8 @@ void fill_stats(const Recording& rec, StaticPose& p) {
   p.t_end = t[p.end - 1];
   const double n = double(p.samples());
   for (int i = 0; i < 3; ++i) {
-    const auto& a = rec.col(kAcc[i]);
-    const auto& g = rec.col(kAxes[i]);
+    const auto& a = rec.col(kAccelColumns[i]);
+    const auto& g = rec.col(kGyroColumns[i]);
     double sa = 0, sg = 0;
     for (std::size_t k = p.begin; k < p.end; ++k) { sa += a[k]; sg += g[k]; }
     p.accel_mean(i) = sa / n;
@@ -68,7 +67,7 @@ StaticNoise static_noise(const Recording& rec, const StaticDetectOptions& opt) {
   // Variance of the initial period, per axis, then its norm.
   Eigen::Vector3d var0;
   for (int i = 0; i < 3; ++i) {
-    const auto& a = rec.col(kAcc[i]);
+    const auto& a = rec.col(kAccelColumns[i]);
     double m = 0;
     for (std::size_t k = 0; k < s.init_end; ++k) m += a[k];
     m /= double(s.init_end);
@@ -79,7 +78,7 @@ StaticNoise static_noise(const Recording& rec, const StaticDetectOptions& opt) {
   // Floor for noise-free or heavily quantised data: (1e-6 |mean accel|)^2, so that rounding alone is static.
   Eigen::Vector3d mean0;
   for (int i = 0; i < 3; ++i) {
-    const auto& a = rec.col(kAcc[i]);
+    const auto& a = rec.col(kAccelColumns[i]);
     double m = 0;
     for (std::size_t k = 0; k < s.init_end; ++k) m += a[k];
     mean0(i) = m / double(s.init_end);
@@ -89,7 +88,7 @@ StaticNoise static_noise(const Recording& rec, const StaticDetectOptions& opt) {
   s.moving.assign(n, 0.0);
   std::vector<double> var(n, 0.0);
   for (int i = 0; i < 3; ++i) {
-    const auto& a = rec.col(kAcc[i]);
+    const auto& a = rec.col(kAccelColumns[i]);
     const double shift = a[0];
     std::vector<double> c1(n + 1, 0.0), c2(n + 1, 0.0);
     for (std::size_t k = 0; k < n; ++k) {

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
@@ -12,8 +13,7 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 
 Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std::string& source) {
-  const std::vector<std::string> need = {"gx", "gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz",
-                                         "true_ax", "true_ay", "true_az"};
+  const std::vector<std::string> need = sensor_and_truth_columns();
   Index n = 0;
   for (const auto& r : recs) {
     for (const auto& c : need) {

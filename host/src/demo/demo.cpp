@@ -6,6 +6,7 @@
 
 #include "apply/apply_runtime.hpp"
 #include "imucal/runtime.hpp"
+#include "io/channels.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
@@ -47,8 +48,8 @@ Eigen::Vector3d rms_diff(const Recording& a, const char* const an[3], const Reco
 // The oracle: the simulator's true deterministic errors removed exactly (double precision).
 Recording correct_with_truth(const Recording& meas, const Calibration& truth) {
   Recording out = meas;
-  const char* gn[3] = {"gx", "gy", "gz"};
-  const char* an[3] = {"ax", "ay", "az"};
+  const auto& gn = kGyroColumns;
+  const auto& an = kAccelColumns;
   const CorrectionParams<double> p = correction_params(truth);
   for (std::size_t i = 0; i < meas.rows(); ++i) {
     double g[3], a[3], w[3], f[3];
@@ -109,10 +110,10 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.dynamic_samples = stats.samples;
   r.flagged_samples = stats.flagged;
   const Recording oracle = correct_with_truth(dyn, r.truth);
-  const char* g[3] = {"gx", "gy", "gz"};
-  const char* a[3] = {"ax", "ay", "az"};
-  const char* tg[3] = {"true_gx", "true_gy", "true_gz"};
-  const char* ta[3] = {"true_ax", "true_ay", "true_az"};
+  const char* const* g = kGyroColumns.data();
+  const char* const* a = kAccelColumns.data();
+  const char* const* tg = kTruthColumns.data();
+  const char* const* ta = kTruthColumns.data() + 3;
   r.raw = {rms_diff(dyn, g, dyn, tg), rms_diff(dyn, a, dyn, ta)};
   r.corrected = {rms_diff(corrected, g, dyn, tg), rms_diff(corrected, a, dyn, ta)};
   r.floor = {rms_diff(oracle, g, dyn, tg), rms_diff(oracle, a, dyn, ta)};

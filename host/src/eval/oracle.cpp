@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/classical_params.hpp"
 #include "sim/deterministic_errors.hpp"
@@ -21,8 +22,10 @@ Recording oracle_correction(const Recording& in) {
     throw InputError(in.source + ": metadata imu_spec is not JSON: " + e.what());
   }
   const sim::ImuSpec spec = sim::imu_spec_from_json(j, in.source + " (imu_spec metadata)");
-  in.require({"gx", "gy", "gz", "ax", "ay", "az", "temp", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay",
-              "true_az"});
+  std::vector<std::string> need = column_list(kSensorColumns);
+  need.push_back(kTempColumn);
+  for (const char* c : kTruthColumns) need.push_back(c);
+  in.require(need);
   const sim::DeterministicErrors model(spec);
   // The residual y - D mapped back through M^-1 alone: step 1 of correction.hpp on the spec's linear
   // part with b = 0 and no G.
@@ -33,13 +36,11 @@ Recording oracle_correction(const Recording& in) {
   const CorrectionParams<double> m_inv = correction_params(linear);
 
   Recording out = in;
-  static const char* kY[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
-  static const char* kT[6] = {"true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"};
   std::vector<double>* y[6];
   const std::vector<double>* truth[6];
   for (int i = 0; i < 6; ++i) {
-    y[i] = &out.col(kY[i]);
-    truth[i] = &in.col(kT[i]);
+    y[i] = &out.col(kSensorColumns[i]);
+    truth[i] = &in.col(kTruthColumns[i]);
   }
   const std::vector<double>& temp = in.col("temp");
   for (std::size_t k = 0; k < in.rows(); ++k) {

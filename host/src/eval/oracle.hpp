@@ -1,4 +1,4 @@
-// The oracle correction of a simulated recording (issue #5): the correction that knows the
+// The oracle correction of a simulated recording (docs/evaluation.md): the correction that knows the
 // simulator's true deterministic errors, taken from the recording's `imu_spec` metadata
 // (docs/imu-spec.md). With D the simulator's deterministic model (sim::deterministic_output: M, b,
 // G, the quadratic scale terms and the temperature terms at the sample's `temp`),

@@ -31,8 +31,6 @@ class ForwardPass {
   // Zeroes the LSTM state (h, c), as Runtime::reset().
   void reset();
 
-  bool has_network() const { return net_.mode != NnMode::kNone; }
-
  private:
   CorrectionParams<double> cal_{};
   SampleLimits<double> limits_{};

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "io/channels.hpp"
 #include "sim/gaussian_rng.hpp"
 #include "sim/deterministic_errors.hpp"
 #include "sim/noise.hpp"
@@ -73,9 +74,9 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
   const DeterministicErrors model(spec);
   Recording rec;
   rec.source = "simulate:multi-position";
-  rec.column_order = {"t", "gx", "gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"};
+  rec.column_order = time_and_sensor_columns();
+  for (const char* c : kTruthColumns) rec.column_order.push_back(c);
   for (const auto& c : rec.column_order) rec.numeric[c].reserve(n);
-  static const char* names[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
   for (std::size_t k = 0; k < n; ++k) {
     rec.numeric["t"].push_back(double(k) / rate);
     double yg[3], ya[3];
@@ -85,10 +86,10 @@ Recording simulate_multi_position(const ImuSpec& spec, std::uint64_t seed, const
         yg[i] = quantise(yg[i] + gn[i].next(), spec.gyro.lsb(), spec.gyro.range);
         ya[i] = quantise(ya[i] + an[i].next(), spec.accel.lsb(), spec.accel.range);
       }
-      rec.numeric[names[i]].push_back(yg[i]);
-      rec.numeric[names[3 + i]].push_back(ya[i]);
-      rec.numeric[std::string("true_") + names[i]].push_back(w_true[k](i));
-      rec.numeric[std::string("true_") + names[3 + i]].push_back(f_true[k](i));
+      rec.numeric[kSensorColumns[i]].push_back(yg[i]);
+      rec.numeric[kSensorColumns[3 + i]].push_back(ya[i]);
+      rec.numeric[kTruthColumns[i]].push_back(w_true[k](i));
+      rec.numeric[kTruthColumns[3 + i]].push_back(f_true[k](i));
     }
     rec.line.push_back(k + 1);
   }

@@ -3,7 +3,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/classical_params.hpp"
 
@@ -15,12 +17,8 @@ using Eigen::VectorXd;
 
 namespace {
 
-const char* const kChannels[] = {"gx", "gy", "gz", "ax", "ay", "az", "temp"};
-
 int channel_index(const std::string& name, const std::string& src, const std::string& key) {
-  for (int i = 0; i < 7; ++i) {
-    if (name == kChannels[i]) return i;
-  }
+  if (const std::optional<Channel> c = channel_from_name(name)) return static_cast<int>(*c);
   throw InputError(src + ": '" + key + "': unknown channel '" + name + "' (expected gx gy gz ax ay az temp)");
 }
 
@@ -33,7 +31,7 @@ double finite_or_zero(double v, double& mask) {
 }  // namespace
 
 Series build_series(const Recording& rec, const Calibration& cal, const TrainConfig& cfg) {
-  rec.require({"gx", "gy", "gz", "ax", "ay", "az"});
+  rec.require(column_list(kSensorColumns));
   const Index N = static_cast<Index>(rec.rows());
   std::vector<int> in_idx, out_idx;
   for (const auto& s : cfg.inputs) in_idx.push_back(channel_index(s, cfg.source, "model.inputs"));

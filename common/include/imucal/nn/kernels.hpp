@@ -11,7 +11,7 @@
 //
 // Two weight layouts, the same arithmetic:
 //   row-major (the blob's, PyTorch's): gemv_acc, dense_forward, lstm_forward. The host's double
-//     reference path (host/src/nn/forward) runs these.
+//     reference path (host/src/reference/forward_pass) runs these.
 //   panels (pack_panels, done once at load by the target runtime in its own copy of the weights,
 //     network.hpp pack_network): the rows of every matrix are cut into blocks of 8, then 4, then
 //     one block of the last 1-3 rows; each block of B rows x n columns is stored column-major
