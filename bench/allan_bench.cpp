@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   const double cpu = cpu_seconds() - c0;
-  std::printf("OADEV: %zu taus over 3 axes in %.2f s wall, %.2f s CPU (%.0f ns per sample per tau)\n",
-              taus, wall, cpu, 1e9 * cpu / (static_cast<double>(n) * taus));
+  std::printf("OADEV: %zu taus over 3 axes in %.2f s wall, %.2f s CPU (%.0f ns per sample per tau)\n", taus,
+              wall, cpu, 1e9 * cpu / (static_cast<double>(n) * taus));
   std::printf("peak RSS: %.1f MiB (getrusage ru_maxrss)   [checksum %.6g]\n", peak_rss_kib() / 1024.0,
               checksum);
   // For comparison, every deviation at octave taus on the last axis' phase.

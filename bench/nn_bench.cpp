@@ -100,11 +100,18 @@ int activation_sweep() {
     const double ft = static_cast<double>(nn::fast_tanh(x));
     const double fs = static_cast<double>(nn::fast_sigmoid(x));
     const double et = std::abs(ft - t), es = std::abs(fs - s);
-    if (et > t_abs) { t_abs = et; t_at = xd; }
+    if (et > t_abs) {
+      t_abs = et;
+      t_at = xd;
+    }
     if (std::abs(xd) <= 7.9 && t != 0 && et / std::abs(t) > t_rel) t_rel = et / std::abs(t);
-    if (es > s_abs) { s_abs = es; s_at = xd; }
+    if (es > s_abs) {
+      s_abs = es;
+      s_at = xd;
+    }
   }
-  std::printf("fast_tanh    max |err| %.3g (at x = %.9g), max rel err (|x| <= 7.9) %.3g\n", t_abs, t_at, t_rel);
+  std::printf("fast_tanh    max |err| %.3g (at x = %.9g), max rel err (|x| <= 7.9) %.3g\n", t_abs, t_at,
+              t_rel);
   std::printf("fast_sigmoid max |err| %.3g (at x = %.9g)\n", s_abs, s_at);
   return 0;
 }

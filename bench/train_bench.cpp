@@ -33,10 +33,11 @@ void bench(const char* name, const json& cfg_json, const Recording& rec) {
     best = std::min(best, s);
     sum += s;
   }
-  std::printf("%-34s %8zu train samples, %zu params: %.3f s/epoch (mean of %zu, best %.3f; incl. validation pass), "
-              "last train loss %.4g\n",
-              name, r.train_samples, r.net.n_params(), sum / static_cast<double>(seconds.size()), seconds.size(), best,
-              r.history.back().train_loss);
+  std::printf(
+      "%-34s %8zu train samples, %zu params: %.3f s/epoch (mean of %zu, best %.3f; incl. validation pass), "
+      "last train loss %.4g\n",
+      name, r.train_samples, r.net.n_params(), sum / static_cast<double>(seconds.size()), seconds.size(),
+      best, r.history.back().train_loss);
 }
 
 }  // namespace
@@ -52,10 +53,15 @@ int main(int argc, char** argv) {
     o.duration_scale = scale;
     const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 1, o);
     json c = base;
-    c["model"] = {{"inputs", {"gx", "gy", "gz"}}, {"outputs", {"gx", "gy", "gz"}}, {"mode", "replace"},
-                  {"layers", json::array({{{"type", "lstm"}, {"hidden_size", 16}}, {{"type", "dense"}, {"out", 3}}})}};
-    c["training"] = {{"optimizer", "adam"}, {"max_epochs", epochs}, {"mini_batch_size", 32}, {"sequence_length", 1000},
-                     {"initial_learn_rate", 0.003}, {"split", {0.8, 0.2}}, {"validation_patience", 0}, {"seed", 1}};
+    c["model"] = {
+        {"inputs", {"gx", "gy", "gz"}},
+        {"outputs", {"gx", "gy", "gz"}},
+        {"mode", "replace"},
+        {"layers", json::array({{{"type", "lstm"}, {"hidden_size", 16}}, {{"type", "dense"}, {"out", 3}}})}};
+    c["training"] = {{"optimizer", "adam"},         {"max_epochs", epochs},
+                     {"mini_batch_size", 32},       {"sequence_length", 1000},
+                     {"initial_learn_rate", 0.003}, {"split", {0.8, 0.2}},
+                     {"validation_patience", 0},    {"seed", 1}};
     bench("lstm 3->16->3 adam, step-rates", c, rec);
   }
   {
@@ -63,11 +69,16 @@ int main(int argc, char** argv) {
     o.duration_scale = 0.025 * scale;  // 60 holds of 3 s: ~40000 samples, 60 % train ~ 24000
     const Recording rec = sim::simulate(sim::xsens_mti_g710(), "step-rates", 1, o);
     json c = base;
-    c["model"] = {{"inputs", {"gx", "gy", "gz"}}, {"outputs", {"gx", "gy", "gz"}}, {"mode", "replace"},
+    c["model"] = {{"inputs", {"gx", "gy", "gz"}},
+                  {"outputs", {"gx", "gy", "gz"}},
+                  {"mode", "replace"},
                   {"layers", json::array({{{"type", "dense"}, {"out", 60}, {"activation", "tanh"}},
                                           {{"type", "dense"}, {"out", 3}}})}};
-    c["training"] = {{"optimizer", "lm"}, {"max_epochs", epochs}, {"split", {0.6, 0.2, 0.2}},
-                     {"validation_patience", 0}, {"seed", 1}};
+    c["training"] = {{"optimizer", "lm"},
+                     {"max_epochs", epochs},
+                     {"split", {0.6, 0.2, 0.2}},
+                     {"validation_patience", 0},
+                     {"seed", 1}};
     bench("fnn 3->60->3 levenberg-marquardt", c, rec);
   }
   return 0;

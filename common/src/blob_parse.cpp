@@ -68,7 +68,8 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
   if (st != IMUCAL_OK) return st;
   finite_ok = read_floats(r, nn.input_mean, nn.n_inputs) && finite_ok;
   finite_ok = read_floats(r, nn.input_std, nn.n_inputs) && finite_ok;
-  st = read_channels(r, nn.output_channel, nn.n_outputs, static_cast<std::uint32_t>(Channel::kTemp));
+  st =
+      read_channels(r, nn.output_channel, nn.n_outputs, static_cast<std::uint32_t>(Channel::kTemp));
   if (st != IMUCAL_OK) return st;
   finite_ok = read_floats(r, nn.output_mean, nn.n_outputs) && finite_ok;
   finite_ok = read_floats(r, nn.output_std, nn.n_outputs) && finite_ok;
@@ -181,7 +182,8 @@ imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& ou
 std::size_t blob_payload_size(const NnSection& nn) noexcept {
   std::size_t size = kCalibrationSectionSize + kNnSectionFixedSize;
   if (nn.mode == NnMode::kNone) return size;
-  size += 4 * (3 * static_cast<std::size_t>(nn.n_inputs) + 3 * static_cast<std::size_t>(nn.n_outputs));
+  size +=
+      4 * (3 * static_cast<std::size_t>(nn.n_inputs) + 3 * static_cast<std::size_t>(nn.n_outputs));
   for (std::uint32_t l = 0; l < nn.n_layers && l < kMaxNnLayers; ++l) {
     const NnLayerDesc& d = nn.layers[l];
     size += 16 + 4 * layer_weight_count(d.type, d.in, d.out);

@@ -26,7 +26,8 @@ class ByteWriter {
   std::uint8_t* p_;
 };
 
-// Within capacity, and the weight offsets and total what blob_parse() will recompute from the layers.
+// Within capacity, and the weight offsets and total what blob_parse() will recompute from the
+// layers.
 bool dims_fit(const NnSection& nn) noexcept {
   if (nn.mode == NnMode::kNone) return true;
   const NnDims dims{nn.n_layers, nn.n_inputs, nn.n_outputs, nn.n_weights};
@@ -74,10 +75,12 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
     w.u32(nn.n_inputs);
     w.u32(nn.n_outputs);
     w.u32(nn.n_layers);
-    for (std::uint32_t i = 0; i < nn.n_inputs; ++i) w.u32(static_cast<std::uint32_t>(nn.input_channel[i]));
+    for (std::uint32_t i = 0; i < nn.n_inputs; ++i)
+      w.u32(static_cast<std::uint32_t>(nn.input_channel[i]));
     w.floats(nn.input_mean, nn.n_inputs);
     w.floats(nn.input_std, nn.n_inputs);
-    for (std::uint32_t i = 0; i < nn.n_outputs; ++i) w.u32(static_cast<std::uint32_t>(nn.output_channel[i]));
+    for (std::uint32_t i = 0; i < nn.n_outputs; ++i)
+      w.u32(static_cast<std::uint32_t>(nn.output_channel[i]));
     w.floats(nn.output_mean, nn.n_outputs);
     w.floats(nn.output_std, nn.n_outputs);
     for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
@@ -97,7 +100,8 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
   bool past_nul = false;
   for (std::size_t i = 0; i < kSensorIdBytes; ++i) {
     past_nul = past_nul || model.sensor_id[i] == '\0';
-    buf[header_offset::kSensorId + i] = past_nul ? 0 : static_cast<std::uint8_t>(model.sensor_id[i]);
+    buf[header_offset::kSensorId + i] =
+        past_nul ? 0 : static_cast<std::uint8_t>(model.sensor_id[i]);
   }
   write_f32_le(buf + header_offset::kSampleRate, model.sample_rate_hz);
   write_u32_le(buf + header_offset::kPayloadSize, static_cast<std::uint32_t>(payload_size));

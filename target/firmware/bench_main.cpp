@@ -30,10 +30,10 @@ extern "C" const unsigned int IMUCAL_CAT(IMUCAL_FIRMWARE_BLOB_SYMBOL, _size);
 
 namespace {
 
-constexpr std::uint32_t kCalibRegions = 4;   // empty begin/end pairs: the marker overhead
-constexpr std::uint32_t kSamples = 1000;     // measured correct() calls
-constexpr std::uint32_t kPrinted = kSamples; // samples printed for the parity test
-constexpr std::uint32_t kCApi = 64;          // samples cross-checked through the C API
+constexpr std::uint32_t kCalibRegions = 4;    // empty begin/end pairs: the marker overhead
+constexpr std::uint32_t kSamples = 1000;      // measured correct() calls
+constexpr std::uint32_t kPrinted = kSamples;  // samples printed for the parity test
+constexpr std::uint32_t kCApi = 64;           // samples cross-checked through the C API
 
 // SysTick runs at the 25 MHz CPU clock (40 ns); -icount shift=10 makes one instruction 1024 ns.
 std::uint32_t ticks_to_insns(std::uint32_t ticks) { return (ticks * 40u + 512u) / 1024u; }

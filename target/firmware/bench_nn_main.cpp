@@ -30,7 +30,9 @@ constexpr std::uint32_t kCalibRegions = 4;
 constexpr std::uint32_t kSamples = 1000;
 
 std::uint32_t ticks_to_insns(std::uint32_t ticks) { return (ticks * 40u + 512u) / 1024u; }
-std::uint32_t region_insns() { return ticks_to_insns((imucal_bench_t0 - imucal_bench_t1) & 0x00FFFFFFu); }
+std::uint32_t region_insns() {
+  return ticks_to_insns((imucal_bench_t0 - imucal_bench_t1) & 0x00FFFFFFu);
+}
 
 alignas(imucal::Runtime) unsigned char g_runtime_storage[sizeof(imucal::Runtime)];
 imucal::nn::NetworkState<float> g_state;  // for the policy runs (the runtime's own state stays put)
@@ -38,7 +40,8 @@ std::uint32_t g_insns[kSamples];
 float g_sink;
 
 void print_insns(const char* which, std::uint32_t calib) {
-  for (std::uint32_t i = 0; i < kSamples; ++i) g_insns[i] = g_insns[i] > calib ? g_insns[i] - calib : 0u;
+  for (std::uint32_t i = 0; i < kSamples; ++i)
+    g_insns[i] = g_insns[i] > calib ? g_insns[i] - calib : 0u;
   fw_sort_u32(g_insns, kSamples);
   fw_line l;
   fw_line_reset(&l);
@@ -140,7 +143,8 @@ int main() {
   fw_write0("imucal-bench-nn 1 mps2-an386 cortex-m4f\n");
   fw_print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
   auto* rt = ::new (static_cast<void*>(g_runtime_storage)) imucal::Runtime();
-  const imucal_status_t status = rt->load(imucal_reference_model_blob, imucal_reference_model_blob_size);
+  const imucal_status_t status =
+      rt->load(imucal_reference_model_blob, imucal_reference_model_blob_size);
   fw_line l;
   fw_line_reset(&l);
   fw_line_str(&l, "load ");

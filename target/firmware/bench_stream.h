@@ -1,10 +1,10 @@
 /* Deterministic IMU input stream for the benchmark firmware and its x86 parity test.
  *
  * Freestanding C (C99 and C++ alike): no libc, integer state only, so the ARM firmware and the
- * host program produce bit-identical float inputs. Each channel is an integer random walk (reflected
- * at full scale) plus white noise, driven by xorshift32 (Marsaglia 2003: x ^= x<<13, x>>17, x<<5):
- *   gyro  in [-5, 5] rad/s,  accel in [-20, 20] m/s^2 (z starts at +g),  temp 25 +- 2 deg C.
- * A walk value v in [-2^23, 2^23] maps to v * (full_scale / 2^23): one exact int->float
+ * host program produce bit-identical float inputs. Each channel is an integer random walk
+ * (reflected at full scale) plus white noise, driven by xorshift32 (Marsaglia 2003: x ^= x<<13,
+ * x>>17, x<<5): gyro  in [-5, 5] rad/s,  accel in [-20, 20] m/s^2 (z starts at +g),  temp 25 +- 2
+ * deg C. A walk value v in [-2^23, 2^23] maps to v * (full_scale / 2^23): one exact int->float
  * conversion and one rounded multiply, so no contraction (FMA) can change a bit.
  * Every 50 samples, sample 17 has gyro x = NaN and sample 33 accel y = +inf (the flagged paths).
  *
@@ -22,14 +22,14 @@ extern "C" {
 #endif
 
 #define IMUCAL_BENCH_STREAM_SEED 0x1D2C3B4Au
-#define IMUCAL_BENCH_GYRO_FULL_SCALE 5.0f    /* rad/s */
-#define IMUCAL_BENCH_ACCEL_FULL_SCALE 20.0f  /* m/s^2 */
-#define IMUCAL_BENCH_WALK_MAX 8388608        /* 2^23 */
+#define IMUCAL_BENCH_GYRO_FULL_SCALE 5.0f   /* rad/s */
+#define IMUCAL_BENCH_ACCEL_FULL_SCALE 20.0f /* m/s^2 */
+#define IMUCAL_BENCH_WALK_MAX 8388608       /* 2^23 */
 
 typedef struct imucal_bench_stream {
-  uint32_t x;        /* xorshift32 state, never 0 */
-  uint32_t index;    /* samples produced so far */
-  int32_t walk[7];   /* gx gy gz ax ay az temp, in units of full_scale / 2^23 */
+  uint32_t x;      /* xorshift32 state, never 0 */
+  uint32_t index;  /* samples produced so far */
+  int32_t walk[7]; /* gx gy gz ax ay az temp, in units of full_scale / 2^23 */
 } imucal_bench_stream;
 
 static inline uint32_t imucal_bench_xorshift32(uint32_t* x) {
@@ -66,7 +66,10 @@ static inline int32_t imucal_bench_channel(imucal_bench_stream* s, int c, int32_
 }
 
 static inline float imucal_bench_special(int positive_inf) {
-  union { uint32_t u; float f; } bits;
+  union {
+    uint32_t u;
+    float f;
+  } bits;
   bits.u = positive_inf ? 0x7F800000u : 0x7FC00000u;
   return bits.f;
 }

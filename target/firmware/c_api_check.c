@@ -20,8 +20,8 @@ int imucal_fw_c_api_run(const uint8_t* blob, size_t size, uint32_t n, float* gyr
   for (i = 0; i < n; ++i) {
     float gyro[3], accel[3], temp;
     imucal_bench_stream_next(&stream, gyro, accel, &temp);
-    flags_out[i] = imucal_correct(&g_c_runtime, gyro, accel, temp, gyro_out + 3 * i,
-                                  accel_out + 3 * i);
+    flags_out[i] =
+        imucal_correct(&g_c_runtime, gyro, accel, temp, gyro_out + 3 * i, accel_out + 3 * i);
   }
   return 0;
 }

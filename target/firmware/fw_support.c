@@ -38,7 +38,9 @@ void fw_exit(int status) {
 }
 
 /* ---- stack ---- */
-uint32_t fw_stack_size(void) { return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit); }
+uint32_t fw_stack_size(void) {
+  return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)__stack_limit);
+}
 
 uint32_t fw_stack_top(void) { return (uint32_t)(uintptr_t)__stack_top; }
 
@@ -71,14 +73,17 @@ uint32_t fw_stack_lowest_used(void) {
 /* ---- SysTick ---- */
 void fw_systick_start(void) {
   volatile uint32_t* const syst = (volatile uint32_t*)0xE000E010u;
-  syst[0] = 0u;           /* CSR: stop */
-  syst[1] = 0x00FFFFFFu;  /* RVR */
-  syst[2] = 0u;           /* CVR: any write clears */
-  syst[0] = 0x5u;         /* CSR: CLKSOURCE = processor clock, ENABLE, no TICKINT */
+  syst[0] = 0u;          /* CSR: stop */
+  syst[1] = 0x00FFFFFFu; /* RVR */
+  syst[2] = 0u;          /* CVR: any write clears */
+  syst[0] = 0x5u;        /* CSR: CLKSOURCE = processor clock, ENABLE, no TICKINT */
 }
 
 /* ---- lines ---- */
-void fw_line_reset(fw_line* l) { l->len = 0; l->buf[0] = '\0'; }
+void fw_line_reset(fw_line* l) {
+  l->len = 0;
+  l->buf[0] = '\0';
+}
 
 __attribute__((noinline)) static void line_putc(fw_line* l, char c) {
   if (l->len + 2 < sizeof l->buf) {

@@ -20,7 +20,7 @@ void fw_start(void);
 /* Naked: enables CP10/CP11 before the compiler may emit any FP instruction, then jumps to C. */
 __attribute__((naked, noreturn, section(".text.Reset_Handler"))) void Reset_Handler(void) {
   __asm__ volatile(
-      "ldr r0, =0xE000ED88\n"     /* SCB->CPACR */
+      "ldr r0, =0xE000ED88\n" /* SCB->CPACR */
       "ldr r1, [r0]\n"
       "orr r1, r1, #(0xF << 20)\n"
       "str r1, [r0]\n"

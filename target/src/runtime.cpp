@@ -46,8 +46,8 @@ std::uint32_t Runtime::correct(const ImuSample& in, CorrectedSample& out) noexce
     return IMUCAL_SAMPLE_NOT_LOADED;
   }
   return correct_sample<float, nn::TargetActivations>(params_, limits_, net_, model_.nn.weights,
-                                                      state_, in.gyro, in.accel, in.temp,
-                                                      out.gyro, out.accel);
+                                                      state_, in.gyro, in.accel, in.temp, out.gyro,
+                                                      out.accel);
 }
 
 }  // namespace imucal

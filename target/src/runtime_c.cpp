@@ -34,9 +34,8 @@ uint32_t imucal_correct(imucal_runtime_t* rt, const float gyro_in[3], const floa
       accel_out == nullptr) {
     return IMUCAL_SAMPLE_NOT_LOADED;
   }
-  imucal::ImuSample in{{gyro_in[0], gyro_in[1], gyro_in[2]},
-                       {accel_in[0], accel_in[1], accel_in[2]},
-                       temp_c};
+  imucal::ImuSample in{
+      {gyro_in[0], gyro_in[1], gyro_in[2]}, {accel_in[0], accel_in[1], accel_in[2]}, temp_c};
   imucal::CorrectedSample out{};
   const uint32_t flags = as_runtime(rt)->correct(in, out);
   for (int i = 0; i < 3; ++i) {

@@ -53,7 +53,8 @@ const std::string& sim_csv() {
 
 TEST_CASE("allan on a csv recording: JSON with all six axes, noise terms, Kalibr and PNG", "[allan][ext]") {
   fs::remove("allan_cli.json");
-  const Run r = run("-i " + sim_csv() + " --taus decade -o allan_cli.json --kalibr allan_cli.yaml --plot allan_cli.png");
+  const Run r = run("-i " + sim_csv() +
+                    " --taus decade -o allan_cli.json --kalibr allan_cli.yaml --plot allan_cli.png");
   INFO(r.err);
   REQUIRE(r.status == 0);
   const nlohmann::json j = load("allan_cli.json");
@@ -94,7 +95,8 @@ TEST_CASE("allan on a csv recording: JSON with all six axes, noise terms, Kalibr
 }
 
 TEST_CASE("allan: csv output, chosen columns, deg/s units, several deviations", "[allan][ext]") {
-  Run r = run("-i " + sim_csv() + " --columns gz --taus 0.02,0.2,2 --deviation adev --deviation tdev"
+  Run r = run("-i " + sim_csv() +
+              " --columns gz --taus 0.02,0.2,2 --deviation adev --deviation tdev"
               " --no-fit -o allan_cli.csv");
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -138,8 +140,12 @@ TEST_CASE("allan: angle data gives the same deviations as the rate it integrates
   }
   rate.close();
   angle.close();
-  const Run a = run("--format column -i allan_cli_rate.txt --rate 10 --taus all --deviation oadev --deviation totdev --no-fit -o allan_cli_a.json");
-  const Run b = run("--format column -i allan_cli_angle.txt --data-type angle --tau0 0.1 --taus all --deviation oadev --deviation totdev --no-fit -o allan_cli_b.json");
+  const Run a =
+      run("--format column -i allan_cli_rate.txt --rate 10 --taus all --deviation oadev --deviation totdev "
+          "--no-fit -o allan_cli_a.json");
+  const Run b =
+      run("--format column -i allan_cli_angle.txt --data-type angle --tau0 0.1 --taus all --deviation oadev "
+          "--deviation totdev --no-fit -o allan_cli_b.json");
   REQUIRE(a.status == 0);
   REQUIRE(b.status == 0);
   const auto ja = load("allan_cli_a.json")["axes"]["value"], jb = load("allan_cli_b.json")["axes"]["value"];

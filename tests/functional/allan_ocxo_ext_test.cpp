@@ -46,8 +46,8 @@ double oadev_direct(const std::vector<long double>& y, std::size_t m) {
 
 TEST_CASE("allan runs the OCXO frequency record and agrees with the direct OADEV", "[allan][ext]") {
   const std::string out = "allan_ocxo.json";
-  const std::string cmd = std::string(IMUCAL_BINARY) + " allan --format column -i '" +
-                          IMUCAL_EXT_DATA + "/allan-ocxo/ocxo_frequency.txt' --tau0 1" +
+  const std::string cmd = std::string(IMUCAL_BINARY) + " allan --format column -i '" + IMUCAL_EXT_DATA +
+                          "/allan-ocxo/ocxo_frequency.txt' --tau0 1" +
                           " --offset 1e7 --scale 1e-7 --taus octave --deviation oadev --deviation adev" +
                           " --deviation mdev --deviation hdev --deviation totdev -o " + out;
   REQUIRE(std::system(cmd.c_str()) == 0);

@@ -42,9 +42,9 @@ std::vector<RefRow> read_reference(const std::string& path) {
 
 nlohmann::json run_allan(const std::string& dev, const std::string& grid) {
   const std::string out = "allan_stable32_" + dev + "_" + grid + ".json";
-  const std::string cmd = std::string(IMUCAL_BINARY) + " allan --format column -i '" +
-                          IMUCAL_EXT_DATA + "/allan-phasedat/PHASE.DAT' --data-type angle --tau0 1" +
-                          " --taus " + grid + " --deviation " + dev + " -o " + out;
+  const std::string cmd = std::string(IMUCAL_BINARY) + " allan --format column -i '" + IMUCAL_EXT_DATA +
+                          "/allan-phasedat/PHASE.DAT' --data-type angle --tau0 1" + " --taus " + grid +
+                          " --deviation " + dev + " -o " + out;
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::ifstream in(out);
   nlohmann::json j = nlohmann::json::parse(in);
@@ -77,8 +77,8 @@ TEST_CASE("allan reproduces Stable32 on PHASE.DAT for every deviation and grid",
         max_rel = std::max(max_rel, rel);
         CHECK(rel < 1e-4);
       }
-      std::printf("stable32 %-7s %-6s %3zu taus  max relative error %.2e\n", dev, grid.c_str(),
-                  ref.size(), max_rel);
+      std::printf("stable32 %-7s %-6s %3zu taus  max relative error %.2e\n", dev, grid.c_str(), ref.size(),
+                  max_rel);
     }
   }
 }

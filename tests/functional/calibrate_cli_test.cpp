@@ -31,9 +31,9 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
   for (const char* method : {"lsq", "rate-test", "six-position"}) {
     INFO(method);
     const fs::path out = dir / (std::string(method) + ".json");
-    const Result r = cli::run(std::string("calibrate --method ") + method + " -i " + (dir / "in.csv").string() + " -o " +
-                             out.string() + " --segments auto",
-                         tmp);
+    const Result r = cli::run(std::string("calibrate --method ") + method + " -i " +
+                                  (dir / "in.csv").string() + " -o " + out.string() + " --segments auto",
+                              tmp);
     REQUIRE(r.status == 0);
     const Calibration cal = read_calibration(out.string());
     CHECK((cal.gyro.bias - truth.gyro_b).cwiseAbs().maxCoeff() < 1e-9);
@@ -52,9 +52,11 @@ TEST_CASE("imucal calibrate on bad input: one line naming the file, no output", 
   so.poses = {"x_up", "x_down", "y_up", "z_up", "z_down"};
   write_csv((dir / "short.csv").string(), calib_synth::make_recording(calib_synth::default_truth(), so));
   const fs::path out = dir / "cal.json";
-  Result r = cli::run("calibrate --method six-position -i " + (dir / "short.csv").string() + " -o " + out.string(), tmp);
+  Result r = cli::run(
+      "calibrate --method six-position -i " + (dir / "short.csv").string() + " -o " + out.string(), tmp);
   CHECK(r.status != 0);
-  CHECK_THAT(r.err, Catch::Contains("short.csv") && Catch::Contains("no y_down segment found: add a pose with -Y up"));
+  CHECK_THAT(r.err, Catch::Contains("short.csv") &&
+                        Catch::Contains("no y_down segment found: add a pose with -Y up"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(fs::exists(out));
 
@@ -69,25 +71,27 @@ TEST_CASE("imucal calibrate on bad input: one line naming the file, no output", 
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (noise-free)", "[cli][calibrate]") {
+TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (noise-free)",
+          "[cli][calibrate]") {
   // The simulator (host/src/sim) at 48.08 deg: the horizontal Earth rate is present and unmodelled,
   // so the gyro is good to ~1e-7 rad/s (static leakage M_ij Omega cos(lat)), the accel to 1e-9.
   const cli::TempDir tmp;
   const fs::path dir = tmp.path();
   const std::string d = dir.string() + "/";
-  REQUIRE(cli::run("simulate --scenario six-position --no-noise --duration-scale 0.1 -o " + d + "sp.csv --truth " +
-                         d + "truth.json",
-                     tmp).status == 0);
+  REQUIRE(cli::run("simulate --scenario six-position --no-noise --duration-scale 0.1 -o " + d +
+                       "sp.csv --truth " + d + "truth.json",
+                   tmp)
+              .status == 0);
   // 0.2: the shortest rotation hold (45 s x 0.2 = 9 s) still spans a whole turn, so the horizontal
   // Earth rate averages out of it.
-  REQUIRE(cli::run("simulate --scenario rate-test --no-noise --duration-scale 0.2 -o " + d + "rt.csv", tmp).status ==
-          0);
+  REQUIRE(cli::run("simulate --scenario rate-test --no-noise --duration-scale 0.2 -o " + d + "rt.csv", tmp)
+              .status == 0);
   const Calibration truth = read_calibration(d + "truth.json");
   for (const char* seg : {"label", "auto"}) {
     INFO(seg);
-    const Result r = cli::run("calibrate --method lsq -i " + d + "sp.csv -i " + d + "rt.csv -o " + d + "cal.json --segments " +
-                                 seg,
-                             tmp);
+    const Result r = cli::run(
+        "calibrate --method lsq -i " + d + "sp.csv -i " + d + "rt.csv -o " + d + "cal.json --segments " + seg,
+        tmp);
     REQUIRE(r.status == 0);
     const Calibration cal = read_calibration(d + "cal.json");
     CHECK((cal.accel.matrix - truth.accel.matrix).cwiseAbs().maxCoeff() < 1e-9);

@@ -18,7 +18,8 @@ TEST_CASE("imucal calibrate --method multi-position on a simulated csv session",
   sc.noise = false;
   const sim::ImuSpec spec = sim::xsens_mti_g710();
   write_csv(d / "mp.csv", sim::simulate_multi_position(spec, 9, sc));
-  const cli::Result r = cli::run("calibrate --method multi-position -i '" + d / "mp.csv" + "' -o '" + d / "cal.json" + "'", d);
+  const cli::Result r =
+      cli::run("calibrate --method multi-position -i '" + d / "mp.csv" + "' -o '" + d / "cal.json" + "'", d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("25 static poses") && Catch::Contains("pose 24"));
@@ -35,7 +36,8 @@ TEST_CASE("imucal calibrate --method multi-position with too few orientations: o
   sim::MultiPositionScenario sc;
   sc.poses = 6;
   write_csv(d / "six.csv", sim::simulate_multi_position(sim::xsens_mti_g710(), 9, sc));
-  const cli::Result r = cli::run("calibrate --method multi-position -i '" + d / "six.csv" + "' -o '" + d / "cal.json" + "'", d);
+  const cli::Result r =
+      cli::run("calibrate --method multi-position -i '" + d / "six.csv" + "' -o '" + d / "cal.json" + "'", d);
   CHECK(r.status != 0);
   CHECK(cli::lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Contains("six.csv") && Catch::Contains("add a pose with"));

@@ -10,11 +10,13 @@
 
 using nlohmann::json;
 
-TEST_CASE("imucal evaluate: the truth calibration of a linear sensor scores like the oracle", "[cli][evaluate]") {
+TEST_CASE("imucal evaluate: the truth calibration of a linear sensor scores like the oracle",
+          "[cli][evaluate]") {
   const cli::TempDir d;
   REQUIRE(cli::run("simulate --scenario step-rates --duration-scale 0.05 --seed 3 -o '" + d / "steps.csv" +
                        "' --truth '" + d / "truth.json" + "'",
-                   d).status == 0);
+                   d)
+              .status == 0);
   REQUIRE(cli::run("export -i '" + d / "truth.json" + "' -o '" + d / "truth.bin" + "'", d).status == 0);
   const cli::Result r = cli::run("evaluate -i '" + d / "steps.csv" + "' -m '" + d / "truth.bin" +
                                      "' --name truth --json '" + d / "eval.json" + "'",
@@ -49,7 +51,8 @@ TEST_CASE("imucal evaluate on bad input: one line naming the file, no JSON", "[c
 
   cli::write_text(d / "bad.bin", "not a blob");
   REQUIRE(cli::run("simulate --scenario static --duration 2 -o '" + d / "s.csv" + "'", d).status == 0);
-  r = cli::run("evaluate -i '" + d / "s.csv" + "' -m '" + d / "bad.bin" + "' --json '" + d / "eval.json" + "'", d);
+  r = cli::run(
+      "evaluate -i '" + d / "s.csv" + "' -m '" + d / "bad.bin" + "' --json '" + d / "eval.json" + "'", d);
   CHECK(r.status != 0);
   CHECK_THAT(r.err, Catch::Contains("bad.bin"));
   CHECK_FALSE(cli::exists(d / "eval.json"));

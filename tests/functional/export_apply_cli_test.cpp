@@ -37,11 +37,11 @@ json model_with_network() {
   }
   lstm["bias_ih"] = json::array({0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7});
   lstm["bias_hh"] = json::array({0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0});
-  json dense = {{"type", "dense"}, {"in", 2}, {"out", 1}, {"activation", "tanh"},
+  json dense = {{"type", "dense"},           {"in", 2},        {"out", 1}, {"activation", "tanh"},
                 {"weight", {{0.25, -0.75}}}, {"bias", {0.125}}};
   j["nn"] = {{"inputs", {"gz", "temp"}}, {"input_mean", {0.0, 22.0}}, {"input_std", {1.0, 5.0}},
-             {"layers", {lstm, dense}}, {"outputs", {"gz"}}, {"output_mean", {0.0}},
-             {"output_std", {0.001}}, {"mode", "residual"}};
+             {"layers", {lstm, dense}},  {"outputs", {"gz"}},         {"output_mean", {0.0}},
+             {"output_std", {0.001}},    {"mode", "residual"}};
   return j;
 }
 
@@ -52,7 +52,8 @@ void expect_same_numbers(const json& a, const json& b, const std::string& path) 
     REQUIRE(b.get<double>() == Approx(static_cast<double>(static_cast<float>(a.get<double>()))).epsilon(0));
   } else if (a.is_array()) {
     REQUIRE(a.size() == b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) expect_same_numbers(a[i], b[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < a.size(); ++i)
+      expect_same_numbers(a[i], b[i], path + "[" + std::to_string(i) + "]");
   } else if (a.is_object()) {
     for (auto it = a.begin(); it != a.end(); ++it) {
       REQUIRE(b.contains(it.key()));
@@ -69,7 +70,8 @@ TEST_CASE("export -> inspect returns the calibration and the network unchanged",
   cli::TempDir d;
   const json src = model_with_network();
   cli::write_text(d / "model.json", src.dump());
-  auto r = cli::run("export -i '" + d / "model.json" + "' -o '" + d / "model.bin" + "' --c-array test_blob", d);
+  auto r =
+      cli::run("export -i '" + d / "model.json" + "' -o '" + d / "model.bin" + "' --c-array test_blob", d);
   REQUIRE(r.status == 0);
   REQUIRE(cli::exists(d / "test_blob.c"));
   REQUIRE(cli::slurp(d / "test_blob.h").find("extern const unsigned char test_blob[];") != std::string::npos);
@@ -86,14 +88,18 @@ TEST_CASE("export -> inspect returns the calibration and the network unchanged",
 TEST_CASE("apply runs the runtime over a recording and flags bad samples", "[cli][apply]") {
   cli::TempDir d;
   cli::write_text(d / "cal.json", kCalJson);
-  REQUIRE(cli::run("export -i '" + d / "cal.json" + "' -o '" + d / "cal.bin" + "' --gyro-range 7.85 --accel-range 50", d).status == 0);
+  REQUIRE(cli::run("export -i '" + d / "cal.json" + "' -o '" + d / "cal.bin" +
+                       "' --gyro-range 7.85 --accel-range 50",
+                   d)
+              .status == 0);
   cli::write_text(d / "in.csv",
                   "# a comment\n"
                   "t,gx,gy,gz,ax,ay,az,extra,label\n"
                   "0,0.0034,-0.0034,1.0049,0.049,-0.049,9.95,keep me,z_up\n"
                   "0.005,nan,0,0,0,0,9.8,x,\n"
                   "0.01,0,0,0,0,0,60,y,\n");
-  auto r = cli::run("apply --model '" + d / "cal.bin" + "' -i '" + d / "in.csv" + "' -o '" + d / "out.csv" + "'", d);
+  auto r = cli::run(
+      "apply --model '" + d / "cal.bin" + "' -i '" + d / "in.csv" + "' -o '" + d / "out.csv" + "'", d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   const std::string out = cli::slurp(d / "out.csv");
@@ -127,12 +133,15 @@ TEST_CASE("apply twice keeps one status column; outputs go through symlinks", "[
   cli::write_text(d / "cal.json", kCalJson);
   REQUIRE(cli::run("export -i '" + d / "cal.json" + "' -o '" + d / "cal.bin" + "'", d).status == 0);
   // A BOM, CRLF line ends and a trailing comma in the header are all accepted.
-  cli::write_text(d / "in.csv", "\xEF\xBB\xBFt,gx,gy,gz,ax,ay,az,\r\n0,0,0,0,0,0,9.8,\r\n0.005,0,0,0,0,0,9.8,\r\n");
-  auto r = cli::run("apply --model '" + d / "cal.bin" + "' -i '" + d / "in.csv" + "' -o '" + d / "once.csv" + "'", d);
+  cli::write_text(d / "in.csv",
+                  "\xEF\xBB\xBFt,gx,gy,gz,ax,ay,az,\r\n0,0,0,0,0,0,9.8,\r\n0.005,0,0,0,0,0,9.8,\r\n");
+  auto r = cli::run(
+      "apply --model '" + d / "cal.bin" + "' -i '" + d / "in.csv" + "' -o '" + d / "once.csv" + "'", d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   std::filesystem::create_symlink(d / "real.csv", d / "link.csv");
-  r = cli::run("apply --model '" + d / "cal.bin" + "' -i '" + d / "once.csv" + "' -o '" + d / "link.csv" + "'", d);
+  r = cli::run(
+      "apply --model '" + d / "cal.bin" + "' -i '" + d / "once.csv" + "' -o '" + d / "link.csv" + "'", d);
   REQUIRE(r.status == 0);
   REQUIRE(std::filesystem::is_symlink(d / "link.csv"));
   const std::string twice = cli::slurp(d / "real.csv");
@@ -150,14 +159,17 @@ TEST_CASE("bad input: one line on stderr, non-zero exit, no output", "[cli][erro
   };
   const Case cases[] = {
       {"missing column", "t,gx,gy,gz,ax,ay\n0,0,0,0,0,0\n", "missing column(s) az"},
-      {"not a number", "t,gx,gy,gz,ax,ay,az\n0,0,0,0,0,0,0\n0.1,0,abc,0,0,0,0\n", ":3: column 'gy': expected a number"},
-      {"time backwards", "t,gx,gy,gz,ax,ay,az\n0.2,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n", ":3: column 't': time goes backwards"},
+      {"not a number", "t,gx,gy,gz,ax,ay,az\n0,0,0,0,0,0,0\n0.1,0,abc,0,0,0,0\n",
+       ":3: column 'gy': expected a number"},
+      {"time backwards", "t,gx,gy,gz,ax,ay,az\n0.2,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n",
+       ":3: column 't': time goes backwards"},
       {"short row", "t,gx,gy,gz,ax,ay,az\n0,0,0\n", ":2: expected 7 fields"},
   };
   for (const Case& c : cases) {
     INFO(c.what);
     cli::write_text(d / "bad.csv", c.csv);
-    const auto r = cli::run("apply --model '" + d / "cal.bin" + "' -i '" + d / "bad.csv" + "' -o '" + d / "out.csv" + "'", d);
+    const auto r = cli::run(
+        "apply --model '" + d / "cal.bin" + "' -i '" + d / "bad.csv" + "' -o '" + d / "out.csv" + "'", d);
     REQUIRE(r.status != 0);
     REQUIRE(cli::lines(r.err) == 1);
     REQUIRE(r.err.find(c.expect) != std::string::npos);
@@ -172,7 +184,8 @@ TEST_CASE("bad input: one line on stderr, non-zero exit, no output", "[cli][erro
   REQUIRE(r.status != 0);
   REQUIRE(r.err.find("payload CRC mismatch") != std::string::npos);
   cli::write_text(d / "ok.csv", "t,gx,gy,gz,ax,ay,az\n0,0,0,0,0,0,9.8\n");
-  r = cli::run("apply --model '" + d / "bad.bin" + "' -i '" + d / "ok.csv" + "' -o '" + d / "out.csv" + "'", d);
+  r = cli::run("apply --model '" + d / "bad.bin" + "' -i '" + d / "ok.csv" + "' -o '" + d / "out.csv" + "'",
+               d);
   REQUIRE(r.status != 0);
   REQUIRE(cli::lines(r.err) == 1);
   REQUIRE(r.err.find("payload CRC mismatch") != std::string::npos);

@@ -51,9 +51,9 @@ TEST_CASE("imucal-ferraris session A equals the peer's expected calibration to 1
   std::ifstream(kDir + "expected_example_cal_annotated_session.json") >> ref;
   const Eigen::Matrix3d ma = mat(ref["K_a"]) * mat(ref["R_a"]);
   const Eigen::Matrix3d mg = mat(ref["K_g"]) * mat(ref["R_g"]) * (180.0 / M_PI);
-  std::printf("session A: rel. differences M_a %.2g b_a %.2g M_g %.2g b_g %.2g G %.2g\n", rel(cal.accel.matrix, ma),
-              rel(cal.accel.bias, vec(ref["b_a"])), rel(cal.gyro.matrix, mg), rel(cal.gyro.bias, vec(ref["b_g"])),
-              rel(cal.g_sensitivity, mat(ref["K_ga"])));
+  std::printf("session A: rel. differences M_a %.2g b_a %.2g M_g %.2g b_g %.2g G %.2g\n",
+              rel(cal.accel.matrix, ma), rel(cal.accel.bias, vec(ref["b_a"])), rel(cal.gyro.matrix, mg),
+              rel(cal.gyro.bias, vec(ref["b_g"])), rel(cal.g_sensitivity, mat(ref["K_ga"])));
   CHECK(rel(cal.accel.matrix, ma) < 1e-6);
   CHECK(rel(cal.accel.bias, vec(ref["b_a"])) < 1e-6);
   CHECK(rel(cal.gyro.matrix, mg) < 1e-6);
@@ -75,12 +75,14 @@ TEST_CASE("imucal-ferraris session B (SI and deg/s, section list) runs", "[ext][
   fo.gravity = 9.81;
   fo.rotation_rad = -2 * M_PI;
   fo.rate_hz = 102.4;
-  const Calibration cal =
-      calib::calibrate_ferraris(rec, calib::read_section_list(kDir + "example_ferraris_session_list.json"), fo);
-  std::printf("session B: M_a diag %.5f %.5f %.5f, b_a %.4f %.4f %.4f m/s2; M_g diag %.5f %.5f %.5f, b_g %.3g %.3g %.3g rad/s\n",
-              cal.accel.matrix(0, 0), cal.accel.matrix(1, 1), cal.accel.matrix(2, 2), cal.accel.bias(0),
-              cal.accel.bias(1), cal.accel.bias(2), cal.gyro.matrix(0, 0), cal.gyro.matrix(1, 1),
-              cal.gyro.matrix(2, 2), cal.gyro.bias(0), cal.gyro.bias(1), cal.gyro.bias(2));
+  const Calibration cal = calib::calibrate_ferraris(
+      rec, calib::read_section_list(kDir + "example_ferraris_session_list.json"), fo);
+  std::printf(
+      "session B: M_a diag %.5f %.5f %.5f, b_a %.4f %.4f %.4f m/s2; M_g diag %.5f %.5f %.5f, b_g %.3g %.3g "
+      "%.3g rad/s\n",
+      cal.accel.matrix(0, 0), cal.accel.matrix(1, 1), cal.accel.matrix(2, 2), cal.accel.bias(0),
+      cal.accel.bias(1), cal.accel.bias(2), cal.gyro.matrix(0, 0), cal.gyro.matrix(1, 1),
+      cal.gyro.matrix(2, 2), cal.gyro.bias(0), cal.gyro.bias(1), cal.gyro.bias(2));
   CHECK(cal.accel.units == "m/s2");
   CHECK(cal.gyro.units == "rad/s");
   // Already-calibrated SI data: near identity (the sign of the rotations sits in M_g's diagonal).
@@ -90,7 +92,8 @@ TEST_CASE("imucal-ferraris session B (SI and deg/s, section list) runs", "[ext][
   }
 }
 
-TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A and B)", "[ext][cli][ferraris]") {
+TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A and B)",
+          "[ext][cli][ferraris]") {
   cli::TempDir d;
   cli::Result r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir +
                                "annotated_session.csv' --rate 204.8 --gravity 9.81 --rotation-deg -360 -o '" +
@@ -107,10 +110,12 @@ TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A
   CHECK(rel(a.accel.bias, vec(ref["b_a"])) < 1e-6);
   CHECK(rel(a.gyro.bias, vec(ref["b_g"])) < 1e-6);
 
-  r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir + "example_ferraris_session.csv' --sections '" +
-                   kDir + "example_ferraris_session_list.json' --rate 102.4 --gyro-units deg/s --accel-units m/s2 -o '" +
-                   d / "b.json" + "'",
-               d);
+  r = cli::run(
+      "calibrate --method ferraris --format imucal -i '" + kDir +
+          "example_ferraris_session.csv' --sections '" + kDir +
+          "example_ferraris_session_list.json' --rate 102.4 --gyro-units deg/s --accel-units m/s2 -o '" +
+          d / "b.json" + "'",
+      d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   const Calibration b = read_calibration(d / "b.json");
@@ -118,8 +123,8 @@ TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A
   CHECK(b.has_g_sensitivity);
 
   // A missing section: one line naming the file and the pose to add, no output.
-  r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir + "example_ferraris_session.csv' --rate 102.4 -o '" +
-                   d / "c.json" + "'",
+  r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir +
+                   "example_ferraris_session.csv' --rate 102.4 -o '" + d / "c.json" + "'",
                d);
   CHECK(r.status != 0);
   CHECK(cli::lines(r.err) == 1);

@@ -18,7 +18,8 @@ namespace {
 const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
 }
 
-TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datasheet", "[ext][multi_position]") {
+TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datasheet",
+          "[ext][multi_position]") {
   readers::ReadOptions ro;
   ro.acc_path = kDir + "xsens_acc.mat";
   ro.gyro_path = kDir + "xsens_gyro.mat";
@@ -30,13 +31,15 @@ TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datashe
   opt.detect.init_static_s = 50.0;
   const calib::MultiPositionResult r = calib::calibrate_multi_position(rec, opt);
   const double acc_ref[3] = {415, 413, 415}, gyr_ref[3] = {4778, 4758, 4766};
-  std::printf("imutk-xsens: %zu poses (k = %g), accel rms %.4g m/s2, gyro rms %.4g rad\n", r.poses.size(), r.multiplier,
-              r.accel_residual_rms, r.gyro_residual_rms);
-  for (const auto& t : r.search) std::printf("  k %g poses %zu cond %g rms %g dof %g\n", t.multiplier, t.poses, t.condition, t.residual_rms, t.residual_dof_rms);
+  std::printf("imutk-xsens: %zu poses (k = %g), accel rms %.4g m/s2, gyro rms %.4g rad\n", r.poses.size(),
+              r.multiplier, r.accel_residual_rms, r.gyro_residual_rms);
+  for (const auto& t : r.search)
+    std::printf("  k %g poses %zu cond %g rms %g dof %g\n", t.multiplier, t.poses, t.condition,
+                t.residual_rms, t.residual_dof_rms);
   for (int i = 0; i < 3; ++i) {
-    std::printf("  axis %d: accel M %.3f (+-%.3f) b %.2f | gyro M %.2f (+-%.2f) b %.2f\n", i, r.accel.matrix(i, i),
-                r.accel.matrix_sigma(i, i), r.accel.bias(i), r.gyro.matrix(i, i), r.gyro.matrix_sigma(i, i),
-                r.gyro.bias(i));
+    std::printf("  axis %d: accel M %.3f (+-%.3f) b %.2f | gyro M %.2f (+-%.2f) b %.2f\n", i,
+                r.accel.matrix(i, i), r.accel.matrix_sigma(i, i), r.accel.bias(i), r.gyro.matrix(i, i),
+                r.gyro.matrix_sigma(i, i), r.gyro.bias(i));
     CHECK(std::abs(r.accel.matrix(i, i) / acc_ref[i] - 1) < 0.003);
     CHECK(std::abs(r.gyro.matrix(i, i) / gyr_ref[i] - 1) < 0.003);
   }
@@ -47,8 +50,10 @@ TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datashe
 TEST_CASE("imutk-xsens: the documented imucal calibrate command", "[ext][cli][multi_position]") {
   cli::TempDir d;
   const cli::Result r = cli::run("calibrate --method multi-position --format imutk --acc '" + kDir +
-                                     "xsens_acc.mat' --gyro '" + kDir + "xsens_gyro.mat' --gravity 9.81744 "
-                                     "--init-static 50 -o '" + d / "cal.json" + "'",
+                                     "xsens_acc.mat' --gyro '" + kDir +
+                                     "xsens_gyro.mat' --gravity 9.81744 "
+                                     "--init-static 50 -o '" +
+                                     d / "cal.json" + "'",
                                  d);
   INFO(r.err);
   REQUIRE(r.status == 0);

@@ -152,14 +152,16 @@ TEST_CASE("reference model: export + apply match an independent reference and th
   cli::TempDir d;
   const std::string model_path = kGolden + "reference_model.json";
   const std::string input_path = kGolden + "reference_input.csv";
-  auto r = cli::run("export -i '" + model_path + "' -o '" + d / "ref.bin" +
-                    "' --c-array imucal_reference_model_blob", d);
+  auto r = cli::run(
+      "export -i '" + model_path + "' -o '" + d / "ref.bin" + "' --c-array imucal_reference_model_blob", d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   // The checked-in blob and C array (linked by the firmware) are what export writes today.
   REQUIRE(cli::slurp(d / "ref.bin") == cli::slurp(kGolden + "reference_model.bin"));
-  REQUIRE(cli::slurp(d / "imucal_reference_model_blob.c") == cli::slurp(kGolden + "imucal_reference_model_blob.c"));
-  REQUIRE(cli::slurp(d / "imucal_reference_model_blob.h") == cli::slurp(kGolden + "imucal_reference_model_blob.h"));
+  REQUIRE(cli::slurp(d / "imucal_reference_model_blob.c") ==
+          cli::slurp(kGolden + "imucal_reference_model_blob.c"));
+  REQUIRE(cli::slurp(d / "imucal_reference_model_blob.h") ==
+          cli::slurp(kGolden + "imucal_reference_model_blob.h"));
   r = cli::run("apply --model '" + d / "ref.bin" + "' -i '" + input_path + "' -o '" + d / "out.csv" + "'", d);
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -187,8 +189,9 @@ TEST_CASE("reference model: export + apply match an independent reference and th
       worst_apply_golden = std::max(worst_apply_golden, rel(a, g));
     }
   }
-  WARN("reference model, 2000 steps: apply (float32) vs long double " << worst_apply
-       << ", golden (float64) vs long double " << worst_golden << ", apply vs golden " << worst_apply_golden);
+  WARN("reference model, 2000 steps: apply (float32) vs long double "
+       << worst_apply << ", golden (float64) vs long double " << worst_golden << ", apply vs golden "
+       << worst_apply_golden);
   CHECK(worst_apply <= 1e-5);
   CHECK(worst_apply_golden <= 1e-5);
   CHECK(worst_golden <= 1e-12);  // two double-or-better implementations of the same equations

@@ -1,6 +1,6 @@
-// The three-way comparison of docs/evaluation.md at test size (scripts/nn-comparison.sh is the full one, docs/evaluation.md):
-// on the simulated sensor with nonlinear and temperature errors, a hybrid model (least-squares
-// Eq. 2.14 fit + residual FNN 7->32->3 trained with Levenberg-Marquardt on dynamic motion)
+// The three-way comparison of docs/evaluation.md at test size (scripts/nn-comparison.sh is the full one,
+// docs/evaluation.md): on the simulated sensor with nonlinear and temperature errors, a hybrid model
+// (least-squares Eq. 2.14 fit + residual FNN 7->32->3 trained with Levenberg-Marquardt on dynamic motion)
 // corrects unseen trajectories of the thesis's 5.3.4 kinds (-1..+2 rad/s steps, another dynamic
 // motion) to within 10 % of the oracle on the RMS of 1 s error means, and beats its own classical
 // part by far. Everything goes through the real path: simulate -> train -> blob -> target runtime.
@@ -20,8 +20,8 @@ using nlohmann::json;
 
 namespace {
 
-Recording dynamic_run(std::uint64_t motion_seed, double amplitude, double start_c, double delta_c, double swing_c,
-                      std::uint64_t seed) {
+Recording dynamic_run(std::uint64_t motion_seed, double amplitude, double start_c, double delta_c,
+                      double swing_c, std::uint64_t seed) {
   sim::ImuSpec spec = sim::xsens_mti_g710_nonlinear();
   spec.temperature.start_c = start_c;
   spec.temperature.warmup_delta_c = delta_c;
@@ -37,8 +37,9 @@ Recording dynamic_run(std::uint64_t motion_seed, double amplitude, double start_
 
 TEST_CASE("hybrid correction within 10 % of the oracle on unseen 5.3.4-style trajectories") {
   // Training: four dynamic runs of 420 s, other motions than the tests', 20..36 degC.
-  const std::vector<Recording> train = {dynamic_run(201, 1.2, 20, 16, 2, 1), dynamic_run(202, 1.8, 36, -16, 2, 2),
-                                        dynamic_run(203, 1.5, 28, 0, 8, 3), dynamic_run(204, 2.0, 24, 10, 3, 4)};
+  const std::vector<Recording> train = {
+      dynamic_run(201, 1.2, 20, 16, 2, 1), dynamic_run(202, 1.8, 36, -16, 2, 2),
+      dynamic_run(203, 1.5, 28, 0, 8, 3), dynamic_run(204, 2.0, 24, 10, 3, 4)};
   const json cfg_json = {
       {"data", {{"train", {"in-process"}}}},
       {"calibration", "fit"},
@@ -50,8 +51,13 @@ TEST_CASE("hybrid correction within 10 % of the oracle on unseen 5.3.4-style tra
         {"layers", json::array({{{"type", "dense"}, {"out", 16}, {"activation", "tanh"}},
                                 {{"type", "dense"}, {"out", 3}, {"activation", "none"}}})}}},
       {"training",
-       {{"optimizer", "lm"}, {"max_epochs", 40}, {"split", {0.8, 0.2}}, {"split_blocks", 20}, {"sample_stride", 4},
-        {"validation_patience", 0}, {"seed", 1}}}};
+       {{"optimizer", "lm"},
+        {"max_epochs", 40},
+        {"split", {0.8, 0.2}},
+        {"split_blocks", 20},
+        {"sample_stride", 4},
+        {"validation_patience", 0},
+        {"seed", 1}}}};
   const train::TrainConfig cfg = train::parse_train_config(cfg_json, "test config");
   const train::TrainResult r = train::train_network(cfg, train);
   const std::vector<eval::NamedBlob> blobs = {{"hybrid", encode_blob(train::to_model(r, cfg)), "hybrid"}};
@@ -71,7 +77,8 @@ TEST_CASE("hybrid correction within 10 % of the oracle on unseen 5.3.4-style tra
     const double hybrid = ev.find("hybrid")->error.gyro.all.rms_window;
     const double classical = ev.find("hybrid classical")->error.gyro.all.rms_window;
     const double raw = ev.find("raw")->error.gyro.all.rms_window;
-    INFO(test->source << ": oracle " << oracle << ", hybrid " << hybrid << ", classical " << classical << " deg/h");
+    INFO(test->source << ": oracle " << oracle << ", hybrid " << hybrid << ", classical " << classical
+                      << " deg/h");
     CHECK(hybrid <= 1.10 * oracle);
     CHECK(hybrid < 0.6 * classical);
     CHECK(classical < raw);

@@ -2,6 +2,7 @@
 // seed, writes the truth calibration, prints the spec, and fails with one line naming the problem.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "io/recording.hpp"
 #include "model/calibration.hpp"
@@ -51,8 +51,8 @@ std::string slurp(const fs::path& p) {
 
 Result run(const std::string& args) {
   const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-  const std::string cmd = std::string("\"") + IMUCAL_BINARY + "\" " + args + " >\"" + out.string() + "\" 2>\"" +
-                          err.string() + "\"";
+  const std::string cmd = std::string("\"") + IMUCAL_BINARY + "\" " + args + " >\"" + out.string() +
+                          "\" 2>\"" + err.string() + "\"";
   const int raw = std::system(cmd.c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
@@ -61,14 +61,15 @@ std::string path(const std::string& name) { return (work_dir() / name).string();
 
 }  // namespace
 
-TEST_CASE("simulate writes a csv recording with truth columns, labels and metadata", "[functional][simulate]") {
-  const Result r = run("simulate --scenario six-position --duration-scale 0.02 --seed 5 -o " + path("six.csv") +
-                       " --truth " + path("truth.json"));
+TEST_CASE("simulate writes a csv recording with truth columns, labels and metadata",
+          "[functional][simulate]") {
+  const Result r = run("simulate --scenario six-position --duration-scale 0.02 --seed 5 -o " +
+                       path("six.csv") + " --truth " + path("truth.json"));
   INFO(r.err);
   REQUIRE(r.status == 0);
   const Recording rec = read_csv(path("six.csv"));
-  const std::vector<std::string> cols = {"t",     "gx",      "gy",      "gz",      "ax",      "ay",
-                                         "az",    "temp",    "label",   "true_gx", "true_gy", "true_gz",
+  const std::vector<std::string> cols = {"t",       "gx",      "gy",      "gz",          "ax",      "ay",
+                                         "az",      "temp",    "label",   "true_gx",     "true_gy", "true_gz",
                                          "true_ax", "true_ay", "true_az", "true_heading"};
   CHECK(rec.column_order == cols);
   CHECK(rec.metadata.at("scenario") == "six-position");
@@ -89,9 +90,12 @@ TEST_CASE("simulate writes a csv recording with truth columns, labels and metada
 }
 
 TEST_CASE("simulate is byte-stable per seed", "[functional][simulate]") {
-  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 7 -o " + path("a.csv")).status == 0);
-  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 7 -o " + path("b.csv")).status == 0);
-  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 8 -o " + path("c.csv")).status == 0);
+  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 7 -o " + path("a.csv")).status ==
+          0);
+  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 7 -o " + path("b.csv")).status ==
+          0);
+  REQUIRE(run("simulate --scenario rate-test --duration-scale 0.01 --seed 8 -o " + path("c.csv")).status ==
+          0);
   CHECK(slurp(path("a.csv")) == slurp(path("b.csv")));
   CHECK(slurp(path("a.csv")) != slurp(path("c.csv")));
 }
@@ -104,7 +108,8 @@ TEST_CASE("simulate --imu overrides and --print-spec shows the effective spec", 
   CHECK(j["site"]["latitude_deg"] == 10.5);
   CHECK(j["gyro"]["bias_deg_per_h"][1] == -700.0);
   std::ofstream(path("full.json")) << p.out;
-  REQUIRE(run("simulate --scenario static --duration 2 --imu " + path("full.json") + " -o " + path("s.csv")).status == 0);
+  REQUIRE(run("simulate --scenario static --duration 2 --imu " + path("full.json") + " -o " + path("s.csv"))
+              .status == 0);
   const Recording rec = read_csv(path("s.csv"));
   CHECK(rec.rows() == 200);
   CHECK(rec.metadata.at("rate_hz") == "100");
@@ -150,7 +155,8 @@ TEST_CASE("simulate --help lists the scenarios and the units", "[functional][sim
   for (const char* s : {"six-position", "rate-test", "step-rates", "dynamic", "heading-steps", "static"}) {
     CHECK_THAT(h.out, Contains(s));
   }
-  CHECK_THAT(h.out, Contains("rad/s") && Contains("m/s^2") && Contains("--duration-scale") && Contains("--seed"));
+  CHECK_THAT(h.out,
+             Contains("rad/s") && Contains("m/s^2") && Contains("--duration-scale") && Contains("--seed"));
 }
 
 TEST_CASE("simulate --preset: the nonlinear preset, a file on top, conflicts", "[functional][simulate]") {
@@ -165,7 +171,8 @@ TEST_CASE("simulate --preset: the nonlinear preset, a file on top, conflicts", "
   // The printed spec loads back (its "preset" key agrees with --preset or stands alone).
   std::ofstream(path("nl.json")) << p.out;
   CHECK(run("simulate --print-spec --imu " + path("nl.json")).out == p.out);
-  CHECK(run("simulate --print-spec --preset xsens-mti-g-710-nonlinear --imu " + path("nl.json")).out == p.out);
+  CHECK(run("simulate --print-spec --preset xsens-mti-g-710-nonlinear --imu " + path("nl.json")).out ==
+        p.out);
 
   std::ofstream(path("over.json")) << R"({"temperature": {"swing_c": 0}})";
   const Result o = run("simulate --print-spec --preset xsens-mti-g-710-nonlinear --imu " + path("over.json"));
@@ -187,28 +194,34 @@ TEST_CASE("simulate --preset: the nonlinear preset, a file on top, conflicts", "
   CHECK_FALSE(fs::exists(path("u.csv")));
 
   REQUIRE(run("simulate --scenario static --preset xsens-mti-g-710-nonlinear --duration 600 --no-noise -o " +
-              path("nl.csv")).status == 0);
+              path("nl.csv"))
+              .status == 0);
   const Recording rec = read_csv(path("nl.csv"));
   CHECK(rec.col("temp").front() == 22.0);
-  CHECK(rec.col("temp").back() == Approx(22.0 + 12.0 * (1.0 - std::exp(-599.995 / 900.0)) + 2.0 * std::sin(2 * 3.14159265358979 * 599.995 / 1200.0)));
+  CHECK(rec.col("temp").back() == Approx(22.0 + 12.0 * (1.0 - std::exp(-599.995 / 900.0)) +
+                                         2.0 * std::sin(2 * 3.14159265358979 * 599.995 / 1200.0)));
   CHECK(rec.metadata.at("temperature_profile").find("reference 22") != std::string::npos);
 }
 
 TEST_CASE("simulate --rates / --up / --motion-seed / --motion-amplitude", "[functional][simulate]") {
   using Catch::Matchers::Contains;
   REQUIRE(run("simulate --scenario step-rates --rates 1:-1:5 --up y --no-noise --duration-scale 0.01 -o " +
-              path("sr.csv")).status == 0);
+              path("sr.csv"))
+              .status == 0);
   const Recording sr = read_csv(path("sr.csv"));
   CHECK(sr.metadata.at("step_rates_rad_s") == "1 0.5 0 -0.5 -1");
   CHECK(sr.metadata.at("up_axis") == "y");
   CHECK(std::count(sr.text.at("label").begin(), sr.text.at("label").end(), "rot_y_cw") == 480);
-  REQUIRE(run("simulate --scenario step-rates --rates 0.25,-0.5 --duration-scale 0.01 -o " + path("sl.csv")).status == 0);
+  REQUIRE(run("simulate --scenario step-rates --rates 0.25,-0.5 --duration-scale 0.01 -o " + path("sl.csv"))
+              .status == 0);
   CHECK(read_csv(path("sl.csv")).metadata.at("step_rates_rad_s") == "0.25 -0.5");
 
   REQUIRE(run("simulate --scenario dynamic --motion-seed 9 --motion-amplitude 0.5 --duration-scale 0.05 -o " +
-              path("d1.csv")).status == 0);
+              path("d1.csv"))
+              .status == 0);
   REQUIRE(run("simulate --scenario dynamic --motion-seed 9 --motion-amplitude 0.5 --duration-scale 0.05 -o " +
-              path("d2.csv")).status == 0);
+              path("d2.csv"))
+              .status == 0);
   REQUIRE(run("simulate --scenario dynamic --duration-scale 0.05 -o " + path("d0.csv")).status == 0);
   CHECK(slurp(path("d1.csv")) == slurp(path("d2.csv")));
   CHECK(slurp(path("d1.csv")) != slurp(path("d0.csv")));
@@ -227,6 +240,6 @@ TEST_CASE("simulate --rates / --up / --motion-seed / --motion-amplitude", "[func
     CHECK_FALSE(fs::exists(path("bad.csv")));
   }
   const Result h = run("simulate --help");
-  CHECK_THAT(h.out, Contains("--rates") && Contains("--up") && Contains("--motion-seed") && Contains("--motion-amplitude") &&
-                        Contains("--preset"));
+  CHECK_THAT(h.out, Contains("--rates") && Contains("--up") && Contains("--motion-seed") &&
+                        Contains("--motion-amplitude") && Contains("--preset"));
 }

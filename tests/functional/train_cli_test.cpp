@@ -20,7 +20,8 @@ std::string example_config(const std::string& train_files, int epochs) {
   "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
   "model": { "inputs": ["gx","gy","gz","ax","ay","az","temp"], "outputs": ["gx","gy","gz"], "mode": "residual",
              "layers": [ { "type": "lstm", "hidden_size": 16 }, { "type": "dense", "out": 3, "activation": "none" } ] },
-  "training": { "optimizer": "adam", "max_epochs": )" + std::to_string(epochs) + R"(, "mini_batch_size": 32, "sequence_length": 200,
+  "training": { "optimizer": "adam", "max_epochs": )" +
+         std::to_string(epochs) + R"(, "mini_batch_size": 32, "sequence_length": 200,
                 "initial_learn_rate": 0.003, "learn_rate_schedule": "piecewise", "learn_rate_drop_factor": 0.5,
                 "learn_rate_drop_period": 10, "loss": "mse", "split": [0.8, 0.2], "seed": 1 } })";
 }
@@ -29,9 +30,13 @@ std::string example_config(const std::string& train_files, int epochs) {
 
 TEST_CASE("imucal train: the documented example config -> model JSON, blob and log", "[functional][train]") {
   cli::TempDir dir;
-  REQUIRE(cli::run("simulate --scenario dynamic --duration-scale 0.05 --seed 3 -o '" + (dir / "dyn.csv") + "'", dir).status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario dynamic --duration-scale 0.05 --seed 3 -o '" + (dir / "dyn.csv") + "'",
+               dir)
+          .status == 0);
   cli::write_text(dir / "cfg.json", example_config(R"(["dyn.csv"])", 3));
-  const cli::Result r = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
+  const cli::Result r =
+      cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.out.find("imucal train: 3 epochs") != std::string::npos);
@@ -59,24 +64,29 @@ TEST_CASE("imucal train: the documented example config -> model JSON, blob and l
   while (std::getline(log, line)) ++rows;
   CHECK(rows == 3);
   // Same config, same seed: the same bytes.
-  REQUIRE(cli::run("train -q --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m2.json") + "'", dir).status == 0);
+  REQUIRE(
+      cli::run("train -q --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m2.json") + "'", dir).status ==
+      0);
   CHECK(cli::slurp(dir / "m.json") == cli::slurp(dir / "m2.json"));
   // init_from retrains the model with new options (thesis 5.5.2).
   nlohmann::json c2 = nlohmann::json::parse(example_config(R"(["dyn.csv"])", 1));
   c2["training"]["init_from"] = "m.json";
   c2["training"]["initial_learn_rate"] = 0.001;
   cli::write_text(dir / "cfg2.json", c2.dump());
-  const cli::Result r2 = cli::run("train --config '" + (dir / "cfg2.json") + "' -o '" + (dir / "m3.json") + "'", dir);
+  const cli::Result r2 =
+      cli::run("train --config '" + (dir / "cfg2.json") + "' -o '" + (dir / "m3.json") + "'", dir);
   INFO(r2.err);
   CHECK(r2.status == 0);
 }
 
-TEST_CASE("imucal train: bad config is one line naming file and key, no model written", "[functional][train]") {
+TEST_CASE("imucal train: bad config is one line naming file and key, no model written",
+          "[functional][train]") {
   cli::TempDir dir;
   nlohmann::json c = nlohmann::json::parse(example_config(R"(["missing.csv"])", 1));
   c["training"]["learn_rate_drop_factr"] = 0.5;
   cli::write_text(dir / "cfg.json", c.dump());
-  const cli::Result r = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
+  const cli::Result r =
+      cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
   CHECK(r.status == 1);
   CHECK(cli::lines(r.err) == 1);
   CHECK(r.err.find("cfg.json") != std::string::npos);
@@ -85,23 +95,29 @@ TEST_CASE("imucal train: bad config is one line naming file and key, no model wr
   // A missing recording names the file.
   c["training"].erase("learn_rate_drop_factr");
   cli::write_text(dir / "cfg.json", c.dump());
-  const cli::Result r2 = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
+  const cli::Result r2 =
+      cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "m.json") + "'", dir);
   CHECK(r2.status == 1);
   CHECK(r2.err.find("missing.csv") != std::string::npos);
   CHECK(!cli::exists(dir / "m.json"));
 }
 
-TEST_CASE("imucal train: a network beyond the runtime's capacity gets MODEL.json, no blob, a warning", "[functional][train]") {
+TEST_CASE("imucal train: a network beyond the runtime's capacity gets MODEL.json, no blob, a warning",
+          "[functional][train]") {
   cli::TempDir dir;
-  REQUIRE(cli::run("simulate --scenario step-rates --duration-scale 0.01 --seed 3 -o '" + (dir / "sr.csv") + "'", dir).status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario step-rates --duration-scale 0.01 --seed 3 -o '" + (dir / "sr.csv") + "'",
+               dir)
+          .status == 0);
   nlohmann::json c = nlohmann::json::parse(example_config(R"(["sr.csv"])", 2));
   c["calibration"] = "none";
   c["model"]["inputs"] = {"gx", "gy", "gz"};
-  c["model"]["layers"] = nlohmann::json::array({{{"type", "dense"}, {"out", 40}, {"activation", "tanh"}},
-                                                {{"type", "dense"}, {"out", 3}}});
+  c["model"]["layers"] = nlohmann::json::array(
+      {{{"type", "dense"}, {"out", 40}, {"activation", "tanh"}}, {{"type", "dense"}, {"out", 3}}});
   c["training"] = {{"optimizer", "lm"}, {"max_epochs", 2}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
   cli::write_text(dir / "cfg.json", c.dump());
-  const cli::Result r = cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "f.json") + "'", dir);
+  const cli::Result r =
+      cli::run("train --config '" + (dir / "cfg.json") + "' -o '" + (dir / "f.json") + "'", dir);
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.find("no blob written") != std::string::npos);

@@ -70,8 +70,7 @@ int main(int argc, char** argv) {
   }
   std::ifstream in(argv[1]);
   if (!in) {
-    std::fprintf(stderr, "firmware_parity: cannot read %s (run test firmware_qemu_bench first)\n",
-                 argv[1]);
+    std::fprintf(stderr, "firmware_parity: cannot read %s (run test firmware_qemu_bench first)\n", argv[1]);
     return 2;
   }
   std::vector<FwSample> fw;
@@ -97,7 +96,10 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 7 && ok; ++k) {
         ok = static_cast<bool>(ls >> hex) && hex.size() == 8;
         const auto v = static_cast<std::uint32_t>(std::strtoul(hex.c_str(), nullptr, 16));
-        if (k < 6) s.bits[k] = v; else s.flags = v;
+        if (k < 6)
+          s.bits[k] = v;
+        else
+          s.flags = v;
       }
       if (!ok || s.index != fw.size()) {
         std::fprintf(stderr, "firmware_parity: malformed or out-of-order line: %s\n", line.c_str());
@@ -116,8 +118,10 @@ int main(int argc, char** argv) {
   char crc[16];
   std::snprintf(crc, sizeof crc, "%08" PRIx32, imucal::crc32(blob, blob_size));
   if (fw_blob_crc != crc) {
-    std::fprintf(stderr, "firmware_parity: the firmware ran a different blob (crc32 %s) from this "
-                 "program's (%s): rebuild both (the blob C file changed?)\n", fw_blob_crc.c_str(), crc);
+    std::fprintf(stderr,
+                 "firmware_parity: the firmware ran a different blob (crc32 %s) from this "
+                 "program's (%s): rebuild both (the blob C file changed?)\n",
+                 fw_blob_crc.c_str(), crc);
     return 1;
   }
   const imucal_status_t st = g_rt.load(blob, blob_size);
@@ -125,8 +129,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "firmware_parity: x86 load: %s\n", imucal_status_name(st));
     return 1;
   }
-  const float full_scale[6] = {IMUCAL_BENCH_GYRO_FULL_SCALE, IMUCAL_BENCH_GYRO_FULL_SCALE,
-                               IMUCAL_BENCH_GYRO_FULL_SCALE, IMUCAL_BENCH_ACCEL_FULL_SCALE,
+  const float full_scale[6] = {IMUCAL_BENCH_GYRO_FULL_SCALE,  IMUCAL_BENCH_GYRO_FULL_SCALE,
+                               IMUCAL_BENCH_GYRO_FULL_SCALE,  IMUCAL_BENCH_ACCEL_FULL_SCALE,
                                IMUCAL_BENCH_ACCEL_FULL_SCALE, IMUCAL_BENCH_ACCEL_FULL_SCALE};
   static const char* const names[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
   imucal_bench_stream stream;
@@ -141,8 +145,8 @@ int main(int argc, char** argv) {
     const std::uint32_t flags = g_rt.correct(x, y);
     if (flags != 0) ++flagged;
     if (flags != s.flags) {
-      std::fprintf(stderr, "sample %u: flags x86 %08" PRIx32 " firmware %08" PRIx32 "\n", s.index,
-                   flags, s.flags);
+      std::fprintf(stderr, "sample %u: flags x86 %08" PRIx32 " firmware %08" PRIx32 "\n", s.index, flags,
+                   s.flags);
       ++failures;
     }
     const float host[6] = {y.gyro[0], y.gyro[1], y.gyro[2], y.accel[0], y.accel[1], y.accel[2]};
@@ -161,23 +165,22 @@ int main(int argc, char** argv) {
         const float da = std::fabs(a - b);
         if (du > max_ulp) max_ulp = du;
         if (da > max_abs) max_abs = da;
-        const float scale_tol = kScaleUlps * std::nextafter(full_scale[k], 2.0f * full_scale[k]) -
-                                kScaleUlps * full_scale[k];
+        const float scale_tol =
+            kScaleUlps * std::nextafter(full_scale[k], 2.0f * full_scale[k]) - kScaleUlps * full_scale[k];
         if (du <= kMaxUlp || da <= scale_tol) {
           ++close;
           continue;
         }
       }
-      std::fprintf(stderr, "sample %u %s: x86 %.9g (%08" PRIx32 ") firmware %.9g (%08" PRIx32 ")\n",
-                   s.index, names[k], static_cast<double>(a), to_bits(a), static_cast<double>(b),
-                   s.bits[k]);
+      std::fprintf(stderr, "sample %u %s: x86 %.9g (%08" PRIx32 ") firmware %.9g (%08" PRIx32 ")\n", s.index,
+                   names[k], static_cast<double>(a), to_bits(a), static_cast<double>(b), s.bits[k]);
       ++failures;
     }
   }
   const std::size_t values = 6 * fw.size();
-  std::printf("firmware_parity: %zu samples (%zu flagged), %zu values: %zu bit-exact, %zu NaN/NaN, "
-              "%zu within tolerance (max %" PRId64 " ulp, max |diff| %.3g); %zu failures\n",
-              fw.size(), flagged, values, exact, nan_pairs, close,
-              max_ulp, static_cast<double>(max_abs), failures);
+  std::printf(
+      "firmware_parity: %zu samples (%zu flagged), %zu values: %zu bit-exact, %zu NaN/NaN, "
+      "%zu within tolerance (max %" PRId64 " ulp, max |diff| %.3g); %zu failures\n",
+      fw.size(), flagged, values, exact, nan_pairs, close, max_ulp, static_cast<double>(max_abs), failures);
   return failures == 0 ? 0 : 1;
 }

@@ -12,27 +12,23 @@
 
 namespace {
 
-imucal::Model g_model;                  // static: ~17 KiB
+imucal::Model g_model;  // static: ~17 KiB
 std::uint8_t g_blob[imucal::kMaxBlobBytes];
 
 void fill(imucal::Model& m) {
   std::strncpy(m.sensor_id, "hil-fixture-mti-g710-like", sizeof m.sensor_id - 1);
   m.sample_rate_hz = 400.0f;
   m.gyro.units = static_cast<std::uint32_t>(imucal::GyroUnits::kRadPerS);
-  const float gb[3] = {0.0021f, -0.0014f, 0.00083f};               // rad/s
-  const float gm[9] = {1.0012f, 0.0009f, -0.0004f,                 // I + S + N
-                       -0.0007f, 0.9985f, 0.0011f,
-                       0.0005f, -0.0010f, 1.0021f};
-  const float gs[9] = {1.2e-4f, -3.0e-5f, 2.0e-5f,                 // rad/s per m/s^2
-                       4.0e-5f, 0.9e-4f, -1.0e-5f,
-                       -2.0e-5f, 3.0e-5f, 1.5e-4f};
-  m.gyro.range = 3.4f;                                              // rad/s (fixture: low)
+  const float gb[3] = {0.0021f, -0.0014f, 0.00083f};  // rad/s
+  const float gm[9] = {1.0012f,  0.0009f, -0.0004f,   // I + S + N
+                       -0.0007f, 0.9985f, 0.0011f,  0.0005f, -0.0010f, 1.0021f};
+  const float gs[9] = {1.2e-4f, -3.0e-5f, 2.0e-5f,  // rad/s per m/s^2
+                       4.0e-5f, 0.9e-4f,  -1.0e-5f, -2.0e-5f, 3.0e-5f, 1.5e-4f};
+  m.gyro.range = 3.4f;  // rad/s (fixture: low)
   m.accel.units = static_cast<std::uint32_t>(imucal::AccelUnits::kMPerS2);
-  const float ab[3] = {0.042f, -0.031f, 0.065f};                   // m/s^2
-  const float am[9] = {0.9978f, 0.0015f, -0.0008f,
-                       0.0006f, 1.0031f, 0.0012f,
-                       -0.0013f, 0.0004f, 1.0009f};
-  m.accel.range = 15.0f;                                            // m/s^2 (fixture: low)
+  const float ab[3] = {0.042f, -0.031f, 0.065f};  // m/s^2
+  const float am[9] = {0.9978f, 0.0015f, -0.0008f, 0.0006f, 1.0031f, 0.0012f, -0.0013f, 0.0004f, 1.0009f};
+  m.accel.range = 15.0f;  // m/s^2 (fixture: low)
   for (int i = 0; i < 3; ++i) {
     m.gyro.bias[i] = gb[i];
     m.accel.bias[i] = ab[i];
@@ -63,8 +59,7 @@ int main(int argc, char** argv) {
   imucal::Model check;
   const imucal_status_t parsed = imucal::blob_parse(g_blob, size, check);
   if (parsed != IMUCAL_OK) {
-    std::fprintf(stderr, "fixture_blob_gen: blob_parse refuses the blob: %s\n",
-                 imucal_status_name(parsed));
+    std::fprintf(stderr, "fixture_blob_gen: blob_parse refuses the blob: %s\n", imucal_status_name(parsed));
     return 1;
   }
   std::FILE* f = std::fopen(argv[1], "w");

@@ -67,7 +67,8 @@ TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", 
   const std::string cmd =
       "timeout 300 qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none "
       "-chardev stdio,id=semi0 -semihosting-config enable=on,target=native,chardev=semi0 "
-      "-icount shift=10,align=off,sleep=off -kernel '" + elf + "' < /dev/null";
+      "-icount shift=10,align=off,sleep=off -kernel '" +
+      elf + "' < /dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::vector<FwSample> fw;
@@ -100,7 +101,8 @@ TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", 
 
   std::ifstream bf(std::string(IMUCAL_SOURCE_DIR) + "/models/golden/reference_model.bin", std::ios::binary);
   REQUIRE(bf.good());
-  const std::vector<std::uint8_t> blob((std::istreambuf_iterator<char>(bf)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> blob((std::istreambuf_iterator<char>(bf)),
+                                       std::istreambuf_iterator<char>());
   auto rt = std::make_unique<Runtime>();
   REQUIRE(rt->load(blob.data(), blob.size()) == IMUCAL_OK);
   const Model& m = rt->model();
@@ -149,8 +151,9 @@ TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", 
       REQUIRE(rel_default <= 1e-5);
     }
   }
-  WARN("nn_bench.elf vs x86, reference model, 1000 samples (" << flagged << " flagged): same policy "
-       << exact << " of " << values << " values bit-exact, worst " << worst << " ulp (of the value or full scale)"
+  WARN("nn_bench.elf vs x86, reference model, 1000 samples ("
+       << flagged << " flagged): same policy " << exact << " of " << values << " values bit-exact, worst "
+       << worst << " ulp (of the value or full scale)"
        << "; vs the x86 default (" << (nn::kFastActivations ? "fast" : "libm") << ") worst relative "
        << worst_default << "; firmware: " << runtime_line);
 }

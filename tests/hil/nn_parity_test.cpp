@@ -5,9 +5,9 @@
 // with equal flags. "Relative" is |float - double| / max(|double|, floor_k): a network output near
 // zero is the difference of the de-normalisation's terms (v * output_std + output_mean, or
 // corrected + y), so its floor is |output_mean_k| + output_std_k; every channel's floor is at least
-// 1e-3 (rad/s or m/s^2). The worst plain |float - double| / |double| is reported beside it. Models: the golden reference (LSTM 6->16 + dense 16->3) in residual and in
-// replace mode, and a four-layer dense(tanh) -> LSTM -> dense(relu) -> dense(sigmoid) network
-// that reads temp and replaces all six channels.
+// 1e-3 (rad/s or m/s^2). The worst plain |float - double| / |double| is reported beside it. Models: the
+// golden reference (LSTM 6->16 + dense 16->3) in residual and in replace mode, and a four-layer dense(tanh)
+// -> LSTM -> dense(relu) -> dense(sigmoid) network that reads temp and replaces all six channels.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -43,7 +43,8 @@ json four_layer_json() {
     json m = json::array();
     for (std::size_t r = 0; r < rows; ++r) {
       json row = json::array();
-      for (std::size_t k = 0; k < cols; ++k) row.push_back(scale * std::sin(a * static_cast<double>(r) + b * static_cast<double>(k) + 0.4));
+      for (std::size_t k = 0; k < cols; ++k)
+        row.push_back(scale * std::sin(a * static_cast<double>(r) + b * static_cast<double>(k) + 0.4));
       m.push_back(row);
     }
     return m;
@@ -102,8 +103,8 @@ FloatStep policy_path(std::shared_ptr<Runtime> rt) {
   st->reset();
   const SampleLimits<float> lim{m.gyro.range, m.accel.range};
   return [rt, cal, net, st, lim](const ImuSample& s, CorrectedSample& o) {
-    return correct_sample<float, Act>(*cal, lim, *net, rt->model().nn.weights, *st, s.gyro, s.accel,
-                                      s.temp, o.gyro, o.accel);
+    return correct_sample<float, Act>(*cal, lim, *net, rt->model().nn.weights, *st, s.gyro, s.accel, s.temp,
+                                      o.gyro, o.accel);
   };
 }
 
@@ -116,9 +117,10 @@ Parity run_parity(const json& j, int steps, Path path = Path::kRuntime) {
   const auto blob = fixtures::encode(m);
   REQUIRE(!blob.empty());
   REQUIRE(rt->load(blob.data(), blob.size()) == IMUCAL_OK);
-  const FloatStep float_step = path == Path::kFast
-                             ? policy_path<nn::FastActivations>(rt)
-                             : FloatStep([rt](const ImuSample& s, CorrectedSample& o) { return rt->correct(s, o); });
+  const FloatStep float_step =
+      path == Path::kFast
+          ? policy_path<nn::FastActivations>(rt)
+          : FloatStep([rt](const ImuSample& s, CorrectedSample& o) { return rt->correct(s, o); });
   std::mt19937 rng(2024);
   std::normal_distribution<float> step(0.0f, 1.0f);
   float g[3] = {0.3f, -0.2f, 0.1f}, a[3] = {0.5f, -0.3f, 9.8f}, temp = 22.0f;
@@ -170,9 +172,9 @@ Parity run_parity(const json& j, int steps, Path path = Path::kRuntime) {
 TEST_CASE("float runtime == double forward pass to 1e-5 relative, every step", "[hil][nn][parity]") {
   SECTION("reference model, residual") {
     const Parity p = run_parity(reference_json(), 5000);
-    WARN("residual LSTM 6->16 + dense 16->3: worst relative " << p.worst_rel << " over " << p.steps
-         << " steps (" << p.flagged << " flagged); plain relative " << p.worst_plain << " ("
-         << p.plain_over << " of " << 6 * p.steps << " values above 1e-5)");
+    WARN("residual LSTM 6->16 + dense 16->3: worst relative "
+         << p.worst_rel << " over " << p.steps << " steps (" << p.flagged << " flagged); plain relative "
+         << p.worst_plain << " (" << p.plain_over << " of " << 6 * p.steps << " values above 1e-5)");
   }
   SECTION("reference model, replace") {
     json j = reference_json();
@@ -180,14 +182,15 @@ TEST_CASE("float runtime == double forward pass to 1e-5 relative, every step", "
     j["nn"]["output_mean"] = {0.5, -0.8, 1.2};
     j["nn"]["output_std"] = {0.25, 0.25, 0.25};
     const Parity p = run_parity(j, 5000);
-    WARN("replace LSTM 6->16 + dense 16->3: worst relative " << p.worst_rel << " over " << p.steps
-         << " steps; plain relative " << p.worst_plain << " (" << p.plain_over << " values above 1e-5)");
+    WARN("replace LSTM 6->16 + dense 16->3: worst relative "
+         << p.worst_rel << " over " << p.steps << " steps; plain relative " << p.worst_plain << " ("
+         << p.plain_over << " values above 1e-5)");
   }
   SECTION("dense(tanh) -> LSTM -> dense(relu) -> dense(sigmoid), temp input, replace") {
     const Parity p = run_parity(four_layer_json(), 5000);
     WARN("four-layer replace: worst relative " << p.worst_rel << " over " << p.steps << " steps ("
-         << p.flagged << " flagged); plain relative " << p.worst_plain << " (" << p.plain_over
-         << " values above 1e-5)");
+                                               << p.flagged << " flagged); plain relative " << p.worst_plain
+                                               << " (" << p.plain_over << " values above 1e-5)");
     CHECK(p.flagged > 100);
   }
   SECTION("fast activations (IMUCAL_FAST_ACTIVATIONS) keep the parity too") {
@@ -198,7 +201,7 @@ TEST_CASE("float runtime == double forward pass to 1e-5 relative, every step", "
     for (const json& j : {reference_json(), rep, four_layer_json()}) {
       const Parity p = run_parity(j, 5000, Path::kFast);
       WARN("fast activations, " << j["nn"]["layers"].size() << " layers, " << j["nn"]["mode"]
-           << ": worst relative " << p.worst_rel << " over " << p.steps << " steps");
+                                << ": worst relative " << p.worst_rel << " over " << p.steps << " steps");
     }
   }
 }

@@ -32,7 +32,8 @@ TEST_CASE("explicit tau lists are in seconds and must be multiples of tau0", "[a
   const TauSpec list = parse_tau_spec("0.01,1,0.005,1");
   CHECK(averaging_factors(list, Deviation::oadev, 100000, 0.005) == std::vector<std::size_t>{1, 2, 200});
   // Factors without terms are dropped.
-  CHECK(averaging_factors(parse_tau_spec("1,1000"), Deviation::oadev, 100, 1.0) == std::vector<std::size_t>{1});
+  CHECK(averaging_factors(parse_tau_spec("1,1000"), Deviation::oadev, 100, 1.0) ==
+        std::vector<std::size_t>{1});
   CHECK_THROWS_AS(averaging_factors(parse_tau_spec("0.0075"), Deviation::oadev, 1000, 0.005), InputError);
   CHECK_THROWS_AS(parse_tau_spec("1,x"), InputError);
   CHECK_THROWS_AS(parse_tau_spec("-1"), InputError);

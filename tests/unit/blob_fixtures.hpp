@@ -50,7 +50,8 @@ inline imucal::Model network_model() {
   }
   nn.n_layers = 2;
   nn.layers[0] = {imucal::LayerType::kLstm, 6, 4, imucal::Activation::kNone, 0};
-  const std::uint32_t w0 = static_cast<std::uint32_t>(imucal::layer_weight_count(imucal::LayerType::kLstm, 6, 4));
+  const std::uint32_t w0 =
+      static_cast<std::uint32_t>(imucal::layer_weight_count(imucal::LayerType::kLstm, 6, 4));
   nn.layers[1] = {imucal::LayerType::kDense, 4, 3, imucal::Activation::kNone, w0};
   nn.n_weights = w0 + static_cast<std::uint32_t>(imucal::layer_weight_count(imucal::LayerType::kDense, 4, 3));
   for (std::uint32_t i = 0; i < nn.n_weights; ++i) nn.weights[i] = 0.01f * static_cast<float>(i % 17) - 0.08f;

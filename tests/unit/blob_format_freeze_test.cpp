@@ -21,12 +21,13 @@ void check_frozen(const imucal::Model& m, const std::string& name) {
   REQUIRE_FALSE(bytes.empty());
   const std::string path = golden_path(name);
   if (std::getenv("IMUCAL_UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   }
   std::ifstream in(path, std::ios::binary);
   REQUIRE(in.good());
-  const std::vector<std::uint8_t> frozen((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> frozen((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
   INFO(name << ": the blob encoding changed; that needs a format version bump");
   REQUIRE(bytes == frozen);
 }

@@ -61,8 +61,10 @@ TEST_CASE("every single-bit flip is refused", "[blob]") {
         auto bad = good;
         bad[byte] = static_cast<std::uint8_t>(bad[byte] ^ (1u << bit));
         const imucal_status_t st = blob_parse(bad.data(), bad.size(), *m);
-        if (st != IMUCAL_OK) ++refused;
-        else FAIL("bit " << bit << " of byte " << byte << " flipped and still accepted");
+        if (st != IMUCAL_OK)
+          ++refused;
+        else
+          FAIL("bit " << bit << " of byte " << byte << " flipped and still accepted");
       }
     }
     REQUIRE(refused == good.size() * 8);
@@ -98,7 +100,7 @@ TEST_CASE("a newer format version is refused even with valid CRCs", "[blob]") {
 
 TEST_CASE("resealed blobs with bad contents are refused by the field checks", "[blob]") {
   const auto good = fixtures::encode(fixtures::network_model());
-  const std::size_t cal = kHeaderSize;                       // calibration section
+  const std::size_t cal = kHeaderSize;                           // calibration section
   const std::size_t nn = kHeaderSize + kCalibrationSectionSize;  // nn section
   struct Case {
     const char* what;
@@ -117,7 +119,8 @@ TEST_CASE("resealed blobs with bad contents are refused by the field checks", "[
       {"accel matrix inf", cal + 8 + 4 * 22 + 4 * 3, inf_bits, IMUCAL_ERR_NON_FINITE},
       {"nn mode", nn, 9u, IMUCAL_ERR_BAD_VALUE},
       {"nn inputs above capacity", nn + 4, static_cast<std::uint32_t>(kMaxNnInputs + 1), IMUCAL_ERR_CAPACITY},
-      {"nn layers above capacity", nn + 12, static_cast<std::uint32_t>(kMaxNnLayers + 1), IMUCAL_ERR_CAPACITY},
+      {"nn layers above capacity", nn + 12, static_cast<std::uint32_t>(kMaxNnLayers + 1),
+       IMUCAL_ERR_CAPACITY},
       {"input channel", nn + 16, 99u, IMUCAL_ERR_BAD_VALUE},
   };
   for (const Case& c : cases) {

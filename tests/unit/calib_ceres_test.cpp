@@ -79,9 +79,9 @@ TEST_CASE("Ceres LM gives the linear least-squares parameters", "[calib][ceres]"
   ceres::Problem problem;
   std::array<double, imucal::kSensorParams> p{};
   for (const auto& pose : res.poses) {
-    problem.AddResidualBlock(new PoseCost(new PoseResidual{pose.accel_truth, pose.accel_mean,
-                                                           std::sqrt(double(pose.samples))}),
-                             nullptr, p.data());
+    problem.AddResidualBlock(
+        new PoseCost(new PoseResidual{pose.accel_truth, pose.accel_mean, std::sqrt(double(pose.samples))}),
+        nullptr, p.data());
   }
   ceres::Solver::Options opts;
   opts.linear_solver_type = ceres::DENSE_QR;

@@ -33,14 +33,15 @@ TEST_CASE("missing column names the file and the column", "[calib]") {
 
 TEST_CASE("a missing pose is named with what to add", "[calib]") {
   calib_synth::Options so;
-  so.poses = {"x_up", "x_down", "y_up", "z_up", "z_down", "rot_x_ccw", "rot_x_cw", "rot_y_ccw", "rot_y_cw",
-              "rot_z_ccw", "rot_z_cw"};
+  so.poses = {"x_up",     "x_down",    "y_up",     "z_up",      "z_down",  "rot_x_ccw",
+              "rot_x_cw", "rot_y_ccw", "rot_y_cw", "rot_z_ccw", "rot_z_cw"};
   const Recording rec = calib_synth::make_recording(calib_synth::default_truth(), so, "lab.csv");
   for (Method m : {Method::kSixPosition, Method::kRateTest}) {
     auto o = lsq();
     o.method = m;
-    CHECK_THROWS_WITH(calibrate({rec}, o), Contains("lab.csv") && Contains("no y_down segment found: add a pose "
-                                                                           "with -Y up"));
+    CHECK_THROWS_WITH(calibrate({rec}, o),
+                      Contains("lab.csv") && Contains("no y_down segment found: add a pose "
+                                                      "with -Y up"));
   }
   // lsq: five static poses plus the rate holds still determine the accel; six-position needs all.
   CHECK_NOTHROW(calibrate({rec}, lsq()));
@@ -55,7 +56,8 @@ TEST_CASE("missing rotations: rate-test and lsq say which", "[calib]") {
                                              Contains("no rot_x_ccw segment found") &&
                                              Contains("no rot_y_cw segment found"));
   o.method = Method::kRateTest;
-  CHECK_THROWS_WITH(calibrate({rec}, o), Contains("rate-test") && Contains("no rot_x_cw segment found: add a clockwise"));
+  CHECK_THROWS_WITH(calibrate({rec}, o),
+                    Contains("rate-test") && Contains("no rot_x_cw segment found: add a clockwise"));
   o.method = Method::kSixPosition;
   CHECK_NOTHROW(calibrate({rec}, o));
 }
@@ -82,10 +84,12 @@ TEST_CASE("no segments at all, wrong labels and wrong units are refused", "[cali
   for (auto& v : flat.text["label"]) v.clear();
   CHECK_THROWS_WITH(calibrate({flat}, lsq()), Contains("lab.csv: no static or constant-rate segments found"));
   Recording swapped = rec;
-  for (auto& v : swapped.text["label"]) if (v == "x_up") v = "x_down";
-  CHECK_THROWS_WITH(calibrate({swapped}, lsq()), Contains("lab.csv: x_down segment at t=") &&
-                                                     Contains("wrong label or units"));
+  for (auto& v : swapped.text["label"])
+    if (v == "x_up") v = "x_down";
+  CHECK_THROWS_WITH(calibrate({swapped}, lsq()),
+                    Contains("lab.csv: x_down segment at t=") && Contains("wrong label or units"));
   Recording in_g = rec;
-  for (const char* c : {"ax", "ay", "az"}) for (auto& v : in_g.numeric[c]) v /= 9.81;
+  for (const char* c : {"ax", "ay", "az"})
+    for (auto& v : in_g.numeric[c]) v /= 9.81;
   CHECK_THROWS_WITH(calibrate({in_g}, lsq()), Contains("wrong label or units"));
 }

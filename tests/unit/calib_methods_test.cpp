@@ -34,7 +34,8 @@ double worst(const SensorEstimate& e, const Eigen::Matrix3d& m, const Eigen::Vec
 }
 
 // Largest |estimate - truth| / sigma over the estimated entries.
-double worst_sigma(const SensorEstimate& e, const Eigen::Matrix3d& m, const Eigen::Vector3d& b, bool off_diagonal) {
+double worst_sigma(const SensorEstimate& e, const Eigen::Matrix3d& m, const Eigen::Vector3d& b,
+                   bool off_diagonal) {
   double w = 0.0;
   for (int i = 0; i < 3; ++i) {
     REQUIRE(e.bias_sigma(i) > 0.0);
@@ -186,7 +187,8 @@ TEST_CASE("six-position without rotations: gyro scale left at 0 with a note", "[
   const auto truth = calib_synth::default_truth();
   calib_synth::Options so;
   so.poses = {"x_up", "x_down", "y_up", "y_down", "z_up", "z_down"};
-  const auto r = calibrate_detailed({calib_synth::make_recording(truth, so)}, options(Method::kSixPosition, 90.0));
+  const auto r =
+      calibrate_detailed({calib_synth::make_recording(truth, so)}, options(Method::kSixPosition, 90.0));
   CHECK(r.gyro.matrix == Eigen::Matrix3d::Identity());
   CHECK((r.gyro.bias - truth.gyro_b).cwiseAbs().maxCoeff() < 1e-9);
   CHECK((r.accel.matrix.diagonal() - truth.accel_m.diagonal()).cwiseAbs().maxCoeff() < 1e-9);

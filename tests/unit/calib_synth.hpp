@@ -41,18 +41,19 @@ struct Options {
   double rate_hz = 100.0;
   double hold_s = 20.0;
   double transition_s = 3.0;
-  double latitude_deg = 90.0;   // pole: the Earth rate is all vertical
-  bool earth = true;            // include the Earth's rate in the truth
+  double latitude_deg = 90.0;  // pole: the Earth rate is all vertical
+  bool earth = true;           // include the Earth's rate in the truth
   double gravity = imucal::host::normal_gravity(90.0);
-  double rate_ref = 1.0;        // K, rad/s
-  double rate_actual = 1.0;     // what the table really turns at
-  double gyro_noise = 0.0;      // per-sample std, rad/s
-  double accel_noise = 0.0;     // m/s^2
+  double rate_ref = 1.0;     // K, rad/s
+  double rate_actual = 1.0;  // what the table really turns at
+  double gyro_noise = 0.0;   // per-sample std, rad/s
+  double accel_noise = 0.0;  // m/s^2
   double heading_rad = 0.4;
   int rot_up_sign[3] = {1, -1, 1};  // which way each rotation axis points (x up, y down, z up)
   bool labels = true;
-  std::vector<std::string> poses = {"x_up", "x_down", "y_up", "y_down", "z_up", "z_down",
-                                    "rot_x_ccw", "rot_x_cw", "rot_y_ccw", "rot_y_cw", "rot_z_ccw", "rot_z_cw"};
+  std::vector<std::string> poses = {"x_up",      "x_down",   "y_up",      "y_down",
+                                    "z_up",      "z_down",   "rot_x_ccw", "rot_x_cw",
+                                    "rot_y_ccw", "rot_y_cw", "rot_z_ccw", "rot_z_cw"};
   unsigned seed = 1;
 };
 
@@ -81,7 +82,8 @@ inline Input hold_input(const imucal::host::calib::SegmentLabel& l, double tau, 
   return {w, o.gravity * up};
 }
 
-inline Recording make_recording(const Truth& tr, const Options& o, const std::string& source = "synthetic.csv") {
+inline Recording make_recording(const Truth& tr, const Options& o,
+                                const std::string& source = "synthetic.csv") {
   Recording rec;
   rec.source = source;
   rec.column_order = {"t", "gx", "gy", "gz", "ax", "ay", "az"};

@@ -31,7 +31,8 @@ Recording known_error(double bias, double a, std::size_t n, double fs) {
   }
   r.set_numeric("t", t);
   r.set_numeric("gx", gx);
-  for (const char* c : {"gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"}) {
+  for (const char* c :
+       {"gy", "gz", "ax", "ay", "az", "true_gx", "true_gy", "true_gz", "true_ax", "true_ay", "true_az"}) {
     r.set_numeric(c, zero);
   }
   return r;
@@ -92,7 +93,8 @@ TEST_CASE("evaluate: the truth calibration of a linear sensor through the runtim
   sim::ScenarioOptions o;
   o.duration_scale = 0.05;
   const Recording rec = sim::simulate(spec, "step-rates", 5, o);
-  const std::vector<eval::NamedBlob> blobs = {{"truth", encode_blob(calibration_to_model(spec.truth())), "truth"}};
+  const std::vector<eval::NamedBlob> blobs = {
+      {"truth", encode_blob(calibration_to_model(spec.truth())), "truth"}};
   const eval::TestEvaluation ev = eval::evaluate_recording(rec, blobs, {});
   REQUIRE(ev.find("raw"));
   REQUIRE(ev.find("truth"));

@@ -1,8 +1,9 @@
 // Multi-position calibration (calib/multi_position.hpp) round trip on simulated hand-held data
 // (sim/multi_position_scenario.hpp) with the Xsens MTi-G-710 spec's errors and noise: scale to
 // 100 ppm and misalignment to 0.2 mrad (its ARW, 1 deg/sqrt(h), limits the gyro: hence 50 poses and a
-// full extra turn in each motion; with 40 plain quarter-to-half turns the gyro scale scatters ~150 ppm). The fit's accel frame is fixed by an upper-triangular
-// M_a^-1, so the truth is compared in that frame: M_a,true^-1 = Q U (QR), ours ~ U^-1, M_g ~ M_g,true Q.
+// full extra turn in each motion; with 40 plain quarter-to-half turns the gyro scale scatters ~150 ppm). The
+// fit's accel frame is fixed by an upper-triangular M_a^-1, so the truth is compared in that frame:
+// M_a,true^-1 = Q U (QR), ours ~ U^-1, M_g ~ M_g,true Q.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
@@ -26,8 +27,10 @@ Errors compare(const Eigen::Matrix3d& ref, const Eigen::Matrix3d& fit) {
   Errors r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      if (i == j) r.scale_ppm = std::max(r.scale_ppm, std::abs(e(i, i)) * 1e6);
-      else r.misalign_mrad = std::max(r.misalign_mrad, std::abs(e(i, j)) * 1e3);
+      if (i == j)
+        r.scale_ppm = std::max(r.scale_ppm, std::abs(e(i, i)) * 1e6);
+      else
+        r.misalign_mrad = std::max(r.misalign_mrad, std::abs(e(i, j)) * 1e3);
     }
   return r;
 }
@@ -47,7 +50,8 @@ void qr_positive(const Eigen::Matrix3d& c, Eigen::Matrix3d& q, Eigen::Matrix3d& 
 
 }  // namespace
 
-TEST_CASE("multi-position round trip recovers scale to 100 ppm and misalignment to 0.2 mrad", "[multi_position]") {
+TEST_CASE("multi-position round trip recovers scale to 100 ppm and misalignment to 0.2 mrad",
+          "[multi_position]") {
   sim::ImuSpec spec = sim::xsens_mti_g710();
   sim::MultiPositionScenario sc;  // 50 s static, 50 poses, 2.5 s turns of one extra full turn each
   sc.init_static_s = 50.0;

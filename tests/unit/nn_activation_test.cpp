@@ -61,14 +61,14 @@ TEST_CASE("fast activations stay within their stated bound of libm", "[nn][activ
       check_one(-x, w);
     }
   }
-  for (float x : {0.0f, -0.0f, 7.75f, -7.75f, 15.5f, -15.5f, 7.9f, 8.0f, 88.0f, -88.0f,
-                  -104.0f, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+  for (float x : {0.0f, -0.0f, 7.75f, -7.75f, 15.5f, -15.5f, 7.9f, 8.0f, 88.0f, -88.0f, -104.0f,
+                  std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
                   std::numeric_limits<float>::denorm_min()}) {
     check_one(x, w);
   }
   WARN("fast tanh: max abs " << w.tanh_abs << ", max rel (|x| <= 7.9) " << w.tanh_rel
-       << "; fast sigmoid: max abs " << w.sig_abs << "; exact (libm float) tanh rel " << w.exact_tanh_rel
-       << ", sigmoid abs " << w.exact_sig_abs);
+                             << "; fast sigmoid: max abs " << w.sig_abs << "; exact (libm float) tanh rel "
+                             << w.exact_tanh_rel << ", sigmoid abs " << w.exact_sig_abs);
   CHECK(w.out_of_range == 0);
   CHECK(w.tanh_abs <= 5e-7);
   CHECK(w.tanh_rel <= 5e-7);
@@ -98,10 +98,12 @@ TEST_CASE("fast activations: odd / symmetric, tiny x, and the policy switch", "[
   // tanh(-x) == -tanh(x) and sigmoid(x) + sigmoid(-x) == 1 up to one rounding of 1/2 + ...
   for (float x = 1e-3f; x < 20.0f; x *= 1.01f) {
     CHECK(fast_tanh(-x) == -fast_tanh(x));
-    CHECK(std::abs(static_cast<double>(fast_sigmoid(x)) + static_cast<double>(fast_sigmoid(-x)) - 1.0) <= 1.2e-7);
+    CHECK(std::abs(static_cast<double>(fast_sigmoid(x)) + static_cast<double>(fast_sigmoid(-x)) - 1.0) <=
+          1.2e-7);
   }
   // P(0) == Q(0): below |x| ~ 1e-19 (x^2 underflows) tanh returns x itself, subnormals included.
-  for (float x : {1e-20f, -3e-25f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min()}) {
+  for (float x :
+       {1e-20f, -3e-25f, std::numeric_limits<float>::denorm_min(), std::numeric_limits<float>::min()}) {
     CHECK(fast_tanh(x) == x);
   }
   CHECK(fast_sigmoid(0.0f) == 0.5f);

@@ -47,7 +47,8 @@ double dense_worst(std::uint32_t in, std::uint32_t out, Activation act, std::mt1
     LD z = b[r];
     for (std::uint32_t k = 0; k < in; ++k) z += static_cast<LD>(w[r * in + k]) * static_cast<LD>(x[k]);
     const LD ref = ref_act(act, z);
-    worst = std::max(worst, static_cast<double>(std::fabs(static_cast<LD>(y[r]) - ref) / (1.0L + std::fabs(ref))));
+    worst = std::max(worst,
+                     static_cast<double>(std::fabs(static_cast<LD>(y[r]) - ref) / (1.0L + std::fabs(ref))));
   }
   return worst;
 }
@@ -90,7 +91,8 @@ double lstm_worst(std::uint32_t I, std::uint32_t H, int steps, std::mt19937& rng
     ref_lstm(Lwih, Lwhh, Lbih, Lbhh, I, H, std::vector<LD>(x.begin(), x.end()), rh, rc);
     for (std::uint32_t j = 0; j < H; ++j) {
       worst = std::max(worst, static_cast<double>(std::fabs(static_cast<LD>(h[j]) - rh[j])));
-      worst = std::max(worst, static_cast<double>(std::fabs(static_cast<LD>(c[j]) - rc[j]) / (1.0L + std::fabs(rc[j]))));
+      worst = std::max(
+          worst, static_cast<double>(std::fabs(static_cast<LD>(c[j]) - rc[j]) / (1.0L + std::fabs(rc[j]))));
     }
   }
   return worst;

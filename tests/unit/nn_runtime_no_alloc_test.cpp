@@ -8,7 +8,6 @@
 #include "counting_new.hpp"
 #include "imucal/runtime.hpp"
 
-
 static imucal::Runtime g_runtime;
 
 TEST_CASE("a network runtime does not allocate", "[nn][runtime][memory]") {

@@ -26,7 +26,8 @@ const float kNan = std::numeric_limits<float>::quiet_NaN();
 Model net_model(bool with_temp) {
   Model m = fixtures::network_model();
   NnSection& nn = m.nn;
-  for (std::uint32_t i = 0; i < nn.n_weights; ++i) nn.weights[i] = 0.3f * std::sin(1.7f * static_cast<float>(i));
+  for (std::uint32_t i = 0; i < nn.n_weights; ++i)
+    nn.weights[i] = 0.3f * std::sin(1.7f * static_cast<float>(i));
   for (std::uint32_t o = 0; o < 3; ++o) nn.output_std[o] = 0.5f;
   if (with_temp) nn.input_channel[5] = Channel::kTemp;
   return m;
@@ -47,12 +48,11 @@ ImuSample sample(int n) {
                    22.0f + t};
 }
 
-bool same(const CorrectedSample& a, const CorrectedSample& b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
+bool same(const CorrectedSample& a, const CorrectedSample& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 std::size_t layer0_offset(const Model& m) {  // the first layer's u32 type field in the blob
-  return kHeaderSize + kCalibrationSectionSize + kNnSectionFixedSize + 12u * m.nn.n_inputs + 12u * m.nn.n_outputs;
+  return kHeaderSize + kCalibrationSectionSize + kNnSectionFixedSize + 12u * m.nn.n_inputs +
+         12u * m.nn.n_outputs;
 }
 
 }  // namespace
@@ -62,7 +62,7 @@ TEST_CASE("a network model loads and its state matters", "[nn][runtime]") {
   CorrectedSample first{}, out{};
   REQUIRE(rt->correct(sample(0), first) == IMUCAL_SAMPLE_OK);
   REQUIRE(rt->correct(sample(0), out) == IMUCAL_SAMPLE_OK);
-  CHECK_FALSE(same(first, out));  // same input, different state: different output
+  CHECK_FALSE(same(first, out));          // same input, different state: different output
   CHECK(out.accel[0] == first.accel[0]);  // accel is not a network output (residual on gyro)
 }
 
@@ -92,11 +92,22 @@ TEST_CASE("a non-finite sample skips the network and leaves its state untouched"
         ImuSample bad = s;
         std::uint32_t expect = 0;
         switch ((n / 50) % 4) {
-          case 0: bad.gyro[1] = kNan; expect = IMUCAL_SAMPLE_GYRO_NON_FINITE; break;
-          case 1: bad.accel[2] = std::numeric_limits<float>::infinity(); expect = IMUCAL_SAMPLE_ACCEL_NON_FINITE; break;
-          case 2: bad.temp = kNan; expect = with_temp ? IMUCAL_SAMPLE_TEMP_NON_FINITE : 0u; break;
-          default: bad.gyro[0] = -std::numeric_limits<float>::infinity(); bad.temp = kNan;
-                   expect = IMUCAL_SAMPLE_GYRO_NON_FINITE | (with_temp ? IMUCAL_SAMPLE_TEMP_NON_FINITE : 0u);
+          case 0:
+            bad.gyro[1] = kNan;
+            expect = IMUCAL_SAMPLE_GYRO_NON_FINITE;
+            break;
+          case 1:
+            bad.accel[2] = std::numeric_limits<float>::infinity();
+            expect = IMUCAL_SAMPLE_ACCEL_NON_FINITE;
+            break;
+          case 2:
+            bad.temp = kNan;
+            expect = with_temp ? IMUCAL_SAMPLE_TEMP_NON_FINITE : 0u;
+            break;
+          default:
+            bad.gyro[0] = -std::numeric_limits<float>::infinity();
+            bad.temp = kNan;
+            expect = IMUCAL_SAMPLE_GYRO_NON_FINITE | (with_temp ? IMUCAL_SAMPLE_TEMP_NON_FINITE : 0u);
         }
         if (expect == 0) continue;  // temp NaN but the network ignores temp: a normal sample
         CorrectedSample o{};

@@ -116,8 +116,8 @@ TEST_CASE("the fit recovers N, B and K from a synthetic 6 h record", "[noise_fit
     const std::vector<double> x = rate_to_phase(synthetic_rate(rate, 6.0, N, B, K, seed), 1.0 / rate);
     const NoiseFit f = fit_noise(x, 1.0 / rate);
     INFO("seed " << seed << ": N " << f.terms.white << " B " << f.terms.bias_instability << " K "
-                 << f.terms.random_walk << " Q " << f.terms.quantization << " R " << f.terms.ramp
-                 << " rms " << f.rms_rel_residual);
+                 << f.terms.random_walk << " Q " << f.terms.quantization << " R " << f.terms.ramp << " rms "
+                 << f.rms_rel_residual);
     CHECK(f.terms.white == Approx(N).epsilon(0.05));
     CHECK(f.terms.bias_instability == Approx(B).epsilon(0.05));
     CHECK(f.terms.random_walk == Approx(K).epsilon(0.5));  // few clusters at tau > 1000 s
@@ -127,14 +127,15 @@ TEST_CASE("the fit recovers N, B and K from a synthetic 6 h record", "[noise_fit
 
 TEST_CASE("units: customary gyro and accel figures", "[noise_fit]") {
   NoiseTerms t;
-  t.white = 1.0 / 60.0 * M_PI / 180.0;           // 1 deg/sqrt(h)
+  t.white = 1.0 / 60.0 * M_PI / 180.0;                // 1 deg/sqrt(h)
   t.bias_instability = 10.0 / 3600.0 * M_PI / 180.0;  // 10 deg/h
   const auto g = noise_json(t, SensorKind::gyro, 200.0);
   CHECK(g["white"]["customary"].get<double>() == Approx(1.0));
   CHECK(g["white"]["customary_unit"] == "deg/sqrt(h)");
   CHECK(g["white"]["discrete"].get<double>() == Approx(t.white * std::sqrt(200.0)));
   CHECK(g["bias_instability"]["customary"].get<double>() == Approx(10.0));
-  CHECK(g["bias_instability"]["allan_floor"].get<double>() == Approx(0.664 * t.bias_instability).epsilon(1e-3));
+  CHECK(g["bias_instability"]["allan_floor"].get<double>() ==
+        Approx(0.664 * t.bias_instability).epsilon(1e-3));
   NoiseTerms a;
   a.white = 60e-6 * 9.80665;  // 60 ug/sqrt(Hz)
   a.bias_instability = 15e-6 * 9.80665;

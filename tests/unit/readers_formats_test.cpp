@@ -12,8 +12,10 @@ using namespace imucal::host::readers;
 
 TEST_CASE("imutk: two t x y z files, raw counts by default", "[readers]") {
   cli::TempDir d;
-  cli::write_text(d / "acc.mat", "   1.0e-02   3.3108e+04   3.3329e+04   3.6429e+04\n   2.0e-02   1   2   3\n");
-  cli::write_text(d / "gyr.mat", "   1.0e-02   3.2786e+04   3.2429e+04   3.2499e+04\n   2.0e-02   4   5   6\n");
+  cli::write_text(d / "acc.mat",
+                  "   1.0e-02   3.3108e+04   3.3329e+04   3.6429e+04\n   2.0e-02   1   2   3\n");
+  cli::write_text(d / "gyr.mat",
+                  "   1.0e-02   3.2786e+04   3.2429e+04   3.2499e+04\n   2.0e-02   4   5   6\n");
   ReadOptions o;
   o.acc_path = d / "acc.mat";
   o.gyro_path = d / "gyr.mat";
@@ -28,7 +30,9 @@ TEST_CASE("imutk: two t x y z files, raw counts by default", "[readers]") {
 
 TEST_CASE("imucal: part labels, no time column (t = row / rate), gyro before accel", "[readers]") {
   cli::TempDir d;
-  cli::write_text(d / "s.csv", "n_samples,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,part\n0,180,0,0,1,0,0,x_p\n1,0,-90,0,0,1,0,x_p\n");
+  cli::write_text(
+      d / "s.csv",
+      "n_samples,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,part\n0,180,0,0,1,0,0,x_p\n1,0,-90,0,0,1,0,x_p\n");
   ReadOptions o;
   o.rate_hz = 100;
   o.units.gyro = GyroUnit::kDegPerS;
@@ -46,8 +50,9 @@ TEST_CASE("imucal: part labels, no time column (t = row / rate), gyro before acc
 
 TEST_CASE("cuyo: key,value metadata rows then ax..gz", "[readers]") {
   cli::TempDir d;
-  cli::write_text(d / "c.csv", "Fs,100\nLogging Type,0\nInitialization time,36.5\nWaiting time,3\nax,ay,az,gx,gy,gz\n"
-                               "-12,-812,15032,-447,156,-86\n-208,-828,14796,-398,132,-63\n");
+  cli::write_text(d / "c.csv",
+                  "Fs,100\nLogging Type,0\nInitialization time,36.5\nWaiting time,3\nax,ay,az,gx,gy,gz\n"
+                  "-12,-812,15032,-447,156,-86\n-208,-828,14796,-398,132,-63\n");
   const Recording r = read_recording("cuyo", d / "c.csv", {});
   REQUIRE(r.rows() == 2);
   CHECK(r.col("t")[1] == Approx(0.01));

@@ -4,12 +4,10 @@
 // storage).
 #include <catch2/catch.hpp>
 
-
 #include "blob_fixtures.hpp"
 #include "counting_new.hpp"
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
-
 
 static imucal::Runtime g_runtime;  // caller-owned static storage, as on a device
 

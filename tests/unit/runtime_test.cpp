@@ -43,8 +43,10 @@ TEST_CASE("float runtime matches the double-precision host correction", "[runtim
     Eigen::Vector3d gt, at;
     correct_classical(host_cal, gm.data(), am.data(), gt.data(), at.data());
     for (int i = 0; i < 3; ++i) {
-      worst_g = std::max(worst_g, std::abs(static_cast<double>(out.gyro[i]) - gt(i)) / (1.0 + std::abs(gt(i))));
-      worst_a = std::max(worst_a, std::abs(static_cast<double>(out.accel[i]) - at(i)) / (1.0 + std::abs(at(i))));
+      worst_g =
+          std::max(worst_g, std::abs(static_cast<double>(out.gyro[i]) - gt(i)) / (1.0 + std::abs(gt(i))));
+      worst_a =
+          std::max(worst_a, std::abs(static_cast<double>(out.accel[i]) - at(i)) / (1.0 + std::abs(at(i))));
     }
   }
   // float32 epsilon is 1.19e-7; a 3x3 product and a subtraction stay within a few of them.

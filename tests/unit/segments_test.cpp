@@ -101,7 +101,8 @@ TEST_CASE("repeated labels are pooled; unknown labels are errors with file and l
   CHECK(poses[0].segments == 2);
   CHECK(poses[0].samples == 4000);
   rec.text["label"][700] = "sideways";
-  CHECK_THROWS_WITH(segments_from_labels(rec, 0), Catch::Contains("synthetic.csv:702: unknown label 'sideways'"));
+  CHECK_THROWS_WITH(segments_from_labels(rec, 0),
+                    Catch::Contains("synthetic.csv:702: unknown label 'sideways'"));
 }
 
 TEST_CASE("auto detection and labels give the same calibration (noisy)", "[segments]") {

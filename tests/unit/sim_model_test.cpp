@@ -82,7 +82,8 @@ TEST_CASE("static truth is g up and the Earth rate projected by latitude and hea
   const Recording rec = simulate(spec, "static", 9, opt);
   REQUIRE(rec.rows() == 120000);
   const double lat = 48.08 * kDegToRad, h = 30.0 * kDegToRad, om = kEarthRateRadPerS;
-  const Eigen::Vector3d w_true(om * std::cos(lat) * std::sin(h), om * std::cos(lat) * std::cos(h), om * std::sin(lat));
+  const Eigen::Vector3d w_true(om * std::cos(lat) * std::sin(h), om * std::cos(lat) * std::cos(h),
+                               om * std::sin(lat));
   const Eigen::Vector3d f_true(0, 0, spec.gravity());
   const char* g_cols[3] = {"gx", "gy", "gz"};
   const char* a_cols[3] = {"ax", "ay", "az"};
@@ -122,9 +123,9 @@ TEST_CASE("white noise alone has per-sample sigma density * sqrt(rate)", "[sim][
   const Recording noisy = simulate(spec, "static", 4, opt);
   opt.noise = false;
   const Recording clean = simulate(spec, "static", 4, opt);
-  const std::pair<const char*, double> cols[] = {{"gx", spec.gyro.white_density}, {"gy", spec.gyro.white_density},
-                                                 {"gz", spec.gyro.white_density}, {"ax", spec.accel.white_density},
-                                                 {"ay", spec.accel.white_density}, {"az", spec.accel.white_density}};
+  const std::pair<const char*, double> cols[] = {
+      {"gx", spec.gyro.white_density},  {"gy", spec.gyro.white_density},  {"gz", spec.gyro.white_density},
+      {"ax", spec.accel.white_density}, {"ay", spec.accel.white_density}, {"az", spec.accel.white_density}};
   for (const auto& [c, density] : cols) {
     double s = 0.0, s2 = 0.0;
     const std::size_t n = noisy.rows();
@@ -143,7 +144,11 @@ TEST_CASE("quantisation rounds to the LSB and saturation clips at the range", "[
   ImuSpec spec = xsens_mti_g710();
   spec.accel.range = 9.0;  // below g: z_up clips
   spec.accel.adc_bits = 10;
-  const Recording rec = simulate(spec, "static", 2, [] { ScenarioOptions o; o.duration_s = 10; return o; }());
+  const Recording rec = simulate(spec, "static", 2, [] {
+    ScenarioOptions o;
+    o.duration_s = 10;
+    return o;
+  }());
   const double lsb_g = spec.gyro.lsb(), lsb_a = spec.accel.lsb();
   for (std::size_t k = 0; k < rec.rows(); ++k) {
     for (const char* c : {"gx", "gy", "gz"}) {

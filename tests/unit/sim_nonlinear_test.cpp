@@ -66,7 +66,8 @@ TEST_CASE("temperature profile: warm-up and swing", "[sim][nonlinear]") {
   t.swing_phase_deg = 90.0;
   CHECK_FALSE(t.constant());
   CHECK(t.at(0.0) == Approx(22.0 + 2.0));  // sin(90 deg)
-  CHECK(t.at(900.0) == Approx(22.0 + 12.0 * (1.0 - std::exp(-1.0)) + 2.0 * std::sin(2 * kPi * 0.75 + kPi / 2)));
+  CHECK(t.at(900.0) ==
+        Approx(22.0 + 12.0 * (1.0 - std::exp(-1.0)) + 2.0 * std::sin(2 * kPi * 0.75 + kPi / 2)));
   CHECK(t.at(1e6) == Approx(34.0 + 2.0 * std::sin(2 * kPi * 1e6 / 1200 + kPi / 2)));
   CHECK(t.describe().find("900") != std::string::npos);
 }
@@ -94,8 +95,10 @@ TEST_CASE("static z_up with only bias tempco: gyro = linear + tc dT, accel likew
   // Warmed up at the end: 12 K * 15 deg/h/K = 180 deg/h on x, nearly all of it.
   double yg[3], ya[3];
   linear_part(spec, rec, rec.rows() - 1, yg, ya);
-  CHECK((rec.col("gx").back() - yg[0]) / kDegPerH == Approx(180.0 * (1 - std::exp(-300.0 / 60.0))).epsilon(1e-3));
-  CHECK((rec.col("ay").back() - ya[1]) / kUg == Approx(-1800.0 * (1 - std::exp(-300.0 / 60.0))).epsilon(1e-3));
+  CHECK((rec.col("gx").back() - yg[0]) / kDegPerH ==
+        Approx(180.0 * (1 - std::exp(-300.0 / 60.0))).epsilon(1e-3));
+  CHECK((rec.col("ay").back() - ya[1]) / kUg ==
+        Approx(-1800.0 * (1 - std::exp(-300.0 / 60.0))).epsilon(1e-3));
 }
 
 TEST_CASE("step-rates with only scale_quadratic: gz - linear = k2 w^2", "[sim][nonlinear]") {
@@ -131,7 +134,8 @@ TEST_CASE("scale tempco multiplies dT by the true input; accel quadratic by f^2"
     const double f[3] = {rec.col("true_ax")[k], rec.col("true_ay")[k], rec.col("true_az")[k]};
     for (int i = 0; i < 3; ++i) {
       REQUIRE(rec.col(kG[i])[k] - yg[i] == Approx(spec.gyro.scale_tempco(i) * dT * w[i]).margin(1e-16));
-      const double expect = spec.accel.scale_tempco(i) * dT * f[i] + spec.accel.scale_quadratic(i) * f[i] * f[i];
+      const double expect =
+          spec.accel.scale_tempco(i) * dT * f[i] + spec.accel.scale_quadratic(i) * f[i] * f[i];
       REQUIRE(rec.col(kA[i])[k] - ya[i] == Approx(expect).margin(1e-14));
     }
   }
@@ -239,31 +243,47 @@ TEST_CASE("new keys round trip through imu_spec_to_json / imu_spec_from_json", "
   }
 }
 
-TEST_CASE("preset key is the base; site.temperature_c is an alias of temperature.start_c", "[sim][nonlinear]") {
+TEST_CASE("preset key is the base; site.temperature_c is an alias of temperature.start_c",
+          "[sim][nonlinear]") {
   using Catch::Matchers::Contains;
   const ImuSpec p = imu_spec_from_json(nlohmann::json::parse(R"({"preset": "xsens-mti-g-710-nonlinear",
-      "gyro": {"bias_tempco_deg_per_h_per_c": [1, 2, 3]}})"), "p.json");
+      "gyro": {"bias_tempco_deg_per_h_per_c": [1, 2, 3]}})"),
+                                       "p.json");
   CHECK(p.gyro.bias_tempco(2) == Approx(3 * kDegPerH));
   CHECK(p.gyro.scale_quadratic(0) == Approx(1000e-6));  // from the preset
   const ImuSpec a = imu_spec_from_json(nlohmann::json::parse(R"({"site": {"temperature_c": 30}})"), "a.json");
   CHECK(a.temperature.start_c == 30.0);
-  CHECK(simulate(a, "static", 1, [] { ScenarioOptions o; o.duration_s = 1; return o; }()).col("temp").front() == 30.0);
+  CHECK(simulate(a, "static", 1,
+                 [] {
+                   ScenarioOptions o;
+                   o.duration_s = 1;
+                   return o;
+                 }())
+            .col("temp")
+            .front() == 30.0);
   CHECK_NOTHROW(imu_spec_from_json(
       nlohmann::json::parse(R"({"site": {"temperature_c": 30}, "temperature": {"start_c": 30}})"), "b.json"));
-  CHECK_THROWS_WITH(imu_spec_from_json(nlohmann::json::parse(R"({"site": {"temperature_c": 30}, "temperature": {"start_c": 20}})"),
-                                       "b.json"),
-                    Contains("b.json") && Contains("site.temperature_c"));
-  CHECK_THROWS_WITH(imu_spec_from_json(nlohmann::json::parse(R"({"temperature": {"warmup_tau_s": 0}})"), "c.json"),
-                    Contains("c.json") && Contains("'temperature.warmup_tau_s'"));
+  CHECK_THROWS_WITH(
+      imu_spec_from_json(
+          nlohmann::json::parse(R"({"site": {"temperature_c": 30}, "temperature": {"start_c": 20}})"),
+          "b.json"),
+      Contains("b.json") && Contains("site.temperature_c"));
+  CHECK_THROWS_WITH(
+      imu_spec_from_json(nlohmann::json::parse(R"({"temperature": {"warmup_tau_s": 0}})"), "c.json"),
+      Contains("c.json") && Contains("'temperature.warmup_tau_s'"));
   CHECK_THROWS_WITH(imu_spec_from_json(nlohmann::json::parse(R"({"temperature": {"swing": 1}})"), "c.json"),
                     Contains("'temperature.swing'") && Contains("unknown key"));
-  CHECK_THROWS_WITH(imu_spec_from_json(nlohmann::json::parse(R"({"gyro": {"scale_tempco_ppm_per_c": [1, 2]}})"), "c.json"),
-                    Contains("'gyro.scale_tempco_ppm_per_c'"));
-  CHECK_THROWS_WITH(imu_spec_from_json(nlohmann::json::parse(R"({"accel": {"bias_tempco_deg_per_h_per_c": [1, 2, 3]}})"), "c.json"),
-                    Contains("'accel.bias_tempco_deg_per_h_per_c'") && Contains("unknown key"));
+  CHECK_THROWS_WITH(
+      imu_spec_from_json(nlohmann::json::parse(R"({"gyro": {"scale_tempco_ppm_per_c": [1, 2]}})"), "c.json"),
+      Contains("'gyro.scale_tempco_ppm_per_c'"));
+  CHECK_THROWS_WITH(
+      imu_spec_from_json(nlohmann::json::parse(R"({"accel": {"bias_tempco_deg_per_h_per_c": [1, 2, 3]}})"),
+                         "c.json"),
+      Contains("'accel.bias_tempco_deg_per_h_per_c'") && Contains("unknown key"));
 }
 
-TEST_CASE("nonlinear preset simulates: temp column follows the warm-up, metadata describes it", "[sim][nonlinear]") {
+TEST_CASE("nonlinear preset simulates: temp column follows the warm-up, metadata describes it",
+          "[sim][nonlinear]") {
   const ImuSpec s = xsens_mti_g710_nonlinear();
   ScenarioOptions o;
   o.duration_s = 1800;

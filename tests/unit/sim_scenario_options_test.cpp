@@ -18,7 +18,6 @@ using sim_test::labelled_runs;
 using sim_test::options;
 using sim_test::Run;
 
-
 TEST_CASE("linspace: ends exact, count 1, descending", "[sim][scenario][options]") {
   CHECK(linspace(-1, 1, 60) == step_rate_levels());
   CHECK(linspace(0.5, 2, 1) == std::vector<double>{0.5});
@@ -31,7 +30,8 @@ TEST_CASE("linspace: ends exact, count 1, descending", "[sim][scenario][options]
   CHECK_THROWS_AS(linspace(0, 1, 0), InputError);
 }
 
-TEST_CASE("step-rates: given levels in order, rate 0 is a rest, metadata lists them", "[sim][scenario][options]") {
+TEST_CASE("step-rates: given levels in order, rate 0 is a rest, metadata lists them",
+          "[sim][scenario][options]") {
   ScenarioOptions o = options(0.01);
   o.step_rates = {0.5, 0.0, -0.25, 2.0};
   const Recording rec = simulate(xsens_mti_g710(), "step-rates", 1, o);
@@ -79,7 +79,8 @@ TEST_CASE("step-rates --up x / y: that axis up senses the rates, labels follow",
   }
 }
 
-TEST_CASE("dynamic: seed 0 is the default motion; a seed is reproducible and differs", "[sim][scenario][options]") {
+TEST_CASE("dynamic: seed 0 is the default motion; a seed is reproducible and differs",
+          "[sim][scenario][options]") {
   const ImuSpec spec = xsens_mti_g710();
   const auto base = to_csv(simulate(spec, "dynamic", 1, options(0.1)));
   ScenarioOptions o = options(0.1);

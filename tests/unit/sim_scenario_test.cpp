@@ -33,11 +33,12 @@ const double kOmega = kEarthRateRadPerS;
 }  // namespace
 
 TEST_CASE("scenario names", "[sim][scenario]") {
-  CHECK(scenario_names() ==
-        std::vector<std::string>{"six-position", "rate-test", "step-rates", "dynamic", "heading-steps", "static"});
+  CHECK(scenario_names() == std::vector<std::string>{"six-position", "rate-test", "step-rates", "dynamic",
+                                                     "heading-steps", "static"});
 }
 
-TEST_CASE("six-position: poses in order, +-g on the labelled axis, smooth tips, heading unchanged", "[sim][scenario]") {
+TEST_CASE("six-position: poses in order, +-g on the labelled axis, smooth tips, heading unchanged",
+          "[sim][scenario]") {
   const ImuSpec spec = xsens_mti_g710();
   const Recording rec = simulate(spec, "six-position", 1, options(0.05));
   const auto runs = labelled_runs(rec);
@@ -74,7 +75,8 @@ TEST_CASE("six-position: poses in order, +-g on the labelled axis, smooth tips, 
   CHECK(max_dw < 0.004);  // rad/s per sample
 }
 
-TEST_CASE("rate-test: each axis up, cw = -1 rad/s and ccw = +1 rad/s about it, reversing, rests between", "[sim][scenario]") {
+TEST_CASE("rate-test: each axis up, cw = -1 rad/s and ccw = +1 rad/s about it, reversing, rests between",
+          "[sim][scenario]") {
   const ImuSpec spec = xsens_mti_g710();
   const Recording rec = simulate(spec, "rate-test", 1, options(0.05));
   const auto runs = labelled_runs(rec);
@@ -187,8 +189,8 @@ TEST_CASE("dynamic integration matches the closed form of a single-axis sinusoid
   for (std::size_t k = 0; k < tr.size(); ++k) {
     const double t = k / 200.0;
     const double theta = A * (1.0 - std::cos(2 * M_PI * fr * t)) / (2 * M_PI * fr);
-    max_err = std::max({max_err, std::abs(tr.fy[k] - g * std::sin(theta)), std::abs(tr.fz[k] - g * std::cos(theta)),
-                        std::abs(tr.fx[k])});
+    max_err = std::max({max_err, std::abs(tr.fy[k] - g * std::sin(theta)),
+                        std::abs(tr.fz[k] - g * std::cos(theta)), std::abs(tr.fx[k])});
     REQUIRE(tr.heading[k] == Approx(h).margin(1e-12));  // rotation about a horizontal axis
   }
   CHECK(max_err < 1e-9);

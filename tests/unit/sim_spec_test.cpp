@@ -2,12 +2,12 @@
 // JSON overrides in datasheet units, and one-line errors naming the file and the key.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "io/errors.hpp"
 #include "model/earth.hpp"
@@ -145,7 +145,8 @@ TEST_CASE("the full spec JSON loads back to the same spec", "[sim][spec]") {
 
 TEST_CASE("spec errors name the file and the key", "[sim][spec]") {
   using Catch::Matchers::Contains;
-  CHECK_THAT(error_of(R"({"gyro2": {}})"), Contains("bad.json") && Contains("'gyro2'") && Contains("unknown key"));
+  CHECK_THAT(error_of(R"({"gyro2": {}})"),
+             Contains("bad.json") && Contains("'gyro2'") && Contains("unknown key"));
   CHECK_THAT(error_of(R"({"gyro": {"bias_deg_per_hr": [1, 2, 3]}})"), Contains("'gyro.bias_deg_per_hr'"));
   CHECK_THAT(error_of(R"({"gyro": {"bias_deg_per_h": [1, 2]}})"),
              Contains("'gyro.bias_deg_per_h'") && Contains("3 numbers"));
@@ -163,7 +164,8 @@ TEST_CASE("spec errors name the file and the key", "[sim][spec]") {
   CHECK_THAT(error_of(R"({"rate_hz": 0})"), Contains("'rate_hz'"));
   CHECK_THAT(error_of(R"({"gyro": {"adc_bits": 12.5}})"), Contains("'gyro.adc_bits'"));
   CHECK_THAT(error_of(R"({"gyro": {"range_deg_per_s": 0}})"), Contains("'gyro.adc_bits'"));
-  CHECK_THAT(error_of(R"({"gyro": {"bi_tau_min_s": 10, "bi_tau_max_s": 1}})"), Contains("'gyro.bi_tau_max_s'"));
+  CHECK_THAT(error_of(R"({"gyro": {"bi_tau_min_s": 10, "bi_tau_max_s": 1}})"),
+             Contains("'gyro.bi_tau_max_s'"));
   CHECK_THAT(error_of("[1, 2]"), Contains("bad.json") && Contains("object"));
   CHECK_THAT(error_of("{\"gyro\": "), Contains("bad.json") && Contains("not valid JSON"));
   CHECK_THAT(error_of(R"({"format": "imucal.model"})"), Contains("'format'"));

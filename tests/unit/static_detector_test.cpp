@@ -27,7 +27,8 @@ TEST_CASE("static detector finds every simulated pose with its time span", "[sta
   CHECK(poses[0].t_start == 0.0);
   CHECK(poses[0].t_end == Approx(sc.init_static_s).margin(0.6));
   for (std::size_t i = 1; i < poses.size(); ++i) {
-    // Pose i is held from 30 + i * 2.5 + (i - 1) * 4 s for 4 s; the centred 1 s window trims ~0.5 s at each end.
+    // Pose i is held from 30 + i * 2.5 + (i - 1) * 4 s for 4 s; the centred 1 s window trims ~0.5 s at each
+    // end.
     const double start = sc.init_static_s + double(i) * sc.turn_s + double(i - 1) * sc.hold_s;
     CHECK(poses[i].t_start == Approx(start).margin(0.7));
     CHECK(poses[i].t_end == Approx(start + sc.hold_s).margin(0.7));
@@ -56,7 +57,9 @@ TEST_CASE("pose geometry: condition and the orientations to add", "[static_detec
   std::vector<Eigen::Vector3d> half;
   for (int i = 0; i < 12; ++i) {
     const double az = 2 * M_PI * i / 12.0, el = (i % 3) * 0.5;
-    half.push_back(Eigen::Vector3d(std::cos(az) * std::cos(el), std::abs(std::sin(el)) + 0.05, std::sin(az) * std::cos(el)).normalized());
+    half.push_back(Eigen::Vector3d(std::cos(az) * std::cos(el), std::abs(std::sin(el)) + 0.05,
+                                   std::sin(az) * std::cos(el))
+                       .normalized());
   }
   const double c = pose_geometry_condition(half);
   CHECK(std::isfinite(c));

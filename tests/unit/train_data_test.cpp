@@ -97,7 +97,8 @@ TEST_CASE("the docs/training.md example config parses with every key", "[train][
 TEST_CASE("config errors name the key", "[train][config]") {
   json j = json::parse(kDocsExample);
   j["training"]["max_epoch"] = 3;
-  CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("'training.max_epoch' is not a known key"));
+  CHECK_THROWS_WITH(parse_train_config(j, "c.json"),
+                    Catch::Contains("'training.max_epoch' is not a known key"));
   j = json::parse(kDocsExample);
   j["training"]["split"] = {0.5, 0.2};
   CHECK_THROWS_WITH(parse_train_config(j, "c.json"), Catch::Contains("training.split"));
@@ -233,7 +234,8 @@ TEST_CASE("Levenberg-Marquardt through train_network on a dense net", "[train][e
   CHECK(r.history.back().train_rmse < 1e-4);  // bias + scale are smooth: a tiny net removes them
 }
 
-TEST_CASE("sample_stride thins every part of a dense-only rate target, and is refused elsewhere", "[train][config]") {
+TEST_CASE("sample_stride thins every part of a dense-only rate target, and is refused elsewhere",
+          "[train][config]") {
   const Recording rec = short_clean_step_rates();
   json j = dense_lm_config(4, 1);
   const TrainResult all = train_network(parse_train_config(j, "c.json"), {rec});

@@ -1,9 +1,9 @@
 // The trainer's forward pass and the exported model agree: a network built by the trainer (LSTM ->
 // dense, dense -> LSTM -> dense; residual and replace; a full calibration with g-sensitivity) is
 // exported with to_model() and run sample by sample by the host's reference forward pass
-// (host/src/reference/forward_pass.hpp, the runtime's per-sample path in double) over 1000 steps from a reset.
-// Parameters are rounded to float first (the model stores float), so both sides compute with the
-// same numbers and must agree to ~1e-12 (relative 1e-9 asserted).
+// (host/src/reference/forward_pass.hpp, the runtime's per-sample path in double) over 1000 steps from a
+// reset. Parameters are rounded to float first (the model stores float), so both sides compute with the same
+// numbers and must agree to ~1e-12 (relative 1e-9 asserted).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -38,7 +38,8 @@ void check_parity(std::vector<LayerSpec> layers, NnMode mode, std::uint64_t seed
   r.net = Network(layers);
   sim::GaussianRng rng(seed, 9);
   r.net.initialise(rng);
-  for (Eigen::Index p = 0; p < r.net.params.size(); ++p) r.net.params(p) = f32(r.net.params(p) + 0.2 * rng.normal());
+  for (Eigen::Index p = 0; p < r.net.params.size(); ++p)
+    r.net.params(p) = f32(r.net.params(p) + 0.2 * rng.normal());
   Calibration& cal = r.calibration;
   for (int i = 0; i < 3; ++i) {
     for (int k = 0; k < 3; ++k) {
@@ -98,12 +99,15 @@ void check_parity(std::vector<LayerSpec> layers, NnMode mode, std::uint64_t seed
 
 }  // namespace
 
-TEST_CASE("trainer forward == exported model's reference forward: LSTM -> dense, residual", "[train][parity]") {
-  check_parity({{LayerType::kLstm, 7, 12, Activation::kNone, 0.0}, {LayerType::kDense, 12, 3, Activation::kNone, 0.0}},
-               NnMode::kResidual, 1);
+TEST_CASE("trainer forward == exported model's reference forward: LSTM -> dense, residual",
+          "[train][parity]") {
+  check_parity(
+      {{LayerType::kLstm, 7, 12, Activation::kNone, 0.0}, {LayerType::kDense, 12, 3, Activation::kNone, 0.0}},
+      NnMode::kResidual, 1);
 }
 
-TEST_CASE("trainer forward == exported model's reference forward: dense -> LSTM -> dense, replace", "[train][parity]") {
+TEST_CASE("trainer forward == exported model's reference forward: dense -> LSTM -> dense, replace",
+          "[train][parity]") {
   check_parity({{LayerType::kDense, 7, 8, Activation::kTanh, 0.0},
                 {LayerType::kLstm, 8, 6, Activation::kNone, 0.0},
                 {LayerType::kDense, 6, 5, Activation::kRelu, 0.0},

@@ -83,14 +83,16 @@ TEST_CASE("dense layers: every activation, MSE and SSE with a mask", "[train][gr
   const char* names[] = {"none", "tanh", "sigmoid", "relu"};
   for (int a = 0; a < 4; ++a) {
     for (LossKind kind : {LossKind::kMse, LossKind::kSse}) {
-      Network net = make_net({{LayerType::kDense, 4, 6, acts[a], 0.0}, {LayerType::kDense, 6, 3, acts[a], 0.0}}, 11 + a);
+      Network net = make_net(
+          {{LayerType::kDense, 4, 6, acts[a], 0.0}, {LayerType::kDense, 6, 3, acts[a], 0.0}}, 11 + a);
       host::sim::GaussianRng rng(3, a);
       const int N = 40;
       const MatrixXd x = random_matrix(rng, 4, N), t = random_matrix(rng, 3, N);
       const VectorXd mask = half_mask(N);
       auto loss = [&](const MatrixXd& y, MatrixXd* dy) { return masked_loss(kind, y, t, mask, dy).loss; };
       const double err = gradient_check(net, loss, x, 1, N);
-      std::printf("gradient check dense %-7s %s: max rel err %.2e\n", names[a], kind == LossKind::kMse ? "mse" : "sse", err);
+      std::printf("gradient check dense %-7s %s: max rel err %.2e\n", names[a],
+                  kind == LossKind::kMse ? "mse" : "sse", err);
       CHECK(err < 1e-6);
     }
   }
@@ -98,15 +100,17 @@ TEST_CASE("dense layers: every activation, MSE and SSE with a mask", "[train][gr
 
 TEST_CASE("LSTM through BPTT over a 12-step window, batch of 3, then dense", "[train][gradient]") {
   for (LossKind kind : {LossKind::kMse, LossKind::kSse}) {
-    Network net = make_net({{LayerType::kLstm, 3, 5, Activation::kNone, 0.0},
-                            {LayerType::kDense, 5, 2, Activation::kNone, 0.0}}, 21);
+    Network net = make_net(
+        {{LayerType::kLstm, 3, 5, Activation::kNone, 0.0}, {LayerType::kDense, 5, 2, Activation::kNone, 0.0}},
+        21);
     host::sim::GaussianRng rng(5, 1);
     const int T = 12, B = 3;
     const MatrixXd x = random_matrix(rng, 3, T * B), t = random_matrix(rng, 2, T * B);
     const VectorXd mask = half_mask(T * B);
     auto loss = [&](const MatrixXd& y, MatrixXd* dy) { return masked_loss(kind, y, t, mask, dy).loss; };
     const double err = gradient_check(net, loss, x, T, B);
-    std::printf("gradient check lstm->dense BPTT T=12 %s: max rel err %.2e\n", kind == LossKind::kMse ? "mse" : "sse", err);
+    std::printf("gradient check lstm->dense BPTT T=12 %s: max rel err %.2e\n",
+                kind == LossKind::kMse ? "mse" : "sse", err);
     CHECK(err < 1e-6);
   }
 }
@@ -115,12 +119,15 @@ TEST_CASE("dense -> LSTM -> dense and stacked LSTMs", "[train][gradient]") {
   Network net = make_net({{LayerType::kDense, 2, 4, Activation::kTanh, 0.0},
                           {LayerType::kLstm, 4, 3, Activation::kNone, 0.0},
                           {LayerType::kLstm, 3, 4, Activation::kNone, 0.0},
-                          {LayerType::kDense, 4, 1, Activation::kSigmoid, 0.0}}, 31);
+                          {LayerType::kDense, 4, 1, Activation::kSigmoid, 0.0}},
+                         31);
   host::sim::GaussianRng rng(9, 2);
   const int T = 8, B = 2;
   const MatrixXd x = random_matrix(rng, 2, T * B), t = random_matrix(rng, 1, T * B);
   const VectorXd mask = half_mask(T * B);
-  auto loss = [&](const MatrixXd& y, MatrixXd* dy) { return masked_loss(LossKind::kMse, y, t, mask, dy).loss; };
+  auto loss = [&](const MatrixXd& y, MatrixXd* dy) {
+    return masked_loss(LossKind::kMse, y, t, mask, dy).loss;
+  };
   double norm_err = 0.0;
   const double err = gradient_check(net, loss, x, T, B, &norm_err, 1e-3);
   std::printf("gradient check dense->lstm->lstm->dense: max rel err %.2e (vector %.2e)\n", err, norm_err);
@@ -129,8 +136,9 @@ TEST_CASE("dense -> LSTM -> dense and stacked LSTMs", "[train][gradient]") {
 
 TEST_CASE("strapdown angle loss: integral, alignment and mask", "[train][gradient]") {
   for (LossKind kind : {LossKind::kMse, LossKind::kSse}) {
-    Network net = make_net({{LayerType::kLstm, 3, 4, Activation::kNone, 0.0},
-                            {LayerType::kDense, 4, 1, Activation::kNone, 0.0}}, 41);
+    Network net = make_net(
+        {{LayerType::kLstm, 3, 4, Activation::kNone, 0.0}, {LayerType::kDense, 4, 1, Activation::kNone, 0.0}},
+        41);
     host::sim::GaussianRng rng(13, 3);
     const int T = 20, B = 2;
     const MatrixXd x = random_matrix(rng, 3, T * B);
@@ -150,7 +158,8 @@ TEST_CASE("strapdown angle loss: integral, alignment and mask", "[train][gradien
       return l;
     };
     const double err = gradient_check(net, loss, x, T, B);
-    std::printf("gradient check strapdown angle %s: max rel err %.2e\n", kind == LossKind::kMse ? "mse" : "sse", err);
+    std::printf("gradient check strapdown angle %s: max rel err %.2e\n",
+                kind == LossKind::kMse ? "mse" : "sse", err);
     CHECK(err < 1e-6);
   }
 }
@@ -164,7 +173,9 @@ TEST_CASE("strapdown integral: trapezoid of a constant rate, aligned at the wind
 }
 
 TEST_CASE("Levenberg-Marquardt Jacobian rows match finite differences", "[train][gradient]") {
-  Network net = make_net({{LayerType::kDense, 3, 5, Activation::kTanh, 0.0}, {LayerType::kDense, 5, 2, Activation::kRelu, 0.0}}, 51);
+  Network net = make_net(
+      {{LayerType::kDense, 3, 5, Activation::kTanh, 0.0}, {LayerType::kDense, 5, 2, Activation::kRelu, 0.0}},
+      51);
   host::sim::GaussianRng rng(17, 4);
   const int N = 10;
   const MatrixXd x = random_matrix(rng, 3, N);
@@ -190,8 +201,11 @@ TEST_CASE("Levenberg-Marquardt Jacobian rows match finite differences", "[train]
   CHECK(worst < 1e-6);
 }
 
-TEST_CASE("stateful LSTM: two carried windows equal one long window; gradient with an initial state", "[train][gradient]") {
-  Network net = make_net({{LayerType::kLstm, 3, 4, Activation::kNone, 0.0}, {LayerType::kDense, 4, 2, Activation::kNone, 0.0}}, 61);
+TEST_CASE("stateful LSTM: two carried windows equal one long window; gradient with an initial state",
+          "[train][gradient]") {
+  Network net = make_net(
+      {{LayerType::kLstm, 3, 4, Activation::kNone, 0.0}, {LayerType::kDense, 4, 2, Activation::kNone, 0.0}},
+      61);
   host::sim::GaussianRng rng(19, 5);
   const int T = 10;
   const MatrixXd x = random_matrix(rng, 3, 2 * T);
@@ -211,7 +225,9 @@ TEST_CASE("stateful LSTM: two carried windows equal one long window; gradient wi
   net.set_initial_state(h0, c0);
   const MatrixXd xb = random_matrix(rng, 3, T * B), t = random_matrix(rng, 2, T * B);
   const VectorXd mask = half_mask(T * B);
-  auto loss = [&](const MatrixXd& y, MatrixXd* dy) { return masked_loss(LossKind::kMse, y, t, mask, dy).loss; };
+  auto loss = [&](const MatrixXd& y, MatrixXd* dy) {
+    return masked_loss(LossKind::kMse, y, t, mask, dy).loss;
+  };
   const double err = gradient_check(net, loss, xb, T, B);
   std::printf("gradient check stateful lstm (initial state): max rel err %.2e\n", err);
   CHECK(err < 1e-6);

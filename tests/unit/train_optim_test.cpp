@@ -47,7 +47,8 @@ TEST_CASE("Adam: L2 and gradient clipping change the step as documented", "[trai
 
 TEST_CASE("Levenberg-Marquardt fits a small tanh network to near-zero error", "[train][optim]") {
   // Targets made by a teacher network of the same shape: the global minimum is 0.
-  Network teacher({{LayerType::kDense, 2, 6, Activation::kTanh, 0.0}, {LayerType::kDense, 6, 1, Activation::kNone, 0.0}});
+  Network teacher(
+      {{LayerType::kDense, 2, 6, Activation::kTanh, 0.0}, {LayerType::kDense, 6, 1, Activation::kNone, 0.0}});
   host::sim::GaussianRng rng(1, 1);
   teacher.initialise(rng);
   for (Eigen::Index p = 0; p < teacher.params.size(); ++p) teacher.params(p) += 0.5 * rng.normal();
@@ -55,7 +56,8 @@ TEST_CASE("Levenberg-Marquardt fits a small tanh network to near-zero error", "[
   MatrixXd x(2, N);
   for (Eigen::Index k = 0; k < x.size(); ++k) x.data()[k] = 2.0 * rng.uniform_open() - 1.0;
   const MatrixXd t = teacher.forward(x, 1, N);
-  Network net({{LayerType::kDense, 2, 6, Activation::kTanh, 0.0}, {LayerType::kDense, 6, 1, Activation::kNone, 0.0}});
+  Network net(
+      {{LayerType::kDense, 2, 6, Activation::kTanh, 0.0}, {LayerType::kDense, 6, 1, Activation::kNone, 0.0}});
   host::sim::GaussianRng rng2(2, 1);
   net.initialise(rng2);
   const VectorXd mask = VectorXd::Ones(N);
@@ -82,10 +84,12 @@ TEST_CASE("Levenberg-Marquardt respects the mask", "[train][optim]") {
   CHECK(net.params(1) == Approx(1.0).epsilon(1e-6));
 }
 
-TEST_CASE("Levenberg-Marquardt on the strapdown angle target: Jacobian and near-zero error", "[train][optim]") {
+TEST_CASE("Levenberg-Marquardt on the strapdown angle target: Jacobian and near-zero error",
+          "[train][optim]") {
   // A teacher net's rates, integrated per window, are the target headings; the student must
   // recover them through the integral (the Jacobian rows are trapezoid sums of rate rows).
-  const std::vector<LayerSpec> shape{{LayerType::kDense, 2, 4, Activation::kTanh, 0.0}, {LayerType::kDense, 4, 1, Activation::kNone, 0.0}};
+  const std::vector<LayerSpec> shape{{LayerType::kDense, 2, 4, Activation::kTanh, 0.0},
+                                     {LayerType::kDense, 4, 1, Activation::kNone, 0.0}};
   Network teacher(shape), net(shape);
   host::sim::GaussianRng rng(3, 1), rng2(4, 1);
   teacher.initialise(rng);
@@ -106,7 +110,8 @@ TEST_CASE("Levenberg-Marquardt on the strapdown angle target: Jacobian and near-
     b.dt = VectorXd::Constant(n, 0.01);
     b.mask = VectorXd::Ones(n);
     for (int k = 0; k < n; k += 7) b.mask(k) = 0.0;
-    const VectorXd rate = (out_mean + out_std * teacher.forward(b.x, b.T, b.B).row(0).array()).matrix().transpose();
+    const VectorXd rate =
+        (out_mean + out_std * teacher.forward(b.x, b.T, b.B).row(0).array()).matrix().transpose();
     VectorXd theta0 = VectorXd::Constant(n, 0.3 * q);
     b.theta = integrate_aligned(rate, b.dt, theta0, b.T, b.B);
     batches.push_back(b);
@@ -115,7 +120,8 @@ TEST_CASE("Levenberg-Marquardt on the strapdown angle target: Jacobian and near-
   const double sse0 = angle_sse(net, batches, out_mean, out_std, false);
   double sse = sse0;
   int epochs = 0;
-  for (; epochs < 200 && sse > 1e-24 && !lm.stalled(); ++epochs) sse = lm.angle_epoch(net, batches, out_mean, out_std, false);
+  for (; epochs < 200 && sse > 1e-24 && !lm.stalled(); ++epochs)
+    sse = lm.angle_epoch(net, batches, out_mean, out_std, false);
   std::printf("lm strapdown angle: sse %.3e -> %.3e rad^2 in %d epochs\n", sse0, sse, epochs);
   CHECK(sse < 1e-8 * sse0);
 }

@@ -14,8 +14,9 @@
 //                f32 accel_bias[3], f32 accel_matrix[9], f32 accel_range
 //   nn:          u32 mode, u32 n_inputs, u32 n_outputs, u32 n_layers,
 //                u32 input_channel[n_inputs], f32 input_mean[n_inputs], f32 input_std[n_inputs],
-//                u32 output_channel[n_outputs], f32 output_mean[n_outputs], f32 output_std[n_outputs],
-//                then per layer: u32 type, u32 in, u32 out, u32 activation, then its weights:
+//                u32 output_channel[n_outputs], f32 output_mean[n_outputs], f32
+//                output_std[n_outputs], then per layer: u32 type, u32 in, u32 out, u32 activation,
+//                then its weights:
 //                  dense: f32 weight[out][in], f32 bias[out]                    (torch nn.Linear)
 //                  lstm:  f32 weight_ih[4*out][in], f32 weight_hh[4*out][out],
 //                         f32 bias_ih[4*out], f32 bias_hh[4*out]   (torch nn.LSTM, gates i f g o)
@@ -59,8 +60,7 @@ enum class Activation : std::uint32_t { kNone = 0, kTanh = 1, kSigmoid = 2, kRel
 
 // Weight count of one layer as stored in the blob.
 constexpr std::size_t layer_weight_count(LayerType type, std::size_t in, std::size_t out) noexcept {
-  return type == LayerType::kDense ? out * in + out
-                                   : 4 * out * in + 4 * out * out + 8 * out;
+  return type == LayerType::kDense ? out * in + out : 4 * out * in + 4 * out * out + 8 * out;
 }
 
 }  // namespace imucal

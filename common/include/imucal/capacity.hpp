@@ -1,8 +1,9 @@
-// What fits the target runtime, in one place (DESIGN note 6): the compile-time capacities and the one
-// check of a network's dimensions against them, check_nn_capacity(), which every reader and writer
-// of a network calls (blob_parse, blob_write, make_network_params, the host's JSON reader and
-// trainer). A blob whose dimensions exceed these is refused at load with IMUCAL_ERR_CAPACITY; nothing
-// else in the runtime depends on a blob's size. Raising a number raises RAM use accordingly.
+// What fits the target runtime, in one place (DESIGN note 6): the compile-time capacities and the
+// one check of a network's dimensions against them, check_nn_capacity(), which every reader and
+// writer of a network calls (blob_parse, blob_write, make_network_params, the host's JSON reader
+// and trainer). A blob whose dimensions exceed these is refused at load with IMUCAL_ERR_CAPACITY;
+// nothing else in the runtime depends on a blob's size. Raising a number raises RAM use
+// accordingly.
 #pragma once
 
 #include <cstddef>
@@ -17,7 +18,7 @@ inline constexpr std::size_t kSensorIdBytes = 32;  // NUL-padded ASCII, at least
 inline constexpr std::size_t kMaxNnInputs = 8;     // channels picked from a corrected sample
 inline constexpr std::size_t kMaxNnOutputs = 6;    // gx gy gz ax ay az
 inline constexpr std::size_t kMaxNnLayers = 4;
-inline constexpr std::size_t kMaxNnWidth = 32;     // dense out / LSTM hidden size
+inline constexpr std::size_t kMaxNnWidth = 32;      // dense out / LSTM hidden size
 inline constexpr std::size_t kMaxNnWeights = 4096;  // floats over all layers (16 KiB)
 inline constexpr std::size_t kMaxBlobBytes = 64u * 1024u;
 
@@ -27,7 +28,8 @@ enum class CapacityLimit : std::uint8_t { kNone, kLayers, kInputs, kOutputs, kWe
 // Where check_nn_capacity() failed.
 struct CapacityFault {
   CapacityLimit limit = CapacityLimit::kNone;
-  std::size_t layer = 0;     // kWidth, and kWeights summed over layers: the first layer that does not fit
+  std::size_t layer =
+      0;  // kWidth, and kWeights summed over layers: the first layer that does not fit
   bool input_side = false;   // kWidth: the layer's input width (true) or its output width (false)
   std::size_t value = 0;     // what the network asks for: a count, a width or a weight total
   std::size_t capacity = 0;  // the limit it exceeds (kMaxNn*)
@@ -47,20 +49,23 @@ struct NoLayer {
   std::size_t in, out;
 };
 inline imucal_status_t capacity_fault(CapacityFault* fault, CapacityLimit limit, std::size_t layer,
-                                      bool input_side, std::size_t value, std::size_t capacity) noexcept {
+                                      bool input_side, std::size_t value,
+                                      std::size_t capacity) noexcept {
   if (fault != nullptr) *fault = CapacityFault{limit, layer, input_side, value, capacity};
   return IMUCAL_ERR_CAPACITY;
 }
 }  // namespace detail
 
-// IMUCAL_OK when the network fits, else IMUCAL_ERR_CAPACITY and *fault (if non-null) says where. Checks,
-// in this order: the counts (layers, inputs, outputs, stated weights), then the input and output width
-// of each of layers[0, n_described), then the weights of those layers summed in order
+// IMUCAL_OK when the network fits, else IMUCAL_ERR_CAPACITY and *fault (if non-null) says where.
+// Checks, in this order: the counts (layers, inputs, outputs, stated weights), then the input and
+// output width of each of layers[0, n_described), then the weights of those layers summed in order
 // (layer_weight_count). Layer: anything with .type, .in, .out (NnLayerDesc, the trainer's layers);
-// layers is read only once the counts fit, so n_described <= n_layers <= kMaxNnLayers is all it needs
-// to hold. A parser that reads layer by layer calls it again for each layer with the layers so far.
+// layers is read only once the counts fit, so n_described <= n_layers <= kMaxNnLayers is all it
+// needs to hold. A parser that reads layer by layer calls it again for each layer with the layers
+// so far.
 template <typename Layer>
-inline imucal_status_t check_nn_capacity(const NnDims& dims, const Layer* layers, std::size_t n_described,
+inline imucal_status_t check_nn_capacity(const NnDims& dims, const Layer* layers,
+                                         std::size_t n_described,
                                          CapacityFault* fault = nullptr) noexcept {
   using detail::capacity_fault;
   if (dims.n_layers > kMaxNnLayers) {
@@ -76,9 +81,12 @@ inline imucal_status_t check_nn_capacity(const NnDims& dims, const Layer* layers
     return capacity_fault(fault, CapacityLimit::kWeights, 0, false, dims.n_weights, kMaxNnWeights);
   }
   for (std::size_t l = 0; l < n_described; ++l) {
-    const auto in = static_cast<std::size_t>(layers[l].in), out = static_cast<std::size_t>(layers[l].out);
-    if (in > kMaxNnWidth) return capacity_fault(fault, CapacityLimit::kWidth, l, true, in, kMaxNnWidth);
-    if (out > kMaxNnWidth) return capacity_fault(fault, CapacityLimit::kWidth, l, false, out, kMaxNnWidth);
+    const auto in = static_cast<std::size_t>(layers[l].in),
+               out = static_cast<std::size_t>(layers[l].out);
+    if (in > kMaxNnWidth)
+      return capacity_fault(fault, CapacityLimit::kWidth, l, true, in, kMaxNnWidth);
+    if (out > kMaxNnWidth)
+      return capacity_fault(fault, CapacityLimit::kWidth, l, false, out, kMaxNnWidth);
   }
   std::size_t used = 0;  // widths <= kMaxNnWidth: no overflow
   for (std::size_t l = 0; l < n_described; ++l) {
@@ -92,7 +100,8 @@ inline imucal_status_t check_nn_capacity(const NnDims& dims, const Layer* layers
 }
 
 // The counts alone (no layer described yet).
-inline imucal_status_t check_nn_capacity(const NnDims& dims, CapacityFault* fault = nullptr) noexcept {
+inline imucal_status_t check_nn_capacity(const NnDims& dims,
+                                         CapacityFault* fault = nullptr) noexcept {
   return check_nn_capacity(dims, static_cast<const detail::NoLayer*>(nullptr), 0, fault);
 }
 

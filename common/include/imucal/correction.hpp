@@ -8,9 +8,9 @@
 //   4. y = v * output_std + output_mean
 //   5. residual: named outputs = corrected + y; replace: = y
 // correct_sample() below is the whole per-sample path, flags included; the target runtime calls it
-// in float, the host's reference forward pass (host/src/reference/forward_pass.hpp) in double. The host's other
-// users of step 1 call correct_classical() in double, and the simulator's linear part is
-// forward_classical() (true -> measured, Eq. 2.11/2.12), on the same M, b, G (ClassicalModel;
+// in float, the host's reference forward pass (host/src/reference/forward_pass.hpp) in double. The
+// host's other users of step 1 call correct_classical() in double, and the simulator's linear part
+// is forward_classical() (true -> measured, Eq. 2.11/2.12), on the same M, b, G (ClassicalModel;
 // host/src/model/classical_params.hpp fills it from a host Calibration). Units: the calibration's.
 // The matrix inverses, 1/std and b_ih + b_hh are computed once at load, never per sample.
 //
@@ -37,7 +37,7 @@ struct ClassicalModel {
   T accel_bias[3];
   T accel_matrix[9];  // M_a
   T gyro_bias[3];
-  T gyro_matrix[9];   // M_g
+  T gyro_matrix[9];  // M_g
   T gyro_g_sens[9];
   bool use_g_sens;
 };
@@ -48,7 +48,7 @@ struct CorrectionParams {
   T accel_bias[3];
   T accel_inv[9];  // M_a^-1
   T gyro_bias[3];
-  T gyro_inv[9];   // M_g^-1
+  T gyro_inv[9];  // M_g^-1
   T gyro_g_sens[9];
   bool use_g_sens;
 };
@@ -83,7 +83,8 @@ inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const
 // The same from a ClassicalModel.
 template <typename T, typename S>
 inline bool make_correction_params(const ClassicalModel<S>& m, CorrectionParams<T>& p) noexcept {
-  return make_correction_params(m.accel_matrix, m.accel_bias, m.gyro_matrix, m.gyro_bias, m.gyro_g_sens, p);
+  return make_correction_params(m.accel_matrix, m.accel_bias, m.gyro_matrix, m.gyro_bias,
+                                m.gyro_g_sens, p);
 }
 
 // Step 1: measured gyro/accel in, corrected out (units of the calibration). Each output may be its
@@ -96,11 +97,11 @@ inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3]
                  p.use_g_sens ? p.gyro_g_sens : nullptr, accel_out);
 }
 
-// The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f + b_g
-// (G f only when use_g_sens). Outputs must not alias the inputs.
+// The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f +
+// b_g (G f only when use_g_sens). Outputs must not alias the inputs.
 template <typename T>
-inline void forward_classical(const ClassicalModel<T>& m, const T gyro_true[3], const T accel_true[3],
-                              T gyro_out[3], T accel_out[3]) noexcept {
+inline void forward_classical(const ClassicalModel<T>& m, const T gyro_true[3],
+                              const T accel_true[3], T gyro_out[3], T accel_out[3]) noexcept {
   sensor_forward(m.gyro_matrix, m.gyro_bias, gyro_true, gyro_out,
                  m.use_g_sens ? m.gyro_g_sens : nullptr, accel_true);
   sensor_forward(m.accel_matrix, m.accel_bias, accel_true, accel_out);
@@ -124,7 +125,7 @@ inline void correct_network(const nn::NetworkParams<T>& p, const T* weights,
 
 template <typename T>
 struct SampleLimits {
-  T gyro_range = T(0);   // 0: no saturation check
+  T gyro_range = T(0);  // 0: no saturation check
   T accel_range = T(0);
 };
 

@@ -1,6 +1,6 @@
-// The decoded contents of a blob, at fixed capacity (capacity.hpp, no heap): what blob_parse() fills
-// and blob_write() encodes (blob_codec.hpp), what the runtime and the host's `imucal inspect` read.
-// Units as in error_model.hpp.
+// The decoded contents of a blob, at fixed capacity (capacity.hpp, no heap): what blob_parse()
+// fills and blob_write() encodes (blob_codec.hpp), what the runtime and the host's `imucal inspect`
+// read. Units as in error_model.hpp.
 #pragma once
 
 #include <cstddef>

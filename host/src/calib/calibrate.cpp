@@ -18,7 +18,6 @@ std::string file_list(const std::vector<Recording>& recs) {
   return s;
 }
 
-
 // Rows of the linear model for one sensor (linear_fit.hpp) from the poses.
 SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
   SensorRows rows;
@@ -36,14 +35,15 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
   return rows;
 }
 
-SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, bool gyro, const std::string& files) {
+SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, bool gyro,
+                       const std::string& files) {
   try {
     return fit_rows(rows);
   } catch (const std::invalid_argument& e) {
     std::vector<SegmentLabel> wanted = gyro ? all_rate_labels() : all_static_labels();
     const std::string missing = missing_labels(poses, wanted);
-    throw InputError(files + ": lsq: the " + (gyro ? "gyro" : "accel") + " is not observable (" + e.what() + ")" +
-                     (missing.empty() ? std::string() : ": " + missing));
+    throw InputError(files + ": lsq: the " + (gyro ? "gyro" : "accel") + " is not observable (" + e.what() +
+                     ")" + (missing.empty() ? std::string() : ": " + missing));
   }
 }
 
@@ -53,15 +53,17 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
   j["residual_rms_units"] = units;
   j["residual_over"] = "every pose's mean (static and rate), sample-weighted";
   j["birge_ratio"] = vector3_json(q.birge_ratio);
-  j["birge_ratio_note"] = "sqrt(chi2/dof) of the pose residuals: ~1 white noise; >1 unmodelled or correlated "
-                          "errors, the sigmas are then optimistic by about this factor";
+  j["birge_ratio_note"] =
+      "sqrt(chi2/dof) of the pose residuals: ~1 white noise; >1 unmodelled or correlated "
+      "errors, the sigmas are then optimistic by about this factor";
   j["condition_number"] = std::isfinite(q.condition) ? json(q.condition) : json(nullptr);
   j["condition_of"] = "W^1/2 [x, 1] per output row (largest), x in " + units;
-  j["sigma"] = {{"bias", vector3_json(est.bias_sigma)},
-                {"bias_units", units},
-                {"matrix", matrix3_json(est.matrix_sigma)},
-                {"matrix_units", "1 (dimensionless)"},
-                {"from", "white noise: within-pose sample variance / samples, propagated; 0 = not estimated"}};
+  j["sigma"] = {
+      {"bias", vector3_json(est.bias_sigma)},
+      {"bias_units", units},
+      {"matrix", matrix3_json(est.matrix_sigma)},
+      {"matrix_units", "1 (dimensionless)"},
+      {"from", "white noise: within-pose sample variance / samples, propagated; 0 = not estimated"}};
   return j;
 }
 
@@ -123,8 +125,9 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     res.segments.insert(res.segments.end(), segs.begin(), segs.end());
   }
   if (res.segments.empty()) {
-    throw InputError(files + ": no static or constant-rate segments found (need holds of several seconds "
-                             "with each axis up and down, and rotations at the rate reference)");
+    throw InputError(files +
+                     ": no static or constant-rate segments found (need holds of several seconds "
+                     "with each axis up and down, and rotations at the rate reference)");
   }
   res.poses = make_poses(res.segments, res.site, opt.rate_ref_rad_s, opt.rate_tolerance);
 
@@ -135,8 +138,8 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     res.accel = lsq_fit(arows, res.poses, false, files);
     res.gyro = lsq_fit(grows, res.poses, true, files);
   } else {
-    const ClassicalResult c = opt.method == Method::kSixPosition ? six_position(res.poses, files)
-                                                                  : rate_test(res.poses, files);
+    const ClassicalResult c =
+        opt.method == Method::kSixPosition ? six_position(res.poses, files) : rate_test(res.poses, files);
     res.gyro = c.gyro;
     res.accel = c.accel;
     notes = c.notes;
@@ -149,8 +152,9 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   res.gyro_quality = assess(res.gyro, grows);
   res.accel_quality = assess(res.accel, arows);
   if (!res.site.latitude_deg) {
-    notes.push_back("no latitude: the Earth's rate is not modelled (pass --latitude for the vertical "
-                    "component Omega sin(lat) in gyro static and rate poses)");
+    notes.push_back(
+        "no latitude: the Earth's rate is not modelled (pass --latitude for the vertical "
+        "component Omega sin(lat) in gyro static and rate poses)");
   } else {
     notes.push_back("static poses constrain only the gyro row of their vertical axis (heading unknown)");
   }
@@ -175,8 +179,11 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   q["segment_detection"] = detection;
   json segs = json::array();
   for (const auto& s : res.segments) {
-    segs.push_back({{"label", s.label.name()}, {"file", s.source}, {"start_s", s.t_start},
-                    {"end_s", s.t_end}, {"samples", s.samples()}});
+    segs.push_back({{"label", s.label.name()},
+                    {"file", s.source},
+                    {"start_s", s.t_start},
+                    {"end_s", s.t_end},
+                    {"samples", s.samples()}});
   }
   q["segments"] = segs;
   json poses = json::array();

@@ -33,11 +33,11 @@ struct CalibrateOptions {
   double rate_ref_rad_s = 1.0;         // K of the rate test
   double rate_tolerance = 0.05;        // detected rates must be within this fraction of K
   SegmentSource segments = SegmentSource::kDefault;
-  double window_s = 1.0;               // detection window
+  double window_s = 1.0;  // detection window
 };
 
 struct CalibrationResult {
-  Calibration calibration;   // what goes to CAL.json (quality filled)
+  Calibration calibration;  // what goes to CAL.json (quality filled)
   Site site;
   std::vector<Segment> segments;
   std::vector<Pose> poses;

@@ -15,22 +15,22 @@
 namespace imucal::host::calib {
 
 struct CalibrateRequest {
-  std::string method;                  // six-position | rate-test | lsq | multi-position | ferraris
-  std::vector<std::string> inputs;     // recordings (-i)
-  std::string output;                  // CAL.json, named in the summary
-  std::optional<double> latitude_deg;  // deg
-  std::optional<double> gravity_m_s2;  // m/s^2
-  double rate_ref_rad_s = 1.0;         // rate test K
-  std::string segments;                // "" (labels if present) | auto | label
-  std::string format = "csv";          // csv | imutk | imucal | cuyo | xsens | euroc
-  std::string acc, gyro;               // imutk: the two files
-  std::string gyro_units, accel_units; // "": the format's
-  std::optional<double> rate_hz;       // Hz
-  std::optional<double> init_static_s; // multi-position, s
-  double min_pose_s = 1.0;             // multi-position, s
-  double window_s = 1.0;               // multi-position, s
-  double rotation_deg = -360.0;        // ferraris, deg
-  std::string sections;                // ferraris: JSON section list ("": the labels)
+  std::string method;                   // six-position | rate-test | lsq | multi-position | ferraris
+  std::vector<std::string> inputs;      // recordings (-i)
+  std::string output;                   // CAL.json, named in the summary
+  std::optional<double> latitude_deg;   // deg
+  std::optional<double> gravity_m_s2;   // m/s^2
+  double rate_ref_rad_s = 1.0;          // rate test K
+  std::string segments;                 // "" (labels if present) | auto | label
+  std::string format = "csv";           // csv | imutk | imucal | cuyo | xsens | euroc
+  std::string acc, gyro;                // imutk: the two files
+  std::string gyro_units, accel_units;  // "": the format's
+  std::optional<double> rate_hz;        // Hz
+  std::optional<double> init_static_s;  // multi-position, s
+  double min_pose_s = 1.0;              // multi-position, s
+  double window_s = 1.0;                // multi-position, s
+  double rotation_deg = -360.0;         // ferraris, deg
+  std::string sections;                 // ferraris: JSON section list ("": the labels)
 };
 
 struct CalibrateOutcome {

@@ -18,8 +18,8 @@ TwoPoint two_point(double x1, double l1, double v1, double x2, double l2, double
 
 const Pose& need(const std::vector<Pose>& poses, const SegmentLabel& l) { return *find_pose(poses, l); }
 
-void require(const std::vector<Pose>& poses, const std::vector<SegmentLabel>& wanted, const std::string& method,
-             const std::string& files) {
+void require(const std::vector<Pose>& poses, const std::vector<SegmentLabel>& wanted,
+             const std::string& method, const std::string& files) {
   const std::string missing = missing_labels(poses, wanted);
   if (!missing.empty()) throw InputError(files + ": " + method + ": " + missing);
 }
@@ -31,7 +31,8 @@ void fit_six_position_static_test(const std::vector<Pose>& poses, ClassicalResul
     const Pose& up = need(poses, {Motion::kStatic, a, 1});
     const Pose& dn = need(poses, {Motion::kStatic, a, -1});
     const double vu = up.accel_var(a) / double(up.samples), vd = dn.accel_var(a) / double(dn.samples);
-    const TwoPoint s = two_point(up.accel_truth(a), up.accel_mean(a), vu, dn.accel_truth(a), dn.accel_mean(a), vd);
+    const TwoPoint s =
+        two_point(up.accel_truth(a), up.accel_mean(a), vu, dn.accel_truth(a), dn.accel_mean(a), vd);
     r.accel.matrix(a, a) = s.slope;
     r.accel.matrix_sigma(a, a) = s.slope_sigma;
     r.accel.bias(a) = (up.accel_mean(a) + dn.accel_mean(a)) / 2.0;
@@ -49,8 +50,9 @@ bool gyro_column(const std::vector<Pose>& poses, int j, bool off_diagonal, Senso
   if (!ccw || !cw) return false;
   for (int i = 0; i < 3; ++i) {
     if (i != j && !off_diagonal) continue;
-    const TwoPoint s = two_point(ccw->gyro_truth(j), ccw->gyro_mean(i), ccw->gyro_var(i) / double(ccw->samples),
-                                 cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples));
+    const TwoPoint s =
+        two_point(ccw->gyro_truth(j), ccw->gyro_mean(i), ccw->gyro_var(i) / double(ccw->samples),
+                  cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples));
     g.matrix(i, j) = s.slope;
     g.matrix_sigma(i, j) = s.slope_sigma;
   }

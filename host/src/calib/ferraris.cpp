@@ -4,8 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "io/channels.hpp"
 #include "io/atomic_file.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
@@ -18,18 +18,21 @@ const char* kRot[3] = {"x_rot", "y_rot", "z_rot"};
 
 std::string peer_name(const std::string& l) {
   static const std::map<std::string, std::string> ours = {
-      {"x_up", "x_p"}, {"x_down", "x_a"}, {"y_up", "y_p"}, {"y_down", "y_a"}, {"z_up", "z_p"}, {"z_down", "z_a"},
-      {"rot_x", "x_rot"}, {"rot_y", "y_rot"}, {"rot_z", "z_rot"}, {"rot_x_cw", "x_rot"}, {"rot_y_cw", "y_rot"},
-      {"rot_z_cw", "z_rot"}, {"rot_x_ccw", "x_rot"}, {"rot_y_ccw", "y_rot"}, {"rot_z_ccw", "z_rot"}};
+      {"x_up", "x_p"},        {"x_down", "x_a"},      {"y_up", "y_p"},       {"y_down", "y_a"},
+      {"z_up", "z_p"},        {"z_down", "z_a"},      {"rot_x", "x_rot"},    {"rot_y", "y_rot"},
+      {"rot_z", "z_rot"},     {"rot_x_cw", "x_rot"},  {"rot_y_cw", "y_rot"}, {"rot_z_cw", "z_rot"},
+      {"rot_x_ccw", "x_rot"}, {"rot_y_ccw", "y_rot"}, {"rot_z_ccw", "z_rot"}};
   auto it = ours.find(l);
   return it == ours.end() ? l : it->second;
 }
 
 std::string advice(const std::string& name) {
   static const std::map<std::string, std::string> a = {
-      {"x_p", "add a pose with +X up"}, {"x_a", "add a pose with -X up"}, {"y_p", "add a pose with +Y up"},
-      {"y_a", "add a pose with -Y up"}, {"z_p", "add a pose with +Z up"}, {"z_a", "add a pose with -Z up"},
-      {"x_rot", "add a full turn about X"}, {"y_rot", "add a full turn about Y"}, {"z_rot", "add a full turn about Z"}};
+      {"x_p", "add a pose with +X up"},     {"x_a", "add a pose with -X up"},
+      {"y_p", "add a pose with +Y up"},     {"y_a", "add a pose with -Y up"},
+      {"z_p", "add a pose with +Z up"},     {"z_a", "add a pose with -Z up"},
+      {"x_rot", "add a full turn about X"}, {"y_rot", "add a full turn about Y"},
+      {"z_rot", "add a full turn about Z"}};
   return a.at(name);
 }
 
@@ -42,7 +45,8 @@ struct Mean {
 
 Sections sections_from_labels(const Recording& rec) {
   auto it = rec.text.find("label");
-  if (it == rec.text.end()) throw InputError(rec.source + ": no section labels (a part/label column, or --sections FILE)");
+  if (it == rec.text.end())
+    throw InputError(rec.source + ": no section labels (a part/label column, or --sections FILE)");
   const auto& l = it->second;
   Sections s;
   std::size_t i = 0;
@@ -52,7 +56,8 @@ Sections sections_from_labels(const Recording& rec) {
     const std::string name = peer_name(l[i]);
     if (!l[i].empty()) {
       if (s.count(name)) {
-        throw InputError(where(rec.source, rec.line_of(i)) + "section '" + l[i] + "' appears twice (rows must be contiguous)");
+        throw InputError(where(rec.source, rec.line_of(i)) + "section '" + l[i] +
+                         "' appears twice (rows must be contiguous)");
       }
       s[name] = {i, j};
     }
@@ -68,13 +73,15 @@ Sections read_section_list(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
-  if (!j.is_object()) throw InputError(path + ": expected an object {\"x_p\": {\"start\": N, \"end\": N}, ...}");
+  if (!j.is_object())
+    throw InputError(path + ": expected an object {\"x_p\": {\"start\": N, \"end\": N}, ...}");
   Sections s;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const auto& v = it.value();
     if (!v.is_object() || !v.contains("start") || !v.contains("end") || !v["start"].is_number_integer() ||
         !v["end"].is_number_integer()) {
-      throw InputError(path + ": section '" + it.key() + "': expected {\"start\": integer, \"end\": integer}");
+      throw InputError(path + ": section '" + it.key() +
+                       "': expected {\"start\": integer, \"end\": integer}");
     }
     const long long b = v["start"].get<long long>(), e = v["end"].get<long long>();
     if (b < 0 || e <= b) throw InputError(path + ": section '" + it.key() + "': need 0 <= start < end");
@@ -87,13 +94,17 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
   rec.require(time_and_sensor_columns());
   const std::size_t n = rec.rows();
   std::string missing;
-  for (const char* name : kStatic) if (!sec.count(name)) missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);
-  for (const char* name : kRot) if (!sec.count(name)) missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);
+  for (const char* name : kStatic)
+    if (!sec.count(name))
+      missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);
+  for (const char* name : kRot)
+    if (!sec.count(name))
+      missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);
   if (!missing.empty()) throw InputError(rec.source + ": ferraris: " + missing);
   for (const auto& [name, r] : sec) {
     if (r.second > n) {
-      throw InputError(rec.source + ": section '" + name + "' ends at row " + std::to_string(r.second) + " but the file has " +
-                       std::to_string(n) + " data rows");
+      throw InputError(rec.source + ": section '" + name + "' ends at row " + std::to_string(r.second) +
+                       " but the file has " + std::to_string(n) + " data rows");
     }
   }
   if (!(opt.gravity > 0)) throw InputError(rec.source + ": gravity must be positive");
@@ -141,7 +152,8 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
   cal.gyro.bias = gyro_sum / double(static_n);
   cal.g_sensitivity = (vp - va) / g2;
   cal.has_g_sensitivity = true;
-  if (std::abs(cal.accel.matrix.determinant()) == 0.0) throw InputError(rec.source + ": ferraris: accel matrix singular");
+  if (std::abs(cal.accel.matrix.determinant()) == 0.0)
+    throw InputError(rec.source + ": ferraris: accel matrix singular");
   const Eigen::Matrix3d ainv = cal.accel.matrix.inverse();
   Eigen::Matrix3d w;
   for (int ax = 0; ax < 3; ++ax) {
@@ -173,8 +185,10 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
   q["sections"] = secs;
   Eigen::Vector3d gres;
   for (int ax = 0; ax < 3; ++ax) {
-    const double np = (ainv * (up.col(ax) - cal.accel.bias)).norm(), na = (ainv * (ua.col(ax) - cal.accel.bias)).norm();
-    gres(ax) = std::sqrt(0.5 * ((np - opt.gravity) * (np - opt.gravity) + (na - opt.gravity) * (na - opt.gravity)));
+    const double np = (ainv * (up.col(ax) - cal.accel.bias)).norm(),
+                 na = (ainv * (ua.col(ax) - cal.accel.bias)).norm();
+    gres(ax) =
+        std::sqrt(0.5 * ((np - opt.gravity) * (np - opt.gravity) + (na - opt.gravity) * (na - opt.gravity)));
   }
   q["accel"] = {{"gravity_magnitude_residual_rms", {gres(0), gres(1), gres(2)}},
                 {"residual_rms_units", "m/s2"},

@@ -33,9 +33,9 @@ Sections sections_from_labels(const Recording& rec);
 Sections read_section_list(const std::string& path);
 
 struct FerrarisOptions {
-  double gravity = 9.81;           // m/s^2 (the peer's default)
-  double rotation_rad = -2 * M_PI; // the known angle of each rotation section
-  double rate_hz = 0.0;            // 0: metadata rate_hz, else from t
+  double gravity = 9.81;            // m/s^2 (the peer's default)
+  double rotation_rad = -2 * M_PI;  // the known angle of each rotation section
+  double rate_hz = 0.0;             // 0: metadata rate_hz, else from t
 };
 
 // InputError naming the file and the missing sections ("no y_a section: add a pose with -Y up").

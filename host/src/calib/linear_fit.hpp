@@ -25,15 +25,15 @@ struct FitRow {
 using SensorRows = std::array<std::vector<FitRow>, 3>;  // by output axis
 
 struct SensorEstimate {
-  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();   // M = I + S + N
-  Eigen::Vector3d bias = Eigen::Vector3d::Zero();         // b
-  Eigen::Matrix3d matrix_sigma = Eigen::Matrix3d::Zero(); // 1-sigma of each M_ij (0: not estimated)
-  Eigen::Vector3d bias_sigma = Eigen::Vector3d::Zero();   // 1-sigma of b
+  Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();    // M = I + S + N
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();          // b
+  Eigen::Matrix3d matrix_sigma = Eigen::Matrix3d::Zero();  // 1-sigma of each M_ij (0: not estimated)
+  Eigen::Vector3d bias_sigma = Eigen::Vector3d::Zero();    // 1-sigma of b
 };
 
 struct FitQuality {
   Eigen::Vector3d residual_rms = Eigen::Vector3d::Zero();  // sample-weighted RMS of y - (M x + b)
-  double condition = 0.0;  // largest over rows of cond(W^1/2 A^T), 2-norm
+  double condition = 0.0;                                  // largest over rows of cond(W^1/2 A^T), 2-norm
   // sqrt(chi^2 / (K - 4)), chi^2 = sum_k r_k^2 n_k / sigma_k^2: ~1 when the residuals are white
   // noise; larger means unmodelled errors or correlated noise (then sigma is optimistic). 0: K <= 4.
   Eigen::Vector3d birge_ratio = Eigen::Vector3d::Zero();

@@ -41,8 +41,8 @@ struct MultiPositionOptions {
   double gravity = kStandardGravity;  // m/s^2
   std::vector<double> multipliers = {1.5, 2, 3, 4, 5, 6, 7, 8, 9, 10, 12, 15, 20, 25, 30, 40, 50};
   std::size_t min_poses = 10;
-  double condition_limit = 200.0;   // well conditioned below this (pose geometry, static_detector.hpp)
-  double condition_refuse = 1e4;    // above this the fit is refused; between the two it runs with a warning
+  double condition_limit = 200.0;  // well conditioned below this (pose geometry, static_detector.hpp)
+  double condition_refuse = 1e4;   // above this the fit is refused; between the two it runs with a warning
 };
 
 struct ThresholdTrial {
@@ -53,15 +53,15 @@ struct ThresholdTrial {
 };
 
 struct MultiPositionResult {
-  Calibration calibration;  // M, b, units, quality (filled)
+  Calibration calibration;        // M, b, units, quality (filled)
   std::vector<StaticPose> poses;  // gravity_dir set (unit, calibrated frame)
   std::vector<ThresholdTrial> search;
   double multiplier = 0.0, threshold = 0.0;
-  SensorEstimate accel, gyro;      // M, b and 1-sigma
-  double accel_residual_rms = 0.0; // m/s^2, over the poses
-  double gyro_residual_rms = 0.0;  // rad (unit-vector difference), over the motions
+  SensorEstimate accel, gyro;       // M, b and 1-sigma
+  double accel_residual_rms = 0.0;  // m/s^2, over the poses
+  double gyro_residual_rms = 0.0;   // rad (unit-vector difference), over the motions
   double geometry_condition = 0.0;
-  std::string warning;             // ill-conditioned geometry: the orientations to add (empty: none)
+  std::string warning;  // ill-conditioned geometry: the orientations to add (empty: none)
 };
 
 // Throws InputError naming the file (missing init static, too few or ill-placed poses with the

@@ -17,9 +17,15 @@ namespace {
 // Upper-triangular C from 6 parameters [c00 c01 c02 c11 c12 c22].
 template <typename T>
 void upper_from(const T* p, T c[9]) {
-  c[0] = p[0]; c[1] = p[1]; c[2] = p[2];
-  c[3] = T(0); c[4] = p[3]; c[5] = p[4];
-  c[6] = T(0); c[7] = T(0); c[8] = p[5];
+  c[0] = p[0];
+  c[1] = p[1];
+  c[2] = p[2];
+  c[3] = T(0);
+  c[4] = p[3];
+  c[5] = p[4];
+  c[6] = T(0);
+  c[7] = T(0);
+  c[8] = p[5];
 }
 
 // g - |C_a (ybar - b_a)| for one static pose, m/s^2.
@@ -58,7 +64,8 @@ bool ellipsoid_start(const std::vector<StaticPose>& poses, double g, AccelFit& f
   }
   // Column scaling keeps counts (1e4..1e9) and SI data equally well conditioned.
   Eigen::VectorXd s = a.colwise().norm().transpose();
-  for (int j = 0; j < 6; ++j) if (s(j) == 0) s(j) = 1;
+  for (int j = 0; j < 6; ++j)
+    if (s(j) == 0) s(j) = 1;
   const Eigen::VectorXd x =
       (a * s.cwiseInverse().asDiagonal()).colPivHouseholderQr().solve(one).cwiseQuotient(s);
   // A' y^2 + B' y = 1 is A (y - b)^2 = g^2 divided by D = g^2 - sum A b^2 (negative when the bias is far
@@ -70,7 +77,8 @@ bool ellipsoid_start(const std::vector<StaticPose>& poses, double g, AccelFit& f
     b(i) = -x(3 + i) / (2 * x(i));
     c += x(i) * b(i) * b(i);
   }
-  for (int i = 0; i < 3; ++i) if (!(x(i) / c > 0)) return false;
+  for (int i = 0; i < 3; ++i)
+    if (!(x(i) / c > 0)) return false;
   for (int i = 0; i < 6; ++i) fit.upper[i] = 0;
   fit.upper[0] = std::sqrt(x(0) * g * g / c);
   fit.upper[3] = std::sqrt(x(1) * g * g / c);

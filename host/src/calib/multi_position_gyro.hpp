@@ -27,18 +27,17 @@ struct GyroBiasPrior {
 };
 
 struct GyroResult {
-  SensorEstimate estimate;          // M_g = C_g^-1, b_g and their 1-sigma
-  double residual_rms = 0.0;        // sqrt(motion_cost / 3 N), rad
-  std::size_t motions = 0;          // N
-  std::size_t iterations = 0;       // Levenberg-Marquardt iterations
+  SensorEstimate estimate;     // M_g = C_g^-1, b_g and their 1-sigma
+  double residual_rms = 0.0;   // sqrt(motion_cost / 3 N), rad
+  std::size_t motions = 0;     // N
+  std::size_t iterations = 0;  // Levenberg-Marquardt iterations
   GyroBiasPrior prior;
   Eigen::Vector3d turned = Eigen::Vector3d::Zero();  // turned_about_axes at the fit, rad
-  std::string turn_advice;          // the axes turned too little about (empty: none)
+  std::string turn_advice;                           // the axes turned too little about (empty: none)
 };
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no
 // covariance, a non-finite M), with the axes to turn about.
-GyroResult fit_gyro(const std::string& source, const StaticPose& initial,
-                    const std::vector<Motion>& motions);
+GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions);
 
 }  // namespace imucal::host::calib

@@ -28,7 +28,8 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
   json search = json::array();
   for (const auto& s : res.search) {
     const json dof_rms = std::isfinite(s.residual_dof_rms) ? json(s.residual_dof_rms) : json(nullptr);
-    search.push_back({{"multiplier", s.multiplier}, {"poses", s.poses},
+    search.push_back({{"multiplier", s.multiplier},
+                      {"poses", s.poses},
                       {"condition", std::isfinite(s.condition) ? json(s.condition) : json(nullptr)},
                       {"residual_rms_m_s2", s.residual_rms},
                       {"residual_dof_rms_m_s2", dof_rms},
@@ -37,7 +38,9 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
   q["threshold_search"] = search;
   json poses = json::array();
   for (const auto& p : res.poses) {
-    poses.push_back({{"start_s", p.t_start}, {"end_s", p.t_end}, {"samples", p.samples()},
+    poses.push_back({{"start_s", p.t_start},
+                     {"end_s", p.t_end},
+                     {"samples", p.samples()},
                      {"gravity_dir", vector3_json(p.gravity_dir)}});
   }
   q["poses"] = poses;
@@ -47,22 +50,28 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
                 {"residual_over", "g - |f| at every static pose's mean"},
                 {"poses", np},
                 {"iterations", accel.iterations},
-                {"sigma", {{"bias", vector3_json(res.accel.bias_sigma)}, {"bias_units", cal.accel.units},
-                           {"matrix", matrix3_json(res.accel.matrix_sigma)}, {"matrix_units", au},
-                           {"from",
-                            "ceres::Covariance x residual variance SSR/(P-9), propagated to M = C^-1"}}},
+                {"sigma",
+                 {{"bias", vector3_json(res.accel.bias_sigma)},
+                  {"bias_units", cal.accel.units},
+                  {"matrix", matrix3_json(res.accel.matrix_sigma)},
+                  {"matrix_units", au},
+                  {"from", "ceres::Covariance x residual variance SSR/(P-9), propagated to M = C^-1"}}},
                 {"frame", "accel frame: C_a = M_a^-1 upper triangular (z along the accel z axis)"}};
   q["gyro"] = {{"residual_rms", res.gyro_residual_rms},
                {"residual_rms_units", "rad (|u_end - R^T u_start| per component)"},
                {"motions", nm},
                {"turned_rad", vector3_json(gyro.turned)},
                {"iterations", gyro.iterations},
-               {"bias_prior", {{"mean", vector3_json(gyro.prior.mean)},
-                               {"sigma", vector3_json(gyro.prior.sigma)},
-                               {"from", "initial static period"}}},
-               {"sigma", {{"bias", vector3_json(res.gyro.bias_sigma)}, {"bias_units", cal.gyro.units},
-                          {"matrix", matrix3_json(res.gyro.matrix_sigma)}, {"matrix_units", gu},
-                          {"from", "ceres::Covariance x residual variance, propagated to M = C^-1"}}}};
+               {"bias_prior",
+                {{"mean", vector3_json(gyro.prior.mean)},
+                 {"sigma", vector3_json(gyro.prior.sigma)},
+                 {"from", "initial static period"}}},
+               {"sigma",
+                {{"bias", vector3_json(res.gyro.bias_sigma)},
+                 {"bias_units", cal.gyro.units},
+                 {"matrix", matrix3_json(res.gyro.matrix_sigma)},
+                 {"matrix_units", gu},
+                 {"from", "ceres::Covariance x residual variance, propagated to M = C^-1"}}}};
   json notes = json::array();
   notes.push_back("the Earth's rate is not modelled (integration intervals are short)");
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);

@@ -99,8 +99,7 @@ void fall_back_to_best_conditioned(const Recording& rec, const StaticNoise& nois
   throw InputError(rec.source + ": multi-position: no detection threshold gives >= " +
                    std::to_string(opt.min_poses) + " well-placed static poses (found at most " +
                    std::to_string(max_poses) + "; hold each pose >= " + format_number(opt.detect.min_pose_s) +
-                   " s)" +
-                   (advice.empty() ? std::string() : ": " + advice));
+                   " s)" + (advice.empty() ? std::string() : ": " + advice));
 }
 
 }  // namespace

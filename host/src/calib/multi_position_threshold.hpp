@@ -24,8 +24,8 @@ struct ThresholdChoice {
   std::vector<ThresholdTrial> search;  // every multiplier tried, in order
   std::vector<StaticPose> poses;       // detected at the chosen multiplier (never empty)
   double multiplier = 0.0, threshold = 0.0;
-  AccelFit fit{};                      // the accel fit at the chosen multiplier: the final fit's start
-  std::string warning;                 // fallback only: ill-conditioned geometry, the orientations to add
+  AccelFit fit{};       // the accel fit at the chosen multiplier: the final fit's start
+  std::string warning;  // fallback only: ill-conditioned geometry, the orientations to add
 };
 
 // Throws InputError when no multiplier gives enough well-placed poses.

@@ -20,14 +20,15 @@ std::string where_segment(const Segment& s) {
 
 std::string hint(const SegmentLabel& l) {
   const char axis = static_cast<char>('X' + l.axis);
-  if (l.motion == Motion::kStatic) return std::string("add a pose with ") + (l.sign > 0 ? "+" : "-") + axis + " up";
+  if (l.motion == Motion::kStatic)
+    return std::string("add a pose with ") + (l.sign > 0 ? "+" : "-") + axis + " up";
   return std::string("add a ") + (l.sign > 0 ? "counter-clockwise (positive)" : "clockwise (negative)") +
          " rotation about " + axis + " held vertical";
 }
 
 // The true inputs of one segment (see the header).
-void segment_truth(const Segment& s, const Site& site, double rate_ref, double tol,
-                   Eigen::Vector3d& w, Eigen::Vector3d& f) {
+void segment_truth(const Segment& s, const Site& site, double rate_ref, double tol, Eigen::Vector3d& w,
+                   Eigen::Vector3d& f) {
   const int a = s.label.axis;
   w.setZero();
   f.setZero();
@@ -43,8 +44,8 @@ void segment_truth(const Segment& s, const Site& site, double rate_ref, double t
   }
   const double up = s.accel_mean(a);
   if (std::abs(up) < 0.8 * s.accel_mean.norm()) {
-    throw InputError(where_segment(s) + "the rotation axis is not vertical (accel " + fmt(s.accel_mean(0)) + ", " +
-                     fmt(s.accel_mean(1)) + ", " + fmt(s.accel_mean(2)) + " m/s2)");
+    throw InputError(where_segment(s) + "the rotation axis is not vertical (accel " + fmt(s.accel_mean(0)) +
+                     ", " + fmt(s.accel_mean(1)) + ", " + fmt(s.accel_mean(2)) + " m/s2)");
   }
   const double rate = s.gyro_mean(a);
   if (rate * s.label.sign <= 0 || std::abs(std::abs(rate) - rate_ref) > tol * rate_ref) {
@@ -105,7 +106,8 @@ std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site,
 }
 
 const Pose* find_pose(const std::vector<Pose>& poses, const SegmentLabel& label) {
-  for (const auto& p : poses) if (p.label == label) return &p;
+  for (const auto& p : poses)
+    if (p.label == label) return &p;
   return nullptr;
 }
 

@@ -24,12 +24,12 @@ struct Pose {
   SegmentLabel label;
   std::size_t samples = 0;
   std::size_t segments = 0;
-  Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();   // rad/s
-  Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero();    // per-sample variance, (rad/s)^2
-  Eigen::Vector3d accel_mean = Eigen::Vector3d::Zero();  // m/s^2
-  Eigen::Vector3d accel_var = Eigen::Vector3d::Zero();   // (m/s^2)^2
-  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();  // rad/s
-  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero(); // m/s^2
+  Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();    // rad/s
+  Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero();     // per-sample variance, (rad/s)^2
+  Eigen::Vector3d accel_mean = Eigen::Vector3d::Zero();   // m/s^2
+  Eigen::Vector3d accel_var = Eigen::Vector3d::Zero();    // (m/s^2)^2
+  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();   // rad/s
+  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();  // m/s^2
   std::array<bool, 3> gyro_row_usable{{true, true, true}};
 };
 

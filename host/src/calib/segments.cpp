@@ -53,25 +53,29 @@ std::string SegmentLabel::name() const {
 }
 
 std::optional<SegmentLabel> parse_label(const std::string& text) {
-  for (const auto& l : all_static_labels()) if (l.name() == text) return l;
-  for (const auto& l : all_rate_labels()) if (l.name() == text) return l;
+  for (const auto& l : all_static_labels())
+    if (l.name() == text) return l;
+  for (const auto& l : all_rate_labels())
+    if (l.name() == text) return l;
   return std::nullopt;
 }
 
 std::vector<SegmentLabel> all_static_labels() {
   std::vector<SegmentLabel> v;
-  for (int a = 0; a < 3; ++a) for (int s : {1, -1}) v.push_back({Motion::kStatic, a, s});
+  for (int a = 0; a < 3; ++a)
+    for (int s : {1, -1}) v.push_back({Motion::kStatic, a, s});
   return v;
 }
 
 std::vector<SegmentLabel> all_rate_labels() {
   std::vector<SegmentLabel> v;
-  for (int a = 0; a < 3; ++a) for (int s : {1, -1}) v.push_back({Motion::kRate, a, s});
+  for (int a = 0; a < 3; ++a)
+    for (int s : {1, -1}) v.push_back({Motion::kRate, a, s});
   return v;
 }
 
-Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel& label,
-                     std::size_t begin, std::size_t end) {
+Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel& label, std::size_t begin,
+                     std::size_t end) {
   Segment s;
   s.label = label;
   s.file = file;
@@ -107,7 +111,8 @@ Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel&
 static void check_labelled_run(const Recording& rec, const std::string& label, std::size_t b, std::size_t e) {
   for (const char* ch : kSensorColumns) {
     const std::vector<double>& x = rec.col(ch);
-    std::vector<double> v(x.begin() + static_cast<std::ptrdiff_t>(b), x.begin() + static_cast<std::ptrdiff_t>(e));
+    std::vector<double> v(x.begin() + static_cast<std::ptrdiff_t>(b),
+                          x.begin() + static_cast<std::ptrdiff_t>(e));
     const double med = percentile(v, 0.5);
     for (double& d : v) d = std::abs(d - med);
     const double mad = percentile(v, 0.5);
@@ -150,8 +155,8 @@ std::vector<Segment> segments_from_labels(const Recording& rec, std::size_t file
   return out;
 }
 
-std::vector<Segment> detect_segments(const Recording& rec, std::size_t file,
-                                     const DetectOptions& opt, DetectReport* report) {
+std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, const DetectOptions& opt,
+                                     DetectReport* report) {
   const std::size_t n = rec.rows();
   const double dt = median_dt(rec.col("t"));
   if (!(dt > 0.0)) throw InputError(rec.source + ": cannot find segments: fewer than 2 samples");
@@ -244,11 +249,13 @@ std::vector<Segment> find_segments(const Recording& rec, std::size_t file, Segme
                                    const DetectOptions& opt, std::string* used, DetectReport* report) {
   rec.require(time_and_sensor_columns());
   const bool has_labels = rec.text.count("label") != 0;
-  const bool use_labels = source == SegmentSource::kLabel || (source == SegmentSource::kDefault && has_labels);
+  const bool use_labels =
+      source == SegmentSource::kLabel || (source == SegmentSource::kDefault && has_labels);
   if (used) *used = use_labels ? "label" : "auto";
   auto segs = use_labels ? segments_from_labels(rec, file) : detect_segments(rec, file, opt, report);
   if (opt.whole_turns) {
-    for (auto& s : segs) if (s.label.motion == Motion::kRate) s = whole_turns(rec, s, opt.rate_ref);
+    for (auto& s : segs)
+      if (s.label.motion == Motion::kRate) s = whole_turns(rec, s, opt.rate_ref);
   }
   return segs;
 }

@@ -44,16 +44,16 @@ struct SegmentLabel {
 };
 
 std::optional<SegmentLabel> parse_label(const std::string& text);  // nullopt: not a label
-std::vector<SegmentLabel> all_static_labels();                       // x_up .. z_down
-std::vector<SegmentLabel> all_rate_labels();                         // rot_x_ccw .. rot_z_cw
+std::vector<SegmentLabel> all_static_labels();                     // x_up .. z_down
+std::vector<SegmentLabel> all_rate_labels();                       // rot_x_ccw .. rot_z_cw
 
 struct Segment {
   SegmentLabel label;
-  std::size_t file = 0;       // index of the recording
-  std::string source;         // its file name
-  std::size_t begin = 0;      // rows [begin, end)
+  std::size_t file = 0;   // index of the recording
+  std::string source;     // its file name
+  std::size_t begin = 0;  // rows [begin, end)
   std::size_t end = 0;
-  double t_start = 0.0;       // s, first and last sample
+  double t_start = 0.0;  // s, first and last sample
   double t_end = 0.0;
   Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();   // rad/s
   Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero();    // sample variance, (rad/s)^2
@@ -65,12 +65,12 @@ struct Segment {
 enum class SegmentSource { kDefault, kAuto, kLabel };  // kDefault: labels when present, else auto
 
 struct DetectOptions {
-  double window_s = 1.0;          // window length, s
-  double rate_ref = 1.0;          // K, rad/s
+  double window_s = 1.0;              // window length, s
+  double rate_ref = 1.0;              // K, rad/s
   double gravity = kStandardGravity;  // g, m/s^2
-  double noise_percentile = 0.1;  // which window std is taken as the noise floor
-  double steady_factor = 4.0;     // steady: window std < factor * noise floor
-  bool whole_turns = true;        // cut rate segments to whole turns of 2 pi / rate_ref
+  double noise_percentile = 0.1;      // which window std is taken as the noise floor
+  double steady_factor = 4.0;         // steady: window std < factor * noise floor
+  bool whole_turns = true;            // cut rate segments to whole turns of 2 pi / rate_ref
 };
 
 struct DetectReport {
@@ -82,14 +82,14 @@ struct DetectReport {
 };
 
 // Mean and variance of the rows [begin, end) of a recording.
-Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel& label,
-                     std::size_t begin, std::size_t end);
+Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel& label, std::size_t begin,
+                     std::size_t end);
 
 // Runs of one non-empty label; InputError "FILE:LINE: unknown label 'foo'" otherwise.
 std::vector<Segment> segments_from_labels(const Recording& rec, std::size_t file);
 
-std::vector<Segment> detect_segments(const Recording& rec, std::size_t file,
-                                     const DetectOptions& opt, DetectReport* report = nullptr);
+std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, const DetectOptions& opt,
+                                     DetectReport* report = nullptr);
 
 // Requires t, gx..az; picks labels or detection per `source`. `used` gets "label" or "auto".
 std::vector<Segment> find_segments(const Recording& rec, std::size_t file, SegmentSource source,

@@ -10,7 +10,6 @@
 namespace imucal::host::calib {
 namespace {
 
-
 void fill_stats(const Recording& rec, StaticPose& p) {
   const auto& t = rec.col("t");
   p.t_start = t[p.begin];
@@ -20,7 +19,10 @@ void fill_stats(const Recording& rec, StaticPose& p) {
     const auto& a = rec.col(kAccelColumns[i]);
     const auto& g = rec.col(kGyroColumns[i]);
     double sa = 0, sg = 0;
-    for (std::size_t k = p.begin; k < p.end; ++k) { sa += a[k]; sg += g[k]; }
+    for (std::size_t k = p.begin; k < p.end; ++k) {
+      sa += a[k];
+      sg += g[k];
+    }
     p.accel_mean(i) = sa / n;
     p.gyro_mean(i) = sg / n;
     double va = 0, vg = 0;
@@ -84,7 +86,8 @@ StaticNoise static_noise(const Recording& rec, const StaticDetectOptions& opt) {
     mean0(i) = m / double(s.init_end);
   }
   s.init_variance_norm = std::max(var0.norm(), 1e-12 * mean0.squaredNorm());
-  // Sliding centred variance by running sums of (a - a_0) (shifted for precision), window clipped at the ends.
+  // Sliding centred variance by running sums of (a - a_0) (shifted for precision), window clipped at the
+  // ends.
   s.moving.assign(n, 0.0);
   std::vector<double> var(n, 0.0);
   for (int i = 0; i < 3; ++i) {
@@ -149,7 +152,8 @@ double pose_geometry_condition(const std::vector<Eigen::Vector3d>& dirs) {
   return s(0) / s(8);
 }
 
-std::vector<std::string> suggest_orientations(std::vector<Eigen::Vector3d> dirs, double limit, int max_suggestions) {
+std::vector<std::string> suggest_orientations(std::vector<Eigen::Vector3d> dirs, double limit,
+                                              int max_suggestions) {
   std::vector<std::string> out;
   while (int(out.size()) < max_suggestions && !(pose_geometry_condition(dirs) < limit)) {
     double best = std::numeric_limits<double>::infinity();
@@ -182,7 +186,8 @@ std::vector<std::string> suggest_orientations(std::vector<Eigen::Vector3d> dirs,
       }
     }
     if (best_axis < 0) break;
-    out.push_back(cardinal_name(best_axis, best_sign) + (best_dir.cwiseAbs().maxCoeff() < 0.999 ? " (tilted ~20 deg)" : ""));
+    out.push_back(cardinal_name(best_axis, best_sign) +
+                  (best_dir.cwiseAbs().maxCoeff() < 0.999 ? " (tilted ~20 deg)" : ""));
     dirs.push_back(best_dir);
   }
   return out;

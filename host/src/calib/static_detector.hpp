@@ -24,8 +24,8 @@
 namespace imucal::host::calib {
 
 struct StaticPose {
-  std::size_t begin = 0, end = 0;  // rows [begin, end)
-  double t_start = 0.0, t_end = 0.0;  // s
+  std::size_t begin = 0, end = 0;                        // rows [begin, end)
+  double t_start = 0.0, t_end = 0.0;                     // s
   Eigen::Vector3d accel_mean = Eigen::Vector3d::Zero();  // recording units
   Eigen::Vector3d accel_var = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();
@@ -41,10 +41,10 @@ struct StaticDetectOptions {
 };
 
 struct StaticNoise {
-  std::size_t init_end = 0;        // rows of the initial static period [0, init_end)
-  std::size_t window = 0;          // samples of W (odd)
-  double init_variance_norm = 0.0; // s0, (recording units)^2
-  std::vector<double> moving;      // v_k per row
+  std::size_t init_end = 0;         // rows of the initial static period [0, init_end)
+  std::size_t window = 0;           // samples of W (odd)
+  double init_variance_norm = 0.0;  // s0, (recording units)^2
+  std::vector<double> moving;       // v_k per row
 };
 
 // s0 and the sliding variance; InputError naming the file when T_init or W is unusable.
@@ -57,7 +57,8 @@ std::vector<StaticPose> detect_static_poses(const Recording& rec, const StaticNo
 // Condition number of the accel geometry for unit directions u (infinite when < 9 poses or rank
 // deficient), and greedy suggestions ("+X up", "-Y up") that bring it below `limit`.
 double pose_geometry_condition(const std::vector<Eigen::Vector3d>& dirs);
-std::vector<std::string> suggest_orientations(std::vector<Eigen::Vector3d> dirs, double limit, int max_suggestions = 3);
+std::vector<std::string> suggest_orientations(std::vector<Eigen::Vector3d> dirs, double limit,
+                                              int max_suggestions = 3);
 // "add a pose with -Y up; add a pose with +X up" (empty when none).
 std::string orientation_advice(const std::vector<std::string>& suggestions);
 

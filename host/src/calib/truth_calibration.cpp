@@ -17,7 +17,8 @@ Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std:
   Index n = 0;
   for (const auto& r : recs) {
     for (const auto& c : need) {
-      if (!r.has(c)) throw InputError(source + ": 'calibration': \"fit\" needs column '" + c + "' in " + r.source);
+      if (!r.has(c))
+        throw InputError(source + ": 'calibration': \"fit\" needs column '" + c + "' in " + r.source);
     }
     n += static_cast<Index>(r.rows());
   }
@@ -45,7 +46,8 @@ Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std:
   // G is fitted only when the true specific force varies on every axis (std > 0.05 m/s^2 along the
   // weakest direction); with a fixed attitude it is indistinguishable from the bias.
   const MatrixXd fa = Ag.middleCols(3, 3).rowwise() - Ag.middleCols(3, 3).colwise().mean();
-  const double weakest = Eigen::JacobiSVD<MatrixXd>(fa / std::sqrt(static_cast<double>(n))).singularValues().minCoeff();
+  const double weakest =
+      Eigen::JacobiSVD<MatrixXd>(fa / std::sqrt(static_cast<double>(n))).singularValues().minCoeff();
   const bool with_g = weakest > 0.05;
   auto solve = [](const MatrixXd& A, const MatrixXd& Y, const MatrixXd& X0) {
     MatrixXd N = A.transpose() * A;

@@ -57,8 +57,7 @@ void register_allan(CLI::App& app) {
   cmd->add_option("--deviation", args->deviations,
                   "oadev (default), adev, mdev, hdev, ohdev, tdev, totdev; repeat for several")
       ->take_all();
-  cmd->add_option("--columns", args->in.columns, "csv columns to analyse (comma separated)")
-      ->delimiter(',');
+  cmd->add_option("--columns", args->in.columns, "csv columns to analyse (comma separated)")->delimiter(',');
   cmd->add_option("--gyro-units", args->in.gyro_units, "units of gx gy gz in the csv: rad/s or deg/s")
       ->capture_default_str();
   cmd->add_option("--accel-units", args->in.accel_units, "units of ax ay az in the csv: m/s2 or g")
@@ -71,7 +70,8 @@ void register_allan(CLI::App& app) {
   cmd->add_option("--kalibr", args->kalibr,
                   "write a Kalibr imu.yaml (noise densities rad/s/sqrt(Hz), m/s^2/sqrt(Hz); random\n"
                   "walks rad/s^2/sqrt(Hz), m/s^3/sqrt(Hz); update_rate Hz)");
-  cmd->add_option("--plot", args->plot, "write a log-log PNG of the first deviation and the fit (needs gnuplot)");
+  cmd->add_option("--plot", args->plot,
+                  "write a log-log PNG of the first deviation and the fit (needs gnuplot)");
   cmd->add_flag("--no-fit", args->no_fit, "skip the five-term noise fit");
   cmd->callback([args] {
     const std::string report = noise::run_allan(*args);

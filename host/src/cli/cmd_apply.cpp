@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/commands.hpp"
 #include "apply/apply_file.hpp"
+#include "cli/commands.hpp"
 
 namespace imucal::host {
 namespace {
@@ -32,8 +32,12 @@ void register_apply(CLI::App& app) {
       "blob's units), every other input column unchanged, and `status` (IMUCAL_SAMPLE_* flags:\n"
       "1 gyro NaN/inf, 2 accel NaN/inf, 4 gyro saturated, 8 accel saturated, 16 temp NaN while\n"
       "the network uses it; 0 = normal). Values beyond float32 are clamped to +-3.4e38.");
-  cmd->add_option("--model,-m", args->model, "blob file (from imucal export)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-i,--input", args->input, "csv recording in the blob's units")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--model,-m", args->model, "blob file (from imucal export)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-i,--input", args->input, "csv recording in the blob's units")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "corrected csv to write")->required();
   cmd->callback([args] { run_apply(*args); });
 }

@@ -66,32 +66,37 @@ void register_calibrate(CLI::App& app) {
   args->latitude_opt = cmd->add_option("--latitude", args->latitude,
                                        "site latitude, deg: models the vertical Earth rate and WGS84 gravity "
                                        "(default: metadata latitude_deg, else none)");
-  args->gravity_opt = cmd->add_option("--gravity", args->gravity,
-                                      "local gravity, m/s^2 (default: metadata gravity_m_s2, else WGS84 at the "
-                                      "latitude, else 9.80665)");
+  args->gravity_opt =
+      cmd->add_option("--gravity", args->gravity,
+                      "local gravity, m/s^2 (default: metadata gravity_m_s2, else WGS84 at the "
+                      "latitude, else 9.80665)");
   cmd->add_option("--rate-ref", args->req.rate_ref_rad_s, "turntable rate reference K, rad/s (default 1)");
-  cmd->add_option("--segments", args->req.segments,
-                  "auto (detect, even when labels exist) | label (the label column); default: label if present")
+  cmd->add_option(
+         "--segments", args->req.segments,
+         "auto (detect, even when labels exist) | label (the label column); default: label if present")
       ->check(CLI::IsMember({"auto", "label"}));
   cmd->add_option("--format", args->req.format,
                   "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc")
       ->check(CLI::IsMember(readers::format_names()));
   cmd->add_option("--acc", args->req.acc, "imutk: accelerometer file (t x y z)");
   cmd->add_option("--gyro", args->req.gyro, "imutk: gyroscope file (t x y z)");
-  args->rate_opt = cmd->add_option("--rate", args->rate, "sample rate, Hz (formats without time: imucal; ferraris)");
+  args->rate_opt =
+      cmd->add_option("--rate", args->rate, "sample rate, Hz (formats without time: imucal; ferraris)");
   cmd->add_option("--gyro-units", args->req.gyro_units, "rad/s | deg/s | counts (default: the format's)")
       ->check(CLI::IsMember({"rad/s", "deg/s", "counts"}));
   cmd->add_option("--accel-units", args->req.accel_units, "m/s2 | g | counts (default: the format's)")
       ->check(CLI::IsMember({"m/s2", "g", "counts"}));
-  args->init_static_opt = cmd->add_option("--init-static", args->init_static,
-                                          "multi-position: initial static time, s (default: metadata init_static_s)");
+  args->init_static_opt =
+      cmd->add_option("--init-static", args->init_static,
+                      "multi-position: initial static time, s (default: metadata init_static_s)");
   cmd->add_option("--min-pose", args->req.min_pose_s,
                   "multi-position: shortest static pose kept, s (default 1)");
   cmd->add_option("--window", args->req.window_s, "multi-position: variance window, s (default 1)");
   cmd->add_option("--rotation-deg", args->req.rotation_deg,
                   "ferraris: known angle of each rotation section, deg (default -360: one clockwise turn)");
-  cmd->add_option("--sections", args->req.sections,
-                  "ferraris: JSON section list {\"x_p\": {\"start\": ROW, \"end\": ROW}, ...} (default: the labels)");
+  cmd->add_option(
+      "--sections", args->req.sections,
+      "ferraris: JSON section list {\"x_p\": {\"start\": ROW, \"end\": ROW}, ...} (default: the labels)");
   cmd->callback([args] { run_calibrate(*args); });
 }
 

@@ -20,10 +20,14 @@ void register_demo(CLI::App& app) {
       "local gravity), export the blob, run the target runtime over an unseen dynamic trajectory\n"
       "and print true vs estimated parameters and the error raw / corrected / noise floor.\n"
       "Takes a few seconds; writes the blob, CAL.json and the C array to --out-dir.");
-  cmd->add_option("--seed", opt->seed, "simulation seed (the committed models/ blob uses 1)")->capture_default_str();
-  cmd->add_option("--imu", opt->imu_spec, "SPEC.json overriding the default IMU (docs/imu-spec.md)")->check(CLI::ExistingFile);
-  cmd->add_option("--out-dir", opt->out_dir, "folder for the outputs (created if missing)")->capture_default_str();
-  cmd->add_option("--duration-scale", opt->duration_scale, "scale the simulated hold times (< 1: faster, less accurate)")
+  cmd->add_option("--seed", opt->seed, "simulation seed (the committed models/ blob uses 1)")
+      ->capture_default_str();
+  cmd->add_option("--imu", opt->imu_spec, "SPEC.json overriding the default IMU (docs/imu-spec.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out-dir", opt->out_dir, "folder for the outputs (created if missing)")
+      ->capture_default_str();
+  cmd->add_option("--duration-scale", opt->duration_scale,
+                  "scale the simulated hold times (< 1: faster, less accurate)")
       ->capture_default_str();
   cmd->callback([opt] {
     if (!opt->out_dir.empty()) {

@@ -43,8 +43,11 @@ void register_evaluate(CLI::App& app) {
       "true deterministic errors removed, from the imu_spec metadata: only the noise is left).\n"
       "Figures per axis: RMS of the error's means over --window seconds (deg/h, ug; the white noise\n"
       "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.");
-  cmd->add_option("-i,--input", args->inputs, "csv recording(s) with truth columns")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")->check(CLI::ExistingFile);
+  cmd->add_option("-i,--input", args->inputs, "csv recording(s) with truth columns")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--name", args->names, "row name for each --model, in order (default: file stem)");
   cmd->add_option("--window", args->window_s, "averaging window, s (default 1)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-classical", args->no_classical, "no '<name> classical' rows");

@@ -28,7 +28,9 @@ void register_export(CLI::App& app) {
       "export",
       "Encode a calibration (imucal.calibration) or model (imucal.model) JSON as the versioned\n"
       "binary blob the target runtime loads; optionally also as a C array for firmware.");
-  cmd->add_option("-i,--input", args->input, "calibration or model JSON")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-i,--input", args->input, "calibration or model JSON")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "blob file to write (.bin)");
   cmd->add_option("--c-array", args->c_array,
                   "also write NAME.c and NAME.h: `const unsigned char NAME[]` (4-byte aligned) "

@@ -58,7 +58,8 @@ std::vector<double> parse_rates(const std::string& text) {
     const std::string count_text = text.substr(c2 + 1);
     if (count_text.empty() || count_text.find_first_not_of("0123456789") != std::string::npos ||
         count_text.size() > 6 || std::stoi(count_text) < 1) {
-      throw InputError("simulate: --rates: COUNT must be an integer from 1 to 999999, got '" + count_text + "'");
+      throw InputError("simulate: --rates: COUNT must be an integer from 1 to 999999, got '" + count_text +
+                       "'");
     }
     return sim::linspace(from, to, std::stoi(count_text));
   }
@@ -91,7 +92,8 @@ void run(const SimulateArgs& a) {
     throw InputError("simulate: --scenario is required (one of: " + names + ")");
   }
   if (a.out.empty()) throw InputError("simulate: -o OUT.csv is required");
-  if (a.duration_s > 0 && a.scenario != "static") throw InputError("simulate: --duration applies to the static scenario only");
+  if (a.duration_s > 0 && a.scenario != "static")
+    throw InputError("simulate: --duration applies to the static scenario only");
   sim::ScenarioOptions opt;
   opt.duration_scale = a.duration_scale;
   opt.duration_s = a.duration_s;
@@ -121,8 +123,9 @@ void register_simulate(CLI::App& app) {
   std::string presets;
   for (const auto& n : sim::imu_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
   cmd->add_option("--preset", args->preset,
-                  "base IMU spec: " + presets + " (default xsens-mti-g-710; the -nonlinear one adds\n"
-                  "quadratic scale, g-sensitivity, temperature-dependent bias/scale and a warm-up)");
+                  "base IMU spec: " + presets +
+                      " (default xsens-mti-g-710; the -nonlinear one adds\n"
+                      "quadratic scale, g-sensitivity, temperature-dependent bias/scale and a warm-up)");
   cmd->add_option("--imu", args->imu,
                   "IMU spec JSON: overrides of the preset (docs/imu-spec.md); its \"preset\" key, if any,\n"
                   "names the base and must agree with --preset");
@@ -135,7 +138,8 @@ void register_simulate(CLI::App& app) {
         },
         "UINT64");
   };
-  cmd->add_option("--seed", args->seed, "noise seed (unsigned 64-bit integer), default 1")->check(unsigned_check("--seed"));
+  cmd->add_option("--seed", args->seed, "noise seed (unsigned 64-bit integer), default 1")
+      ->check(unsigned_check("--seed"));
   cmd->add_option("--duration-scale", args->duration_scale,
                   "multiply every hold time by K (> 0); transitions keep their length. Default 1")
       ->check(CLI::PositiveNumber);

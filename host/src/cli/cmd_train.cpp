@@ -3,8 +3,8 @@
 // version 1) and, when the network fits the runtime's capacity, its blob MODEL.bin beside it.
 // A CSV log (epoch, learn_rate, train_loss, train_rmse, validation_loss, validation_rmse) goes to
 // --log, else training.log, else MODEL.train.csv. A progress bar is drawn only on a terminal.
-#include <CLI/CLI.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -36,8 +36,9 @@ std::string sibling(const std::string& path, const std::string& suffix) {
 
 void run_train(const TrainArgs& a) {
   const train::TrainConfig cfg = train::read_train_config(a.config);
-  const std::string log_path = !a.log.empty() ? a.log : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
-                                                                          : sibling(a.output, ".train.csv");
+  const std::string log_path = !a.log.empty()     ? a.log
+                               : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
+                                                  : sibling(a.output, ".train.csv");
   train::EpochCsvLog log(log_path);
   train::TrainHooks hooks;
   hooks.on_epoch = [&](const train::EpochLog& e) { log.on_epoch(e); };
@@ -63,14 +64,16 @@ void run_train(const TrainArgs& a) {
     std::fprintf(stderr, "imucal train: warning: no blob written (%s)\n", why.c_str());
   }
   if (!a.quiet) {
-    const train::EpochLog& b = r.best_epoch > 0 ? r.history[static_cast<std::size_t>(r.best_epoch - 1)] : r.history.front();
+    const train::EpochLog& b =
+        r.best_epoch > 0 ? r.history[static_cast<std::size_t>(r.best_epoch - 1)] : r.history.front();
     const std::string best = r.best_epoch > 0 ? "best epoch " + std::to_string(r.best_epoch)
                                               : "kept the initial weights (no epoch improved validation)";
-    const std::string test = std::isfinite(r.test_rmse) ? ", test rmse " + train::log_number(r.test_rmse) : "";
+    const std::string test =
+        std::isfinite(r.test_rmse) ? ", test rmse " + train::log_number(r.test_rmse) : "";
     std::printf("imucal train: %zu epochs (%s), %s: train rmse %.4g, validation rmse %s%s -> %s%s, log %s\n",
                 r.history.size(), r.stop_reason.c_str(), best.c_str(), b.train_rmse,
-                std::isfinite(b.validation_rmse) ? train::log_number(b.validation_rmse).c_str() : "-", test.c_str(),
-                a.output.c_str(), blob_note.c_str(), log_path.c_str());
+                std::isfinite(b.validation_rmse) ? train::log_number(b.validation_rmse).c_str() : "-",
+                test.c_str(), a.output.c_str(), blob_note.c_str(), log_path.c_str());
   }
 }
 

@@ -6,8 +6,8 @@
 
 #include "apply/apply_runtime.hpp"
 #include "imucal/runtime.hpp"
-#include "io/channels.hpp"
 #include "io/atomic_file.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
 #include "model/classical_params.hpp"
@@ -101,7 +101,8 @@ DemoResult run_demo(const DemoOptions& opt) {
 
   auto rt = std::make_unique<Runtime>();
   const imucal_status_t st = rt->load(r.blob.data(), r.blob.size());
-  if (st != IMUCAL_OK) throw InputError(std::string("demo: the runtime refused the blob: ") + imucal_status_name(st));
+  if (st != IMUCAL_OK)
+    throw InputError(std::string("demo: the runtime refused the blob: ") + imucal_status_name(st));
 
   const Recording dyn = sim::simulate(spec, "dynamic", opt.seed + 2, so);
   r.dynamic_s = duration(dyn);
@@ -148,9 +149,9 @@ struct Row {
 void append_row(std::string& s, const Row& row) {
   char buf[256];
   const double err = row.lsq - row.truth;
-  std::snprintf(buf, sizeof buf, "  %-17s %-6s %11.3f %11.3f %11.3f %9.3f %8.3f %7.1f  %s\n", row.name.c_str(),
-                row.unit.c_str(), row.truth, row.classical, row.lsq, err, row.sigma, row.goal,
-                std::abs(err) <= row.goal ? "yes" : "NO");
+  std::snprintf(buf, sizeof buf, "  %-17s %-6s %11.3f %11.3f %11.3f %9.3f %8.3f %7.1f  %s\n",
+                row.name.c_str(), row.unit.c_str(), row.truth, row.classical, row.lsq, err, row.sigma,
+                row.goal, std::abs(err) <= row.goal ? "yes" : "NO");
   s += buf;
 }
 
@@ -159,12 +160,14 @@ void sensor_rows(std::string& s, const char* sensor, const SensorCal& t, const S
                  const char* bias_unit, double bias_goal) {
   const char* ax = "xyz";
   for (int i = 0; i < 3; ++i) {
-    append_row(s, {std::string(sensor) + " bias " + ax[i], bias_unit, t.bias(i) * bias_scale,
-                   c.bias(i) * bias_scale, l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal});
+    append_row(
+        s, {std::string(sensor) + " bias " + ax[i], bias_unit, t.bias(i) * bias_scale, c.bias(i) * bias_scale,
+            l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal});
   }
   for (int i = 0; i < 3; ++i) {
-    append_row(s, {std::string(sensor) + " scale " + ax[i], "ppm", (t.matrix(i, i) - 1) * 1e6,
-                   (c.matrix(i, i) - 1) * 1e6, (l.matrix(i, i) - 1) * 1e6, est.matrix_sigma(i, i) * 1e6, 100.0});
+    append_row(s,
+               {std::string(sensor) + " scale " + ax[i], "ppm", (t.matrix(i, i) - 1) * 1e6,
+                (c.matrix(i, i) - 1) * 1e6, (l.matrix(i, i) - 1) * 1e6, est.matrix_sigma(i, i) * 1e6, 100.0});
   }
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
@@ -185,8 +188,8 @@ std::string format_report(const DemoResult& r) {
                 "  recordings: six-position %.0f s, rate-test %.0f s; site: latitude %.2f deg (%s), "
                 "g = %.5f m/s^2 (%s)\n\n",
                 r.truth.sensor_id.c_str(), r.truth.rate_hz, r.six_position_s, r.rate_test_s,
-                r.lsq.site.latitude_deg.value_or(0.0), r.lsq.site.latitude_source.c_str(),
-                r.lsq.site.gravity, r.lsq.site.gravity_source.c_str());
+                r.lsq.site.latitude_deg.value_or(0.0), r.lsq.site.latitude_source.c_str(), r.lsq.site.gravity,
+                r.lsq.site.gravity_source.c_str());
   s += buf;
   s += "Calibration: true vs estimated (classical = Eq. 3.1-3.3 rate-test method; lsq = Eq. 3.6-3.10,\n"
        "exported). error = lsq - true; 1-sigma = white-noise uncertainty of the lsq fit.\n";
@@ -209,8 +212,8 @@ std::string format_report(const DemoResult& r) {
   const char* ax = "xyz";
   for (int i = 0; i < 3; ++i) {
     std::snprintf(buf, sizeof buf, "  gyro %c   %-6s %12.2f %12.2f %12.2f %14.3f\n", ax[i], "deg/h",
-                  r.raw.gyro(i) * kRadSToDegH, r.corrected.gyro(i) * kRadSToDegH, r.floor.gyro(i) * kRadSToDegH,
-                  r.residual.gyro(i) * kRadSToDegH);
+                  r.raw.gyro(i) * kRadSToDegH, r.corrected.gyro(i) * kRadSToDegH,
+                  r.floor.gyro(i) * kRadSToDegH, r.residual.gyro(i) * kRadSToDegH);
     s += buf;
   }
   for (int i = 0; i < 3; ++i) {

@@ -33,9 +33,9 @@ struct SensorError {
 
 struct CorrectionError {
   SensorError gyro, accel;
-  std::size_t samples = 0;   // rows used
-  std::size_t skipped = 0;   // rows with a non-finite value
-  std::size_t windows = 0;   // full windows of window_s
+  std::size_t samples = 0;  // rows used
+  std::size_t skipped = 0;  // rows with a non-finite value
+  std::size_t windows = 0;  // full windows of window_s
   double window_s = 1.0;
 };
 

@@ -4,17 +4,17 @@
 #include <cstdio>
 #include <memory>
 
-#include "eval/oracle.hpp"
 #include "apply/apply_runtime.hpp"
 #include "apply/load_runtime.hpp"
+#include "eval/oracle.hpp"
 #include "imucal/runtime.hpp"
 #include "model/blob_file.hpp"
 
 namespace imucal::host::eval {
 namespace {
 
-CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source, const Recording& test,
-                         double window_s) {
+CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source,
+                         const Recording& test, double window_s) {
   const std::unique_ptr<Runtime> rt = load_runtime(bytes, source);
   return correction_error(apply_runtime(*rt, test), window_s);
 }
@@ -45,13 +45,16 @@ std::string cell(double v) {
 }
 
 nlohmann::json channel_json(const ChannelError& c, const char* unit) {
-  return {{std::string("mean_") + unit, c.mean}, {std::string("rms_") + unit, c.rms},
+  return {{std::string("mean_") + unit, c.mean},
+          {std::string("rms_") + unit, c.rms},
           {std::string("rms_window_") + unit, c.rms_window}};
 }
 
 nlohmann::json sensor_json(const SensorError& s, const char* unit) {
-  return {{"x", channel_json(s.axis[0], unit)}, {"y", channel_json(s.axis[1], unit)},
-          {"z", channel_json(s.axis[2], unit)}, {"all", channel_json(s.all, unit)}};
+  return {{"x", channel_json(s.axis[0], unit)},
+          {"y", channel_json(s.axis[1], unit)},
+          {"z", channel_json(s.axis[2], unit)},
+          {"all", channel_json(s.all, unit)}};
 }
 
 }  // namespace
@@ -90,20 +93,22 @@ std::string evaluation_table(const TestEvaluation& ev) {
                 first.samples, first.skipped, first.windows, first.window_s);
   s += line;
   const EvaluationRow* oracle = ev.find("oracle");
-  std::snprintf(line, sizeof line, "%-28s %-35s %-17s %-8s  %-26s\n", "",
-                "gyro RMS of window means, deg/h", "gyro per sample", oracle ? "window" : "",
-                "accel RMS (all axes), ug");
+  std::snprintf(line, sizeof line, "%-28s %-35s %-17s %-8s  %-26s\n", "", "gyro RMS of window means, deg/h",
+                "gyro per sample", oracle ? "window" : "", "accel RMS (all axes), ug");
   s += line;
-  std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %8s  %8s %8s  %8s  %8s %8s %8s\n", "correction", "x", "y", "z",
-                "all", "all", "mean", oracle ? "/oracle" : "", "window", oracle ? "/oracle" : "", "sample");
+  std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %8s  %8s %8s  %8s  %8s %8s %8s\n", "correction", "x",
+                "y", "z", "all", "all", "mean", oracle ? "/oracle" : "", "window", oracle ? "/oracle" : "",
+                "sample");
   s += line;
   for (const EvaluationRow& r : ev.rows) {
     const SensorError& g = r.error.gyro;
     const SensorError& a = r.error.accel;
     char gyro_ratio[32] = "", accel_ratio[32] = "";
     if (oracle) {
-      std::snprintf(gyro_ratio, sizeof gyro_ratio, "%8.3f", g.all.rms_window / oracle->error.gyro.all.rms_window);
-      std::snprintf(accel_ratio, sizeof accel_ratio, "%8.3f", a.all.rms_window / oracle->error.accel.all.rms_window);
+      std::snprintf(gyro_ratio, sizeof gyro_ratio, "%8.3f",
+                    g.all.rms_window / oracle->error.gyro.all.rms_window);
+      std::snprintf(accel_ratio, sizeof accel_ratio, "%8.3f",
+                    a.all.rms_window / oracle->error.accel.all.rms_window);
     }
     std::snprintf(line, sizeof line, "%-28s %s %s %s %s  %s %s  %8s  %s %8s %s\n", r.name.c_str(),
                   cell(g.axis[0].rms_window).c_str(), cell(g.axis[1].rms_window).c_str(),
@@ -125,7 +130,10 @@ nlohmann::json evaluation_to_json(const std::vector<TestEvaluation>& evs, const 
                       {"accel", sensor_json(r.error.accel, "ug")}});
     }
     const CorrectionError& e = ev.rows.front().error;
-    tests.push_back({{"file", ev.source}, {"samples", e.samples}, {"skipped", e.skipped}, {"windows", e.windows},
+    tests.push_back({{"file", ev.source},
+                     {"samples", e.samples},
+                     {"skipped", e.skipped},
+                     {"windows", e.windows},
                      {"rows", rows}});
   }
   return {{"format", "imucal.evaluation"}, {"version", 1}, {"window_s", opt.window_s}, {"tests", tests}};

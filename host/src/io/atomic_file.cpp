@@ -58,7 +58,8 @@ void AtomicFile::commit() {
   const int flush_errno = errno;
   const bool closed = std::fclose(f_) == 0;
   f_ = nullptr;
-  if (!flushed || !closed) throw InputError(path_ + ": write failed: " + std::strerror(flushed ? errno : flush_errno));
+  if (!flushed || !closed)
+    throw InputError(path_ + ": write failed: " + std::strerror(flushed ? errno : flush_errno));
   if (direct_) {
     committed_ = true;
     return;

@@ -25,9 +25,8 @@ inline constexpr std::array<const char*, 3> kGyroColumns = {kSampleColumns[0], k
                                                             kSampleColumns[2]};
 inline constexpr std::array<const char*, 3> kAccelColumns = {kSampleColumns[3], kSampleColumns[4],
                                                              kSampleColumns[5]};
-inline constexpr std::array<const char*, 6> kSensorColumns = {kGyroColumns[0],  kGyroColumns[1],
-                                                              kGyroColumns[2],  kAccelColumns[0],
-                                                              kAccelColumns[1], kAccelColumns[2]};
+inline constexpr std::array<const char*, 6> kSensorColumns = {
+    kGyroColumns[0], kGyroColumns[1], kGyroColumns[2], kAccelColumns[0], kAccelColumns[1], kAccelColumns[2]};
 inline constexpr const char* kTempColumn = kSampleColumns[6];
 // kTruthColumns[i] is the truth of kSensorColumns[i] ("true_" + its name; channels.cpp asserts it).
 inline constexpr std::array<const char*, 6> kTruthColumns = {"true_gx", "true_gy", "true_gz",

@@ -48,8 +48,7 @@ std::vector<double> read_column(const std::string& path, const ColumnReadOptions
     char* end = nullptr;
     const long double v = std::strtold(text.c_str(), &end);
     if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
-      throw InputError(where(path, lineno) + "expected one finite number per line, got '" + text +
-                       "'");
+      throw InputError(where(path, lineno) + "expected one finite number per line, got '" + text + "'");
     }
     out.push_back(static_cast<double>((v - opt.offset) * opt.scale));
   }

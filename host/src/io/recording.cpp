@@ -25,7 +25,8 @@ std::vector<std::string> split_commas(const std::string& line) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(trim(std::string_view(line).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    out.push_back(trim(std::string_view(line).substr(
+        start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -42,9 +43,18 @@ bool parse_double(const std::string& s, double& v) {
   // from_chars rejects "inf"/"nan" spellings some tools write; accept them explicitly.
   std::string low;
   for (char c : s) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (low == "nan" || low == "-nan") { v = std::nan(""); return true; }
-  if (low == "inf" || low == "+inf" || low == "infinity") { v = INFINITY; return true; }
-  if (low == "-inf" || low == "-infinity") { v = -INFINITY; return true; }
+  if (low == "nan" || low == "-nan") {
+    v = std::nan("");
+    return true;
+  }
+  if (low == "inf" || low == "+inf" || low == "infinity") {
+    v = INFINITY;
+    return true;
+  }
+  if (low == "-inf" || low == "-infinity") {
+    v = -INFINITY;
+    return true;
+  }
   return false;
 }
 
@@ -101,7 +111,8 @@ void Recording::require(const std::vector<std::string>& names) const {
 
 void Recording::set_numeric(const std::string& name, std::vector<double> values) {
   text.erase(name);
-  if (std::find(column_order.begin(), column_order.end(), name) == column_order.end()) column_order.push_back(name);
+  if (std::find(column_order.begin(), column_order.end(), name) == column_order.end())
+    column_order.push_back(name);
   numeric[name] = std::move(values);
 }
 
@@ -136,8 +147,10 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
       std::set<std::string> seen;
       for (std::size_t i = 0; i < header.size(); ++i) {
         const std::string& h = header[i];
-        if (h.empty()) throw InputError(where(path, lineno) + "column " + std::to_string(i + 1) + " has an empty name");
-        if (!seen.insert(h).second) throw InputError(where(path, lineno) + "column '" + h + "' appears twice");
+        if (h.empty())
+          throw InputError(where(path, lineno) + "column " + std::to_string(i + 1) + " has an empty name");
+        if (!seen.insert(h).second)
+          throw InputError(where(path, lineno) + "column '" + h + "' appears twice");
         rec.column_order.push_back(h);
       }
       for (const auto& h : header) {
@@ -160,15 +173,18 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
       if (num_dst[i] != nullptr) {
         double v;
         if (!parse_double(cells[i], v)) {
-          throw InputError(where(path, lineno) + "column '" + header[i] + "': expected a number, got '" + cells[i] + "'");
+          throw InputError(where(path, lineno) + "column '" + header[i] + "': expected a number, got '" +
+                           cells[i] + "'");
         }
         if (!std::isfinite(v) && !opt.allow_non_finite) {
-          throw InputError(where(path, lineno) + "column '" + header[i] + "': value is " + cells[i] + " (not finite)");
+          throw InputError(where(path, lineno) + "column '" + header[i] + "': value is " + cells[i] +
+                           " (not finite)");
         }
         if (header[i] == kTimeColumn) {
           if (!std::isfinite(v)) throw InputError(where(path, lineno) + "column 't': time is not finite");
           if (opt.require_increasing_time && !(v > last_t)) {
-            throw InputError(where(path, lineno) + "column 't': time goes backwards or repeats (" + cells[i] + " after " + format_number(last_t) + ")");
+            throw InputError(where(path, lineno) + "column 't': time goes backwards or repeats (" + cells[i] +
+                             " after " + format_number(last_t) + ")");
           }
           last_t = v;
         }

@@ -15,14 +15,14 @@
 namespace imucal::host {
 
 struct Recording {
-  std::string source;                       // file name, for messages
-  std::vector<std::string> column_order;    // header order as read (or to write)
-  std::map<std::string, std::vector<double>> numeric;  // recognised numeric columns
+  std::string source;                                    // file name, for messages
+  std::vector<std::string> column_order;                 // header order as read (or to write)
+  std::map<std::string, std::vector<double>> numeric;    // recognised numeric columns
   std::map<std::string, std::vector<std::string>> text;  // label and unknown columns, verbatim
   std::map<std::string, std::string> metadata;
-  std::vector<std::size_t> line;            // source line number of each row (1-based)
-  std::size_t header_line = 0;              // line of the header row (0: not read from a file)
-  std::set<std::string> float32_columns;    // written with float32 shortest digits (runtime outputs)
+  std::vector<std::size_t> line;          // source line number of each row (1-based)
+  std::size_t header_line = 0;            // line of the header row (0: not read from a file)
+  std::set<std::string> float32_columns;  // written with float32 shortest digits (runtime outputs)
 
   std::size_t rows() const;
   bool has(const std::string& name) const { return numeric.count(name) != 0; }

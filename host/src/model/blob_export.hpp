@@ -13,12 +13,12 @@
 namespace imucal::host {
 
 struct BlobExportOptions {
-  std::string input;      // JSON
-  std::string output;     // blob file ("": none)
-  std::string c_array;    // C identifier ("": no C files)
-  std::string c_dir;      // folder of the C files ("": see above)
-  std::string sensor_id;  // "": the JSON's
-  double rate_hz = 0;     // Hz; <= 0: the JSON's
+  std::string input;                         // JSON
+  std::string output;                        // blob file ("": none)
+  std::string c_array;                       // C identifier ("": no C files)
+  std::string c_dir;                         // folder of the C files ("": see above)
+  std::string sensor_id;                     // "": the JSON's
+  double rate_hz = 0;                        // Hz; <= 0: the JSON's
   double gyro_range = -1, accel_range = -1;  // < 0: the JSON's; 0: no saturation flag
 };
 
@@ -26,8 +26,8 @@ struct BlobExportResult {
   std::size_t blob_bytes = 0;
   unsigned format_version = 0;
   std::string sensor_id;
-  double rate_hz = 0.0;               // the blob's (float32) rate, Hz
-  std::vector<std::string> written;   // the files, in order: blob, NAME.h, NAME.c
+  double rate_hz = 0.0;              // the blob's (float32) rate, Hz
+  std::vector<std::string> written;  // the files, in order: blob, NAME.h, NAME.c
 };
 
 // Throws InputError naming the file (bad JSON, no sample rate, a blob the runtime refuses, nothing

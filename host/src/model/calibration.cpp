@@ -53,11 +53,13 @@ json calibration_to_json(const Calibration& cal) {
   j["version"] = 1;
   j["sensor_id"] = cal.sensor_id;
   j["rate_hz"] = cal.rate_hz;
-  j["gyro"] = {{"bias", vector3_json(cal.gyro.bias)}, {"matrix", matrix3_json(cal.gyro.matrix)},
+  j["gyro"] = {{"bias", vector3_json(cal.gyro.bias)},
+               {"matrix", matrix3_json(cal.gyro.matrix)},
                {"units", cal.gyro.units}};
   if (cal.gyro.range > 0) j["gyro"]["range"] = cal.gyro.range;
   if (cal.has_g_sensitivity) j["gyro"]["g_sensitivity"] = matrix3_json(cal.g_sensitivity);
-  j["accel"] = {{"bias", vector3_json(cal.accel.bias)}, {"matrix", matrix3_json(cal.accel.matrix)},
+  j["accel"] = {{"bias", vector3_json(cal.accel.bias)},
+                {"matrix", matrix3_json(cal.accel.matrix)},
                 {"units", cal.accel.units}};
   if (cal.accel.range > 0) j["accel"]["range"] = cal.accel.range;
   j["quality"] = cal.quality;
@@ -68,12 +70,15 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
   if (!j.is_object()) throw InputError(src + ": not a JSON object");
   const std::string format = j.value("format", "");
   if (format != "imucal.calibration" && format != "imucal.model") {
-    throw InputError(src + ": 'format' must be \"imucal.calibration\" or \"imucal.model\", got \"" + format + "\"");
+    throw InputError(src + ": 'format' must be \"imucal.calibration\" or \"imucal.model\", got \"" + format +
+                     "\"");
   }
-  if (!j.contains("version") || !j["version"].is_number_integer()) throw InputError(src + ": 'version' must be an integer");
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    throw InputError(src + ": 'version' must be an integer");
   const int version = j["version"].get<int>();
   if (version < 1) throw InputError(src + ": 'version' must be >= 1");
-  if (version > 1) throw InputError(src + ": version " + std::to_string(version) + " is newer than this imucal (1)");
+  if (version > 1)
+    throw InputError(src + ": version " + std::to_string(version) + " is newer than this imucal (1)");
   Calibration cal;
   if (!j.contains("gyro") || !j.contains("accel")) throw InputError(src + ": needs 'gyro' and 'accel'");
   const JsonReader r(src);
@@ -108,7 +113,9 @@ void write_calibration(const std::string& path, const Calibration& cal) {
 Model calibration_to_model(const Calibration& cal) {
   Model m;
   const std::string& id = cal.sensor_id;
-  if (id.size() >= kSensorIdBytes) throw InputError("sensor_id '" + id + "' is longer than " + std::to_string(kSensorIdBytes - 1) + " characters");
+  if (id.size() >= kSensorIdBytes)
+    throw InputError("sensor_id '" + id + "' is longer than " + std::to_string(kSensorIdBytes - 1) +
+                     " characters");
   for (char c : id) {
     if (c < 0x20 || c > 0x7e) throw InputError("sensor_id '" + id + "' must be printable ASCII");
   }
@@ -123,7 +130,8 @@ Model calibration_to_model(const Calibration& cal) {
     for (int c = 0; c < 3; ++c) {
       m.gyro.matrix[3 * r + c] = static_cast<float>(cal.gyro.matrix(r, c));
       m.accel.matrix[3 * r + c] = static_cast<float>(cal.accel.matrix(r, c));
-      m.gyro_g_sensitivity[3 * r + c] = cal.has_g_sensitivity ? static_cast<float>(cal.g_sensitivity(r, c)) : 0.0f;
+      m.gyro_g_sensitivity[3 * r + c] =
+          cal.has_g_sensitivity ? static_cast<float>(cal.g_sensitivity(r, c)) : 0.0f;
     }
   }
   m.gyro.range = static_cast<float>(cal.gyro.range);

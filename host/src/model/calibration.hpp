@@ -30,7 +30,7 @@ struct Calibration {
   Eigen::Matrix3d g_sensitivity = Eigen::Matrix3d::Zero();  // G
   bool has_g_sensitivity = false;
   std::string sensor_id = "unknown";
-  double rate_hz = 0.0;          // sample rate of the recordings it was fitted on (0: unknown)
+  double rate_hz = 0.0;  // sample rate of the recordings it was fitted on (0: unknown)
   nlohmann::json quality = nlohmann::json::object();  // method, residuals, segments used, ...
 };
 

@@ -15,7 +15,7 @@ namespace imucal::host {
 inline constexpr double kEarthRateRadPerS = 7.2921150e-5;
 
 inline double normal_gravity(double latitude_deg) {
-  const double ge = 9.7803253359;   // equatorial normal gravity, m/s^2
+  const double ge = 9.7803253359;  // equatorial normal gravity, m/s^2
   const double k = 0.00193185265241;
   const double e2 = 0.00669437999013;
   const double s = std::sin(latitude_deg * kDegToRad);

@@ -1,8 +1,8 @@
 #include "model/model_json.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "io/channels.hpp"
@@ -32,8 +32,8 @@ std::vector<double> numbers(const json& j, const std::string& src, const std::st
   return JsonReader(src).numbers(j, key, expect);
 }
 
-std::vector<double> matrix(const json& j, const std::string& src, const std::string& key,
-                           std::size_t rows, std::size_t cols) {
+std::vector<double> matrix(const json& j, const std::string& src, const std::string& key, std::size_t rows,
+                           std::size_t cols) {
   return JsonReader(src).number_rows(j, key, rows, cols);
 }
 
@@ -82,17 +82,24 @@ void append(NnSection& nn, const std::vector<double>& v, const std::string& /*sr
 
 void parse_nn(const json& j, NnSection& nn, const std::string& src) {
   const std::string mode = j.value("mode", "residual");
-  if (mode == "residual") nn.mode = NnMode::kResidual;
-  else if (mode == "replace") nn.mode = NnMode::kReplace;
-  else throw InputError(src + ": 'nn.mode' = '" + mode + "' (expected residual or replace)");
-  if (!j.contains("inputs") || !j["inputs"].is_array() || j["inputs"].empty()) throw InputError(src + ": 'nn.inputs' must be a non-empty array of channel names");
-  if (!j.contains("outputs") || !j["outputs"].is_array() || j["outputs"].empty()) throw InputError(src + ": 'nn.outputs' must be a non-empty array of channel names");
+  if (mode == "residual")
+    nn.mode = NnMode::kResidual;
+  else if (mode == "replace")
+    nn.mode = NnMode::kReplace;
+  else
+    throw InputError(src + ": 'nn.mode' = '" + mode + "' (expected residual or replace)");
+  if (!j.contains("inputs") || !j["inputs"].is_array() || j["inputs"].empty())
+    throw InputError(src + ": 'nn.inputs' must be a non-empty array of channel names");
+  if (!j.contains("outputs") || !j["outputs"].is_array() || j["outputs"].empty())
+    throw InputError(src + ": 'nn.outputs' must be a non-empty array of channel names");
   NnDims dims{0, j["inputs"].size(), j["outputs"].size(), 0};
   require_capacity(dims, nn, 0, src);
   nn.n_inputs = static_cast<std::uint32_t>(j["inputs"].size());
   nn.n_outputs = static_cast<std::uint32_t>(j["outputs"].size());
-  for (std::uint32_t i = 0; i < nn.n_inputs; ++i) nn.input_channel[i] = channel_from_name(j["inputs"][i].get<std::string>(), src, "nn.inputs", true);
-  for (std::uint32_t i = 0; i < nn.n_outputs; ++i) nn.output_channel[i] = channel_from_name(j["outputs"][i].get<std::string>(), src, "nn.outputs", false);
+  for (std::uint32_t i = 0; i < nn.n_inputs; ++i)
+    nn.input_channel[i] = channel_from_name(j["inputs"][i].get<std::string>(), src, "nn.inputs", true);
+  for (std::uint32_t i = 0; i < nn.n_outputs; ++i)
+    nn.output_channel[i] = channel_from_name(j["outputs"][i].get<std::string>(), src, "nn.outputs", false);
   auto vec_or = [&](const char* key, std::size_t n, double fill) {
     return j.contains(key) ? numbers(j[key], src, std::string("nn.") + key, n) : std::vector<double>(n, fill);
   };
@@ -107,7 +114,8 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
     nn.output_mean[i] = static_cast<float>(om[i]);
     nn.output_std[i] = static_cast<float>(os[i]);
   }
-  if (!j.contains("layers") || !j["layers"].is_array() || j["layers"].empty()) throw InputError(src + ": 'nn.layers' must be a non-empty array");
+  if (!j.contains("layers") || !j["layers"].is_array() || j["layers"].empty())
+    throw InputError(src + ": 'nn.layers' must be a non-empty array");
   dims.n_layers = j["layers"].size();
   require_capacity(dims, nn, 0, src);
   std::uint32_t width = nn.n_inputs;
@@ -147,8 +155,8 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
   }
   nn.n_layers = static_cast<std::uint32_t>(j["layers"].size());
   if (width != nn.n_outputs) {
-    throw InputError(src + ": the last layer gives " + std::to_string(width) + " values but 'nn.outputs' names " +
-                     std::to_string(nn.n_outputs));
+    throw InputError(src + ": the last layer gives " + std::to_string(width) +
+                     " values but 'nn.outputs' names " + std::to_string(nn.n_outputs));
   }
 }
 

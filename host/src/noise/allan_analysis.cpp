@@ -6,8 +6,7 @@
 
 namespace imucal::host::noise {
 
-AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase,
-                        const AllanOptions& opt) {
+AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase, const AllanOptions& opt) {
   AxisResult r;
   r.axis = axis;
   r.n_phase = phase.size();

@@ -33,7 +33,6 @@ struct AxisResult {
   std::optional<NoiseFit> fit;
 };
 
-AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase,
-                        const AllanOptions& opt);
+AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase, const AllanOptions& opt);
 
 }  // namespace imucal::host::noise

@@ -13,9 +13,9 @@
 namespace imucal::host::noise {
 
 struct AllanInputOptions {
-  std::string format = "csv";       // csv | column
-  std::optional<double> rate_hz;    // Hz
-  std::optional<double> tau0_s;     // s
+  std::string format = "csv";     // csv | column
+  std::optional<double> rate_hz;  // Hz
+  std::optional<double> tau0_s;   // s
   double scale = 1.0;
   double offset = 0.0;
   std::vector<std::string> columns;  // csv only; empty = the IMU axes present

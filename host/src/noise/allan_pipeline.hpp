@@ -13,16 +13,16 @@
 namespace imucal::host::noise {
 
 struct AllanPipelineOptions {
-  std::string input;                // -i
-  std::string output;               // -o ("": the report goes to stdout)
-  std::string output_format;        // json | csv ("": from -o's extension, else json)
-  std::string kalibr, plot;         // optional output paths ("": none)
-  std::string data_type = "rate";   // rate | angle
-  std::string taus = "octave";      // octave | decade | all | a comma list of taus in s
+  std::string input;                    // -i
+  std::string output;                   // -o ("": the report goes to stdout)
+  std::string output_format;            // json | csv ("": from -o's extension, else json)
+  std::string kalibr, plot;             // optional output paths ("": none)
+  std::string data_type = "rate";       // rate | angle
+  std::string taus = "octave";          // octave | decade | all | a comma list of taus in s
   std::vector<std::string> deviations;  // oadev adev mdev hdev ohdev tdev totdev (empty: oadev)
   bool no_fit = false;
   AllanInputOptions in;
-  double rate = 0.0, tau0 = 0.0;    // Hz, s (0: not given)
+  double rate = 0.0, tau0 = 0.0;  // Hz, s (0: not given)
 };
 
 // Returns the report to print on stdout: the rendered JSON/CSV when no -o is given, else "".

@@ -83,7 +83,8 @@ void write_allan_plot(const std::string& png_path, const AllanRun& run) {
       tmax = std::max(tmax, tau);
     }
     gp << "set title " << quoted(ax.axis + ": " + name(s.deviation)) << "\n"
-       << "set ylabel " << quoted(std::string(name(s.deviation)) + " [" + unit_of(ax.axis, s.deviation) + "]") << "\n";
+       << "set ylabel " << quoted(std::string(name(s.deviation)) + " [" + unit_of(ax.axis, s.deviation) + "]")
+       << "\n";
     std::ostringstream plot;
     plot << "plot " << quoted(data.string()) << " using 1:2 with points pt 7 ps 0.6 lc rgb '#1f77b4' title "
          << quoted(name(s.deviation));

@@ -33,8 +33,8 @@ std::optional<Deviation> parse_deviation(const std::string& s);
 const std::vector<Deviation>& all_deviations();
 
 struct DevPoint {
-  double value = 0.0;    // the deviation (units of rate; TDEV: units of phase)
-  std::size_t n = 0;     // number of terms in the sum; 0 when not computable
+  double value = 0.0;  // the deviation (units of rate; TDEV: units of phase)
+  std::size_t n = 0;   // number of terms in the sum; 0 when not computable
 };
 
 // Number of terms of deviation d at averaging factor m for N phase points (0 if none).

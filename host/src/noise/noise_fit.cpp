@@ -23,8 +23,8 @@ void basis(double tau, double* row) {
 
 double model_avar(const NoiseTerms& t, double tau) {
   return 3.0 * t.quantization * t.quantization / (tau * tau) + t.white * t.white / tau +
-         kBiasFactor * t.bias_instability * t.bias_instability +
-         t.random_walk * t.random_walk * tau / 3.0 + t.ramp * t.ramp * tau * tau / 2.0;
+         kBiasFactor * t.bias_instability * t.bias_instability + t.random_walk * t.random_walk * tau / 3.0 +
+         t.ramp * t.ramp * tau * tau / 2.0;
 }
 
 std::vector<std::size_t> fit_factors(std::size_t n_phase) {

@@ -30,10 +30,10 @@ struct NoiseTerms {
 };
 
 struct AllanCurvePoint {
-  double tau = 0.0;        // s
-  double avar = 0.0;       // Allan variance, u^2
-  std::size_t m = 0;       // averaging factor
-  double weight = 0.0;     // 1 / var(relative error)
+  double tau = 0.0;     // s
+  double avar = 0.0;    // Allan variance, u^2
+  std::size_t m = 0;    // averaging factor
+  double weight = 0.0;  // 1 / var(relative error)
 };
 
 struct NoiseFit {

@@ -63,8 +63,7 @@ nlohmann::ordered_json noise_json(const NoiseTerms& t, SensorKind kind, double f
     j["random_walk"] = term(t.random_walk, "u/s/sqrt(Hz)", k_d, "u");
     j["ramp"] = term(t.ramp, "u/s", r_d, "u");
   }
-  j["bias_instability"]["allan_floor"] = std::sqrt(2.0 * std::log(2.0) / kPi) *
-                                         t.bias_instability;
+  j["bias_instability"]["allan_floor"] = std::sqrt(2.0 * std::log(2.0) / kPi) * t.bias_instability;
   j["bias_instability"]["note"] =
       "B of IEEE Std 952: the Allan deviation floor is sqrt(2 ln2/pi) B = 0.664 B";
   return j;

@@ -12,8 +12,14 @@ namespace imucal::host::noise {
 TauSpec parse_tau_spec(const std::string& s) {
   TauSpec spec;
   if (s == "octave") return spec;
-  if (s == "decade") { spec.kind = TauSpec::Kind::decade; return spec; }
-  if (s == "all") { spec.kind = TauSpec::Kind::all; return spec; }
+  if (s == "decade") {
+    spec.kind = TauSpec::Kind::decade;
+    return spec;
+  }
+  if (s == "all") {
+    spec.kind = TauSpec::Kind::all;
+    return spec;
+  }
   spec.kind = TauSpec::Kind::list;
   std::stringstream ss(s);
   std::string item;
@@ -40,7 +46,7 @@ std::size_t max_factor_bound(Deviation d, std::size_t n_phase) {
   const std::size_t span = n_phase > 0 ? n_phase - 1 : 0;
   switch (d) {
     case Deviation::adev:
-    case Deviation::hdev: return (span + 4) / 5;   // m < span / 5  <=>  m < ceil(span / 5)
+    case Deviation::hdev: return (span + 4) / 5;  // m < span / 5  <=>  m < ceil(span / 5)
     case Deviation::totdev: return (span + 1) / 2;
     default: return (span + 3) / 4;
   }

@@ -7,8 +7,8 @@
 namespace imucal::host {
 
 ForwardPass::ForwardPass(const Model& m) : state_(std::make_unique<nn::NetworkState<double>>()) {
-  if (!make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias,
-                              m.gyro_g_sensitivity, cal_)) {
+  if (!make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias, m.gyro_g_sensitivity,
+                              cal_)) {
     throw InputError("model: a calibration matrix is singular");
   }
   limits_.gyro_range = static_cast<double>(m.gyro.range);
@@ -25,9 +25,8 @@ ForwardPass::ForwardPass(const Model& m) : state_(std::make_unique<nn::NetworkSt
 void ForwardPass::reset() { state_->reset(); }
 
 std::uint32_t ForwardPass::correct(const Sample7& in, double gyro_out[3], double accel_out[3]) {
-  return correct_sample<double, nn::ExactActivations>(cal_, limits_, net_, weights_.data(), *state_,
-                                                      in.gyro, in.accel, in.temp, gyro_out,
-                                                      accel_out);
+  return correct_sample<double, nn::ExactActivations>(cal_, limits_, net_, weights_.data(), *state_, in.gyro,
+                                                      in.accel, in.temp, gyro_out, accel_out);
 }
 
 }  // namespace imucal::host

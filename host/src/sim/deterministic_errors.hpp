@@ -1,7 +1,8 @@
 // The noise-free output of the simulated IMU (sim/imu_spec.hpp), SI units, per axis i,
 // dT = temp_c - spec.temperature.reference_c (K):
-//   gyro_i  = [M_g w]_i + [G f]_i + b_g,i + bias_tempco_g,i dT + scale_tempco_g,i dT w_i + scale_quadratic_g,i w_i^2
-//   accel_i = [M_a f]_i           + b_a,i + bias_tempco_a,i dT + scale_tempco_a,i dT f_i + scale_quadratic_a,i f_i^2
+//   gyro_i  = [M_g w]_i + [G f]_i + b_g,i + bias_tempco_g,i dT + scale_tempco_g,i dT w_i +
+//   scale_quadratic_g,i w_i^2 accel_i = [M_a f]_i           + b_a,i + bias_tempco_a,i dT + scale_tempco_a,i
+//   dT f_i + scale_quadratic_a,i f_i^2
 // w: true inertial rate in the body frame (rad/s), f: true specific force (m/s^2), temp_c: deg C.
 // No noise, no quantisation, no clipping. The linear part is common/'s imucal::forward_classical
 // (correction.hpp: imucal::sensor_forward per sensor, G f only when G is non-zero) on the spec's
@@ -18,7 +19,8 @@ namespace imucal::host::sim {
 class DeterministicErrors {
  public:
   explicit DeterministicErrors(const ImuSpec& spec);
-  void output(const double w[3], const double f[3], double temp_c, double gyro_out[3], double accel_out[3]) const;
+  void output(const double w[3], const double f[3], double temp_c, double gyro_out[3],
+              double accel_out[3]) const;
 
  private:
   struct Extra {  // the non-linear / temperature terms of one sensor

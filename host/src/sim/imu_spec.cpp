@@ -17,9 +17,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kDegPerH = kDegToRad / 3600.0;          // deg/h -> rad/s
-constexpr double kDegPerSqrtH = kDegToRad / 60.0;        // deg/sqrt(h) -> rad/s/sqrt(Hz)
-constexpr double kMicroG = 1e-6 * kStandardGravity;      // ug -> m/s^2
+constexpr double kDegPerH = kDegToRad / 3600.0;      // deg/h -> rad/s
+constexpr double kDegPerSqrtH = kDegToRad / 60.0;    // deg/sqrt(h) -> rad/s/sqrt(Hz)
+constexpr double kMicroG = 1e-6 * kStandardGravity;  // ug -> m/s^2
 constexpr double kPpm = 1e-6;
 constexpr double kMrad = 1e-3;
 
@@ -35,7 +35,9 @@ json vec_json(const Eigen::Vector3d& v, double scale) {
 }
 json mat_json(const Eigen::Matrix3d& m, double scale) {
   json rows = json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back(json::array({in_units(m(r, 0), scale), in_units(m(r, 1), scale), in_units(m(r, 2), scale)}));
+  for (int r = 0; r < 3; ++r)
+    rows.push_back(
+        json::array({in_units(m(r, 0), scale), in_units(m(r, 1), scale), in_units(m(r, 2), scale)}));
   return rows;
 }
 
@@ -57,14 +59,32 @@ struct SensorUnits {
 };
 // Quadratic scale: gyro error 1e-6 k w^2 (w in rad/s) -> k2 = 1e-6 k; accel error in ug
 // k (f / g0)^2 -> k2 = k 1e-6 g0 / g0^2 = 1e-6 k / g0 per m/s^2.
-const SensorUnits kGyroUnits{"bias_deg_per_h", kDegPerH, "arw_deg_per_sqrt_h", kDegPerSqrtH,
-                             "bias_instability_deg_per_h", kDegPerH, "rrw_rad_per_s2_per_sqrt_hz",
-                             "range_deg_per_s", kDegToRad, "scale_quadratic_ppm_per_rad_s", kPpm,
-                             "bias_tempco_deg_per_h_per_c", kDegPerH};
-const SensorUnits kAccelUnits{"bias_ug", kMicroG, "vrw_ug_per_sqrt_hz", kMicroG, "bias_instability_ug",
-                              kMicroG, "rrw_m_per_s3_per_sqrt_hz", "range_m_per_s2", 1.0,
-                              "scale_quadratic_ug_per_g2", kPpm / kStandardGravity,
-                              "bias_tempco_ug_per_c", kMicroG};
+const SensorUnits kGyroUnits{"bias_deg_per_h",
+                             kDegPerH,
+                             "arw_deg_per_sqrt_h",
+                             kDegPerSqrtH,
+                             "bias_instability_deg_per_h",
+                             kDegPerH,
+                             "rrw_rad_per_s2_per_sqrt_hz",
+                             "range_deg_per_s",
+                             kDegToRad,
+                             "scale_quadratic_ppm_per_rad_s",
+                             kPpm,
+                             "bias_tempco_deg_per_h_per_c",
+                             kDegPerH};
+const SensorUnits kAccelUnits{"bias_ug",
+                              kMicroG,
+                              "vrw_ug_per_sqrt_hz",
+                              kMicroG,
+                              "bias_instability_ug",
+                              kMicroG,
+                              "rrw_m_per_s3_per_sqrt_hz",
+                              "range_m_per_s2",
+                              1.0,
+                              "scale_quadratic_ug_per_g2",
+                              kPpm / kStandardGravity,
+                              "bias_tempco_ug_per_c",
+                              kMicroG};
 
 void read_sensor(const json& j, const std::string& name, const SensorUnits& u, SensorSpec& s,
                  Eigen::Matrix3d* g_sens, const JsonReader& rd) {
@@ -80,7 +100,8 @@ void read_sensor(const json& j, const std::string& name, const SensorUnits& u, S
     } else if (k == "misalignment_mrad") {
       s.misalignment = rd.mat3(v, key) * kMrad;
       for (int i = 0; i < 3; ++i) {
-        if (s.misalignment(i, i) != 0.0) rd.fail(key, "diagonal entries must be 0 (scale errors go in scale_factor_ppm)");
+        if (s.misalignment(i, i) != 0.0)
+          rd.fail(key, "diagonal entries must be 0 (scale errors go in scale_factor_ppm)");
       }
     } else if (k == u.white_key) {
       s.white_density = rd.non_negative(v, key) * u.white;
@@ -115,7 +136,8 @@ void read_sensor(const json& j, const std::string& name, const SensorUnits& u, S
     }
   }
   if (s.flicker.tau_max_s < s.flicker.tau_min_s) rd.fail(name + ".bi_tau_max_s", "must be >= bi_tau_min_s");
-  if (s.adc_bits > 0 && s.range <= 0) rd.fail(name + ".adc_bits", std::string("needs ") + u.range_key + " > 0");
+  if (s.adc_bits > 0 && s.range <= 0)
+    rd.fail(name + ".adc_bits", std::string("needs ") + u.range_key + " > 0");
 }
 
 json sensor_json(const SensorSpec& s, const SensorUnits& u) {
@@ -176,7 +198,8 @@ struct Preset {
   const char* name;
   ImuSpec (*make)();
 };
-const Preset kPresets[] = {{"xsens-mti-g-710", xsens_mti_g710}, {"xsens-mti-g-710-nonlinear", xsens_mti_g710_nonlinear}};
+const Preset kPresets[] = {{"xsens-mti-g-710", xsens_mti_g710},
+                           {"xsens-mti-g-710-nonlinear", xsens_mti_g710_nonlinear}};
 
 }  // namespace
 
@@ -218,7 +241,8 @@ std::string TemperatureProfile::describe() const {
 
 bool ImuSpec::has_nonlinear_terms() const {
   for (const SensorSpec* s : {&gyro, &accel}) {
-    if (!s->scale_quadratic.isZero(0.0) || !s->bias_tempco.isZero(0.0) || !s->scale_tempco.isZero(0.0)) return true;
+    if (!s->scale_quadratic.isZero(0.0) || !s->bias_tempco.isZero(0.0) || !s->scale_tempco.isZero(0.0))
+      return true;
   }
   return false;
 }
@@ -255,8 +279,8 @@ ImuSpec xsens_mti_g710() {
   SensorSpec& g = s.gyro;
   g.bias = Eigen::Vector3d(700, -700, 700) * kDegPerH;
   g.scale_factor = Eigen::Vector3d(1500, -1500, 1500) * kPpm;
-  g.misalignment << 0.0, 0.87, -0.70,   //
-      0.52, 0.0, -0.95,                  //
+  g.misalignment << 0.0, 0.87, -0.70,  //
+      0.52, 0.0, -0.95,                //
       0.61, -0.78, 0.0;
   g.misalignment *= kMrad;
   g.white_density = 1.0 * kDegPerSqrtH;
@@ -269,7 +293,7 @@ ImuSpec xsens_mti_g710() {
   a.bias = Eigen::Vector3d(5000, -5000, 5000) * kMicroG;
   a.scale_factor = Eigen::Vector3d(10000, -10000, 10000) * kPpm;
   a.misalignment << 0.0, -0.66, 0.91,  //
-      -0.83, 0.0, 0.57,                 //
+      -0.83, 0.0, 0.57,                //
       -0.74, 0.48, 0.0;
   a.misalignment *= kMrad;
   a.white_density = 60.0 * kMicroG;
@@ -288,8 +312,8 @@ ImuSpec xsens_mti_g710_nonlinear() {
   g.scale_quadratic = Eigen::Vector3d(1000, -800, 1200) * kPpm;  // per rad/s
   g.bias_tempco = Eigen::Vector3d(15, -10, 12) * kDegPerH;       // per K
   g.scale_tempco = Eigen::Vector3d(60, -40, 50) * kPpm;          // per K
-  s.g_sensitivity << 40, 10, -15,  //
-      -12, 35, 8,                  //
+  s.g_sensitivity << 40, 10, -15,                                //
+      -12, 35, 8,                                                //
       9, -11, 45;
   s.g_sensitivity *= kDegPerH / kStandardGravity;
   SensorSpec& a = s.accel;
@@ -383,8 +407,10 @@ ImuSpec imu_spec_from_json(const json& j, const std::string& source, ImuSpec s) 
     }
   }
   if (site_temperature && start_temperature &&
-      rd.finite(j["site"]["temperature_c"], "site.temperature_c") != rd.finite(j["temperature"]["start_c"], "temperature.start_c")) {
-    rd.fail("site.temperature_c", "is an alias of temperature.start_c and differs from it (give one of them)");
+      rd.finite(j["site"]["temperature_c"], "site.temperature_c") !=
+          rd.finite(j["temperature"]["start_c"], "temperature.start_c")) {
+    rd.fail("site.temperature_c",
+            "is an alias of temperature.start_c and differs from it (give one of them)");
   }
   return s;
 }

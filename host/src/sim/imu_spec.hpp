@@ -25,12 +25,12 @@ struct SensorSpec {
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();          // b, rad/s or m/s^2
   Eigen::Vector3d scale_factor = Eigen::Vector3d::Zero();  // diagonal of S, dimensionless
   Eigen::Matrix3d misalignment = Eigen::Matrix3d::Zero();  // N, off-diagonal only, dimensionless
-  double white_density = 0.0;      // ARW / VRW: rad/s/sqrt(Hz) or m/s^2/sqrt(Hz)
-  double bias_instability = 0.0;   // B of IEEE Std 952 (Allan floor 0.664 B): rad/s or m/s^2
-  FlickerBand flicker;             // correlation times of the flicker approximation
-  double rate_random_walk = 0.0;   // rad/s^2/sqrt(Hz) or m/s^3/sqrt(Hz)
-  double range = 0.0;              // saturation |value|, rad/s or m/s^2 (0: none)
-  int adc_bits = 0;                // quantisation LSB = 2 range / 2^adc_bits (0: none)
+  double white_density = 0.0;                              // ARW / VRW: rad/s/sqrt(Hz) or m/s^2/sqrt(Hz)
+  double bias_instability = 0.0;  // B of IEEE Std 952 (Allan floor 0.664 B): rad/s or m/s^2
+  FlickerBand flicker;            // correlation times of the flicker approximation
+  double rate_random_walk = 0.0;  // rad/s^2/sqrt(Hz) or m/s^3/sqrt(Hz)
+  double range = 0.0;             // saturation |value|, rad/s or m/s^2 (0: none)
+  int adc_bits = 0;               // quantisation LSB = 2 range / 2^adc_bits (0: none)
   // Beyond the linear model (all zero in xsens_mti_g710()):
   Eigen::Vector3d scale_quadratic = Eigen::Vector3d::Zero();  // k2: error k2_i x_i^2; 1/(rad/s) or 1/(m/s^2)
   Eigen::Vector3d bias_tempco = Eigen::Vector3d::Zero();      // d b_i / dT: rad/s/K or m/s^2/K
@@ -55,13 +55,13 @@ struct SiteSpec {
 // The errors' temperature terms use dT = T(t) - reference_c (the calibration temperature).
 struct TemperatureProfile {
   double start_c = 22.0;
-  double warmup_delta_c = 0.0;   // self-heating after power-on, reached with time constant tau
+  double warmup_delta_c = 0.0;  // self-heating after power-on, reached with time constant tau
   double warmup_tau_s = 900.0;
-  double swing_c = 0.0;          // amplitude of a periodic swing (air conditioning, oven)
+  double swing_c = 0.0;  // amplitude of a periodic swing (air conditioning, oven)
   double swing_period_s = 1200.0;
   double swing_phase_deg = 0.0;
   double reference_c = 22.0;
-  double at(double t_s) const;   // exactly start_c when warmup_delta_c = swing_c = 0
+  double at(double t_s) const;  // exactly start_c when warmup_delta_c = swing_c = 0
   bool constant() const { return warmup_delta_c == 0.0 && swing_c == 0.0; }
   std::string describe() const;  // one line, for the metadata
 };
@@ -98,7 +98,8 @@ std::vector<std::string> imu_preset_names();
 // types or lengths, or implausible values.
 ImuSpec load_imu_spec(const std::string& path, const std::string& preset = "");
 // A "preset" key in `j` replaces `base` by that preset before the other keys apply.
-ImuSpec imu_spec_from_json(const nlohmann::json& j, const std::string& source, ImuSpec base = xsens_mti_g710());
+ImuSpec imu_spec_from_json(const nlohmann::json& j, const std::string& source,
+                           ImuSpec base = xsens_mti_g710());
 // The full spec in the file's units (every key, so it can be edited and loaded back).
 nlohmann::json imu_spec_to_json(const ImuSpec& spec);
 

@@ -54,7 +54,8 @@ std::vector<Tip> horizontal_tips(const Eigen::Quaterniond& q_rel) {
     for (const Tip& t : tips) check = rot(t.angle, Eigen::Vector3d::Unit(t.axis)) * check;
     if (check.angularDistance(q_rel) < 1e-9) candidates.push_back(tips);
   }
-  if (candidates.empty()) throw std::logic_error("simulator: no horizontal-tip decomposition of a pose change");
+  if (candidates.empty())
+    throw std::logic_error("simulator: no horizontal-tip decomposition of a pose change");
   std::size_t best = 0;
   double best_cost = 1e300;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
@@ -101,8 +102,8 @@ std::size_t MotionEngine::count(double seconds) const {
   return n < 1 ? 1 : static_cast<std::size_t>(n);
 }
 
-void MotionEngine::emit(const Eigen::Quaterniond& q, const Eigen::Vector3d& w_nb_b, const Eigen::Vector3d& a_n,
-                        double heading, const std::string& label) {
+void MotionEngine::emit(const Eigen::Quaterniond& q, const Eigen::Vector3d& w_nb_b,
+                        const Eigen::Vector3d& a_n, double heading, const std::string& label) {
   const Eigen::Matrix3d r_bn = q.toRotationMatrix().transpose();
   const Eigen::Vector3d w = w_nb_b + r_bn * earth_n_;
   const Eigen::Vector3d f = r_bn * (Eigen::Vector3d(0.0, 0.0, gravity_) + a_n);
@@ -150,7 +151,9 @@ void MotionEngine::hold(double seconds, const std::string& label) {
   rotate_about(kUp, Profile::kRamp, 0.0, 0.0, seconds, label);
 }
 
-void MotionEngine::turn(double angle, double seconds) { rotate_about(kUp, Profile::kBump, angle, 0.0, seconds, ""); }
+void MotionEngine::turn(double angle, double seconds) {
+  rotate_about(kUp, Profile::kBump, angle, 0.0, seconds, "");
+}
 
 void MotionEngine::ramp_rate(double w0, double w1, double seconds, const std::string& label) {
   rotate_about(kUp, Profile::kRamp, w0, w1, seconds, label);
@@ -176,11 +179,13 @@ void MotionEngine::dynamic(const DynamicMotion& m, double seconds, const std::st
   const double T = static_cast<double>(n) / rate_hz_;
   auto w_at = [&](double t) {
     const double e = envelope(t, T, m.envelope_s);
-    return Eigen::Vector3d(e * sum_sines(m.rate_b[0], t), e * sum_sines(m.rate_b[1], t), e * sum_sines(m.rate_b[2], t));
+    return Eigen::Vector3d(e * sum_sines(m.rate_b[0], t), e * sum_sines(m.rate_b[1], t),
+                           e * sum_sines(m.rate_b[2], t));
   };
   auto a_at = [&](double t) {
     const double e = envelope(t, T, m.envelope_s);
-    return Eigen::Vector3d(e * sum_sines(m.accel_n[0], t), e * sum_sines(m.accel_n[1], t), e * sum_sines(m.accel_n[2], t));
+    return Eigen::Vector3d(e * sum_sines(m.accel_n[0], t), e * sum_sines(m.accel_n[1], t),
+                           e * sum_sines(m.accel_n[2], t));
   };
   // State x = (q_nb coefficients, heading); x' = (q (x) [0, w] / 2, Up . (q w q*)).
   using State = Eigen::Matrix<double, 5, 1>;

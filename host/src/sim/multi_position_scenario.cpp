@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "io/channels.hpp"
-#include "sim/gaussian_rng.hpp"
 #include "sim/deterministic_errors.hpp"
+#include "sim/gaussian_rng.hpp"
 #include "sim/noise.hpp"
 
 namespace imucal::host::sim {

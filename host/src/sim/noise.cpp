@@ -14,10 +14,10 @@ std::vector<double> FlickerNoise::correlation_times(const FlickerBand& band) {
   return taus;
 }
 
-FlickerNoise::FlickerNoise(double b, const FlickerBand& band, double rate_hz, GaussianRng rng)
-    : rng_(rng) {
+FlickerNoise::FlickerNoise(double b, const FlickerBand& band, double rate_hz, GaussianRng rng) : rng_(rng) {
   if (!(b > 0.0)) return;
-  const double sigma = b * std::sqrt(std::log(std::pow(10.0, 1.0 / band.poles_per_decade)) / 3.14159265358979323846);
+  const double sigma =
+      b * std::sqrt(std::log(std::pow(10.0, 1.0 / band.poles_per_decade)) / 3.14159265358979323846);
   const double dt = 1.0 / rate_hz;
   for (double tau : correlation_times(band)) {
     const double phi = std::exp(-dt / tau);

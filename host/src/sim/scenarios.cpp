@@ -17,9 +17,13 @@ struct Scenario {
 
 const Scenario kScenarios[] = {
     {"six-position", "SPST: z_up z_down x_up x_down y_up y_down, 120 s each, smooth tips between"},
-    {"rate-test", "turntable, each axis up: -1/+1 rad/s (rot_<a>_cw / rot_<a>_ccw) reversing every 90 s, 180 s each way, 60 s rests"},
-    {"step-rates", "--up axis (default z) up: rates about Up (--rates, default 60 from -1 to +1 rad/s), 120 s each"},
-    {"dynamic", "420 s of sinusoidal rates (3 axes) and linear accelerations (--motion-seed, --motion-amplitude)"},
+    {"rate-test",
+     "turntable, each axis up: -1/+1 rad/s (rot_<a>_cw / rot_<a>_ccw) reversing every 90 s, 180 s each way, "
+     "60 s rests"},
+    {"step-rates",
+     "--up axis (default z) up: rates about Up (--rates, default 60 from -1 to +1 rad/s), 120 s each"},
+    {"dynamic",
+     "420 s of sinusoidal rates (3 axes) and linear accelerations (--motion-seed, --motion-amplitude)"},
     {"heading-steps", "z up: heading 0..360 deg in 10 deg steps, 120 s each"},
     {"static", "one z_up hold of --duration seconds (default 3600) for Allan analysis"},
 };
@@ -36,8 +40,8 @@ Pose up_pose(char axis) { return axis == 'x' ? Pose::kXUp : axis == 'y' ? Pose::
 struct Band {
   double amp_lo, amp_hi, f_lo, f_hi;
 };
-const Band kRateBands[3] = {{0.6, 1.0, 0.03, 0.07}, {0.3, 0.5, 0.2, 0.45}, {0.1, 0.2, 1.1, 2.3}};   // rad/s
-const Band kAccelBands[2] = {{0.8, 1.5, 0.11, 0.17}, {0.3, 0.5, 0.9, 3.1}};                      // m/s^2
+const Band kRateBands[3] = {{0.6, 1.0, 0.03, 0.07}, {0.3, 0.5, 0.2, 0.45}, {0.1, 0.2, 1.1, 2.3}};  // rad/s
+const Band kAccelBands[2] = {{0.8, 1.5, 0.11, 0.17}, {0.3, 0.5, 0.9, 3.1}};                        // m/s^2
 
 void six_position(MotionEngine& e, double k) {
   for (Pose p : {Pose::kZUp, Pose::kZDown, Pose::kXUp, Pose::kXDown, Pose::kYUp, Pose::kYDown}) {
@@ -96,14 +100,18 @@ void dynamic(MotionEngine& e, double k, const DynamicMotion& m) {
 void check_options(const std::string& name, const ScenarioOptions& o) {
   const double k = o.duration_scale;
   if (!(k > 0.0) || !std::isfinite(k)) throw InputError("duration scale must be a positive number");
-  if (!(o.duration_s >= 0.0) || !std::isfinite(o.duration_s)) throw InputError("duration must be >= 0 seconds");
+  if (!(o.duration_s >= 0.0) || !std::isfinite(o.duration_s))
+    throw InputError("duration must be >= 0 seconds");
   if (o.up_axis != 'x' && o.up_axis != 'y' && o.up_axis != 'z') {
     throw InputError(std::string("up axis must be x, y or z, got '") + o.up_axis + "'");
   }
-  if (name != "step-rates" && o.up_axis != 'z') throw InputError("the up axis (--up) applies to the step-rates scenario only");
-  if (name != "step-rates" && !o.step_rates.empty()) throw InputError("step rates (--rates) apply to the step-rates scenario only");
+  if (name != "step-rates" && o.up_axis != 'z')
+    throw InputError("the up axis (--up) applies to the step-rates scenario only");
+  if (name != "step-rates" && !o.step_rates.empty())
+    throw InputError("step rates (--rates) apply to the step-rates scenario only");
   for (double w : o.step_rates) {
-    if (!std::isfinite(w) || std::abs(w) > 100.0) throw InputError("step rates must be finite and within +-100 rad/s, got " + format_number(w));
+    if (!std::isfinite(w) || std::abs(w) > 100.0)
+      throw InputError("step rates must be finite and within +-100 rad/s, got " + format_number(w));
   }
   if (name != "dynamic" && (o.motion_seed != 0 || o.motion_amplitude != 1.0)) {
     throw InputError("--motion-seed and --motion-amplitude apply to the dynamic scenario only");
@@ -196,8 +204,11 @@ TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const Sc
   check_options(name, o);
   const double k = o.duration_scale;
 
-  const Pose start = name == "rate-test" ? Pose::kXUp : name == "step-rates" ? up_pose(o.up_axis) : Pose::kZUp;
-  MotionEngine e(spec.rate_hz, spec.gravity(), spec.earth_rate_enu(), spec.site.heading_deg * kDegToRad, start);
+  const Pose start = name == "rate-test"    ? Pose::kXUp
+                     : name == "step-rates" ? up_pose(o.up_axis)
+                                            : Pose::kZUp;
+  MotionEngine e(spec.rate_hz, spec.gravity(), spec.earth_rate_enu(), spec.site.heading_deg * kDegToRad,
+                 start);
   if (name == "six-position") six_position(e, k);
   if (name == "rate-test") rate_test(e, k);
   if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis);
@@ -207,7 +218,8 @@ TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const Sc
   return std::move(e.track());
 }
 
-TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale, double duration_s) {
+TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale,
+                          double duration_s) {
   ScenarioOptions o;
   o.duration_scale = duration_scale;
   o.duration_s = duration_s;

@@ -32,13 +32,14 @@
 namespace imucal::host::sim {
 
 struct ScenarioOptions {
-  double duration_scale = 1.0;     // multiplies hold times (not transitions)
-  double duration_s = 0.0;         // `static` only: hold length, 0 = 3600 s
-  bool noise = true;               // false: deterministic errors only, no quantisation (simulate())
-  std::vector<double> step_rates;  // `step-rates` only: levels in rad/s, in order; empty = linspace(-1, 1, 60)
-  char up_axis = 'z';              // `step-rates` only: the body axis pointing up ('x', 'y', 'z')
-  std::uint64_t motion_seed = 0;   // `dynamic` only: 0 = default_dynamic_motion(), else dynamic_motion(seed)
-  double motion_amplitude = 1.0;   // `dynamic` only: scales body rates and linear accelerations, (0, 10]
+  double duration_scale = 1.0;  // multiplies hold times (not transitions)
+  double duration_s = 0.0;      // `static` only: hold length, 0 = 3600 s
+  bool noise = true;            // false: deterministic errors only, no quantisation (simulate())
+  std::vector<double>
+      step_rates;                 // `step-rates` only: levels in rad/s, in order; empty = linspace(-1, 1, 60)
+  char up_axis = 'z';             // `step-rates` only: the body axis pointing up ('x', 'y', 'z')
+  std::uint64_t motion_seed = 0;  // `dynamic` only: 0 = default_dynamic_motion(), else dynamic_motion(seed)
+  double motion_amplitude = 1.0;  // `dynamic` only: scales body rates and linear accelerations, (0, 10]
 };
 
 std::vector<std::string> scenario_names();

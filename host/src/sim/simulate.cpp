@@ -44,7 +44,8 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
   m["units"] = "t:s gyro:rad/s accel:m/s2 temp:degC true_heading:rad";
   m["gyro_units"] = unit_name(GyroUnit::kRadPerS);
   m["accel_units"] = unit_name(AccelUnit::kMPerS2);
-  m["heading_convention"] = "yaw right-handed about Up (ccw from above), unwrapped; 0 = body x East when z up";
+  m["heading_convention"] =
+      "yaw right-handed about Up (ccw from above), unwrapped; 0 = body x East when z up";
   // Noise terms, continuous and per-sample side by side (DESIGN note 15).
   m["gyro_arw_rad_s_per_sqrt_hz"] = format_number(spec.gyro.white_density);
   m["gyro_white_sigma_rad_s"] = format_number(spec.gyro.white_density * std::sqrt(fs));

@@ -53,8 +53,10 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
     if (c.mask != "auto" && c.mask != "label" && c.mask != "still" && c.mask != "none") {
       r.fail("target.mask", "= '" + c.mask + "' (expected auto, label, still, none)");
     }
-    if (t.contains("still_threshold")) c.still_threshold = r.number_in(t["still_threshold"], "target.still_threshold", 0, 1e3);
-    if (t.contains("mask_margin")) c.mask_margin = r.integer_in(t["mask_margin"], "target.mask_margin", 0, 1000000);
+    if (t.contains("still_threshold"))
+      c.still_threshold = r.number_in(t["still_threshold"], "target.still_threshold", 0, 1e3);
+    if (t.contains("mask_margin"))
+      c.mask_margin = r.integer_in(t["mask_margin"], "target.mask_margin", 0, 1000000);
   } else {
     r.fail("target.kind", "= '" + kind + "' (expected rate or angle)");
   }
@@ -67,10 +69,14 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   c.inputs = r.strings(m["inputs"], "model.inputs");
   c.outputs = r.strings(m["outputs"], "model.outputs");
   const std::string mode = m.contains("mode") ? r.string(m["mode"], "model.mode") : "residual";
-  if (mode == "residual") c.mode = NnMode::kResidual;
-  else if (mode == "replace") c.mode = NnMode::kReplace;
-  else r.fail("model.mode", "= '" + mode + "' (expected residual or replace)");
-  if (!m.contains("layers") || !m["layers"].is_array() || m["layers"].empty()) r.fail("model.layers", "must be a non-empty array");
+  if (mode == "residual")
+    c.mode = NnMode::kResidual;
+  else if (mode == "replace")
+    c.mode = NnMode::kReplace;
+  else
+    r.fail("model.mode", "= '" + mode + "' (expected residual or replace)");
+  if (!m.contains("layers") || !m["layers"].is_array() || m["layers"].empty())
+    r.fail("model.layers", "must be a non-empty array");
   for (std::size_t l = 0; l < m["layers"].size(); ++l) {
     const json& L = m["layers"][l];
     const std::string key = "model.layers[" + std::to_string(l) + "]";
@@ -87,7 +93,8 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
       lc.type = LayerType::kLstm;
       if (!L.contains("hidden_size")) r.fail(key + ".hidden_size", "is required");
       lc.size = r.integer_in(L["hidden_size"], key + ".hidden_size", 1, 100000);
-      if (L.contains("activation") || L.contains("out")) r.fail(key, "an lstm layer takes hidden_size (and dropout) only");
+      if (L.contains("activation") || L.contains("out"))
+        r.fail(key, "an lstm layer takes hidden_size (and dropout) only");
     } else {
       r.fail(key + ".type", "= '" + type + "' (expected dense or lstm)");
     }
@@ -95,40 +102,77 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
     c.layers.push_back(lc);
   }
   if (c.layers.back().size != static_cast<int>(c.outputs.size())) {
-    r.fail("model.layers", "the last layer gives " + std::to_string(c.layers.back().size) + " values but model.outputs names " +
-                               std::to_string(c.outputs.size()));
+    r.fail("model.layers", "the last layer gives " + std::to_string(c.layers.back().size) +
+                               " values but model.outputs names " + std::to_string(c.outputs.size()));
   }
   if (c.target == TargetKind::kRate && c.target_columns.size() != c.outputs.size()) {
     r.fail("target.columns", "names " + std::to_string(c.target_columns.size()) + " columns for " +
                                  std::to_string(c.outputs.size()) + " outputs");
   }
   if (c.target == TargetKind::kAngle && (c.outputs.size() != 1 || c.outputs[0] != c.angle_axis)) {
-    r.fail("model.outputs", "must be [\"" + c.angle_axis + "\"] for the angle target (the axis whose integral is the heading)");
+    r.fail("model.outputs", "must be [\"" + c.angle_axis +
+                                "\"] for the angle target (the axis whose integral is the heading)");
   }
 
   const json tr = j.value("training", json::object());
-  r.known_keys(tr, "training", {"optimizer", "max_epochs", "mini_batch_size", "sequence_length", "initial_learn_rate",
-                                "learn_rate_schedule", "learn_rate_drop_factor", "learn_rate_drop_period", "dropout",
-                                "loss", "split", "split_blocks", "validation_patience", "seed", "init_from", "shuffle", "stateful",
-                                "l2_regularization", "gradient_threshold", "warmup", "mu", "mu_dec", "mu_inc",
-                                "mu_max", "log", "rate_hz", "sample_stride"});
+  r.known_keys(tr, "training",
+               {"optimizer",
+                "max_epochs",
+                "mini_batch_size",
+                "sequence_length",
+                "initial_learn_rate",
+                "learn_rate_schedule",
+                "learn_rate_drop_factor",
+                "learn_rate_drop_period",
+                "dropout",
+                "loss",
+                "split",
+                "split_blocks",
+                "validation_patience",
+                "seed",
+                "init_from",
+                "shuffle",
+                "stateful",
+                "l2_regularization",
+                "gradient_threshold",
+                "warmup",
+                "mu",
+                "mu_dec",
+                "mu_inc",
+                "mu_max",
+                "log",
+                "rate_hz",
+                "sample_stride"});
   if (tr.contains("optimizer")) {
     const std::string o = r.string(tr["optimizer"], "training.optimizer");
-    if (o == "adam") c.optimizer = Optimizer::kAdam;
-    else if (o == "lm" || o == "levenberg-marquardt" || o == "trainlm") c.optimizer = Optimizer::kLm;
-    else r.fail("training.optimizer", "= '" + o + "' (expected adam or lm)");
+    if (o == "adam")
+      c.optimizer = Optimizer::kAdam;
+    else if (o == "lm" || o == "levenberg-marquardt" || o == "trainlm")
+      c.optimizer = Optimizer::kLm;
+    else
+      r.fail("training.optimizer", "= '" + o + "' (expected adam or lm)");
   }
-  if (tr.contains("max_epochs")) c.max_epochs = r.integer_in(tr["max_epochs"], "training.max_epochs", 1, 100000000);
-  if (tr.contains("mini_batch_size")) c.mini_batch_size = r.integer_in(tr["mini_batch_size"], "training.mini_batch_size", 1, 100000000);
-  if (tr.contains("sequence_length")) c.sequence_length = r.integer_in(tr["sequence_length"], "training.sequence_length", 1, 100000000);
-  if (tr.contains("initial_learn_rate")) c.initial_learn_rate = r.number_in(tr["initial_learn_rate"], "training.initial_learn_rate", 1e-12, 10);
+  if (tr.contains("max_epochs"))
+    c.max_epochs = r.integer_in(tr["max_epochs"], "training.max_epochs", 1, 100000000);
+  if (tr.contains("mini_batch_size"))
+    c.mini_batch_size = r.integer_in(tr["mini_batch_size"], "training.mini_batch_size", 1, 100000000);
+  if (tr.contains("sequence_length"))
+    c.sequence_length = r.integer_in(tr["sequence_length"], "training.sequence_length", 1, 100000000);
+  if (tr.contains("initial_learn_rate"))
+    c.initial_learn_rate = r.number_in(tr["initial_learn_rate"], "training.initial_learn_rate", 1e-12, 10);
   if (tr.contains("learn_rate_schedule")) {
     const std::string s = r.string(tr["learn_rate_schedule"], "training.learn_rate_schedule");
-    if (s == "piecewise") c.piecewise = true;
-    else if (s != "none") r.fail("training.learn_rate_schedule", "= '" + s + "' (expected none or piecewise)");
+    if (s == "piecewise")
+      c.piecewise = true;
+    else if (s != "none")
+      r.fail("training.learn_rate_schedule", "= '" + s + "' (expected none or piecewise)");
   }
-  if (tr.contains("learn_rate_drop_factor")) c.learn_rate_drop_factor = r.number_in(tr["learn_rate_drop_factor"], "training.learn_rate_drop_factor", 0, 1);
-  if (tr.contains("learn_rate_drop_period")) c.learn_rate_drop_period = r.integer_in(tr["learn_rate_drop_period"], "training.learn_rate_drop_period", 1, 100000000);
+  if (tr.contains("learn_rate_drop_factor"))
+    c.learn_rate_drop_factor =
+        r.number_in(tr["learn_rate_drop_factor"], "training.learn_rate_drop_factor", 0, 1);
+  if (tr.contains("learn_rate_drop_period"))
+    c.learn_rate_drop_period =
+        r.integer_in(tr["learn_rate_drop_period"], "training.learn_rate_drop_period", 1, 100000000);
   if (tr.contains("dropout")) c.dropout = r.number_in(tr["dropout"], "training.dropout", 0, 0.95);
   if (tr.contains("loss")) {
     try {
@@ -139,26 +183,35 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   }
   if (tr.contains("split")) {
     const json& s = tr["split"];
-    if (!s.is_array() || s.empty() || s.size() > 3) r.fail("training.split", "must be [train], [train, validation] or [train, validation, test]");
+    if (!s.is_array() || s.empty() || s.size() > 3)
+      r.fail("training.split", "must be [train], [train, validation] or [train, validation, test]");
     c.split.clear();
     double sum = 0;
     for (std::size_t k = 0; k < s.size(); ++k) {
       c.split.push_back(r.number_in(s[k], "training.split", 0, 1));
       sum += c.split.back();
     }
-    if (std::abs(sum - 1.0) > 1e-9 || c.split[0] <= 0) r.fail("training.split", "fractions must be positive and sum to 1");
+    if (std::abs(sum - 1.0) > 1e-9 || c.split[0] <= 0)
+      r.fail("training.split", "fractions must be positive and sum to 1");
   }
-  if (tr.contains("split_blocks")) c.split_blocks = r.integer_in(tr["split_blocks"], "training.split_blocks", 1, 1000000);
-  if (tr.contains("validation_patience")) c.validation_patience = r.integer_in(tr["validation_patience"], "training.validation_patience", 0, 100000000);
+  if (tr.contains("split_blocks"))
+    c.split_blocks = r.integer_in(tr["split_blocks"], "training.split_blocks", 1, 1000000);
+  if (tr.contains("validation_patience"))
+    c.validation_patience =
+        r.integer_in(tr["validation_patience"], "training.validation_patience", 0, 100000000);
   if (tr.contains("seed")) {
-    if (!tr["seed"].is_number_unsigned() && !(tr["seed"].is_number_integer() && tr["seed"].get<long long>() >= 0)) r.fail("training.seed", "must be a non-negative integer");
+    if (!tr["seed"].is_number_unsigned() &&
+        !(tr["seed"].is_number_integer() && tr["seed"].get<long long>() >= 0))
+      r.fail("training.seed", "must be a non-negative integer");
     c.seed = tr["seed"].get<std::uint64_t>();
   }
   if (tr.contains("init_from")) c.init_from = r.string(tr["init_from"], "training.init_from");
   if (tr.contains("shuffle")) c.shuffle = r.boolean(tr["shuffle"], "training.shuffle");
   if (tr.contains("stateful")) c.stateful = r.boolean(tr["stateful"], "training.stateful");
-  if (tr.contains("l2_regularization")) c.l2_regularization = r.number_in(tr["l2_regularization"], "training.l2_regularization", 0, 1e6);
-  if (tr.contains("gradient_threshold")) c.gradient_threshold = r.number_in(tr["gradient_threshold"], "training.gradient_threshold", 0, 1e300);
+  if (tr.contains("l2_regularization"))
+    c.l2_regularization = r.number_in(tr["l2_regularization"], "training.l2_regularization", 0, 1e6);
+  if (tr.contains("gradient_threshold"))
+    c.gradient_threshold = r.number_in(tr["gradient_threshold"], "training.gradient_threshold", 0, 1e300);
   if (tr.contains("warmup")) c.warmup = r.integer_in(tr["warmup"], "training.warmup", 0, 100000000);
   if (tr.contains("mu")) c.mu = r.number_in(tr["mu"], "training.mu", 1e-20, 1e20);
   if (tr.contains("mu_dec")) c.mu_dec = r.number_in(tr["mu_dec"], "training.mu_dec", 1e-6, 1);
@@ -166,18 +219,21 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   if (tr.contains("mu_max")) c.mu_max = r.number_in(tr["mu_max"], "training.mu_max", 1e-20, 1e300);
   if (tr.contains("log")) c.log = r.string(tr["log"], "training.log");
   if (tr.contains("rate_hz")) c.rate_hz = r.number_in(tr["rate_hz"], "training.rate_hz", 1e-6, 1e9);
-  if (tr.contains("sample_stride")) c.sample_stride = r.integer_in(tr["sample_stride"], "training.sample_stride", 1, 1000000);
+  if (tr.contains("sample_stride"))
+    c.sample_stride = r.integer_in(tr["sample_stride"], "training.sample_stride", 1, 1000000);
   if (c.sample_stride > 1) {
     bool dense_only = c.target == TargetKind::kRate;
     for (const auto& l : c.layers) dense_only = dense_only && l.type == LayerType::kDense;
     if (!dense_only) {
-      r.fail("training.sample_stride", "thins the samples of a dense-only network with a rate target; an LSTM or the "
-                                       "angle target needs every sample (the state and the integral run over them)");
+      r.fail("training.sample_stride",
+             "thins the samples of a dense-only network with a rate target; an LSTM or the "
+             "angle target needs every sample (the state and the integral run over them)");
     }
   }
   if (c.optimizer == Optimizer::kLm) {
     for (const auto& l : c.layers) {
-      if (l.type == LayerType::kLstm) r.fail("training.optimizer", "lm trains feed-forward (dense-only) networks; use adam for lstm");
+      if (l.type == LayerType::kLstm)
+        r.fail("training.optimizer", "lm trains feed-forward (dense-only) networks; use adam for lstm");
     }
   }
   return c;

@@ -52,12 +52,15 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     const auto& t = rec.col("t");
     for (Index k = 1; k < N; ++k) s.dt(k) = t[k] - t[k - 1];
   } else {
-    const double rate = cfg.rate_hz > 0 ? cfg.rate_hz : (rec.metadata.count("rate_hz") ? std::stod(rec.metadata.at("rate_hz")) : 0.0);
+    const double rate = cfg.rate_hz > 0
+                            ? cfg.rate_hz
+                            : (rec.metadata.count("rate_hz") ? std::stod(rec.metadata.at("rate_hz")) : 0.0);
     if (!(rate > 0)) throw InputError(rec.source + ": no 't' column and no rate_hz (set training.rate_hz)");
     s.dt.tail(N - 1).setConstant(1.0 / rate);
   }
   const auto col = [&](const char* c) -> const std::vector<double>& { return rec.col(c); };
-  const auto &gx = col("gx"), &gy = col("gy"), &gz = col("gz"), &ax = col("ax"), &ay = col("ay"), &az = col("az");
+  const auto &gx = col("gx"), &gy = col("gy"), &gz = col("gz"), &ax = col("ax"), &ay = col("ay"),
+             &az = col("az");
   const std::vector<double>* temp = need_temp ? &rec.col("temp") : nullptr;
   std::vector<const std::vector<double>*> tcols;
   if (cfg.target == TargetKind::kRate) {
@@ -66,7 +69,8 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
       tcols.push_back(&rec.col(c));
     }
   } else {
-    if (!rec.has(cfg.angle_column)) throw InputError(rec.source + ": target column '" + cfg.angle_column + "' is missing");
+    if (!rec.has(cfg.angle_column))
+      throw InputError(rec.source + ": target column '" + cfg.angle_column + "' is missing");
     s.theta.resize(N);
   }
   const CorrectionParams<double> classical = correction_params(cal);
@@ -79,7 +83,8 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     for (std::size_t i = 0; i < in_idx.size(); ++i) s.x(static_cast<Index>(i), k) = v[in_idx[i]];
     for (std::size_t i = 0; i < out_idx.size(); ++i) s.base(static_cast<Index>(i), k) = v[out_idx[i]];
     if (cfg.target == TargetKind::kRate) {
-      for (std::size_t i = 0; i < tcols.size(); ++i) s.target(static_cast<Index>(i), k) = finite_or_zero((*tcols[i])[k], m);
+      for (std::size_t i = 0; i < tcols.size(); ++i)
+        s.target(static_cast<Index>(i), k) = finite_or_zero((*tcols[i])[k], m);
     } else {
       s.theta(k) = finite_or_zero(rec.col(cfg.angle_column)[k], m);
     }
@@ -97,7 +102,8 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     if (mode == "auto") mode = rec.text.count("label") ? "label" : "still";
     VectorXd held = VectorXd::Ones(N);
     if (mode == "label") {
-      if (!rec.text.count("label")) throw InputError(rec.source + ": target.mask 'label' needs a label column");
+      if (!rec.text.count("label"))
+        throw InputError(rec.source + ": target.mask 'label' needs a label column");
       const auto& lab = rec.text.at("label");
       for (Index k = 0; k < N; ++k) held(k) = lab[k].empty() ? 0.0 : 1.0;
     } else if (mode == "still") {
@@ -107,8 +113,11 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
       VectorXd e = held;
       for (Index k = 0; k < N; ++k) {
         if (held(k) == 0.0) continue;
-        const Index a = std::max<Index>(k - cfg.mask_margin, 0), b = std::min<Index>(k + cfg.mask_margin, N - 1);
-        if (held.segment(a, b - a + 1).minCoeff() == 0.0 || k - cfg.mask_margin < 0 || k + cfg.mask_margin > N - 1) e(k) = 0.0;
+        const Index a = std::max<Index>(k - cfg.mask_margin, 0),
+                    b = std::min<Index>(k + cfg.mask_margin, N - 1);
+        if (held.segment(a, b - a + 1).minCoeff() == 0.0 || k - cfg.mask_margin < 0 ||
+            k + cfg.mask_margin > N - 1)
+          e(k) = 0.0;
       }
       held = e;
     }
@@ -117,7 +126,8 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
   return s;
 }
 
-Windows split_windows(const std::vector<Series>& series, const std::vector<double>& split, int L, int blocks) {
+Windows split_windows(const std::vector<Series>& series, const std::vector<double>& split, int L,
+                      int blocks) {
   Windows w;
   for (std::size_t si = 0; si < series.size(); ++si) {
     const Index N = series[si].x.cols();
@@ -127,7 +137,9 @@ Windows split_windows(const std::vector<Series>& series, const std::vector<doubl
       double acc = 0.0;
       for (std::size_t p = 0; p < split.size(); ++p) {
         acc += split[p];
-        const Index end = p + 1 == split.size() ? c1 : c0 + static_cast<Index>(std::llround(acc * static_cast<double>(c1 - c0)));
+        const Index end = p + 1 == split.size()
+                              ? c1
+                              : c0 + static_cast<Index>(std::llround(acc * static_cast<double>(c1 - c0)));
         for (Index a = start; a < end; a += L) w.part[p].push_back({si, a, std::min<Index>(L, end - a)});
         start = end;
       }

@@ -53,12 +53,11 @@ struct Batch {
   Eigen::VectorXd theta, dt, mask;
 };
 
-
 Series build_series(const Recording& rec, const Calibration& cal, const TrainConfig& cfg);
 // blocks > 1: every recording is first cut into `blocks` equal chunks and each chunk is split, so
 // validation and test interleave with training (e.g. every step level of a step-rates run seen).
-Windows split_windows(const std::vector<Series>& series, const std::vector<double>& split, int sequence_length,
-                      int blocks = 1);
+Windows split_windows(const std::vector<Series>& series, const std::vector<double>& split,
+                      int sequence_length, int blocks = 1);
 Normalisation fit_normalisation(const std::vector<Series>& series, const std::vector<Window>& train,
                                 const TrainConfig& cfg);
 Batch make_batch(const std::vector<Series>& series, const std::vector<Window>& windows, std::size_t first,

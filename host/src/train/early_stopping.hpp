@@ -15,7 +15,9 @@ class EarlyStopping {
  public:
   EarlyStopping(bool have_validation, int patience, double initial_validation_loss,
                 const Eigen::VectorXd& initial_weights)
-      : have_validation_(have_validation), patience_(patience), best_loss_(initial_validation_loss),
+      : have_validation_(have_validation),
+        patience_(patience),
+        best_loss_(initial_validation_loss),
         best_(initial_weights) {}
   // After an epoch that left the weights w: true when the patience ran out.
   bool stop_after(const EpochLog& log, const Eigen::VectorXd& w);

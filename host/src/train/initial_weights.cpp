@@ -66,7 +66,9 @@ void load_init_from(const TrainConfig& cfg, Network& net, Normalisation& z) {
            d.out == static_cast<std::uint32_t>(layers[l].out) &&
            (d.type == LayerType::kLstm || d.activation == layers[l].activation);
   }
-  if (!same) throw InputError(cfg.source + ": 'training.init_from' " + path + " has a different network than model.layers");
+  if (!same)
+    throw InputError(cfg.source + ": 'training.init_from' " + path +
+                     " has a different network than model.layers");
   if ((nn.mode == NnMode::kResidual) != (cfg.mode == NnMode::kResidual)) {
     throw InputError(cfg.source + ": 'training.init_from' " + path + " has a different model.mode");
   }

@@ -10,7 +10,8 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-double LevenbergMarquardt::epoch(Network& net, const ResidualBlocks& residuals, const std::function<double()>& sse) {
+double LevenbergMarquardt::epoch(Network& net, const ResidualBlocks& residuals,
+                                 const std::function<double()>& sse) {
   const Index P = static_cast<Index>(net.n_params());
   MatrixXd JtJ = MatrixXd::Zero(P, P);
   VectorXd Jte = VectorXd::Zero(P);
@@ -49,7 +50,10 @@ double LevenbergMarquardt::epoch(Network& net, const MatrixXd& x, const MatrixXd
 double LevenbergMarquardt::angle_epoch(Network& net, const std::vector<Batch>& batches, double out_mean,
                                        double out_std, bool residual) {
   return epoch(
-      net, [&](const ResidualVisitor& visit) { angle_residuals(net, batches, out_mean, out_std, residual, visit); },
+      net,
+      [&](const ResidualVisitor& visit) {
+        angle_residuals(net, batches, out_mean, out_std, residual, visit);
+      },
       [&] { return angle_sse(net, batches, out_mean, out_std, residual); });
 }
 

@@ -55,7 +55,8 @@ double network_sse(Network& net, const MatrixXd& x, const MatrixXd& t, const Vec
   for (Index c0 = 0; c0 < x.cols(); c0 += block) {
     const Index n = std::min(block, x.cols() - c0);
     const MatrixXd& y = net.forward(x.middleCols(c0, n), 1, static_cast<int>(n));
-    s += ((y - t.middleCols(c0, n)).array().square().rowwise() * mask.segment(c0, n).transpose().array()).sum();
+    s += ((y - t.middleCols(c0, n)).array().square().rowwise() * mask.segment(c0, n).transpose().array())
+             .sum();
   }
   return s;
 }
@@ -66,12 +67,14 @@ VectorXd physical_rate(const MatrixXd& y, const Batch& b, double out_mean, doubl
   return r;
 }
 
-double angle_sse(Network& net, const std::vector<Batch>& batches, double out_mean, double out_std, bool residual) {
+double angle_sse(Network& net, const std::vector<Batch>& batches, double out_mean, double out_std,
+                 bool residual) {
   double s = 0.0;
   for (const Batch& b : batches) {
     const MatrixXd& y = net.forward(b.x, b.T, b.B);
-    s += angle_loss(LossKind::kSse, physical_rate(y, b, out_mean, out_std, residual), b.dt, b.theta, b.mask, b.T, b.B,
-                    nullptr).loss;
+    s += angle_loss(LossKind::kSse, physical_rate(y, b, out_mean, out_std, residual), b.dt, b.theta, b.mask,
+                    b.T, b.B, nullptr)
+             .loss;
   }
   return s;
 }

@@ -33,7 +33,8 @@ void angle_residuals(Network& net, const std::vector<Batch>& batches, double out
 double network_sse(Network& net, const Eigen::MatrixXd& x, const Eigen::MatrixXd& t,
                    const Eigen::VectorXd& mask, Eigen::Index block = 8192);
 // Angle SSE of a dense-only net over batches (the trapezoid integral, aligned per window).
-double angle_sse(Network& net, const std::vector<Batch>& batches, double out_mean, double out_std, bool residual);
+double angle_sse(Network& net, const std::vector<Batch>& batches, double out_mean, double out_std,
+                 bool residual);
 
 // The physical rate (rad/s) of a one-output network's z-scored output y (1 x N) for batch b:
 //   r = out_mean + out_std y  [+ b.base row 0 when residual].

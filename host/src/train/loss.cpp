@@ -25,8 +25,7 @@ LossValue masked_loss(LossKind kind, const MatrixXd& y, const MatrixXd& t, const
   return v;
 }
 
-VectorXd integrate_aligned(const VectorXd& rate, const VectorXd& dt, const VectorXd& theta, int T,
-                           int B) {
+VectorXd integrate_aligned(const VectorXd& rate, const VectorXd& dt, const VectorXd& theta, int T, int B) {
   VectorXd a(rate.size());
   for (int b = 0; b < B; ++b) {
     a(b) = theta(b);

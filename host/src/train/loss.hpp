@@ -21,8 +21,8 @@ LossKind parse_loss(const std::string& name);  // "mse" | "sse", else InputError
 
 struct LossValue {
   double loss = 0.0;
-  double sum_sq = 0.0;   // sum of m (y - t)^2, for the RMSE
-  double weight = 0.0;   // sum of m times the number of outputs
+  double sum_sq = 0.0;  // sum of m (y - t)^2, for the RMSE
+  double weight = 0.0;  // sum of m times the number of outputs
 };
 
 // y, t: K x N, mask: N. dy (K x N) receives dL/dy when not null.

@@ -36,7 +36,8 @@ bool fits_runtime(const TrainResult& r, const TrainConfig& cfg, std::string* why
 
 Model to_model(const TrainResult& r, const TrainConfig& cfg) {
   std::string why;
-  if (!fits_runtime(r, cfg, &why)) throw InputError(cfg.source + ": the network exceeds the runtime's capacity: " + why);
+  if (!fits_runtime(r, cfg, &why))
+    throw InputError(cfg.source + ": the network exceeds the runtime's capacity: " + why);
   Model m = calibration_to_model(r.calibration);
   NnSection& nn = m.nn;
   nn.mode = cfg.mode;
@@ -66,7 +67,8 @@ Model to_model(const TrainResult& r, const TrainConfig& cfg) {
     nn.layers[l].weight_offset = static_cast<std::uint32_t>(r.net.offset(l));
   }
   nn.n_weights = static_cast<std::uint32_t>(r.net.n_params());
-  for (std::size_t i = 0; i < r.net.n_params(); ++i) nn.weights[i] = static_cast<float>(r.net.params(static_cast<Index>(i)));
+  for (std::size_t i = 0; i < r.net.n_params(); ++i)
+    nn.weights[i] = static_cast<float>(r.net.params(static_cast<Index>(i)));
   std::snprintf(m.sensor_id, sizeof m.sensor_id, "%s", r.sensor_id.c_str());
   m.sample_rate_hz = static_cast<float>(r.rate_hz);
   return m;

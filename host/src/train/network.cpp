@@ -36,7 +36,8 @@ Network::Network(std::vector<LayerSpec> layers) : layers_(std::move(layers)) {
   if (layers_.empty()) throw std::invalid_argument("network without layers");
   std::size_t n = 0;
   for (std::size_t l = 0; l < layers_.size(); ++l) {
-    if (l > 0 && layers_[l].in != layers_[l - 1].out) throw std::invalid_argument("layer widths do not chain");
+    if (l > 0 && layers_[l].in != layers_[l - 1].out)
+      throw std::invalid_argument("layer widths do not chain");
     offsets_.push_back(n);
     n += layer_param_count(layers_[l]);
   }

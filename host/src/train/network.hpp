@@ -25,9 +25,9 @@ namespace imucal::host::train {
 struct LayerSpec {
   LayerType type = LayerType::kDense;
   int in = 0;
-  int out = 0;  // dense: outputs; lstm: hidden size H
+  int out = 0;                                // dense: outputs; lstm: hidden size H
   Activation activation = Activation::kNone;  // dense only
-  double dropout = 0.0;  // probability of zeroing an output unit while training
+  double dropout = 0.0;                       // probability of zeroing an output unit while training
 };
 
 std::size_t layer_param_count(const LayerSpec& s);
@@ -70,11 +70,11 @@ class Network {
 
  private:
   struct Cache {
-    Eigen::MatrixXd in;     // the layer's input (after the previous layer's dropout)
-    Eigen::MatrixXd out;    // output before dropout
-    Eigen::MatrixXd gates;  // lstm: activated gates i f g o (4H x T*B)
-    Eigen::MatrixXd cell;   // lstm: c_t (H x T*B)
-    Eigen::MatrixXd drop;   // dropout mask x 1/(1-p), empty when off
+    Eigen::MatrixXd in;       // the layer's input (after the previous layer's dropout)
+    Eigen::MatrixXd out;      // output before dropout
+    Eigen::MatrixXd gates;    // lstm: activated gates i f g o (4H x T*B)
+    Eigen::MatrixXd cell;     // lstm: c_t (H x T*B)
+    Eigen::MatrixXd drop;     // dropout mask x 1/(1-p), empty when off
     Eigen::MatrixXd dropped;  // out with dropout applied (next layer's input)
   };
   void lstm_forward(std::size_t l, Cache& c, int T, int B) const;

@@ -40,7 +40,8 @@ TrainingObjective::TrainingObjective(const TrainConfig& cfg, const std::vector<R
     // thins the data; neighbouring samples at 200 Hz carry nearly the same deterministic error.
     for (auto& part : windows_.part) {
       std::vector<Window> kept;
-      for (std::size_t k = 0; k < part.size(); k += static_cast<std::size_t>(cfg.sample_stride)) kept.push_back(part[k]);
+      for (std::size_t k = 0; k < part.size(); k += static_cast<std::size_t>(cfg.sample_stride))
+        kept.push_back(part[k]);
       part = std::move(kept);
     }
   }

@@ -77,10 +77,10 @@ class TrainingObjective {
   Windows windows_;
   std::vector<Window> order_;  // the training windows in Adam's (shuffled) order
   Normalisation norm_;
-  int T_ = 1;                  // samples per window
-  bool stateful_ = false;      // LSTM state carried across consecutive windows
-  std::vector<Batch> fixed_;   // Levenberg-Marquardt's batches, made on first use
-  Eigen::MatrixXd dy_;         // dL/dy of the last loss_and_gradient
+  int T_ = 1;                 // samples per window
+  bool stateful_ = false;     // LSTM state carried across consecutive windows
+  std::vector<Batch> fixed_;  // Levenberg-Marquardt's batches, made on first use
+  Eigen::MatrixXd dy_;        // dL/dy of the last loss_and_gradient
 };
 
 }  // namespace imucal::host::train

@@ -27,7 +27,7 @@ struct TrainResult {
   Normalisation norm;
   Calibration calibration;
   std::vector<EpochLog> history;
-  int best_epoch = 0;  // whose weights are kept (0: the initial weights)
+  int best_epoch = 0;                       // whose weights are kept (0: the initial weights)
   double test_loss = 0.0, test_rmse = 0.0;  // NaN without a test part
   std::string stop_reason;
   std::string sensor_id = "unknown";

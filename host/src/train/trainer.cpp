@@ -27,17 +27,22 @@ Calibration training_calibration(const TrainConfig& cfg, const std::vector<Recor
 // in the calibration.
 void identify_sensor(const TrainConfig& cfg, const std::vector<Recording>& recs, TrainResult& r) {
   const auto& meta = recs.front().metadata;
-  if (meta.count("sensor_id")) r.sensor_id = meta.at("sensor_id");
-  else r.sensor_id = r.calibration.sensor_id;
-  if (cfg.rate_hz > 0) r.rate_hz = cfg.rate_hz;
-  else if (meta.count("rate_hz")) r.rate_hz = std::stod(meta.at("rate_hz"));
+  if (meta.count("sensor_id"))
+    r.sensor_id = meta.at("sensor_id");
+  else
+    r.sensor_id = r.calibration.sensor_id;
+  if (cfg.rate_hz > 0)
+    r.rate_hz = cfg.rate_hz;
+  else if (meta.count("rate_hz"))
+    r.rate_hz = std::stod(meta.at("rate_hz"));
   r.calibration.sensor_id = r.sensor_id;
   r.calibration.rate_hz = r.rate_hz;
 }
 
 }  // namespace
 
-TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs, const TrainHooks& hooks) {
+TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs,
+                          const TrainHooks& hooks) {
   if (recs.empty()) throw InputError(cfg.source + ": 'data.train' names no recordings");
   TrainResult r;
   r.calibration = training_calibration(cfg, recs);

@@ -19,7 +19,8 @@
 namespace imucal::host::train {
 
 // Throws InputError on bad data or options.
-TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs, const TrainHooks& hooks = {});
+TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs,
+                          const TrainHooks& hooks = {});
 // Reads the config's recordings (csv) and trains.
 TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks = {});
 

@@ -122,7 +122,8 @@ IMUCAL_NN_INLINE void activate_all(Activation act, T* y, std::uint32_t out) noex
 // The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
 //   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
 template <typename T, typename Act>
-IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out, T* c_out) noexcept {
+IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
+                                T* c_out) noexcept {
   const T* zi = gates;
   const T* zf = gates + hidden;
   const T* zg = gates + 2 * hidden;

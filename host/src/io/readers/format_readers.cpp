@@ -1,12 +1,12 @@
 #include "io/readers/format_readers.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <cctype>
 
 #include "io/errors.hpp"
 #include "io/readers/text_lines.hpp"
@@ -32,7 +32,8 @@ struct Header {
     }
     return -1;
   }
-  int need(const LineSource& src, std::initializer_list<const char*> aliases, const std::string& format) const {
+  int need(const LineSource& src, std::initializer_list<const char*> aliases,
+           const std::string& format) const {
     const int i = find(aliases);
     if (i < 0) {
       throw InputError(src.here() + format + " header: no column '" + *aliases.begin() + "' (header has " +
@@ -80,7 +81,8 @@ bool next_txyz(LineSource& src, std::string& line, std::vector<std::string_view>
     if (skip_line(t)) continue;
     split_fields(t, Delimiter::kBlanks, f);
     if (f.size() != 4) {
-      throw InputError(src.here() + "expected 4 numbers 't x y z', got " + std::to_string(f.size()) + " fields");
+      throw InputError(src.here() + "expected 4 numbers 't x y z', got " + std::to_string(f.size()) +
+                       " fields");
     }
     static const char* names[] = {"t", "x", "y", "z"};
     for (int i = 0; i < 4; ++i) v[i] = parse_number(src, f[i], names[i], i);
@@ -92,7 +94,8 @@ bool next_txyz(LineSource& src, std::string& line, std::vector<std::string_view>
 }  // namespace
 
 Recording read_imutk(const std::string& acc_path, const std::string& gyro_path, const Units& units) {
-  if (acc_path.empty() || gyro_path.empty()) throw InputError("--format imutk needs --acc FILE and --gyro FILE");
+  if (acc_path.empty() || gyro_path.empty())
+    throw InputError("--format imutk needs --acc FILE and --gyro FILE");
   LineSource acc(acc_path), gyr(gyro_path);
   RecordingBuilder b(acc_path + " + " + gyro_path, false, false);
   std::string la, lg;
@@ -149,7 +152,8 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
       a[i] = parse_number(src, f[ia[i]], h.names[ia[i]], ia[i]);
     }
     if (isamp >= 0) parse_number(src, f[isamp], h.names[isamp], isamp);  // checked, not used (see header)
-    b->add(double(row) / rate, g, a, src.line_number(), src.here(), 0.0, ipart >= 0 ? f[ipart] : std::string_view{});
+    b->add(double(row) / rate, g, a, src.line_number(), src.here(), 0.0,
+           ipart >= 0 ? f[ipart] : std::string_view{});
     ++row;
   }
   if (!b) throw InputError(path + ": no header row (empty file?)");
@@ -184,16 +188,22 @@ Recording read_cuyo(const std::string& path, std::optional<double> rate_hz, cons
         continue;
       }
       if (f.size() != 2) {
-        throw InputError(src.here() + "expected a 'key,value' metadata row or the header ax,ay,az,gx,gy,gz, got " +
+        throw InputError(src.here() +
+                         "expected a 'key,value' metadata row or the header ax,ay,az,gx,gy,gz, got " +
                          std::to_string(f.size()) + " fields");
       }
       const std::string key = lower(f[0]);
       const double v = parse_number(src, f[1], std::string(f[0]), 1);
-      if (key == "fs") fs = v;
-      else if (key == "initialization time") meta["init_static_s"] = format_number(v);
-      else if (key == "waiting time") meta["pose_wait_s"] = format_number(v);
-      else if (key == "logging type") meta["logging_type"] = format_number(v);
-      else meta[std::string(f[0])] = format_number(v);
+      if (key == "fs")
+        fs = v;
+      else if (key == "initialization time")
+        meta["init_static_s"] = format_number(v);
+      else if (key == "waiting time")
+        meta["pose_wait_s"] = format_number(v);
+      else if (key == "logging type")
+        meta["logging_type"] = format_number(v);
+      else
+        meta[std::string(f[0])] = format_number(v);
       continue;
     }
     check_fields(src, f, h.names.size());
@@ -253,7 +263,9 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
       }
       if (ifine < 0) {
         if (rate_hz) file_rate = rate_hz;
-        rate = positive_rate(file_rate, path, "xsens file without SampleTimeFine and without '// Update Rate': pass --rate HZ");
+        rate =
+            positive_rate(file_rate, path,
+                          "xsens file without SampleTimeFine and without '// Update Rate': pass --rate HZ");
       }
       b = std::make_unique<RecordingBuilder>(path, itemp >= 0, false);
       continue;
@@ -269,14 +281,18 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
     double time;
     if (ifine >= 0) {
       const auto v = static_cast<std::int64_t>(parse_number(src, f[ifine], h.names[ifine], ifine));
-      if (row == 0) first_fine = v;
-      else if (v < last_fine) fine_offset += std::int64_t(1) << 32;  // 32-bit tick counter wrapped
+      if (row == 0)
+        first_fine = v;
+      else if (v < last_fine)
+        fine_offset += std::int64_t(1) << 32;  // 32-bit tick counter wrapped
       last_fine = v;
       time = double(v + fine_offset - first_fine) * 1e-4;
     } else {
       const auto v = static_cast<std::int64_t>(parse_number(src, f[ipc], h.names[ipc], ipc));
-      if (row == 0) first_pc = v;
-      else if (v < last_pc) pc_offset += 65536;  // 16-bit packet counter wrapped
+      if (row == 0)
+        first_pc = v;
+      else if (v < last_pc)
+        pc_offset += 65536;  // 16-bit packet counter wrapped
       last_pc = v;
       time = double(v + pc_offset - first_pc) / rate;
     }
@@ -315,8 +331,10 @@ Recording read_euroc(const std::string& path_in, const Units& units) {
       if (!header) {
         split_fields(t, Delimiter::kComma, f);
         if (f.size() < 7) {
-          throw InputError(src.here() + "euroc header: expected 7 columns '#timestamp [ns],w_RS_S_x..z,a_RS_S_x..z', got " +
-                           std::to_string(f.size()));
+          throw InputError(
+              src.here() +
+              "euroc header: expected 7 columns '#timestamp [ns],w_RS_S_x..z,a_RS_S_x..z', got " +
+              std::to_string(f.size()));
         }
         header = true;
         if (t[0] == '#') continue;
@@ -326,7 +344,8 @@ Recording read_euroc(const std::string& path_in, const Units& units) {
     }
     split_fields(t, Delimiter::kComma, f);
     if (f.size() < 7) {
-      throw InputError(src.here() + "expected 7 fields (timestamp, 3 gyro, 3 accel), got " + std::to_string(f.size()));
+      throw InputError(src.here() + "expected 7 fields (timestamp, 3 gyro, 3 accel), got " +
+                       std::to_string(f.size()));
     }
     std::int64_t ns = 0;
     auto [p, ec] = std::from_chars(f[0].data(), f[0].data() + f[0].size(), ns);

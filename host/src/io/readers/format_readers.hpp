@@ -26,7 +26,7 @@
 namespace imucal::host::readers {
 
 struct Units {
-  std::optional<GyroUnit> gyro;    // unset: the format's default
+  std::optional<GyroUnit> gyro;  // unset: the format's default
   std::optional<AccelUnit> accel;
 };
 

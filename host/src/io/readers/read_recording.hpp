@@ -16,7 +16,7 @@ namespace imucal::host::readers {
 
 struct ReadOptions {
   Units units;
-  std::optional<double> rate_hz;  // formats without time (imucal), or overriding the file's
+  std::optional<double> rate_hz;    // formats without time (imucal), or overriding the file's
   std::string acc_path, gyro_path;  // imutk
 };
 

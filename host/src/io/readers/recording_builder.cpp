@@ -20,13 +20,18 @@ AccelUnit parse_accel_unit(const std::string& s) {
 void convert_to_held_units(Recording& rec, GyroUnit gyro, AccelUnit accel) {
   const double gk = si_factor(gyro);
   const double ak = si_factor(accel);
-  if (gk != 1.0) for (const char* c : kGyroColumns) for (double& v : rec.col(c)) v *= gk;
-  if (ak != 1.0) for (const char* c : kAccelColumns) for (double& v : rec.col(c)) v *= ak;
+  if (gk != 1.0)
+    for (const char* c : kGyroColumns)
+      for (double& v : rec.col(c)) v *= gk;
+  if (ak != 1.0)
+    for (const char* c : kAccelColumns)
+      for (double& v : rec.col(c)) v *= ak;
   rec.metadata["gyro_units"] = unit_name(held_unit(gyro));
   rec.metadata["accel_units"] = unit_name(held_unit(accel));
 }
 
-RecordingBuilder::RecordingBuilder(const std::string& source, bool with_temp, bool with_label) : last_t_(-INFINITY) {
+RecordingBuilder::RecordingBuilder(const std::string& source, bool with_temp, bool with_label)
+    : last_t_(-INFINITY) {
   rec_.source = source;
   rec_.column_order = time_and_sensor_columns();
   t_ = &rec_.numeric[kTimeColumn];
@@ -47,8 +52,8 @@ RecordingBuilder::RecordingBuilder(const std::string& source, bool with_temp, bo
 void RecordingBuilder::add(double t, const double gyro[3], const double accel[3], std::size_t line,
                            const std::string& here, double temp, std::string_view label) {
   if (!(t > last_t_)) {
-    throw InputError(here + "time " + format_number(t) + " s does not increase (previous " + format_number(last_t_) +
-                     " s)");
+    throw InputError(here + "time " + format_number(t) + " s does not increase (previous " +
+                     format_number(last_t_) + " s)");
   }
   last_t_ = t;
   t_->push_back(t);

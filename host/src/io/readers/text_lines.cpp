@@ -42,7 +42,8 @@ void split_fields(std::string_view line, Delimiter d, std::vector<std::string_vi
   std::size_t start = 0;
   for (;;) {
     const std::size_t p = line.find(c, start);
-    out.push_back(trim_view(line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start)));
+    out.push_back(
+        trim_view(line.substr(start, p == std::string_view::npos ? std::string_view::npos : p - start)));
     if (p == std::string_view::npos) break;
     start = p + 1;
   }
@@ -70,14 +71,16 @@ bool try_parse_number(std::string_view f, double& v) {
   return ec == std::errc() && p == e;
 }
 
-double parse_number(const LineSource& src, std::string_view field, const std::string& column, std::size_t index) {
+double parse_number(const LineSource& src, std::string_view field, const std::string& column,
+                    std::size_t index) {
   double v = 0.0;
   if (!try_parse_number(field, v)) {
     throw InputError(src.here() + "column '" + column + "' (" + std::to_string(index + 1) +
                      "): expected a number, got '" + std::string(field) + "'");
   }
   if (!std::isfinite(v)) {
-    throw InputError(src.here() + "column '" + column + "' (" + std::to_string(index + 1) + "): value is not finite");
+    throw InputError(src.here() + "column '" + column + "' (" + std::to_string(index + 1) +
+                     "): value is not finite");
   }
   return v;
 }
