@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench_stream.h"
+#include "float_bits.hpp"
 #include "imucal/crc32.hpp"
 #include "imucal/runtime.hpp"
 
@@ -39,25 +40,9 @@ struct FwSample {
   std::uint32_t flags;
 };
 
-float from_bits(std::uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-std::uint32_t to_bits(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-// Distance in representable floats (monotone integer mapping of the IEEE order).
-std::int64_t ulp_distance(float a, float b) {
-  auto key = [](float f) {
-    const std::int64_t u = to_bits(f);
-    return (u & 0x80000000) ? -(u & 0x7FFFFFFF) : u;
-  };
-  const std::int64_t d = key(a) - key(b);
-  return d < 0 ? -d : d;
-}
+using imucal::test::from_bits;
+using imucal::test::to_bits;
+using imucal::test::ulp_distance;
 
 imucal::Runtime g_rt;  // ~17 KiB: static, as on the target
 

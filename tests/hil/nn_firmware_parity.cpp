@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "../../target/firmware/bench_stream.h"
+#include "float_bits.hpp"
 #include "imucal/correction.hpp"
 #include "imucal/runtime.hpp"
 
@@ -42,11 +43,7 @@ struct FwSample {
   std::uint32_t flags;
 };
 
-float from_bits(std::uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
+using imucal::test::from_bits;
 
 // The firmware sub-build (cmake/ImucalFirmware.cmake) lives in BUILD/firmware. The test is
 // registered only when that sub-build is (ARM tools and QEMU found, IMUCAL_FIRMWARE=ON), so a

@@ -28,8 +28,8 @@ enum class CapacityLimit : std::uint8_t { kNone, kLayers, kInputs, kOutputs, kWe
 // Where check_nn_capacity() failed.
 struct CapacityFault {
   CapacityLimit limit = CapacityLimit::kNone;
-  std::size_t layer =
-      0;  // kWidth, and kWeights summed over layers: the first layer that does not fit
+  // kWidth, and kWeights summed over layers: the first layer that does not fit
+  std::size_t layer = 0;
   bool input_side = false;   // kWidth: the layer's input width (true) or its output width (false)
   std::size_t value = 0;     // what the network asks for: a count, a width or a weight total
   std::size_t capacity = 0;  // the limit it exceeds (kMaxNn*)
