@@ -22,6 +22,7 @@ std::string file_list(const std::vector<Recording>& recs) {
 SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
   SensorRows rows;
   for (const auto& p : poses) {
+    if (!gyro && !p.accel_usable) continue;
     for (int i = 0; i < 3; ++i) {
       if (gyro && !p.gyro_row_usable[i]) continue;
       FitRow r;
@@ -100,6 +101,8 @@ SegmentSource parse_segment_source(const std::string& name) {
 CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const CalibrateOptions& opt) {
   if (recs.empty()) throw InputError("calibrate: no recordings");
   if (!(opt.rate_ref_rad_s > 0.0)) throw InputError("calibrate: the rate reference must be positive");
+  if (!(opt.rate_tolerance > 0.0 && opt.rate_tolerance < 1.0))
+    throw InputError("calibrate: the rate tolerance must be a fraction in (0, 1)");
   const std::string files = file_list(recs);
   CalibrationResult res;
   res.site = resolve_site(opt.latitude_deg, opt.gravity_m_s2, recs);

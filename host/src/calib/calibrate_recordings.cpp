@@ -125,6 +125,7 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
   opt.latitude_deg = req.latitude_deg;
   opt.gravity_m_s2 = req.gravity_m_s2;
   opt.rate_ref_rad_s = req.rate_ref_rad_s;
+  opt.rate_tolerance = req.rate_tolerance;
   if (!req.segments.empty()) opt.segments = parse_segment_source(req.segments);
   std::vector<Recording> recs = read_inputs(req);
   const CalibrationResult res = calibrate_detailed(recs, opt);

@@ -21,6 +21,7 @@ struct CalibrateRequest {
   std::optional<double> latitude_deg;   // deg
   std::optional<double> gravity_m_s2;   // m/s^2
   double rate_ref_rad_s = 1.0;          // rate test K
+  double rate_tolerance = 0.05;         // classical: bias-corrected rates within this fraction of K
   std::string segments;                 // "" (labels if present) | auto | label
   std::string format = "csv";           // csv | imutk | imucal | cuyo | xsens | euroc
   std::string acc, gyro;                // imutk: the two files

@@ -26,9 +26,35 @@ std::string hint(const SegmentLabel& l) {
          " rotation about " + axis + " held vertical";
 }
 
+// The gyro bias next to a rate segment: the mean of the nearest static segment before it and the
+// nearest after it in the same file (either alone when only one exists). `from` describes them.
+bool adjacent_static_bias(const Segment& s, const std::vector<Segment>& segs, Eigen::Vector3d& bias,
+                          std::string& from) {
+  const Segment* before = nullptr;
+  const Segment* after = nullptr;
+  for (const auto& o : segs) {
+    if (o.file != s.file || o.label.motion != Motion::kStatic) continue;
+    if (o.t_end <= s.t_start && (!before || o.t_end > before->t_end)) before = &o;
+    if (o.t_start >= s.t_end && (!after || o.t_start < after->t_start)) after = &o;
+  }
+  if (!before && !after) return false;
+  bias.setZero();
+  from.clear();
+  int count = 0;
+  for (const Segment* o : {before, after}) {
+    if (!o) continue;
+    bias += o->gyro_mean;
+    from += (from.empty() ? "" : " and ") + o->label.name() + " at t=" + fmt(o->t_start) + ".." +
+            fmt(o->t_end) + " s";
+    ++count;
+  }
+  bias /= double(count);
+  return true;
+}
+
 // The true inputs of one segment (see the header).
-void segment_truth(const Segment& s, const Site& site, double rate_ref, double tol, Eigen::Vector3d& w,
-                   Eigen::Vector3d& f) {
+void segment_truth(const Segment& s, const std::vector<Segment>& segs, const Site& site, double rate_ref,
+                   double tol, Eigen::Vector3d& w, Eigen::Vector3d& f) {
   const int a = s.label.axis;
   w.setZero();
   f.setZero();
@@ -43,15 +69,38 @@ void segment_truth(const Segment& s, const Site& site, double rate_ref, double t
     return;
   }
   const double up = s.accel_mean(a);
-  if (std::abs(up) < 0.8 * s.accel_mean.norm()) {
-    throw InputError(where_segment(s) + "the rotation axis is not vertical (accel " + fmt(s.accel_mean(0)) +
-                     ", " + fmt(s.accel_mean(1)) + ", " + fmt(s.accel_mean(2)) + " m/s2)");
+  if (!s.horizontal_axis && std::abs(up) < 0.8 * s.accel_mean.norm()) {
+    throw InputError(where_segment(s) + "the rotation axis is neither vertical nor horizontal (accel mean " +
+                     fmt(s.accel_mean(0)) + ", " + fmt(s.accel_mean(1)) + ", " + fmt(s.accel_mean(2)) +
+                     " m/s2): turn about a vertical or a horizontal table axis, or label the segment as a "
+                     "transition (empty label)");
   }
-  const double rate = s.gyro_mean(a);
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();
+  std::string from;
+  const bool have_bias = adjacent_static_bias(s, segs, bias, from);
+  const double raw = s.gyro_mean(a);
+  const double rate = raw - bias(a);
   if (rate * s.label.sign <= 0 || std::abs(std::abs(rate) - rate_ref) > tol * rate_ref) {
-    throw InputError(where_segment(s) + "turns at " + fmt(rate) + " rad/s, not within " + fmt(100 * tol) +
-                     " % of the rate reference " + (s.label.sign > 0 ? "+" : "-") + fmt(rate_ref) +
-                     " rad/s (set --rate-ref)");
+    const double needed = std::abs(std::abs(rate) - rate_ref) / rate_ref;
+    const double suggest = std::ceil(needed * 120.0) / 100.0;  // 20 % above what this segment needs
+    std::string msg = where_segment(s) + "turns at " + fmt(rate) + " rad/s";
+    msg += have_bias ? " (gyro " + fmt(raw) + " rad/s minus the bias " + fmt(bias(a)) +
+                           " rad/s of the static " + from + ")"
+                     : " (no static segment in this file to take the gyro bias from: record a rest before "
+                       "or after the rotation)";
+    msg += ", not within " + fmt(100 * tol) + " % of the rate reference " + (s.label.sign > 0 ? "+" : "-") +
+           fmt(rate_ref) + " rad/s: set --rate-ref to the table's rate";
+    if (rate * s.label.sign > 0 && suggest < 1.0) {
+      msg += ", or, if the gyro's scale error is that large, --rate-tolerance " + fmt(suggest);
+    }
+    throw InputError(msg);
+  }
+  if (s.horizontal_axis) {
+    // Whole turns about a horizontal axis: gravity and the Earth rate normal to the axis average out;
+    // the Earth rate along it (Omega cos(lat) times the cosine of the axis' heading, unknown) is not
+    // modelled. The accel mean is no observation (its truth, 0, holds only over exact turns).
+    w(a) = s.label.sign * rate_ref;
+    return;
   }
   const double u = up > 0 ? 1.0 : -1.0;
   f(a) = u * site.gravity;
@@ -75,7 +124,8 @@ std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site,
     for (const auto& s : segs) {
       if (s.label != label) continue;
       Eigen::Vector3d w, f;
-      segment_truth(s, site, rate_ref, rate_tolerance, w, f);
+      segment_truth(s, segs, site, rate_ref, rate_tolerance, w, f);
+      if (s.horizontal_axis) p.accel_usable = false;
       const double n = double(s.samples());
       gsum += n * s.gyro_mean;
       asum += n * s.accel_mean;

@@ -2,7 +2,16 @@
 // each with the true input the sensors saw (thesis Eq. 3.7, extended to rates and Earth rate):
 //   static a_up / a_down (s = +1 / -1):  f = s g e_a              w = s Omega_v e_a (+ horizontal)
 //   rot_a_ccw / rot_a_cw (r = +1 / -1):  f = u g e_a              w = (r K + u Omega_v) e_a
-// u = sign of the measured accel along the rotation axis (the axis must be vertical: a turntable).
+//   the same about a horizontal axis:    f unused (accel_usable)  w = r K e_a
+// u = sign of the measured accel along the rotation axis (a vertical turntable axis). About a
+// horizontal axis (segments.hpp, whole turns counted on gravity) gravity and the Earth rate normal
+// to the axis average out; the Earth rate along it depends on the axis' unknown heading (at most
+// Omega cos(lat), 10 deg/h at 48 deg) and is not modelled: (ccw - cw) / 2K (scale, misalignment)
+// cancels it, an lsq gyro bias can take up part of it.
+// Rate check: the segment's gyro mean along its axis minus the gyro bias of the nearest static
+// segments before and after it in the same file (a cheap part's bias, 20 deg/s, is a third of
+// 1 rad/s) must be within rate_tolerance of K, else an error naming the segment, the raw and the
+// corrected rate and the flags to change (--rate-ref, --rate-tolerance with a value that passes it).
 // Omega_v = Omega sin(lat) (site.hpp, 0 without a latitude). The horizontal Earth rate averages out
 // over a rotation about the vertical; in a static pose it depends on the unknown heading, so when
 // the Earth rate is modelled a static pose only constrains the gyro row of its vertical axis.
@@ -31,6 +40,7 @@ struct Pose {
   Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();   // rad/s
   Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();  // m/s^2
   std::array<bool, 3> gyro_row_usable{{true, true, true}};
+  bool accel_usable = true;  // false when a segment's axis is horizontal
 };
 
 // Pools by label (in the order x_up .. z_down, rot_x_ccw .. rot_z_cw). Throws InputError naming the

@@ -1,9 +1,11 @@
 #include "calib/segments.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "calib/resolution.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 
@@ -106,8 +108,10 @@ Segment make_segment(const Recording& rec, std::size_t file, const SegmentLabel&
 }
 
 // A labelled run must be one steady pose: a sample more than 8 robust standard deviations
-// (1.4826 MAD) from the run's median on any channel is a glitch or a wrong label, and pooling it
-// would silently bias the fit, so it is refused with its line.
+// (1.4826 MAD, at least the data's resolution q: on a channel that sits on two or three values
+// the MAD is 0, yet a neighbouring value is noise, not a glitch) from the run's median on any
+// channel is a glitch or a wrong label, and pooling it would silently bias the fit, so it is
+// refused with its line.
 static void check_labelled_run(const Recording& rec, const std::string& label, std::size_t b, std::size_t e) {
   for (const char* ch : kSensorColumns) {
     const std::vector<double>& x = rec.col(ch);
@@ -116,12 +120,14 @@ static void check_labelled_run(const Recording& rec, const std::string& label, s
     const double med = percentile(v, 0.5);
     for (double& d : v) d = std::abs(d - med);
     const double mad = percentile(v, 0.5);
-    const double limit = 8.0 * std::max(1.4826 * mad, 1e-6 * (std::abs(med) + 1.0));
+    const double q = data_resolution(x, b, e);
+    const double sigma = std::max(1.4826 * mad, q);
+    const double limit = 8.0 * std::max(sigma, 1e-6 * (std::abs(med) + 1.0));
     for (std::size_t i = b; i < e; ++i) {
       if (std::abs(x[i] - med) > limit) {
         throw InputError(where(rec.source, rec.line_of(i)) + "column '" + ch + "' = " + std::to_string(x[i]) +
                          " deviates from its '" + label + "' segment (median " + std::to_string(med) +
-                         ", robust sigma " + std::to_string(1.4826 * mad) +
+                         ", robust sigma " + std::to_string(sigma) +
                          "): a glitch or a wrong label; fix the label or use --segments auto");
       }
     }
@@ -155,6 +161,55 @@ std::vector<Segment> segments_from_labels(const Recording& rec, std::size_t file
   return out;
 }
 
+namespace {
+
+// b0 of the header: among the steady windows (every window-length-th as a candidate), the gyro
+// mean that explains the most steady windows as a rest or as a rotation about gravity at K; then
+// the mean of the windows within 0.1 K of it.
+Eigen::Vector3d static_gyro_level(const std::vector<Eigen::Vector3d>& gmean,
+                                  const std::vector<Eigen::Vector3d>& amean, const std::vector<bool>& steady,
+                                  std::size_t every, double rate_ref) {
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < steady.size(); k += every)
+    if (steady[k]) idx.push_back(k);
+  if (idx.empty()) return Eigen::Vector3d::Zero();
+  std::size_t best = idx.front(), best_score = 0;
+  for (std::size_t c : idx) {
+    std::size_t score = 0;
+    for (std::size_t j : idx) {
+      const Eigen::Vector3d d = gmean[j] - gmean[c];
+      const double r = d.norm();
+      if (r < 0.1 * rate_ref) {
+        ++score;
+      } else if (std::abs(r - rate_ref) < 0.25 * rate_ref &&
+                 d.cross(amean[j].normalized()).norm() < 0.2 * r) {
+        ++score;
+      }
+    }
+    if (score > best_score) {
+      best_score = score;
+      best = c;
+    }
+  }
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double count = 0.0;
+  for (std::size_t j : idx) {
+    if ((gmean[j] - gmean[best]).norm() < 0.1 * rate_ref) {
+      sum += gmean[j];
+      count += 1.0;
+    }
+  }
+  return sum / count;
+}
+
+double sensor_resolution(const Recording& rec, const std::array<const char*, 3>& cols) {
+  double q = 0.0;
+  for (const char* c : cols) q = std::max(q, data_resolution(rec.col(c)));
+  return q;
+}
+
+}  // namespace
+
 std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, const DetectOptions& opt,
                                      DetectReport* report) {
   const std::size_t n = rec.rows();
@@ -170,7 +225,7 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
   // Windows [k stride, k stride + w), centred on row k stride + h.
   const std::size_t m = (n - w) / stride + 1;
   std::vector<double> gsd(m), asd(m);
-  std::vector<Eigen::Vector3d> gmean(m), amean(m);
+  std::vector<Eigen::Vector3d> gmean(m), amean(m), asdv(m);
   for (std::size_t k = 0; k < m; ++k) {
     const std::size_t b = k * stride, e = b + w;
     double gs = 0.0, as = 0.0;
@@ -181,6 +236,7 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
       gs = std::max(gs, sd);
       window_stats(*ch[c + 3], b, e, mean, sd);
       amean[k](c) = mean;
+      asdv[k](c) = sd;
       as = std::max(as, sd);
     }
     gsd[k] = gs;
@@ -188,26 +244,57 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
   }
   DetectReport rep;
   rep.window_samples = w;
-  rep.gyro_noise_floor = percentile(gsd, opt.noise_percentile);
-  rep.accel_noise_floor = percentile(asd, opt.noise_percentile);
+  rep.gyro_resolution = sensor_resolution(rec, kGyroColumns);
+  rep.accel_resolution = sensor_resolution(rec, kAccelColumns);
+  const double uniform = 1.0 / std::sqrt(12.0);  // std of a uniform rounding error, in steps
+  rep.gyro_noise_floor = std::max(percentile(gsd, opt.noise_percentile), uniform * rep.gyro_resolution);
+  rep.accel_noise_floor = std::max(percentile(asd, opt.noise_percentile), uniform * rep.accel_resolution);
   rep.gyro_threshold = std::max(opt.steady_factor * rep.gyro_noise_floor, 1e-3 * opt.rate_ref);
   rep.accel_threshold = std::max(opt.steady_factor * rep.accel_noise_floor, 1e-3 * opt.gravity);
-  if (report) *report = rep;
 
-  // Window label: 0..5 static, 6..11 rate (index into static / rate label lists), -1 none.
+  std::vector<bool> steady(m);
+  for (std::size_t k = 0; k < m; ++k) steady[k] = gsd[k] < rep.gyro_threshold && asd[k] < rep.accel_threshold;
+  const Eigen::Vector3d b0 =
+      static_gyro_level(gmean, amean, steady, std::max<std::size_t>(1, w / stride), opt.rate_ref);
+  rep.gyro_static_level = b0;
+  if (report) *report = rep;
+  const double window_s = double(w) * dt;
+
+  // Window label: 0..5 static, 6..11 rate about gravity, 12..17 rate about a horizontal axis
+  // (index into the static / rate label lists), -1 none.
   std::vector<int> code(m, -1);
   for (std::size_t k = 0; k < m; ++k) {
-    if (!(gsd[k] < rep.gyro_threshold && asd[k] < rep.accel_threshold)) continue;
-    const Eigen::Vector3d& g = gmean[k];
-    if (g.norm() < 0.1 * opt.rate_ref) {
-      const Eigen::Vector3d& a = amean[k];
-      const int ax = dominant_axis(a);
-      if (std::abs(a(ax)) < 0.8 * a.norm()) continue;  // tilted, not one of the six poses
-      code[k] = 2 * ax + (a(ax) > 0 ? 0 : 1);
-    } else {
-      const int ax = dominant_axis(g);
-      if (std::abs(g(ax)) < 0.8 * g.norm()) continue;
-      code[k] = 6 + 2 * ax + (g(ax) > 0 ? 0 : 1);
+    const Eigen::Vector3d wc = gmean[k] - b0;
+    const double rate = wc.norm();
+    const double gyro_limit = rate >= 0.1 * opt.rate_ref
+                                  ? std::max(rep.gyro_threshold, opt.rate_ripple * rate)
+                                  : rep.gyro_threshold;
+    if (!(gsd[k] < gyro_limit)) continue;
+    const Eigen::Vector3d& a = amean[k];
+    if (asd[k] < rep.accel_threshold) {
+      const Eigen::Vector3d up = a.normalized();
+      if (rate < 0.1 * opt.rate_ref) {
+        // Gravity turns by |w_c x up| W within the window: more than the accel's noise is a tilt.
+        if (opt.gravity * wc.cross(up).norm() * window_s > rep.accel_threshold) continue;
+        const int ax = dominant_axis(a);
+        if (std::abs(a(ax)) < 0.8 * a.norm()) continue;  // tilted, not one of the six poses
+        code[k] = 2 * ax + (a(ax) > 0 ? 0 : 1);
+      } else {
+        if (wc.cross(up).norm() > 0.2 * rate) continue;  // not about gravity: a tilt
+        const int ax = dominant_axis(wc);
+        if (std::abs(wc(ax)) < 0.8 * rate) continue;
+        code[k] = 6 + 2 * ax + (wc(ax) > 0 ? 0 : 1);
+      }
+    } else if (rate >= 0.5 * opt.rate_ref) {
+      const int ax = dominant_axis(wc);
+      if (std::abs(wc(ax)) < 0.8 * rate) continue;
+      if (!(asdv[k](ax) < std::max(rep.accel_threshold, 0.05 * opt.gravity))) continue;
+      if (std::abs(a(ax)) > 0.2 * opt.gravity) continue;
+      double perp = 0.0;  // mean square of the two other accel components
+      for (int j = 0; j < 3; ++j)
+        if (j != ax) perp += asdv[k](j) * asdv[k](j) + a(j) * a(j);
+      if (std::abs(std::sqrt(perp) - opt.gravity) > 0.2 * opt.gravity) continue;
+      code[k] = 12 + 2 * ax + (wc(ax) > 0 ? 0 : 1);
     }
   }
 
@@ -226,7 +313,7 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
     const std::size_t b = k * stride + 2 * h;
     const std::size_t e = (j - 1) * stride + 1;
     if (e > b && e - b >= w) {
-      const SegmentLabel lab = code[k] < 6 ? statics[code[k]] : rates[code[k] - 6];
+      const SegmentLabel lab = code[k] < 6 ? statics[code[k]] : rates[(code[k] - 6) % 6];
       out.push_back(make_segment(rec, file, lab, b, e));
     }
     k = j;
@@ -234,12 +321,59 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
   return out;
 }
 
-// The first whole turns of a rate segment (see the header).
-Segment whole_turns(const Recording& rec, const Segment& s, double rate_ref) {
-  const double dt = median_dt(rec.col("t"));
+bool is_horizontal_axis(const Segment& s) {
+  if (s.label.motion != Motion::kRate) return false;
+  const int a = s.label.axis;
+  double along = 0.0, total = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const double ms = s.accel_var(j) + s.accel_mean(j) * s.accel_mean(j);
+    total += ms;
+    if (j == a) along = ms;
+  }
+  return std::sqrt(along) < 0.2 * std::sqrt(total);
+}
+
+// The whole turns of a rate segment (see the header); nullopt: less than one turn about a
+// horizontal axis.
+std::optional<Segment> whole_turns(const Recording& rec, const Segment& s, double rate_ref) {
+  const auto& t = rec.col("t");
+  const double dt = median_dt(t);
+  if (!(dt > 0.0)) return s;
+  if (is_horizontal_axis(s)) {
+    // Gravity's angle in the plane normal to the axis, unwrapped; keep [begin, first row at n turns).
+    const int a = s.label.axis;
+    const auto& y = rec.col(kAccelColumns[(a + 1) % 3]);
+    const auto& z = rec.col(kAccelColumns[(a + 2) % 3]);
+    std::vector<double> angle(s.samples());
+    double prev = std::atan2(z[s.begin], y[s.begin]), acc = 0.0;
+    for (std::size_t i = s.begin; i < s.end; ++i) {
+      const double now = std::atan2(z[i], y[i]);
+      acc += std::remainder(now - prev, 2.0 * 3.14159265358979323846);
+      prev = now;
+      angle[i - s.begin] = std::abs(acc);
+    }
+    const double turns = std::floor(angle.back() / (2.0 * 3.14159265358979323846));
+    if (turns < 1.0) return std::nullopt;
+    std::size_t keep = 0;
+    while (keep < angle.size() && angle[keep] < turns * 2.0 * 3.14159265358979323846) ++keep;
+    Segment out = make_segment(rec, s.file, s.label, s.begin, s.begin + std::max<std::size_t>(keep, 2));
+    out.horizontal_axis = true;
+    return out;
+  }
   const double period = 2.0 * 3.14159265358979323846 / rate_ref;
+  bool gaps = false;
+  for (std::size_t i = s.begin + 1; i < s.end && !gaps; ++i) gaps = t[i] - t[i - 1] > 1.5 * dt;
+  if (gaps) {  // samples missing: count the turns on t
+    const double span = t[s.end - 1] - t[s.begin] + dt;
+    if (span < period) return s;
+    const double keep_s = std::floor(span / period) * period;
+    std::size_t e = s.begin;
+    while (e < s.end && t[e] - t[s.begin] < keep_s - 0.5 * dt) ++e;
+    if (e >= s.end || e < s.begin + 2) return s;
+    return make_segment(rec, s.file, s.label, s.begin, e);
+  }
   const double span = double(s.samples()) * dt;
-  if (!(dt > 0.0) || span < period) return s;
+  if (span < period) return s;
   const auto keep = static_cast<std::size_t>(std::lround(std::floor(span / period) * period / dt));
   if (keep >= s.samples() || keep < 2) return s;
   return make_segment(rec, s.file, s.label, s.begin, s.begin + keep);
@@ -253,11 +387,29 @@ std::vector<Segment> find_segments(const Recording& rec, std::size_t file, Segme
       source == SegmentSource::kLabel || (source == SegmentSource::kDefault && has_labels);
   if (used) *used = use_labels ? "label" : "auto";
   auto segs = use_labels ? segments_from_labels(rec, file) : detect_segments(rec, file, opt, report);
-  if (opt.whole_turns) {
-    for (auto& s : segs)
-      if (s.label.motion == Motion::kRate) s = whole_turns(rec, s, opt.rate_ref);
+  std::vector<Segment> out;
+  for (auto& s : segs) {
+    if (s.label.motion != Motion::kRate) {
+      out.push_back(s);
+      continue;
+    }
+    s.horizontal_axis = is_horizontal_axis(s);
+    if (!opt.whole_turns) {
+      out.push_back(s);
+      continue;
+    }
+    const std::optional<Segment> cut = whole_turns(rec, s, opt.rate_ref);
+    if (cut) {
+      out.push_back(*cut);
+    } else if (use_labels) {
+      throw InputError(rec.source + ": " + s.label.name() + " segment at t=" + format_number(s.t_start) +
+                       ".." + format_number(s.t_end) +
+                       " s: the rotation axis is horizontal and gravity turns less than one whole turn "
+                       "in it: hold the rotation for at least one turn (2 pi / rate ref s), or label "
+                       "a tilt as a transition (empty label)");
+    }  // auto: a tilt about a horizontal axis, a transition
   }
-  return segs;
+  return out;
 }
 
 }  // namespace imucal::host::calib

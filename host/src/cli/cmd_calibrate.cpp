@@ -71,6 +71,10 @@ void register_calibrate(CLI::App& app) {
                       "local gravity, m/s^2 (default: metadata gravity_m_s2, else WGS84 at the "
                       "latitude, else 9.80665)");
   cmd->add_option("--rate-ref", args->req.rate_ref_rad_s, "turntable rate reference K, rad/s (default 1)");
+  cmd->add_option("--rate-tolerance", args->req.rate_tolerance,
+                  "classical: each rotation's bias-corrected rate must be within this fraction of K\n"
+                  "(dimensionless, default 0.05; raise it for a gyro whose scale error is larger)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")

@@ -1,6 +1,8 @@
 // `imucal simulate --scenario NAME [--preset NAME] [--imu SPEC.json] [--seed N] [--duration-scale K]
 //                  [--duration S] [--rates FROM:TO:COUNT|a,b,..] [--up x|y|z] [--motion-seed N]
-//                  [--motion-amplitude K] [--no-noise] [--truth CAL.json] -o OUT.csv`
+//                  [--motion-amplitude K] [--rate-dither D] [--rate-dither-hz HZ] [--tilt-rate DEG_S]
+//                  [--horizontal-table] [--no-time] [--drop-fraction F] [--drop-gaps S:L,..]
+//                  [--drop-seed N] [--no-noise] [--truth CAL.json] -o OUT.csv`
 // Writes a simulated recording (sim/simulate.hpp) and optionally the true calibration of the
 // simulated IMU; `--print-spec` prints the effective IMU spec (docs/imu-spec.md) instead.
 // The work is sim/simulate_to_files.hpp; this file parses and checks the flags.
@@ -33,14 +35,41 @@ struct SimulateArgs {
   std::string rates, up = "z";
   std::uint64_t motion_seed = 0;
   double motion_amplitude = 1.0;
+  double rate_dither = 0.0, rate_dither_hz = 4.0, tilt_rate = 0.0, drop_fraction = 0.0;
+  bool horizontal_table = false, no_time = false;
+  std::string drop_gaps;
+  std::uint64_t drop_seed = 0;
 };
+
+double parse_number(const std::string& text, const std::string& what);
+
+// "START:LENGTH,START:LENGTH" (s) -> pairs.
+std::vector<std::pair<double, double>> parse_gaps(const std::string& text) {
+  std::vector<std::pair<double, double>> gaps;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::size_t colon = item.find(':');
+    if (colon == std::string::npos) {
+      throw InputError("simulate: --drop-gaps must be START:LENGTH[,START:LENGTH...] in s, got '" + item +
+                       "'");
+    }
+    gaps.emplace_back(parse_number(item.substr(0, colon), "--drop-gaps START"),
+                      parse_number(item.substr(colon + 1), "--drop-gaps LENGTH"));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return gaps;
+}
 
 double parse_number(const std::string& text, const std::string& what) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || errno != 0 || !std::isfinite(v)) {
-    throw InputError("simulate: --rates: '" + text + "' is not a number (" + what + ")");
+    throw InputError("simulate: '" + text + "' is not a number (" + what + ")");
   }
   return v;
 }
@@ -103,6 +132,14 @@ void run(const SimulateArgs& a) {
   opt.up_axis = a.up[0];
   opt.motion_seed = a.motion_seed;
   opt.motion_amplitude = a.motion_amplitude;
+  opt.rate_dither = a.rate_dither;
+  opt.rate_dither_hz = a.rate_dither_hz;
+  opt.tilt_rate_deg_s = a.tilt_rate;
+  opt.horizontal_table = a.horizontal_table;
+  opt.write_time = !a.no_time;
+  opt.drop_fraction = a.drop_fraction;
+  if (!a.drop_gaps.empty()) opt.drop_gaps = parse_gaps(a.drop_gaps);
+  opt.drop_seed = a.drop_seed;
   sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
 }
 
@@ -158,6 +195,31 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--motion-amplitude", args->motion_amplitude,
                   "dynamic only: scales body rates and linear accelerations, (0, 10], default 1")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--rate-dither", args->rate_dither,
+                  "rate-test / step-rates: servo dither of every rate hold, a fraction of its rate in\n"
+                  "[0, 0.2] (square wave: the rate alternates between w (1 + d) and w (1 - d)); default 0")
+      ->check(CLI::Range(0.0, 0.2));
+  cmd->add_option("--rate-dither-hz", args->rate_dither_hz, "frequency of --rate-dither, Hz (default 4)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tilt-rate", args->tilt_rate,
+                  "six-position / rate-test: make every pose change a slow tilt at this rate, deg/s\n"
+                  "(1 s ramps, constant rate between); default 0 = the smooth 2 s + 4 s per 180 deg tips")
+      ->check(CLI::Range(0.0, 90.0));
+  cmd->add_flag("--horizontal-table", args->horizontal_table,
+                "rate-test: the table axis is horizontal (x, y spun in the z_up pose, z in the x_up\n"
+                "pose), so the other axes turn through gravity and the Earth rate during the holds");
+  cmd->add_flag("--no-time", args->no_time,
+                "write no t column (rate_hz stays in the metadata) and an integer counter column");
+  cmd->add_option("--drop-fraction", args->drop_fraction,
+                  "drop each sample with this probability, [0, 0.5] (seeded by --drop-seed); writes the\n"
+                  "counter column (+1 per nominal sample, gaps where samples were dropped)")
+      ->check(CLI::Range(0.0, 0.5));
+  cmd->add_option("--drop-gaps", args->drop_gaps,
+                  "drop the samples with t in [START, START + LENGTH), s, as START:LENGTH[,...]; writes\n"
+                  "the counter column");
+  cmd->add_option("--drop-seed", args->drop_seed,
+                  "seed of --drop-fraction's stream (default 0: derived from --seed and the scenario)")
+      ->check(unsigned_check("--drop-seed"));
   cmd->add_flag("--no-noise", args->no_noise,
                 "deterministic errors only (bias, scale factor, misalignment, G, quadratic and temperature\n"
                 "terms, saturation): no white,\n"

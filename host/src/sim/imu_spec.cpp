@@ -56,6 +56,8 @@ struct SensorUnits {
   double quadratic;
   const char* bias_tempco_key;
   double bias_tempco;
+  const char* resolution_key;
+  double resolution;
 };
 // Quadratic scale: gyro error 1e-6 k w^2 (w in rad/s) -> k2 = 1e-6 k; accel error in ug
 // k (f / g0)^2 -> k2 = k 1e-6 g0 / g0^2 = 1e-6 k / g0 per m/s^2.
@@ -71,7 +73,9 @@ const SensorUnits kGyroUnits{"bias_deg_per_h",
                              "scale_quadratic_ppm_per_rad_s",
                              kPpm,
                              "bias_tempco_deg_per_h_per_c",
-                             kDegPerH};
+                             kDegPerH,
+                             "resolution_deg_per_s",
+                             kDegToRad};
 const SensorUnits kAccelUnits{"bias_ug",
                               kMicroG,
                               "vrw_ug_per_sqrt_hz",
@@ -84,6 +88,8 @@ const SensorUnits kAccelUnits{"bias_ug",
                               "scale_quadratic_ug_per_g2",
                               kPpm / kStandardGravity,
                               "bias_tempco_ug_per_c",
+                              kMicroG,
+                              "resolution_ug",
                               kMicroG};
 
 void read_sensor(const json& j, const std::string& name, const SensorUnits& u, SensorSpec& s,
@@ -123,6 +129,8 @@ void read_sensor(const json& j, const std::string& name, const SensorUnits& u, S
         rd.fail(key, "must be an integer from 0 (no quantisation) to 32");
       }
       s.adc_bits = static_cast<int>(v.get<long long>());
+    } else if (k == u.resolution_key) {
+      s.resolution = rd.non_negative(v, key) * u.resolution;
     } else if (k == u.quadratic_key) {
       s.scale_quadratic = rd.vec3(v, key) * u.quadratic;
     } else if (k == u.bias_tempco_key) {
@@ -156,6 +164,7 @@ json sensor_json(const SensorSpec& s, const SensorUnits& u) {
   j[u.quadratic_key] = vec_json(s.scale_quadratic, u.quadratic);
   j[u.bias_tempco_key] = vec_json(s.bias_tempco, u.bias_tempco);
   j["scale_tempco_ppm_per_c"] = vec_json(s.scale_tempco, kPpm);
+  if (s.resolution > 0.0) j[u.resolution_key] = in_units(s.resolution, u.resolution);  // only when set
   return j;
 }
 
@@ -199,7 +208,8 @@ struct Preset {
   ImuSpec (*make)();
 };
 const Preset kPresets[] = {{"xsens-mti-g-710", xsens_mti_g710},
-                           {"xsens-mti-g-710-nonlinear", xsens_mti_g710_nonlinear}};
+                           {"xsens-mti-g-710-nonlinear", xsens_mti_g710_nonlinear},
+                           {"mpu6050-class", mpu6050_class}};
 
 }  // namespace
 
@@ -210,6 +220,7 @@ Eigen::Matrix3d SensorSpec::matrix() const {
 }
 
 double SensorSpec::lsb() const {
+  if (resolution > 0.0) return resolution;
   if (adc_bits <= 0 || range <= 0) return 0.0;
   return 2.0 * range / std::ldexp(1.0, adc_bits);
 }
@@ -328,6 +339,44 @@ ImuSpec xsens_mti_g710_nonlinear() {
   t.swing_period_s = 1200.0;
   t.swing_phase_deg = 0.0;
   t.reference_c = 22.0;
+  return s;
+}
+
+ImuSpec mpu6050_class() {
+  ImuSpec s;
+  s.preset = "mpu6050-class";
+  s.sensor_id = "mpu6050-class";
+  s.rate_hz = 200.0;
+  SensorSpec& g = s.gyro;
+  // Datasheet (InvenSense PS-MPU-6000A rev 3.4): zero-rate output +-20 deg/s, sensitivity
+  // tolerance +-3 %, cross-axis +-2 %, rate noise 0.005 deg/s/sqrt(Hz), 131 LSB/(deg/s) at +-250.
+  g.bias = Eigen::Vector3d(20.0, -14.0, 9.0) * 3600.0 * kDegPerH;  // deg/s
+  g.scale_factor = Eigen::Vector3d(30000, -20000, 25000) * kPpm;
+  g.misalignment << 0.0, 12.0, -8.0,  //
+      9.0, 0.0, -15.0,                //
+      11.0, -7.0, 0.0;
+  g.misalignment *= kMrad;
+  g.white_density = 0.005 * kDegToRad;  // 0.005 deg/s/sqrt(Hz) = 0.3 deg/sqrt(h)
+  g.bias_instability = 20.0 * kDegPerH;
+  g.rate_random_walk = 0.0;
+  g.range = 250.0 * kDegToRad;
+  g.adc_bits = 16;
+  g.resolution = kDegToRad / 131.0;
+  SensorSpec& a = s.accel;
+  // Zero-g output +-50 mg (x, y), +-80 mg (z); sensitivity +-3 %; cross-axis +-2 %; noise
+  // 400 ug/sqrt(Hz); 16384 LSB/g at +-2 g.
+  a.bias = Eigen::Vector3d(40000, -50000, 70000) * kMicroG;
+  a.scale_factor = Eigen::Vector3d(20000, -30000, 15000) * kPpm;
+  a.misalignment << 0.0, -10.0, 14.0,  //
+      -12.0, 0.0, 9.0,                 //
+      8.0, -13.0, 0.0;
+  a.misalignment *= kMrad;
+  a.white_density = 400.0 * kMicroG;
+  a.bias_instability = 60.0 * kMicroG;
+  a.rate_random_walk = 0.0;
+  a.range = 2.0 * kStandardGravity;
+  a.adc_bits = 16;
+  a.resolution = kStandardGravity / 16384.0;
   return s;
 }
 

@@ -31,13 +31,14 @@ struct SensorSpec {
   double rate_random_walk = 0.0;  // rad/s^2/sqrt(Hz) or m/s^3/sqrt(Hz)
   double range = 0.0;             // saturation |value|, rad/s or m/s^2 (0: none)
   int adc_bits = 0;               // quantisation LSB = 2 range / 2^adc_bits (0: none)
+  double resolution = 0.0;        // quantisation step, rad/s or m/s^2; > 0 overrides adc_bits' LSB
   // Beyond the linear model (all zero in xsens_mti_g710()):
   Eigen::Vector3d scale_quadratic = Eigen::Vector3d::Zero();  // k2: error k2_i x_i^2; 1/(rad/s) or 1/(m/s^2)
   Eigen::Vector3d bias_tempco = Eigen::Vector3d::Zero();      // d b_i / dT: rad/s/K or m/s^2/K
   Eigen::Vector3d scale_tempco = Eigen::Vector3d::Zero();     // d s_i / dT: 1/K (diagonal scale slope)
 
   Eigen::Matrix3d matrix() const;  // M = I + diag(scale_factor) + N
-  double lsb() const;              // 0 when not quantised
+  double lsb() const;              // resolution when > 0, else 2 range / 2^adc_bits; 0 when not quantised
   AxisNoiseParams noise() const;
 };
 
@@ -88,6 +89,10 @@ ImuSpec xsens_mti_g710();
 // Table 5.1 plus low-cost-MEMS-class nonlinear, g-sensitivity and temperature terms and a warm-up
 // profile (docs/imu-spec.md). Preset "xsens-mti-g-710-nonlinear".
 ImuSpec xsens_mti_g710_nonlinear();
+// A low-cost consumer MEMS part of the MPU-6050 / BMI-160 class (docs/imu-spec.md): 16-bit,
+// +-250 deg/s and +-2 g, 131 LSB/(deg/s) and 16384 LSB/g, gyro bias up to 20 deg/s, scale errors up
+// to 3 %, datasheet noise densities. Preset "mpu6050-class".
+ImuSpec mpu6050_class();
 // A preset by name; throws InputError listing imu_preset_names() on an unknown name.
 ImuSpec imu_preset(const std::string& name);
 std::vector<std::string> imu_preset_names();

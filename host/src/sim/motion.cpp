@@ -1,5 +1,6 @@
 #include "sim/motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -118,7 +119,7 @@ void MotionEngine::emit(const Eigen::Quaterniond& q, const Eigen::Vector3d& w_nb
 }
 
 void MotionEngine::rotate_about(const Eigen::Vector3d& axis_n, Profile profile, double a, double b,
-                                double seconds, const std::string& label) {
+                                double seconds, const std::string& label, double dither, double dither_hz) {
   const std::size_t n = count(seconds);
   const double T = static_cast<double>(n) / rate_hz_;
   const double up = axis_n.dot(kUp);
@@ -132,6 +133,11 @@ void MotionEngine::rotate_about(const Eigen::Vector3d& axis_n, Profile profile, 
       angle = a * t + (b - a) * T * (0.5 * u * u + (c - 1.0) / (kTwoPi * kTwoPi));
       rate = a + (b - a) * (u - s / kTwoPi);
     }
+    if (dither != 0.0) {  // square wave +-1 and its integral, a triangle of peak 1 / (2 f)
+      const double phase = t * dither_hz - std::floor(t * dither_hz);
+      rate += a * dither * (phase < 0.5 ? 1.0 : -1.0);
+      angle += a * dither * (phase < 0.5 ? phase : 1.0 - phase) / dither_hz;
+    }
   };
   const Eigen::Quaterniond q0 = q_;
   const double h0 = heading_;
@@ -142,7 +148,11 @@ void MotionEngine::rotate_about(const Eigen::Vector3d& axis_n, Profile profile, 
     const Eigen::Quaterniond q = rot(angle, axis_n) * q0;
     emit(q, q.conjugate() * (axis_n * rate), Eigen::Vector3d::Zero(), h0 + angle * up, label);
   }
-  const double total = profile == Profile::kBump ? a : 0.5 * (a + b) * T;
+  double total = profile == Profile::kBump ? a : 0.5 * (a + b) * T;
+  if (dither != 0.0) {
+    double rate;
+    angle_rate(T, total, rate);
+  }
   q_ = (rot(total, axis_n) * q0).normalized();
   heading_ = h0 + total * up;
 }
@@ -159,6 +169,30 @@ void MotionEngine::ramp_rate(double w0, double w1, double seconds, const std::st
   rotate_about(kUp, Profile::kRamp, w0, w1, seconds, label);
 }
 
+void MotionEngine::dithered_hold(double w, double seconds, const std::string& label, double d, double f_hz,
+                                 int axis) {
+  const Eigen::Vector3d axis_n = axis < 0 ? kUp : Eigen::Vector3d(q_ * Eigen::Vector3d::Unit(axis));
+  rotate_about(axis_n, Profile::kRamp, w, w, seconds, label, d, f_hz);
+}
+
+void MotionEngine::spin_about_body(int axis, double w0, double w1, double seconds, const std::string& label) {
+  const Eigen::Vector3d axis_n = q_ * Eigen::Vector3d::Unit(axis);
+  rotate_about(axis_n, Profile::kRamp, w0, w1, seconds, label);
+}
+
+void MotionEngine::slow_tip(const Eigen::Vector3d& axis_n, double angle) {
+  const double ramp_s = 1.0;
+  const std::size_t n_ramp = count(ramp_s);
+  const double t_ramp = static_cast<double>(n_ramp) / rate_hz_;
+  const double t_const_wanted = std::max(0.0, std::abs(angle) / tilt_rate_ - t_ramp);
+  const auto n_const = static_cast<std::size_t>(std::llround(t_const_wanted * rate_hz_));
+  const double t_const = static_cast<double>(n_const) / rate_hz_;
+  const double w = angle / (t_const + t_ramp);  // the two ramps turn 0.5 w t_ramp each
+  rotate_about(axis_n, Profile::kRamp, 0.0, w, t_ramp, "");
+  if (n_const > 0) rotate_about(axis_n, Profile::kRamp, w, w, t_const, "");
+  rotate_about(axis_n, Profile::kRamp, w, 0.0, t_ramp, "");
+}
+
 void MotionEngine::move_to(Pose p) {
   const Eigen::Quaterniond yaw = rot(rig_heading_, kUp);
   const Eigen::Quaterniond target = yaw * pose_quaternion(p);
@@ -169,7 +203,11 @@ void MotionEngine::move_to(Pose p) {
   }
   for (const Tip& tip : horizontal_tips(rel_rig)) {
     const Eigen::Vector3d axis_n = yaw * Eigen::Vector3d::Unit(tip.axis);
-    rotate_about(axis_n, Profile::kBump, tip.angle, 0.0, 2.0 + 4.0 * std::abs(tip.angle) / kPi, "");
+    if (tilt_rate_ > 0.0) {
+      slow_tip(axis_n, tip.angle);
+    } else {
+      rotate_about(axis_n, Profile::kBump, tip.angle, 0.0, 2.0 + 4.0 * std::abs(tip.angle) / kPi, "");
+    }
   }
   q_ = target;  // removes rounding; the tips end there to ~1e-15 rad
 }

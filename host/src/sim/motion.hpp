@@ -52,12 +52,23 @@ class MotionEngine {
   // Each call appends round(seconds * rate) samples (at least 1); the next call starts where it ended.
   void hold(double seconds, const std::string& label);
   // Tips about horizontal rig axes to `p` at the rig heading; smooth (zero rate at both ends),
-  // 2 s + 4 s per 180 deg. Label empty.
+  // 2 s + 4 s per 180 deg. Label empty. With set_tilt_rate(w > 0) each tip is instead a slow
+  // trapezoid: 1 s smooth ramp to |w|, constant |w|, 1 s ramp down (the angle exact: w is
+  // adjusted by the rounding of the constant part to whole samples).
   void move_to(Pose p);
+  void set_tilt_rate(double rad_s) { tilt_rate_ = rad_s; }
+  // Rate about the body axis `axis` (0 x, 1 y, 2 z) as it points now, fixed in n (a table whose
+  // axis is that direction, e.g. horizontal), going smoothly from w0 to w1 (rad/s) in `seconds`.
+  void spin_about_body(int axis, double w0, double w1, double seconds, const std::string& label);
   // Rotation about Up by `angle` (rad) with zero rate at both ends, in `seconds`. Label empty.
   void turn(double angle, double seconds);
   // Rate about Up going smoothly from w0 to w1 (rad/s) in `seconds`.
   void ramp_rate(double w0, double w1, double seconds, const std::string& label);
+  // A hold at rate w about Up (or, axis >= 0, about that body axis as spin_about_body) whose
+  // servo dithers: rate w (1 + d sq(f t)), sq a square wave of +-1 starting at +1 (t from the hold's
+  // start), i.e. the rate alternates between w (1 + d) and w (1 - d) every 1 / (2 f) s.
+  void dithered_hold(double w, double seconds, const std::string& label, double d, double f_hz,
+                     int axis = -1);
   void dynamic(const DynamicMotion& m, double seconds, const std::string& label);
 
   TruthTrack& track() { return track_; }
@@ -69,8 +80,10 @@ class MotionEngine {
   enum class Profile { kBump, kRamp };
   // Rotation about a fixed n-frame axis: kBump turns by a = angle with rate (a/T)(1 - cos 2 pi u);
   // kRamp has rate a + (b - a) s(u), s(u) = u - sin(2 pi u) / (2 pi), u = t / T.
+  // dither d, f_hz (kRamp with a == b only): rate a (1 + d sq(f t)), angle a t + a d tri(f t) / f.
   void rotate_about(const Eigen::Vector3d& axis_n, Profile profile, double a, double b, double seconds,
-                    const std::string& label);
+                    const std::string& label, double dither = 0.0, double dither_hz = 0.0);
+  void slow_tip(const Eigen::Vector3d& axis_n, double angle);
   void emit(const Eigen::Quaterniond& q, const Eigen::Vector3d& w_nb_b, const Eigen::Vector3d& a_n,
             double heading, const std::string& label);
   std::size_t count(double seconds) const;
@@ -80,6 +93,7 @@ class MotionEngine {
   double rig_heading_;
   Eigen::Quaterniond q_;
   double heading_;
+  double tilt_rate_ = 0.0;
   TruthTrack track_;
 };
 

@@ -55,36 +55,59 @@ void six_position(MotionEngine& e, double k) {
 // The scale factor is (mean ccw - mean cw) / 2K: the symmetric pattern cancels a linear bias
 // drift exactly, and the frequent reversals cancel most of the slow flicker wander, which a
 // single cw / ccw pair would turn into a scale-factor error of ~0.5 B / K.
-void rate_test(MotionEngine& e, double k) {
+// A rate hold at w for `seconds`, with the servo dither of the options when set.
+void rate_hold(MotionEngine& e, double w, double seconds, const std::string& label, const ScenarioOptions& o,
+               int body_axis = -1) {
+  if (o.rate_dither > 0.0 && w != 0.0) {
+    e.dithered_hold(w, seconds, label, o.rate_dither, o.rate_dither_hz, body_axis);
+  } else if (body_axis >= 0) {
+    e.spin_about_body(body_axis, w, w, seconds, label);
+  } else {
+    e.ramp_rate(w, w, seconds, label);
+  }
+}
+
+void rate_test(MotionEngine& e, double k, const ScenarioOptions& o) {
   const double ramp = 5.0, rest = 60.0 * k, spin = 90.0 * k, rate = 1.0;
-  const std::pair<Pose, char> axes[] = {{Pose::kXUp, 'x'}, {Pose::kYUp, 'y'}, {Pose::kZUp, 'z'}};
+  const std::pair<Pose, char> vertical[] = {{Pose::kXUp, 'x'}, {Pose::kYUp, 'y'}, {Pose::kZUp, 'z'}};
+  const std::pair<Pose, char> horizontal[] = {{Pose::kZUp, 'x'}, {Pose::kZUp, 'y'}, {Pose::kXUp, 'z'}};
   const double pattern[] = {-rate, rate, -rate, rate, -rate};
   const double length[] = {0.5, 1.0, 1.0, 1.0, 0.5};  // in units of `spin`
-  for (const auto& [pose, axis] : axes) {
+  for (const auto& [pose, axis] : o.horizontal_table ? horizontal : vertical) {
     const std::string up = pose_label(pose);
+    const int body = o.horizontal_table ? axis - 'x' : -1;
+    auto ramp_to = [&](double w0, double w1, double seconds) {
+      if (body >= 0) {
+        e.spin_about_body(body, w0, w1, seconds, "");
+      } else {
+        e.ramp_rate(w0, w1, seconds, "");
+      }
+    };
     e.move_to(pose);
     e.hold(rest, up);
     double w_prev = 0.0;
     for (int i = 0; i < 5; ++i) {
       const double w = pattern[i];
-      e.ramp_rate(w_prev, w, w_prev == 0.0 ? ramp : 2.0 * ramp, "");
-      e.ramp_rate(w, w, length[i] * spin, rate_label(axis, w));
+      ramp_to(w_prev, w, w_prev == 0.0 ? ramp : 2.0 * ramp);
+      rate_hold(e, w, length[i] * spin, rate_label(axis, w), o, body);
       w_prev = w;
     }
-    e.ramp_rate(w_prev, 0.0, ramp, "");
+    ramp_to(w_prev, 0.0, ramp);
+    if (body >= 0) e.move_to(pose);  // the spins about a horizontal axis end at some roll
     e.hold(rest, up);
   }
 }
 
 // 5 s spin-up from rest to the first level, 2 s between levels, 5 s spin-down.
-void step_rates(MotionEngine& e, double k, const std::vector<double>& levels, char axis) {
+void step_rates(MotionEngine& e, double k, const std::vector<double>& levels, char axis,
+                const ScenarioOptions& o) {
   const std::string up = std::string(1, axis) + "_up";
   e.hold(10.0 * k, up);
   double w_prev = 0.0;
   for (std::size_t i = 0; i < levels.size(); ++i) {
     const double w = levels[i];
     e.ramp_rate(w_prev, w, i == 0 ? 5.0 : 2.0, "");
-    e.ramp_rate(w, w, 120.0 * k, rate_label(axis, w));
+    rate_hold(e, w, 120.0 * k, rate_label(axis, w), o);
     w_prev = w;
   }
   e.ramp_rate(w_prev, 0.0, 5.0, "");
@@ -118,6 +141,27 @@ void check_options(const std::string& name, const ScenarioOptions& o) {
   }
   if (!(o.motion_amplitude > 0.0) || !(o.motion_amplitude <= 10.0)) {
     throw InputError("motion amplitude must be in (0, 10], got " + format_number(o.motion_amplitude));
+  }
+  if (!(o.rate_dither >= 0.0 && o.rate_dither <= 0.2))
+    throw InputError("rate dither must be a fraction in [0, 0.2], got " + format_number(o.rate_dither));
+  if (o.rate_dither > 0.0 && name != "rate-test" && name != "step-rates")
+    throw InputError("--rate-dither applies to the rate-test and step-rates scenarios only");
+  if (!(o.rate_dither_hz > 0.0) || !std::isfinite(o.rate_dither_hz))
+    throw InputError("rate dither frequency must be > 0 Hz, got " + format_number(o.rate_dither_hz));
+  if (!(o.tilt_rate_deg_s >= 0.0 && o.tilt_rate_deg_s <= 90.0))
+    throw InputError("tilt rate must be in (0, 90] deg/s (0: the default tips), got " +
+                     format_number(o.tilt_rate_deg_s));
+  if (o.tilt_rate_deg_s > 0.0 && name != "six-position" && name != "rate-test")
+    throw InputError("--tilt-rate applies to the six-position and rate-test scenarios only");
+  if (o.horizontal_table && name != "rate-test")
+    throw InputError("--horizontal-table applies to the rate-test scenario only");
+  if (!(o.drop_fraction >= 0.0 && o.drop_fraction <= 0.5))
+    throw InputError("drop fraction must be in [0, 0.5], got " + format_number(o.drop_fraction));
+  for (const auto& [start, length] : o.drop_gaps) {
+    if (!(start >= 0.0) || !(length > 0.0) || !std::isfinite(start) || !std::isfinite(length)) {
+      throw InputError("a dropped gap needs start >= 0 s and length > 0 s, got " + format_number(start) +
+                       ":" + format_number(length));
+    }
   }
 }
 
@@ -204,14 +248,19 @@ TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const Sc
   check_options(name, o);
   const double k = o.duration_scale;
 
-  const Pose start = name == "rate-test"    ? Pose::kXUp
+  const Pose start = name == "rate-test"    ? (o.horizontal_table ? Pose::kZUp : Pose::kXUp)
                      : name == "step-rates" ? up_pose(o.up_axis)
                                             : Pose::kZUp;
   MotionEngine e(spec.rate_hz, spec.gravity(), spec.earth_rate_enu(), spec.site.heading_deg * kDegToRad,
                  start);
+  if (o.rate_dither > 0.0 && !(o.rate_dither_hz <= spec.rate_hz / 4.0)) {
+    throw InputError("rate dither frequency must be <= rate_hz / 4 = " + format_number(spec.rate_hz / 4.0) +
+                     " Hz, got " + format_number(o.rate_dither_hz));
+  }
+  e.set_tilt_rate(o.tilt_rate_deg_s * kDegToRad);
   if (name == "six-position") six_position(e, k);
-  if (name == "rate-test") rate_test(e, k);
-  if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis);
+  if (name == "rate-test") rate_test(e, k, o);
+  if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis, o);
   if (name == "dynamic") dynamic(e, k, dynamic_motion(o.motion_seed, o.motion_amplitude));
   if (name == "heading-steps") heading_steps(e, k);
   if (name == "static") e.hold((o.duration_s > 0 ? o.duration_s : 3600.0) * k, "z_up");

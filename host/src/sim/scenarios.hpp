@@ -20,6 +20,14 @@
 //   heading-steps  z up; heading = rig heading + 0, 10, ..., 360 deg, each held 120 s, 3 s smooth
 //                  turns between (thesis 5.5.2); holds labelled z_up
 //   static         one z_up hold of `duration_s` (default 3600 s), for Allan analysis
+// Bench options (ScenarioOptions, off by default):
+//   rate_dither        each labelled rate hold at w runs at w (1 + d sq(f t)) (rate-test, step-rates)
+//   tilt_rate_deg_s    every pose change is a slow tilt at that rate (six-position, rate-test)
+//   horizontal_table   rate-test with the table axis horizontal: axis x and y spin in the z_up pose,
+//                      z in the x_up pose, each about that body axis (horizontal, at the rig heading);
+//                      the same rate pattern and labels (rot_<a>_cw/ccw), rests labelled with the
+//                      pose (z_up, z_up, x_up); after the spin-down the rig tips back to the pose
+//                      (the spins end at an arbitrary roll) before the closing rest
 #pragma once
 
 #include <cstdint>
@@ -40,6 +48,21 @@ struct ScenarioOptions {
   char up_axis = 'z';             // `step-rates` only: the body axis pointing up ('x', 'y', 'z')
   std::uint64_t motion_seed = 0;  // `dynamic` only: 0 = default_dynamic_motion(), else dynamic_motion(seed)
   double motion_amplitude = 1.0;  // `dynamic` only: scales body rates and linear accelerations, (0, 10]
+  // Bench imperfections of a cheap rig (docs/imu-spec.md "Bench imperfections"); all off by default,
+  // and then the output is byte for byte what it was without them.
+  double rate_dither = 0.0;       // rate-test / step-rates: servo dither of each rate hold, fraction of
+                                  // its rate (square wave, dithered_hold()), [0, 0.2]
+  double rate_dither_hz = 4.0;    // the dither's frequency, Hz, (0, rate_hz / 4]
+  double tilt_rate_deg_s = 0.0;   // six-position / rate-test: pose changes as slow tilts at this rate,
+                                  // deg/s (0 = the smooth 2 s + 4 s per 180 deg tips), (0, 90]
+  bool horizontal_table = false;  // rate-test: the table axis is horizontal; see scenarios.hpp header
+  // Recording defects (simulate.hpp): written file only, the truth is unchanged.
+  bool write_time = true;      // false: no t column (rate_hz stays in the metadata); counter written
+  double drop_fraction = 0.0;  // each sample dropped with this probability, [0, 0.5]; counter written
+  std::vector<std::pair<double, double>> drop_gaps;  // (start s, length s): samples with t in
+                                                     // [start, start + length) dropped; counter written
+  std::uint64_t drop_seed = 0;  // the drop stream's seed (0: derived from the noise seed)
+  bool writes_counter() const { return !write_time || drop_fraction > 0.0 || !drop_gaps.empty(); }
 };
 
 std::vector<std::string> scenario_names();

@@ -8,9 +8,12 @@
 #include "io/units.hpp"
 #include "model/earth.hpp"
 #include "sim/deterministic_errors.hpp"
+#include "sim/gaussian_rng.hpp"
 
 namespace imucal::host::sim {
 namespace {
+
+constexpr const char* kCounterColumn = "counter";
 
 double quantise_and_clip(double v, double lsb, double range) {
   if (lsb > 0.0) v = std::nearbyint(v / lsb) * lsb;
@@ -67,8 +70,63 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
     m["motion_amplitude"] = format_number(opt.motion_amplitude);
   }
   if (scenario == "static") m["duration_s"] = format_number(opt.duration_s > 0 ? opt.duration_s : 3600.0);
+  // The bench and recording options, only when set (so a default run keeps its bytes).
+  if (opt.rate_dither > 0.0) {
+    m["rate_dither"] = format_number(opt.rate_dither);
+    m["rate_dither_hz"] = format_number(opt.rate_dither_hz);
+  }
+  if (opt.tilt_rate_deg_s > 0.0) m["tilt_rate_deg_s"] = format_number(opt.tilt_rate_deg_s);
+  if (opt.horizontal_table) m["table_axis"] = "horizontal";
+  if (!opt.write_time) m["time_column"] = "none (t = counter / rate_hz)";
+  if (opt.drop_fraction > 0.0) m["drop_fraction"] = format_number(opt.drop_fraction);
+  if (!opt.drop_gaps.empty()) {
+    std::string g;
+    for (const auto& [start, length] : opt.drop_gaps)
+      g += (g.empty() ? "" : ",") + format_number(start) + ":" + format_number(length);
+    m["drop_gaps_s"] = g;
+  }
+  if (opt.writes_counter()) m["counter"] = "nominal sample index, +1 per 1 / rate_hz; gaps = dropped samples";
   m["imu_spec"] = imu_spec_to_json(spec).dump();
   m["truth_calibration"] = calibration_to_json(spec.truth()).dump();
+}
+
+// The counter column, the dropped samples and the missing t column (ScenarioOptions): the
+// recording as a logger with those defects would have written it; the truth columns stay aligned
+// with the samples that are kept.
+void apply_recording_defects(Recording& rec, const ScenarioOptions& opt, std::uint64_t noise_seed) {
+  const std::size_t n = rec.rows();
+  const std::vector<double>& t = rec.col(kTimeColumn);
+  std::vector<bool> keep(n, true);
+  GaussianRng rng(opt.drop_seed != 0 ? opt.drop_seed : noise_seed, 0xD209ULL);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (opt.drop_fraction > 0.0 && rng.uniform_open() < opt.drop_fraction) keep[k] = false;
+    for (const auto& [start, length] : opt.drop_gaps) {
+      if (t[k] >= start && t[k] < start + length) keep[k] = false;
+    }
+  }
+  std::vector<std::string> counter;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) counter.push_back(std::to_string(k));
+  if (counter.empty()) throw InputError("simulate: the drop options removed every sample");
+  for (auto& [name, col] : rec.numeric) {
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (keep[k]) col[j++] = col[k];
+    col.resize(j);
+  }
+  for (auto& [name, col] : rec.text) {
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (keep[k]) col[j++] = col[k];
+    col.resize(j);
+  }
+  rec.text[kCounterColumn] = std::move(counter);
+  auto& order = rec.column_order;
+  order.insert(order.begin(), kCounterColumn);
+  if (!opt.write_time) {
+    rec.numeric.erase(kTimeColumn);
+    order.erase(std::find(order.begin(), order.end(), std::string(kTimeColumn)));
+  }
 }
 
 }  // namespace
@@ -127,6 +185,7 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
   for (int i = 0; i < 6; ++i) rec.numeric[kTruthColumns[i]] = std::move(*truth[i]);
   rec.numeric[kTrueHeadingColumn] = std::move(tr.heading);
   add_metadata(rec, spec, scenario, seed, opt);
+  if (opt.writes_counter()) apply_recording_defects(rec, opt, noise_seed);
   return rec;
 }
 

@@ -10,6 +10,12 @@
 // sensor_id, rate_hz, latitude_deg, heading_deg, gravity_m_s2, temperature_c (start),
 // temperature_profile, noise terms, the scenario options, the spec and the truth calibration.
 // Same spec, scenario, seed and options -> the same bytes (gaussian_rng.hpp).
+// Recording defects (ScenarioOptions::writes_counter()): an integer text column `counter` first
+// (k of t_k = k / rate_hz, the nominal sample index), samples dropped per drop_fraction (each with
+// that probability, its own seeded stream) and drop_gaps (t in [start, start + length)), every
+// column of a dropped sample removed (the counter then jumps); write_time = false removes the t
+// column. Metadata: rate_dither, rate_dither_hz, tilt_rate_deg_s, table_axis, time_column,
+// drop_fraction, drop_gaps_s, counter, each only when its option is set.
 #pragma once
 
 #include <cstdint>
