@@ -28,6 +28,7 @@ set(IMUCAL_TEST_LINKS
   calibrate_glitch_test              imucal::calib imucal::sim
   calibrate_multi_position_cli_test  imucal::sim
   capacity_check_test                imucal::model
+  cheap_sensor_calibration_test      imucal::calib imucal::sim
   cuyo_mpu6050_ext_test              imucal::calib
   demo_test                          imucal::demo
   error_model_test                   imucal::runtime

@@ -254,8 +254,8 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
 
   std::vector<bool> steady(m);
   for (std::size_t k = 0; k < m; ++k) steady[k] = gsd[k] < rep.gyro_threshold && asd[k] < rep.accel_threshold;
-  const Eigen::Vector3d b0 =
-      static_gyro_level(gmean, amean, steady, std::max<std::size_t>(1, w / stride), opt.rate_ref);
+  const std::size_t per_window = std::max<std::size_t>(1, w / stride);  // windows one window apart
+  const Eigen::Vector3d b0 = static_gyro_level(gmean, amean, steady, per_window, opt.rate_ref);
   rep.gyro_static_level = b0;
   if (report) *report = rep;
   const double window_s = double(w) * dt;
@@ -266,10 +266,15 @@ std::vector<Segment> detect_segments(const Recording& rec, std::size_t file, con
   for (std::size_t k = 0; k < m; ++k) {
     const Eigen::Vector3d wc = gmean[k] - b0;
     const double rate = wc.norm();
-    const double gyro_limit = rate >= 0.1 * opt.rate_ref
-                                  ? std::max(rep.gyro_threshold, opt.rate_ripple * rate)
-                                  : rep.gyro_threshold;
-    if (!(gsd[k] < gyro_limit)) continue;
+    if (!(gsd[k] < rep.gyro_threshold)) {
+      // A rotation whose rate ripples (a servo's dither): a larger std is steady when the window's
+      // mean equals those one window before and after it (a ramp's does not).
+      const bool ripple = rate >= 0.1 * opt.rate_ref && gsd[k] < opt.rate_ripple * rate && k >= per_window &&
+                          k + per_window < m &&
+                          (gmean[k + per_window] - gmean[k]).norm() < rep.gyro_threshold &&
+                          (gmean[k] - gmean[k - per_window]).norm() < rep.gyro_threshold;
+      if (!ripple) continue;
+    }
     const Eigen::Vector3d& a = amean[k];
     if (asd[k] < rep.accel_threshold) {
       const Eigen::Vector3d up = a.normalized();

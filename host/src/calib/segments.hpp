@@ -10,8 +10,9 @@
 //                at least q / sqrt(12), q the data's resolution (resolution.hpp: a channel that
 //                sits on one or two values has window stds of 0 but is not noise-free)
 //   steady       window std < 4 sigma0 (gyro and accel), with a floor of 1e-3 K (gyro) and
-//                1e-3 g (accel) so that noise-free data still segments; for a rotation the gyro
-//                threshold is at least rate_ripple |w_c| (a table servo's dither or ripple)
+//                1e-3 g (accel) so that noise-free data still segments; a rotation's gyro may
+//                exceed it up to rate_ripple |w_c| (a table servo's dither or ripple) when its
+//                mean stays within the threshold of the windows one window before and after
 //   static level b0 = the gyro mean shared by the most steady windows as a rest (|g - b0| < 0.1 K)
 //                or a rotation about gravity at K (||g - b0| - K| < 0.25 K): the gyro bias, which
 //                on a cheap part (20 deg/s) is no longer small against K. w_c = g - b0.
