@@ -59,8 +59,8 @@ void check_result(const calib::CalibrationResult& res, const sim::ImuSpec& spec,
                   const Extra& extra, bool off_diagonals = true) {
   const Calibration truth = spec.truth();
   const double g = spec.gravity();
-  check_sensor("gyro", res.gyro, truth.gyro, spec.gyro.bias_instability, spec.gyro.bias_instability / rate_ref,
-               extra.gyro_bias, extra.gyro_matrix, off_diagonals);
+  check_sensor("gyro", res.gyro, truth.gyro, spec.gyro.bias_instability,
+               spec.gyro.bias_instability / rate_ref, extra.gyro_bias, extra.gyro_matrix, off_diagonals);
   check_sensor("accel", res.accel, truth.accel, spec.accel.bias_instability, spec.accel.bias_instability / g,
                extra.accel_bias, extra.accel_matrix, off_diagonals);
 }
@@ -84,7 +84,8 @@ calib::CalibrateOptions options(const sim::ImuSpec& spec, calib::Method m, calib
 // transition where the rig has not yet moved: there the true rate and specific force must still be
 // those of the hold's edge (within 1e-3 rad/s, plus 1.1 % for a dither's two levels, and 1e-3 m/s^2),
 // i.e. no transition is in a hold.
-void check_auto_segments_are_the_holds(const std::vector<Recording>& recs, const calib::CalibrationResult& res) {
+void check_auto_segments_are_the_holds(const std::vector<Recording>& recs,
+                                       const calib::CalibrationResult& res) {
   std::size_t holds = 0;
   for (std::size_t f = 0; f < recs.size(); ++f) {
     const auto& lab = recs[f].text.at("label");
@@ -195,8 +196,8 @@ TEST_CASE("case 3: slow tilts between the holds are transitions, not holds", "[c
     sim::ScenarioOptions o;
     o.tilt_rate_deg_s = tilt;
     const auto recs = six_and_rate(spec, o, o, 31);
-    const auto res = calib::calibrate_detailed(
-        recs, options(spec, calib::Method::kRateTest, calib::SegmentSource::kAuto));
+    const auto res =
+        calib::calibrate_detailed(recs, options(spec, calib::Method::kRateTest, calib::SegmentSource::kAuto));
     check_auto_segments_are_the_holds(recs, res);
     check_result(res, spec, 1.0, {});
   }
@@ -221,7 +222,8 @@ TEST_CASE("case 4: rate holds about a horizontal table axis", "[cheap]") {
   // bias by up to that much; the accel does not use the horizontal holds.
   Extra extra;
   extra.gyro_bias = kOmega * std::cos(spec.site.latitude_deg * kPi / 180.0);
-  const auto res = calib::calibrate_detailed(recs, options(spec, calib::Method::kLsq, calib::SegmentSource::kAuto));
+  const auto res =
+      calib::calibrate_detailed(recs, options(spec, calib::Method::kLsq, calib::SegmentSource::kAuto));
   check_result(res, spec, 1.0, extra);
 }
 
@@ -244,7 +246,8 @@ TEST_CASE("case 5: mpu6050-class part, gyro bias 20 deg/s and 3 % scale error", 
 TEST_CASE("case 5: a rate outside the tolerance names the segment, and the suggested flag works", "[cheap]") {
   // A gyro x scale error of 8 %: the bias-corrected rate is 1.08 rad/s, outside 5 %.
   const sim::ImuSpec spec = sim::imu_spec_from_json(
-      nlohmann::json::parse(R"({"preset": "mpu6050-class", "gyro": {"scale_factor_ppm": [80000, -20000, 25000]}})"),
+      nlohmann::json::parse(
+          R"({"preset": "mpu6050-class", "gyro": {"scale_factor_ppm": [80000, -20000, 25000]}})"),
       "case5b");
   const auto recs = six_and_rate(spec, {}, {}, 53);
   calib::CalibrateOptions opt = options(spec, calib::Method::kRateTest, calib::SegmentSource::kLabel);
@@ -301,7 +304,8 @@ TEST_CASE("case 6: dropped samples and no t: the file is as specified, the chain
       prev = c;
     }
     for (double tk : full.col("t")) in_gaps += (tk >= 10.0 && tk < 12.0) || (tk >= 40.0 && tk < 40.5);
-    for (std::size_t i = 0; i < t.size(); ++i) CHECK_FALSE(((t[i] >= 10.0 && t[i] < 12.0) || (t[i] >= 40.0 && t[i] < 40.5)));
+    for (std::size_t i = 0; i < t.size(); ++i)
+      CHECK_FALSE(((t[i] >= 10.0 && t[i] < 12.0) || (t[i] >= 40.0 && t[i] < 40.5)));
     const std::size_t nominal = full.rows();
     CHECK(prev <= static_cast<long long>(nominal) - 1);
     dropped += nominal - 1 - std::size_t(prev);
