@@ -197,7 +197,8 @@ TEST_CASE("nonlinear preset: documented defaults; truth() stays linear", "[sim][
   CHECK(cal.gyro.bias == s.gyro.bias);
   CHECK(cal.has_g_sensitivity);
   CHECK(imu_preset("xsens-mti-g-710").sensor_id == "xsens-mti-g-710");
-  CHECK(imu_preset_names() == std::vector<std::string>{"xsens-mti-g-710", "xsens-mti-g-710-nonlinear"});
+  CHECK(imu_preset_names() ==
+        std::vector<std::string>{"xsens-mti-g-710", "xsens-mti-g-710-nonlinear", "mpu6050-class"});
 }
 
 TEST_CASE("unknown preset is an InputError listing the names", "[sim][nonlinear]") {
