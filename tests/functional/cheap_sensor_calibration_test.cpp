@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "calib/calibrate.hpp"
+#include "cli_run.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
 #include "io/units.hpp"
@@ -329,4 +330,47 @@ TEST_CASE("case 6: dropped samples and no t: the file is as specified, the chain
     const auto res = calib::calibrate_detailed(recs, options(spec, calib::Method::kRateTest, src));
     check_result(res, spec, 1.0, {});
   }
+}
+
+TEST_CASE("the command line: bench flags, the counter column, the --rate-tolerance workaround",
+          "[cheap][cli]") {
+  const cli::TempDir tmp;
+  // --no-time and --drop-gaps: counter first, no t, the gap's counters missing.
+  REQUIRE(cli::run("simulate --scenario six-position --duration-scale 0.02 --no-time --drop-gaps 1:0.5 -o " +
+                       tmp / "n.csv",
+                   tmp)
+              .status == 0);
+  const std::string text = cli::slurp(tmp / "n.csv");
+  CHECK(text.find("\ncounter,gx,gy,gz,ax,ay,az,temp,label,") != std::string::npos);
+  CHECK(text.find("# rate_hz=200\n") != std::string::npos);
+  CHECK(text.find("\n199,") != std::string::npos);
+  CHECK(text.find("\n200,") == std::string::npos);  // t = 1.0 s .. 1.495 s dropped
+  CHECK(text.find("\n299,") == std::string::npos);
+  CHECK(text.find("\n300,") != std::string::npos);
+  // A flag an option does not apply to is refused with the scenario named.
+  const cli::Result bad =
+      cli::run("simulate --scenario six-position --horizontal-table -o " + tmp / "x.csv", tmp);
+  CHECK(bad.status == 1);
+  CHECK(bad.err.find("--horizontal-table applies to the rate-test scenario only") != std::string::npos);
+  // An 8 % gyro scale error: refused with a suggested --rate-tolerance, which then works.
+  cli::write_text(tmp / "m8.json",
+                  R"({"preset": "mpu6050-class", "gyro": {"scale_factor_ppm": [80000, -20000, 25000]}})");
+  for (const char* sc : {"six-position", "rate-test"}) {
+    REQUIRE(cli::run(std::string("simulate --scenario ") + sc + " --imu " + tmp / "m8.json" +
+                         " --duration-scale 0.2 -o " + tmp / (std::string(sc) + ".csv"),
+                     tmp)
+                .status == 0);
+  }
+  const std::string cal = "calibrate --method rate-test -i " + tmp / "six-position.csv" + " -i " +
+                          tmp / "rate-test.csv" + " -o " + tmp / "cal.json";
+  const cli::Result refused = cli::run(cal, tmp);
+  INFO(refused.err);
+  CHECK(refused.status == 1);
+  CHECK_FALSE(cli::exists(tmp / "cal.json"));
+  std::smatch m;
+  REQUIRE(std::regex_search(refused.err, m, std::regex("(--rate-tolerance [0-9.]+)")));
+  const cli::Result ok = cli::run(cal + " " + m[1].str(), tmp);
+  INFO(ok.err);
+  CHECK(ok.status == 0);
+  CHECK(cli::exists(tmp / "cal.json"));
 }
