@@ -59,6 +59,8 @@ set(IMUCAL_TEST_LINKS
   sim_spec_test                      imucal::sim
   simulate_cli_test                  imucal::sim
   static_detector_test               imucal::calib imucal::sim
+  temperature_fit_test               imucal::calib imucal::sim
+  temperature_terms_test             imucal::model
   train_cli_test                     imucal::model
   train_data_test                    imucal::train
   train_export_parity_test           imucal::reference imucal::train

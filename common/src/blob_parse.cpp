@@ -1,4 +1,4 @@
-// blob_parse(): validation and decoding of a version-1 blob (layout in blob_layout.hpp).
+// blob_parse(): validation and decoding of a version-1 or -2 blob (layout in blob_layout.hpp).
 // Load checks everything so the per-sample path can run blind (DESIGN note 3).
 #include <cmath>
 
@@ -107,6 +107,30 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
   return r.ok() ? IMUCAL_OK : IMUCAL_ERR_SIZE;
 }
 
+// The version-2 temperature section: degree 1..3, a finite range t_min < t_max, finite
+// coefficients and zeros beyond the degree.
+imucal_status_t parse_temperature(ByteReader& r, TemperatureTerms<float>& t,
+                                  bool& finite_ok) noexcept {
+  t.degree = r.u32();
+  t.t_ref = r.f32();
+  t.t_min = r.f32();
+  t.t_max = r.f32();
+  float(*const coefs[4])[kMaxTempDegree] = {t.gyro_bias, t.gyro_scale, t.accel_bias, t.accel_scale};
+  for (auto* c : coefs) finite_ok = read_floats(r, &c[0][0], 3 * kMaxTempDegree) && finite_ok;
+  if (!r.ok()) return IMUCAL_ERR_SIZE;
+  if (t.degree < 1 || t.degree > kMaxTempDegree) return IMUCAL_ERR_BAD_VALUE;
+  if (!finite(t.t_ref) || !finite(t.t_min) || !finite(t.t_max)) return IMUCAL_ERR_NON_FINITE;
+  if (!(t.t_min < t.t_max)) return IMUCAL_ERR_BAD_VALUE;
+  for (auto* c : coefs) {
+    for (int i = 0; i < 3; ++i) {
+      for (std::uint32_t n = t.degree; n < kMaxTempDegree; ++n) {
+        if (c[i][n] != 0.0f) return IMUCAL_ERR_RESERVED;
+      }
+    }
+  }
+  return IMUCAL_OK;
+}
+
 }  // namespace
 
 imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept {
@@ -172,8 +196,13 @@ imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& ou
   if (out.gyro.range < 0.0f || out.accel.range < 0.0f) return IMUCAL_ERR_BAD_VALUE;
   if (!invertible(out.gyro.matrix) || !invertible(out.accel.matrix)) return IMUCAL_ERR_SINGULAR;
 
-  const imucal_status_t st = parse_nn(r, out.nn, finite_ok);
+  imucal_status_t st = parse_nn(r, out.nn, finite_ok);
   if (st != IMUCAL_OK) return st;
+  out.temperature = TemperatureTerms<float>{};
+  if (version >= kFormatVersionTemperature) {
+    st = parse_temperature(r, out.temperature, finite_ok);
+    if (st != IMUCAL_OK) return st;
+  }
   if (!finite_ok) return IMUCAL_ERR_NON_FINITE;
   if (r.remaining() != 0) return IMUCAL_ERR_SIZE;
   return IMUCAL_OK;
@@ -189,6 +218,15 @@ std::size_t blob_payload_size(const NnSection& nn) noexcept {
     size += 16 + 4 * layer_weight_count(d.type, d.in, d.out);
   }
   return size;
+}
+
+std::size_t blob_payload_size(const Model& model) noexcept {
+  return blob_payload_size(model.nn) +
+         (model.temperature.degree != 0 ? kTemperatureSectionSize : std::size_t{0});
+}
+
+std::uint16_t blob_version_for(const Model& model) noexcept {
+  return model.temperature.degree != 0 ? kFormatVersionTemperature : std::uint16_t{1};
 }
 
 }  // namespace imucal

@@ -1,5 +1,5 @@
-// blob_write(): encodes a Model as a version-1 blob (layout in blob_layout.hpp), the exact
-// inverse of blob_parse() for every model blob_parse() accepts.
+// blob_write(): encodes a Model as a version-1 blob, or version 2 when it has temperature terms
+// (layout in blob_layout.hpp), the exact inverse of blob_parse() for every model it accepts.
 #include "imucal/blob_codec.hpp"
 #include "imucal/byte_io.hpp"
 #include "imucal/crc32.hpp"
@@ -48,7 +48,9 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
   if (buf == nullptr || written == nullptr) return IMUCAL_ERR_NULL;
   const NnSection& nn = model.nn;
   if (!dims_fit(nn)) return IMUCAL_ERR_CAPACITY;
-  const std::size_t payload_size = blob_payload_size(nn);
+  const TemperatureTerms<float>& temp = model.temperature;
+  if (temp.degree > kMaxTempDegree) return IMUCAL_ERR_BAD_VALUE;
+  const std::size_t payload_size = blob_payload_size(model);
   const std::size_t total = kHeaderSize + payload_size;
   if (total > cap) return IMUCAL_ERR_CAPACITY;
   bool id_terminated = false;
@@ -93,9 +95,20 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
     }
   }
 
+  if (temp.degree != 0) {
+    w.u32(temp.degree);
+    w.f32(temp.t_ref);
+    w.f32(temp.t_min);
+    w.f32(temp.t_max);
+    w.floats(&temp.gyro_bias[0][0], 3 * kMaxTempDegree);
+    w.floats(&temp.gyro_scale[0][0], 3 * kMaxTempDegree);
+    w.floats(&temp.accel_bias[0][0], 3 * kMaxTempDegree);
+    w.floats(&temp.accel_scale[0][0], 3 * kMaxTempDegree);
+  }
+
   for (std::size_t i = 0; i < kHeaderSize; ++i) buf[i] = 0;
   for (int i = 0; i < 4; ++i) buf[header_offset::kMagic + i] = kMagic[i];
-  write_u16_le(buf + header_offset::kVersion, kFormatVersion);
+  write_u16_le(buf + header_offset::kVersion, blob_version_for(model));
   write_u16_le(buf + header_offset::kHeaderSize, static_cast<std::uint16_t>(kHeaderSize));
   bool past_nul = false;
   for (std::size_t i = 0; i < kSensorIdBytes; ++i) {

@@ -26,6 +26,7 @@ imucal_status_t Runtime::load(const std::uint8_t* data, std::size_t size) noexce
                               model_.gyro.bias, model_.gyro_g_sensitivity, params_)) {
     return IMUCAL_ERR_SINGULAR;
   }
+  convert_temperature_terms(model_.temperature, params_.temp);
   limits_.gyro_range = model_.gyro.range;
   limits_.accel_range = model_.accel.range;
   st = nn::make_network_params(model_.nn, net_);

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
                " * Units: gyro rad/s, accel m/s^2, 400 Hz. Classical calibration only. */\n"
                "#include \"fixture_blob.h\"\n\n"
                "_Alignas(4) const unsigned char %s[%zu] = {",
-               static_cast<unsigned>(imucal::kFormatVersion), size, symbol, size);
+               static_cast<unsigned>(g_blob[4] | (g_blob[5] << 8)), size, symbol, size);
   for (std::size_t i = 0; i < size; ++i) {
     std::fprintf(f, "%s0x%02x%s", i % 12 == 0 ? "\n  " : "", g_blob[i], i + 1 < size ? "," : "");
     if (i + 1 < size && i % 12 != 11) std::fputc(' ', f);

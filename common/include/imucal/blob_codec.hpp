@@ -1,7 +1,7 @@
-// The blob codec: a version-1 blob (byte map in blob_layout.hpp) to a Model (model.hpp) and back,
-// noexcept and allocation-free; blob_write() is the exact inverse of blob_parse() for every model
-// blob_parse() accepts. Defined in common/src/blob_parse.cpp (blob_parse, blob_payload_size) and
-// common/src/blob_write.cpp (blob_write).
+// The blob codec: a version-1 or -2 blob (byte map in blob_layout.hpp) to a Model (model.hpp) and
+// back, noexcept and allocation-free; blob_write() is the exact inverse of blob_parse() for every
+// model blob_parse() accepts. Defined in common/src/blob_parse.cpp (blob_parse, blob_payload_size)
+// and common/src/blob_write.cpp (blob_write).
 #pragma once
 
 #include <cstddef>
@@ -21,9 +21,14 @@ imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& ou
 
 // Exact payload size for a model's nn dimensions (calibration + nn section), for writers.
 std::size_t blob_payload_size(const NnSection& nn) noexcept;
+// The same for a whole model: + the temperature section when it has temperature terms.
+std::size_t blob_payload_size(const Model& model) noexcept;
+// The version blob_write() gives a model: 1 without temperature terms, 2 with them.
+std::uint16_t blob_version_for(const Model& model) noexcept;
 
-// Encodes `model` as a version-1 blob into buf (capacity cap). On success *written is the blob's
-// size. Refuses (without writing past cap) a model that blob_parse would refuse for its dimensions.
+// Encodes `model` as a blob of blob_version_for(model) into buf (capacity cap). On success
+// *written is the blob's size. Refuses (without writing past cap) a model that blob_parse would
+// refuse for its dimensions or temperature degree.
 imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t cap,
                            std::size_t* written) noexcept;
 

@@ -1,4 +1,4 @@
-// The binary model blob, format version 1: the one file the target runtime loads.
+// The binary model blob, format versions 1 and 2: the one file the target runtime loads.
 // Everything is little-endian, 4-byte aligned; floats are IEEE-754 binary32. Read and written field
 // by field (byte_io.hpp). The byte map is documented in docs/blob-format.md and frozen by
 // tests/unit/blob_format_freeze_test.cpp; any change to it is a format version bump.
@@ -20,6 +20,13 @@
 //                  dense: f32 weight[out][in], f32 bias[out]                    (torch nn.Linear)
 //                  lstm:  f32 weight_ih[4*out][in], f32 weight_hh[4*out][out],
 //                         f32 bias_ih[4*out], f32 bias_hh[4*out]   (torch nn.LSTM, gates i f g o)
+// Version 2 = version 1 + the temperature section after the nn section (fixed 160 bytes; the model
+// of common/include/imucal/temperature.hpp):
+//   temperature: u32 degree (1..3), f32 t_ref_c, f32 t_min_c, f32 t_max_c,
+//                f32 gyro_bias[3][3], f32 gyro_scale[3][3], f32 accel_bias[3][3],
+//                f32 accel_scale[3][3]   ([axis][n-1]: coefficient of dT^n; n > degree: 0)
+// A writer uses version 1 for a model without temperature terms (so such blobs stay byte-identical
+// to what earlier builds wrote) and version 2 only with them; a reader takes both.
 // A range of 0 means "no saturation check"; units codes are metadata for tools.
 #pragma once
 
@@ -29,10 +36,14 @@
 namespace imucal {
 
 inline constexpr std::uint8_t kMagic[4] = {'I', 'M', 'U', 'C'};
-inline constexpr std::uint16_t kFormatVersion = 1;
+inline constexpr std::uint16_t kFormatVersion =
+    2;  // the newest version this build reads and writes
+inline constexpr std::uint16_t kFormatVersionTemperature =
+    2;  // first version with temperature terms
 inline constexpr std::size_t kHeaderSize = 64;
 inline constexpr std::size_t kCalibrationSectionSize = 148;
 inline constexpr std::size_t kNnSectionFixedSize = 16;
+inline constexpr std::size_t kTemperatureSectionSize = 160;  // version >= 2
 
 namespace header_offset {
 inline constexpr std::size_t kMagic = 0;

@@ -2,6 +2,10 @@
 // lists the same steps), and the classical model's forward direction beside its inverse:
 //   1. classical correction, Eq. 2.13 then 2.14 (the inverse of Eq. 2.11/2.12, error_model.hpp):
 //        f = M_a^-1 (f_hat - b_a),   w = M_g^-1 (w_hat - b_g - G f)   (G f only with g-sensitivity)
+//      with temperature terms of degree N >= 1 (temperature.hpp; dT = clamp(T) - T_ref, deg C):
+//        f = M_a^-1 ((f_hat - b_a - beta_a(dT)) .* (1 + kappa_a(dT)))
+//        w = M_g^-1 ((w_hat - b_g - beta_g(dT)) .* (1 + kappa_g(dT)) - G f)
+//      which is the line above, bit for bit, when N = 0
 //   when the model has a network (nn/network.hpp, nn/kernels.hpp):
 //   2. pick `inputs` from the corrected sample (gx gy gz ax ay az temp), u = (x - mean) / std
 //   3. the layers in list order, LSTM state (h, c) carried from sample to sample until reset
@@ -17,7 +21,9 @@
 // Flags and state: a sample with non-finite gyro or accel input, or non-finite temp while the
 // network reads temp, skips the network: its outputs are NaN and the state is untouched. A
 // saturated sample runs the network on the current state (outputs as usual) but, like every
-// flagged sample (status.h), does not advance the state.
+// flagged sample (status.h), does not advance the state. Temperature terms: a temp outside the
+// fitted range is clipped to it (IMUCAL_SAMPLE_TEMP_CLIPPED, advisory: alone it still advances the
+// state); a non-finite temp is taken as T_ref (IMUCAL_SAMPLE_TEMP_NON_FINITE, state not advanced).
 #pragma once
 
 #include <cmath>
@@ -27,6 +33,7 @@
 #include "imucal/error_model.hpp"
 #include "imucal/nn/network.hpp"
 #include "imucal/status.h"
+#include "imucal/temperature.hpp"
 
 namespace imucal {
 
@@ -42,7 +49,8 @@ struct ClassicalModel {
   bool use_g_sens;
 };
 
-// Step 1 prepared: the same layout with M^-1 in place of M.
+// Step 1 prepared: the same layout with M^-1 in place of M, and the temperature terms
+// (temperature.hpp; degree 0 unless set after make_correction_params).
 template <typename T>
 struct CorrectionParams {
   T accel_bias[3];
@@ -51,6 +59,7 @@ struct CorrectionParams {
   T gyro_inv[9];  // M_g^-1
   T gyro_g_sens[9];
   bool use_g_sens;
+  TemperatureTerms<T> temp;
 };
 
 // Fills the inverses from M; false when either M is singular.
@@ -77,6 +86,7 @@ inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const
     p.gyro_bias[i] = static_cast<T>(gyro_b[i]);
   }
   p.use_g_sens = any_g;
+  p.temp = TemperatureTerms<T>{};
   return true;
 }
 
@@ -87,14 +97,43 @@ inline bool make_correction_params(const ClassicalModel<S>& m, CorrectionParams<
                                 m.gyro_g_sens, p);
 }
 
-// Step 1: measured gyro/accel in, corrected out (units of the calibration). Each output may be its
-// own input (in place).
+// Step 1 without temperature terms (Eq. 2.13/2.14): measured gyro/accel in, corrected out (units
+// of the calibration). Each output may be its own input (in place). Ignores p.temp: for a
+// calibration with temperature terms it is the correction at T_ref; use the overload with temp.
 template <typename T>
 inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
                               const T accel_meas[3], T gyro_out[3], T accel_out[3]) noexcept {
   sensor_inverse(p.accel_inv, p.accel_bias, accel_meas, accel_out);
   sensor_inverse(p.gyro_inv, p.gyro_bias, gyro_meas, gyro_out,
                  p.use_g_sens ? p.gyro_g_sens : nullptr, accel_out);
+}
+
+// Step 1 with the sample's temperature (deg C): the overload above when p.temp.degree is 0 (flags
+// 0, temp unread), else the temperature-compensated form of the header. Returns
+// IMUCAL_SAMPLE_TEMP_CLIPPED / IMUCAL_SAMPLE_TEMP_NON_FINITE (temperature.hpp) or 0. In place as
+// above.
+template <typename T>
+inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
+                                       const T accel_meas[3], T temp, T gyro_out[3],
+                                       T accel_out[3]) noexcept {
+  const TemperatureTerms<T>& t = p.temp;
+  if (t.degree == 0) {
+    correct_classical(p, gyro_meas, accel_meas, gyro_out, accel_out);
+    return IMUCAL_SAMPLE_OK;
+  }
+  T dT;
+  const std::uint32_t flags = temp_offset(t, temp, dT);
+  T da[3], dg[3];
+  temp_compensate(t.accel_bias, t.accel_scale, t.degree, dT, p.accel_bias, accel_meas, da);
+  temp_compensate(t.gyro_bias, t.gyro_scale, t.degree, dT, p.gyro_bias, gyro_meas, dg);
+  mat3_mul_vec(p.accel_inv, da, accel_out);
+  if (p.use_g_sens) {
+    T gf[3];
+    mat3_mul_vec(p.gyro_g_sens, accel_out, gf);
+    for (int i = 0; i < 3; ++i) dg[i] -= gf[i];
+  }
+  mat3_mul_vec(p.gyro_inv, dg, gyro_out);
+  return flags;
 }
 
 // The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f +
@@ -155,7 +194,7 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
        fabs(accel_in[2]) >= lim.accel_range)) {
     flags |= IMUCAL_SAMPLE_ACCEL_SATURATED;
   }
-  correct_classical(p, gyro_in, accel_in, gyro_out, accel_out);
+  flags |= correct_classical(p, gyro_in, accel_in, temp, gyro_out, accel_out);
   if (!accel_ok) {
     for (int i = 0; i < 3; ++i) accel_out[i] = nan;
     if (p.use_g_sens) {
@@ -166,16 +205,15 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
     for (int i = 0; i < 3; ++i) gyro_out[i] = nan;
   }
   if (net.mode == NnMode::kNone) return flags;
-  if (net.uses_temp && !isfinite(temp)) flags |= IMUCAL_SAMPLE_TEMP_NON_FINITE;
-  constexpr std::uint32_t kNonFinite = IMUCAL_SAMPLE_GYRO_NON_FINITE |
-                                       IMUCAL_SAMPLE_ACCEL_NON_FINITE |
-                                       IMUCAL_SAMPLE_TEMP_NON_FINITE;
+  const bool net_temp_bad = net.uses_temp && !isfinite(temp);
+  if (net_temp_bad) flags |= IMUCAL_SAMPLE_TEMP_NON_FINITE;
   T s[nn::kSampleChannels] = {gyro_out[0],  gyro_out[1],  gyro_out[2], accel_out[0],
                               accel_out[1], accel_out[2], temp};
-  if ((flags & kNonFinite) != 0) {
+  if (!gyro_ok || !accel_ok || net_temp_bad) {
     for (std::uint32_t o = 0; o < net.n_outputs; ++o) s[net.output_channel[o]] = nan;
   } else {
-    correct_network<T, Act>(net, weights, st, s, flags == IMUCAL_SAMPLE_OK);
+    correct_network<T, Act>(net, weights, st, s,
+                            (flags & ~IMUCAL_SAMPLE_TEMP_CLIPPED) == IMUCAL_SAMPLE_OK);
   }
   for (int i = 0; i < 3; ++i) {
     gyro_out[i] = s[i];

@@ -8,6 +8,7 @@
 
 #include "imucal/blob_layout.hpp"
 #include "imucal/capacity.hpp"
+#include "imucal/temperature.hpp"
 
 namespace imucal {
 
@@ -50,6 +51,7 @@ struct Model {
   float gyro_g_sensitivity[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // G, rad/s per m/s^2
   SensorCalibration accel;
   NnSection nn;
+  TemperatureTerms<float> temperature;  // degree 0: none (a version-1 blob)
 };
 
 }  // namespace imucal

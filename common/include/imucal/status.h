@@ -2,7 +2,9 @@
  *
  * Load-time statuses (imucal_status_t) say why a blob was refused. Per-sample flags
  * (IMUCAL_SAMPLE_*) are a bit set returned by the per-sample correction; a flagged sample never
- * changes runtime state. Values are part of the outside contract: append, never renumber. */
+ * changes runtime state, except for the advisory IMUCAL_SAMPLE_TEMP_CLIPPED alone (the sample is
+ * corrected as well as the model allows and the network state advances). Values are part of the
+ * outside contract: append, never renumber. */
 #ifndef IMUCAL_STATUS_H
 #define IMUCAL_STATUS_H
 
@@ -42,8 +44,12 @@ typedef enum imucal_status {
 #define IMUCAL_SAMPLE_GYRO_SATURATED 0x04u
 /* |accel input| reached the blob's range on an axis */
 #define IMUCAL_SAMPLE_ACCEL_SATURATED 0x08u
-/* temperature NaN/inf while the model uses it */
+/* temperature NaN/inf while the model uses it (a network reading temp: its outputs NaN; the
+ * classical temperature terms: evaluated at T_ref, dT = 0, i.e. the base calibration) */
 #define IMUCAL_SAMPLE_TEMP_NON_FINITE 0x10u
+/* temperature outside the calibration's fitted range: its temperature terms held at the nearest
+ * end of the range (temperature.hpp) */
+#define IMUCAL_SAMPLE_TEMP_CLIPPED 0x20u
 /* no valid blob loaded: outputs are NaN */
 #define IMUCAL_SAMPLE_NOT_LOADED 0x80000000u
 

@@ -7,6 +7,7 @@
 #include "calib/calibrate.hpp"
 #include "calib/ferraris.hpp"
 #include "calib/multi_position.hpp"
+#include "calib/temperature_fit.hpp"
 #include "io/errors.hpp"
 #include "io/readers/read_recording.hpp"
 #include "io/recording.hpp"
@@ -136,6 +137,17 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
           "m/s2 -> %s\n",
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2), f(0), f(1), f(2),
           req.output.c_str());
+  if (req.temp_degree != 0) {
+    if (opt.method != Method::kLsq) throw InputError("calibrate: --temp-degree needs --method lsq");
+    TemperatureFitOptions t;
+    t.degree = req.temp_degree;
+    t.t_ref_c = req.temp_ref_c;
+    t.rate_ref_rad_s = opt.rate_ref_rad_s;
+    t.rate_tolerance = opt.rate_tolerance;
+    const TemperatureFitResult tr = fit_temperature_terms(recs, res, t);
+    out.calibration = tr.calibration;
+    out.summary += tr.summary;
+  }
   return out;
 }
 
@@ -145,6 +157,8 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   if (req.format != "imutk" && req.inputs.empty()) {
     throw InputError("calibrate: needs -i FILE (--format " + req.format + ")");
   }
+  if (req.temp_degree != 0 && req.method != "lsq")
+    throw InputError("calibrate: --temp-degree needs --method lsq");
   if (req.method == "multi-position") return run_multi_position(req, read_inputs(req));
   if (req.method == "ferraris") return run_ferraris(req, read_inputs(req));
   return run_classical(req);

@@ -31,6 +31,8 @@ struct CalibrateRequest {
   double window_s = 1.0;                // multi-position, s
   double rotation_deg = -360.0;         // ferraris, deg
   std::string sections;                 // ferraris: JSON section list ("": the labels)
+  int temp_degree = 0;  // lsq: temperature terms of this degree (0 none, 1..3; temperature_fit.hpp)
+  std::optional<double> temp_ref_c;  // their T_ref, deg C (unset: middle of the fitted range)
 };
 
 struct CalibrateOutcome {

@@ -30,6 +30,8 @@ struct CalibrateArgs {
   CLI::Option* gravity_opt = nullptr;
   CLI::Option* rate_opt = nullptr;
   CLI::Option* init_static_opt = nullptr;
+  double temp_ref = 0.0;
+  CLI::Option* temp_ref_opt = nullptr;
 };
 
 calib::CalibrateRequest request_from(const CalibrateArgs& a) {
@@ -38,6 +40,7 @@ calib::CalibrateRequest request_from(const CalibrateArgs& a) {
   if (*a.gravity_opt) r.gravity_m_s2 = a.gravity;
   if (*a.rate_opt) r.rate_hz = a.rate;
   if (*a.init_static_opt) r.init_static_s = a.init_static;
+  if (*a.temp_ref_opt) r.temp_ref_c = a.temp_ref;
   return r;
 }
 
@@ -97,6 +100,14 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option(
       "--sections", args->req.sections,
       "ferraris: JSON section list {\"x_p\": {\"start\": ROW, \"end\": ROW}, ...} (default: the labels)");
+  cmd->add_option(
+         "--temp-degree", args->req.temp_degree,
+         "lsq: also fit temperature terms, bias and scale polynomials in T - T_ref of this degree\n"
+         "(0 none, default; 1..3) from the temp column (deg C), on recordings spanning >= 5 K per degree")
+      ->check(CLI::Range(0, 3));
+  args->temp_ref_opt =
+      cmd->add_option("--temp-ref", args->temp_ref,
+                      "T_ref of the temperature terms, deg C (default: middle of the fitted range)");
   cmd->callback([args] { run_calibrate(*args); });
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "imucal/blob_codec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
@@ -73,7 +74,7 @@ BlobExportResult export_blob(const BlobExportOptions& a) {
   for (auto& f : files) f->commit();
   BlobExportResult r;
   r.blob_bytes = blob.size();
-  r.format_version = static_cast<unsigned>(kFormatVersion);
+  r.format_version = static_cast<unsigned>(blob_version_for(*model));
   r.sensor_id = model->sensor_id;
   r.rate_hz = static_cast<double>(model->sample_rate_hz);
   for (auto& f : files) r.written.push_back(f->path());

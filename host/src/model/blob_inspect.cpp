@@ -17,6 +17,7 @@ nlohmann::json inspect_blob_file(const std::string& path) {
                {"header_bytes", kHeaderSize},
                {"payload_bytes", read_u32_le(bytes.data() + header_offset::kPayloadSize)},
                {"total_bytes", bytes.size()},
+               {"temperature_section_bytes", model->temperature.degree != 0 ? kTemperatureSectionSize : 0},
                {"payload_crc32", read_u32_le(bytes.data() + header_offset::kPayloadCrc)},
                {"header_crc32", read_u32_le(bytes.data() + header_offset::kHeaderCrc)}};
   return j;

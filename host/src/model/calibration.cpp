@@ -9,6 +9,7 @@
 #include "io/errors.hpp"
 #include "io/json_read.hpp"
 #include "io/units.hpp"
+#include "model/temperature_json.hpp"
 
 namespace imucal::host {
 namespace {
@@ -62,6 +63,7 @@ json calibration_to_json(const Calibration& cal) {
                 {"matrix", matrix3_json(cal.accel.matrix)},
                 {"units", cal.accel.units}};
   if (cal.accel.range > 0) j["accel"]["range"] = cal.accel.range;
+  if (cal.temperature.degree > 0) j["temperature"] = temperature_to_json(cal.temperature);
   j["quality"] = cal.quality;
   return j;
 }
@@ -91,6 +93,9 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
   cal.sensor_id = j.value("sensor_id", std::string("unknown"));
   if (j.contains("rate_hz")) cal.rate_hz = r.finite(j["rate_hz"], "rate_hz");
   if (j.contains("quality")) cal.quality = j["quality"];
+  if (j.contains("temperature") && !j["temperature"].is_null()) {
+    cal.temperature = temperature_from_json(j["temperature"], src);
+  }
   gyro_units_code(cal.gyro.units, src);
   accel_units_code(cal.accel.units, src);
   return cal;
@@ -136,6 +141,7 @@ Model calibration_to_model(const Calibration& cal) {
   }
   m.gyro.range = static_cast<float>(cal.gyro.range);
   m.accel.range = static_cast<float>(cal.accel.range);
+  convert_temperature_terms(cal.temperature, m.temperature);
   return m;
 }
 
@@ -159,6 +165,7 @@ Calibration model_to_calibration(const Model& m) {
   cal.has_g_sensitivity = any_g;
   cal.gyro.range = static_cast<double>(m.gyro.range);
   cal.accel.range = static_cast<double>(m.accel.range);
+  convert_temperature_terms(m.temperature, cal.temperature);
   return cal;
 }
 

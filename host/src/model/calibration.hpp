@@ -5,6 +5,9 @@
 // M = I + S + N: S the scale-factor errors on the diagonal, N the off-diagonal non-orthogonality
 // / misalignment / cross-coupling terms. Values are in the recording's units (`units`). The model
 // in both directions is common/'s (model/classical_params.hpp hands a Calibration to it).
+// Optional temperature terms (degree >= 1; common/include/imucal/temperature.hpp, JSON key
+// "temperature": model/temperature_json.hpp): then M, b are the values at temperature.t_ref and
+//   measured = b + beta(dT) + (M true [+ G f]) ./ (1 + kappa(dT)),  dT = clamp(T) - T_ref (deg C).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,7 +33,8 @@ struct Calibration {
   Eigen::Matrix3d g_sensitivity = Eigen::Matrix3d::Zero();  // G
   bool has_g_sensitivity = false;
   std::string sensor_id = "unknown";
-  double rate_hz = 0.0;  // sample rate of the recordings it was fitted on (0: unknown)
+  double rate_hz = 0.0;                  // sample rate of the recordings it was fitted on (0: unknown)
+  TemperatureTerms<double> temperature;  // degree 0: none
   nlohmann::json quality = nlohmann::json::object();  // method, residuals, segments used, ...
 };
 

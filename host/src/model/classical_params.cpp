@@ -32,6 +32,7 @@ ClassicalModel<double> classical_model(const Calibration& cal) {
 CorrectionParams<double> correction_params(const Calibration& cal) {
   CorrectionParams<double> p{};
   if (!make_correction_params(classical_model(cal), p)) throw InputError("calibration: a matrix is singular");
+  p.temp = cal.temperature;
   return p;
 }
 

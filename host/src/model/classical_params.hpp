@@ -3,7 +3,10 @@
 // runs, in double. Nothing is computed here but the copy into 3x3 row-major arrays (and M^-1):
 //   imucal::forward_classical  (Eq. 2.11/2.12)  f_hat = M_a f + b_a,        w_hat = M_g w + G f + b_g
 //   imucal::correct_classical  (Eq. 2.13/2.14)  f = M_a^-1 (f_hat - b_a),   w = M_g^-1 (w_hat - b_g - G f)
-// G only when has_g_sensitivity and not all zero. Units: the calibration's.
+// G only when has_g_sensitivity and not all zero. Units: the calibration's. correction_params()
+// also carries the calibration's temperature terms (temperature.hpp), which the overload of
+// correct_classical() that takes the sample's temp applies; classical_model() has none (the
+// forward model at T_ref).
 #pragma once
 
 #include "imucal/correction.hpp"

@@ -11,6 +11,7 @@ ForwardPass::ForwardPass(const Model& m) : state_(std::make_unique<nn::NetworkSt
                               cal_)) {
     throw InputError("model: a calibration matrix is singular");
   }
+  convert_temperature_terms(m.temperature, cal_.temp);
   limits_.gyro_range = static_cast<double>(m.gyro.range);
   limits_.accel_range = static_cast<double>(m.accel.range);
   const imucal_status_t st = nn::make_network_params(m.nn, net_);

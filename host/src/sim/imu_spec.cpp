@@ -1,5 +1,6 @@
 #include "sim/imu_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -186,6 +187,11 @@ void read_temperature(const json& j, TemperatureProfile& t, const JsonReader& rd
       t.swing_period_s = rd.positive(v, key);
     } else if (k == "swing_phase_deg") {
       t.swing_phase_deg = rd.finite(v, key);
+    } else if (k == "ramp_delta_c") {
+      t.ramp_delta_c = rd.finite(v, key);
+      if (std::abs(t.ramp_delta_c) > 100.0) rd.fail(key, "must be within [-100, 100] deg C");
+    } else if (k == "ramp_duration_s") {
+      t.ramp_duration_s = rd.positive(v, key);
     } else if (k == "reference_c") {
       t.reference_c = celsius(v, key, rd);
     } else {
@@ -227,6 +233,7 @@ double TemperatureProfile::at(double t_s) const {
   double c = start_c;
   if (warmup_delta_c != 0.0) c += warmup_delta_c * (1.0 - std::exp(-t_s / warmup_tau_s));
   if (swing_c != 0.0) c += swing_c * std::sin(2.0 * kPi * t_s / swing_period_s + swing_phase_deg * kDegToRad);
+  if (ramp_delta_c != 0.0) c += ramp_delta_c * std::min(t_s / ramp_duration_s, 1.0);
   return c;
 }
 
@@ -235,7 +242,11 @@ std::string TemperatureProfile::describe() const {
                              : "T(t) = " + format_number(start_c) + " + " + format_number(warmup_delta_c) +
                                    " (1 - exp(-t / " + format_number(warmup_tau_s) + " s)) + " +
                                    format_number(swing_c) + " sin(2 pi t / " + format_number(swing_period_s) +
-                                   " s + " + format_number(swing_phase_deg) + " deg) degC";
+                                   " s + " + format_number(swing_phase_deg) + " deg)" +
+                                   (ramp_delta_c == 0.0 ? std::string()
+                                                        : " + " + format_number(ramp_delta_c) + " min(t / " +
+                                                              format_number(ramp_duration_s) + " s, 1)") +
+                                   " degC";
   return s + ", reference " + format_number(reference_c) + " degC";
 }
 
@@ -453,6 +464,10 @@ json imu_spec_to_json(const ImuSpec& s) {
                       {"swing_period_s", t.swing_period_s},
                       {"swing_phase_deg", t.swing_phase_deg},
                       {"reference_c", t.reference_c}};
+  if (t.ramp_delta_c != 0.0) {  // written only when set: older recordings' metadata stays as it was
+    j["temperature"]["ramp_delta_c"] = t.ramp_delta_c;
+    j["temperature"]["ramp_duration_s"] = t.ramp_duration_s;
+  }
   if (s.site.gravity_m_s2 > 0) {
     j["site"]["gravity_m_s2"] = s.site.gravity_m_s2;
   } else {

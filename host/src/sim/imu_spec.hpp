@@ -52,6 +52,7 @@ struct SiteSpec {
 // The sensor's temperature over the recording (the temp column), deg C, t in s from the start:
 //   T(t) = start_c + warmup_delta_c (1 - exp(-t / warmup_tau_s))
 //          + swing_c sin(2 pi t / swing_period_s + swing_phase_deg pi / 180)
+//          + ramp_delta_c min(t / ramp_duration_s, 1)          (a linear ramp, then held)
 // The errors' temperature terms use dT = T(t) - reference_c (the calibration temperature).
 struct TemperatureProfile {
   double start_c = 22.0;
@@ -60,9 +61,11 @@ struct TemperatureProfile {
   double swing_c = 0.0;  // amplitude of a periodic swing (air conditioning, oven)
   double swing_period_s = 1200.0;
   double swing_phase_deg = 0.0;
+  double ramp_delta_c = 0.0;        // a linear ramp (climatic chamber) of this many K ...
+  double ramp_duration_s = 3600.0;  // ... over this time, then held
   double reference_c = 22.0;
-  double at(double t_s) const;  // exactly start_c when warmup_delta_c = swing_c = 0
-  bool constant() const { return warmup_delta_c == 0.0 && swing_c == 0.0; }
+  double at(double t_s) const;  // exactly start_c when warmup_delta_c = swing_c = ramp_delta_c = 0
+  bool constant() const { return warmup_delta_c == 0.0 && swing_c == 0.0 && ramp_delta_c == 0.0; }
   std::string describe() const;  // one line, for the metadata
 };
 

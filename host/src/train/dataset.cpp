@@ -40,7 +40,8 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     if (out_idx.back() == 6) throw InputError(cfg.source + ": 'model.outputs': temp cannot be an output");
   }
   const bool need_temp = std::find(in_idx.begin(), in_idx.end(), 6) != in_idx.end();
-  if (need_temp) rec.require({"temp"});
+  const bool cal_temp = cal.temperature.degree > 0;  // the runtime's temperature terms read temp
+  if (need_temp || cal_temp) rec.require({"temp"});
   Series s;
   s.source = rec.source;
   s.x.resize(static_cast<Index>(in_idx.size()), N);
@@ -78,7 +79,11 @@ Series build_series(const Recording& rec, const Calibration& cal, const TrainCon
     double& m = s.mask(k);
     double g[3] = {finite_or_zero(gx[k], m), finite_or_zero(gy[k], m), finite_or_zero(gz[k], m)};
     double a[3] = {finite_or_zero(ax[k], m), finite_or_zero(ay[k], m), finite_or_zero(az[k], m)};
-    correct_classical(classical, g, a, g, a);  // Eq. 2.13 then 2.14, in place
+    if (cal_temp) {
+      correct_classical(classical, g, a, rec.col("temp")[static_cast<std::size_t>(k)], g, a);
+    } else {
+      correct_classical(classical, g, a, g, a);  // Eq. 2.13 then 2.14, in place
+    }
     double v[7] = {g[0], g[1], g[2], a[0], a[1], a[2], temp ? finite_or_zero((*temp)[k], m) : 0.0};
     for (std::size_t i = 0; i < in_idx.size(); ++i) s.x(static_cast<Index>(i), k) = v[in_idx[i]];
     for (std::size_t i = 0; i < out_idx.size(); ++i) s.base(static_cast<Index>(i), k) = v[out_idx[i]];
