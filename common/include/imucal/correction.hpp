@@ -124,8 +124,8 @@ inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyr
   T dT;
   const std::uint32_t flags = temp_offset(t, temp, dT);
   T da[3], dg[3];
-  temp_compensate(t.accel_bias, t.accel_scale, t.degree, dT, p.accel_bias, accel_meas, da);
-  temp_compensate(t.gyro_bias, t.gyro_scale, t.degree, dT, p.gyro_bias, gyro_meas, dg);
+  temp_compensate(t.accel_bias, t.accel_scale, dT, p.accel_bias, accel_meas, da);
+  temp_compensate(t.gyro_bias, t.gyro_scale, dT, p.gyro_bias, gyro_meas, dg);
   mat3_mul_vec(p.accel_inv, da, accel_out);
   if (p.use_g_sens) {
     T gf[3];

@@ -37,12 +37,13 @@ struct TemperatureTerms {
   T accel_scale[3][kMaxTempDegree] = {};  // 1 per K^n
 };
 
-// sum_{n=1..degree} c[n-1] dT^n by Horner.
+// sum_{n=1..3} c[n-1] dT^n by Horner, branch-free: the coefficients beyond the degree are zero
+// (the blob loader and the JSON reader enforce it), so this is the degree-N polynomial exactly
+// (0 * dT + 0 = 0 for every finite dT, bit for bit, fused or not).
 template <typename T>
-inline T temp_poly(const T c[kMaxTempDegree], std::uint32_t degree, T dT) noexcept {
-  T acc = T(0);
-  for (std::uint32_t n = degree; n > 0; --n) acc = acc * dT + c[n - 1];
-  return acc * dT;
+inline T temp_poly(const T c[kMaxTempDegree], T dT) noexcept {
+  static_assert(kMaxTempDegree == 3, "temp_poly is written out for degree 3");
+  return ((c[2] * dT + c[1]) * dT + c[0]) * dT;
 }
 
 // dT of a sample (clipped) and its flags: IMUCAL_SAMPLE_TEMP_CLIPPED when temp is outside
@@ -69,11 +70,10 @@ inline std::uint32_t temp_offset(const TemperatureTerms<T>& t, T temp, T& dT) no
 // (y - b - beta(dT)) .* (1 + kappa(dT)) of one sensor: the vector M^-1 is applied to.
 template <typename T>
 inline void temp_compensate(const T bias_coef[3][kMaxTempDegree],
-                            const T scale_coef[3][kMaxTempDegree], std::uint32_t degree, T dT,
-                            const T b[3], const T y[3], T d[3]) noexcept {
+                            const T scale_coef[3][kMaxTempDegree], T dT, const T b[3],
+                            const T y[3], T d[3]) noexcept {
   for (int i = 0; i < 3; ++i) {
-    d[i] = (y[i] - b[i] - temp_poly(bias_coef[i], degree, dT)) *
-           (T(1) + temp_poly(scale_coef[i], degree, dT));
+    d[i] = (y[i] - b[i] - temp_poly(bias_coef[i], dT)) * (T(1) + temp_poly(scale_coef[i], dT));
   }
 }
 
