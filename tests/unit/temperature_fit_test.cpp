@@ -98,7 +98,8 @@ TEST_CASE("temperature fit recovers the simulator's bias and scale tempcos", "[t
     // degree 2 on linear drift: the quadratic coefficients are ~0 (below 1e-3 of the linear ones x 1 K)
     const TemperatureFitResult r2 = fit(recs, 2, lin);
     for (int i = 0; i < 3; ++i) {
-      CHECK(std::abs(r2.calibration.temperature.accel_bias[i][1]) < 1e-3 * std::abs(truth.accel.bias_tempco(i)));
+      CHECK(std::abs(r2.calibration.temperature.accel_bias[i][1]) <
+            1e-3 * std::abs(truth.accel.bias_tempco(i)));
     }
   }
   SECTION("with the preset's noise: within noise") {
@@ -113,8 +114,10 @@ TEST_CASE("temperature fit recovers the simulator's bias and scale tempcos", "[t
       INFO("axis " << i);
       CHECK(std::abs(t.gyro_bias[i][0] - truth.gyro.bias_tempco(i)) < 2.0 * kDegH);  // per K
       CHECK(std::abs(t.accel_bias[i][0] - truth.accel.bias_tempco(i)) < 3.0 * kUg);
-      CHECK(std::abs(t.gyro_scale[i][0] + truth.gyro.scale_tempco(i) / truth.gyro.matrix()(i, i)) < 12.0 * kPpm);
-      CHECK(std::abs(t.accel_scale[i][0] + truth.accel.scale_tempco(i) / truth.accel.matrix()(i, i)) < 3.0 * kPpm);
+      CHECK(std::abs(t.gyro_scale[i][0] + truth.gyro.scale_tempco(i) / truth.gyro.matrix()(i, i)) <
+            12.0 * kPpm);
+      CHECK(std::abs(t.accel_scale[i][0] + truth.accel.scale_tempco(i) / truth.accel.matrix()(i, i)) <
+            3.0 * kPpm);
     }
   }
 }

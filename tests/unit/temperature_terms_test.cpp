@@ -130,7 +130,8 @@ TEST_CASE("degree 0 is the Eq. 2.14 correction bit for bit, temp unread", "[temp
   }
 }
 
-TEST_CASE("float runtime with temperature terms matches the host double correction", "[temperature][runtime]") {
+TEST_CASE("float runtime with temperature terms matches the host double correction",
+          "[temperature][runtime]") {
   const Model m = temperature_model();
   const auto blob = fixtures::encode(m);
   auto rt = loaded(blob);
@@ -164,7 +165,8 @@ TEST_CASE("float runtime with temperature terms matches the host double correcti
   CHECK(worst_a < 2e-6);
 }
 
-TEST_CASE("outside the fitted range the terms are held at its end; NaN temp is T_ref", "[temperature][runtime]") {
+TEST_CASE("outside the fitted range the terms are held at its end; NaN temp is T_ref",
+          "[temperature][runtime]") {
   const Model m = temperature_model();
   auto rt = loaded(fixtures::encode(m));
   const ImuSample base{{0.3f, -0.2f, 0.1f}, {0.5f, -0.4f, 9.8f}, 45.0f};
@@ -227,14 +229,15 @@ TEST_CASE("version-2 blob: the temperature section round-trips and is validated"
   v = std::numeric_limits<float>::infinity();
   std::memcpy(&bits, &v, 4);
   CHECK(patched(sec + 16, bits) == IMUCAL_ERR_NON_FINITE);  // a coefficient
-  auto shorter = b;  // a v2 header on a v1 payload
+  auto shorter = b;                                         // a v2 header on a v1 payload
   shorter.resize(sec);
   write_u32_le(shorter.data() + header_offset::kPayloadSize, static_cast<std::uint32_t>(sec - kHeaderSize));
   fixtures::reseal(shorter);
   CHECK(blob_parse(shorter.data(), shorter.size(), *back) == IMUCAL_ERR_SIZE);
 }
 
-TEST_CASE("every blob committed under models/ still loads, without temperature terms", "[temperature][blob]") {
+TEST_CASE("every blob committed under models/ still loads, without temperature terms",
+          "[temperature][blob]") {
   for (const char* rel : {"models/xsens-mti-g-710-default.bin", "models/golden/format_v1_calibration.bin",
                           "models/golden/format_v1_network.bin", "models/golden/reference_model.bin"}) {
     INFO(rel);
@@ -246,10 +249,12 @@ TEST_CASE("every blob committed under models/ still loads, without temperature t
     // and a model without terms is still written as that very version-1 blob
     CHECK(fixtures::encode(rt->model()).size() == b.size());
   }
-  CHECK(fixtures::encode(fixtures::calibration_model()) == file_bytes("models/golden/format_v1_calibration.bin"));
+  CHECK(fixtures::encode(fixtures::calibration_model()) ==
+        file_bytes("models/golden/format_v1_calibration.bin"));
 }
 
-TEST_CASE("calibration JSON: the temperature keys round-trip; files without them have none", "[temperature][json]") {
+TEST_CASE("calibration JSON: the temperature keys round-trip; files without them have none",
+          "[temperature][json]") {
   const host::Calibration cal = host::model_to_calibration(temperature_model());
   const nlohmann::json j = host::calibration_to_json(cal);
   REQUIRE(j.contains("temperature"));
@@ -273,7 +278,8 @@ TEST_CASE("calibration JSON: the temperature keys round-trip; files without them
   nlohmann::json old = j;
   old.erase("temperature");
   CHECK(host::calibration_from_json(old, "old.json").temperature.degree == 0);
-  CHECK_FALSE(host::calibration_to_json(host::calibration_from_json(old, "old.json")).contains("temperature"));
+  CHECK_FALSE(
+      host::calibration_to_json(host::calibration_from_json(old, "old.json")).contains("temperature"));
 
   nlohmann::json bad = j;
   bad["temperature"]["degree"] = 2;  // rows still have 3 entries

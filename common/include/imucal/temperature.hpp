@@ -1,8 +1,8 @@
 // Temperature terms of the classical model: bias and scale polynomials in dT = T - T_ref, of a
 // degree N in 1..3 chosen at calibration (as PX4's and ArduPilot's thermal calibrations fit
 // offset polynomials in T - T_ref, clipped to the calibrated range). Per sensor and axis i:
-//   dT          = clamp(T, t_min, t_max) - t_ref                    (deg C = K; T the sample's temp)
-//   beta_i(dT)  = sum_{n=1..N} bias[i][n-1]  dT^n                   (sensor units)
+//   dT          = clamp(T, t_min, t_max) - t_ref                    (deg C = K; T the sample's
+//   temp) beta_i(dT)  = sum_{n=1..N} bias[i][n-1]  dT^n                   (sensor units)
 //   kappa_i(dT) = sum_{n=1..N} scale[i][n-1] dT^n                   (dimensionless)
 // forward, true -> measured:  y_i = b_i + beta_i(dT) + [M x + G f]_i / (1 + kappa_i(dT))
 // correction (correction.hpp, per sample):
@@ -70,8 +70,8 @@ inline std::uint32_t temp_offset(const TemperatureTerms<T>& t, T temp, T& dT) no
 // (y - b - beta(dT)) .* (1 + kappa(dT)) of one sensor: the vector M^-1 is applied to.
 template <typename T>
 inline void temp_compensate(const T bias_coef[3][kMaxTempDegree],
-                            const T scale_coef[3][kMaxTempDegree], T dT, const T b[3],
-                            const T y[3], T d[3]) noexcept {
+                            const T scale_coef[3][kMaxTempDegree], T dT, const T b[3], const T y[3],
+                            T d[3]) noexcept {
   for (int i = 0; i < 3; ++i) {
     d[i] = (y[i] - b[i] - temp_poly(bias_coef[i], dT)) * (T(1) + temp_poly(scale_coef[i], dT));
   }

@@ -198,7 +198,9 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
     throw InputError("calibrate: --temp-degree must be 0 (none) to 3, got " + std::to_string(N));
   }
   if (lin.calibration.has_g_sensitivity) {
-    throw InputError(files + ": --temp-degree: the linear fit has a g-sensitivity, which the temperature fit does not model");
+    throw InputError(
+        files +
+        ": --temp-degree: the linear fit has a g-sensitivity, which the temperature fit does not model");
   }
   const WindowSet ws = make_windows(recs, lin, opt);
   if (ws.windows.empty()) throw InputError(files + ": --temp-degree: no window with a finite temp");
@@ -210,7 +212,8 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
   const double need = kMinSpanPerDegreeK * N;
   const std::string need_text = fmt("%.0f K", need);
   if (!(t_max - t_min >= need)) {
-    throw InputError(files + fmt(": --temp-degree %.0f: the recordings span %.2f K (%.2f", N, t_max - t_min, t_min) +
+    throw InputError(files +
+                     fmt(": --temp-degree %.0f: the recordings span %.2f K (%.2f", N, t_max - t_min, t_min) +
                      fmt(" to %.2f degC); degree %.0f needs >= ", t_max, N) + need_text +
                      ": record at several temperatures or over a ramp, or lower --temp-degree");
   }
@@ -274,12 +277,13 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
       }
       RowFit f;
       if (!fit_row(obs, N, f)) {
-        throw InputError(files + ": --temp-degree: the " + row + "'s " + std::to_string(4 + 2 * N) +
-                         " parameters are not observable from its " + std::to_string(obs.size()) +
-                         " windows (rank-deficient; a degree-" + std::to_string(N) + " polynomial needs windows at " +
-                         std::to_string(N + 1) +
-                         " or more distinct temperatures): add poses / rotations at other temperatures or lower "
-                         "--temp-degree");
+        throw InputError(
+            files + ": --temp-degree: the " + row + "'s " + std::to_string(4 + 2 * N) +
+            " parameters are not observable from its " + std::to_string(obs.size()) +
+            " windows (rank-deficient; a degree-" + std::to_string(N) + " polynomial needs windows at " +
+            std::to_string(N + 1) +
+            " or more distinct temperatures): add poses / rotations at other temperatures or lower "
+            "--temp-degree");
       }
       sc.bias(i) = f.b;
       sc.matrix.row(i) = f.m.transpose();
@@ -292,7 +296,8 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
       out[s].rms(i) = f.rms;
       out[s].rms_linear(i) = linear_rms(obs, sl, i);
     }
-    if (std::abs(sc.matrix.determinant()) < 1e-9) throw InputError(files + ": --temp-degree: the fitted M is singular");
+    if (std::abs(sc.matrix.determinant()) < 1e-9)
+      throw InputError(files + ": --temp-degree: the fitted M is singular");
   }
 
   json q;

@@ -31,10 +31,10 @@ inline constexpr double kTemperatureWindowS = 10.0;  // s, the length of one obs
 inline constexpr double kMinSpanPerDegreeK = 5.0;    // K of temperature span needed per degree
 
 struct TemperatureFitOptions {
-  int degree = 1;                  // N, 1..3
-  std::optional<double> t_ref_c;   // deg C; unset: middle of the fitted range
-  double rate_ref_rad_s = 1.0;     // K of the rate test (as the linear fit's)
-  double rate_tolerance = 0.05;    // as the linear fit's
+  int degree = 1;                 // N, 1..3
+  std::optional<double> t_ref_c;  // deg C; unset: middle of the fitted range
+  double rate_ref_rad_s = 1.0;    // K of the rate test (as the linear fit's)
+  double rate_tolerance = 0.05;   // as the linear fit's
   double window_s = kTemperatureWindowS;
 };
 
@@ -46,7 +46,7 @@ struct TemperatureFitResult {
 // `linear` is calibrate_detailed()'s result on the same recordings (segments, site, calibration);
 // its quality gets a "temperature" object (fitted range, windows, residual RMS per axis with and
 // without the terms, units).
-TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, const CalibrationResult& linear,
-                                           const TemperatureFitOptions& opt);
+TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs,
+                                           const CalibrationResult& linear, const TemperatureFitOptions& opt);
 
 }  // namespace imucal::host::calib

@@ -21,8 +21,7 @@ json rows_json(const Coefs& c, std::uint32_t degree) {
   return rows;
 }
 
-void read_rows(const json& j, const JsonReader& r, const std::string& key, std::uint32_t degree,
-               Coefs& out) {
+void read_rows(const json& j, const JsonReader& r, const std::string& key, std::uint32_t degree, Coefs& out) {
   const std::vector<double> v = r.number_rows(j, key, 3, degree);
   for (int i = 0; i < 3; ++i) {
     for (std::uint32_t n = 0; n < degree; ++n) out[i][n] = v[static_cast<std::size_t>(i) * degree + n];
@@ -66,14 +65,16 @@ TemperatureTerms<double> temperature_from_json(const json& j, const std::string&
     Coefs* bias;
     Coefs* scale;
   };
-  for (const Part& p : {Part{"gyro", &t.gyro_bias, &t.gyro_scale}, Part{"accel", &t.accel_bias, &t.accel_scale}}) {
+  for (const Part& p :
+       {Part{"gyro", &t.gyro_bias, &t.gyro_scale}, Part{"accel", &t.accel_bias, &t.accel_scale}}) {
     const std::string key = std::string("temperature.") + p.name;
     r.known_keys(j[p.name], key, {"bias_per_c_n", "scale_correction_per_c_n"});
     for (const char* k : {"bias_per_c_n", "scale_correction_per_c_n"}) {
       if (!j[p.name].contains(k)) r.fail(key + "." + k, "is missing (3 rows of degree numbers)");
     }
     read_rows(j[p.name]["bias_per_c_n"], r, key + ".bias_per_c_n", t.degree, *p.bias);
-    read_rows(j[p.name]["scale_correction_per_c_n"], r, key + ".scale_correction_per_c_n", t.degree, *p.scale);
+    read_rows(j[p.name]["scale_correction_per_c_n"], r, key + ".scale_correction_per_c_n", t.degree,
+              *p.scale);
   }
   return t;
 }
