@@ -3,9 +3,9 @@
 // A classical calibration only (no nn section), with every term non-trivial: biases, scale
 // factors, non-orthogonality, gyro g-sensitivity, ranges inside the bench stream's span so the
 // saturation flags fire, and degree-2 temperature terms (a format-2 blob) whose fitted range
-// 23.5-26.5 degC lies inside the stream's 25 +- 2 degC, so the clipped flag fires too. Encoded with common/'s
-// blob_write(), so the committed tests/hil/fixture_blob.c is byte-compared against a fresh run (test
-// firmware_fixture_blob_fresh): a blob format change has to be a deliberate re-export.
+// 24.98-25.06 degC lies inside the stream's 24.96-25.09 degC, so the clipped flag fires too. Encoded with
+// common/'s blob_write(), so the committed tests/hil/fixture_blob.c is byte-compared against a fresh run
+// (test firmware_fixture_blob_fresh): a blob format change has to be a deliberate re-export.
 #include <cstdio>
 #include <cstring>
 
@@ -43,8 +43,8 @@ void fill(imucal::Model& m) {
   imucal::TemperatureTerms<float>& t = m.temperature;
   t.degree = 2;
   t.t_ref = 25.0f;
-  t.t_min = 23.5f;
-  t.t_max = 26.5f;
+  t.t_min = 24.98f;
+  t.t_max = 25.06f;
   const float tgb[3][2] = {{7.3e-5f, -2.1e-6f}, {-4.8e-5f, 1.5e-6f}, {5.8e-5f, 9.0e-7f}};     // rad/s/K^n
   const float tgs[3][2] = {{-6.0e-5f, 1.1e-6f}, {4.0e-5f, -8.0e-7f}, {-5.0e-5f, 6.0e-7f}};    // 1/K^n
   const float tab[3][2] = {{1.96e-3f, -3.0e-5f}, {-1.47e-3f, 2.2e-5f}, {9.8e-4f, -1.4e-5f}};  // m/s^2/K^n
