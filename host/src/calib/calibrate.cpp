@@ -164,6 +164,9 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   cal.gyro.bias = res.gyro.bias;
   cal.accel.matrix = res.accel.matrix;
   cal.accel.bias = res.accel.bias;
+  // The units the recordings are held in (io/readers: rad/s | counts, m/s2 | counts).
+  cal.gyro.units = recs.front().metadata_or("gyro_units", "rad/s");
+  cal.accel.units = recs.front().metadata_or("accel_units", "m/s2");
   auto id = recs.front().metadata.find("sensor_id");
   if (id != recs.front().metadata.end()) cal.sensor_id = id->second;
   cal.rate_hz = sample_rate(recs.front());
@@ -191,8 +194,8 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     poses.push_back({{"label", p.label.name()}, {"segments", p.segments}, {"samples", p.samples}});
   }
   q["poses"] = poses;
-  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, "rad/s");
-  q["accel"] = sensor_quality(res.accel, res.accel_quality, "m/s2");
+  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units);
+  q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units);
   q["notes"] = notes;
   cal.quality = q;
   return res;

@@ -32,19 +32,18 @@ __attribute__((format(printf, 2, 3))) void appendf(std::string& s, const char* f
 }
 
 std::vector<Recording> read_inputs(const CalibrateRequest& r) {
-  if (r.format == "csv" && r.gyro_units.empty() && r.accel_units.empty()) {
-    if (r.inputs.empty()) throw InputError("calibrate: needs -i FILE");
-    std::vector<Recording> recs;
-    for (const auto& path : r.inputs) recs.push_back(read_csv(path));
-    return recs;
+  std::vector<Recording> recs = readers::read_recordings(r.format, r.inputs, r.read);
+  for (const Recording& rec : recs) {
+    for (const char* key : {"gyro_units", "accel_units"}) {
+      if (rec.metadata_or(key, "") != recs.front().metadata_or(key, "")) {
+        throw InputError(
+            rec.source + ": " + key + " " + rec.metadata_or(key, "?") + ", but " + recs.front().source +
+            " is in " + recs.front().metadata_or(key, "?") +
+            ": one calibration needs recordings in the same units (see --gyro-units, --accel-units)");
+      }
+    }
   }
-  readers::ReadOptions ro;
-  if (!r.gyro_units.empty()) ro.units.gyro = readers::parse_gyro_unit(r.gyro_units);
-  if (!r.accel_units.empty()) ro.units.accel = readers::parse_accel_unit(r.accel_units);
-  if (r.rate_hz) ro.rate_hz = *r.rate_hz;
-  ro.acc_path = r.acc;
-  ro.gyro_path = r.gyro;
-  return readers::read_recordings(r.format, r.inputs, ro);
+  return recs;
 }
 
 std::optional<double> metadata_number(const Recording& r, const char* key) {
@@ -132,9 +131,10 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
   const auto& g = res.gyro_quality.residual_rms;
   const auto& f = res.accel_quality.residual_rms;
   appendf(out.summary,
-          "imucal calibrate: %s, %zu segments, residual rms gyro %.3g %.3g %.3g rad/s, accel %.3g %.3g %.3g "
-          "m/s2 -> %s\n",
-          method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2), f(0), f(1), f(2),
+          "imucal calibrate: %s, %zu segments, residual rms gyro %.3g %.3g %.3g %s, accel %.3g %.3g %.3g "
+          "%s -> %s\n",
+          method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
+          res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
   return out;
 }

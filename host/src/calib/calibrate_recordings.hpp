@@ -1,7 +1,7 @@
 // `imucal calibrate` behind its flags: reads the recordings (any --format, io/readers/) and runs the
-// method asked for -- six-position | rate-test | lsq (calibrate.hpp), multi-position
-// (multi_position.hpp) or ferraris (ferraris.hpp) -- and renders the console summary.
-// Gravity, m/s^2: --gravity, else the recording's metadata gravity_m_s2, else per method
+// method asked for (the calibration's units are those the recordings are held in) -- six-position | rate-test
+// | lsq (calibrate.hpp), multi-position (multi_position.hpp) or ferraris (ferraris.hpp) -- and renders the
+// console summary. Gravity, m/s^2: --gravity, else the recording's metadata gravity_m_s2, else per method
 // (multi-position and ferraris: kStandardGravity; the classical methods: see calibrate.hpp).
 // Multi-position's initial static time, s: --init-static, else metadata init_static_s, else 0.
 #pragma once
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/readers/read_recording.hpp"
 #include "model/calibration.hpp"
 
 namespace imucal::host::calib {
@@ -22,10 +23,9 @@ struct CalibrateRequest {
   std::optional<double> gravity_m_s2;   // m/s^2
   double rate_ref_rad_s = 1.0;          // rate test K
   std::string segments;                 // "" (labels if present) | auto | label
-  std::string format = "csv";           // csv | imutk | imucal | cuyo | xsens | euroc
-  std::string acc, gyro;                // imutk: the two files
-  std::string gyro_units, accel_units;  // "": the format's
-  std::optional<double> rate_hz;        // Hz
+  std::string format = "csv";           // csv | imutk | imucal | cuyo | xsens | euroc | column
+  readers::ReadOptions read;            // units, rate, imutk files (io/readers/read_recording.hpp)
+  std::optional<double> rate_hz;        // Hz (also ferraris' sample rate)
   std::optional<double> init_static_s;  // multi-position, s
   double min_pose_s = 1.0;              // multi-position, s
   double window_s = 1.0;                // multi-position, s

@@ -1,7 +1,8 @@
 // `imucal allan`: Allan-family deviations (OADEV, ADEV, MDEV, HDEV, OHDEV, TDEV, TOTDEV) of a
 // static recording, the IEEE Std 952 five-term noise fit with units, a gnuplot PNG and a Kalibr
-// imu.yaml. Equations: noise/deviation.hpp (deviations), noise/noise_fit.hpp (model). The work is
-// noise/allan_pipeline.hpp; this file declares the flags and prints its report.
+// imu.yaml. Input flags: cli/input_flags.hpp (every --format, as the other commands). Equations:
+// noise/deviation.hpp (deviations), noise/noise_fit.hpp (model). The work is noise/allan_pipeline.hpp; this
+// file declares the flags and prints its report.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -9,6 +10,8 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
+#include "io/errors.hpp"
 #include "noise/allan_pipeline.hpp"
 
 namespace imucal::host {
@@ -24,20 +27,16 @@ void register_allan(CLI::App& app) {
       "fractional frequency); TDEV in its phase unit (rad, m/s, s). tau in seconds. The JSON's\n"
       "\"noise\" gives each term in SI continuous units (white rad/s/sqrt(Hz), m/s^2/sqrt(Hz); B rad/s,\n"
       "m/s^2; ...), discrete at the sample rate, and customary (deg/sqrt(h), deg/h, ug/sqrt(Hz), ug).\n"
+      "Any --format; raw counts need --gyro-counts-per-deg-s / --accel-counts-per-g (or --scale).\n"
+      "Gaps are refused (a step of t outside 0.5..1.5 x the mean, or dropped samples in a counter).\n"
       "Example: imucal allan --format column -i PHASE.DAT --data-type angle --tau0 1 --taus all\n"
       "         --deviation mdev -o out.json");
-  cmd->add_option("-i,--input", args->input, "recording to analyse")->required();
-  cmd->add_option("--format", args->in.format,
-                  "csv (axes gx gy gz [rad/s] ax ay az [m/s^2] that are present) or column (one\n"
-                  "number per line, `#` comments; the axis is called `value`)")
-      ->check(CLI::IsMember({"csv", "column"}))
-      ->capture_default_str();
-  cmd->add_option("--data-type", args->data_type,
-                  "rate: rate / fractional frequency samples; angle: integrated samples (angle rad,\n"
-                  "velocity m/s, clock phase s), used as phase directly; the rate is y = (x[i+1]-x[i])/tau0")
-      ->check(CLI::IsMember({"rate", "angle"}))
-      ->capture_default_str();
-  auto* rate = cmd->add_option("--rate", args->rate, "sample rate, Hz")->check(CLI::PositiveNumber);
+  cmd->add_option("-i,--input", args->input, "recording to analyse (not with --format imutk)");
+  auto input = std::make_shared<InputFlags>();
+  add_input_flags(
+      cmd, *input,
+      "sample rate, Hz (tau0 = 1/rate; also t = counter / rate or row / rate\nwithout a t column)");
+  CLI::Option* rate = input->rate_opt;
   cmd->add_option("--tau0", args->tau0, "sample interval, s (default: 1/--rate, else from csv `t`)")
       ->check(CLI::PositiveNumber)
       ->excludes(rate);
@@ -46,7 +45,8 @@ void register_allan(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--offset", args->in.offset,
                   "subtract V from every value first, in extended precision (e.g. 1e7 for a 10 MHz\n"
-                  "frequency record in Hz)")
+                  "frequency record in Hz); in SI after the unit flags, except --format column (the\n"
+                  "file's numbers)")
       ->capture_default_str();
   cmd->add_option("--taus", args->taus,
                   "octave (m = 1,2,4,...), decade (1,2,4,10,20,40,...), all (Stable32's grid: every m\n"
@@ -57,11 +57,10 @@ void register_allan(CLI::App& app) {
   cmd->add_option("--deviation", args->deviations,
                   "oadev (default), adev, mdev, hdev, ohdev, tdev, totdev; repeat for several")
       ->take_all();
-  cmd->add_option("--columns", args->in.columns, "csv columns to analyse (comma separated)")->delimiter(',');
-  cmd->add_option("--gyro-units", args->in.gyro_units, "units of gx gy gz in the csv: rad/s or deg/s")
-      ->capture_default_str();
-  cmd->add_option("--accel-units", args->in.accel_units, "units of ax ay az in the csv: m/s2 or g")
-      ->capture_default_str();
+  cmd->add_option("--columns", args->in.columns,
+                  "columns to analyse (comma separated; default: gx gy gz ax ay az present, or a\n"
+                  "column file's value)")
+      ->delimiter(',');
   cmd->add_option("-o,--output", args->output,
                   "result file (.json: imucal.allan; .csv: axis,tau_s,<dev>,n_<dev>); default: JSON\n"
                   "on stdout");
@@ -73,7 +72,11 @@ void register_allan(CLI::App& app) {
   cmd->add_option("--plot", args->plot,
                   "write a log-log PNG of the first deviation and the fit (needs gnuplot)");
   cmd->add_flag("--no-fit", args->no_fit, "skip the five-term noise fit");
-  cmd->callback([args] {
+  cmd->callback([args, input] {
+    if (input->rate_given()) args->rate = input->rate;
+    args->in.format = input->format;
+    args->in.read = read_options(*input);
+    if (args->input.empty() && input->format != "imutk") throw InputError("allan: needs -i FILE");
     const std::string report = noise::run_allan(*args);
     std::fputs(report.c_str(), stdout);
   });

@@ -1,5 +1,6 @@
-// `imucal apply`: the x86 build of the target runtime over a recording (hardware-in-loop path).
-// The work is apply/apply_file.hpp; this file declares the flags and prints the count.
+// `imucal apply`: the x86 build of the target runtime over a recording (hardware-in-loop path),
+// read in any format by the one reader (cli/input_flags.hpp). The work is apply/apply_file.hpp;
+// this file declares the flags and prints the count.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -7,18 +8,23 @@
 
 #include "apply/apply_file.hpp"
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
+#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
 
 struct ApplyArgs {
   std::string model, input, output;
+  InputFlags in;
 };
 
 void run_apply(const ApplyArgs& a) {
-  const ApplyStats stats = apply_blob_to_csv(a.model, a.input, a.output);
-  std::printf("corrected %zu samples (%zu flagged: see the status column) -> %s\n", stats.samples,
-              stats.flagged, a.output.c_str());
+  if (a.input.empty() && a.in.format != "imutk")
+    throw InputError("apply: needs -i FILE (--format " + a.in.format + ")");
+  const ApplyFileResult r = apply_blob_to_file(a.model, a.in.format, a.input, read_options(a.in), a.output);
+  std::printf("corrected %zu samples (%zu flagged: see the status column) -> %s\n", r.stats.samples,
+              r.stats.flagged, a.output.c_str());
 }
 
 }  // namespace
@@ -27,18 +33,20 @@ void register_apply(CLI::App& app) {
   auto args = std::make_shared<ApplyArgs>();
   CLI::App* cmd = app.add_subcommand(
       "apply",
-      "Run the target runtime (x86 build, same source as the firmware) over a csv recording,\n"
-      "sample by sample, in float32. Writes t,gx,gy,gz,ax,ay,az corrected (rad/s, m/s^2: the\n"
-      "blob's units), every other input column unchanged, and `status` (IMUCAL_SAMPLE_* flags:\n"
-      "1 gyro NaN/inf, 2 accel NaN/inf, 4 gyro saturated, 8 accel saturated, 16 temp NaN while\n"
-      "the network uses it; 0 = normal). Values beyond float32 are clamped to +-3.4e38.");
+      "Run the target runtime (x86 build, same source as the firmware) over a recording of any\n"
+      "--format, sample by sample, in float32. The recording must be held in the blob's units\n"
+      "(rad/s or counts, m/s2 or counts; else an error says which flag fixes it). Writes\n"
+      "t,gx,gy,gz,ax,ay,az corrected (rad/s, m/s^2), every other input column unchanged, and\n"
+      "`status` (IMUCAL_SAMPLE_* flags: 1 gyro NaN/inf, 2 accel NaN/inf, 4 gyro saturated, 8 accel\n"
+      "saturated, 16 temp NaN while the network uses it; 0 = normal). Values beyond float32 are\n"
+      "clamped to +-3.4e38. Without a t column, t = counter / --rate or row / --rate (s).");
   cmd->add_option("--model,-m", args->model, "blob file (from imucal export)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-i,--input", args->input, "csv recording in the blob's units")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("-i,--input", args->input, "recording in the blob's units (not with --format imutk)")
+      ->check(CLI::ExistingPath);
   cmd->add_option("-o,--output", args->output, "corrected csv to write")->required();
+  add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->callback([args] { run_apply(*args); });
 }
 

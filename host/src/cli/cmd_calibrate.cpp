@@ -4,9 +4,10 @@
 // `--method multi-position` (calib/multi_position.hpp, Tedaldi 2014: static poses + motions, no
 // turntable) and `--method ferraris` (calib/ferraris.hpp: six static sections + three known
 // rotations) calibrate real recordings of any `--format` (io/readers/read_recording.hpp):
-//   --format csv|imutk|imucal|cuyo|xsens|euroc  --acc FILE --gyro FILE (imutk)  --rate HZ
-//   --gyro-units rad/s|deg/s|counts  --accel-units m/s2|g|counts  --init-static S (multi-position;
-//   default: the file's metadata)  --rotation-deg DEG --sections FILE.json (ferraris)
+//   the input flags of cli/input_flags.hpp (--format, --acc/--gyro, --rate, --gyro-units,
+//   --accel-units, --gyro-counts-per-deg-s, --accel-counts-per-g, --column-names), which every
+//   method reads through; --init-static S (multi-position; default: the file's metadata)  --rotation-deg DEG
+//   --sections FILE.json (ferraris)
 // See docs/real-data-calibration.md. The output is written atomically and only on success.
 // The work is calib/calibrate_recordings.hpp; this file maps the flags onto its request.
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@
 
 #include "calib/calibrate_recordings.hpp"
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
 #include "io/readers/read_recording.hpp"
 #include "model/calibration.hpp"
 
@@ -25,10 +27,10 @@ namespace {
 // Most flags bind straight to the request; the four optional numbers are copied in when given.
 struct CalibrateArgs {
   calib::CalibrateRequest req;
-  double latitude = 0.0, gravity = 0.0, rate = 0.0, init_static = 0.0;
+  InputFlags input;
+  double latitude = 0.0, gravity = 0.0, init_static = 0.0;
   CLI::Option* latitude_opt = nullptr;
   CLI::Option* gravity_opt = nullptr;
-  CLI::Option* rate_opt = nullptr;
   CLI::Option* init_static_opt = nullptr;
 };
 
@@ -36,7 +38,9 @@ calib::CalibrateRequest request_from(const CalibrateArgs& a) {
   calib::CalibrateRequest r = a.req;
   if (*a.latitude_opt) r.latitude_deg = a.latitude;
   if (*a.gravity_opt) r.gravity_m_s2 = a.gravity;
-  if (*a.rate_opt) r.rate_hz = a.rate;
+  r.format = a.input.format;
+  r.read = read_options(a.input);
+  if (a.input.rate_given()) r.rate_hz = a.input.rate;
   if (*a.init_static_opt) r.init_static_s = a.init_static;
   return r;
 }
@@ -75,17 +79,9 @@ void register_calibrate(CLI::App& app) {
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")
       ->check(CLI::IsMember({"auto", "label"}));
-  cmd->add_option("--format", args->req.format,
-                  "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc")
-      ->check(CLI::IsMember(readers::format_names()));
-  cmd->add_option("--acc", args->req.acc, "imutk: accelerometer file (t x y z)");
-  cmd->add_option("--gyro", args->req.gyro, "imutk: gyroscope file (t x y z)");
-  args->rate_opt =
-      cmd->add_option("--rate", args->rate, "sample rate, Hz (formats without time: imucal; ferraris)");
-  cmd->add_option("--gyro-units", args->req.gyro_units, "rad/s | deg/s | counts (default: the format's)")
-      ->check(CLI::IsMember({"rad/s", "deg/s", "counts"}));
-  cmd->add_option("--accel-units", args->req.accel_units, "m/s2 | g | counts (default: the format's)")
-      ->check(CLI::IsMember({"m/s2", "g", "counts"}));
+  add_input_flags(cmd, args->input,
+                  "sample rate, Hz (formats without time: imucal, column, a csv without t;\n"
+                  "ferraris' rate; overrides the file's)");
   args->init_static_opt =
       cmd->add_option("--init-static", args->init_static,
                       "multi-position: initial static time, s (default: metadata init_static_s)");

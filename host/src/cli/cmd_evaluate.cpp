@@ -7,7 +7,9 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
 #include "eval/evaluate_files.hpp"
+#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
@@ -17,11 +19,16 @@ struct EvaluateArgs {
   std::string json;
   double window_s = 1.0;
   bool no_classical = false, no_oracle = false;
+  InputFlags in;
 };
 
 void run_evaluate(const EvaluateArgs& a) {
   eval::EvaluateFilesOptions opt;
+  if (a.inputs.empty() && a.in.format != "imutk")
+    throw InputError("evaluate: needs -i FILE (--format " + a.in.format + ")");
   opt.inputs = a.inputs;
+  opt.format = a.in.format;
+  opt.read = read_options(a.in);
   opt.models = a.models;
   opt.names = a.names;
   opt.json = a.json;
@@ -42,16 +49,19 @@ void register_evaluate(CLI::App& app) {
       "calibration alone when it has a network ('<name> classical'); and 'oracle' (the simulator's\n"
       "true deterministic errors removed, from the imu_spec metadata: only the noise is left).\n"
       "Figures per axis: RMS of the error's means over --window seconds (deg/h, ug; the white noise\n"
-      "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.");
-  cmd->add_option("-i,--input", args->inputs, "csv recording(s) with truth columns")
-      ->required()
-      ->check(CLI::ExistingFile);
+      "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.\n"
+      "The recording is read by the one reader (--format, unit flags) and must be held in each\n"
+      "blob's units.");
+  cmd->add_option("-i,--input", args->inputs,
+                  "recording(s) with truth columns, any --format (not with --format imutk)")
+      ->check(CLI::ExistingPath);
   cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--name", args->names, "row name for each --model, in order (default: file stem)");
   cmd->add_option("--window", args->window_s, "averaging window, s (default 1)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-classical", args->no_classical, "no '<name> classical' rows");
   cmd->add_flag("--no-oracle", args->no_oracle, "no oracle row");
+  add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
   cmd->callback([args] { run_evaluate(*args); });
 }

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
@@ -27,7 +28,28 @@ namespace {
 struct TrainArgs {
   std::string config, output, log;
   bool quiet = false;
+  InputFlags in;
 };
+
+// The input flags override the config's data keys (docs/training.md).
+void apply_input_flags(const InputFlags& f, train::TrainConfig& cfg) {
+  const readers::ReadOptions ro = read_options(f);
+  if (f.format_given()) cfg.format = f.format;
+  if (f.imutk_files_given()) {
+    if (f.acc.empty() || f.gyro.empty()) throw InputError("train: --acc and --gyro go together (imutk)");
+    cfg.format = "imutk";
+    cfg.imutk_files = {{f.acc, f.gyro}};
+  }
+  if (cfg.format == "imutk" && cfg.imutk_files.empty()) {
+    throw InputError(
+        cfg.source +
+        ": --format imutk needs --acc FILE --gyro FILE, or data.train entries {\"acc\": ..., \"gyro\": ...}");
+  }
+  if (f.units_given()) cfg.read.units = ro.units;
+  if (f.rate_given()) cfg.read.rate_hz = ro.rate_hz;
+  if (!f.column_names.empty()) cfg.read.column_names = f.column_names;
+  cfg.read.warn = ro.warn;
+}
 
 std::string sibling(const std::string& path, const std::string& suffix) {
   std::filesystem::path p(path);
@@ -35,7 +57,8 @@ std::string sibling(const std::string& path, const std::string& suffix) {
 }
 
 void run_train(const TrainArgs& a) {
-  const train::TrainConfig cfg = train::read_train_config(a.config);
+  train::TrainConfig cfg = train::read_train_config(a.config);
+  apply_input_flags(a.in, cfg);
   const std::string log_path = !a.log.empty()     ? a.log
                                : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
                                                   : sibling(a.output, ".train.csv");
@@ -85,10 +108,16 @@ void register_train(CLI::App& app) {
       "train",
       "Train a neural-network correction (dense / LSTM layers; Adam with BPTT or Levenberg-Marquardt;\n"
       "rate or strapdown angle target; residual over the classical Eq. 2.14 or replace) from a config\n"
-      "(docs/training.md). Writes MODEL.json and, within the runtime's capacity, MODEL.bin.");
+      "(docs/training.md). Writes MODEL.json and, within the runtime's capacity, MODEL.bin.\n"
+      "The recordings (data.train) are read by the one reader: data.format and the unit keys of the\n"
+      "config, overridden by --format, --gyro-units, ... (--acc/--gyro: one imutk recording instead\n"
+      "of data.train). They need the truth columns the target names.");
   cmd->add_option("--config", args->config, "training config JSON")->required();
   cmd->add_option("-o,--output", args->output, "model JSON to write")->required();
   cmd->add_option("--log", args->log, "CSV training log (default: training.log, else MODEL.train.csv)");
+  add_input_flags(cmd, args->in,
+                  "sample rate of recordings without t, Hz (t = counter / rate or row / rate;\n"
+                  "overrides data.rate_hz)");
   cmd->add_flag("-q,--quiet", args->quiet, "no progress bar or summary line");
   cmd->callback([args] { run_train(*args); });
 }

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "apply/load_runtime.hpp"
+#include "apply/recording_units.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
@@ -25,15 +27,28 @@ std::vector<NamedBlob> read_named_blobs(const std::vector<std::string>& models,
 
 }  // namespace
 
+Recording read_evaluation_recording(const std::string& format, const std::string& path,
+                                    const readers::ReadOptions& opt_in) {
+  readers::ReadOptions opt = opt_in;
+  opt.allow_non_finite = true;
+  return readers::read_recording(format, path, opt);
+}
+
 void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(const std::string&)>& print) {
   const std::vector<NamedBlob> blobs = read_named_blobs(opt.models, opt.names);
-  CsvReadOptions csv;
-  csv.allow_non_finite = true;
+  std::vector<std::unique_ptr<Model>> models;
+  for (const NamedBlob& b : blobs) {
+    load_runtime(b.bytes, b.source);  // the runtime's loader judges first (its message)
+    models.push_back(decode_blob(b.bytes, b.source));
+  }
+  const std::vector<std::string> inputs = opt.format == "imutk" ? std::vector<std::string>{""} : opt.inputs;
   std::vector<TestEvaluation> evs;
-  for (const std::string& in : opt.inputs) {
-    evs.push_back(evaluate_recording(read_csv(in, csv), blobs, opt.eval));
+  for (const std::string& in : inputs) {
+    const Recording rec = read_evaluation_recording(opt.format, in, opt.read);
+    for (std::size_t i = 0; i < blobs.size(); ++i) require_blob_units(rec, *models[i], blobs[i].source);
+    evs.push_back(evaluate_recording(rec, blobs, opt.eval));
     print(evaluation_table(evs.back()));
-    if (&in != &opt.inputs.back()) print("\n");
+    if (&in != &inputs.back()) print("\n");
   }
   if (!opt.json.empty()) {
     AtomicFile f(opt.json);

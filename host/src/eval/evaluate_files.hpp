@@ -1,7 +1,7 @@
 // `imucal evaluate` behind its flags: the blob files (named by --name, else their file stem),
-// each recording read (NaN/inf samples kept) and evaluated in turn (evaluation.hpp), its table
-// handed to the caller as soon as it is ready (a blank line between tables), and the
-// `imucal.evaluation` v1 JSON written atomically at the end, only when every recording succeeded.
+// each recording read in any format (read_evaluation_recording; NaN/inf samples kept) and evaluated in turn
+// (evaluation.hpp), its table handed to the caller as soon as it is ready (a blank line between tables), and
+// the `imucal.evaluation` v1 JSON written atomically at the end, only when every recording succeeded.
 #pragma once
 
 #include <functional>
@@ -9,19 +9,28 @@
 #include <vector>
 
 #include "eval/evaluation.hpp"
+#include "io/readers/read_recording.hpp"
 
 namespace imucal::host::eval {
 
 struct EvaluateFilesOptions {
-  std::vector<std::string> inputs;  // csv recordings with truth columns
+  std::vector<std::string> inputs;  // recordings with truth columns (imutk: none, read.acc_path/gyro_path)
+  std::string format = "csv";       // any of readers::format_names()
+  readers::ReadOptions read;        // units, rate, imutk files, warnings
   std::vector<std::string> models;  // blob files
   std::vector<std::string> names;   // one per model, or none (file stems)
   std::string json;                 // "": no JSON
   EvaluateOptions eval;
 };
 
-// Throws InputError on a --name count that does not match the models, a refused blob or a bad
-// recording; the tables of the recordings before it have been handed to `print` by then.
+// One recording for evaluation through the one reader (NaN/inf samples kept, the runtime flags
+// them): any --format, t from the file, else counter / rate, else row / rate.
+Recording read_evaluation_recording(const std::string& format, const std::string& path,
+                                    const readers::ReadOptions& opt);
+
+// Throws InputError on a recording not held in a blob's units (apply/recording_units.hpp), a --name count
+// that does not match the models, a refused blob or a bad recording; the tables of the recordings before it
+// have been handed to `print` by then.
 void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(const std::string&)>& print);
 
 }  // namespace imucal::host::eval

@@ -72,7 +72,7 @@ void parse_metadata(const std::string& comment, std::map<std::string, std::strin
 
 bool is_numeric_column(const std::string& n) {
   static const std::set<std::string> names = [] {
-    std::set<std::string> s{kTimeColumn, kTrueHeadingColumn, kTrueTempColumn};
+    std::set<std::string> s{kTimeColumn, "counter", kTrueHeadingColumn, kTrueTempColumn};
     s.insert(kSampleColumns.begin(), kSampleColumns.end());
     s.insert(kTruthColumns.begin(), kTruthColumns.end());
     return s;

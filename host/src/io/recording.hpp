@@ -1,8 +1,9 @@
 // A recording in memory, and the `csv` format of docs/interfaces (comma-separated, `#` comments,
 // one header row). Recognised numeric columns: t (s), gx gy gz (rad/s), ax ay az (m/s^2),
-// temp (deg C), the simulator's truth columns true_gx..true_az (rad/s, m/s^2) and true_heading
-// (rad). `label` is a text column. Every other column is kept verbatim as text, never an error.
-// Comment lines of the form "# key=value" (or "# imucal key=value") become metadata.
+// temp (deg C), counter (integer sample counter, io/readers/time_base.hpp), the simulator's truth columns
+// true_gx..true_az (rad/s, m/s^2) and true_heading (rad). `label` is a text column. Every other column is
+// kept verbatim as text, never an error. Comment lines of the form "# key=value" (or "# imucal key=value")
+// become metadata.
 #pragma once
 
 #include <cstddef>

@@ -5,7 +5,6 @@
 #include <cstdlib>
 
 #include "io/channels.hpp"
-#include "io/column_reader.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
 #include "io/units.hpp"
@@ -14,22 +13,19 @@
 namespace imucal::host::noise {
 namespace {
 
-// SI per unit of --gyro-units / --accel-units; counts are refused (they have no SI factor).
-double unit_factor(const std::string& axis, const AllanInputOptions& opt) {
+// Counts have no SI unit for the deviations and the noise terms: refused, saying what to give.
+void require_si(const Recording& rec, const std::string& axis) {
   const SensorKind k = kind_of_axis(axis);
-  if (k == SensorKind::gyro) {
-    const std::optional<GyroUnit> u = gyro_unit_from_name(opt.gyro_units);
-    if (u && *u != GyroUnit::kCounts) return si_factor(*u);
-    throw InputError("--gyro-units: expected rad/s or deg/s, got '" + opt.gyro_units +
-                     "' (raw counts: give --scale in rad/s per count)");
+  if (k == SensorKind::gyro && rec.metadata_or("gyro_units", "rad/s") == "counts") {
+    throw InputError(rec.source + ": gyro '" + axis +
+                     "' is in counts: give --gyro-counts-per-deg-s N (the nominal sensitivity), or read it "
+                     "with --gyro-units rad/s and --scale K (rad/s per count)");
   }
-  if (k == SensorKind::accel) {
-    const std::optional<AccelUnit> u = accel_unit_from_name(opt.accel_units);
-    if (u && *u != AccelUnit::kCounts) return si_factor(*u);
-    throw InputError("--accel-units: expected m/s2 or g, got '" + opt.accel_units +
-                     "' (raw counts: give --scale in m/s^2 per count)");
+  if (k == SensorKind::accel && rec.metadata_or("accel_units", "m/s2") == "counts") {
+    throw InputError(rec.source + ": accel '" + axis +
+                     "' is in counts: give --accel-counts-per-g N (the nominal sensitivity), or read it "
+                     "with --accel-units m/s2 and --scale K (m/s^2 per count)");
   }
-  return 1.0;
 }
 
 std::vector<double> text_column(const Recording& rec, const std::string& name) {
@@ -56,63 +52,73 @@ void transform(std::vector<double>& v, long double offset, long double scale) {
 
 AllanInput load_allan_input(const std::string& path, const AllanInputOptions& opt) {
   AllanInput in;
-  in.source = path;
+  in.source = opt.format == "imutk" ? opt.read.acc_path + " + " + opt.read.gyro_path : path;
   std::optional<double> tau0 = opt.tau0_s;
   if (!tau0 && opt.rate_hz) tau0 = 1.0 / *opt.rate_hz;
-  if (opt.format == "column") {
-    if (!opt.columns.empty()) throw InputError("--columns applies to --format csv only");
-    ColumnReadOptions c;
-    c.offset = opt.offset;
-    c.scale = opt.scale;
-    in.axes.emplace_back("value", read_column(path, c));
-  } else if (opt.format == "csv") {
-    Recording rec = read_csv(path);
-    std::vector<std::string> names = opt.columns;
+  const bool column = opt.format == "column";
+  readers::ReadOptions ro = opt.read;
+  ro.need_sensors = false;
+  ro.allow_non_finite = false;
+  ro.rate_hz = tau0 ? std::optional<double>(1.0 / *tau0) : std::nullopt;
+  if (column) {
+    ro.column_offset = opt.offset;
+    ro.column_scale = opt.scale;
+  }
+  Recording rec = readers::read_recording(opt.format, path, ro);
+  const std::string dropped = rec.metadata_or("dropped_samples", "0");
+  if (dropped != "0") {
+    throw InputError(rec.source + ": " + dropped + " dropped samples (gaps in the sample counter, " +
+                     rec.metadata_or("dropped_gaps", "?") + " gaps, longest " +
+                     rec.metadata_or("longest_gap_samples", "?") + " samples, the first before line " +
+                     rec.metadata_or("first_gap_line", "?") +
+                     "): Allan analysis needs uniform samples and imucal does not fill gaps; analyse a "
+                     "gap-free stretch (e.g. the rows before that line)");
+  }
+  std::vector<std::string> names = opt.columns;
+  if (names.empty()) {
+    if (rec.has("value")) names.emplace_back("value");
+    for (const char* a : kSensorColumns) {
+      if (rec.has(a)) names.emplace_back(a);
+    }
     if (names.empty()) {
-      for (const char* a : kSensorColumns) {
-        if (rec.has(a)) names.emplace_back(a);
-      }
-      if (names.empty()) {
-        throw InputError(path + ": no gx gy gz ax ay az column; name the columns with --columns");
+      throw InputError(rec.source + ": no gx gy gz ax ay az column; name the columns with --columns");
+    }
+  }
+  if (!tau0 && rec.has(kTimeColumn) && rec.rows() >= 2) {
+    const std::vector<double>& t = rec.col(kTimeColumn);
+    tau0 = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+    // Allan analysis needs uniform sampling: a dropped or doubled sample shows as a step far
+    // from the mean (timestamp jitter within +-50 % is accepted).
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double step = t[i] - t[i - 1];
+      if (step > 1.5 * *tau0 || step < 0.5 * *tau0) {
+        throw InputError(where(rec.source, rec.line_of(i)) + "column 't': step " + format_number(step) +
+                         " s against a mean of " + format_number(*tau0) +
+                         " s (gap or irregular sampling; Allan analysis needs uniform samples,"
+                         " give --rate to override)");
       }
     }
-    if (!tau0 && rec.has("t") && rec.rows() >= 2) {
-      const std::vector<double>& t = rec.col("t");
-      tau0 = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-      // Allan analysis needs uniform sampling: a dropped or doubled sample shows as a step far
-      // from the mean (timestamp jitter within +-50 % is accepted).
-      for (std::size_t i = 1; i < t.size(); ++i) {
-        const double step = t[i] - t[i - 1];
-        if (step > 1.5 * *tau0 || step < 0.5 * *tau0) {
-          throw InputError(where(path, rec.line_of(i)) + "column 't': step " + format_number(step) +
-                           " s against a mean of " + format_number(*tau0) +
-                           " s (gap or irregular sampling; Allan analysis needs uniform samples,"
-                           " give --rate to override)");
-        }
-      }
+  }
+  for (const std::string& n : names) {
+    std::vector<double> v;
+    if (rec.has(n)) {
+      v = std::move(rec.col(n));
+      rec.numeric.erase(n);
+    } else if (rec.text.count(n) != 0) {
+      v = text_column(rec, n);
+    } else {
+      throw InputError(rec.source + ": no column '" + n + "'");
     }
-    for (const std::string& n : names) {
-      std::vector<double> v;
-      if (rec.has(n)) {
-        v = std::move(rec.col(n));
-        rec.numeric.erase(n);
-      } else if (rec.text.count(n) != 0) {
-        v = text_column(rec, n);
-      } else {
-        throw InputError(path + ": no column '" + n + "'");
-      }
-      transform(v, opt.offset, static_cast<long double>(opt.scale) * unit_factor(n, opt));
-      in.axes.emplace_back(n, std::move(v));
-    }
-  } else {
-    throw InputError("--format: expected csv or column, got '" + opt.format + "'");
+    require_si(rec, n);
+    if (!column) transform(v, opt.offset, static_cast<long double>(opt.scale));
+    in.axes.emplace_back(n, std::move(v));
   }
   if (!tau0) {
-    throw InputError(path + ": no sample interval: give --rate HZ or --tau0 S" +
-                     std::string(opt.format == "csv" ? " (or a `t` column)" : ""));
+    throw InputError(rec.source + ": no sample interval: give --rate HZ or --tau0 S" +
+                     std::string(column ? "" : " (or a `t` column)"));
   }
   if (!(*tau0 > 0.0) || !std::isfinite(*tau0)) {
-    throw InputError(path + ": sample interval must be positive and finite");
+    throw InputError(rec.source + ": sample interval must be positive and finite");
   }
   in.tau0 = *tau0;
   return in;

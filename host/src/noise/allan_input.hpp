@@ -1,8 +1,12 @@
-// Loading the series for `imucal allan`: a `csv` recording (axes gx gy gz ax ay az that are
-// present, or the named --columns; gyro in rad/s or deg/s, accel in m/s^2 or g, converted to SI)
-// or a `column` file (one axis, `value`). Every value becomes (v - offset) * scale. The sample
-// interval tau0 (s) comes from --tau0, else 1 / --rate, else the csv's `t` column (mean step;
-// then a step outside 0.5..1.5 times the mean, a gap, is an error naming its line).
+// Loading the series for `imucal allan`: a recording of any --format through the one reader
+// (io/readers/read_recording.hpp: units converted to SI there, counts refused unless a nominal
+// sensitivity converts them), the axes gx gy gz ax ay az that are present (a column file: its
+// `value` series), or the named --columns. Every value becomes (v - offset) * scale, in SI after
+// the unit flags (the column format: on the file's numbers, in extended precision). The sample
+// interval tau0 (s) comes from --tau0, else 1 / --rate, else the recording's t (mean step; then a
+// step outside 0.5..1.5 times the mean, a gap, is an error naming its line).
+// Gaps are refused, never filled: Allan analysis needs uniform samples. A sample counter with gaps
+// (dropped samples) is an error whatever the flags; cut the recording at the gap.
 #pragma once
 
 #include <optional>
@@ -10,17 +14,18 @@
 #include <utility>
 #include <vector>
 
+#include "io/readers/read_recording.hpp"
+
 namespace imucal::host::noise {
 
 struct AllanInputOptions {
-  std::string format = "csv";     // csv | column
+  std::string format = "csv";     // any of readers::format_names()
   std::optional<double> rate_hz;  // Hz
   std::optional<double> tau0_s;   // s
   double scale = 1.0;
   double offset = 0.0;
-  std::vector<std::string> columns;  // csv only; empty = the IMU axes present
-  std::string gyro_units = "rad/s";  // rad/s | deg/s
-  std::string accel_units = "m/s2";  // m/s2 | g
+  std::vector<std::string> columns;  // empty = the IMU axes present (a column file: value)
+  readers::ReadOptions read;         // units, imutk files, column names, warnings
 };
 
 struct AllanInput {

@@ -1,11 +1,13 @@
 #include "train/config.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "io/json_read.hpp"
+#include "io/units.hpp"
 #include "model/activation_names.hpp"
 
 namespace imucal::host::train {
@@ -19,6 +21,52 @@ Activation activation(const JsonReader& r, const json& j, const std::string& key
   r.fail(key, "= '" + a + "' (expected " + activation_names_text() + ")");
 }
 
+// "data": the recordings and how to read them (docs/training.md), through the one reader.
+void parse_data(const JsonReader& r, const json& d, TrainConfig& c) {
+  r.known_keys(d, "data",
+               {"train", "format", "gyro_units", "accel_units", "gyro_counts_per_deg_s", "accel_counts_per_g",
+                "rate_hz", "column_names"});
+  if (d.contains("format")) c.format = r.string(d["format"], "data.format");
+  const std::vector<std::string> formats = readers::format_names();
+  if (std::find(formats.begin(), formats.end(), c.format) == formats.end())
+    r.fail("data.format", "= '" + c.format + "' (expected " + readers::format_names_text() + ")");
+  if (!d.contains("train")) r.fail("data.train", "is required");
+  const json& tr = d["train"];
+  if (c.format == "imutk") {
+    const json list = tr.is_array() ? tr : json::array({tr});
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = "data.train[" + std::to_string(i) + "]";
+      r.known_keys(list[i], key, {"acc", "gyro"});
+      if (!list[i].contains("acc") || !list[i].contains("gyro"))
+        r.fail(key, "needs \"acc\" and \"gyro\" files (imutk)");
+      c.imutk_files.emplace_back(r.string(list[i]["acc"], key + ".acc"),
+                                 r.string(list[i]["gyro"], key + ".gyro"));
+    }
+    if (c.imutk_files.empty()) r.fail("data.train", "names no recordings");
+  } else {
+    c.train_files =
+        tr.is_string() ? std::vector<std::string>{tr.get<std::string>()} : r.strings(tr, "data.train");
+  }
+  if (d.contains("gyro_units")) {
+    const std::string u = r.string(d["gyro_units"], "data.gyro_units");
+    const std::optional<GyroUnit> g = gyro_unit_from_name(u);
+    if (!g) r.fail("data.gyro_units", "= '" + u + "' (expected " + gyro_unit_names_text() + ")");
+    c.read.units.gyro = *g;
+  }
+  if (d.contains("accel_units")) {
+    const std::string u = r.string(d["accel_units"], "data.accel_units");
+    const std::optional<AccelUnit> a = accel_unit_from_name(u);
+    if (!a) r.fail("data.accel_units", "= '" + u + "' (expected " + accel_unit_names_text() + ")");
+    c.read.units.accel = *a;
+  }
+  if (d.contains("gyro_counts_per_deg_s"))
+    c.read.units.gyro_counts_per_deg_s = r.positive(d["gyro_counts_per_deg_s"], "data.gyro_counts_per_deg_s");
+  if (d.contains("accel_counts_per_g"))
+    c.read.units.accel_counts_per_g = r.positive(d["accel_counts_per_g"], "data.accel_counts_per_g");
+  if (d.contains("rate_hz")) c.read.rate_hz = r.positive(d["rate_hz"], "data.rate_hz");
+  if (d.contains("column_names")) c.read.column_names = r.strings(d["column_names"], "data.column_names");
+}
+
 }  // namespace
 
 TrainConfig parse_train_config(const json& j, const std::string& src) {
@@ -29,12 +77,7 @@ TrainConfig parse_train_config(const json& j, const std::string& src) {
   r.known_keys(j, "", {"data", "calibration", "target", "model", "training"});
   if (!j.contains("data")) r.fail("data", "is required");
   const json& d = j["data"];
-  r.known_keys(d, "data", {"train", "format"});
-  if (!d.contains("train")) r.fail("data.train", "is required");
-  c.train_files = d["train"].is_string() ? std::vector<std::string>{d["train"].get<std::string>()}
-                                         : r.strings(d["train"], "data.train");
-  if (d.contains("format")) c.format = r.string(d["format"], "data.format");
-  if (c.format != "csv") r.fail("data.format", "= '" + c.format + "' (only csv is supported)");
+  parse_data(r, d, c);
   if (j.contains("calibration")) c.calibration = r.string(j["calibration"], "calibration");
 
   if (!j.contains("target")) r.fail("target", "is required");

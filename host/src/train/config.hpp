@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imucal/blob_layout.hpp"
 #include "io/channels.hpp"
+#include "io/readers/read_recording.hpp"
 #include "train/loss.hpp"
 
 namespace imucal::host::train {
@@ -28,8 +30,10 @@ struct TrainConfig {
   std::string source;  // the config file, for messages
   std::string base_dir;
   // data
-  std::vector<std::string> train_files;
-  std::string format = "csv";
+  std::vector<std::string> train_files;                          // all formats but imutk
+  std::vector<std::pair<std::string, std::string>> imutk_files;  // imutk: {acc, gyro} per recording
+  std::string format = "csv";                                    // any of readers::format_names()
+  readers::ReadOptions read;  // data.gyro_units, accel_units, *_counts_per_*, rate_hz, column_names
   // "none", "fit" (least squares against the truth columns) or a CAL.json path
   std::string calibration = "none";
   // target

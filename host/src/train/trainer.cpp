@@ -6,6 +6,7 @@
 
 #include "calib/truth_calibration.hpp"
 #include "io/errors.hpp"
+#include "io/readers/read_recording.hpp"
 #include "train/early_stopping.hpp"
 #include "train/epoch_optimiser.hpp"
 #include "train/initial_weights.hpp"
@@ -39,6 +40,23 @@ void identify_sensor(const TrainConfig& cfg, const std::vector<Recording>& recs,
   r.calibration.rate_hz = r.rate_hz;
 }
 
+// The calibration is in the units the recordings are held in: "none" and "fit" take them, a
+// CAL.json in other units is refused (the network would correct the wrong numbers).
+void match_recording_units(const TrainConfig& cfg, const Recording& rec, Calibration& cal) {
+  const std::string g = rec.metadata_or("gyro_units", "rad/s"), a = rec.metadata_or("accel_units", "m/s2");
+  if (cfg.calibration == "none" || cfg.calibration == "fit") {
+    cal.gyro.units = g;
+    cal.accel.units = a;
+    return;
+  }
+  if (cal.gyro.units != g || cal.accel.units != a) {
+    throw InputError(cfg.source + ": calibration " + cfg.calibration + " is in " + cal.gyro.units + ", " +
+                     cal.accel.units + " but " + rec.source + " is held in " + g + ", " + a +
+                     ": read the data in the calibration's units (data.gyro_units, data.accel_units, "
+                     "data.*_counts_per_*) or calibrate in the data's");
+  }
+}
+
 }  // namespace
 
 TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs,
@@ -46,6 +64,7 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
   if (recs.empty()) throw InputError(cfg.source + ": 'data.train' names no recordings");
   TrainResult r;
   r.calibration = training_calibration(cfg, recs);
+  match_recording_units(cfg, recs.front(), r.calibration);
   identify_sensor(cfg, recs, r);
   r.net = initial_network(cfg);
   TrainingObjective objective(cfg, recs, r.calibration, r.net);
@@ -87,10 +106,34 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
   return r;
 }
 
-TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks) {
+std::vector<Recording> read_training_recordings(const TrainConfig& cfg) {
+  readers::ReadOptions ro = cfg.read;
+  if (!ro.rate_hz && cfg.rate_hz > 0) ro.rate_hz = cfg.rate_hz;  // recordings without t
   std::vector<Recording> recs;
-  for (const auto& f : cfg.train_files) recs.push_back(read_csv(resolve_path(cfg, f)));
-  return train_network(cfg, recs, hooks);
+  if (cfg.format == "imutk") {
+    for (const auto& [acc, gyro] : cfg.imutk_files) {
+      ro.acc_path = resolve_path(cfg, acc);
+      ro.gyro_path = resolve_path(cfg, gyro);
+      recs.push_back(readers::read_recording("imutk", "", ro));
+    }
+  } else {
+    for (const auto& f : cfg.train_files)
+      recs.push_back(readers::read_recording(cfg.format, resolve_path(cfg, f), ro));
+  }
+  for (const Recording& rec : recs) {
+    for (const char* key : {"gyro_units", "accel_units"}) {
+      if (rec.metadata_or(key, "") != recs.front().metadata_or(key, "")) {
+        throw InputError(rec.source + ": " + key + " " + rec.metadata_or(key, "?") + ", but " +
+                         recs.front().source + " is in " + recs.front().metadata_or(key, "?") +
+                         ": train on recordings held in the same units (data.gyro_units, data.accel_units)");
+      }
+    }
+  }
+  return recs;
+}
+
+TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks) {
+  return train_network(cfg, read_training_recordings(cfg), hooks);
 }
 
 }  // namespace imucal::host::train

@@ -22,6 +22,9 @@ namespace imucal::host::train {
 TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& recs,
                           const TrainHooks& hooks = {});
 // Reads the config's recordings (csv) and trains.
+// The config's recordings through the one reader (data.format and the unit keys; the rate:
+// data.rate_hz, else training.rate_hz, for recordings without t), all held in the same units.
+std::vector<Recording> read_training_recordings(const TrainConfig& cfg);
 TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks = {});
 
 }  // namespace imucal::host::train

@@ -13,12 +13,18 @@
 //           PacketCounter and/or SampleTimeFine, Acc_X..Acc_Z, Gyr_X..Gyr_Z, optional Temperature;
 //           tab, ';' or ',' separated. t from SampleTimeFine (1e-4 s ticks, 32-bit wrap), else
 //           PacketCounter (16-bit wrap) / rate. Default units: m/s2, rad/s.
+//   column  no header: one sample a line, numbers separated by blanks, tabs, ',' or ';' (`#`, `%`
+//           comments). Fields named by `names` in order ("-" skips one), else by their count: 1 value,
+//           6 gx gy gz ax ay az, 7 t gx gy gz ax ay az. Every field but t and counter becomes
+//           (v - offset) * scale, parsed in long double (a 10 MHz frequency record keeps its digits).
+//           No time unless a field is t (or counter): read_recording makes it. Default units: SI.
 //   euroc   imu0/data.csv (or a folder holding it, or mav0/imu0/data.csv): #timestamp [ns],
 //           w_RS_S_x..z [rad s^-1], a_RS_S_x..z [m s^-2]; t = (ts - ts_0) 1e-9. Default: SI.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/readers/recording_builder.hpp"
 #include "io/recording.hpp"
@@ -28,6 +34,9 @@ namespace imucal::host::readers {
 struct Units {
   std::optional<GyroUnit> gyro;  // unset: the format's default
   std::optional<AccelUnit> accel;
+  // Nominal sensitivities (datasheet) that take counts to SI; unset: counts stay counts.
+  std::optional<double> gyro_counts_per_deg_s;  // counts per deg/s
+  std::optional<double> accel_counts_per_g;     // counts per g (9.80665 m/s^2)
 };
 
 Recording read_imutk(const std::string& acc_path, const std::string& gyro_path, const Units& units);
@@ -35,5 +44,8 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
 Recording read_cuyo(const std::string& path, std::optional<double> rate_hz, const Units& units);
 Recording read_xsens(const std::string& path, std::optional<double> rate_hz, const Units& units);
 Recording read_euroc(const std::string& path, const Units& units);
+// The columns as read, numeric, no unit conversion (read_recording applies the units).
+Recording read_column_table(const std::string& path, const std::vector<std::string>& names,
+                            long double offset = 0.0L, long double scale = 1.0L);
 
 }  // namespace imucal::host::readers
