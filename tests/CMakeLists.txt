@@ -37,6 +37,7 @@ set(IMUCAL_TEST_LINKS
   ferraris_test                      imucal::calib
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
+  input_formats_cli_test             nlohmann_json::nlohmann_json
   multi_position_test                imucal::calib imucal::sim
   nn_activation_test                 imucal::runtime
   nn_golden_cli_test                 nlohmann_json::nlohmann_json
@@ -46,6 +47,7 @@ set(IMUCAL_TEST_LINKS
   nn_runtime_no_alloc_test           imucal::runtime
   nn_runtime_test                    imucal::runtime
   noise_fit_test                     imucal::noise
+  readers_any_format_test            imucal::io
   readers_errors_test                imucal::io
   readers_formats_test               imucal::io
   runtime_no_alloc_test              imucal::runtime

@@ -13,10 +13,12 @@ std::string fix_for(const std::string& sensor, const std::string& held, const st
            (gyro ? "gyro-counts-per-deg-s" : "accel-counts-per-g") + ")";
   }
   if (held == "counts") {
-    return std::string("convert the counts with --") + (gyro ? "gyro-counts-per-deg-s N" : "accel-counts-per-g N") +
+    return std::string("convert the counts with --") +
+           (gyro ? "gyro-counts-per-deg-s N" : "accel-counts-per-g N") +
            " or use a calibration fitted on counts";
   }
-  return "export the calibration in " + held + " (imucal reads " + (gyro ? "deg/s as rad/s" : "g as m/s2") + ")";
+  return "export the calibration in " + held + " (imucal reads " + (gyro ? "deg/s as rad/s" : "g as m/s2") +
+         ")";
 }
 
 }  // namespace
@@ -30,7 +32,8 @@ void require_blob_units(const Recording& rec, const Model& blob, const std::stri
   for (int i = 0; i < 2; ++i) {
     if (held[i] == want[i]) continue;
     throw InputError(rec.source + ": " + sensor[i] + " held in " + held[i] + ", but " + blob_source +
-                     " corrects " + sensor[i] + " in " + want[i] + ": " + fix_for(sensor[i], held[i], want[i]));
+                     " corrects " + sensor[i] + " in " + want[i] + ": " +
+                     fix_for(sensor[i], held[i], want[i]));
   }
 }
 

@@ -21,10 +21,11 @@ bool InputFlags::imutk_files_given() const {
 
 void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help) {
   f.command = cmd->get_name();
-  f.format_opt = cmd->add_option("--format", f.format,
-                                 "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc | column\n"
-                                 "(docs/interfaces.md 2.3)")
-                     ->check(CLI::IsMember(readers::format_names()));
+  f.format_opt =
+      cmd->add_option("--format", f.format,
+                      "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc | column\n"
+                      "(docs/interfaces.md 2.3)")
+          ->check(CLI::IsMember(readers::format_names()));
   f.acc_opt = cmd->add_option("--acc", f.acc, "imutk: accelerometer file (t x y z), instead of -i");
   f.gyro_opt = cmd->add_option("--gyro", f.gyro, "imutk: gyroscope file (t x y z), instead of -i");
   f.rate_opt = cmd->add_option("--rate", f.rate, rate_help)->check(CLI::PositiveNumber);

@@ -32,7 +32,8 @@ ConvertResult convert_recording(const std::string& format, const std::string& in
   for (const char* k : {"format", "gyro_units_in_file", "accel_units_in_file"}) m.erase(k);
   write_csv(output, rec);
   const std::string in = format == "imutk" ? opt.acc_path + " + " + opt.gyro_path : input;
-  res.summary = "imucal convert: " + format + " " + in + " -> " + output + ": " + readers::describe_recording(rec);
+  res.summary =
+      "imucal convert: " + format + " " + in + " -> " + output + ": " + readers::describe_recording(rec);
   if (m["source_gyro_units"] != m["gyro_units"] || m["source_accel_units"] != m["accel_units"]) {
     res.summary += " (file: gyro " + m["source_gyro_units"] + ", accel " + m["source_accel_units"] + ")";
   }

@@ -22,8 +22,9 @@ std::vector<std::string> default_names(std::size_t fields, const LineSource& src
     n.insert(n.begin(), kTimeColumn);
     return n;
   }
-  throw InputError(src.here() + "column format: " + std::to_string(fields) +
-                   " numbers a line; name them with --column-names (e.g. t,gx,gy,gz,ax,ay,az; '-' skips one)");
+  throw InputError(
+      src.here() + "column format: " + std::to_string(fields) +
+      " numbers a line; name them with --column-names (e.g. t,gx,gy,gz,ax,ay,az; '-' skips one)");
 }
 
 long double parse_long(const LineSource& src, std::string_view f, const std::string& name, std::size_t i) {
@@ -94,8 +95,8 @@ Recording read_column_table(const std::string& path, const std::vector<std::stri
     }
     if (f.size() != names.size()) {
       throw InputError(src.here() + "expected " + std::to_string(names.size()) + " numbers (" +
-                       (names_in.empty() ? "as on the first data line" : "one per --column-names") + "), got " +
-                       std::to_string(f.size()));
+                       (names_in.empty() ? "as on the first data line" : "one per --column-names") +
+                       "), got " + std::to_string(f.size()));
     }
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (dst[i] == nullptr) continue;

@@ -26,7 +26,8 @@ std::vector<double> unwrap_counter(const Recording& rec) {
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const double v = raw[i];
     if (!(v >= 0.0) || v != std::floor(v) || v >= 4294967296.0) {
-      throw InputError(at_row(rec, i) + "column 'counter': expected an integer sample counter in 0 .. 2^32-1, got " +
+      throw InputError(at_row(rec, i) +
+                       "column 'counter': expected an integer sample counter in 0 .. 2^32-1, got " +
                        format_number(v));
     }
     top = std::max(top, v);

@@ -10,7 +10,8 @@
 // round(step / T) - 1 samples. With both t and a counter, a row whose t step differs from
 // k T by more than T / 2 is a disagreement (reported; t is kept).
 // Metadata set: time_source (counter | row: when t was made here), dropped_samples, dropped_gaps,
-// longest_gap_samples, first_gap_line (with a counter), time_gaps (when t has gaps), rate_hz when a rate was given.
+// longest_gap_samples, first_gap_line (with a counter), time_gaps (when t has gaps), rate_hz when a rate was
+// given.
 #pragma once
 
 #include <cstddef>
