@@ -145,7 +145,8 @@ TEST_CASE("apply twice keeps one status column; outputs go through symlinks", "[
   REQUIRE(r.status == 0);
   REQUIRE(std::filesystem::is_symlink(d / "link.csv"));
   const std::string twice = cli::slurp(d / "real.csv");
-  REQUIRE(twice.rfind("t,gx,gy,gz,ax,ay,az,status\n", 0) == 0);
+  // The reader's metadata lines (the units held, docs/interfaces.md 6.1), then one status column.
+  REQUIRE(twice.rfind("# accel_units=m/s2\n# gyro_units=rad/s\nt,gx,gy,gz,ax,ay,az,status\n", 0) == 0);
 }
 
 TEST_CASE("bad input: one line on stderr, non-zero exit, no output", "[cli][errors]") {

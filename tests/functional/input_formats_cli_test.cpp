@@ -17,7 +17,8 @@ const std::string kBlob = std::string(IMUCAL_SOURCE_DIR) + "/models/xsens-mti-g-
 
 // -i PATH, or --acc/--gyro for imutk.
 std::string input_args(const cli::TempDir& d, const std::string& format, const std::string& path) {
-  if (format == "imutk") return "--format imutk --acc '" + (d / "acc.txt") + "' --gyro '" + (d / "gyr.txt") + "'";
+  if (format == "imutk")
+    return "--format imutk --acc '" + (d / "acc.txt") + "' --gyro '" + (d / "gyr.txt") + "'";
   return "--format " + format + " -i '" + path + "'";
 }
 
@@ -35,13 +36,16 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
     INFO(c.err);
     REQUIRE(c.status == 0);
     CHECK_THAT(c.out, Catch::Contains("64 samples, 100 Hz, gyro rad/s, accel m/s2"));
-    CHECK_THAT(c.out, Catch::Contains("(file: gyro counts, accel counts)"));
+    CHECK_THAT(c.out, Catch::Contains(
+                          "(file: gyro counts at 131 counts per deg/s, accel counts at 16384 counts per g)"));
 
-    const cli::Result a = cli::run("apply -m '" + kBlob + "' " + in + kScale + " -o '" + (d / "out.csv") + "'", d);
+    const cli::Result a =
+        cli::run("apply -m '" + kBlob + "' " + in + kScale + " -o '" + (d / "out.csv") + "'", d);
     INFO(a.err);
     REQUIRE(a.status == 0);
     CHECK_THAT(a.out, Catch::Contains("corrected 64 samples"));
-    CHECK_THAT(cli::slurp(d / "out.csv"), Catch::Contains("\nt,gx,gy,gz,ax,ay,az"));
+    CHECK_THAT(cli::slurp(d / "out.csv"), Catch::Contains("\nt,"));
+    CHECK_THAT(cli::slurp(d / "out.csv"), Catch::Contains("gx,gy,gz,ax,ay,az,status\n"));
 
     const cli::Result al = cli::run("allan " + in + kScale + " --no-fit -o '" + (d / "allan.json") + "'", d);
     INFO(al.err);
@@ -53,7 +57,8 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
     const cli::Result e = cli::run("evaluate -m '" + kBlob + "' " + in + kScale + " --no-oracle", d);
     CHECK(e.status == 1);
     CHECK_THAT(e.err, Catch::Contains("true_gx"));
-    std::string data = std::string(R"({ "format": ")") + f + R"(", "rate_hz": 100, "gyro_counts_per_deg_s": 131,
+    std::string data = std::string(R"({ "format": ")") + f +
+                       R"(", "rate_hz": 100, "gyro_counts_per_deg_s": 131,
       "accel_counts_per_g": 16384, "train": )" +
                        (std::string(f) == "imutk" ? R"([{"acc": "acc.txt", "gyro": "gyr.txt"}])"
                                                   : "[\"" + fixtures::write_format(d, f) + "\"]") +
@@ -63,7 +68,8 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
       "model": { "inputs": ["gx","gy","gz"], "outputs": ["gx","gy","gz"],
                  "layers": [ { "type": "dense", "out": 3, "activation": "none" } ] },
       "training": { "max_epochs": 1 } })");
-    const cli::Result t = cli::run("train --config '" + (d / "cfg.json") + "' -o '" + (d / "m.json") + "'", d);
+    const cli::Result t =
+        cli::run("train --config '" + (d / "cfg.json") + "' -o '" + (d / "m.json") + "'", d);
     CHECK(t.status == 1);
     CHECK_THAT(t.err, Catch::Contains("true_gx"));
     CHECK_FALSE(cli::exists(d / "m.json"));
@@ -72,8 +78,9 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
 
 TEST_CASE("evaluate and train read a column file with truth columns", "[functional][formats]") {
   cli::TempDir d;
-  REQUIRE(cli::run("simulate --scenario dynamic --duration-scale 0.05 --seed 3 -o '" + (d / "dyn.csv") + "'", d)
-              .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario dynamic --duration-scale 0.05 --seed 3 -o '" + (d / "dyn.csv") + "'", d)
+          .status == 0);
   // The simulated csv as a headerless column file (comma separated; the label field skipped).
   std::string text, line;
   std::istringstream src(cli::slurp(d / "dyn.csv"));
@@ -82,18 +89,20 @@ TEST_CASE("evaluate and train read a column file with truth columns", "[function
     if (line.empty() || line[0] == '#') continue;
     if (header) {
       header = false;
-      REQUIRE(line == "t,gx,gy,gz,ax,ay,az,temp,label,true_gx,true_gy,true_gz,true_ax,true_ay,true_az,true_heading");
+      REQUIRE(line ==
+              "t,gx,gy,gz,ax,ay,az,temp,label,true_gx,true_gy,true_gz,true_ax,true_ay,true_az,true_heading");
       continue;
     }
     text += line + "\n";
   }
   cli::write_text(d / "dyn.txt", text);
   const std::string names =
-      " --column-names t,gx,gy,gz,ax,ay,az,temp,-,true_gx,true_gy,true_gz,true_ax,true_ay,true_az,true_heading";
+      " --column-names "
+      "t,gx,gy,gz,ax,ay,az,temp,-,true_gx,true_gy,true_gz,true_ax,true_ay,true_az,true_heading";
   const cli::Result csv = cli::run("evaluate -m '" + kBlob + "' -i '" + (d / "dyn.csv") + "' --no-oracle", d);
   REQUIRE(csv.status == 0);
-  const cli::Result col =
-      cli::run("evaluate -m '" + kBlob + "' --format column -i '" + (d / "dyn.txt") + "'" + names + " --no-oracle", d);
+  const cli::Result col = cli::run(
+      "evaluate -m '" + kBlob + "' --format column -i '" + (d / "dyn.txt") + "'" + names + " --no-oracle", d);
   INFO(col.err);
   REQUIRE(col.status == 0);
   // The same figures (the table's first line names the file).
@@ -126,7 +135,8 @@ TEST_CASE("calibrate records counts; apply and evaluate refuse other units", "[f
   CHECK(cal["quality"]["gyro"]["residual_rms_units"] == "counts");
   REQUIRE(cli::run("export -i '" + (d / "cal.json") + "' -o '" + (d / "cal.bin") + "'", d).status == 0);
 
-  const cli::Result a = cli::run("apply -m '" + (d / "cal.bin") + "' -i '" + (d / "six.csv") + "' -o '" + (d / "o.csv") + "'", d);
+  const cli::Result a = cli::run(
+      "apply -m '" + (d / "cal.bin") + "' -i '" + (d / "six.csv") + "' -o '" + (d / "o.csv") + "'", d);
   CHECK(a.status == 1);
   CHECK(cli::lines(a.err) == 1);
   CHECK_THAT(a.err, Catch::Contains("gyro held in rad/s, but"));
@@ -146,15 +156,20 @@ TEST_CASE("calibrate records counts; apply and evaluate refuse other units", "[f
 TEST_CASE("apply without t: t = row / rate (or counter / rate) written out", "[functional][formats]") {
   cli::TempDir d;
   cli::write_text(d / "not.csv", "gx,gy,gz,ax,ay,az\n0,0,0,0,0,9.8\n0,0,0,0,0,9.8\n0,0,0,0,0,9.8\n");
-  const cli::Result no = cli::run("apply -m '" + kBlob + "' -i '" + (d / "not.csv") + "' -o '" + (d / "o.csv") + "'", d);
+  const cli::Result no =
+      cli::run("apply -m '" + kBlob + "' -i '" + (d / "not.csv") + "' -o '" + (d / "o.csv") + "'", d);
   CHECK(no.status == 1);
   CHECK_THAT(no.err, Catch::Contains("no 't' column: pass --rate HZ"));
-  REQUIRE(cli::run("apply -m '" + kBlob + "' -i '" + (d / "not.csv") + "' --rate 200 -o '" + (d / "o.csv") + "'", d)
-              .status == 0);
+  REQUIRE(
+      cli::run("apply -m '" + kBlob + "' -i '" + (d / "not.csv") + "' --rate 200 -o '" + (d / "o.csv") + "'",
+               d)
+          .status == 0);
   CHECK_THAT(cli::slurp(d / "o.csv"), Catch::Contains("t,gx,gy,gz,ax,ay,az,status\n0,"));
   CHECK_THAT(cli::slurp(d / "o.csv"), Catch::Contains("\n0.01,"));
-  cli::write_text(d / "cnt.csv", "counter,gx,gy,gz,ax,ay,az\n3,0,0,0,0,0,9.8\n4,0,0,0,0,0,9.8\n6,0,0,0,0,0,9.8\n");
-  const cli::Result c = cli::run("apply -m '" + kBlob + "' -i '" + (d / "cnt.csv") + "' --rate 100 -o '" + (d / "c.csv") + "'", d);
+  cli::write_text(d / "cnt.csv",
+                  "counter,gx,gy,gz,ax,ay,az\n3,0,0,0,0,0,9.8\n4,0,0,0,0,0,9.8\n6,0,0,0,0,0,9.8\n");
+  const cli::Result c = cli::run(
+      "apply -m '" + kBlob + "' -i '" + (d / "cnt.csv") + "' --rate 100 -o '" + (d / "c.csv") + "'", d);
   REQUIRE(c.status == 0);
   CHECK_THAT(c.err, Catch::Contains("warning: "));
   CHECK_THAT(c.err, Catch::Contains("1 dropped samples in 1 counter gaps"));
@@ -171,8 +186,9 @@ TEST_CASE("--help of every reading command lists the shared input flags", "[func
     INFO(cmd);
     const cli::Result h = cli::run(std::string(cmd) + " --help", d);
     CHECK(h.status == 0);
-    for (const char* flag : {"--format", "column", "--acc", "--gyro", "--rate", "--gyro-units", "--accel-units",
-                             "--gyro-counts-per-deg-s", "--accel-counts-per-g", "--column-names"})
+    for (const char* flag :
+         {"--format", "column", "--acc", "--gyro", "--rate", "--gyro-units", "--accel-units",
+          "--gyro-counts-per-deg-s", "--accel-counts-per-g", "--column-names"})
       CHECK_THAT(h.out, Catch::Contains(flag));
   }
 }

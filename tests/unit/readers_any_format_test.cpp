@@ -171,8 +171,9 @@ TEST_CASE("counter gaps: dropped samples found, t from the counter, 16-bit wrap"
 TEST_CASE("t and a counter: disagreements reported, t kept; gaps in t alone", "[readers][time]") {
   cli::TempDir d;
   // The counter skips one sample at row 3, t does not: they disagree there.
-  cli::write_text(d / "tc.csv",
-                  "t,counter,gx,gy,gz,ax,ay,az\n0,1,0,0,0,0,0,9.8\n0.01,2,0,0,0,0,0,9.8\n0.02,4,0,0,0,0,0,9.8\n");
+  cli::write_text(
+      d / "tc.csv",
+      "t,counter,gx,gy,gz,ax,ay,az\n0,1,0,0,0,0,0,9.8\n0.01,2,0,0,0,0,0,9.8\n0.02,4,0,0,0,0,0,9.8\n");
   ReadOptions o = collecting({});
   o.rate_hz = 100;
   const Recording r = read_recording("csv", d / "tc.csv", o);
@@ -202,7 +203,13 @@ TEST_CASE("convert: any format to csv, read back the same samples", "[readers][c
     check_fixture_samples(back);
     CHECK(back.metadata.at("gyro_units") == "counts");
     CHECK(back.metadata.at("source_format") == f);
-    CHECK(back.column_order == std::vector<std::string>{"t", "gx", "gy", "gz", "ax", "ay", "az"});
+    std::vector<std::string> order{"t", "gx", "gy", "gz", "ax", "ay", "az"};
+    if (std::string(f) == "xsens") {  // its PacketCounter is kept as the counter
+      order.insert(order.begin() + 1, "counter");
+      CHECK(back.col("counter")[0] == 7);
+      CHECK(back.metadata.at("dropped_samples") == "0");
+    }
+    CHECK(back.column_order == order);
   }
   cli::TempDir d;
   cli::write_text(d / "c.csv", "counter,gx,gy,gz,ax,ay,az\n5,0,0,0,0,0,9.8\n8,0,0,0,0,0,9.8\n");
@@ -217,4 +224,16 @@ TEST_CASE("convert: any format to csv, read back the same samples", "[readers][c
   // Nothing is written when the input is refused.
   CHECK_THROWS_AS(convert_recording("csv", d / "c.csv", {}, d / "none.csv"), InputError);
   CHECK_FALSE(cli::exists(d / "none.csv"));
+}
+
+TEST_CASE("xsens: PacketCounter gaps are dropped packets, t stays right", "[readers][time]") {
+  cli::TempDir d;
+  cli::write_text(d / "x.txt",
+                  "// Update Rate: 100.0Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n"
+                  "65534\t0\t0\t9.8\t0\t0\t0\n65535\t0\t0\t9.8\t0\t0\t0\n1\t0\t0\t9.8\t0\t0\t0\n");
+  const Recording r = read_recording("xsens", d / "x.txt", collecting({}));
+  CHECK(r.col("t")[2] == Approx(0.03));
+  CHECK(r.metadata.at("dropped_samples") == "1");
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("x.txt:5: 1 dropped samples in 1 counter gaps"));
 }

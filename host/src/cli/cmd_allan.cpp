@@ -11,7 +11,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
-#include "io/errors.hpp"
 #include "noise/allan_pipeline.hpp"
 
 namespace imucal::host {
@@ -37,6 +36,11 @@ void register_allan(CLI::App& app) {
       cmd, *input,
       "sample rate, Hz (tau0 = 1/rate; also t = counter / rate or row / rate\nwithout a t column)");
   CLI::Option* rate = input->rate_opt;
+  cmd->add_option("--data-type", args->data_type,
+                  "rate: rate / fractional frequency samples; angle: integrated samples (angle rad,\n"
+                  "velocity m/s, clock phase s), used as phase directly; the rate is y = (x[i+1]-x[i])/tau0")
+      ->check(CLI::IsMember({"rate", "angle"}))
+      ->capture_default_str();
   cmd->add_option("--tau0", args->tau0, "sample interval, s (default: 1/--rate, else from csv `t`)")
       ->check(CLI::PositiveNumber)
       ->excludes(rate);
@@ -76,7 +80,7 @@ void register_allan(CLI::App& app) {
     if (input->rate_given()) args->rate = input->rate;
     args->in.format = input->format;
     args->in.read = read_options(*input);
-    if (args->input.empty() && input->format != "imutk") throw InputError("allan: needs -i FILE");
+    require_input(*input, !args->input.empty());
     const std::string report = noise::run_allan(*args);
     std::fputs(report.c_str(), stdout);
   });

@@ -9,7 +9,6 @@
 #include "apply/apply_file.hpp"
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
-#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
@@ -20,8 +19,7 @@ struct ApplyArgs {
 };
 
 void run_apply(const ApplyArgs& a) {
-  if (a.input.empty() && a.in.format != "imutk")
-    throw InputError("apply: needs -i FILE (--format " + a.in.format + ")");
+  require_input(a.in, !a.input.empty());
   const ApplyFileResult r = apply_blob_to_file(a.model, a.in.format, a.input, read_options(a.in), a.output);
   std::printf("corrected %zu samples (%zu flagged: see the status column) -> %s\n", r.stats.samples,
               r.stats.flagged, a.output.c_str());

@@ -9,7 +9,6 @@
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
 #include "io/convert_recording.hpp"
-#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
@@ -20,9 +19,7 @@ struct ConvertArgs {
 };
 
 void run_convert(const ConvertArgs& a) {
-  if (a.input.empty() && a.in.format != "imutk") {
-    throw InputError("convert: needs -i FILE (--format " + a.in.format + ")");
-  }
+  require_input(a.in, !a.input.empty());
   const ConvertResult r = convert_recording(a.in.format, a.input, read_options(a.in), a.output);
   std::printf("%s\n", r.summary.c_str());
 }

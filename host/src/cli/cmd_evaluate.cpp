@@ -9,7 +9,6 @@
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
 #include "eval/evaluate_files.hpp"
-#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
@@ -24,8 +23,7 @@ struct EvaluateArgs {
 
 void run_evaluate(const EvaluateArgs& a) {
   eval::EvaluateFilesOptions opt;
-  if (a.inputs.empty() && a.in.format != "imutk")
-    throw InputError("evaluate: needs -i FILE (--format " + a.in.format + ")");
+  require_input(a.in, !a.inputs.empty());
   opt.inputs = a.inputs;
   opt.format = a.in.format;
   opt.read = read_options(a.in);

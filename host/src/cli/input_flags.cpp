@@ -68,6 +68,10 @@ readers::ReadOptions read_options(const InputFlags& f) {
   return o;
 }
 
+void require_input(const InputFlags& f, bool has_input) {
+  if (!has_input && f.format != "imutk") throw CLI::RequiredError("-i,--input (--format " + f.format + ")");
+}
+
 void print_read_warning(const std::string& command, const std::string& message) {
   std::fprintf(stderr, "imucal %s: warning: %s\n", command.c_str(), message.c_str());
 }

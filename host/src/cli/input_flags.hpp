@@ -43,6 +43,8 @@ struct InputFlags {
 void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help);
 // The reader's options from the flags (units parsed, warnings to stderr).
 readers::ReadOptions read_options(const InputFlags& f);
+// -i is required unless --format imutk (--acc/--gyro): a usage error (exit 2) like a missing flag.
+void require_input(const InputFlags& f, bool has_input);
 // Prints a reader warning on stderr.
 void print_read_warning(const std::string& command, const std::string& message);
 

@@ -35,7 +35,12 @@ ConvertResult convert_recording(const std::string& format, const std::string& in
   res.summary =
       "imucal convert: " + format + " " + in + " -> " + output + ": " + readers::describe_recording(rec);
   if (m["source_gyro_units"] != m["gyro_units"] || m["source_accel_units"] != m["accel_units"]) {
-    res.summary += " (file: gyro " + m["source_gyro_units"] + ", accel " + m["source_accel_units"] + ")";
+    const auto scale = [&m](const char* key, const char* per) {
+      auto it = m.find(key);
+      return it == m.end() ? std::string() : " at " + it->second + " counts per " + per;
+    };
+    res.summary += " (file: gyro " + m["source_gyro_units"] + scale("gyro_counts_per_deg_s", "deg/s") +
+                   ", accel " + m["source_accel_units"] + scale("accel_counts_per_g", "g") + ")";
   }
   return res;
 }

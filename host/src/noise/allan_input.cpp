@@ -64,6 +64,9 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
     ro.column_offset = opt.offset;
     ro.column_scale = opt.scale;
   }
+  // Warnings wait until the input is accepted: a refused gap is one error line, not two.
+  std::vector<std::string> warnings;
+  ro.warn = [&warnings](const std::string& m) { warnings.push_back(m); };
   Recording rec = readers::read_recording(opt.format, path, ro);
   const std::string dropped = rec.metadata_or("dropped_samples", "0");
   if (dropped != "0") {
@@ -121,6 +124,8 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
     throw InputError(rec.source + ": sample interval must be positive and finite");
   }
   in.tau0 = *tau0;
+  if (opt.read.warn)
+    for (const std::string& w : warnings) opt.read.warn(w);
   return in;
 }
 

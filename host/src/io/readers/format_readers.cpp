@@ -268,6 +268,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
                           "xsens file without SampleTimeFine and without '// Update Rate': pass --rate HZ");
       }
       b = std::make_unique<RecordingBuilder>(path, itemp >= 0, false);
+      if (ipc >= 0) b->keep_counter();  // PacketCounter: dropped packets (time_base.hpp)
       continue;
     }
     split_fields(t, d, f);
@@ -297,6 +298,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
       time = double(v + pc_offset - first_pc) / rate;
     }
     b->add(time, g, a, src.line_number(), src.here(), temp);
+    if (ipc >= 0) b->counter(parse_number(src, f[ipc], h.names[ipc], ipc));
     ++row;
   }
   if (!b) throw InputError(path + ": no header row naming Acc_X..Gyr_Z");

@@ -12,7 +12,8 @@
 //   xsens   MT Manager ASCII export: `//` comment lines ("Update Rate: 100.0Hz"), a header naming
 //           PacketCounter and/or SampleTimeFine, Acc_X..Acc_Z, Gyr_X..Gyr_Z, optional Temperature;
 //           tab, ';' or ',' separated. t from SampleTimeFine (1e-4 s ticks, 32-bit wrap), else
-//           PacketCounter (16-bit wrap) / rate. Default units: m/s2, rad/s.
+//           PacketCounter (16-bit wrap) / rate. PacketCounter is also kept as `counter` (its gaps
+//           are dropped packets, time_base.hpp). Default units: m/s2, rad/s.
 //   column  no header: one sample a line, numbers separated by blanks, tabs, ',' or ';' (`#`, `%`
 //           comments). Fields named by `names` in order ("-" skips one), else by their count: 1 value,
 //           6 gx gy gz ax ay az, 7 t gx gy gz ax ay az. Every field but t and counter becomes

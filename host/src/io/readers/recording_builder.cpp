@@ -49,6 +49,11 @@ RecordingBuilder::RecordingBuilder(const std::string& source, bool with_temp, bo
   }
 }
 
+void RecordingBuilder::keep_counter() {
+  rec_.column_order.insert(rec_.column_order.begin() + 1, "counter");
+  counter_ = &rec_.numeric["counter"];
+}
+
 void RecordingBuilder::add(double t, const double gyro[3], const double accel[3], std::size_t line,
                            const std::string& here, double temp, std::string_view label) {
   if (!(t > last_t_)) {

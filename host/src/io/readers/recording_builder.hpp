@@ -35,12 +35,16 @@ class RecordingBuilder {
   void add(double t, const double gyro[3], const double accel[3], std::size_t line, const std::string& here,
            double temp = 0.0, std::string_view label = {});
   std::size_t rows() const { return rec_.line.size(); }
+  // A `counter` column (time_base.hpp) beside the others: call keep_counter() before the first
+  // add() and counter() once after each add().
+  void keep_counter();
+  void counter(double value) { counter_->push_back(value); }
   // Converts to rad/s | counts and m/s2 | counts, records the units in the metadata and returns.
   Recording finish(GyroUnit gyro, AccelUnit accel);
 
  private:
   Recording rec_;
-  std::vector<double>*t_, *g_[3], *a_[3], *temp_ = nullptr;
+  std::vector<double>*t_, *g_[3], *a_[3], *temp_ = nullptr, *counter_ = nullptr;
   std::vector<std::string>* label_ = nullptr;
   double last_t_;
 };
