@@ -29,6 +29,7 @@ set(IMUCAL_TEST_LINKS
   calibrate_multi_position_cli_test  imucal::sim
   capacity_check_test                imucal::model
   cuyo_mpu6050_ext_test              imucal::calib
+  cuyo_nominal_scale_ext_test        imucal::calib nlohmann_json::nlohmann_json
   demo_test                          imucal::demo
   error_model_test                   imucal::runtime
   eval_test                          imucal::eval

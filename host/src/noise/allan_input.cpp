@@ -19,12 +19,12 @@ void require_si(const Recording& rec, const std::string& axis) {
   if (k == SensorKind::gyro && rec.metadata_or("gyro_units", "rad/s") == "counts") {
     throw InputError(rec.source + ": gyro '" + axis +
                      "' is in counts: give --gyro-counts-per-deg-s N (the nominal sensitivity), or read it "
-                     "with --gyro-units rad/s and --scale K (rad/s per count)");
+                     "with --gyro-units rad/s --scale K (rad/s per count) --columns gx,gy,gz");
   }
   if (k == SensorKind::accel && rec.metadata_or("accel_units", "m/s2") == "counts") {
     throw InputError(rec.source + ": accel '" + axis +
                      "' is in counts: give --accel-counts-per-g N (the nominal sensitivity), or read it "
-                     "with --accel-units m/s2 and --scale K (m/s^2 per count)");
+                     "with --accel-units m/s2 --scale K (m/s^2 per count) --columns ax,ay,az");
   }
 }
 
