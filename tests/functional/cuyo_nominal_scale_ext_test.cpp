@@ -61,8 +61,8 @@ TEST_CASE("cuyo-mpu6050 static log through allan with nominal sensitivities", "[
     CHECK(vrw < 1000);
   }
   // Counts without a sensitivity are refused, saying what to give.
-  const cli::Result c =
-      cli::run("allan --format cuyo -i '" + std::string(IMUCAL_EXT_DATA) + "/cuyo-mpu6050/imu_static_test.csv'", d);
+  const cli::Result c = cli::run(
+      "allan --format cuyo -i '" + std::string(IMUCAL_EXT_DATA) + "/cuyo-mpu6050/imu_static_test.csv'", d);
   CHECK(c.status == 1);
   CHECK_THAT(c.err, Catch::Contains("--gyro-counts-per-deg-s N"));
 }

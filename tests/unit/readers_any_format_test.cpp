@@ -118,6 +118,12 @@ TEST_CASE("column format: one series, field names, skipped fields", "[readers]")
   CHECK(r.col("t") == std::vector<double>{0.0, 0.02});
   CHECK(r.col("gy")[1] == 0.2);
   CHECK(r.metadata.at("time_source") == "counter");
+  cli::write_text(d / "lab.txt", "0 0 0 0 0 0 9.8 z_up\n0.01 0 0 0 0 0 9.8 z_up\n");
+  ReadOptions l;
+  l.column_names = {"t", "gx", "gy", "gz", "ax", "ay", "az", "label"};
+  const Recording lab = read_recording("column", d / "lab.txt", l);
+  CHECK(lab.text.at("label") == std::vector<std::string>{"z_up", "z_up"});
+  CHECK(lab.col("az")[1] == 9.8);
   cli::write_text(d / "three.txt", "1 2 3\n");
   CHECK_THROWS_WITH(read_recording("column", d / "three.txt", {}), Catch::Contains("3 numbers a line"));
 }

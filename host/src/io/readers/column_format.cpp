@@ -73,6 +73,8 @@ Recording read_column_table(const std::string& path, const std::vector<std::stri
   std::vector<std::string_view> f;
   std::vector<std::string> names = names_in;
   std::vector<std::vector<double>*> dst;
+  std::vector<std::string>* label = nullptr;  // the text field named `label`, if any
+  std::size_t label_at = 0;
   std::vector<bool> transformed;
   while (src.next(line)) {
     const std::string_view t = trim_view(line);
@@ -89,6 +91,13 @@ Recording read_column_table(const std::string& path, const std::vector<std::stri
         }
         if (!seen.insert(n).second) throw InputError("--column-names: '" + n + "' appears twice");
         rec.column_order.push_back(n);
+        if (n == kLabelColumn) {  // segment labels stay text (docs/interfaces.md 2.4)
+          label = &rec.text[n];
+          label_at = dst.size();
+          dst.push_back(nullptr);
+          transformed.push_back(false);
+          continue;
+        }
         dst.push_back(&rec.numeric[n]);
         transformed.push_back(n != kTimeColumn && n != kCounterColumn);
       }
@@ -98,6 +107,7 @@ Recording read_column_table(const std::string& path, const std::vector<std::stri
                        (names_in.empty() ? "as on the first data line" : "one per --column-names") +
                        "), got " + std::to_string(f.size()));
     }
+    if (label) label->emplace_back(f[label_at]);
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (dst[i] == nullptr) continue;
       const long double v = parse_long(src, f[i], names[i], i);

@@ -15,7 +15,8 @@
 //           PacketCounter (16-bit wrap) / rate. PacketCounter is also kept as `counter` (its gaps
 //           are dropped packets, time_base.hpp). Default units: m/s2, rad/s.
 //   column  no header: one sample a line, numbers separated by blanks, tabs, ',' or ';' (`#`, `%`
-//           comments). Fields named by `names` in order ("-" skips one), else by their count: 1 value,
+//           comments). Fields named by `names` in order ("-" skips one; `label` is text, the rest
+//           numbers), else by their count: 1 value,
 //           6 gx gy gz ax ay az, 7 t gx gy gz ax ay az. Every field but t and counter becomes
 //           (v - offset) * scale, parsed in long double (a 10 MHz frequency record keeps its digits).
 //           No time unless a field is t (or counter): read_recording makes it. Default units: SI.
