@@ -8,10 +8,12 @@
 #   sim         the simulated IMU (Table 5.1), scenarios                          io, model
 #   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
 #   noise       Allan deviations and the noise fit                                io
+#   protocol    test protocols (JSON), matched to a recording, truth columns      io, model, calib
 #   train       the network trainer                                               io, model, sim, calib
 #   apply       the target runtime over a recording (`imucal apply`)              io, model, runtime
 #   reference   the double-precision forward pass the float runtime is held to    io, common
-#   eval        corrections side by side against truth, the oracle                io, model, sim, apply
+#   eval        corrections side by side against truth, the oracle; truth-less    io, model, sim, apply,
+#               checks (|a| = g, Earth rate, commanded rates, known angles)       calib, protocol
 #   demo        the whole chain on the simulated default                          calib, sim, apply
 #   cli         the `imucal` command: flags, one call into a module, printing     all of the above, CLI11
 #
@@ -38,10 +40,11 @@ imucal_host_module(model DEPS imucal::io imucal::runtime)
 imucal_host_module(sim DEPS imucal::io imucal::model)
 imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)
 imucal_host_module(noise DEPS imucal::io)
+imucal_host_module(protocol DEPS imucal::io imucal::model imucal::calib)
 imucal_host_module(train DEPS imucal::io imucal::model imucal::sim imucal::calib)
 imucal_host_module(apply DEPS imucal::io imucal::model imucal::runtime)
 imucal_host_module(reference DEPS imucal::io imucal::common)
-imucal_host_module(eval DEPS imucal::io imucal::model imucal::sim imucal::apply)
+imucal_host_module(eval DEPS imucal::io imucal::model imucal::sim imucal::apply imucal::calib imucal::protocol)
 imucal_host_module(demo DEPS imucal::calib imucal::sim imucal::apply)
 
 # The command: cli/ is not a library; its sources are the executable.

@@ -17,6 +17,7 @@ struct EvaluateArgs {
   std::string json;
   double window_s = 1.0;
   bool no_classical = false, no_oracle = false;
+  std::string protocol;  // truth-less checks (eval/truthless_checks.hpp)
 };
 
 void run_evaluate(const EvaluateArgs& a) {
@@ -28,6 +29,7 @@ void run_evaluate(const EvaluateArgs& a) {
   opt.eval.window_s = a.window_s;
   opt.eval.classical_part = !a.no_classical;
   opt.eval.oracle = !a.no_oracle;
+  opt.protocol = a.protocol;
   eval::evaluate_files(opt, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
 }
 
@@ -43,7 +45,7 @@ void register_evaluate(CLI::App& app) {
       "true deterministic errors removed, from the imu_spec metadata: only the noise is left).\n"
       "Figures per axis: RMS of the error's means over --window seconds (deg/h, ug; the white noise\n"
       "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.");
-  cmd->add_option("-i,--input", args->inputs, "csv recording(s) with truth columns")
+  cmd->add_option("-i,--input", args->inputs, "csv recording(s), with truth columns or not (then --protocol)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")
@@ -52,6 +54,12 @@ void register_evaluate(CLI::App& app) {
   cmd->add_option("--window", args->window_s, "averaging window, s (default 1)")->check(CLI::PositiveNumber);
   cmd->add_flag("--no-classical", args->no_classical, "no '<name> classical' rows");
   cmd->add_flag("--no-oracle", args->no_oracle, "no oracle row");
+  cmd->add_option(
+         "--protocol", args->protocol,
+         "test protocol (imucal.protocol JSON, docs/protocol.md): also the checks that need no truth\n"
+         "(|a| = g, |w| = Earth rate on statics, commanded rates, known angles); a recording without\n"
+         "truth columns gets those checks only (statics only without --protocol)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
   cmd->callback([args] { run_evaluate(*args); });
 }

@@ -17,6 +17,7 @@
 
 #include "cli/commands.hpp"
 #include "io/errors.hpp"
+#include "sim/scenario_protocol.hpp"
 #include "sim/scenarios.hpp"
 #include "sim/simulate_to_files.hpp"
 
@@ -33,6 +34,8 @@ struct SimulateArgs {
   std::string rates, up = "z";
   std::uint64_t motion_seed = 0;
   double motion_amplitude = 1.0;
+  std::string protocol_out;  // --protocol-out (sim/scenario_protocol.hpp)
+  bool no_truth = false;     // --no-truth
 };
 
 double parse_number(const std::string& text, const std::string& what) {
@@ -103,7 +106,9 @@ void run(const SimulateArgs& a) {
   opt.up_axis = a.up[0];
   opt.motion_seed = a.motion_seed;
   opt.motion_amplitude = a.motion_amplitude;
+  const sim::ExtraOutputs extra = sim::extra_outputs(spec, a.scenario, opt, a.protocol_out, a.no_truth);
   sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
+  sim::write_extra_outputs(extra, a.out);
 }
 
 }  // namespace
@@ -164,6 +169,10 @@ void register_simulate(CLI::App& app) {
                 "flicker or random-walk noise and no quantisation");
   cmd->add_option("--truth", args->truth,
                   "also write the true calibration of the simulated IMU (imucal.calibration JSON)");
+  cmd->add_option("--protocol-out", args->protocol_out,
+                  "also write the scenario's test protocol (imucal.protocol JSON, docs/protocol.md) for\n"
+                  "imucal truth; six-position, rate-test, step-rates, heading-steps, static");
+  cmd->add_flag("--no-truth", args->no_truth, "no true_* columns in the recording (a bench's view)");
   cmd->add_flag("--print-spec", args->print_spec,
                 "print the effective IMU spec (preset + --imu) as JSON and exit");
   cmd->add_option("-o,--output", args->out, "output recording (csv), written atomically");

@@ -18,5 +18,6 @@ void register_demo(CLI::App& app);
 void register_allan(CLI::App& app);
 void register_train(CLI::App& app);
 void register_evaluate(CLI::App& app);
+void register_truth(CLI::App& app);
 
 }  // namespace imucal::host

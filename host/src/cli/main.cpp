@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   imucal::host::register_allan(app);
   imucal::host::register_train(app);
   imucal::host::register_evaluate(app);
+  imucal::host::register_truth(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

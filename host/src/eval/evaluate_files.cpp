@@ -1,10 +1,14 @@
 #include "eval/evaluate_files.hpp"
 
 #include <filesystem>
+#include <memory>
 
+#include "eval/truthless_checks.hpp"
 #include "io/atomic_file.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
+#include "protocol/protocol.hpp"
 
 namespace imucal::host::eval {
 namespace {
@@ -30,8 +34,17 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
   CsvReadOptions csv;
   csv.allow_non_finite = true;
   std::vector<TestEvaluation> evs;
+  const std::unique_ptr<protocol::Protocol> proto =
+      opt.protocol.empty() ? nullptr
+                           : std::make_unique<protocol::Protocol>(protocol::read_protocol(opt.protocol));
   for (const std::string& in : opt.inputs) {
-    evs.push_back(evaluate_recording(read_csv(in, csv), blobs, opt.eval));
+    const Recording rec = read_csv(in, csv);
+    const bool truth = rec.has(kTruthColumns[0]);
+    if (!truth && !opt.json.empty())
+      throw InputError(in + ": no truth columns: --json covers recordings with truth; drop --json for it");
+    if (!truth || proto) print(truthless_table(truthless_checks(rec, blobs, proto.get(), opt.match)));
+    if (!truth) continue;
+    evs.push_back(evaluate_recording(rec, blobs, opt.eval));
     print(evaluation_table(evs.back()));
     if (&in != &opt.inputs.back()) print("\n");
   }

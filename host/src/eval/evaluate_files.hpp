@@ -1,5 +1,6 @@
 // `imucal evaluate` behind its flags: the blob files (named by --name, else their file stem),
-// each recording read (NaN/inf samples kept) and evaluated in turn (evaluation.hpp), its table
+// each recording read (NaN/inf samples kept) and evaluated in turn (evaluation.hpp; a recording
+// without truth columns, or any with --protocol: the truth-less checks, truthless_checks.hpp), its table
 // handed to the caller as soon as it is ready (a blank line between tables), and the
 // `imucal.evaluation` v1 JSON written atomically at the end, only when every recording succeeded.
 #pragma once
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "eval/evaluation.hpp"
+#include "protocol/match_protocol.hpp"
 
 namespace imucal::host::eval {
 
@@ -18,6 +20,8 @@ struct EvaluateFilesOptions {
   std::vector<std::string> names;   // one per model, or none (file stems)
   std::string json;                 // "": no JSON
   EvaluateOptions eval;
+  std::string protocol;          // --protocol: also the truth-less checks (eval/truthless_checks.hpp)
+  protocol::MatchOptions match;  // its segmentation
 };
 
 // Throws InputError on a --name count that does not match the models, a refused blob or a bad

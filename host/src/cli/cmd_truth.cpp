@@ -1,0 +1,90 @@
+// `imucal truth -i REC.csv --protocol P.json -o REC_truth.csv [--window S] [--steady-factor K]
+//               [--static-rate DEG_S] [--split-fraction F] [--min-segment S] [--replace]`
+// Truth columns for a bench recording from its test protocol (docs/protocol.md): the protocol is
+// matched to the recording by segmentation (protocol/match_protocol.hpp), the truth written on the
+// steady segments and NaN elsewhere (protocol/protocol_truth.hpp); prints the segment table.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "io/channels.hpp"
+#include "io/errors.hpp"
+#include "io/recording.hpp"
+#include "io/units.hpp"
+#include "protocol/protocol_truth.hpp"
+
+namespace imucal::host {
+namespace {
+
+struct TruthArgs {
+  std::string input, protocol, output;
+  protocol::MatchOptions match;
+  double static_rate_deg_s = 0.1 / kDegToRad;
+  bool replace = false;
+};
+
+// The one place `truth` reads its input (csv today; the shared --format reader at merge).
+Recording read_truth_input(const std::string& path) { return read_csv(path); }
+
+void run_truth(const TruthArgs& a) {
+  Recording rec = read_truth_input(a.input);
+  bool had_truth = false;
+  for (const char* c : kTruthColumns) had_truth = had_truth || rec.has(c);
+  if (had_truth && !a.replace) {
+    throw InputError(a.input + ": already has truth columns (true_gx..true_az): pass --replace to overwrite "
+                     "them with the protocol's truth");
+  }
+  protocol::MatchOptions opt = a.match;
+  opt.static_rate = a.static_rate_deg_s * kDegToRad;
+  const protocol::Protocol p = protocol::read_protocol(a.protocol);
+  protocol::TruthResult r = protocol::protocol_truth(rec, p, opt);
+  r.recording.metadata["truth_source"] = "protocol " + a.protocol;
+  write_csv(a.output, r.recording);
+  std::fputs(protocol::truth_table(r).c_str(), stdout);
+  std::printf("wrote %s\n", a.output.c_str());
+}
+
+}  // namespace
+
+void register_truth(CLI::App& app) {
+  auto args = std::make_shared<TruthArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "truth",
+      "Truth columns for a bench recording from its test protocol (docs/protocol.md): the protocol's\n"
+      "static poses and rate holds are matched to the steady segments found in the recording, and\n"
+      "true_gx..true_gz (rad/s), true_ax..true_az (m/s^2) and true_heading (rad) written on them: Earth\n"
+      "rate and gravity in the pose's attitude; the commanded rate about the table axis plus the Earth\n"
+      "rate. Every other row (transitions, rotations, heading steps) gets NaN, which train and evaluate\n"
+      "skip. A protocol that does not match is refused, naming the segment.");
+  cmd->add_option("-i,--input", args->input, "recording (csv) without truth columns")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--protocol", args->protocol, "test protocol (imucal.protocol JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "output recording (csv) with truth columns, written atomically")
+      ->required();
+  cmd->add_option("--window", args->match.window_s, "detection window, s (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--steady-factor", args->match.steady_factor,
+                  "steady: window std below this times the noise floor (default 4)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--static-rate", args->static_rate_deg_s,
+                  "a steady segment with |mean gyro| below this is static, deg/s (default 5.73 = 0.1 rad/s);\n"
+                  "raise it above a large gyro bias")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--split-fraction", args->match.split_fraction,
+                  "cut a steady segment where the gyro level changes by more than this fraction of the\n"
+                  "smallest step between consecutive protocol holds (default 0.5)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--min-segment", args->match.min_segment_s,
+                  "drop steady segments shorter than this, s (default one window)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
+  cmd->callback([args] { run_truth(*args); });
+}
+
+}  // namespace imucal::host
