@@ -46,6 +46,8 @@ set(IMUCAL_TEST_LINKS
   nn_runtime_no_alloc_test           imucal::runtime
   nn_runtime_test                    imucal::runtime
   noise_fit_test                     imucal::noise
+  protocol_parse_test                imucal::protocol
+  protocol_truth_test                imucal::protocol imucal::sim
   readers_errors_test                imucal::io
   readers_formats_test               imucal::io
   runtime_no_alloc_test              imucal::runtime
@@ -64,6 +66,7 @@ set(IMUCAL_TEST_LINKS
   train_export_parity_test           imucal::reference imucal::train
   train_gradient_test                imucal::train
   train_optim_test                   imucal::train
+  truthless_checks_test              imucal::eval imucal::sim
 )
 
 # imucal_test_links(test out_var): the libraries IMUCAL_TEST_LINKS lists for that test.

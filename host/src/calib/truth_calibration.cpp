@@ -20,12 +20,24 @@ Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std:
       if (!r.has(c))
         throw InputError(source + ": 'calibration': \"fit\" needs column '" + c + "' in " + r.source);
     }
-    n += static_cast<Index>(r.rows());
   }
+  // Rows with a non-finite value (NaN truth: the masked rows of `imucal truth`) are left out.
+  auto usable = [&](const Recording& r, std::size_t i) {
+    for (const auto& c : need) {
+      if (!std::isfinite(r.col(c)[i])) return false;
+    }
+    return true;
+  };
+  for (const auto& r : recs) {
+    for (std::size_t i = 0; i < r.rows(); ++i) n += usable(r, i) ? 1 : 0;
+  }
+  if (n < 8)
+    throw InputError(source + ": 'calibration': \"fit\" needs rows with finite gyro, accel and truth values");
   MatrixXd Ag(n, 7), Aa(n, 4), Yg(n, 3), Ya(n, 3);
   Index k = 0;
   for (const auto& r : recs) {
-    for (std::size_t i = 0; i < r.rows(); ++i, ++k) {
+    for (std::size_t i = 0; i < r.rows(); ++i) {
+      if (!usable(r, i)) continue;
       for (int a = 0; a < 3; ++a) {
         Ag(k, a) = r.col(need[6 + a])[i];
         Ag(k, 3 + a) = r.col(need[9 + a])[i];
@@ -35,10 +47,8 @@ Calibration fit_truth_calibration(const std::vector<Recording>& recs, const std:
       }
       Ag(k, 6) = 1.0;
       Aa(k, 3) = 1.0;
+      ++k;
     }
-  }
-  if (!Ag.allFinite() || !Aa.allFinite() || !Yg.allFinite() || !Ya.allFinite()) {
-    throw InputError(source + ": 'calibration': \"fit\" needs finite gyro, accel and truth columns");
   }
   // Regularised towards M = I, b = 0, G = 0: an axis the recordings do not excite (e.g. x and y
   // in a z-up step-rates run) keeps its prior instead of making the fit singular:

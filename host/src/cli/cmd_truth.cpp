@@ -1,5 +1,6 @@
 // `imucal truth -i REC.csv --protocol P.json -o REC_truth.csv [--window S] [--steady-factor K]
-//               [--static-rate DEG_S] [--split-fraction F] [--min-segment S] [--replace]`
+//               [--static-rate DEG_S] [--split-fraction F] [--min-segment S] [--guard S]
+//               [--replace]`
 // Truth columns for a bench recording from its test protocol (docs/protocol.md): the protocol is
 // matched to the recording by segmentation (protocol/match_protocol.hpp), the truth written on the
 // steady segments and NaN elsewhere (protocol/protocol_truth.hpp); prints the segment table.
@@ -34,7 +35,8 @@ void run_truth(const TruthArgs& a) {
   bool had_truth = false;
   for (const char* c : kTruthColumns) had_truth = had_truth || rec.has(c);
   if (had_truth && !a.replace) {
-    throw InputError(a.input + ": already has truth columns (true_gx..true_az): pass --replace to overwrite "
+    throw InputError(a.input +
+                     ": already has truth columns (true_gx..true_az): pass --replace to overwrite "
                      "them with the protocol's truth");
   }
   protocol::MatchOptions opt = a.match;
@@ -65,16 +67,18 @@ void register_truth(CLI::App& app) {
   cmd->add_option("--protocol", args->protocol, "test protocol (imucal.protocol JSON)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", args->output, "output recording (csv) with truth columns, written atomically")
+  cmd->add_option("-o,--output", args->output,
+                  "output recording (csv) with truth columns, written atomically")
       ->required();
   cmd->add_option("--window", args->match.window_s, "detection window, s (default 1)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--steady-factor", args->match.steady_factor,
                   "steady: window std below this times the noise floor (default 4)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--static-rate", args->static_rate_deg_s,
-                  "a steady segment with |mean gyro| below this is static, deg/s (default 5.73 = 0.1 rad/s);\n"
-                  "raise it above a large gyro bias")
+  cmd->add_option(
+         "--static-rate", args->static_rate_deg_s,
+         "a steady segment with |mean gyro| below this is static, deg/s (default 5.73 = 0.1 rad/s);\n"
+         "raise it above a large gyro bias")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--split-fraction", args->match.split_fraction,
                   "cut a steady segment where the gyro level changes by more than this fraction of the\n"
@@ -82,6 +86,10 @@ void register_truth(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--min-segment", args->match.min_segment_s,
                   "drop steady segments shorter than this, s (default one window)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--guard", args->match.guard_s,
+                  "drop this much at both ends of every steady segment, s (default one window): the tail\n"
+                  "of a smooth ramp looks steady before it reaches the level")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
   cmd->callback([args] { run_truth(*args); });

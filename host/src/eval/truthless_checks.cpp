@@ -86,8 +86,8 @@ std::vector<Span> spans_from_protocol(const Recording& rec, const protocol::Prot
 
 TruthlessRow check_row(const std::string& name, const Recording& r, const std::vector<Span>& spans, double g,
                        double latitude_deg) {
-  TruthlessCheck ca{"static |a| = g", "ug"}, cw{"static |w| = Earth rate", "deg/h"}, ch{"rate hold = commanded", "deg/s"},
-      cr{"rotation = known angle", "deg"};
+  TruthlessCheck ca{"static |a| = g", "ug"}, cw{"static |w| = Earth rate", "deg/h"},
+      ch{"rate hold = commanded", "deg/s"}, cr{"rotation = known angle", "deg"};
   const auto& t = r.col(kTimeColumn);
   const double earth_up = earth_rate_vertical(latitude_deg);
   for (const Span& s : spans) {
@@ -146,12 +146,15 @@ TruthlessReport truthless_checks(const Recording& rec, const std::vector<NamedBl
   std::size_t n[3] = {0, 0, 0};
   for (const Span& s : spans) ++n[s.type];
   auto note = [&](std::size_t count, const std::string& what, const std::string& why) {
-    if (count) rep.possible.push_back(what + " (" + std::to_string(count) + " segments)");
-    else rep.not_possible.push_back(what + ": " + why);
+    if (count)
+      rep.possible.push_back(what + " (" + std::to_string(count) + " segments)");
+    else
+      rep.not_possible.push_back(what + ": " + why);
   };
   const std::string none_found = p ? "the protocol has none" : "no static segment was found";
   note(n[Span::kStatic], "static |a| = g and |w| = Earth rate", none_found);
-  note(n[Span::kHold], "rate hold = commanded rate", p ? "the protocol has no rate hold" : "needs --protocol");
+  note(n[Span::kHold], "rate hold = commanded rate",
+       p ? "the protocol has no rate hold" : "needs --protocol");
   note(n[Span::kMoves], "rotation = known angle",
        p ? "the protocol has no rotation or heading step" : "needs --protocol");
 
@@ -164,17 +167,19 @@ TruthlessReport truthless_checks(const Recording& rec, const std::vector<NamedBl
 }
 
 std::string truthless_table(const TruthlessReport& r) {
-  std::string out = r.source + ": no truth columns; the checks that need none (error = measured - expected)\n";
+  std::string out =
+      r.source + ": no truth columns; the checks that need none (error = measured - expected)\n";
   for (const auto& s : r.possible) out += "  possible:     " + s + "\n";
   for (const auto& s : r.not_possible) out += "  not possible: " + s + "\n";
   char b[256];
-  std::snprintf(b, sizeof b, "  %-22s %-26s %9s %12s %12s %9s\n", "", "check", "segments", "rms", "max |e|", "max %");
+  std::snprintf(b, sizeof b, "  %-22s %-26s %9s %12s %12s %9s\n", "", "check", "segments", "rms", "max |e|",
+                "max %");
   out += b;
   for (const TruthlessRow& row : r.rows) {
     for (const TruthlessCheck& c : row.checks) {
       const std::string pct = c.unit == "deg/s" ? std::to_string(c.max_rel_pct).substr(0, 6) : "-";
-      std::snprintf(b, sizeof b, "  %-22s %-26s %9zu %12.4g %12.4g %9s  %s\n", row.name.c_str(), c.name.c_str(),
-                    c.segments, c.rms, c.max_abs, pct.c_str(), c.unit.c_str());
+      std::snprintf(b, sizeof b, "  %-22s %-26s %9zu %12.4g %12.4g %9s  %s\n", row.name.c_str(),
+                    c.name.c_str(), c.segments, c.rms, c.max_abs, pct.c_str(), c.unit.c_str());
       out += b;
     }
   }

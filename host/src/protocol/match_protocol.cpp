@@ -47,7 +47,8 @@ double change_at(const Prefix& p, std::size_t c, std::size_t w) {
 }
 
 // Step 2 of the header: cut [b, e) where the gyro level changes by more than `thr`.
-void split_levels(const Prefix& p, Piece piece, std::size_t w, double thr, double ext, std::vector<Piece>& out) {
+void split_levels(const Prefix& p, Piece piece, std::size_t w, double thr, double ext,
+                  std::vector<Piece>& out) {
   const std::size_t b = piece.begin, e = piece.end;
   if (thr <= 0.0 || e - b < 3 * w) {
     out.push_back(piece);
@@ -101,8 +102,9 @@ std::string piece_text(const Recording& rec, const Segment& s) {
   std::string motion = s.label.motion == Motion::kStatic ? "static " : "rate ";
   const Eigen::Vector3d g = s.gyro_mean / kDegToRad;
   char b[200];
-  std::snprintf(b, sizeof b, "%s%s segment %.2f-%.2f s of %s (mean gyro [%.3g, %.3g, %.3g] deg/s)", motion.c_str(),
-                s.label.name().c_str(), s.t_start, s.t_end, rec.source.c_str(), g(0), g(1), g(2));
+  std::snprintf(b, sizeof b, "%s%s segment %.2f-%.2f s of %s (mean gyro [%.3g, %.3g, %.3g] deg/s)",
+                motion.c_str(), s.label.name().c_str(), s.t_start, s.t_end, rec.source.c_str(), g(0), g(1),
+                g(2));
   return b;
 }
 
@@ -131,7 +133,8 @@ std::string disagreement(const ProtocolSegment& ps, const Segment& s, const Matc
       if (w >= opt.static_rate) {
         return "expected a rate hold, found a static segment: if the commanded rate is below the detector's "
                "static limit, lower --static-rate (now " +
-               fmt("%g", opt.static_rate / kDegToRad) + " deg/s) below " + fmt("%g", w / kDegToRad) + " deg/s";
+               fmt("%g", opt.static_rate / kDegToRad) + " deg/s) below " + fmt("%g", w / kDegToRad) +
+               " deg/s";
       }
     } else {
       const Eigen::Vector3d cmd = ps.axis * ps.rate;
@@ -141,8 +144,8 @@ std::string disagreement(const ProtocolSegment& ps, const Segment& s, const Matc
                std::string(1, "xyz"[s.label.axis]) + ": fix the axis in the protocol";
       }
       if (cardinal && w >= 5.0 * opt.static_rate && (cmd(s.label.axis) > 0) != (s.label.sign > 0)) {
-        return "expected the rate's sign " + std::string(cmd(s.label.axis) > 0 ? "+" : "-") +
-               " about body " + std::string(1, "xyz"[s.label.axis]) + ", found " + s.label.name() +
+        return "expected the rate's sign " + std::string(cmd(s.label.axis) > 0 ? "+" : "-") + " about body " +
+               std::string(1, "xyz"[s.label.axis]) + ", found " + s.label.name() +
                ": fix the sign of the rate or the axis in the protocol";
       }
     }
@@ -150,8 +153,9 @@ std::string disagreement(const ProtocolSegment& ps, const Segment& s, const Matc
   if (ps.duration_s) {
     const double d = *ps.duration_s;
     if (span > d + std::max(2.0, 0.1 * d) || span + lost + std::max(2.0, 0.1 * d) < d) {
-      return "expected about " + fmt("%g", d) + " s (duration_s; a steady segment loses up to " + fmt("%g", lost) +
-             " s to the trimmed ends), found " + fmt("%.2f", span) + " s: fix duration_s or the detection flags";
+      return "expected about " + fmt("%g", d) + " s (duration_s; a steady segment loses up to " +
+             fmt("%g", lost) + " s to the trimmed ends), found " + fmt("%.2f", span) +
+             " s: fix duration_s or the detection flags";
     }
   }
   return "";
@@ -163,8 +167,9 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
   rec.require(time_and_sensor_columns());
   if (!(opt.window_s > 0.0) || !(opt.steady_factor > 0.0) || !(opt.static_rate > 0.0) ||
       !(opt.split_fraction > 0.0) || !(opt.min_segment_s >= 0.0)) {
-    throw InputError("truth: --window, --steady-factor, --static-rate and --split-fraction must be > 0, "
-                     "--min-segment >= 0");
+    throw InputError(
+        "truth: --window, --steady-factor, --static-rate and --split-fraction must be > 0, "
+        "--min-segment >= 0");
   }
   calib::DetectOptions d;
   d.window_s = opt.window_s;
@@ -189,9 +194,10 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
       continue;
     }
     if (prev && (prev->kind == Kind::kRate || s.kind == Kind::kRate)) {
-      const Eigen::Vector3d a = prev->kind == Kind::kRate ? Eigen::Vector3d(prev->axis * prev->rate)
-                                                          : Eigen::Vector3d::Zero();
-      const Eigen::Vector3d b = s.kind == Kind::kRate ? Eigen::Vector3d(s.axis * s.rate) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d a =
+          prev->kind == Kind::kRate ? Eigen::Vector3d(prev->axis * prev->rate) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d b =
+          s.kind == Kind::kRate ? Eigen::Vector3d(s.axis * s.rate) : Eigen::Vector3d::Zero();
       const double dw = (b - a).norm();
       if (dw > 0.0 && (step == 0.0 || dw < step)) step = dw;
     }
@@ -202,15 +208,24 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
   const double thr = opt.split_fraction * step;
   std::vector<Piece> pieces;
   // The level-change windows span a smooth ramp between holds (a few s) whatever W is.
-  const std::size_t ws = std::max<std::size_t>(w, dt > 0.0 ? static_cast<std::size_t>(std::lround(2.0 / dt)) : w);
+  const std::size_t ws =
+      std::max<std::size_t>(w, dt > 0.0 ? static_cast<std::size_t>(std::lround(2.0 / dt)) : w);
   const double ext = std::max(4.0 * m.report.gyro_noise_floor * std::sqrt(2.0 / double(ws)), 0.05 * step);
-  const double lost = 2.0 * double(ws) * dt + 8.0 * W;  // a cut's (L each side), the detector's and trim_edges' ends
+  const double lost =
+      2.0 * double(ws) * dt + 8.0 * W +
+      2.0 * (opt.guard_s > 0.0 ? opt.guard_s
+                               : W);  // a cut's (L each side), the detector's and trim_edges' ends
   for (const Segment& s : detected) split_levels(pre, {s.label.motion, s.begin, s.end}, ws, thr, ext, pieces);
   const double ext_g = std::max(4.0 * m.report.gyro_noise_floor / std::sqrt(double(w)), 2e-4);
   const double ext_a = std::max(4.0 * m.report.accel_noise_floor / std::sqrt(double(w)), 2e-4 * p.gravity);
+  m.guard_s = opt.guard_s > 0.0 ? opt.guard_s : W;
+  const std::size_t guard = dt > 0.0 ? static_cast<std::size_t>(std::lround(m.guard_s / dt)) : 0;
   std::vector<Segment> steady;
   for (Piece pc : pieces) {
     pc = trim_edges(pre, pc, w, ext_g, ext_a);
+    if (pc.end - pc.begin <= 2 * guard) continue;
+    pc.begin += guard;
+    pc.end -= guard;
     if (double(pc.end - pc.begin) * dt < m.min_segment_s) continue;
     // The label from the piece's own means (a cut piece may differ from its parent).
     Segment s = calib::make_segment(rec, 0, {pc.motion, 0, 1}, pc.begin, pc.end);
@@ -226,17 +241,18 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
 
   const std::size_t expected = p.steady_count();
   const std::string flags = " (now --window " + fmt("%g", opt.window_s) + " s, --steady-factor " +
-                            fmt("%g", opt.steady_factor) + ", --split-fraction " + fmt("%g", opt.split_fraction) +
-                            ", --min-segment " + fmt("%g", m.min_segment_s) + " s)";
+                            fmt("%g", opt.steady_factor) + ", --split-fraction " +
+                            fmt("%g", opt.split_fraction) + ", --min-segment " + fmt("%g", m.min_segment_s) +
+                            " s, --guard " + fmt("%g", m.guard_s) + " s)";
   std::size_t k = 0;
   for (const auto& ps : p.segments) {
     if (!ps.steady()) continue;
-    const std::string head = p.source + ": " + ps.describe() + " (steady segment " + std::to_string(k + 1) + " of " +
-                             std::to_string(expected) + "): ";
+    const std::string head = p.source + ": " + ps.describe() + " (steady segment " + std::to_string(k + 1) +
+                             " of " + std::to_string(expected) + "): ";
     if (k >= steady.size()) {
       throw InputError(head + "expected a " + kind_name(ps.kind) + " segment, found none: the recording " +
-                       rec.source + " has " + std::to_string(steady.size()) + " steady segments for the protocol's " +
-                       std::to_string(expected) +
+                       rec.source + " has " + std::to_string(steady.size()) +
+                       " steady segments for the protocol's " + std::to_string(expected) +
                        "; if two holds merged, lower --split-fraction or --steady-factor; if a hold was not "
                        "steady enough, raise --steady-factor" +
                        flags);
@@ -257,11 +273,12 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
     ++k;
   }
   if (steady.size() > expected) {
-    throw InputError(p.source + ": the protocol has " + std::to_string(expected) + " steady segments, the recording " +
-                     rec.source + " " + std::to_string(steady.size()) + "; the first extra one: " +
-                     piece_text(rec, steady[expected]) +
-                     ": add it to the protocol, or raise --min-segment or --steady-factor if it is part of a move" +
-                     flags);
+    throw InputError(
+        p.source + ": the protocol has " + std::to_string(expected) + " steady segments, the recording " +
+        rec.source + " " + std::to_string(steady.size()) +
+        "; the first extra one: " + piece_text(rec, steady[expected]) +
+        ": add it to the protocol, or raise --min-segment or --steady-factor if it is part of a move" +
+        flags);
   }
 
   // Protocol order: steady segments get their piece, moves the gap around them.

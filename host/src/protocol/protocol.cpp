@@ -62,7 +62,8 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
     if (pose != "unknown") {
       s.pose = calib::parse_label(pose);
       if (!s.pose || s.pose->motion != calib::Motion::kStatic)
-        r.fail(key_of(i, "pose"), "= '" + pose + "' is not a pose (expected x_up x_down y_up y_down z_up z_down unknown)");
+        r.fail(key_of(i, "pose"),
+               "= '" + pose + "' is not a pose (expected x_up x_down y_up y_down z_up z_down unknown)");
     }
     if (j.contains("heading_deg")) s.heading_deg = r.finite(j["heading_deg"], key_of(i, "heading_deg"));
   } else if (kind == "rate") {
@@ -71,7 +72,8 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
     if (!j.contains("axis")) r.fail(key_of(i, "axis"), "is required (\"+x\" .. \"-z\" or [x, y, z])");
     s.axis = read_axis(r, j["axis"], key_of(i, "axis"), s.axis_text);
     const bool deg = j.contains("rate_deg_s"), rad = j.contains("rate_rad_s");
-    if (deg == rad) r.fail(key_of(i, "rate_deg_s"), "is required: give exactly one of rate_deg_s and rate_rad_s");
+    if (deg == rad)
+      r.fail(key_of(i, "rate_deg_s"), "is required: give exactly one of rate_deg_s and rate_rad_s");
     s.rate = deg ? r.finite(j["rate_deg_s"], key_of(i, "rate_deg_s")) * kDegToRad
                  : r.finite(j["rate_rad_s"], key_of(i, "rate_rad_s"));
   } else if (kind == "rotation" || kind == "heading_step") {
@@ -86,7 +88,8 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
     if (!j.contains("angle_deg")) r.fail(key_of(i, "angle_deg"), "is required (deg)");
     s.angle = r.finite(j["angle_deg"], key_of(i, "angle_deg")) * kDegToRad;
   } else {
-    r.fail(key_of(i, "kind"), "= '" + kind + "' is not a segment kind (expected static, rate, rotation, heading_step)");
+    r.fail(key_of(i, "kind"),
+           "= '" + kind + "' is not a segment kind (expected static, rate, rotation, heading_step)");
   }
   if (j.contains("duration_s")) s.duration_s = r.positive(j["duration_s"], key_of(i, "duration_s"));
   return s;

@@ -29,14 +29,14 @@ const char* kind_name(Kind k);  // "static", "rate", "rotation", "heading_step"
 
 struct ProtocolSegment {
   Kind kind = Kind::kStatic;
-  std::size_t index = 0;                   // position in "segments" (0-based)
-  std::optional<calib::SegmentLabel> pose;  // static: nullopt = "unknown"
+  std::size_t index = 0;                            // position in "segments" (0-based)
+  std::optional<calib::SegmentLabel> pose;          // static: nullopt = "unknown"
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // rate, rotation: unit body axis
-  std::string axis_text;                   // as written ("+z", "[0, 0, 1]")
-  double rate = 0.0;                       // rate: rad/s
-  double angle = 0.0;                      // rotation, heading_step: rad
-  std::optional<double> duration_s;        // s
-  std::optional<double> heading_deg;       // static: deg
+  std::string axis_text;                            // as written ("+z", "[0, 0, 1]")
+  double rate = 0.0;                                // rate: rad/s
+  double angle = 0.0;                               // rotation, heading_step: rad
+  std::optional<double> duration_s;                 // s
+  std::optional<double> heading_deg;                // static: deg
   bool steady() const { return kind == Kind::kStatic || kind == Kind::kRate; }
   // "segment 3 (rate +z at -57.2958 deg/s)": for messages and tables (1-based number).
   std::string describe() const;

@@ -65,8 +65,9 @@ TruthResult protocol_truth(const Recording& rec, const Protocol& p, const MatchO
         up = Eigen::Vector3d::Unit(ps.pose->axis) * double(ps.pose->sign);
       } else {
         if (!(ms.stats.accel_mean.norm() > 0.5 * p.gravity)) {
-          throw InputError(p.source + ": " + ps.describe() + ": the mean accel over " + std::to_string(ms.t_start) +
-                           "-" + std::to_string(ms.t_end) + " s is " + std::to_string(ms.stats.accel_mean.norm()) +
+          throw InputError(p.source + ": " + ps.describe() + ": the mean accel over " +
+                           std::to_string(ms.t_start) + "-" + std::to_string(ms.t_end) + " s is " +
+                           std::to_string(ms.stats.accel_mean.norm()) +
                            " m/s^2, too far below g to give the up direction (is the accel in m/s^2?)");
         }
         up = ms.stats.accel_mean.normalized();
@@ -81,7 +82,8 @@ TruthResult protocol_truth(const Recording& rec, const Protocol& p, const MatchO
         a.note = "Earth rate full (heading " + fmt_deg(*rig) + " deg)";
       } else {
         a.gyro = earth_up * up;
-        a.note = std::string("Earth rate vertical only (") + (ps.pose ? "heading unknown" : "pose unknown") + ")";
+        a.note =
+            std::string("Earth rate vertical only (") + (ps.pose ? "heading unknown" : "pose unknown") + ")";
       }
       last_pose = ps.pose;
       last_up = up;
@@ -93,10 +95,11 @@ TruthResult protocol_truth(const Recording& rec, const Protocol& p, const MatchO
         char b[160];
         std::snprintf(b, sizeof b, "the mean accel along the table axis is %.3g of |a| = %.4g m/s^2", along,
                       am.norm());
-        throw InputError(p.source + ": " + ps.describe() + " at " + std::to_string(ms.t_start) + "-" +
-                         std::to_string(ms.t_end) + " s: expected a vertical table axis, found " + b +
-                         ": `imucal truth` models vertical table axes only (gravity and Earth rate fixed in the "
-                         "body frame); check the axis in the protocol");
+        throw InputError(
+            p.source + ": " + ps.describe() + " at " + std::to_string(ms.t_start) + "-" +
+            std::to_string(ms.t_end) + " s: expected a vertical table axis, found " + b +
+            ": `imucal truth` models vertical table axes only (gravity and Earth rate fixed in the "
+            "body frame); check the axis in the protocol");
       }
       const Eigen::Vector3d up = (along > 0 ? 1.0 : -1.0) * ps.axis;
       a.gyro = ps.rate * ps.axis + earth_up * up;
@@ -124,7 +127,8 @@ TruthResult protocol_truth(const Recording& rec, const Protocol& p, const MatchO
 
 std::string truth_table(const TruthResult& r) {
   std::string out =
-      "  #  kind          protocol                         start_s     end_s    rows  true gyro [deg/s]                   "
+      "  #  kind          protocol                         start_s     end_s    rows  true gyro [deg/s]      "
+      "             "
       "true accel [m/s^2]          note\n";
   char b[512];
   for (const AssignedTruth& a : r.assigned) {
@@ -135,12 +139,15 @@ std::string truth_table(const TruthResult& r) {
     what.pop_back();
     if (a.has_truth) {
       const Eigen::Vector3d g = a.gyro / kDegToRad;
-      std::snprintf(b, sizeof b, "%3zu  %-12s  %-31s %8.2f  %8.2f  %6zu  [%10.6g %10.6g %10.6g]  [%7.4f %7.4f %7.4f]  %s\n",
-                    ps.index + 1, kind_name(ps.kind), what.c_str(), ms.t_start, ms.t_end, ms.end - ms.begin, g(0),
-                    g(1), g(2), a.accel(0), a.accel(1), a.accel(2), a.note.c_str());
+      std::snprintf(
+          b, sizeof b,
+          "%3zu  %-12s  %-31s %8.2f  %8.2f  %6zu  [%10.6g %10.6g %10.6g]  [%7.4f %7.4f %7.4f]  %s\n",
+          ps.index + 1, kind_name(ps.kind), what.c_str(), ms.t_start, ms.t_end, ms.end - ms.begin, g(0), g(1),
+          g(2), a.accel(0), a.accel(1), a.accel(2), a.note.c_str());
     } else {
-      std::snprintf(b, sizeof b, "%3zu  %-12s  %-31s %8.2f  %8.2f  %6zu  %s\n", ps.index + 1, kind_name(ps.kind),
-                    what.c_str(), ms.t_start, ms.t_end, ms.end - ms.begin, a.note.c_str());
+      std::snprintf(b, sizeof b, "%3zu  %-12s  %-31s %8.2f  %8.2f  %6zu  %s\n", ps.index + 1,
+                    kind_name(ps.kind), what.c_str(), ms.t_start, ms.t_end, ms.end - ms.begin,
+                    a.note.c_str());
     }
     out += b;
   }

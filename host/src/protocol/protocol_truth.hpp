@@ -30,7 +30,7 @@ namespace imucal::host::protocol {
 
 struct AssignedTruth {
   const MatchedSegment* segment = nullptr;
-  bool has_truth = false;  // steady segments
+  bool has_truth = false;                           // steady segments
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // rad/s
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // m/s^2
   bool heading_known = false;

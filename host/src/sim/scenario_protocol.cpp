@@ -23,7 +23,8 @@ json scenario_protocol(const ImuSpec& spec, const std::string& name, const Scena
   const double k = o.duration_scale;
   json segs = json::array();
   if (name == "six-position") {
-    for (const char* p : {"z_up", "z_down", "x_up", "x_down", "y_up", "y_down"}) segs.push_back(static_seg(p, 120.0 * k));
+    for (const char* p : {"z_up", "z_down", "x_up", "x_down", "y_up", "y_down"})
+      segs.push_back(static_seg(p, 120.0 * k));
   } else if (name == "rate-test") {
     const double pattern[] = {-1.0, 1.0, -1.0, 1.0, -1.0}, length[] = {0.5, 1.0, 1.0, 1.0, 0.5};
     for (char a : {'x', 'y', 'z'}) {

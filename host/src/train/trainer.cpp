@@ -89,7 +89,9 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
 
 TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks) {
   std::vector<Recording> recs;
-  for (const auto& f : cfg.train_files) recs.push_back(read_csv(resolve_path(cfg, f)));
+  CsvReadOptions csv;
+  csv.allow_non_finite = true;  // NaN truth = masked rows (`imucal truth`), skipped by the dataset
+  for (const auto& f : cfg.train_files) recs.push_back(read_csv(resolve_path(cfg, f), csv));
   return train_network(cfg, recs, hooks);
 }
 
