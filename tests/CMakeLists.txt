@@ -66,6 +66,7 @@ set(IMUCAL_TEST_LINKS
   train_export_parity_test           imucal::reference imucal::train
   train_gradient_test                imucal::train
   train_optim_test                   imucal::train
+  truth_cli_test                     nlohmann_json::nlohmann_json
   truthless_checks_test              imucal::eval imucal::sim
 )
 

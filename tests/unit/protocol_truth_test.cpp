@@ -99,17 +99,20 @@ TEST_CASE("a protocol that does not match is refused, naming the segment") {
   missing["segments"].erase(3);
   CHECK_THROWS_WITH(pr::protocol_truth(bench, pr::parse_protocol(missing, "P.json"), mo),
                     Catch::Contains("P.json: segment 4 (rate +x at 57.2958 deg/s, 9 s)") &&
-                        Catch::Contains("expected the rate's sign +") && Catch::Contains("has 21 steady segments for the protocol's 20"));
+                        Catch::Contains("expected the rate's sign +") &&
+                        Catch::Contains("has 21 steady segments for the protocol's 20"));
 
   nlohmann::json pose = j;  // the first rest is x_up, not y_up
   pose["segments"][0]["pose"] = "y_up";
-  CHECK_THROWS_WITH(pr::protocol_truth(bench, pr::parse_protocol(pose, "P.json"), mo),
-                    Catch::Contains("segment 1 (static y_up") && Catch::Contains("expected the pose y_up, found x_up"));
+  CHECK_THROWS_WITH(
+      pr::protocol_truth(bench, pr::parse_protocol(pose, "P.json"), mo),
+      Catch::Contains("segment 1 (static y_up") && Catch::Contains("expected the pose y_up, found x_up"));
 
   nlohmann::json sign = j;  // the first hold is -1 rad/s
   sign["segments"][1]["rate_rad_s"] = 1.0;
-  CHECK_THROWS_WITH(pr::protocol_truth(bench, pr::parse_protocol(sign, "P.json"), mo),
-                    Catch::Contains("segment 2 (rate +x at 57.2958 deg/s") && Catch::Contains("rate's sign +"));
+  CHECK_THROWS_WITH(
+      pr::protocol_truth(bench, pr::parse_protocol(sign, "P.json"), mo),
+      Catch::Contains("segment 2 (rate +x at 57.2958 deg/s") && Catch::Contains("rate's sign +"));
 
   nlohmann::json kind = j;  // a static where the recording holds a rate
   kind["segments"][1] = {{"kind", "static"}, {"pose", "x_up"}};

@@ -26,7 +26,8 @@ Recording perfect(const std::string& scenario, const sim::ScenarioOptions& o, do
     if (c < 3)
       for (double& v : rec.col(kSensorColumns[c])) v *= gyro_scale;
   }
-  if (protocol) *protocol = pr::parse_protocol(sim::scenario_protocol(spec, scenario, o), "sim.protocol.json");
+  if (protocol)
+    *protocol = pr::parse_protocol(sim::scenario_protocol(spec, scenario, o), "sim.protocol.json");
   return sim::without_truth(rec);
 }
 
@@ -46,7 +47,7 @@ TEST_CASE("truth-less checks on a perfect sensor: |a| = g, |w| = Earth rate, rat
   const Recording rate = perfect("rate-test", o, 1.0, &p);
   const eval::TruthlessReport r = eval::truthless_checks(rate, {}, &p, pr::MatchOptions{});
   CHECK(find(r, "static |a| = g").segments == 6);
-  CHECK(find(r, "static |a| = g").max_abs < 1e-6);        // ug
+  CHECK(find(r, "static |a| = g").max_abs < 1e-6);           // ug
   CHECK(find(r, "static |w| = Earth rate").max_abs < 1e-6);  // deg/h
   CHECK(find(r, "rate hold = commanded").segments == 15);
   // The horizontal Earth rate (10 deg/h) turns with the table: its mean over a hold is small.

@@ -6,6 +6,7 @@
 // steady segments and NaN elsewhere (protocol/protocol_truth.hpp); prints the segment table.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -28,7 +29,24 @@ struct TruthArgs {
 };
 
 // The one place `truth` reads its input (csv today; the shared --format reader at merge).
-Recording read_truth_input(const std::string& path) { return read_csv(path); }
+// NaN is let through so that an input that already has (masked) truth is named as such below.
+Recording read_truth_input(const std::string& path) {
+  CsvReadOptions o;
+  o.allow_non_finite = true;
+  return read_csv(path, o);
+}
+
+void require_finite_samples(const Recording& rec) {
+  for (const char* c : kSensorColumns) {
+    const std::vector<double>& x = rec.col(c);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (!std::isfinite(x[i]))
+        throw InputError(where(rec.source, rec.line_of(i)) + "column '" + c +
+                         "': value is not finite (truth needs "
+                         "every sample; cut the recording or fill the gap)");
+    }
+  }
+}
 
 void run_truth(const TruthArgs& a) {
   Recording rec = read_truth_input(a.input);
@@ -39,6 +57,8 @@ void run_truth(const TruthArgs& a) {
                      ": already has truth columns (true_gx..true_az): pass --replace to overwrite "
                      "them with the protocol's truth");
   }
+  rec.require(time_and_sensor_columns());
+  require_finite_samples(rec);
   protocol::MatchOptions opt = a.match;
   opt.static_rate = a.static_rate_deg_s * kDegToRad;
   const protocol::Protocol p = protocol::read_protocol(a.protocol);

@@ -244,6 +244,18 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
                             fmt("%g", opt.steady_factor) + ", --split-fraction " +
                             fmt("%g", opt.split_fraction) + ", --min-segment " + fmt("%g", m.min_segment_s) +
                             " s, --guard " + fmt("%g", m.guard_s) + " s)";
+  // Steady segments too short to survive the detector's ends, the guards and --min-segment.
+  const double shortest_kept = 2.0 * W + 2.0 * m.guard_s + m.min_segment_s;
+  std::string too_short;
+  for (const auto& ps : p.segments) {
+    if (ps.steady() && ps.duration_s && *ps.duration_s < shortest_kept)
+      too_short += (too_short.empty() ? "" : ", ") + std::to_string(ps.index + 1);
+  }
+  const std::string short_hint =
+      too_short.empty() ? ""
+                        : "; segment(s) " + too_short + " last less than the " + fmt("%g", shortest_kept) +
+                              " s a steady segment needs here (2 windows + 2 guards + --min-segment): lower "
+                              "--window, --guard and --min-segment";
   std::size_t k = 0;
   for (const auto& ps : p.segments) {
     if (!ps.steady()) continue;
@@ -255,7 +267,7 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
                        " steady segments for the protocol's " + std::to_string(expected) +
                        "; if two holds merged, lower --split-fraction or --steady-factor; if a hold was not "
                        "steady enough, raise --steady-factor" +
-                       flags);
+                       flags + short_hint);
     }
     const std::string why = disagreement(ps, steady[k], opt, lost);
     if (!why.empty()) {
@@ -268,7 +280,7 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
                     : ": holds may have merged (lower --split-fraction or --steady-factor)") +
                flags;
       }
-      throw InputError(head + why + "; found: " + piece_text(rec, steady[k]) + hint);
+      throw InputError(head + why + "; found: " + piece_text(rec, steady[k]) + hint + short_hint);
     }
     ++k;
   }
