@@ -9,12 +9,13 @@
 TEST_CASE("simulate --protocol-out --no-truth, then truth and a truth-less evaluate") {
   cli::TempDir d;
   const std::string rec = d / "rec.csv", proto = d / "p.json", out = d / "rec_truth.csv";
-  auto r = cli::run("simulate --scenario six-position --duration-scale 0.1 --no-truth --protocol-out '" + proto +
-                        "' -o '" + rec + "'",
+  auto r = cli::run("simulate --scenario six-position --duration-scale 0.1 --no-truth --protocol-out '" +
+                        proto + "' -o '" + rec + "'",
                     d);
   REQUIRE(r.status == 0);
   const std::string csv = cli::slurp(rec);
-  const std::string header = csv.substr(csv.find("\nt,") + 1, csv.find('\n', csv.find("\nt,") + 1) - csv.find("\nt,") - 1);
+  const std::string header =
+      csv.substr(csv.find("\nt,") + 1, csv.find('\n', csv.find("\nt,") + 1) - csv.find("\nt,") - 1);
   CHECK(header == "t,gx,gy,gz,ax,ay,az,temp,label");
   const auto p = nlohmann::json::parse(cli::slurp(proto));
   CHECK(p["format"] == "imucal.protocol");
@@ -23,7 +24,8 @@ TEST_CASE("simulate --protocol-out --no-truth, then truth and a truth-less evalu
   r = cli::run("truth -i '" + rec + "' --protocol '" + proto + "' -o '" + out + "'", d);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("true gyro [deg/s]") && Catch::Contains("true accel [m/s^2]") &&
-                        Catch::Contains("static x_down") && Catch::Contains("Earth rate full (heading 30 deg)") &&
+                        Catch::Contains("static x_down") &&
+                        Catch::Contains("Earth rate full (heading 30 deg)") &&
                         Catch::Contains("the other rows are NaN (masked)"));
   const std::string t = cli::slurp(out);
   CHECK(t.find("true_gx") != std::string::npos);
@@ -37,8 +39,9 @@ TEST_CASE("simulate --protocol-out --no-truth, then truth and a truth-less evalu
 
   r = cli::run("evaluate -i '" + rec + "' --protocol '" + proto + "'", d);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.out, Catch::Contains("no truth columns") && Catch::Contains("static |a| = g") &&
-                        Catch::Contains("not possible: rate hold = commanded rate: the protocol has no rate hold"));
+  CHECK_THAT(r.out,
+             Catch::Contains("no truth columns") && Catch::Contains("static |a| = g") &&
+                 Catch::Contains("not possible: rate hold = commanded rate: the protocol has no rate hold"));
   r = cli::run("evaluate -i '" + rec + "' --json '" + (d / "e.json") + "'", d);
   CHECK(r.status == 1);
   CHECK_FALSE(cli::exists(d / "e.json"));
@@ -47,14 +50,16 @@ TEST_CASE("simulate --protocol-out --no-truth, then truth and a truth-less evalu
   nlohmann::json wrong = p;
   wrong["segments"][2]["pose"] = "y_up";
   cli::write_text(d / "wrong.json", wrong.dump());
-  r = cli::run("truth -i '" + rec + "' --protocol '" + (d / "wrong.json") + "' -o '" + (d / "w.csv") + "'", d);
+  r = cli::run("truth -i '" + rec + "' --protocol '" + (d / "wrong.json") + "' -o '" + (d / "w.csv") + "'",
+               d);
   CHECK(r.status == 1);
   CHECK(cli::lines(r.err) == 1);
-  CHECK_THAT(r.err, Catch::Contains("segment 3 (static y_up") && Catch::Contains("expected the pose y_up, found x_up"));
+  CHECK_THAT(r.err, Catch::Contains("segment 3 (static y_up") &&
+                        Catch::Contains("expected the pose y_up, found x_up"));
   CHECK_FALSE(cli::exists(d / "w.csv"));
 
-  r = cli::run("simulate --scenario dynamic --duration-scale 0.05 --protocol-out '" + (d / "dyn.json") + "' -o '" +
-                   (d / "dyn.csv") + "'",
+  r = cli::run("simulate --scenario dynamic --duration-scale 0.05 --protocol-out '" + (d / "dyn.json") +
+                   "' -o '" + (d / "dyn.csv") + "'",
                d);
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Catch::Contains("has no bench protocol"));

@@ -41,7 +41,9 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
     const Recording rec = read_csv(in, csv);
     const bool truth = rec.has(kTruthColumns[0]);
     if (!truth && !opt.json.empty())
-      throw InputError(in + ": no truth columns: --json covers recordings with truth; drop --json for it");
+      throw InputError(in +
+                       ": no truth columns (true_gx..true_az): --json covers recordings with truth; drop "
+                       "--json for it or add the columns (imucal truth)");
     if (!truth || proto) print(truthless_table(truthless_checks(rec, blobs, proto.get(), opt.match)));
     if (!truth) continue;
     evs.push_back(evaluate_recording(rec, blobs, opt.eval));
