@@ -275,9 +275,12 @@ Match match_protocol(const Recording& rec, const Protocol& p, const MatchOptions
       if (steady.size() != expected) {
         hint = "; the recording " + rec.source + " has " + std::to_string(steady.size()) +
                " steady segments for the protocol's " + std::to_string(expected) +
-               (steady.size() > expected
-                    ? ": a hold may have been cut by a disturbance (raise --min-segment or --steady-factor)"
-                    : ": holds may have merged (lower --split-fraction or --steady-factor)") +
+               (steady.size() > expected ? ": the protocol may lack a segment, or a hold was cut by a "
+                                           "disturbance (raise --min-segment or "
+                                           "--steady-factor)"
+                                         : ": the protocol may list a segment the recording lacks, or holds "
+                                           "merged (lower --split-fraction or "
+                                           "--steady-factor)") +
                flags;
       }
       throw InputError(head + why + "; found: " + piece_text(rec, steady[k]) + hint + short_hint);
