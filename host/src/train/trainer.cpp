@@ -3,8 +3,10 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "calib/truth_calibration.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "train/early_stopping.hpp"
 #include "train/epoch_optimiser.hpp"
@@ -91,7 +93,18 @@ TrainResult train_from_config(const TrainConfig& cfg, const TrainHooks& hooks) {
   std::vector<Recording> recs;
   CsvReadOptions csv;
   csv.allow_non_finite = true;  // NaN truth = masked rows (`imucal truth`), skipped by the dataset
-  for (const auto& f : cfg.train_files) recs.push_back(read_csv(resolve_path(cfg, f), csv));
+  for (const auto& f : cfg.train_files) {
+    recs.push_back(read_csv(resolve_path(cfg, f), csv));
+    for (const char* c : kSampleColumns) {  // only the truth may be masked
+      if (!recs.back().has(c)) continue;
+      const std::vector<double>& x = recs.back().col(c);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!std::isfinite(x[i]))
+          throw InputError(where(recs.back().source, recs.back().line_of(i)) + "column '" + c +
+                           "': value is not finite (only truth columns may be NaN)");
+      }
+    }
+  }
   return train_network(cfg, recs, hooks);
 }
 
