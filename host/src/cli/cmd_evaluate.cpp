@@ -19,6 +19,7 @@ struct EvaluateArgs {
   double window_s = 1.0;
   bool no_classical = false, no_oracle = false;
   InputFlags in;
+  std::string protocol;  // truth-less checks (eval/truthless_checks.hpp)
 };
 
 void run_evaluate(const EvaluateArgs& a) {
@@ -33,6 +34,7 @@ void run_evaluate(const EvaluateArgs& a) {
   opt.eval.window_s = a.window_s;
   opt.eval.classical_part = !a.no_classical;
   opt.eval.oracle = !a.no_oracle;
+  opt.protocol = a.protocol;
   eval::evaluate_files(opt, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
 }
 
@@ -49,9 +51,10 @@ void register_evaluate(CLI::App& app) {
       "Figures per axis: RMS of the error's means over --window seconds (deg/h, ug; the white noise\n"
       "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.\n"
       "The recording is read by the one reader (--format, unit flags) and must be held in each\n"
-      "blob's units.");
+      "blob's units. A recording without truth columns gets the checks that need none (with\n"
+      "--protocol: commanded rates and known angles too).");
   cmd->add_option("-i,--input", args->inputs,
-                  "recording(s) with truth columns, any --format (not with --format imutk)")
+                  "recording(s), with truth columns or not (then --protocol), any --format (not with imutk)")
       ->check(CLI::ExistingPath);
   cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")
       ->check(CLI::ExistingFile);
@@ -60,6 +63,12 @@ void register_evaluate(CLI::App& app) {
   cmd->add_flag("--no-classical", args->no_classical, "no '<name> classical' rows");
   cmd->add_flag("--no-oracle", args->no_oracle, "no oracle row");
   add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
+  cmd->add_option(
+         "--protocol", args->protocol,
+         "test protocol (imucal.protocol JSON, docs/protocol.md): also the checks that need no truth\n"
+         "(|a| = g, |w| = Earth rate on statics, commanded rates, known angles); a recording without\n"
+         "truth columns gets those checks only (statics only without --protocol)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
   cmd->callback([args] { run_evaluate(*args); });
 }

@@ -19,6 +19,7 @@
 
 #include "cli/commands.hpp"
 #include "io/errors.hpp"
+#include "sim/scenario_protocol.hpp"
 #include "sim/scenarios.hpp"
 #include "sim/simulate_to_files.hpp"
 
@@ -39,6 +40,8 @@ struct SimulateArgs {
   bool horizontal_table = false, no_time = false;
   std::string drop_gaps;
   std::uint64_t drop_seed = 0;
+  std::string protocol_out;  // --protocol-out (sim/scenario_protocol.hpp)
+  bool no_truth = false;     // --no-truth
 };
 
 double parse_number(const std::string& text, const std::string& what);
@@ -140,7 +143,9 @@ void run(const SimulateArgs& a) {
   opt.drop_fraction = a.drop_fraction;
   if (!a.drop_gaps.empty()) opt.drop_gaps = parse_gaps(a.drop_gaps);
   opt.drop_seed = a.drop_seed;
+  const sim::ExtraOutputs extra = sim::extra_outputs(spec, a.scenario, opt, a.protocol_out, a.no_truth);
   sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
+  sim::write_extra_outputs(extra, a.out);
 }
 
 }  // namespace
@@ -226,6 +231,10 @@ void register_simulate(CLI::App& app) {
                 "flicker or random-walk noise and no quantisation");
   cmd->add_option("--truth", args->truth,
                   "also write the true calibration of the simulated IMU (imucal.calibration JSON)");
+  cmd->add_option("--protocol-out", args->protocol_out,
+                  "also write the scenario's test protocol (imucal.protocol JSON, docs/protocol.md) for\n"
+                  "imucal truth; six-position, rate-test, step-rates, heading-steps, static");
+  cmd->add_flag("--no-truth", args->no_truth, "no true_* columns in the recording (a bench's view)");
   cmd->add_flag("--print-spec", args->print_spec,
                 "print the effective IMU spec (preset + --imu) as JSON and exit");
   cmd->add_option("-o,--output", args->out, "output recording (csv), written atomically");

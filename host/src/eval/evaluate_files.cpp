@@ -1,12 +1,16 @@
 #include "eval/evaluate_files.hpp"
 
 #include <filesystem>
+#include <memory>
 
 #include "apply/load_runtime.hpp"
 #include "apply/recording_units.hpp"
+#include "eval/truthless_checks.hpp"
 #include "io/atomic_file.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/blob_file.hpp"
+#include "protocol/protocol.hpp"
 
 namespace imucal::host::eval {
 namespace {
@@ -43,9 +47,19 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
   }
   const std::vector<std::string> inputs = opt.format == "imutk" ? std::vector<std::string>{""} : opt.inputs;
   std::vector<TestEvaluation> evs;
+  const std::unique_ptr<protocol::Protocol> proto =
+      opt.protocol.empty() ? nullptr
+                           : std::make_unique<protocol::Protocol>(protocol::read_protocol(opt.protocol));
   for (const std::string& in : inputs) {
     const Recording rec = read_evaluation_recording(opt.format, in, opt.read);
     for (std::size_t i = 0; i < blobs.size(); ++i) require_blob_units(rec, *models[i], blobs[i].source);
+    const bool truth = rec.has(kTruthColumns[0]);
+    if (!truth && !opt.json.empty())
+      throw InputError(in +
+                       ": no truth columns (true_gx..true_az): --json covers recordings with truth; drop "
+                       "--json for it or add the columns (imucal truth)");
+    if (!truth || proto) print(truthless_table(truthless_checks(rec, blobs, proto.get(), opt.match)));
+    if (!truth) continue;
     evs.push_back(evaluate_recording(rec, blobs, opt.eval));
     print(evaluation_table(evs.back()));
     if (&in != &inputs.back()) print("\n");

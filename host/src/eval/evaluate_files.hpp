@@ -1,7 +1,9 @@
 // `imucal evaluate` behind its flags: the blob files (named by --name, else their file stem),
 // each recording read in any format (read_evaluation_recording; NaN/inf samples kept) and evaluated in turn
-// (evaluation.hpp), its table handed to the caller as soon as it is ready (a blank line between tables), and
-// the `imucal.evaluation` v1 JSON written atomically at the end, only when every recording succeeded.
+// (evaluation.hpp; a recording without truth columns, or any with --protocol: the truth-less checks,
+// truthless_checks.hpp), its table handed to the caller as soon as it is ready (a blank line between
+// tables), and the `imucal.evaluation` v1 JSON written atomically at the end, only when every recording
+// succeeded.
 #pragma once
 
 #include <functional>
@@ -10,6 +12,7 @@
 
 #include "eval/evaluation.hpp"
 #include "io/readers/read_recording.hpp"
+#include "protocol/match_protocol.hpp"
 
 namespace imucal::host::eval {
 
@@ -21,6 +24,8 @@ struct EvaluateFilesOptions {
   std::vector<std::string> names;   // one per model, or none (file stems)
   std::string json;                 // "": no JSON
   EvaluateOptions eval;
+  std::string protocol;          // --protocol: also the truth-less checks (eval/truthless_checks.hpp)
+  protocol::MatchOptions match;  // its segmentation
 };
 
 // One recording for evaluation through the one reader (NaN/inf samples kept, the runtime flags

@@ -3,8 +3,10 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "calib/truth_calibration.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/readers/read_recording.hpp"
 #include "train/early_stopping.hpp"
@@ -109,6 +111,7 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
 std::vector<Recording> read_training_recordings(const TrainConfig& cfg) {
   readers::ReadOptions ro = cfg.read;
   if (!ro.rate_hz && cfg.rate_hz > 0) ro.rate_hz = cfg.rate_hz;  // recordings without t
+  ro.allow_non_finite = true;  // NaN truth = masked rows (`imucal truth`), skipped by the dataset
   std::vector<Recording> recs;
   if (cfg.format == "imutk") {
     for (const auto& [acc, gyro] : cfg.imutk_files) {
@@ -121,6 +124,15 @@ std::vector<Recording> read_training_recordings(const TrainConfig& cfg) {
       recs.push_back(readers::read_recording(cfg.format, resolve_path(cfg, f), ro));
   }
   for (const Recording& rec : recs) {
+    for (const char* c : kSampleColumns) {  // only the truth may be masked
+      if (!rec.has(c)) continue;
+      const std::vector<double>& x = rec.col(c);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!std::isfinite(x[i]))
+          throw InputError(where(rec.source, rec.line_of(i)) + "column '" + c +
+                           "': value is not finite (only truth columns may be NaN)");
+      }
+    }
     for (const char* key : {"gyro_units", "accel_units"}) {
       if (rec.metadata_or(key, "") != recs.front().metadata_or(key, "")) {
         throw InputError(rec.source + ": " + key + " " + rec.metadata_or(key, "?") + ", but " +
