@@ -22,6 +22,7 @@
 #include "calib/calibrate.hpp"
 #include "cli_run.hpp"
 #include "io/errors.hpp"
+#include "io/readers/read_recording.hpp"
 #include "io/recording.hpp"
 #include "io/units.hpp"
 #include "sim/imu_spec.hpp"
@@ -291,13 +292,13 @@ TEST_CASE("case 6: dropped samples and no t: the file is as specified, the chain
       return read_csv(path);
     }();
     REQUIRE(back.column_order.front() == "counter");
-    const auto& counter = back.text.at("counter");
+    const auto& counter = back.col("counter");  // a numeric column once read
     const auto& t = back.col("t");
     REQUIRE(counter.size() == t.size());
     long long prev = -1;
     std::size_t dropped = 0, in_gaps = 0;
     for (std::size_t i = 0; i < counter.size(); ++i) {
-      const long long c = std::stoll(counter[i]);
+      const long long c = static_cast<long long>(counter[i]);
       REQUIRE(c > prev);
       CHECK(t[i] == full.col("t")[std::size_t(c)]);  // the kept samples are the full run's
       CHECK(back.col("gx")[i] == full.col("gx")[std::size_t(c)]);
@@ -324,6 +325,28 @@ TEST_CASE("case 6: dropped samples and no t: the file is as specified, the chain
     CHECK(r.metadata.at("rate_hz") == "200");
     const auto& counter = r.text.at("counter");
     for (std::size_t i = 0; i < counter.size(); i += 997) CHECK(counter[i] == std::to_string(i));
+  }
+  {
+    // No t and dropped samples, through the one reader: t = counter / rate, the drops reported.
+    sim::ScenarioOptions no_t = rate;
+    no_t.duration_scale = 0.2;
+    no_t.write_time = false;
+    const Recording sim_rec = sim::simulate(spec, "rate-test", 63, no_t);
+    const std::string path = std::string(IMUCAL_BUILD_DIR) + "/cheap_case6_no_t.csv";
+    write_csv(path, sim_rec);
+    readers::ReadOptions ro;
+    ro.rate_hz = 200.0;
+    const Recording back = readers::read_recording("csv", path, ro);
+    REQUIRE(back.has("t"));
+    const auto& counter = sim_rec.text.at("counter");
+    std::size_t missing = 0;
+    for (std::size_t i = 0; i < counter.size(); ++i) {
+      const double c = std::stod(counter[i]);
+      CHECK(back.col("t")[i] == Approx((c - std::stod(counter[0])) / 200.0).margin(1e-9));
+      if (i > 0) missing += static_cast<std::size_t>(c - std::stod(counter[i - 1]) - 1.0);
+    }
+    CHECK(missing > 0);
+    CHECK(back.metadata.at("dropped_samples") == std::to_string(missing));
   }
   // The chain on the recordings with drops (t present): labels and auto.
   for (auto src : {calib::SegmentSource::kLabel, calib::SegmentSource::kAuto}) {

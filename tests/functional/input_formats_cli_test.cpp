@@ -53,10 +53,12 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
     const nlohmann::json j = nlohmann::json::parse(cli::slurp(d / "allan.json"));
     CHECK(j["tau0"].get<double>() == Approx(0.01));
 
-    // No truth columns in these files: evaluate and train read them and then ask for the truth.
+    // No truth columns in these files and too short for a static segment: evaluate reads them and
+    // refuses (no check possible); train reads them and asks for the truth.
     const cli::Result e = cli::run("evaluate -m '" + kBlob + "' " + in + kScale + " --no-oracle", d);
     CHECK(e.status == 1);
     CHECK_THAT(e.err, Catch::Contains("true_gx"));
+    CHECK_THAT(e.err, Catch::Contains("no static segment was found"));
     std::string data = std::string(R"({ "format": ")") + f +
                        R"(", "rate_hz": 100, "gyro_counts_per_deg_s": 131,
       "accel_counts_per_g": 16384, "train": )" +

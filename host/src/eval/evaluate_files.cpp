@@ -58,7 +58,17 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
       throw InputError(in +
                        ": no truth columns (true_gx..true_az): --json covers recordings with truth; drop "
                        "--json for it or add the columns (imucal truth)");
-    if (!truth || proto) print(truthless_table(truthless_checks(rec, blobs, proto.get(), opt.match)));
+    if (!truth || proto) {
+      const TruthlessReport checks = truthless_checks(rec, blobs, proto.get(), opt.match);
+      if (!truth && checks.possible.empty()) {
+        std::string why;
+        for (const std::string& s : checks.not_possible) why += (why.empty() ? "" : "; ") + s;
+        throw InputError(in +
+                         ": no truth columns (true_gx..true_az) and no check that needs none was possible (" +
+                         why + "): add truth with imucal truth --protocol P.json, or record static segments");
+      }
+      print(truthless_table(checks));
+    }
     if (!truth) continue;
     evs.push_back(evaluate_recording(rec, blobs, opt.eval));
     print(evaluation_table(evs.back()));
