@@ -56,7 +56,7 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
   s.index = i;
   if (kind == "static") {
     s.kind = Kind::kStatic;
-    r.known_keys(j, at, {"kind", "pose", "duration_s", "heading_deg"});
+    r.known_keys(j, at, {"kind", "pose", "duration_s", "heading_deg", "ramp"});
     if (!j.contains("pose")) r.fail(key_of(i, "pose"), "is required (x_up .. z_down or unknown)");
     const std::string pose = r.string(j["pose"], key_of(i, "pose"));
     if (pose != "unknown") {
@@ -68,7 +68,7 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
     if (j.contains("heading_deg")) s.heading_deg = r.finite(j["heading_deg"], key_of(i, "heading_deg"));
   } else if (kind == "rate") {
     s.kind = Kind::kRate;
-    r.known_keys(j, at, {"kind", "axis", "rate_deg_s", "rate_rad_s", "duration_s"});
+    r.known_keys(j, at, {"kind", "axis", "rate_deg_s", "rate_rad_s", "duration_s", "ramp"});
     if (!j.contains("axis")) r.fail(key_of(i, "axis"), "is required (\"+x\" .. \"-z\" or [x, y, z])");
     s.axis = read_axis(r, j["axis"], key_of(i, "axis"), s.axis_text);
     const bool deg = j.contains("rate_deg_s"), rad = j.contains("rate_rad_s");
@@ -92,7 +92,39 @@ ProtocolSegment read_segment(const JsonReader& r, const json& j, std::size_t i) 
            "= '" + kind + "' is not a segment kind (expected static, rate, rotation, heading_step)");
   }
   if (j.contains("duration_s")) s.duration_s = r.positive(j["duration_s"], key_of(i, "duration_s"));
+  if (j.contains("ramp")) {
+    const json& rj = j["ramp"];
+    const std::string at_r = key_of(i, "ramp");
+    r.object(rj, at_r);
+    r.known_keys(rj, at_r, {"profile", "duration_s"});
+    if (!rj.contains("profile")) r.fail(at_r + ".profile", "is required (\"cycloidal\")");
+    if (!rj.contains("duration_s")) r.fail(at_r + ".duration_s", "is required (s, > 0)");
+    Ramp ramp;
+    ramp.profile = r.string(rj["profile"], at_r + ".profile");
+    if (ramp.profile != "cycloidal")
+      r.fail(at_r + ".profile", "= '" + ramp.profile +
+                                    "' is not a ramp profile (expected \"cycloidal\": w0 + (w1 - w0) (u - "
+                                    "sin(2 pi u) / 2 pi)); leave `ramp` out to mask the transition");
+    ramp.duration_s = r.positive(rj["duration_s"], at_r + ".duration_s");
+    s.ramp = ramp;
+  }
   return s;
+}
+
+// A ramp joins the steady segment before it to its own: same axis, different rates.
+void check_ramp(const JsonReader& r, const ProtocolSegment& prev, const ProtocolSegment& s) {
+  const std::string at = key_of(s.index, "ramp");
+  if (!prev.steady())
+    r.fail(at, "follows a " + std::string(kind_name(prev.kind)) +
+                   " segment: a ramp joins two consecutive static or rate segments");
+  if (prev.kind != Kind::kRate && s.kind != Kind::kRate)
+    r.fail(at, "joins two static segments (no rate change): leave it out");
+  if (prev.kind == Kind::kRate && s.kind == Kind::kRate) {
+    if ((prev.axis - s.axis).norm() > 1e-9)
+      r.fail(at, "joins rate holds about different axes (" + prev.axis_text + ", " + s.axis_text +
+                     "): a ramp changes the rate about one table axis; write both holds about the same axis");
+    if (prev.rate == s.rate) r.fail(at, "joins two holds at the same rate (no ramp): leave it out");
+  }
 }
 
 }  // namespace
@@ -147,7 +179,14 @@ Protocol parse_protocol(const json& j, const std::string& source) {
   if (!j.contains("segments")) r.fail("segments", "is required (a non-empty array)");
   const json& segs = j["segments"];
   if (!segs.is_array() || segs.empty()) r.fail("segments", "must be a non-empty array of segments");
-  for (std::size_t i = 0; i < segs.size(); ++i) p.segments.push_back(read_segment(r, segs[i], i));
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    p.segments.push_back(read_segment(r, segs[i], i));
+    if (p.segments.back().ramp) {
+      if (i == 0)
+        r.fail(key_of(0, "ramp"), "is on the first segment (a ramp joins it to the segment before)");
+      check_ramp(r, p.segments[i - 1], p.segments[i]);
+    }
+  }
   if (p.steady_count() == 0) r.fail("segments", "has no static or rate segment (nothing to match)");
   return p;
 }

@@ -8,9 +8,14 @@
 //                 about `axis`), `axis` a body axis "+x" .. "-z" or a body vector [x, y, z]
 //   rotation      a turn by angle_deg (deg, signed) about a body axis; a transition in the recording
 //   heading_step  a turn about Up by angle_deg (deg, ccw seen from above); a transition
-// Every segment may give duration_s (s, > 0), which the match checks. Site: latitude_deg (deg,
-// required), gravity_m_s2 (m/s^2, default the WGS84 normal gravity there), heading_deg (the rig
-// heading at the start, deg; default unknown). Units are in the key names.
+// Every segment may give duration_s (s, > 0), which the match checks. A static or rate segment
+// right after another static or rate segment may give `ramp` {"profile": "cycloidal",
+// "duration_s": D}: the table's commanded transition from the previous segment's rate to this
+// one's about the rate hold's axis (a static is rate 0), w(tau) = w0 + (w1 - w0) (u - sin(2 pi u) /
+// 2 pi), u = tau / D in [0, 1] (zero acceleration at both ends); `imucal truth` fits its start
+// time in the recording and writes truth on it (ramp_fit.hpp) instead of masking the gap. Site: latitude_deg
+// (deg, required), gravity_m_s2 (m/s^2, default the WGS84 normal gravity there), heading_deg (the rig heading
+// at the start, deg; default unknown). Units are in the key names.
 #pragma once
 
 #include <Eigen/Core>
@@ -27,6 +32,12 @@ namespace imucal::host::protocol {
 enum class Kind { kStatic, kRate, kRotation, kHeadingStep };
 const char* kind_name(Kind k);  // "static", "rate", "rotation", "heading_step"
 
+// The commanded transition into a steady segment from the one before it.
+struct Ramp {
+  std::string profile = "cycloidal";  // the only profile so far
+  double duration_s = 0.0;            // D, s
+};
+
 struct ProtocolSegment {
   Kind kind = Kind::kStatic;
   std::size_t index = 0;                            // position in "segments" (0-based)
@@ -37,6 +48,7 @@ struct ProtocolSegment {
   double angle = 0.0;                               // rotation, heading_step: rad
   std::optional<double> duration_s;                 // s
   std::optional<double> heading_deg;                // static: deg
+  std::optional<Ramp> ramp;                         // static, rate: the transition into it
   bool steady() const { return kind == Kind::kStatic || kind == Kind::kRate; }
   // "segment 3 (rate +z at -57.2958 deg/s)": for messages and tables (1-based number).
   std::string describe() const;

@@ -16,6 +16,11 @@ json static_seg(const std::string& pose, double s) {
 json rate_seg(char axis, double w, double s) {
   return {{"kind", "rate"}, {"axis", std::string("+") + axis}, {"rate_rad_s", w}, {"duration_s", s}};
 }
+// The simulator's ramp_rate (motion.cpp, Profile::kRamp): w0 + (w1 - w0) (u - sin(2 pi u) / 2 pi).
+json with_ramp(json seg, double seconds) {
+  seg["ramp"] = {{"profile", "cycloidal"}, {"duration_s", seconds}};
+  return seg;
+}
 
 }  // namespace
 
@@ -27,18 +32,26 @@ json scenario_protocol(const ImuSpec& spec, const std::string& name, const Scena
       segs.push_back(static_seg(p, 120.0 * k));
   } else if (name == "rate-test") {
     const double pattern[] = {-1.0, 1.0, -1.0, 1.0, -1.0}, length[] = {0.5, 1.0, 1.0, 1.0, 0.5};
-    for (char a : {'x', 'y', 'z'}) {
+    for (char a : {'x', 'y', 'z'}) {  // ramps as scenarios.cpp rate_test: 5 s spin-up/down, 10 s reversals
       const std::string up = std::string(1, a) + "_up";
       segs.push_back(static_seg(up, 60.0 * k));
-      for (int i = 0; i < 5; ++i) segs.push_back(rate_seg(a, pattern[i], length[i] * 90.0 * k));
-      segs.push_back(static_seg(up, 60.0 * k));
+      for (int i = 0; i < 5; ++i)
+        segs.push_back(with_ramp(rate_seg(a, pattern[i], length[i] * 90.0 * k), i == 0 ? 5.0 : 10.0));
+      segs.push_back(with_ramp(static_seg(up, 60.0 * k), 5.0));
     }
   } else if (name == "step-rates") {
     const std::string up = std::string(1, o.up_axis) + "_up";
     segs.push_back(static_seg(up, 10.0 * k));
-    for (double w : step_rate_levels(o))
-      segs.push_back(w == 0.0 ? static_seg(up, 120.0 * k) : rate_seg(o.up_axis, w, 120.0 * k));
-    segs.push_back(static_seg(up, 10.0 * k));
+    double w_prev = 0.0;  // ramps as scenarios.cpp step_rates: 5 s to the first level, 2 s between, 5 s down
+    bool first = true;
+    for (double w : step_rate_levels(o)) {
+      json seg = w == 0.0 ? static_seg(up, 120.0 * k) : rate_seg(o.up_axis, w, 120.0 * k);
+      if (w != w_prev) seg = with_ramp(seg, first ? 5.0 : 2.0);
+      segs.push_back(seg);
+      w_prev = w;
+      first = false;
+    }
+    segs.push_back(w_prev != 0.0 ? with_ramp(static_seg(up, 10.0 * k), 5.0) : static_seg(up, 10.0 * k));
   } else if (name == "heading-steps") {
     segs.push_back(static_seg("z_up", 120.0 * k));
     for (int i = 0; i < 36; ++i) {
