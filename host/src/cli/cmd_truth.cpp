@@ -1,9 +1,10 @@
 // `imucal truth -i REC.csv --protocol P.json -o REC_truth.csv [--window S] [--steady-factor K]
 //               [--static-rate DEG_S] [--split-fraction F] [--min-segment S] [--guard S]
-//               [--replace]`
+//               [--replace] [--no-ramps]`
 // Truth columns for a bench recording from its test protocol (docs/protocol.md): the protocol is
 // matched to the recording by segmentation (protocol/match_protocol.hpp), the truth written on the
-// steady segments and NaN elsewhere (protocol/protocol_truth.hpp); prints the segment table.
+// steady segments and on the protocol's ramps between holds (start time fitted), NaN elsewhere
+// (protocol/protocol_truth.hpp); prints the segment and ramp tables.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -26,6 +27,7 @@ struct TruthArgs {
   protocol::MatchOptions match;
   double static_rate_deg_s = 0.1 / kDegToRad;
   bool replace = false;
+  bool no_ramps = false;
 };
 
 // The one place `truth` reads its input (csv today; the shared --format reader at merge).
@@ -61,7 +63,10 @@ void run_truth(const TruthArgs& a) {
   require_finite_samples(rec);
   protocol::MatchOptions opt = a.match;
   opt.static_rate = a.static_rate_deg_s * kDegToRad;
-  const protocol::Protocol p = protocol::read_protocol(a.protocol);
+  protocol::Protocol p = protocol::read_protocol(a.protocol);
+  if (a.no_ramps) {
+    for (auto& s : p.segments) s.ramp.reset();
+  }
   protocol::TruthResult r = protocol::protocol_truth(rec, p, opt);
   r.recording.metadata["truth_source"] = "protocol " + a.protocol;
   write_csv(a.output, r.recording);
@@ -79,8 +84,10 @@ void register_truth(CLI::App& app) {
       "static poses and rate holds are matched to the steady segments found in the recording, and\n"
       "true_gx..true_gz (rad/s), true_ax..true_az (m/s^2) and true_heading (rad) written on them: Earth\n"
       "rate and gravity in the pose's attitude; the commanded rate about the table axis plus the Earth\n"
-      "rate. Every other row (transitions, rotations, heading steps) gets NaN, which train and evaluate\n"
-      "skip. A protocol that does not match is refused, naming the segment.");
+      "rate; on a ramp between holds that the protocol describes (`ramp`), the commanded profile from\n"
+      "its fitted start time. Every other row (tips, rotations, heading steps, ramps without a profile)\n"
+      "gets NaN, which train and evaluate skip. A protocol that does not match is refused, naming the\n"
+      "segment.");
   cmd->add_option("-i,--input", args->input, "recording (csv) without truth columns")
       ->required()
       ->check(CLI::ExistingFile);
@@ -112,6 +119,8 @@ void register_truth(CLI::App& app) {
                   "of a smooth ramp looks steady before it reaches the level")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
+  cmd->add_flag("--no-ramps", args->no_ramps,
+                "ignore the protocol's ramps: mask the rows between holds instead of fitting them");
   cmd->callback([args] { run_truth(*args); });
 }
 

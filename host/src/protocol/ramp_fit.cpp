@@ -81,7 +81,8 @@ RampFit fit_ramp_start(const std::vector<double>& t, const std::vector<double>& 
   }
   f.sigma_t0 = jj > 0.0 ? sigma / std::sqrt(jj) : INFINITY;
   f.rms = m ? std::sqrt(rr / double(m)) : INFINITY;
-  f.limit = sigma * (1.0 + 5.0 / std::sqrt(2.0 * double(std::max<std::size_t>(m, 1)))) + 0.01 * std::abs(w1 - w0);
+  f.limit =
+      sigma * (1.0 + 5.0 / std::sqrt(2.0 * double(std::max<std::size_t>(m, 1)))) + 0.01 * std::abs(w1 - w0);
   return f;
 }
 

@@ -8,7 +8,8 @@
 //   fit:  t0 = argmin sum_i (w_i - w(t_i - t0))^2 over t0 in [t_first, t_last - D] (a grid at the
 //       sample spacing, then a golden-section search in +-1 sample around the best)
 //   precision: sigma_t0 = sigma / sqrt(sum_i w'(t_i - t0)^2) (Gauss-Newton, white noise sigma
-//       rad/s per sample); the truth error on the ramp is then about |w'| sigma_t0 <= 2 |w1 - w0| / D sigma_t0
+//       rad/s per sample); the truth error on the ramp is then about |w'| sigma_t0 <= 2 |w1 - w0| / D
+//       sigma_t0
 //   check: the RMS residual over the m samples of the ramp [t0, t0 + D] against the limit
 //       sigma (1 + 5 / sqrt(2 m)) + 0.01 |w1 - w0|: white noise alone gives an RMS of sigma within
 //       a relative 1 / sqrt(2 m), so the first term is 5 of those above it; the second allows 1 % of
