@@ -8,8 +8,9 @@
 // of the cycloid times 5 sigma_t0, 2 |w1 - w0| / D x 5 sigma_t0 (a truth error of |w'| dt0), plus
 // 0.002 |w1 - w0| for a bias of t0 beyond sigma_t0 seen with the nonlinear preset (rate-test's
 // -1 -> +1 rad/s reversals: t0 3 ms = 8 sigma_t0 early, a truth error of 1.3e-3 rad/s = 0.0006
-// |w1 - w0|; cause not isolated, likely the scale errors the two-point hold calibration leaves;
-// step-rates: within 4 sigma_t0, checked).
+// |w1 - w0|: the preset's even-order scale error, which the holds' two-point calibration at +-w
+// leaves mid-ramp, shifts t0 by +-2-3 ms with the reversal's direction; the linear preset's
+// reversal t0 agree within 0.4 ms; step-rates: within 4 sigma_t0, checked).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
