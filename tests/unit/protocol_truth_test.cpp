@@ -184,6 +184,12 @@ TEST_CASE("a ramp whose profile does not match the recording is refused, naming 
   same["segments"][2]["rate_rad_s"] = -1.0;
   CHECK_THROWS_WITH(pr::parse_protocol(same, "P.json"), Catch::Contains("the same rate"));
 
+  nlohmann::json axis = j;  // the spin-up from the x_up rest about +y
+  for (int k = 1; k <= 5; ++k) axis["segments"][k]["axis"] = "+y";
+  CHECK_THROWS_WITH(
+      pr::parse_protocol(axis, "P.json"),
+      Catch::Contains("segments[1].ramp") && Catch::Contains("the up axis of the static's pose"));
+
   nlohmann::json masked = without_ramps(j);  // no ramps: the transitions stay masked
   const pr::TruthResult r = pr::protocol_truth(bench, pr::parse_protocol(masked, "P.json"), mo);
   CHECK(r.ramps.empty());

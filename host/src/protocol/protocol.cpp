@@ -119,6 +119,12 @@ void check_ramp(const JsonReader& r, const ProtocolSegment& prev, const Protocol
                    " segment: a ramp joins two consecutive static or rate segments");
   if (prev.kind != Kind::kRate && s.kind != Kind::kRate)
     r.fail(at, "joins two static segments (no rate change): leave it out");
+  const ProtocolSegment& rest = prev.kind == Kind::kStatic ? prev : s;
+  const ProtocolSegment& hold = prev.kind == Kind::kRate ? prev : s;
+  if (rest.kind == Kind::kStatic && rest.pose &&
+      std::abs(hold.axis.dot(Eigen::Vector3d::Unit(rest.pose->axis))) < 0.999)
+    r.fail(at, "joins the static " + rest.pose->name() + " and a rate hold about " + hold.axis_text +
+                   ": a ramp turns about the up axis of the static's pose");
   if (prev.kind == Kind::kRate && s.kind == Kind::kRate) {
     if ((prev.axis - s.axis).norm() > 1e-9)
       r.fail(at, "joins rate holds about different axes (" + prev.axis_text + ", " + s.axis_text +
