@@ -6,7 +6,7 @@
 # times), once with the ramps masked (`truth --no-ramps`), and a diagnostic (the simulator's truth
 # masked on the same rows); all evaluated on unseen step-rates recordings with simulator truth.
 #   scripts/protocol-truth-comparison.sh [OUT_DIR]      (default build/protocol-truth-comparison)
-# Needs build/bin/imucal and awk. About 20-35 minutes on 2 cores (four hybrid trainings of 4-9 min).
+# Needs build/bin/imucal and awk. About 16 minutes on 2 cores measured (four hybrid trainings of 3-4 min; slower when the machine is shared).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/protocol-truth-comparison}
