@@ -184,7 +184,7 @@ TEST_CASE("apply without t: t = row / rate (or counter / rate) written out", "[f
 
 TEST_CASE("--help of every reading command lists the shared input flags", "[functional][formats]") {
   cli::TempDir d;
-  for (const char* cmd : {"calibrate", "apply", "allan", "train", "evaluate", "convert"}) {
+  for (const char* cmd : {"calibrate", "apply", "allan", "train", "evaluate", "convert", "truth"}) {
     INFO(cmd);
     const cli::Result h = cli::run(std::string(cmd) + " --help", d);
     CHECK(h.status == 0);

@@ -1,6 +1,6 @@
 // `imucal truth -i REC.csv --protocol P.json -o REC_truth.csv [--window S] [--steady-factor K]
 //               [--static-rate DEG_S] [--split-fraction F] [--min-segment S] [--guard S]
-//               [--replace] [--no-ramps]`
+//               [--replace] [--no-ramps] [input flags: --format F, unit flags, --rate HZ]`
 // Truth columns for a bench recording from its test protocol (docs/protocol.md): the protocol is
 // matched to the recording by segmentation (protocol/match_protocol.hpp), the truth written on the
 // steady segments and on the protocol's ramps between holds (start time fitted), NaN elsewhere
@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/input_flags.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
@@ -28,14 +29,17 @@ struct TruthArgs {
   double static_rate_deg_s = 0.1 / kDegToRad;
   bool replace = false;
   bool no_ramps = false;
+  InputFlags in;
 };
 
-// The one place `truth` reads its input (csv today; the shared --format reader at merge).
-// NaN is let through so that an input that already has (masked) truth is named as such below.
-Recording read_truth_input(const std::string& path) {
-  CsvReadOptions o;
+// The input through the one reader of every command (any --format, unit flags, t from the file,
+// else counter / rate, else row / rate). NaN is let through so that an input that already has
+// (masked) truth is named as such below.
+Recording read_truth_input(const TruthArgs& a) {
+  require_input(a.in, !a.input.empty());
+  readers::ReadOptions o = read_options(a.in);
   o.allow_non_finite = true;
-  return read_csv(path, o);
+  return readers::read_recording(a.in.format, a.input, o);
 }
 
 void require_finite_samples(const Recording& rec) {
@@ -51,16 +55,24 @@ void require_finite_samples(const Recording& rec) {
 }
 
 void run_truth(const TruthArgs& a) {
-  Recording rec = read_truth_input(a.input);
+  Recording rec = read_truth_input(a);
   bool had_truth = false;
   for (const char* c : kTruthColumns) had_truth = had_truth || rec.has(c);
   if (had_truth && !a.replace) {
-    throw InputError(a.input +
+    throw InputError(rec.source +
                      ": already has truth columns (true_gx..true_az): pass --replace to overwrite "
                      "them with the protocol's truth");
   }
   rec.require(time_and_sensor_columns());
   require_finite_samples(rec);
+  for (const char* key : {"gyro_units", "accel_units"}) {
+    if (rec.metadata_or(key, "") == "counts") {
+      throw InputError(rec.source + ": " + key +
+                       " counts: the truth is written in rad/s and m/s^2 and the segments are found in "
+                       "SI; give the nominal sensitivities (--gyro-counts-per-deg-s N, "
+                       "--accel-counts-per-g N)");
+    }
+  }
   protocol::MatchOptions opt = a.match;
   opt.static_rate = a.static_rate_deg_s * kDegToRad;
   protocol::Protocol p = protocol::read_protocol(a.protocol);
@@ -88,9 +100,9 @@ void register_truth(CLI::App& app) {
       "its fitted start time. Every other row (tips, rotations, heading steps, ramps without a profile)\n"
       "gets NaN, which train and evaluate skip. A protocol that does not match is refused, naming the\n"
       "segment.");
-  cmd->add_option("-i,--input", args->input, "recording (csv) without truth columns")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("-i,--input", args->input,
+                  "recording without truth columns, any --format (not with --format imutk)")
+      ->check(CLI::ExistingPath);
   cmd->add_option("--protocol", args->protocol, "test protocol (imucal.protocol JSON)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -119,6 +131,7 @@ void register_truth(CLI::App& app) {
                   "of a smooth ramp looks steady before it reaches the level")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
+  add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->add_flag("--no-ramps", args->no_ramps,
                 "ignore the protocol's ramps: mask the rows between holds instead of fitting them");
   cmd->callback([args] { run_truth(*args); });

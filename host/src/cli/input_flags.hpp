@@ -1,4 +1,4 @@
-// The input flags every command that reads a recording shares (calibrate, apply, allan, train,
+// The input flags every command that reads a recording shares (calibrate, apply, allan, train, truth,
 // evaluate, convert), declared once and turned into the one reader's options
 // (io/readers/read_recording.hpp):
 //   --format csv|imutk|imucal|cuyo|xsens|euroc|column   --acc FILE --gyro FILE (imutk)
