@@ -108,7 +108,7 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
 }
 
 // The version-2 temperature section: degree 1..3, a finite range t_min < t_max, finite
-// coefficients and zeros beyond the degree.
+// coefficients and zeros beyond the degree, then the quadratic scale terms q (gyro, accel).
 imucal_status_t parse_temperature(ByteReader& r, TemperatureTerms<float>& t,
                                   bool& finite_ok) noexcept {
   t.degree = r.u32();
@@ -117,6 +117,8 @@ imucal_status_t parse_temperature(ByteReader& r, TemperatureTerms<float>& t,
   t.t_max = r.f32();
   float(*const coefs[4])[kMaxTempDegree] = {t.gyro_bias, t.gyro_scale, t.accel_bias, t.accel_scale};
   for (auto* c : coefs) finite_ok = read_floats(r, &c[0][0], 3 * kMaxTempDegree) && finite_ok;
+  finite_ok = read_floats(r, t.gyro_quad, 3) && finite_ok;
+  finite_ok = read_floats(r, t.accel_quad, 3) && finite_ok;
   if (!r.ok()) return IMUCAL_ERR_SIZE;
   if (t.degree < 1 || t.degree > kMaxTempDegree) return IMUCAL_ERR_BAD_VALUE;
   if (!finite(t.t_ref) || !finite(t.t_min) || !finite(t.t_max)) return IMUCAL_ERR_NON_FINITE;

@@ -104,6 +104,8 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
     w.floats(&temp.gyro_scale[0][0], 3 * kMaxTempDegree);
     w.floats(&temp.accel_bias[0][0], 3 * kMaxTempDegree);
     w.floats(&temp.accel_scale[0][0], 3 * kMaxTempDegree);
+    w.floats(temp.gyro_quad, 3);
+    w.floats(temp.accel_quad, 3);
   }
 
   for (std::size_t i = 0; i < kHeaderSize; ++i) buf[i] = 0;

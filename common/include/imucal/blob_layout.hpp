@@ -20,11 +20,12 @@
 //                  dense: f32 weight[out][in], f32 bias[out]                    (torch nn.Linear)
 //                  lstm:  f32 weight_ih[4*out][in], f32 weight_hh[4*out][out],
 //                         f32 bias_ih[4*out], f32 bias_hh[4*out]   (torch nn.LSTM, gates i f g o)
-// Version 2 = version 1 + the temperature section after the nn section (fixed 160 bytes; the model
+// Version 2 = version 1 + the temperature section after the nn section (fixed 184 bytes; the model
 // of common/include/imucal/temperature.hpp):
 //   temperature: u32 degree (1..3), f32 t_ref_c, f32 t_min_c, f32 t_max_c,
 //                f32 gyro_bias[3][3], f32 gyro_scale[3][3], f32 accel_bias[3][3],
-//                f32 accel_scale[3][3]   ([axis][n-1]: coefficient of dT^n; n > degree: 0)
+//                f32 accel_scale[3][3]   ([axis][n-1]: coefficient of dT^n; n > degree: 0),
+//                f32 gyro_quad[3], f32 accel_quad[3]   (quadratic scale q_i, 1 per sensor unit)
 // A writer uses version 1 for a model without temperature terms (so such blobs stay byte-identical
 // to what earlier builds wrote) and version 2 only with them; a reader takes both.
 // A range of 0 means "no saturation check"; units codes are metadata for tools.
@@ -43,7 +44,7 @@ inline constexpr std::uint16_t kFormatVersionTemperature =
 inline constexpr std::size_t kHeaderSize = 64;
 inline constexpr std::size_t kCalibrationSectionSize = 148;
 inline constexpr std::size_t kNnSectionFixedSize = 16;
-inline constexpr std::size_t kTemperatureSectionSize = 160;  // version >= 2
+inline constexpr std::size_t kTemperatureSectionSize = 184;  // version >= 2
 
 namespace header_offset {
 inline constexpr std::size_t kMagic = 0;

@@ -3,8 +3,10 @@
 //   1. classical correction, Eq. 2.13 then 2.14 (the inverse of Eq. 2.11/2.12, error_model.hpp):
 //        f = M_a^-1 (f_hat - b_a),   w = M_g^-1 (w_hat - b_g - G f)   (G f only with g-sensitivity)
 //      with temperature terms of degree N >= 1 (temperature.hpp; dT = clamp(T) - T_ref, deg C):
-//        f = M_a^-1 ((f_hat - b_a - beta_a(dT)) .* (1 + kappa_a(dT)))
-//        w = M_g^-1 ((w_hat - b_g - beta_g(dT)) .* (1 + kappa_g(dT)) - G f)
+//        f = M_a^-1 Q_a((f_hat - b_a - beta_a(dT)) .* (1 + kappa_a(dT)))
+//        w = M_g^-1 (Q_g((w_hat - b_g - beta_g(dT)) .* (1 + kappa_g(dT))) - G f)
+//      Q per axis the inverse of d = u + q u^2 (quad_inverse: two fixed-point steps, error
+//      4 q^3 d^4; the identity when q = 0)
 //      which is the line above, bit for bit, when N = 0
 //   when the model has a network (nn/network.hpp, nn/kernels.hpp):
 //   2. pick `inputs` from the corrected sample (gx gy gz ax ay az temp), u = (x - mean) / std
@@ -126,6 +128,10 @@ inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyr
   T da[3], dg[3];
   temp_compensate(t.accel_bias, t.accel_scale, dT, p.accel_bias, accel_meas, da);
   temp_compensate(t.gyro_bias, t.gyro_scale, dT, p.gyro_bias, gyro_meas, dg);
+  for (int i = 0; i < 3; ++i) {
+    da[i] = quad_inverse(t.accel_quad[i], da[i]);
+    dg[i] = quad_inverse(t.gyro_quad[i], dg[i]);
+  }
   mat3_mul_vec(p.accel_inv, da, accel_out);
   if (p.use_g_sens) {
     T gf[3];

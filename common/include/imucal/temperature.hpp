@@ -4,9 +4,16 @@
 //   dT          = clamp(T, t_min, t_max) - t_ref                    (deg C = K; T the sample's
 //   temp) beta_i(dT)  = sum_{n=1..N} bias[i][n-1]  dT^n                   (sensor units)
 //   kappa_i(dT) = sum_{n=1..N} scale[i][n-1] dT^n                   (dimensionless)
-// forward, true -> measured:  y_i = b_i + beta_i(dT) + [M x + G f]_i / (1 + kappa_i(dT))
-// correction (correction.hpp, per sample):
-//   x = M^-1 ( (y - b - beta(dT)) .* (1 + kappa(dT)) - G f )      (G f: gyro with g-sensitivity)
+// and a quadratic scale term q_i per axis (1 per sensor unit; fitted with the temperature terms):
+// forward, true -> measured:  y_i = b_i + beta_i(dT) + (u_i + q_i u_i^2) / (1 + kappa_i(dT)),
+//                             u = M x + G f
+// correction (correction.hpp, per sample), d = (y - b - beta(dT)) .* (1 + kappa(dT)) = u + q u^2:
+//   u_i ~ quad_inverse(q_i, d_i): two fixed-point steps u <- d - q u^2 from u = d, i.e.
+//         u2 = d - q (d - q d^2)^2 = d - q d^2 + 2 q^2 d^3 - q^3 d^4; the exact root is
+//         d - q d^2 + 2 q^2 d^3 - 5 q^3 d^4 + ..., so the truncation error is 4 q^3 d^4 + O(q^4
+//         d^5)
+//         (|q d| <= 1e-2: relative error <= 4e-6; q = 0: u = d exactly)
+//   x = M^-1 ( u - G f )                                          (G f: gyro with g-sensitivity)
 // so kappa is a scale *correction* (about minus the datasheet scale tempco: 1/(1 + kappa) - 1 is
 // the scale change), applied with a multiply, no division. M, b (and G) are the values at t_ref.
 // degree 0: no terms, and the correction is Eq. 2.14 exactly (the same operations, bit for bit).
@@ -35,6 +42,8 @@ struct TemperatureTerms {
   T gyro_scale[3][kMaxTempDegree] = {};   // 1 per K^n
   T accel_bias[3][kMaxTempDegree] = {};   // accel units per K^n
   T accel_scale[3][kMaxTempDegree] = {};  // 1 per K^n
+  T gyro_quad[3] = {};                    // q_i, 1 per gyro unit (0: none)
+  T accel_quad[3] = {};                   // q_i, 1 per accel unit
 };
 
 // sum_{n=1..3} c[n-1] dT^n by Horner, branch-free: the coefficients beyond the degree are zero
@@ -77,6 +86,21 @@ inline void temp_compensate(const T bias_coef[3][kMaxTempDegree],
   }
 }
 
+// The inverse of d = u + q u^2 (header): two fixed-point steps, branch-free, bounded (4
+// multiply-adds). q = 0 gives d exactly. Error 4 q^3 d^4 + O(q^4 d^5) (the root is d - q d^2 + 2
+// q^2 d^3 - 5 q^3 d^4 ...).
+template <typename T>
+inline T quad_inverse(T q, T d) noexcept {
+  const T u1 = d - q * d * d;
+  return d - q * u1 * u1;
+}
+
+// The forward term: u + q u^2.
+template <typename T>
+inline T quad_forward(T q, T u) noexcept {
+  return u + q * u * u;
+}
+
 // The same terms in another scalar type (double -> float at load, float -> double on the host).
 template <typename T, typename S>
 inline void convert_temperature_terms(const TemperatureTerms<S>& in,
@@ -92,6 +116,8 @@ inline void convert_temperature_terms(const TemperatureTerms<S>& in,
       out.accel_bias[i][n] = static_cast<T>(in.accel_bias[i][n]);
       out.accel_scale[i][n] = static_cast<T>(in.accel_scale[i][n]);
     }
+    out.gyro_quad[i] = static_cast<T>(in.gyro_quad[i]);
+    out.accel_quad[i] = static_cast<T>(in.accel_quad[i]);
   }
 }
 

@@ -106,38 +106,51 @@ struct RowFit {
   double b = 0.0;
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
   std::vector<double> beta, kappa;  // in u: coefficient of u^n
+  double q = 0.0;                   // quadratic scale, 1 per sensor unit (0 unless fitted)
   double rms = 0.0;                 // sample-weighted window residual RMS
 };
 
 double upow(double u, int n) { return std::pow(u, n); }
 
-// Gauss-Newton on sum w (y - b - beta(u) - m.x / (1 + kappa(u)))^2, from the kappa = 0 solution.
-// Returns false when the columns are rank-deficient.
-bool fit_row(const std::vector<RowObs>& obs, int N, RowFit& f) {
-  const int P = 4 + 2 * N;
+// The row's model at o: b + beta(u) + (m.x + q (m.x)^2) / (1 + kappa(u)).
+double row_model(const RowObs& o, int N, double b, const Eigen::Vector3d& m, const double* beta,
+                 const double* kappa, double q) {
+  double be = 0.0, ka = 0.0;
+  for (int n = 1; n <= N; ++n) {
+    be += beta[n - 1] * upow(o.u, n);
+    ka += kappa[n - 1] * upow(o.u, n);
+  }
+  const double mx = m.dot(o.x);
+  return b + be + (mx + q * mx * mx) / (1.0 + ka);
+}
+
+// Gauss-Newton on sum w (y - row_model)^2, from the linear solution (kappa = q = 0 in the first
+// step). quadratic: fit q too. Returns false when the columns are rank-deficient.
+bool fit_row(const std::vector<RowObs>& obs, int N, bool quadratic, RowFit& f) {
+  const int P = 4 + 2 * N + (quadratic ? 1 : 0);
   const Eigen::Index K = static_cast<Eigen::Index>(obs.size());
   if (K < P) return false;
-  Eigen::VectorXd th = Eigen::VectorXd::Zero(P);  // b, m0..2, beta1..N, kappa1..N
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(P);  // b, m0..2, beta1..N, kappa1..N, [q]
   for (int it = 0; it < 30; ++it) {
     Eigen::MatrixXd J(K, it == 0 ? 4 + N : P);
     Eigen::VectorXd r(K);
+    const double q = quadratic ? th(4 + 2 * N) : 0.0;
     for (Eigen::Index k = 0; k < K; ++k) {
       const RowObs& o = obs[static_cast<std::size_t>(k)];
       const double sw = std::sqrt(o.w);
-      double beta = 0.0, kappa = 0.0;
-      for (int n = 1; n <= N; ++n) {
-        beta += th(3 + n) * upow(o.u, n);
-        kappa += th(3 + N + n) * upow(o.u, n);
-      }
+      double kappa = 0.0;
+      for (int n = 1; n <= N; ++n) kappa += th(3 + N + n) * upow(o.u, n);
       const double D = 1.0 + kappa;
       const double mx = th.segment<3>(1).dot(o.x);
-      r(k) = sw * (o.y - th(0) - beta - mx / D);
+      const Eigen::Vector3d m = th.segment<3>(1);
+      r(k) = sw * (o.y - row_model(o, N, th(0), m, th.data() + 4, th.data() + 4 + N, q));
       J(k, 0) = sw;
-      for (int c = 0; c < 3; ++c) J(k, 1 + c) = sw * o.x(c) / D;
+      for (int c = 0; c < 3; ++c) J(k, 1 + c) = sw * o.x(c) * (1.0 + 2.0 * q * mx) / D;
       for (int n = 1; n <= N; ++n) {
         J(k, 3 + n) = sw * upow(o.u, n);
-        if (it > 0) J(k, 3 + N + n) = -sw * mx * upow(o.u, n) / (D * D);
+        if (it > 0) J(k, 3 + N + n) = -sw * (mx + q * mx * mx) * upow(o.u, n) / (D * D);
       }
+      if (it > 0 && quadratic) J(k, 4 + 2 * N) = sw * mx * mx / D;
     }
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
     qr.setThreshold(1e-10);
@@ -150,14 +163,10 @@ bool fit_row(const std::vector<RowObs>& obs, int N, RowFit& f) {
   f.m = th.segment<3>(1);
   f.beta.assign(th.data() + 4, th.data() + 4 + N);
   f.kappa.assign(th.data() + 4 + N, th.data() + 4 + 2 * N);
+  f.q = quadratic ? th(4 + 2 * N) : 0.0;
   double ss = 0.0, sw = 0.0;
   for (const RowObs& o : obs) {
-    double beta = 0.0, kappa = 0.0;
-    for (int n = 1; n <= N; ++n) {
-      beta += f.beta[std::size_t(n - 1)] * upow(o.u, n);
-      kappa += f.kappa[std::size_t(n - 1)] * upow(o.u, n);
-    }
-    const double e = o.y - f.b - beta - f.m.dot(o.x) / (1.0 + kappa);
+    const double e = o.y - row_model(o, N, f.b, f.m, f.beta.data(), f.kappa.data(), f.q);
     ss += o.w * e * e;
     sw += o.w;
   }
@@ -185,6 +194,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 struct SensorOut {
   Eigen::Vector3d rms = Eigen::Vector3d::Zero(), rms_linear = Eigen::Vector3d::Zero();
   Eigen::Vector3d span = Eigen::Vector3d::Zero(), scale_span = Eigen::Vector3d::Zero();
+  Eigen::Vector3d quad = Eigen::Vector3d::Zero();
 };
 
 }  // namespace
@@ -276,14 +286,15 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
                          ": repeat them at other temperatures, or lower --temp-degree");
       }
       RowFit f;
-      if (!fit_row(obs, N, f)) {
+      if (!fit_row(obs, N, opt.quadratic, f)) {
         throw InputError(
-            files + ": --temp-degree: the " + row + "'s " + std::to_string(4 + 2 * N) +
-            " parameters are not observable from its " + std::to_string(obs.size()) +
-            " windows (rank-deficient; a degree-" + std::to_string(N) + " polynomial needs windows at " +
-            std::to_string(N + 1) +
-            " or more distinct temperatures): add poses / rotations at other temperatures or lower "
-            "--temp-degree");
+            files + ": --temp-degree: the " + row + "'s " +
+            std::to_string(4 + 2 * N + (opt.quadratic ? 1 : 0)) + " parameters are not observable from its " +
+            std::to_string(obs.size()) + " windows (rank-deficient; a degree-" + std::to_string(N) +
+            " polynomial needs windows at " + std::to_string(N + 1) + " or more distinct temperatures" +
+            (opt.quadratic ? std::string(", and the quadratic scale inputs at +x, -x and 0 on the axis")
+                           : "") +
+            "): add poses / rotations at other temperatures or lower --temp-degree");
       }
       sc.bias(i) = f.b;
       sc.matrix.row(i) = f.m.transpose();
@@ -293,6 +304,8 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
         bias[i][n - 1] = f.beta[std::size_t(n - 1)] / std::pow(h, n);
         scale[i][n - 1] = f.kappa[std::size_t(n - 1)] / std::pow(h, n);
       }
+      (gyro ? tt.gyro_quad : tt.accel_quad)[i] = f.q;
+      out[s].quad(i) = f.q;
       out[s].rms(i) = f.rms;
       out[s].rms_linear(i) = linear_rms(obs, sl, i);
     }
@@ -317,6 +330,8 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
     g["residual_rms_linear_" + u] = vector3_json(out[s].rms_linear);
     g["span_k"] = vector3_json(out[s].span);
     g["scale_span_k"] = vector3_json(out[s].scale_span);
+    if (opt.quadratic)
+      g["scale_quadratic_per_" + std::string(s == 0 ? "rad_s" : "m_s2")] = vector3_json(out[s].quad);
     q[s == 0 ? "gyro" : "accel"] = g;
   }
   q["residual_over"] =
@@ -335,6 +350,10 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
               fmt(" (linear %.3g %.3g %.3g)", g.rms_linear(0), g.rms_linear(1), g.rms_linear(2)) +
               fmt(", accel %.3g %.3g %.3g m/s2", a.rms(0), a.rms(1), a.rms(2)) +
               fmt(" (linear %.3g %.3g %.3g)\n", a.rms_linear(0), a.rms_linear(1), a.rms_linear(2));
+  if (opt.quadratic) {
+    r.summary += fmt("  quadratic scale gyro %.3g %.3g %.3g per rad/s", g.quad(0), g.quad(1), g.quad(2)) +
+                 fmt(", accel %.3g %.3g %.3g per m/s2\n", a.quad(0), a.quad(1), a.quad(2));
+  }
   if (ws.skipped > 0) r.summary += fmt("  %.0f windows skipped (non-finite temp)\n", double(ws.skipped));
   return r;
 }

@@ -1,15 +1,16 @@
 // Temperature terms of the classical calibration (`imucal calibrate --method lsq --temp-degree N`),
 // fitted on the static and rate segments of recordings made at several temperatures or over a
 // temperature ramp. The model (common/include/imucal/temperature.hpp), per sensor and output axis i:
-//   y_i = b_i + beta_i(dT) + (M_i . x) / (1 + kappa_i(dT)),   dT = T - T_ref (deg C)
+//   y_i = b_i + beta_i(dT) + (u_i + q_i u_i^2) / (1 + kappa_i(dT)),   u_i = M_i . x,  dT = T - T_ref (deg C)
 //   beta_i = sum_{n=1..N} beta_in dT^n,  kappa_i = sum_{n=1..N} kappa_in dT^n
 // x the true input of the segment (observations.hpp: gravity / table rate + Earth rate), y the
 // mean of one window of it and T the window's mean temp. Each segment is cut into windows of about
 // kTemperatureWindowS (a rate segment into whole turns, so the horizontal Earth rate still averages
 // out), so a segment recorded during a ramp gives one observation per window. Per output row the
-// 4 + 2N parameters (b_i, M_i, beta_i, kappa_i) are fitted by Gauss-Newton on the sample-weighted
-// squared residuals, from the linear solution with kappa = 0 (the model is linear but for
-// M_i / (1 + kappa_i)); dT is scaled to [-1, 1] inside the solver so that the columns are comparable.
+// 5 + 2N parameters (b_i, M_i, beta_i, kappa_i, q_i; 4 + 2N without `quadratic`) are fitted by
+// Gauss-Newton on the sample-weighted squared residuals, from the linear solution with kappa = q = 0
+// (q is observable from the six-position poses at +g, -g, 0 on each accel axis and the rate test's
+// +K, -K, 0 on each gyro axis); dT is scaled to [-1, 1] inside the solver so that the columns are comparable.
 // Refused (InputError naming the files, the row and the span needed) when the windows used by a row
 // span less than kMinSpanPerDegreeK * N kelvin, overall or among the windows that excite its scale
 // (|x_i| above half its largest value), or when the columns are rank-deficient.
@@ -36,6 +37,7 @@ struct TemperatureFitOptions {
   double rate_ref_rad_s = 1.0;    // K of the rate test (as the linear fit's)
   double rate_tolerance = 0.05;   // as the linear fit's
   double window_s = kTemperatureWindowS;
+  bool quadratic = true;  // fit the quadratic scale q_i too (always from the CLI's --temp-degree)
 };
 
 struct TemperatureFitResult {

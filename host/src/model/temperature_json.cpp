@@ -41,10 +41,17 @@ json temperature_to_json(const TemperatureTerms<double>& t) {
                {"scale_correction_per_c_n", rows_json(t.gyro_scale, t.degree)}};
   j["accel"] = {{"bias_per_c_n", rows_json(t.accel_bias, t.degree)},
                 {"scale_correction_per_c_n", rows_json(t.accel_scale, t.degree)}};
+  const bool any_q = t.gyro_quad[0] != 0 || t.gyro_quad[1] != 0 || t.gyro_quad[2] != 0 ||
+                     t.accel_quad[0] != 0 || t.accel_quad[1] != 0 || t.accel_quad[2] != 0;
+  if (any_q) {
+    j["gyro"]["scale_quadratic_per_unit"] = {t.gyro_quad[0], t.gyro_quad[1], t.gyro_quad[2]};
+    j["accel"]["scale_quadratic_per_unit"] = {t.accel_quad[0], t.accel_quad[1], t.accel_quad[2]};
+  }
   j["model"] =
       "true = M^-1 ((measured - b - beta(dT)) .* (1 + kappa(dT)) - G f), dT = clamp(T, min_c, max_c) - "
       "reference_c (deg C); beta_i = sum_n bias_per_c_n[i][n-1] dT^n (sensor units), kappa_i = sum_n "
-      "scale_correction_per_c_n[i][n-1] dT^n (dimensionless)";
+      "scale_correction_per_c_n[i][n-1] dT^n (dimensionless); with scale_quadratic_per_unit q: the "
+      "bracket before - G f is u, the inverse of d = u + q u^2 (d the bracket without q, per axis)";
   return j;
 }
 
@@ -68,13 +75,19 @@ TemperatureTerms<double> temperature_from_json(const json& j, const std::string&
   for (const Part& p :
        {Part{"gyro", &t.gyro_bias, &t.gyro_scale}, Part{"accel", &t.accel_bias, &t.accel_scale}}) {
     const std::string key = std::string("temperature.") + p.name;
-    r.known_keys(j[p.name], key, {"bias_per_c_n", "scale_correction_per_c_n"});
+    r.known_keys(j[p.name], key, {"bias_per_c_n", "scale_correction_per_c_n", "scale_quadratic_per_unit"});
     for (const char* k : {"bias_per_c_n", "scale_correction_per_c_n"}) {
       if (!j[p.name].contains(k)) r.fail(key + "." + k, "is missing (3 rows of degree numbers)");
     }
     read_rows(j[p.name]["bias_per_c_n"], r, key + ".bias_per_c_n", t.degree, *p.bias);
     read_rows(j[p.name]["scale_correction_per_c_n"], r, key + ".scale_correction_per_c_n", t.degree,
               *p.scale);
+    if (j[p.name].contains("scale_quadratic_per_unit")) {  // optional: files before it have none
+      double* q = std::string(p.name) == "gyro" ? t.gyro_quad : t.accel_quad;
+      const std::vector<double> v =
+          r.numbers(j[p.name]["scale_quadratic_per_unit"], key + ".scale_quadratic_per_unit", 3);
+      for (int i = 0; i < 3; ++i) q[i] = v[static_cast<std::size_t>(i)];
+    }
   }
   return t;
 }

@@ -20,7 +20,7 @@ extern "C" {
 #endif
 
 /* Bytes of storage one runtime needs; checked against the C++ object at compile time. */
-#define IMUCAL_RUNTIME_STORAGE_BYTES 20480u
+#define IMUCAL_RUNTIME_STORAGE_BYTES 20736u
 
 typedef struct imucal_runtime {
   union {
