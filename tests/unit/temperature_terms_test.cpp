@@ -47,6 +47,12 @@ Model temperature_model() {
     t.accel_scale[i][1] = s * 2e-6f;
     t.accel_scale[i][2] = -s * 3e-8f;
   }
+  // quadratic scale of the simulator's nonlinear preset's size (1 per rad/s, 1 per m/s^2)
+  const float gq[3] = {1.0e-3f, -8.0e-4f, 1.2e-3f}, aq[3] = {3.1e-5f, -2.1e-5f, 2.6e-5f};
+  for (int i = 0; i < 3; ++i) {
+    t.gyro_quad[i] = gq[i];
+    t.accel_quad[i] = aq[i];
+  }
   return m;
 }
 
@@ -63,7 +69,7 @@ std::vector<std::uint8_t> file_bytes(const std::string& rel) {
 }
 
 // The forward model of temperature.hpp, true -> measured, in double (the test's own statement of
-// the equation): y_i = b_i + beta_i(dT) + [M x + G f]_i / (1 + kappa_i(dT)).
+// the equation): y_i = b_i + beta_i(dT) + (u_i + q_i u_i^2) / (1 + kappa_i(dT)), u = M x + G f.
 void forward(const host::Calibration& c, const double w[3], const double f[3], double temp, double g_out[3],
              double a_out[3]) {
   const TemperatureTerms<double>& t = c.temperature;
@@ -79,6 +85,8 @@ void forward(const host::Calibration& c, const double w[3], const double f[3], d
       mg += c.gyro.matrix(i, j) * w[j] + c.g_sensitivity(i, j) * f[j];
       ma += c.accel.matrix(i, j) * f[j];
     }
+    mg += t.gyro_quad[i] * mg * mg;
+    ma += t.accel_quad[i] * ma * ma;
     g_out[i] = c.gyro.bias(i) + poly(t.gyro_bias[i]) + mg / (1.0 + poly(t.gyro_scale[i]));
     a_out[i] = c.accel.bias(i) + poly(t.accel_bias[i]) + ma / (1.0 + poly(t.accel_scale[i]));
   }
@@ -104,7 +112,26 @@ TEST_CASE("the temperature correction inverts its forward model, with g-sensitiv
     CHECK(flags == ((temp < 15.0 || temp > 45.0) ? IMUCAL_SAMPLE_TEMP_CLIPPED : IMUCAL_SAMPLE_OK));
     for (int i = 0; i < 3; ++i) worst = std::max({worst, std::abs(g[i] - w[i]), std::abs(a[i] - f[i])});
   }
-  CHECK(worst < 1e-12);
+  // the quadratic inverse's truncation 4 q^3 d^4: gyro 4 (1.2e-3)^3 3^4 = 5.6e-7 rad/s at 3 rad/s,
+  // accel 4 (3.1e-5)^3 15^4 = 6e-9 m/s^2; through M^-1 (~1)
+  CHECK(worst < 7e-7);
+}
+
+TEST_CASE("quadratic scale: the two-step inverse is within its stated truncation error", "[temperature]") {
+  double worst_ratio = 0.0;
+  for (double q : {1.2e-3, -8e-4, 2.6e-5, -3e-2}) {
+    for (double u = -4.0; u <= 4.0; u += 0.01) {
+      const double d = quad_forward(q, u);
+      const double back = quad_inverse(q, d);
+      const double bound = 4.0 * std::abs(q * q * q) * d * d * d * d;
+      // next term of the series: 4 q^3 d^4 (1 + O(q d)); |q d| <= 0.13 here
+      CHECK(std::abs(back - u) <= 1.6 * bound + 1e-15);
+      if (bound > 1e-12) worst_ratio = std::max(worst_ratio, std::abs(back - u) / bound);
+    }
+    CHECK(quad_inverse(0.0, 1.7) == 1.7);
+    CHECK(quad_inverse(0.0f, -2.3f) == -2.3f);
+  }
+  CHECK(worst_ratio > 0.5);  // the bound is tight, not loose by orders of magnitude
 }
 
 TEST_CASE("degree 0 is the Eq. 2.14 correction bit for bit, temp unread", "[temperature]") {
@@ -208,6 +235,8 @@ TEST_CASE("version-2 blob: the temperature section round-trips and is validated"
       CHECK(back->temperature.accel_bias[i][n] == m.temperature.accel_bias[i][n]);
       CHECK(back->temperature.accel_scale[i][n] == m.temperature.accel_scale[i][n]);
     }
+    CHECK(back->temperature.gyro_quad[i] == m.temperature.gyro_quad[i]);
+    CHECK(back->temperature.accel_quad[i] == m.temperature.accel_quad[i]);
   }
   CHECK(fixtures::encode(*back) == b);  // blob_write is blob_parse's inverse
 
@@ -270,7 +299,18 @@ TEST_CASE("calibration JSON: the temperature keys round-trip; files without them
       CHECK(back.temperature.accel_scale[i][n] == cal.temperature.accel_scale[i][n]);
       CHECK(back.temperature.gyro_bias[i][n] == cal.temperature.gyro_bias[i][n]);
     }
+    CHECK(back.temperature.gyro_quad[i] == cal.temperature.gyro_quad[i]);
+    CHECK(back.temperature.accel_quad[i] == cal.temperature.accel_quad[i]);
   }
+  // a temperature object from before the quadratic key: no quadratic terms
+  nlohmann::json noq = j;
+  noq["temperature"]["gyro"].erase("scale_quadratic_per_unit");
+  noq["temperature"]["accel"].erase("scale_quadratic_per_unit");
+  const host::Calibration nq = host::calibration_from_json(noq, "noq.json");
+  CHECK(nq.temperature.degree == 3);
+  for (int i = 0; i < 3; ++i)
+    CHECK((nq.temperature.gyro_quad[i] == 0.0 && nq.temperature.accel_quad[i] == 0.0));
+  CHECK_FALSE(host::calibration_to_json(nq)["temperature"]["gyro"].contains("scale_quadratic_per_unit"));
   // the model JSON (what `imucal inspect` prints) carries the same object
   const nlohmann::json mj = host::model_to_json(temperature_model());
   CHECK(mj["temperature"] == j["temperature"]);
