@@ -134,3 +134,56 @@ TEST_CASE("temperature fit refuses a span too narrow or a degree too high", "[te
   CHECK_THROWS_WITH(fit(three, 3, lin3), Catch::Contains("not observable") && Catch::Contains("4 or more"));
   CHECK_THROWS_AS(fit(three, 4, lin3), InputError);
 }
+
+TEST_CASE("temperature fit recovers the quadratic scale and the gyro g-sensitivity", "[temperature][calib]") {
+  // The full nonlinear preset (quadratic scale and G on), noise-free, at 20/30/40 degC. The model's q
+  // multiplies (M_i . x)^2 where the simulator's k2 multiplies x_i^2: q = k2 / M_ii^2 to first order
+  // in the off-diagonal terms; G enters as the simulator's (M w + G f).
+  sim::ScenarioOptions o;
+  o.duration_scale = 0.25;
+  o.noise = false;
+  std::vector<Recording> recs;
+  std::uint64_t seed = 40;
+  sim::ImuSpec truth = sim::xsens_mti_g710_nonlinear();
+  REQUIRE(!truth.g_sensitivity.isZero(0.0));
+  for (double t : {20.0, 30.0, 40.0}) {
+    sim::ImuSpec s = truth;
+    s.temperature.start_c = t;
+    s.temperature.warmup_delta_c = 0.0;
+    s.temperature.swing_c = 0.0;
+    recs.push_back(sim::simulate(s, "six-position", ++seed, o));
+    recs.push_back(sim::simulate(s, "rate-test", ++seed, o));
+  }
+  CalibrateOptions co;
+  co.method = Method::kLsq;
+  const CalibrationResult lin = calibrate_detailed(recs, co);
+  TemperatureFitOptions t;
+  t.degree = 1;
+  SECTION("q and G recovered") {
+    const TemperatureFitResult r = fit_temperature_terms(recs, lin, t);
+    const Calibration& c = r.calibration;
+    for (int i = 0; i < 3; ++i) {
+      INFO("axis " << i);
+      const double gq = truth.gyro.scale_quadratic(i) / std::pow(truth.gyro.matrix()(i, i), 2);
+      const double aq = truth.accel.scale_quadratic(i) / std::pow(truth.accel.matrix()(i, i), 2);
+      CHECK(c.temperature.gyro_quad[i] == Approx(gq).epsilon(0.01));
+      CHECK(c.temperature.accel_quad[i] == Approx(aq).epsilon(0.01));
+    }
+    REQUIRE(c.has_g_sensitivity);
+    // G to 1 % of its largest term (2e-4 of M's diagonal would be 10x worse)
+    CHECK((c.g_sensitivity - truth.g_sensitivity).cwiseAbs().maxCoeff() <
+          0.01 * truth.g_sensitivity.cwiseAbs().maxCoeff());
+    CHECK(r.summary.find("g-sensitivity G fitted") != std::string::npos);
+  }
+  SECTION("without G the gyro q absorbs it (why G is fitted)") {
+    t.g_sensitivity = false;
+    const TemperatureFitResult r = fit_temperature_terms(recs, lin, t);
+    CHECK_FALSE(r.calibration.has_g_sensitivity);
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double gq = truth.gyro.scale_quadratic(i) / std::pow(truth.gyro.matrix()(i, i), 2);
+      worst = std::max(worst, std::abs(r.calibration.temperature.gyro_quad[i] / gq - 1.0));
+    }
+    CHECK(worst > 0.05);
+  }
+}

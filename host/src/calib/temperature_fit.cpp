@@ -1,6 +1,7 @@
 // The temperature-term fit of `imucal calibrate --temp-degree N` (temperature_fit.hpp).
 #include "calib/temperature_fit.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
@@ -13,6 +14,8 @@
 
 namespace imucal::host::calib {
 namespace {
+
+constexpr double kRadSToDegH = 180.0 / M_PI * 3600.0;
 
 using nlohmann::json;
 
@@ -96,6 +99,7 @@ WindowSet make_windows(const std::vector<Recording>& recs, const CalibrationResu
 
 struct RowObs {
   Eigen::Vector3d x;
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();  // the window's true specific force (gyro rows' G), m/s^2
   double y = 0.0;
   double u = 0.0;  // dT / h
   double w = 0.0;  // samples
@@ -105,73 +109,113 @@ struct RowObs {
 struct RowFit {
   double b = 0.0;
   Eigen::Vector3d m = Eigen::Vector3d::Zero();
-  std::vector<double> beta, kappa;  // in u: coefficient of u^n
-  double q = 0.0;                   // quadratic scale, 1 per sensor unit (0 unless fitted)
-  double rms = 0.0;                 // sample-weighted window residual RMS
+  std::vector<double> beta, kappa;              // in u: coefficient of u^n
+  double q = 0.0;                               // quadratic scale, 1 per sensor unit (0 unless fitted)
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  // the gyro row of G, rad/s per m/s^2 (0 unless fitted)
+  double rms = 0.0;                             // sample-weighted window residual RMS
 };
 
 double upow(double u, int n) { return std::pow(u, n); }
 
-// The row's model at o: b + beta(u) + (m.x + q (m.x)^2) / (1 + kappa(u)).
+// The row's model at o: b + beta(u) + (s + q s^2) / (1 + kappa(u)), s = m.x + g.f.
 double row_model(const RowObs& o, int N, double b, const Eigen::Vector3d& m, const double* beta,
-                 const double* kappa, double q) {
+                 const double* kappa, double q, const Eigen::Vector3d& g) {
   double be = 0.0, ka = 0.0;
   for (int n = 1; n <= N; ++n) {
     be += beta[n - 1] * upow(o.u, n);
     ka += kappa[n - 1] * upow(o.u, n);
   }
-  const double mx = m.dot(o.x);
-  return b + be + (mx + q * mx * mx) / (1.0 + ka);
+  const double sx = m.dot(o.x) + g.dot(o.f);
+  return b + be + (sx + q * sx * sx) / (1.0 + ka);
 }
 
+// Which parameters a row fits: b, m (3), beta (N), kappa (N), [q], [g (3)] in this order.
+struct RowLayout {
+  int N = 1;
+  bool quadratic = false, g_sens = false;
+  int iq() const { return 4 + 2 * N; }
+  int ig() const { return iq() + (quadratic ? 1 : 0); }
+  int size() const { return ig() + (g_sens ? 3 : 0); }
+  // the first Gauss-Newton step solves the model that is linear in its parameters: kappa = q = 0
+  bool linear(int c) const { return c < 4 + N || (g_sens && c >= ig()); }
+};
+
 // Gauss-Newton on sum w (y - row_model)^2, from the linear solution (kappa = q = 0 in the first
-// step). quadratic: fit q too. Returns false when the columns are rank-deficient.
-bool fit_row(const std::vector<RowObs>& obs, int N, bool quadratic, RowFit& f) {
-  const int P = 4 + 2 * N + (quadratic ? 1 : 0);
+// step). Returns false when the columns are rank-deficient.
+bool fit_row(const std::vector<RowObs>& obs, const RowLayout& L, RowFit& f) {
+  const int N = L.N, P = L.size();
   const Eigen::Index K = static_cast<Eigen::Index>(obs.size());
   if (K < P) return false;
-  Eigen::VectorXd th = Eigen::VectorXd::Zero(P);  // b, m0..2, beta1..N, kappa1..N, [q]
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(P);
   for (int it = 0; it < 30; ++it) {
-    Eigen::MatrixXd J(K, it == 0 ? 4 + N : P);
+    Eigen::MatrixXd J(K, P);
     Eigen::VectorXd r(K);
-    const double q = quadratic ? th(4 + 2 * N) : 0.0;
+    const double q = L.quadratic ? th(L.iq()) : 0.0;
+    const Eigen::Vector3d m = th.segment<3>(1);
+    const Eigen::Vector3d g = L.g_sens ? Eigen::Vector3d(th.segment<3>(L.ig())) : Eigen::Vector3d::Zero();
     for (Eigen::Index k = 0; k < K; ++k) {
       const RowObs& o = obs[static_cast<std::size_t>(k)];
       const double sw = std::sqrt(o.w);
       double kappa = 0.0;
       for (int n = 1; n <= N; ++n) kappa += th(3 + N + n) * upow(o.u, n);
       const double D = 1.0 + kappa;
-      const double mx = th.segment<3>(1).dot(o.x);
-      const Eigen::Vector3d m = th.segment<3>(1);
-      r(k) = sw * (o.y - row_model(o, N, th(0), m, th.data() + 4, th.data() + 4 + N, q));
+      const double sx = m.dot(o.x) + g.dot(o.f);
+      const double ds = (1.0 + 2.0 * q * sx) / D;  // d model / d s
+      r(k) = sw * (o.y - row_model(o, N, th(0), m, th.data() + 4, th.data() + 4 + N, q, g));
       J(k, 0) = sw;
-      for (int c = 0; c < 3; ++c) J(k, 1 + c) = sw * o.x(c) * (1.0 + 2.0 * q * mx) / D;
+      for (int c = 0; c < 3; ++c) J(k, 1 + c) = sw * o.x(c) * ds;
       for (int n = 1; n <= N; ++n) {
         J(k, 3 + n) = sw * upow(o.u, n);
-        if (it > 0) J(k, 3 + N + n) = -sw * (mx + q * mx * mx) * upow(o.u, n) / (D * D);
+        J(k, 3 + N + n) = -sw * (sx + q * sx * sx) * upow(o.u, n) / (D * D);
       }
-      if (it > 0 && quadratic) J(k, 4 + 2 * N) = sw * mx * mx / D;
+      if (L.quadratic) J(k, L.iq()) = sw * sx * sx / D;
+      if (L.g_sens)
+        for (int c = 0; c < 3; ++c) J(k, L.ig() + c) = sw * o.f(c) * ds;
     }
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+    std::vector<int> cols;
+    for (int c = 0; c < P; ++c)
+      if (it > 0 || L.linear(c)) cols.push_back(c);
+    Eigen::MatrixXd Js(K, Eigen::Index(cols.size()));
+    for (std::size_t c = 0; c < cols.size(); ++c) Js.col(Eigen::Index(c)) = J.col(cols[c]);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
     qr.setThreshold(1e-10);
-    if (qr.rank() != J.cols()) return false;
+    if (qr.rank() != Js.cols()) return false;
     const Eigen::VectorXd d = qr.solve(r);
-    th.head(J.cols()) += d;
+    for (std::size_t c = 0; c < cols.size(); ++c) th(cols[c]) += d(Eigen::Index(c));
     if (it > 0 && d.norm() <= 1e-13 * (1.0 + th.norm())) break;
   }
   f.b = th(0);
   f.m = th.segment<3>(1);
   f.beta.assign(th.data() + 4, th.data() + 4 + N);
   f.kappa.assign(th.data() + 4 + N, th.data() + 4 + 2 * N);
-  f.q = quadratic ? th(4 + 2 * N) : 0.0;
+  f.q = L.quadratic ? th(L.iq()) : 0.0;
+  f.g = L.g_sens ? Eigen::Vector3d(th.segment<3>(L.ig())) : Eigen::Vector3d::Zero();
   double ss = 0.0, sw = 0.0;
   for (const RowObs& o : obs) {
-    const double e = o.y - row_model(o, N, f.b, f.m, f.beta.data(), f.kappa.data(), f.q);
+    const double e = o.y - row_model(o, N, f.b, f.m, f.beta.data(), f.kappa.data(), f.q, f.g);
     ss += o.w * e * e;
     sw += o.w;
   }
   f.rms = std::sqrt(ss / sw);
   return true;
+}
+
+// G is observable on a gyro row when its windows' specific forces span all three directions:
+// the smallest eigenvalue of their weighted scatter above (g / 4)^2 (six-position: g^2 / 3).
+bool g_observable(const std::vector<RowObs>& obs) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double sw = 0.0;
+  for (const RowObs& o : obs) {
+    mean += o.w * o.f;
+    sw += o.w;
+  }
+  if (sw <= 0.0) return false;
+  mean /= sw;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (const RowObs& o : obs) S += o.w * (o.f - mean) * (o.f - mean).transpose();
+  S /= sw;
+  const double g = 9.80665;
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues()(0) > g * g / 16.0;
 }
 
 // The sample-weighted RMS of y - (b + M_i x) over the rows' windows: the linear fit on them.
@@ -195,6 +239,7 @@ struct SensorOut {
   Eigen::Vector3d rms = Eigen::Vector3d::Zero(), rms_linear = Eigen::Vector3d::Zero();
   Eigen::Vector3d span = Eigen::Vector3d::Zero(), scale_span = Eigen::Vector3d::Zero();
   Eigen::Vector3d quad = Eigen::Vector3d::Zero();
+  bool g_fitted[3] = {false, false, false};  // gyro rows whose G row was fitted
 };
 
 }  // namespace
@@ -254,6 +299,7 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
         if (gyro && !w.pose.gyro_row_usable[static_cast<std::size_t>(i)]) continue;
         RowObs o;
         o.x = gyro ? w.pose.gyro_truth : w.pose.accel_truth;
+        if (gyro) o.f = w.pose.accel_truth;
         o.y = gyro ? w.pose.gyro_mean(i) : w.pose.accel_mean(i);
         o.u = (w.temp_c - t_ref) / h;
         o.w = double(w.pose.samples);
@@ -286,16 +332,25 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
                          ": repeat them at other temperatures, or lower --temp-degree");
       }
       RowFit f;
-      if (!fit_row(obs, N, opt.quadratic, f)) {
+      RowLayout L;
+      L.N = N;
+      L.quadratic = opt.quadratic;
+      L.g_sens = gyro && opt.g_sensitivity && g_observable(obs);
+      if (!fit_row(obs, L, f)) {
         throw InputError(
-            files + ": --temp-degree: the " + row + "'s " +
-            std::to_string(4 + 2 * N + (opt.quadratic ? 1 : 0)) + " parameters are not observable from its " +
-            std::to_string(obs.size()) + " windows (rank-deficient; a degree-" + std::to_string(N) +
-            " polynomial needs windows at " + std::to_string(N + 1) + " or more distinct temperatures" +
+            files + ": --temp-degree: the " + row + "'s " + std::to_string(L.size()) +
+            " parameters are not observable from its " + std::to_string(obs.size()) +
+            " windows (rank-deficient; a degree-" + std::to_string(N) + " polynomial needs windows at " +
+            std::to_string(N + 1) + " or more distinct temperatures" +
             (opt.quadratic ? std::string(", and the quadratic scale inputs at +x, -x and 0 on the axis")
                            : "") +
             "): add poses / rotations at other temperatures or lower --temp-degree");
       }
+      if (L.g_sens) {
+        cal.g_sensitivity.row(i) = f.g.transpose();
+        cal.has_g_sensitivity = true;
+      }
+      out[s].g_fitted[i] = L.g_sens;
       sc.bias(i) = f.b;
       sc.matrix.row(i) = f.m.transpose();
       double(&bias)[3][kMaxTempDegree] = gyro ? tt.gyro_bias : tt.accel_bias;
@@ -332,6 +387,9 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
     g["scale_span_k"] = vector3_json(out[s].scale_span);
     if (opt.quadratic)
       g["scale_quadratic_per_" + std::string(s == 0 ? "rad_s" : "m_s2")] = vector3_json(out[s].quad);
+    if (s == 0 && opt.g_sensitivity) {
+      g["g_sensitivity_fitted"] = json::array({out[0].g_fitted[0], out[0].g_fitted[1], out[0].g_fitted[2]});
+    }
     q[s == 0 ? "gyro" : "accel"] = g;
   }
   q["residual_over"] =
@@ -353,6 +411,23 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
   if (opt.quadratic) {
     r.summary += fmt("  quadratic scale gyro %.3g %.3g %.3g per rad/s", g.quad(0), g.quad(1), g.quad(2)) +
                  fmt(", accel %.3g %.3g %.3g per m/s2\n", a.quad(0), a.quad(1), a.quad(2));
+  }
+  if (opt.g_sensitivity) {
+    const bool all = g.g_fitted[0] && g.g_fitted[1] && g.g_fitted[2];
+    const bool none = !g.g_fitted[0] && !g.g_fitted[1] && !g.g_fitted[2];
+    if (all) {
+      const Eigen::Matrix3d& G = cal.g_sensitivity;
+      r.summary +=
+          fmt("  gyro g-sensitivity G fitted (deg/h per m/s2): diag %.3g %.3g", G(0, 0) * kRadSToDegH,
+              G(1, 1) * kRadSToDegH) +
+          fmt(" %.3g, largest |G_ij| %.3g\n", G(2, 2) * kRadSToDegH, G.cwiseAbs().maxCoeff() * kRadSToDegH);
+    } else {
+      r.summary +=
+          std::string("  warning: gyro g-sensitivity G ") +
+          (none ? "not fitted" : "fitted on some rows only") +
+          ": the windows' specific forces do not span three directions (add the six-position poses to "
+          "the recordings); an unmodelled G shows up as a bias that depends on attitude\n";
+    }
   }
   if (ws.skipped > 0) r.summary += fmt("  %.0f windows skipped (non-finite temp)\n", double(ws.skipped));
   return r;

@@ -103,7 +103,8 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option(
          "--temp-degree", args->req.temp_degree,
          "lsq: also fit temperature terms, bias and scale polynomials in T - T_ref of this degree\n"
-         "(0 none, default; 1..3) from the temp column (deg C), on recordings spanning >= 5 K per degree")
+         "(0 none, default; 1..3) from the temp column (deg C), on recordings spanning >= 5 K per degree,\n"
+         "with the quadratic scale q (per axis) and the gyro g-sensitivity G (when the poses observe it)")
       ->check(CLI::Range(0, 3));
   args->temp_ref_opt =
       cmd->add_option("--temp-ref", args->temp_ref,
