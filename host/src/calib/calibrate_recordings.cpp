@@ -6,6 +6,7 @@
 
 #include "calib/calibrate.hpp"
 #include "calib/ferraris.hpp"
+#include "calib/hold_fit.hpp"
 #include "calib/multi_position.hpp"
 #include "calib/temperature_fit.hpp"
 #include "io/errors.hpp"
@@ -152,14 +153,45 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
   return out;
 }
 
+CalibrateOutcome run_holds(const CalibrateRequest& req) {
+  std::vector<Recording> recs = read_inputs(req);
+  for (const Recording& r : recs) {
+    if (r.metadata_or("gyro_units", "rad/s") != "rad/s" || r.metadata_or("accel_units", "m/s2") != "m/s2") {
+      throw InputError(
+          r.source +
+          ": --method holds compares the measured values with truth in SI, but the file is held in " +
+          r.metadata_or("gyro_units", "rad/s") + " / " + r.metadata_or("accel_units", "m/s2") +
+          ": give --gyro-counts-per-deg-s / --accel-counts-per-g to read counts as SI");
+    }
+  }
+  HoldFitOptions o;
+  o.degree = req.temp_degree;
+  o.t_ref_c = req.temp_ref_c;
+  o.window_s = req.hold_window_s;
+  o.guard_s = req.hold_guard_s;
+  Calibration accel;
+  if (!req.accel_from.empty()) {
+    accel = read_calibration(req.accel_from);
+    o.accel_from = &accel;
+  }
+  const HoldFitResult r = fit_on_holds(recs, o);
+  CalibrateOutcome out{r.calibration, {}};
+  appendf(out.summary, "imucal calibrate: holds (structured model on hold means against truth) -> %s\n",
+          req.output.c_str());
+  out.summary += r.summary;
+  return out;
+}
+
 }  // namespace
 
 CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   if (req.format != "imutk" && req.inputs.empty()) {
     throw InputError("calibrate: needs -i FILE (--format " + req.format + ")");
   }
+  if (req.method == "holds") return run_holds(req);
+  if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");
   if (req.temp_degree != 0 && req.method != "lsq")
-    throw InputError("calibrate: --temp-degree needs --method lsq");
+    throw InputError("calibrate: --temp-degree needs --method lsq or holds");
   if (req.method == "multi-position") return run_multi_position(req, read_inputs(req));
   if (req.method == "ferraris") return run_ferraris(req, read_inputs(req));
   return run_classical(req);

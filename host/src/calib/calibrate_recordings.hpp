@@ -1,6 +1,7 @@
 // `imucal calibrate` behind its flags: reads the recordings (any --format, io/readers/) and runs the
 // method asked for (the calibration's units are those the recordings are held in) -- six-position | rate-test
-// | lsq (calibrate.hpp), multi-position (multi_position.hpp) or ferraris (ferraris.hpp) -- and renders the
+// | lsq (calibrate.hpp), multi-position (multi_position.hpp), ferraris (ferraris.hpp) or holds (hold_fit.hpp:
+// the structured model on hold means against truth columns) -- and renders the
 // console summary. Gravity, m/s^2: --gravity, else the recording's metadata gravity_m_s2, else per method
 // (multi-position and ferraris: kStandardGravity; the classical methods: see calibrate.hpp).
 // Multi-position's initial static time, s: --init-static, else metadata init_static_s, else 0.
@@ -16,7 +17,7 @@
 namespace imucal::host::calib {
 
 struct CalibrateRequest {
-  std::string method;                   // six-position | rate-test | lsq | multi-position | ferraris
+  std::string method;                   // six-position | rate-test | lsq | multi-position | ferraris | holds
   std::vector<std::string> inputs;      // recordings (-i)
   std::string output;                   // CAL.json, named in the summary
   std::optional<double> latitude_deg;   // deg
@@ -34,6 +35,9 @@ struct CalibrateRequest {
   std::string sections;                 // ferraris: JSON section list ("": the labels)
   int temp_degree = 0;  // lsq: temperature terms of this degree (0 none, 1..3; temperature_fit.hpp)
   std::optional<double> temp_ref_c;  // their T_ref, deg C (unset: middle of the fitted range)
+  double hold_window_s = 10.0;       // holds: window length, s (hold_fit.hpp)
+  double hold_guard_s = 0.5;         // holds: left out at each end of a hold, s
+  std::string accel_from;            // holds: CAL.json whose accelerometer part is used ("": fit it)
 };
 
 struct CalibrateOutcome {

@@ -63,10 +63,13 @@ void register_calibrate(CLI::App& app) {
       "Classical calibration (six-position Eq. 3.1/3.2, rate test Eq. 3.3, least squares Eq. 3.10) of the\n"
       "gyro and accelerometer: writes M and b (measured = M true + b) and quality to CAL.json.\n"
       "Without a turntable: multi-position (Tedaldi 2014, static poses by hand) and ferraris (six\n"
-      "static sections + three known rotations, with the gyro g-sensitivity G).");
-  cmd->add_option("--method", args->req.method, "six-position | rate-test | lsq | multi-position | ferraris")
+      "static sections + three known rotations, with the gyro g-sensitivity G).\n"
+      "With truth columns (imucal truth / align, or simulated): holds, the structured model (bias, M,\n"
+      "quadratic scale, G, temperature polynomials) fitted on the means of rate holds.");
+  cmd->add_option("--method", args->req.method,
+                  "six-position | rate-test | lsq | multi-position | ferraris | holds")
       ->required()
-      ->check(CLI::IsMember({"six-position", "rate-test", "lsq", "multi-position", "ferraris"}));
+      ->check(CLI::IsMember({"six-position", "rate-test", "lsq", "multi-position", "ferraris", "holds"}));
   cmd->add_option("-i,--input", args->req.inputs,
                   "recording; repeat for several files (not with --format imutk)");
   cmd->add_option("-o,--output", args->req.output, "calibration JSON to write")->required();
@@ -102,13 +105,23 @@ void register_calibrate(CLI::App& app) {
       "ferraris: JSON section list {\"x_p\": {\"start\": ROW, \"end\": ROW}, ...} (default: the labels)");
   cmd->add_option(
          "--temp-degree", args->req.temp_degree,
-         "lsq: also fit temperature terms, bias and scale polynomials in T - T_ref of this degree\n"
+         "lsq, holds: also fit temperature terms, bias and scale polynomials in T - T_ref of this degree\n"
          "(0 none, default; 1..3) from the temp column (deg C), on recordings spanning >= 5 K per degree,\n"
          "with the quadratic scale q (per axis) and the gyro g-sensitivity G (when the poses observe it)")
       ->check(CLI::Range(0, 3));
   args->temp_ref_opt =
       cmd->add_option("--temp-ref", args->temp_ref,
                       "T_ref of the temperature terms, deg C (default: middle of the fitted range)");
+  cmd->add_option("--hold-window", args->req.hold_window_s,
+                  "holds: length of one observation window, s (default 10)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--hold-guard", args->req.hold_guard_s,
+                  "holds: left out at each end of a hold (sensor filter, servo settling), s (default 0.5)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option(
+      "--accel-from", args->req.accel_from,
+      "holds: take the accelerometer part from this CAL.json (e.g. a six-position test) when the\n"
+      "holds do not observe it (every axis up, none down)");
   cmd->callback([args] { run_calibrate(*args); });
 }
 

@@ -1,0 +1,123 @@
+// One output row of the structured classical model: see structured_row_fit.hpp.
+#include "calib/structured_row_fit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+namespace imucal::host::calib {
+namespace {
+
+double upow(double u, int n) { return std::pow(u, n); }
+
+double model_at(const RowObs& o, int N, double b, const Eigen::Vector3d& m, const double* beta,
+                const double* kappa, double q, const Eigen::Vector3d& g) {
+  double be = 0.0, ka = 0.0;
+  for (int n = 1; n <= N; ++n) {
+    be += beta[n - 1] * upow(o.u, n);
+    ka += kappa[n - 1] * upow(o.u, n);
+  }
+  const double sx = m.dot(o.x) + g.dot(o.f);
+  return b + be + (sx + q * sx * sx) / (1.0 + ka);
+}
+
+}  // namespace
+
+double row_model(const RowObs& o, const RowFit& f) {
+  return model_at(o, static_cast<int>(f.beta.size()), f.b, f.m, f.beta.data(), f.kappa.data(), f.q, f.g);
+}
+
+bool fit_row(const std::vector<RowObs>& obs, const RowLayout& L, RowFit& f) {
+  const int N = L.N, P = L.size();
+  const Eigen::Index K = static_cast<Eigen::Index>(obs.size());
+  if (K < P) return false;
+  Eigen::VectorXd th = Eigen::VectorXd::Zero(P);
+  for (int it = 0; it < 30; ++it) {
+    Eigen::MatrixXd J(K, P);
+    Eigen::VectorXd r(K);
+    const double q = L.quadratic ? th(L.iq()) : 0.0;
+    const Eigen::Vector3d m = th.segment<3>(1);
+    const Eigen::Vector3d g = L.g_sens ? Eigen::Vector3d(th.segment<3>(L.ig())) : Eigen::Vector3d::Zero();
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const RowObs& o = obs[static_cast<std::size_t>(k)];
+      const double sw = std::sqrt(o.w);
+      double kappa = 0.0;
+      for (int n = 1; n <= N; ++n) kappa += th(3 + N + n) * upow(o.u, n);
+      const double D = 1.0 + kappa;
+      const double sx = m.dot(o.x) + g.dot(o.f);
+      const double ds = (1.0 + 2.0 * q * sx) / D;  // d model / d s
+      r(k) = sw * (o.y - model_at(o, N, th(0), m, th.data() + 4, th.data() + 4 + N, q, g));
+      J(k, 0) = sw;
+      for (int c = 0; c < 3; ++c) J(k, 1 + c) = sw * o.x(c) * ds;
+      for (int n = 1; n <= N; ++n) {
+        J(k, 3 + n) = sw * upow(o.u, n);
+        J(k, 3 + N + n) = -sw * (sx + q * sx * sx) * upow(o.u, n) / (D * D);
+      }
+      if (L.quadratic) J(k, L.iq()) = sw * sx * sx / D;
+      if (L.g_sens)
+        for (int c = 0; c < 3; ++c) J(k, L.ig() + c) = sw * o.f(c) * ds;
+    }
+    std::vector<int> cols;
+    for (int c = 0; c < P; ++c)
+      if (it > 0 || L.linear(c)) cols.push_back(c);
+    Eigen::MatrixXd Js(K, Eigen::Index(cols.size()));
+    for (std::size_t c = 0; c < cols.size(); ++c) Js.col(Eigen::Index(c)) = J.col(cols[c]);
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Js);
+    qr.setThreshold(1e-10);
+    if (qr.rank() != Js.cols()) return false;
+    const Eigen::VectorXd d = qr.solve(r);
+    for (std::size_t c = 0; c < cols.size(); ++c) th(cols[c]) += d(Eigen::Index(c));
+    if (it > 0 && d.norm() <= 1e-13 * (1.0 + th.norm())) break;
+  }
+  f.b = th(0);
+  f.m = th.segment<3>(1);
+  f.beta.assign(th.data() + 4, th.data() + 4 + N);
+  f.kappa.assign(th.data() + 4 + N, th.data() + 4 + 2 * N);
+  f.q = L.quadratic ? th(L.iq()) : 0.0;
+  f.g = L.g_sens ? Eigen::Vector3d(th.segment<3>(L.ig())) : Eigen::Vector3d::Zero();
+  double ss = 0.0, sw = 0.0;
+  for (const RowObs& o : obs) {
+    const double e = o.y - row_model(o, f);
+    ss += o.w * e * e;
+    sw += o.w;
+  }
+  f.rms = std::sqrt(ss / sw);
+  return true;
+}
+
+bool g_observable(const std::vector<RowObs>& obs) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double sw = 0.0;
+  for (const RowObs& o : obs) {
+    mean += o.w * o.f;
+    sw += o.w;
+  }
+  if (sw <= 0.0) return false;
+  mean /= sw;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+  for (const RowObs& o : obs) S += o.w * (o.f - mean) * (o.f - mean).transpose();
+  S /= sw;
+  const double g = 9.80665;
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues()(0) > g * g / 16.0;
+}
+
+int distinct_levels(const std::vector<RowObs>& obs, int i) {
+  double xmax = 0.0;
+  for (const RowObs& o : obs) xmax = std::max(xmax, std::abs(o.x(i)));
+  if (!(xmax > 0.0)) return obs.empty() ? 0 : 1;
+  std::vector<double> v;
+  for (const RowObs& o : obs) v.push_back(o.x(i));
+  std::sort(v.begin(), v.end());
+  int levels = 1;
+  double start = v.front();
+  for (double x : v) {
+    if (x - start > 0.05 * xmax) {
+      ++levels;
+      start = x;
+    }
+  }
+  return levels;
+}
+
+}  // namespace imucal::host::calib
