@@ -55,7 +55,8 @@ TEST_CASE("holds: the gyro's structured model comes back from step rates over a 
     CHECK_THROWS_WITH(fit_on_holds(recs, o), Catch::Contains("accel") && Catch::Contains("--accel-from"));
   }
   SECTION("with --accel-from: gyro bias, M, q and tempcos recovered") {
-    Calibration accel;  // the simulator's accelerometer at its start temperature, as a six-position would give
+    Calibration
+        accel;  // the simulator's accelerometer at its start temperature, as a six-position would give
     accel.accel.matrix = truth.accel.matrix();
     accel.accel.bias = truth.accel.bias;
     o.accel_from = &accel;
@@ -98,4 +99,47 @@ TEST_CASE("holds: no truth or no holds is refused with the way forward", "[holds
   CHECK_THROWS_WITH(fit_on_holds({dyn}, h), Catch::Contains("holds found"));
   dyn.numeric.erase("true_gx");
   CHECK_THROWS_WITH(fit_on_holds({dyn}, h), Catch::Contains("true_gx") && Catch::Contains("imucal truth"));
+}
+
+TEST_CASE("holds: levels swept in step with a temperature drift are refused, both ways accepted",
+          "[holds][calib]") {
+  // Each axis up in turn, one recording per axis over its own 7 K of a drift: swept once (-1 -> +1),
+  // the level is a linear function of time and so of temperature, and the scale tempco (s u) and the
+  // quadratic scale (s^2) cannot be told apart; swept -1 -> +1 -> -1 they can.
+  auto run = [](const std::vector<double>& levels) {
+    std::vector<Recording> recs;
+    double start = 20.0;
+    std::uint64_t seed = 80;
+    for (char up : {'x', 'y', 'z'}) {
+      sim::ImuSpec s = ramp_spec();
+      s.temperature.start_c = start;
+      s.temperature.ramp_delta_c = 7.0;
+      s.temperature.ramp_duration_s = 40.0 * double(levels.size());
+      start += 7.0;
+      sim::ScenarioOptions o;
+      o.noise = false;
+      o.duration_scale = 0.1;  // 12 s holds
+      o.step_rates = levels;
+      o.up_axis = up;
+      recs.push_back(sim::simulate(s, "step-rates", ++seed, o));
+    }
+    Calibration accel;
+    HoldFitOptions h;
+    h.degree = 1;
+    h.accel_from = &accel;
+    return fit_on_holds(recs, h);
+  };
+  std::vector<double> one_way, two_way;
+  for (int i = 0; i <= 20; ++i) one_way.push_back(-1.0 + 0.1 * i);
+  two_way = one_way;
+  for (int i = 19; i >= 0; --i) two_way.push_back(-1.0 + 0.1 * i);
+  CHECK_THROWS_WITH(run(one_way),
+                    Catch::Contains("not separable") && Catch::Contains("sweep them both ways"));
+  const sim::ImuSpec truth = ramp_spec();
+  const HoldFitResult r = run(two_way);
+  for (int i = 0; i < 3; ++i) {
+    const double mii = truth.gyro.matrix()(i, i);
+    CHECK(r.calibration.temperature.gyro_quad[i] ==
+          Approx(truth.gyro.scale_quadratic(i) / (mii * mii)).epsilon(0.02));
+  }
 }

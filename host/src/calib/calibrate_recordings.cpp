@@ -154,7 +154,9 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
 }
 
 CalibrateOutcome run_holds(const CalibrateRequest& req) {
-  std::vector<Recording> recs = read_inputs(req);
+  CalibrateRequest with_nan = req;
+  with_nan.read.allow_non_finite = true;  // NaN truth: the rows `imucal truth` masks (tips, ramps); skipped
+  std::vector<Recording> recs = read_inputs(with_nan);
   for (const Recording& r : recs) {
     if (r.metadata_or("gyro_units", "rad/s") != "rad/s" || r.metadata_or("accel_units", "m/s2") != "m/s2") {
       throw InputError(

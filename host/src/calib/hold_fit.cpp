@@ -43,8 +43,8 @@ struct Windows {
 
 bool row_finite(const Recording& r, std::size_t k, bool temp) {
   for (int i = 0; i < 3; ++i) {
-    if (!std::isfinite(r.col(kG[i])[k]) || !std::isfinite(r.col(kA[i])[k]) || !std::isfinite(r.col(kTG[i])[k]) ||
-        !std::isfinite(r.col(kTA[i])[k]))
+    if (!std::isfinite(r.col(kG[i])[k]) || !std::isfinite(r.col(kA[i])[k]) ||
+        !std::isfinite(r.col(kTG[i])[k]) || !std::isfinite(r.col(kTA[i])[k]))
       return false;
   }
   return !temp || std::isfinite(r.col("temp")[k]);
@@ -74,9 +74,11 @@ Windows make_windows(const std::vector<Recording>& recs, const HoldFitOptions& o
   for (const Recording& r : recs) {
     const double hz = rate_of(r);
     if (!(hz > 0.0))
-      throw InputError(r.source + ": holds: no sample rate (no t column, no rate_hz metadata): give --rate HZ");
+      throw InputError(r.source +
+                       ": holds: no sample rate (no t column, no rate_hz metadata): give --rate HZ");
     const std::size_t guard = static_cast<std::size_t>(std::llround(opt.guard_s * hz));
-    const std::size_t len = std::max<std::size_t>(2, static_cast<std::size_t>(std::llround(opt.window_s * hz)));
+    const std::size_t len =
+        std::max<std::size_t>(2, static_cast<std::size_t>(std::llround(opt.window_s * hz)));
     const std::size_t n = r.rows();
     std::size_t a = 0;
     while (a < n) {
@@ -136,9 +138,10 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
     for (int i = 0; i < 3; ++i) {
       for (const char* c : {kG[i], kA[i], kTG[i], kTA[i]}) {
         if (!r.has(c))
-          throw InputError(r.source + ": --method holds needs column '" + c +
-                           "' (truth: `imucal truth` from the test protocol, `imucal align` from a reference, or "
-                           "a simulated recording)");
+          throw InputError(
+              r.source + ": --method holds needs column '" + c +
+              "' (truth: `imucal truth` from the test protocol, `imucal align` from a reference, or "
+              "a simulated recording)");
       }
     }
     if (N > 0 && !r.has("temp"))
@@ -152,9 +155,10 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
 
   const Windows ws = make_windows(recs, opt);
   if (ws.list.size() < 8)
-    throw InputError(files + fmt(": --method holds: %.0f window", double(ws.list.size())) +
-                     " of holds found (truth constant within 1e-3 rad/s and 0.02 m/s^2 for >= half a window "
-                     "beyond the guards); record rate holds (a step protocol) and give it truth with `imucal truth`");
+    throw InputError(
+        files + fmt(": --method holds: %.0f window", double(ws.list.size())) +
+        " of holds found (truth constant within 1e-3 rad/s and 0.02 m/s^2 for >= half a window "
+        "beyond the guards); record rate holds (a step protocol) and give it truth with `imucal truth`");
   double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
   for (const Window& w : ws.list) {
     t_min = std::min(t_min, w.temp_c);
@@ -188,8 +192,8 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
   quality["holds"] = ws.holds;
   quality["window_s"] = opt.window_s;
   quality["guard_s"] = opt.guard_s;
-  std::string summary = fmt("  holds: %.0f windows of ~%.0f s from %.0f holds", double(ws.list.size()), opt.window_s,
-                            double(ws.holds));
+  std::string summary = fmt("  holds: %.0f windows of ~%.0f s from %.0f holds", double(ws.list.size()),
+                            opt.window_s, double(ws.holds));
   summary += N > 0 ? fmt(", temperature degree %.0f, T_ref %.2f degC, range %.2f", N, t_ref, t_min) +
                          fmt(" - %.2f degC\n", t_max)
                    : std::string(", no temperature terms\n");
@@ -230,10 +234,25 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
         throw InputError(
             files + ": --method holds: the " + row + "'s " + std::to_string(L.size()) +
             " parameters are not observable from its " + std::to_string(obs.size()) + " windows" +
-            (gyro ? std::string(": record rate holds about every axis (each axis up in turn), at several rates")
+            (gyro ? std::string(
+                        ": record rate holds about every axis (each axis up in turn), at several rates")
                   : std::string(": bias and scale need each axis both up and down (or give the accelerometer "
                                 "part with --accel-from CAL.json, e.g. from a six-position test)")) +
             (N > 0 ? fmt(", over >= %.0f K of temperature", need) : std::string()));
+      }
+      // q and the scale tempcos confounded (levels swept in step with a monotonic temperature drift:
+      // s u ~ a s + b s^2): dropping either term leaves the other absorbing it (measured: worse than the
+      // linear fit on unseen tests), so the fit is refused
+      double worst = L.quadratic ? f.inflation_q : 0.0;
+      for (double v : f.inflation_kappa) worst = std::max(worst, v);
+      if (worst > kMaxInflation) {
+        throw InputError(
+            files + ": --method holds: the " + row +
+            "'s scale tempco and quadratic scale are not separable on these holds (variance inflation " +
+            fmt("%.3g", worst) +
+            "): the rate levels were swept in step with the temperature; sweep them both ways "
+            "(-K..+K..-K) or in a shuffled order, or hold the temperature; --temp-degree 0 fits "
+            "without temperature terms");
       }
       sc.bias(i) = f.b;
       sc.matrix.row(i) = f.m.transpose();
@@ -251,25 +270,29 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
       rms(i) = f.rms;
       quad(i) = f.q;
     }
-    if (std::abs(sc.matrix.determinant()) < 1e-9) throw InputError(files + ": --method holds: the fitted M is singular");
+    if (std::abs(sc.matrix.determinant()) < 1e-9)
+      throw InputError(files + ": --method holds: the fitted M is singular");
     const std::string u = gyro ? "rad_s" : "m_s2";
     qs["residual_rms_" + u] = vector3_json(rms);
     qs["scale_quadratic_per_" + u] = vector3_json(quad);
     qs["not_fitted"] = not_fitted;
     quality[gyro ? "gyro" : "accel"] = qs;
     const double k = gyro ? kRadSToDegH : 1e6 / 9.80665;
-    summary += fmt(gyro ? "  gyro window residual rms %.3g %.3g %.3g deg/h" : "  accel window residual rms %.3g %.3g %.3g ug",
+    summary += fmt(gyro ? "  gyro window residual rms %.3g %.3g %.3g deg/h"
+                        : "  accel window residual rms %.3g %.3g %.3g ug",
                    rms(0) * k, rms(1) * k, rms(2) * k) +
-               fmt(gyro ? ", quadratic scale %.3g %.3g %.3g per rad/s\n" : ", quadratic scale %.3g %.3g %.3g per m/s2\n",
+               fmt(gyro ? ", quadratic scale %.3g %.3g %.3g per rad/s\n"
+                        : ", quadratic scale %.3g %.3g %.3g per m/s2\n",
                    quad(0), quad(1), quad(2));
     if (!not_fitted.empty()) {
       std::string list;
       for (const auto& p : not_fitted) list += (list.empty() ? "" : ", ") + p;
-      summary += std::string("  warning: ") + (gyro ? "gyro" : "accel") + " terms not observable from these holds, left at 0: " +
-                 list +
-                 (gyro ? " (q needs three or more rate levels per axis and --temp-degree >= 1; G needs the table "
-                         "with each axis up and down)\n"
-                       : " (q needs three levels per axis: up, down and level)\n");
+      summary +=
+          std::string("  warning: ") + (gyro ? "gyro" : "accel") +
+          " terms not observable from these holds, left at 0: " + list +
+          (gyro ? " (q needs three or more rate levels per axis and --temp-degree >= 1; G needs the table "
+                  "with each axis up and down)\n"
+                : " (q needs three levels per axis: up, down and level)\n");
     }
   }
   quality["residual_over"] = "every window's mean, sample-weighted";

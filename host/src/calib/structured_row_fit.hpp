@@ -40,7 +40,13 @@ struct RowFit {
   double q = 0.0;                               // quadratic scale, 1 per sensor unit (0 unless fitted)
   Eigen::Vector3d g = Eigen::Vector3d::Zero();  // the gyro row of G, rad/s per m/s^2 (0 unless fitted)
   double rms = 0.0;                             // sample-weighted window residual RMS
+  // variance inflation factors (1 / (1 - R^2) of each column on the others) of kappa_n and q: above
+  // kMaxInflation the term is not separable from the others on these windows
+  std::vector<double> inflation_kappa;
+  double inflation_q = 0.0;
 };
+
+inline constexpr double kMaxInflation = 1e3;
 
 // The model at o for the parameters of f.
 double row_model(const RowObs& o, const RowFit& f);
