@@ -27,7 +27,10 @@ void register_allan(CLI::App& app) {
       "\"noise\" gives each term in SI continuous units (white rad/s/sqrt(Hz), m/s^2/sqrt(Hz); B rad/s,\n"
       "m/s^2; ...), discrete at the sample rate, and customary (deg/sqrt(h), deg/h, ug/sqrt(Hz), ug).\n"
       "Any --format; raw counts need --gyro-counts-per-deg-s / --accel-counts-per-g (or --scale).\n"
-      "Gaps are refused (a step of t outside 0.5..1.5 x the mean, or dropped samples in a counter).\n"
+      "Gaps are refused (a step of t outside 0.5..1.5 x the mean, or dropped samples in a counter);\n"
+      "so is a moving record (--allow-motion). Beside the fit: the IEEE 952 slope readings (N on the\n"
+      "-1/2 line at 1 s, B = flat minimum / 0.664, K on the +1/2 line at 3 s) with 68.3 % chi-squared\n"
+      "intervals (Howe's edf); taus inside the sensor's filter band are left out (--filter-hz).\n"
       "Example: imucal allan --format column -i PHASE.DAT --data-type angle --tau0 1 --taus all\n"
       "         --deviation mdev -o out.json");
   cmd->add_option("-i,--input", args->input, "recording to analyse (not with --format imutk)");
@@ -76,13 +79,27 @@ void register_allan(CLI::App& app) {
   cmd->add_option("--plot", args->plot,
                   "write a log-log PNG of the first deviation and the fit (needs gnuplot)");
   cmd->add_flag("--no-fit", args->no_fit, "skip the five-term noise fit");
+  cmd->add_flag("--allow-motion", args->allow_motion,
+                "analyse a recording that is not static (several labels, rotation labels, gyro 1 s means\n"
+                "moving > 2 deg/s or accel > 0.3 m/s^2), with a warning; refused without it");
+  cmd->add_option("--filter-hz", args->filter_hz,
+                  "the sensor's low-pass (anti-aliasing / digital filter) bandwidth, Hz: taus below 10 / F\n"
+                  "are left out of the fit (default: detected from short taus below the white-noise line)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fit-tau-min", args->fit_tau_min,
+                  "leave taus below S seconds out of the fit (0: fit every tau, no detection); overrides\n"
+                  "--filter-hz")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args, input] {
     if (input->rate_given()) args->rate = input->rate;
     args->in.format = input->format;
     args->in.read = read_options(*input);
     require_input(*input, !args->input.empty());
-    const std::string report = noise::run_allan(*args);
-    std::fputs(report.c_str(), stdout);
+    args->warn = [](const std::string& m) { print_read_warning("allan", m); };
+    const noise::AllanOutput out = noise::run_allan(*args);
+    std::fputs(out.report.c_str(), stdout);
+    // The summary goes beside the report: to stdout when the report went to a file, else stderr.
+    std::fputs(out.summary.c_str(), out.report.empty() ? stdout : stderr);
   });
 }
 

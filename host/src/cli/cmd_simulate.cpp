@@ -21,6 +21,7 @@
 #include "io/errors.hpp"
 #include "sim/scenario_protocol.hpp"
 #include "sim/scenarios.hpp"
+#include "sim/sensor_filter.hpp"
 #include "sim/simulate_to_files.hpp"
 
 namespace imucal::host {
@@ -40,8 +41,9 @@ struct SimulateArgs {
   bool horizontal_table = false, no_time = false;
   std::string drop_gaps;
   std::uint64_t drop_seed = 0;
-  std::string protocol_out;  // --protocol-out (sim/scenario_protocol.hpp)
-  bool no_truth = false;     // --no-truth
+  double sensor_filter_hz = 0.0;  // --sensor-filter-hz (sim/sensor_filter.hpp)
+  std::string protocol_out;       // --protocol-out (sim/scenario_protocol.hpp)
+  bool no_truth = false;          // --no-truth
 };
 
 double parse_number(const std::string& text, const std::string& what);
@@ -143,6 +145,8 @@ void run(const SimulateArgs& a) {
   opt.drop_fraction = a.drop_fraction;
   if (!a.drop_gaps.empty()) opt.drop_gaps = parse_gaps(a.drop_gaps);
   opt.drop_seed = a.drop_seed;
+  opt.sensor_filter_hz = a.sensor_filter_hz;
+  if (a.sensor_filter_hz != 0.0) sim::check_sensor_filter(a.sensor_filter_hz, spec.rate_hz);
   const sim::ExtraOutputs extra = sim::extra_outputs(spec, a.scenario, opt, a.protocol_out, a.no_truth);
   sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
   sim::write_extra_outputs(extra, a.out);
@@ -225,6 +229,9 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--drop-seed", args->drop_seed,
                   "seed of --drop-fraction's stream (default 0: derived from --seed and the scenario)")
       ->check(unsigned_check("--drop-seed"));
+  cmd->add_option("--sensor-filter-hz", args->sensor_filter_hz,
+                  "the sensor's low-pass, Hz: a 2nd-order Butterworth on every axis (signal + noise) before\n"
+                  "quantisation, below Nyquist (e.g. 0.2 x rate/2); default 0 = none");
   cmd->add_flag("--no-noise", args->no_noise,
                 "deterministic errors only (bias, scale factor, misalignment, G, quadratic and temperature\n"
                 "terms, saturation): no white,\n"

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "io/errors.hpp"
+
 namespace imucal::host::noise {
 
 AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase, const AllanOptions& opt) {
@@ -26,7 +28,14 @@ AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phas
     }
     r.series.push_back(std::move(s));
   }
-  if (opt.fit) r.fit = fit_noise(phase, opt.tau0);
+  if (opt.fit) {
+    try {
+      r.fit = fit_noise(phase, opt.tau0, opt.fit_range);
+      r.readings = slope_readings(*r.fit);
+    } catch (const InputError& e) {
+      r.fit_error = e.what();
+    }
+  }
   return r;
 }
 

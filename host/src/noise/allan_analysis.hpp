@@ -1,6 +1,8 @@
 // One axis through the Allan analysis: the requested deviations on their tau grids (merged into
 // one ascending tau list; a deviation is null where its own grid has no point) and, optionally,
-// the five-term noise fit on the overlapping Allan variance. Input is phase (see phase.hpp).
+// the five-term noise fit on the overlapping Allan variance with the IEEE 952 slope readings beside
+// it. Input is phase (see phase.hpp). A fit that cannot be made on this axis (a constant channel,
+// too short a record) leaves `fit` empty and says why in `fit_error`; the deviations stand.
 #pragma once
 
 #include <optional>
@@ -9,6 +11,7 @@
 
 #include "noise/deviation.hpp"
 #include "noise/noise_fit.hpp"
+#include "noise/slope_readings.hpp"
 #include "noise/tau_grid.hpp"
 
 namespace imucal::host::noise {
@@ -18,6 +21,7 @@ struct AllanOptions {
   TauSpec taus;
   double tau0 = 1.0;  // s
   bool fit = true;
+  FitRange fit_range;  // taus left out of the fit (filter_region.hpp)
 };
 
 struct DeviationSeries {
@@ -31,6 +35,8 @@ struct AxisResult {
   std::vector<std::size_t> factors;  // averaging factors m, ascending
   std::vector<DeviationSeries> series;
   std::optional<NoiseFit> fit;
+  std::string fit_error;  // why there is no fit (opt.fit true), else ""
+  SlopeReadings readings;
 };
 
 AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phase, const AllanOptions& opt);

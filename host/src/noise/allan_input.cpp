@@ -102,6 +102,10 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
       }
     }
   }
+  if (rec.text.count(kLabelColumn) != 0) {
+    for (const std::string& l : rec.text.at(kLabelColumn)) ++in.label_counts[l];
+    rec.text.erase(kLabelColumn);
+  }
   for (const std::string& n : names) {
     std::vector<double> v;
     if (rec.has(n)) {

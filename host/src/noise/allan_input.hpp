@@ -9,6 +9,8 @@
 // (dropped samples) is an error whatever the flags; cut the recording at the gap.
 #pragma once
 
+#include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +34,7 @@ struct AllanInput {
   std::string source;
   double tau0 = 0.0;
   std::vector<std::pair<std::string, std::vector<double>>> axes;
+  std::map<std::string, std::size_t> label_counts;  // the `label` column's labels (none: empty)
 };
 
 // Throws InputError naming the file (and line) on any defect.

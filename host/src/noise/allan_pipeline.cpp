@@ -1,13 +1,17 @@
 #include "noise/allan_pipeline.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <utility>
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/recording.hpp"
 #include "noise/allan_analysis.hpp"
 #include "noise/allan_plot.hpp"
 #include "noise/allan_report.hpp"
+#include "noise/allan_summary.hpp"
+#include "noise/fit_checks.hpp"
 #include "noise/phase.hpp"
 
 namespace imucal::host::noise {
@@ -38,19 +42,75 @@ std::vector<Deviation> requested_deviations(const std::vector<std::string>& name
   return devs;
 }
 
+// "" when the series has more than 3 distinct values; else what a fit would face: a constant
+// channel gets no fit, one of 2-3 levels a warning (quantisation dominates every tau).
+std::string few_levels(const std::vector<double>& v, bool& constant) {
+  std::vector<double> levels;
+  for (double x : v) {
+    if (std::find(levels.begin(), levels.end(), x) != levels.end()) continue;
+    levels.push_back(x);
+    if (levels.size() > 3) return "";
+  }
+  constant = levels.size() <= 1;
+  if (constant) {
+    return "a constant channel (every sample is " +
+           (levels.empty() ? std::string("absent") : format_number(levels[0])) +
+           ": a stuck or saturated sensor, or noise below one LSB): no noise fit";
+  }
+  return "the channel takes only " + std::to_string(levels.size()) +
+         " distinct values: quantisation dominates, the noise terms are not reliable";
+}
+
 // Every axis of the input through analyze_axis; the input's values are consumed.
 void analyze_axes(const AllanPipelineOptions& a, AllanInput& input, const AllanOptions& opt, AllanRun& run) {
   for (auto& [axis, values] : input.axes) {
+    bool constant = false;
+    const std::string levels = a.data_type == "angle" ? std::string() : few_levels(values, constant);
+    if (!levels.empty() && !constant && a.warn && opt.fit) a.warn(axis + ": " + levels);
     // The phase overwrites the axis' values: no second copy of the data is held.
     std::vector<double> phase = std::move(values);
     if (a.data_type != "angle") rate_to_phase_in_place(phase, input.tau0);
     if (phase.size() < 3) throw InputError(a.input + ": axis '" + axis + "' has too few samples");
     try {
-      run.axes.push_back(analyze_axis(axis, phase, opt));
+      AllanOptions o = opt;
+      o.fit = opt.fit && !constant;
+      run.axes.push_back(analyze_axis(axis, phase, o));
+      if (constant && opt.fit) run.axes.back().fit_error = levels;
     } catch (const InputError& e) {
       throw InputError(a.input + ": axis '" + axis + "': " + e.what());
     }
     std::vector<double>().swap(phase);
+  }
+  if (!opt.fit || run.axes.empty()) return;
+  bool any = false;
+  for (const AxisResult& r : run.axes) any = any || r.fit.has_value();
+  if (!any)
+    throw InputError(a.input + ": axis '" + run.axes.front().axis + "': " + run.axes.front().fit_error);
+  for (const AxisResult& r : run.axes) {
+    if (!a.warn) break;
+    if (!r.fit) a.warn(r.axis + ": no noise fit (the other axes are fitted): " + r.fit_error);
+    if (r.fit && !r.fit->cut_note.empty()) a.warn(r.axis + ": " + r.fit->cut_note);
+    for (const std::string& w : fit_warnings(r)) a.warn(r.axis + ": " + w);
+  }
+}
+
+// Refuses a moving record unless --allow-motion (then each finding is a warning).
+void check_motion(const AllanPipelineOptions& a, const AllanInput& input, AllanRun& run) {
+  // Angle data (--data-type angle) are integrated: only their labels can be checked.
+  static const std::vector<std::pair<std::string, std::vector<double>>> kNoAxes;
+  run.static_check =
+      check_static(a.data_type == "angle" ? kNoAxes : input.axes, input.tau0, input.label_counts);
+  run.motion_allowed = a.allow_motion;
+  if (!run.static_check.moving) return;
+  if (!a.allow_motion) {
+    throw InputError(
+        input.source + ": not a static recording: " + run.static_check.findings.front() +
+        "; Allan analysis needs the sensor at rest: analyse a static stretch (e.g. one pose's rows),"
+        " or give --allow-motion to analyse it anyway");
+  }
+  if (a.warn) {
+    for (const std::string& f : run.static_check.findings)
+      a.warn("not static (--allow-motion given, the noise terms describe the motion too): " + f);
   }
 }
 
@@ -79,10 +139,12 @@ void write_outputs(const AllanPipelineOptions& a, const AllanRun& run, const std
 
 }  // namespace
 
-std::string run_allan(const AllanPipelineOptions& a) {
+AllanOutput run_allan(const AllanPipelineOptions& a) {
   AllanOptions opt;
   opt.taus = parse_tau_spec(a.taus);
   opt.fit = !a.no_fit;
+  opt.fit_range.filter_hz = a.filter_hz;
+  opt.fit_range.tau_min_s = a.fit_tau_min;
   opt.deviations = requested_deviations(a.deviations, opt.deviations);
   if ((!a.kalibr.empty()) && a.no_fit) throw InputError("--kalibr needs the noise fit (drop --no-fit)");
   AllanInputOptions in = a.in;
@@ -97,11 +159,12 @@ std::string run_allan(const AllanPipelineOptions& a) {
   run.taus = opt.taus.kind == TauSpec::Kind::list ? "list" : a.taus;
   run.tau0 = input.tau0;
   run.deviations = opt.deviations;
+  check_motion(a, input, run);
   analyze_axes(a, input, opt, run);
 
   const std::string text = render_report(a, run);
   write_outputs(a, run, text);
-  return a.output.empty() ? text : std::string();
+  return {a.output.empty() ? text : std::string(), allan_summary(run)};
 }
 
 }  // namespace imucal::host::noise

@@ -3,8 +3,14 @@
 // deviations and the five-term fit on it (allan_analysis.hpp), render the result as JSON or CSV
 // (allan_report.hpp), and write -o, the Kalibr imu.yaml and the plot (allan_plot.hpp): everything
 // is rendered first and the files are moved into place last, so a failure leaves none behind.
+// Before any analysis the input must pass the static check (static_check.hpp): a moving record is
+// refused (InputError naming what moved) unless `allow_motion`, then each finding is a warning.
+// A fit that fails on one axis (a constant channel) is a warning and the other axes go on; when
+// no axis can be fitted the first axis' error is thrown. Fit warnings (fit_checks.hpp) go to
+// `warn` as "<axis>: ...".
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,12 +27,20 @@ struct AllanPipelineOptions {
   std::string taus = "octave";          // octave | decade | all | a comma list of taus in s
   std::vector<std::string> deviations;  // oadev adev mdev hdev ohdev tdev totdev (empty: oadev)
   bool no_fit = false;
+  bool allow_motion = false;                     // --allow-motion
+  double filter_hz = 0.0;                        // --filter-hz, Hz (0: not given)
+  double fit_tau_min = -1.0;                     // --fit-tau-min, s (< 0: not given)
+  std::function<void(const std::string&)> warn;  // warnings (none: dropped)
   AllanInputOptions in;
   double rate = 0.0, tau0 = 0.0;  // Hz, s (0: not given)
 };
 
-// Returns the report to print on stdout: the rendered JSON/CSV when no -o is given, else "".
+struct AllanOutput {
+  std::string report;   // the rendered JSON/CSV when no -o is given (for stdout), else ""
+  std::string summary;  // the console summary (allan_summary.hpp)
+};
+
 // Throws InputError naming the file (and axis) on any defect; no output file is left then.
-std::string run_allan(const AllanPipelineOptions& opt);
+AllanOutput run_allan(const AllanPipelineOptions& opt);
 
 }  // namespace imucal::host::noise

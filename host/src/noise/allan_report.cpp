@@ -7,6 +7,8 @@
 
 #include "io/errors.hpp"
 #include "io/recording.hpp"
+#include "noise/edf.hpp"
+#include "noise/fit_checks.hpp"
 #include "noise/noise_units.hpp"
 
 namespace imucal::host::noise {
@@ -21,6 +23,77 @@ const char* phase_unit(SensorKind k) {
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json strings(const std::vector<std::string>& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+
+nlohmann::ordered_json fit_json(const AxisResult& a) {
+  const NoiseFit& f = *a.fit;
+  nlohmann::ordered_json j = {{"points", f.used_points()},
+                              {"tau_min", f.first_used().tau},
+                              {"tau_max", f.last_used().tau},
+                              {"rms_rel_residual", f.rms_rel_residual},
+                              {"fitted_to", "oadev"}};
+  j["weights"] = "edf/2: Howe's OADEV edf (NIST SP 1065 Table 5) for the model's dominant noise type";
+  j["tau_cut"] = f.tau_cut;
+  j["cut"] = f.cut_reason.empty() ? "none" : f.cut_reason;
+  j["cut_note"] = f.cut_note;
+  j["points_excluded"] = f.points.size() - f.used_points();
+  j["pinned_at_zero"] = strings(pinned_terms(f.terms));
+  j["warnings"] = strings(fit_warnings(a));
+  nlohmann::ordered_json c;
+  for (const char* k : {"tau", "oadev", "oadev_lo", "oadev_hi", "edf", "alpha", "used"})
+    c[k] = nlohmann::ordered_json::array();
+  for (const AllanCurvePoint& p : f.points) {
+    const double s = std::sqrt(p.avar);
+    const Interval ci = deviation_interval(s, p.edf);
+    c["tau"].push_back(p.tau);
+    c["oadev"].push_back(s);
+    c["oadev_lo"].push_back(ci.lo);
+    c["oadev_hi"].push_back(ci.hi);
+    c["edf"].push_back(p.edf);
+    c["alpha"].push_back(p.alpha);
+    c["used"].push_back(p.used);
+  }
+  j["curve"] = c;
+  return j;
+}
+
+nlohmann::ordered_json reading_json(const SlopeReading& r, NoiseTerm term, SensorKind kind,
+                                    const char* line) {
+  const TermUnits u = term_units(term, kind);
+  nlohmann::ordered_json j = {{"value", r.value}, {"lo", r.lo}, {"hi", r.hi}, {"unit", u.si}};
+  if (kind != SensorKind::generic) {
+    j["customary"] = r.value * u.customary_factor;
+    j["customary_lo"] = r.lo * u.customary_factor;
+    j["customary_hi"] = r.hi * u.customary_factor;
+    j["customary_unit"] = u.customary;
+  }
+  j["tau"] = r.tau;
+  j["edf"] = r.edf;
+  j["slope"] = r.slope;
+  j["on_slope"] = r.on_slope;
+  j["line"] = line;
+  return j;
+}
+
+nlohmann::ordered_json readings_json(const SlopeReadings& r, SensorKind kind) {
+  nlohmann::ordered_json j;
+  j["confidence"] = kOneSigmaConfidence;
+  if (r.white) j["white"] = reading_json(*r.white, NoiseTerm::white, kind, "-1/2 slope line at tau = 1 s");
+  if (r.bias_instability) {
+    j["bias_instability"] =
+        reading_json(*r.bias_instability, NoiseTerm::bias_instability, kind, "flat minimum / 0.664");
+  }
+  if (r.random_walk) {
+    j["random_walk"] =
+        reading_json(*r.random_walk, NoiseTerm::random_walk, kind, "+1/2 slope line at tau = 3 s");
+  }
+  return j;
 }
 
 }  // namespace
@@ -58,13 +131,16 @@ nlohmann::ordered_json allan_json(const AllanRun& run) {
     j["axes"][a.axis] = ax;
     if (a.fit) {
       j["noise"][a.axis] = noise_json(a.fit->terms, kind, 1.0 / run.tau0);
-      j["noise_fit"][a.axis] = {{"points", a.fit->points.size()},
-                                {"tau_min", a.fit->points.front().tau},
-                                {"tau_max", a.fit->points.back().tau},
-                                {"rms_rel_residual", a.fit->rms_rel_residual},
-                                {"fitted_to", "oadev"}};
+      j["noise_fit"][a.axis] = fit_json(a);
+      j["slope_readings"][a.axis] = readings_json(a.readings, kind);
+    } else if (!a.fit_error.empty()) {
+      j["noise_fit_failed"][a.axis] = a.fit_error;
     }
   }
+  j["static_check"] = {{"static", !run.static_check.moving},
+                       {"checked", strings(run.static_check.checked)},
+                       {"findings", strings(run.static_check.findings)},
+                       {"motion_allowed", run.motion_allowed}};
   return j;
 }
 
@@ -91,34 +167,78 @@ std::string allan_csv(const AllanRun& run) {
   return out.str();
 }
 
+namespace {
+
+// One sensor's Kalibr pair: the largest over its fitted axes, a pinned term replaced by its bound.
+struct KalibrPair {
+  double white = -1.0, walk = -1.0;
+  std::vector<std::string> white_bounds, walk_bounds;  // axes that gave a bound
+};
+
+void add_axis(KalibrPair& k, const AxisResult& a) {
+  const NoiseFit& f = *a.fit;
+  double n = f.terms.white;
+  if (n == 0.0 && a.readings.white) {
+    n = a.readings.white->value;
+    k.white_bounds.push_back(a.axis);
+  }
+  double rw = f.terms.random_walk;
+  if (rw == 0.0) {
+    const AllanCurvePoint& last = f.last_used();
+    rw = std::sqrt(last.avar * 3.0 / last.tau);
+    k.walk_bounds.push_back(a.axis + " (tau " + format_number(last.tau) + " s)");
+  }
+  k.white = std::max(k.white, n);
+  k.walk = std::max(k.walk, rw);
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void bound_comments(std::ostringstream& y, const char* sensor, const KalibrPair& k) {
+  if (!k.walk_bounds.empty()) {
+    y << "# " << sensor << "_random_walk: the fit pinned K at 0 on " << joined(k.walk_bounds)
+      << "; never 0 here (a filter would\n# treat the bias as constant): the bound from the longest tau,"
+      << " K <= sigma(tau) sqrt(3 / tau), is used there.\n";
+  }
+  if (!k.white_bounds.empty()) {
+    y << "# " << sensor << "_noise_density: the fit pinned N at 0 on " << joined(k.white_bounds)
+      << "; the IEEE 952 -1/2 line reading (a bound) is used there.\n";
+  }
+}
+
+}  // namespace
+
 std::string kalibr_yaml(const AllanRun& run) {
-  double gn = -1, gk = -1, an = -1, ak = -1;
+  KalibrPair gyro, accel;
   for (const AxisResult& a : run.axes) {
     if (!a.fit) continue;
     const SensorKind k = kind_of_axis(a.axis);
-    if (k == SensorKind::gyro) {
-      gn = std::max(gn, a.fit->terms.white);
-      gk = std::max(gk, a.fit->terms.random_walk);
-    } else if (k == SensorKind::accel) {
-      an = std::max(an, a.fit->terms.white);
-      ak = std::max(ak, a.fit->terms.random_walk);
-    }
+    if (k == SensorKind::gyro) add_axis(gyro, a);
+    if (k == SensorKind::accel) add_axis(accel, a);
   }
-  if (gn < 0 && an < 0) {
+  if (gyro.white < 0 && accel.white < 0) {
     throw InputError("--kalibr: needs a noise fit of gyro (gx gy gz) or accel (ax ay az) axes");
   }
   std::ostringstream y;
   y << "# Kalibr IMU noise model (continuous time), from imucal allan on " << run.source << "\n"
     << "# Each value is the largest of the sensor's axes, fitted by the IEEE Std 952 five-term\n"
-    << "# model (weighted non-negative least squares on the overlapping Allan variance).\n"
-    << "rostopic: /imu0\n";
-  if (an >= 0) {
-    y << "accelerometer_noise_density: " << format_number(an) << "  # m/s^2/sqrt(Hz) (VRW)\n"
-      << "accelerometer_random_walk: " << format_number(ak) << "  # m/s^3/sqrt(Hz)\n";
+    << "# model (weighted non-negative least squares on the overlapping Allan variance).\n";
+  if (accel.white >= 0) bound_comments(y, "accelerometer", accel);
+  if (gyro.white >= 0) bound_comments(y, "gyroscope", gyro);
+  y << "rostopic: /imu0\n";
+  if (accel.white >= 0) {
+    y << "accelerometer_noise_density: " << format_number(accel.white) << "  # m/s^2/sqrt(Hz) (VRW)\n"
+      << "accelerometer_random_walk: " << format_number(accel.walk) << "  # m/s^3/sqrt(Hz)"
+      << (accel.walk_bounds.empty() ? "" : " (bound from the longest tau)") << "\n";
   }
-  if (gn >= 0) {
-    y << "gyroscope_noise_density: " << format_number(gn) << "  # rad/s/sqrt(Hz) (ARW)\n"
-      << "gyroscope_random_walk: " << format_number(gk) << "  # rad/s^2/sqrt(Hz)\n";
+  if (gyro.white >= 0) {
+    y << "gyroscope_noise_density: " << format_number(gyro.white) << "  # rad/s/sqrt(Hz) (ARW)\n"
+      << "gyroscope_random_walk: " << format_number(gyro.walk) << "  # rad/s^2/sqrt(Hz)"
+      << (gyro.walk_bounds.empty() ? "" : " (bound from the longest tau)") << "\n";
   }
   y << "update_rate: " << format_number(1.0 / run.tau0) << "  # Hz\n";
   return y.str();

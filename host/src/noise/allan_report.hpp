@@ -5,11 +5,23 @@
 //                             "n_<dev>": [terms], "unit": rate unit, "tdev_unit": phase unit}},
 //         "noise": {"<axis>": {"quantization": T, "white": T, "bias_instability": T,
 //                              "random_walk": T, "ramp": T}}        (noise_units.hpp for T)
-//         "noise_fit": {"<axis>": {"points", "tau_min", "tau_max", "rms_rel_residual"}}}
+//         "noise_fit": {"<axis>": {"points", "tau_min", "tau_max", "rms_rel_residual", "fitted_to",
+//                                  "weights", "tau_cut", "cut", "cut_note", "points_excluded",
+//                                  "pinned_at_zero", "warnings",
+//                                  "curve": {"tau", "oadev", "oadev_lo", "oadev_hi", "edf",
+//                                            "alpha", "used"}}},
+//         "noise_fit_failed": {"<axis>": message},           (axes whose fit could not be made)
+//         "slope_readings": {"<axis>": {"white"|"bias_instability"|"random_walk": {"value", "lo",
+//                            "hi", "unit", "customary", "customary_lo", "customary_hi",
+//                            "customary_unit", "tau", "edf", "slope", "on_slope", "line"}}},
+//         "static_check": {"static", "checked", "findings", "motion_allowed"}}
 //        A deviation that has no point at a tau of the merged list is null there, n 0.
 //  CSV   axis,tau_s,<dev>,n_<dev>,...   one row per axis and tau, empty cells for null.
 //  Kalibr imu.yaml: noise densities and random walks (continuous time, SI), the largest of the
-//        three axes of each sensor (conservative), and update_rate in Hz.
+//        three axes of each sensor (conservative), and update_rate in Hz. A term the fit pinned at 0
+//        is never written as 0 (a filter would treat the bias as constant): the axis contributes
+//        its bound instead, for K the +1/2 line through the longest fitted tau,
+//        K <= sigma(tau_max) sqrt(3 / tau_max), for N the -1/2 line reading; a comment says so.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -18,6 +30,7 @@
 #include <vector>
 
 #include "noise/allan_analysis.hpp"
+#include "noise/static_check.hpp"
 
 namespace imucal::host::noise {
 
@@ -28,6 +41,8 @@ struct AllanRun {
   double tau0 = 1.0;
   std::vector<Deviation> deviations;
   std::vector<AxisResult> axes;
+  StaticCheck static_check;
+  bool motion_allowed = false;
 };
 
 nlohmann::ordered_json allan_json(const AllanRun& run);

@@ -5,6 +5,8 @@
 
 #include "io/errors.hpp"
 #include "noise/deviation.hpp"
+#include "noise/edf.hpp"
+#include "noise/filter_region.hpp"
 #include "noise/nnls.hpp"
 #include "noise/tau_grid.hpp"
 
@@ -38,7 +40,25 @@ std::vector<std::size_t> fit_factors(std::size_t n_phase) {
   return ms;
 }
 
-NoiseFit fit_noise(const std::vector<double>& x, double tau0) {
+std::size_t NoiseFit::used_points() const {
+  std::size_t n = 0;
+  for (const auto& p : points) n += p.used ? 1 : 0;
+  return n;
+}
+
+const AllanCurvePoint& NoiseFit::first_used() const {
+  for (const auto& p : points)
+    if (p.used) return p;
+  return points.front();
+}
+
+const AllanCurvePoint& NoiseFit::last_used() const {
+  for (auto it = points.rbegin(); it != points.rend(); ++it)
+    if (it->used) return *it;
+  return points.back();
+}
+
+NoiseFit fit_noise(const std::vector<double>& x, double tau0, const FitRange& range) {
   std::vector<AllanCurvePoint> pts;
   const std::size_t N = x.size();
   for (std::size_t m : fit_factors(N)) {
@@ -48,30 +68,47 @@ NoiseFit fit_noise(const std::vector<double>& x, double tau0) {
     c.tau = tau0 * static_cast<double>(m);
     c.avar = p.value * p.value;
     c.m = m;
-    const double clusters = static_cast<double>(N - 1) / static_cast<double>(m);
-    c.weight = std::max(clusters - 1.0, 1.0) / 2.0;
+    c.alpha = 0;
+    c.edf = oadev_edf(N, m, 0);
+    c.weight = c.edf / 2.0;
     pts.push_back(c);
   }
-  return fit_noise_points(std::move(pts));
+  if (pts.size() < 5) {
+    throw InputError("noise fit: only " + std::to_string(pts.size()) +
+                     " Allan points with terms, too few for a five-term fit" +
+                     (pts.empty() && N > 16 ? " (a constant channel: every deviation is 0)" : "") +
+                     " (--no-fit skips it)");
+  }
+  const FitCut cut = fit_cut(pts, range);
+  for (auto& p : pts) p.used = p.tau >= cut.tau_cut;
+  NoiseFit fit = fit_noise_points(std::move(pts), N);
+  fit.tau_cut = cut.tau_cut;
+  fit.cut_reason = cut.reason;
+  fit.cut_note = cut.note;
+  return fit;
 }
 
-NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points) {
-  if (points.size() < 5) {
-    throw InputError("noise fit: only " + std::to_string(points.size()) +
+NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].used) idx.push_back(i);
+  if (idx.size() < 5) {
+    throw InputError("noise fit: only " + std::to_string(idx.size()) +
                      " Allan points with terms, too few for a five-term fit (--no-fit skips it)");
   }
-  const auto rows = static_cast<Eigen::Index>(points.size());
+  const auto rows = static_cast<Eigen::Index>(idx.size());
   // Pass 1 normalises each residual by the observed variance; passes 2-4 by the previous fit's
   // model variance, which removes the pull towards low observations that 1/observed^2 weights
-  // give (the estimates are chi-square distributed, skewed low at large tau).
-  std::vector<double> denom(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) denom[i] = points[i].avar;
+  // give (the estimates are chi-square distributed, skewed low at large tau). With n_phase, each
+  // pass after the first re-chooses every point's edf for the previous model's dominant term.
+  std::vector<double> denom(idx.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) denom[i] = all[idx[i]].avar;
   NoiseFit fit;
   for (int pass = 0; pass < 4; ++pass) {
     Eigen::MatrixXd A(rows, 5);
     Eigen::VectorXd b(rows);
     for (Eigen::Index i = 0; i < rows; ++i) {
-      const AllanCurvePoint& p = points[static_cast<std::size_t>(i)];
+      const AllanCurvePoint& p = all[idx[static_cast<std::size_t>(i)]];
       double row[5];
       basis(p.tau, row);
       const double s = std::sqrt(p.weight) / denom[static_cast<std::size_t>(i)];
@@ -84,14 +121,23 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points) {
     fit.terms.bias_instability = std::sqrt(c(2) / kBiasFactor);
     fit.terms.random_walk = std::sqrt(3.0 * c(3));
     fit.terms.ramp = std::sqrt(2.0 * c(4));
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double mv = model_avar(fit.terms, points[i].tau);
+    for (std::size_t i = 0; i < idx.size(); ++i) {
+      const double mv = model_avar(fit.terms, all[idx[i]].tau);
       if (mv > 0.0) denom[i] = mv;
     }
+    if (n_phase > 0) {
+      for (AllanCurvePoint& p : all) {
+        p.alpha = dominant_alpha(fit.terms, p.tau);
+        p.edf = oadev_edf(n_phase, p.m, p.alpha);
+        p.weight = p.edf / 2.0;
+      }
+    }
   }
-  fit.points = std::move(points);
+  fit.points = std::move(all);
+  fit.n_phase = n_phase;
   double sw = 0.0, swr = 0.0;
   for (const auto& p : fit.points) {
+    if (!p.used) continue;
     const double r = model_avar(fit.terms, p.tau) / p.avar - 1.0;
     sw += p.weight;
     swr += p.weight * r * r;

@@ -8,15 +8,21 @@
 //                + R^2 tau^2 / 2           rate ramp, R in u/s
 // The coefficients c = (3Q^2, N^2, 0.4413 B^2, K^2/3, R^2/2) >= 0 are fitted to the overlapping
 // Allan variance at ~10 factors per decade by non-negative least squares on the RELATIVE
-// residual, each point weighted by 1 / var(relative error of the variance estimate) =
-// (N/m - 1) / 2 for N phase points at factor m (the IEEE 952 / Stable32 estimate of the relative
-// error of an Allan deviation, 1/sqrt(2(N/m - 1)), doubled for the variance). The relative
-// residual is taken against the observed variance in a first pass, then against the previous
-// pass's model (3 more passes, iteratively reweighted), which avoids the low bias of dividing by
-// the skewed chi-square observations. Terms that the data does not support come out exactly 0.
+// residual, each point weighted by its confidence: 1 / var(relative error of the variance
+// estimate) = edf / 2, with edf Howe's equivalent degrees of freedom of OADEV for N phase points
+// at factor m (edf.hpp) for the noise type that dominates the model at that tau (white FM in the
+// first pass; a bias-instability floor resting on few clusters gets the small weight it
+// deserves). The relative residual is taken against the observed variance in a first pass, then
+// against the previous pass's model (3 more passes, iteratively reweighted, the edf re-chosen
+// from each model), which avoids the low bias of dividing by the skewed chi-square observations.
+// Terms that the data does not support come out exactly 0 ("pinned" at the bound).
+// Taus inside the sensor's filter bandwidth (filter_region.hpp: --filter-hz, --fit-tau-min, or
+// detected from the short-tau points below the white-noise line) are kept in `points` but not
+// fitted (used = false): a low-pass filter lowers the deviation there, which no term can model.
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace imucal::host::noise {
@@ -33,13 +39,30 @@ struct AllanCurvePoint {
   double tau = 0.0;     // s
   double avar = 0.0;    // Allan variance, u^2
   std::size_t m = 0;    // averaging factor
-  double weight = 0.0;  // 1 / var(relative error)
+  double weight = 0.0;  // 1 / var(relative error) = edf / 2
+  double edf = 0.0;     // equivalent degrees of freedom (edf.hpp); 0 when not computed
+  int alpha = 0;        // noise type the edf was taken for (edf.hpp)
+  bool used = true;     // false: inside the filter region, not fitted
+};
+
+// Which short taus the fit leaves out (filter_region.hpp).
+struct FitRange {
+  double filter_hz = 0.0;   // the sensor's low-pass bandwidth, Hz (0: unknown)
+  double tau_min_s = -1.0;  // explicit lower tau bound, s (< 0: none given; 0: fit every tau)
+  bool detect = true;       // detect the filter region when neither is given
 };
 
 struct NoiseFit {
   NoiseTerms terms;
-  std::vector<AllanCurvePoint> points;  // the points fitted
-  double rms_rel_residual = 0.0;        // sqrt(sum w r^2 / sum w), r = model / avar - 1 (final)
+  std::vector<AllanCurvePoint> points;  // every point of the grid; `used` ones were fitted
+  double rms_rel_residual = 0.0;        // sqrt(sum w r^2 / sum w), r = model / avar - 1 (final, used points)
+  std::size_t n_phase = 0;              // phase points of the record (0: fit_noise_points with given weights)
+  double tau_cut = 0.0;                 // s: points below were not fitted (0: none left out)
+  std::string cut_reason;               // "" | "--filter-hz" | "--fit-tau-min" | "detected"
+  std::string cut_note;                 // what was detected, or why a cut was not applied ("")
+  std::size_t used_points() const;
+  const AllanCurvePoint& first_used() const;
+  const AllanCurvePoint& last_used() const;
 };
 
 // Allan variance of the model at tau.
@@ -48,11 +71,12 @@ double model_avar(const NoiseTerms& t, double tau);
 // Factors ~10 per decade below the OADEV bound (tau_grid.hpp), for a fit.
 std::vector<std::size_t> fit_factors(std::size_t n_phase);
 
-// Fits the five terms to OADEV of phase x (N points, tau0 s). Throws InputError when fewer than
-// 5 points are available (record too short).
-NoiseFit fit_noise(const std::vector<double>& x, double tau0);
+// Fits the five terms to OADEV of phase x (N points, tau0 s) over `range`. Throws InputError
+// when fewer than 5 points are available (record too short, or a constant channel).
+NoiseFit fit_noise(const std::vector<double>& x, double tau0, const FitRange& range = {});
 
-// Fits given points (exposed for tests).
-NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points);
+// Fits the `used` points. n_phase > 0: each pass weights a point by edf / 2 of the previous pass's
+// dominant noise type (white FM first); n_phase = 0: the points' own weights throughout.
+NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points, std::size_t n_phase = 0);
 
 }  // namespace imucal::host::noise

@@ -69,4 +69,24 @@ nlohmann::ordered_json noise_json(const NoiseTerms& t, SensorKind kind, double f
   return j;
 }
 
+TermUnits term_units(NoiseTerm term, SensorKind kind) {
+  const auto i = static_cast<int>(term);
+  static const TermUnits gyro[5] = {{"rad", kRadToDeg, "deg"},
+                                    {"rad/s/sqrt(Hz)", kRadToDeg * 60.0, "deg/sqrt(h)"},
+                                    {"rad/s", kRadToDeg * 3600.0, "deg/h"},
+                                    {"rad/s^2/sqrt(Hz)", kRadToDeg * 3600.0 * 60.0, "deg/h/sqrt(h)"},
+                                    {"rad/s^2", kRadToDeg * 3600.0 * 3600.0, "deg/h^2"}};
+  static const TermUnits accel[5] = {{"m/s", 1e3, "mm/s"},
+                                     {"m/s^2/sqrt(Hz)", 1e6 / kStandardGravity, "ug/sqrt(Hz)"},
+                                     {"m/s^2", 1e6 / kStandardGravity, "ug"},
+                                     {"m/s^3/sqrt(Hz)", 1e6 / kStandardGravity, "ug/sqrt(s)"},
+                                     {"m/s^3", 1e6 / kStandardGravity, "ug/s"}};
+  static const TermUnits generic[5] = {{"u*s", 1.0, "u*s"},
+                                       {"u/sqrt(Hz)", 1.0, "u/sqrt(Hz)"},
+                                       {"u", 1.0, "u"},
+                                       {"u/s/sqrt(Hz)", 1.0, "u/s/sqrt(Hz)"},
+                                       {"u/s", 1.0, "u/s"}};
+  return kind == SensorKind::gyro ? gyro[i] : kind == SensorKind::accel ? accel[i] : generic[i];
+}
+
 }  // namespace imucal::host::noise

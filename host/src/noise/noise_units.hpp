@@ -26,4 +26,15 @@ SensorKind kind_of_axis(const std::string& axis);
 
 nlohmann::ordered_json noise_json(const NoiseTerms& t, SensorKind kind, double rate_hz);
 
+enum class NoiseTerm { quantization, white, bias_instability, random_walk, ramp };
+
+// A term's SI unit, and the factor and unit of its customary form above (generic: 1 and the SI
+// unit "u..."), for the slope readings and the console.
+struct TermUnits {
+  const char* si;
+  double customary_factor;
+  const char* customary;
+};
+TermUnits term_units(NoiseTerm term, SensorKind kind);
+
 }  // namespace imucal::host::noise

@@ -62,6 +62,9 @@ struct ScenarioOptions {
   std::vector<std::pair<double, double>> drop_gaps;  // (start s, length s): samples with t in
                                                      // [start, start + length) dropped; counter written
   std::uint64_t drop_seed = 0;  // the drop stream's seed (0: derived from the noise seed)
+  // The sensor's low-pass (sensor_filter.hpp), every scenario: -3 dB bandwidth in Hz, 0 = none;
+  // applied to signal + noise before quantisation, 0 < F < rate_hz / 2.
+  double sensor_filter_hz = 0.0;
   bool writes_counter() const { return !write_time || drop_fraction > 0.0 || !drop_gaps.empty(); }
 };
 

@@ -9,6 +9,7 @@
 #include "model/earth.hpp"
 #include "sim/deterministic_errors.hpp"
 #include "sim/gaussian_rng.hpp"
+#include "sim/sensor_filter.hpp"
 
 namespace imucal::host::sim {
 namespace {
@@ -85,6 +86,10 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
       g += (g.empty() ? "" : ",") + format_number(start) + ":" + format_number(length);
     m["drop_gaps_s"] = g;
   }
+  if (opt.sensor_filter_hz > 0.0) {
+    m["sensor_filter_hz"] = format_number(opt.sensor_filter_hz);
+    m["sensor_filter"] = "2nd-order Butterworth low-pass on signal + noise before quantisation";
+  }
   if (opt.writes_counter()) m["counter"] = "nominal sample index, +1 per 1 / rate_hz; gaps = dropped samples";
   m["imu_spec"] = imu_spec_to_json(spec).dump();
   m["truth_calibration"] = calibration_to_json(spec.truth()).dump();
@@ -148,6 +153,8 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
     gyro_noise.emplace_back(spec.gyro.noise(), spec.rate_hz, noise_seed, 100 + 10 * i);
     accel_noise.emplace_back(spec.accel.noise(), spec.rate_hz, noise_seed, 200 + 10 * i);
   }
+  std::vector<SensorFilter> filters;  // gx gy gz ax ay az (sensor_filter.hpp)
+  if (opt.sensor_filter_hz != 0.0) filters.assign(6, SensorFilter(opt.sensor_filter_hz, spec.rate_hz));
   const double lsb_g = opt.noise ? spec.gyro.lsb() : 0.0;
   const double lsb_a = opt.noise ? spec.accel.lsb() : 0.0;
 
@@ -164,6 +171,10 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
       if (opt.noise) {
         yg[i] += gyro_noise[i].next();
         ya[i] += accel_noise[i].next();
+      }
+      if (!filters.empty()) {
+        yg[i] = filters[i].next(yg[i]);
+        ya[i] = filters[3 + i].next(ya[i]);
       }
       out[i][k] = quantise_and_clip(yg[i], lsb_g, spec.gyro.range);
       out[3 + i][k] = quantise_and_clip(ya[i], lsb_a, spec.accel.range);

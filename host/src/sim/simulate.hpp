@@ -9,6 +9,8 @@
 // (s, rad/s, m/s^2, deg C, text, rad/s, m/s^2, rad); temp = T_k. Metadata "# key=value": scenario, seed,
 // sensor_id, rate_hz, latitude_deg, heading_deg, gravity_m_s2, temperature_c (start),
 // temperature_profile, noise terms, the scenario options, the spec and the truth calibration.
+// ScenarioOptions::sensor_filter_hz > 0: every output axis, signal + noise, passes the sensor's
+// 2nd-order low-pass (sensor_filter.hpp) before quantisation; metadata sensor_filter_hz.
 // Same spec, scenario, seed and options -> the same bytes (gaussian_rng.hpp).
 // Recording defects (ScenarioOptions::writes_counter()): an integer text column `counter` first
 // (k of t_k = k / rate_hz, the nominal sample index), samples dropped per drop_fraction (each with

@@ -1,0 +1,65 @@
+// Console summary of an Allan run; see allan_summary.hpp.
+#include "noise/allan_summary.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "io/recording.hpp"
+#include "noise/fit_checks.hpp"
+#include "noise/noise_units.hpp"
+
+namespace imucal::host::noise {
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+void term_line(std::ostringstream& o, const char* label, double fit, const std::optional<SlopeReading>& r,
+               NoiseTerm term, SensorKind kind, const char* line) {
+  const TermUnits u = term_units(term, kind);
+  const double f = u.customary_factor;
+  o << "    " << label << " fit " << num(fit * f) << " " << u.customary << (fit == 0.0 ? " (pinned at 0)" : "");
+  if (r) {
+    o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " [" << num(r->lo * f)
+      << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau) << " s (edf " << num(r->edf)
+      << (r->on_slope ? "" : ", slope not reached: a bound") << ")";
+  }
+  o << "\n";
+}
+
+}  // namespace
+
+std::string allan_summary(const AllanRun& run) {
+  std::ostringstream o;
+  std::string checked;
+  for (const auto& c : run.static_check.checked) checked += (checked.empty() ? "" : ", ") + c;
+  o << "imucal allan: " << run.source << ", tau0 " << format_number(run.tau0) << " s; static check ("
+    << (checked.empty() ? "nothing to check" : checked)
+    << "): " << (run.static_check.moving ? "MOTION (allowed by --allow-motion)" : "static") << "\n";
+  for (const AxisResult& a : run.axes) {
+    if (!a.fit) {
+      if (!a.fit_error.empty()) o << a.axis << ": no noise fit: " << a.fit_error << "\n";
+      continue;
+    }
+    const NoiseFit& f = *a.fit;
+    const SensorKind kind = kind_of_axis(a.axis);
+    o << a.axis << ": fit over tau " << num(f.first_used().tau) << " .. " << num(f.last_used().tau) << " s ("
+      << f.used_points() << " points, edf-weighted";
+    if (f.tau_cut > 0.0) o << "; taus below " << num(f.tau_cut) << " s left out: " << f.cut_reason;
+    o << "), rms relative residual " << num(100.0 * f.rms_rel_residual) << " %\n";
+    term_line(o, "N", f.terms.white, a.readings.white, NoiseTerm::white, kind, "-1/2 line at 1 s");
+    term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability, kind,
+              "flat minimum / 0.664");
+    term_line(o, "K", f.terms.random_walk, a.readings.random_walk, NoiseTerm::random_walk, kind,
+              "+1/2 line at 3 s");
+    const TermUnits q = term_units(NoiseTerm::quantization, kind), r = term_units(NoiseTerm::ramp, kind);
+    o << "    Q fit " << num(f.terms.quantization * q.customary_factor) << " " << q.customary << ", R fit "
+      << num(f.terms.ramp * r.customary_factor) << " " << r.customary << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace imucal::host::noise

@@ -1,0 +1,82 @@
+// IEEE 952 slope readings; see slope_readings.hpp.
+#include "noise/slope_readings.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "noise/edf.hpp"
+
+namespace imucal::host::noise {
+namespace {
+
+constexpr double kFloorFactor = 0.66428;  // sqrt(2 ln2 / pi)
+constexpr double kNearOptimum = 0.02;     // 2 % in variance
+
+// Least-squares slope of ln sigma on ln tau over the points within a factor 2 of p[i].
+double local_slope(const std::vector<AllanCurvePoint>& p, std::size_t i) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& q : p) {
+    if (q.tau < p[i].tau / 2.0 || q.tau > p[i].tau * 2.0) continue;
+    const double x = std::log(q.tau), y = 0.5 * std::log(q.avar);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++n;
+  }
+  const double d = n * sxx - sx * sx;
+  return n >= 2 && d > 0.0 ? (n * sxy - sx * sy) / d : 0.0;
+}
+
+SlopeReading reading(const std::vector<AllanCurvePoint>& p, std::size_t i, double scale, std::size_t n_phase,
+                     int alpha, double want_slope, double tolerance) {
+  SlopeReading r;
+  const double sigma = std::sqrt(p[i].avar);
+  r.tau = p[i].tau;
+  r.edf = n_phase > 0 ? oadev_edf(n_phase, p[i].m, alpha) : 2.0 * p[i].weight;
+  const Interval ci = deviation_interval(sigma, r.edf);
+  r.value = sigma * scale;
+  r.lo = ci.lo * scale;
+  r.hi = ci.hi * scale;
+  r.slope = local_slope(p, i);
+  r.on_slope = std::fabs(r.slope - want_slope) <= tolerance;
+  return r;
+}
+
+}  // namespace
+
+SlopeReadings slope_readings(const NoiseFit& fit) {
+  std::vector<AllanCurvePoint> p;
+  for (const auto& q : fit.points)
+    if (q.used && q.avar > 0.0) p.push_back(q);
+  SlopeReadings out;
+  if (p.size() < 3) return out;
+  // Where each line touches: on the fitted model (a minimum over the noisy points themselves
+  // would pick the luckiest low estimate); the reading there is the measured deviation.
+  const auto model = [&fit, &p](std::size_t i) { return model_avar(fit.terms, p[i].tau); };
+  // The shortest tau (most clusters, largest edf) within kNearOptimum of the model's optimum of f.
+  const auto touch = [&p](std::size_t from, const auto& f) {
+    std::size_t best = from;
+    for (std::size_t i = from + 1; i < p.size(); ++i)
+      if (f(i) < f(best)) best = i;
+    for (std::size_t i = from; i < best; ++i)
+      if (f(i) <= f(best) * (1.0 + kNearOptimum)) return i;
+    return best;
+  };
+  const std::size_t in = touch(0, [&](std::size_t i) { return model(i) * p[i].tau; });
+  std::size_t ib = 0;  // the model's minimum itself (its flat part is located below)
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (model(i) < model(ib)) ib = i;
+  const std::size_t ik = touch(ib, [&](std::size_t i) { return model(i) / p[i].tau; });
+  const bool floor_at_end = ib + 1 == p.size();
+  ib = touch(0, [&](std::size_t i) { return model(i); });
+  out.white = reading(p, in, std::sqrt(p[in].tau), fit.n_phase, 0, -0.5, 0.1);
+  out.bias_instability = reading(p, ib, 1.0 / kFloorFactor, fit.n_phase, -1, 0.0, 0.1);
+  // A minimum at the longest tau: the curve has not turned up yet, no floor is seen.
+  if (floor_at_end) out.bias_instability->on_slope = false;
+  out.random_walk = reading(p, ik, std::sqrt(3.0 / p[ik].tau), fit.n_phase, -2, 0.5, 0.15);
+  return out;
+}
+
+}  // namespace imucal::host::noise
