@@ -14,10 +14,14 @@ target_link_libraries(imucal_catch_main PUBLIC Catch2::Catch2)
 set(IMUCAL_TEST_LINKS
   allan_cli_ext_test                 imucal::sim
   allan_column_reader_test           imucal::io
+  allan_confidence_ext_test          imucal::noise
   allan_deviation_test               imucal::noise
+  allan_mpu6050_ext_test             nlohmann_json::nlohmann_json
   allan_ocxo_ext_test                nlohmann_json::nlohmann_json
+  allan_sensor_filter_test           imucal::noise imucal::sim
   allan_simulated_fit_test           imucal::noise imucal::sim
   allan_stable32_ext_test            nlohmann_json::nlohmann_json
+  allan_static_check_cli_test        nlohmann_json::nlohmann_json
   allan_tau_grid_test                imucal::noise
   blob_format_freeze_test            imucal::runtime
   blob_test                          imucal::runtime
@@ -48,6 +52,7 @@ set(IMUCAL_TEST_LINKS
   nn_parity_test                     imucal::model imucal::reference
   nn_runtime_no_alloc_test           imucal::runtime
   nn_runtime_test                    imucal::runtime
+  noise_edf_test                     imucal::noise
   noise_fit_test                     imucal::noise
   readers_any_format_test            imucal::io
   protocol_parse_test                imucal::protocol

@@ -66,7 +66,7 @@ void analyze_axes(const AllanPipelineOptions& a, AllanInput& input, const AllanO
   for (auto& [axis, values] : input.axes) {
     bool constant = false;
     const std::string levels = a.data_type == "angle" ? std::string() : few_levels(values, constant);
-    if (!levels.empty() && !constant && a.warn && opt.fit) a.warn(axis + ": " + levels);
+    if (!levels.empty() && !constant && opt.fit) run.warnings.push_back(axis + ": " + levels);
     // The phase overwrites the axis' values: no second copy of the data is held.
     std::vector<double> phase = std::move(values);
     if (a.data_type != "angle") rate_to_phase_in_place(phase, input.tau0);
@@ -87,10 +87,9 @@ void analyze_axes(const AllanPipelineOptions& a, AllanInput& input, const AllanO
   if (!any)
     throw InputError(a.input + ": axis '" + run.axes.front().axis + "': " + run.axes.front().fit_error);
   for (const AxisResult& r : run.axes) {
-    if (!a.warn) break;
-    if (!r.fit) a.warn(r.axis + ": no noise fit (the other axes are fitted): " + r.fit_error);
-    if (r.fit && !r.fit->cut_note.empty()) a.warn(r.axis + ": " + r.fit->cut_note);
-    for (const std::string& w : fit_warnings(r)) a.warn(r.axis + ": " + w);
+    if (!r.fit) run.warnings.push_back(r.axis + ": no noise fit (the other axes are fitted): " + r.fit_error);
+    if (r.fit && !r.fit->cut_note.empty()) run.warnings.push_back(r.axis + ": " + r.fit->cut_note);
+    for (const std::string& w : fit_warnings(r)) run.warnings.push_back(r.axis + ": " + w);
   }
 }
 
@@ -108,10 +107,9 @@ void check_motion(const AllanPipelineOptions& a, const AllanInput& input, AllanR
         "; Allan analysis needs the sensor at rest: analyse a static stretch (e.g. one pose's rows),"
         " or give --allow-motion to analyse it anyway");
   }
-  if (a.warn) {
-    for (const std::string& f : run.static_check.findings)
-      a.warn("not static (--allow-motion given, the noise terms describe the motion too): " + f);
-  }
+  for (const std::string& f : run.static_check.findings)
+    run.warnings.push_back("not static (--allow-motion given, the noise terms describe the motion too): " +
+                           f);
 }
 
 std::string render_report(const AllanPipelineOptions& a, const AllanRun& run) {
@@ -164,6 +162,9 @@ AllanOutput run_allan(const AllanPipelineOptions& a) {
 
   const std::string text = render_report(a, run);
   write_outputs(a, run, text);
+  // Warnings only once everything is written: a failed run prints its one error line alone.
+  if (a.warn)
+    for (const std::string& w : run.warnings) a.warn(w);
   return {a.output.empty() ? text : std::string(), allan_summary(run)};
 }
 

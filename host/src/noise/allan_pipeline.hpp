@@ -7,7 +7,7 @@
 // refused (InputError naming what moved) unless `allow_motion`, then each finding is a warning.
 // A fit that fails on one axis (a constant channel) is a warning and the other axes go on; when
 // no axis can be fitted the first axis' error is thrown. Fit warnings (fit_checks.hpp) go to
-// `warn` as "<axis>: ...".
+// `warn` as "<axis>: ...", only after every output is written (a failing run prints one line).
 #pragma once
 
 #include <functional>

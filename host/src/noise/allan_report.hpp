@@ -43,6 +43,7 @@ struct AllanRun {
   std::vector<AxisResult> axes;
   StaticCheck static_check;
   bool motion_allowed = false;
+  std::vector<std::string> warnings;  // printed after the outputs are written (allan_pipeline.hpp)
 };
 
 nlohmann::ordered_json allan_json(const AllanRun& run);

@@ -21,11 +21,12 @@ void term_line(std::ostringstream& o, const char* label, double fit, const std::
                NoiseTerm term, SensorKind kind, const char* line) {
   const TermUnits u = term_units(term, kind);
   const double f = u.customary_factor;
-  o << "    " << label << " fit " << num(fit * f) << " " << u.customary << (fit == 0.0 ? " (pinned at 0)" : "");
+  o << "    " << label << " fit " << num(fit * f) << " " << u.customary
+    << (fit == 0.0 ? " (pinned at 0)" : "");
   if (r) {
-    o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " [" << num(r->lo * f)
-      << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau) << " s (edf " << num(r->edf)
-      << (r->on_slope ? "" : ", slope not reached: a bound") << ")";
+    o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " ["
+      << num(r->lo * f) << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau)
+      << " s (edf " << num(r->edf) << (r->on_slope ? "" : ", slope not reached: a bound") << ")";
   }
   o << "\n";
 }
@@ -51,8 +52,8 @@ std::string allan_summary(const AllanRun& run) {
     if (f.tau_cut > 0.0) o << "; taus below " << num(f.tau_cut) << " s left out: " << f.cut_reason;
     o << "), rms relative residual " << num(100.0 * f.rms_rel_residual) << " %\n";
     term_line(o, "N", f.terms.white, a.readings.white, NoiseTerm::white, kind, "-1/2 line at 1 s");
-    term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability, kind,
-              "flat minimum / 0.664");
+    term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability,
+              kind, "flat minimum / 0.664");
     term_line(o, "K", f.terms.random_walk, a.readings.random_walk, NoiseTerm::random_walk, kind,
               "+1/2 line at 3 s");
     const TermUnits q = term_units(NoiseTerm::quantization, kind), r = term_units(NoiseTerm::ramp, kind);

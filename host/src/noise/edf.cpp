@@ -13,9 +13,7 @@ double oadev_edf(std::size_t n_phase, std::size_t m_factor, int alpha) {
   const auto m = static_cast<double>(m_factor);
   double edf = 1.0;
   switch (alpha) {
-    case 2:
-      edf = (N + 1.0) * (N - 2.0 * m) / (2.0 * (N - m));
-      break;
+    case 2: edf = (N + 1.0) * (N - 2.0 * m) / (2.0 * (N - m)); break;
     case 1: {
       const double a = std::log((N - 1.0) / (2.0 * m)), b = std::log((2.0 * m + 1.0) * (N - 1.0) / 4.0);
       edf = a > 0.0 && b > 0.0 ? std::exp(std::sqrt(a * b)) : 1.0;
@@ -25,7 +23,8 @@ double oadev_edf(std::size_t n_phase, std::size_t m_factor, int alpha) {
       edf = m_factor == 1 ? 2.0 * (N - 2.0) / (2.3 * N - 4.9) : 5.0 * N * N / (4.0 * m * (N + 3.0 * m));
       break;
     case -2:
-      edf = (N - 2.0) / m * ((N - 1.0) * (N - 1.0) - 3.0 * m * (N - 1.0) + 4.0 * m * m) / ((N - 3.0) * (N - 3.0));
+      edf = (N - 2.0) / m * ((N - 1.0) * (N - 1.0) - 3.0 * m * (N - 1.0) + 4.0 * m * m) /
+            ((N - 3.0) * (N - 3.0));
       break;
     default:
       edf = (3.0 * (N - 1.0) / (2.0 * m) - 2.0 * (N - 2.0) / N) * 4.0 * m * m / (4.0 * m * m + 5.0);

@@ -10,8 +10,8 @@ namespace imucal::host::noise {
 namespace {
 
 constexpr std::size_t kMinFitPoints = 8;
-constexpr double kGStep = 0.02;     // g must fall by more than this per point to count as falling
-constexpr double kGFilter = 0.1;    // a filter region: g starts above this and falls by more
+constexpr double kGStep = 0.02;   // g must fall by more than this per point to count as falling
+constexpr double kGFilter = 0.1;  // a filter region: g starts above this and falls by more
 constexpr double kDetectTauFactor = 4.0;
 
 std::string g3(double v) {
@@ -62,8 +62,8 @@ FitCut fit_cut(const std::vector<AllanCurvePoint>& p, const FitRange& range) {
   c.tau_cut = kDetectTauFactor * p[q].tau;
   c.reason = "detected";
   c.note = "the shortest taus lie below the white-noise line (d ln(sigma^2 tau) / d ln tau falls from " +
-           g3(g[0]) + " at " + format_number(p[0].tau) + " s to " + g3(g[q]) + " at " + format_number(p[q].tau) +
-           " s: a sensor low-pass filter); taus below " + format_number(c.tau_cut) +
+           g3(g[0]) + " at " + format_number(p[0].tau) + " s to " + g3(g[q]) + " at " +
+           format_number(p[q].tau) + " s: a sensor low-pass filter); taus below " + format_number(c.tau_cut) +
            " s not fitted (--filter-hz F or --fit-tau-min S to set the cut)";
   return checked(p, c);
 }

@@ -59,8 +59,9 @@ std::vector<std::string> fit_warnings(const AxisResult& a) {
   }
   if (a.readings.white && f.terms.white > 0.0 && disagrees(f.terms.white, *a.readings.white)) {
     w.push_back("fitted N " + with_unit(f.terms.white, NoiseTerm::white, kind) +
-                " is above the -1/2 line reading [" + with_unit(a.readings.white->lo, NoiseTerm::white, kind) +
-                ", " + with_unit(a.readings.white->hi, NoiseTerm::white, kind) + "]");
+                " is above the -1/2 line reading [" +
+                with_unit(a.readings.white->lo, NoiseTerm::white, kind) + ", " +
+                with_unit(a.readings.white->hi, NoiseTerm::white, kind) + "]");
   }
   if (a.readings.bias_instability && f.terms.bias_instability > 0.0 &&
       disagrees(f.terms.bias_instability, *a.readings.bias_instability)) {

@@ -29,8 +29,8 @@
 namespace imucal::host::noise {
 
 struct SlopeReading {
-  double value = 0.0;     // the term, SI (see above)
-  double lo = 0.0;        // 68.3 % interval
+  double value = 0.0;  // the term, SI (see above)
+  double lo = 0.0;     // 68.3 % interval
   double hi = 0.0;
   double tau = 0.0;       // s, the point it was read at
   double edf = 0.0;       // of that point

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "io/recording.hpp"
 #include "noise/noise_units.hpp"
@@ -18,6 +19,12 @@ std::vector<double> window_means(const std::vector<double>& v, std::size_t w) {
     out.push_back(static_cast<double>(s / static_cast<long double>(w)));
   }
   return out;
+}
+
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
 }
 
 double median(std::vector<double> v) {
@@ -68,12 +75,11 @@ StaticCheck check_static(const std::vector<std::pair<std::string, std::vector<do
     const double limit = gyro ? kGyroMotionRadS : kAccelMotionMS2;
     if (dev > limit) {
       c.moving = true;
-      c.findings.push_back(
-          name + ": the " + format_number(window_s) + " s mean at t = " +
-          format_number(static_cast<double>(at) * window_s) + " s is " +
-          (gyro ? format_number(dev * 180.0 / 3.14159265358979323846) + " deg/s" : format_number(dev) + " m/s^2") +
-          " from the record's median (at rest it stays within " +
-          (gyro ? std::string("2 deg/s") : std::string("0.3 m/s^2")) + ")");
+      c.findings.push_back(name + ": the " + format_number(window_s) +
+                           " s mean at t = " + format_number(static_cast<double>(at) * window_s) + " s is " +
+                           (gyro ? g3(dev * 180.0 / 3.14159265358979323846) + " deg/s" : g3(dev) + " m/s^2") +
+                           " from the record's median (at rest it stays within " +
+                           (gyro ? std::string("2 deg/s") : std::string("0.3 m/s^2")) + ")");
     }
     if (!gyro) accel_means[name[1] - 'x'] = std::move(means);
   }
@@ -84,9 +90,9 @@ StaticCheck check_static(const std::vector<std::pair<std::string, std::vector<do
     const auto [dev, at] = max_excursion(mag);
     if (dev > kAccelMotionMS2) {
       c.moving = true;
-      c.findings.push_back("accel magnitude: the " + format_number(window_s) + " s mean at t = " +
-                           format_number(static_cast<double>(at) * window_s) + " s is " + format_number(dev) +
-                           " m/s^2 from the record's median (at rest it stays within 0.3 m/s^2)");
+      c.findings.push_back("accel magnitude: the " + format_number(window_s) +
+                           " s mean at t = " + format_number(static_cast<double>(at) * window_s) + " s is " +
+                           g3(dev) + " m/s^2 from the record's median (at rest it stays within 0.3 m/s^2)");
     }
   }
   if (checked_gyro) c.checked.emplace_back("gyro");
