@@ -30,8 +30,8 @@ TEST_CASE("OADEV confidence intervals agree with Stable32's on PHASE.DAT", "[all
     REQUIRE(!ss.fail());
     const double edf = oadev_edf(1001, static_cast<std::size_t>(af), alpha);
     const Interval ci = deviation_interval(sigma, edf);
-    INFO("AF " << af << ": edf " << edf << ", ours [" << ci.lo << ", " << ci.hi << "], Stable32 [" << lo << ", "
-               << hi << "]");
+    INFO("AF " << af << ": edf " << edf << ", ours [" << ci.lo << ", " << ci.hi << "], Stable32 [" << lo
+               << ", " << hi << "]");
     CHECK(std::fabs(ci.lo - lo) < 0.01 * sigma);
     CHECK(std::fabs(ci.hi - hi) < 0.01 * sigma);
     if (af >= 16) CHECK((ci.hi - ci.lo) == Approx(hi - lo).epsilon(0.10));

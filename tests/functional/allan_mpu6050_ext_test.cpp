@@ -22,9 +22,10 @@ const std::string kCounts = " --gyro-counts-per-deg-s 131 --accel-counts-per-g 1
 
 TEST_CASE("allan on the MPU-6050 static log: fit and IEEE 952 readings agree", "[allan][ext]") {
   cli::TempDir d;
-  const cli::Result r = cli::run("allan --format cuyo -i '" + kDir + "example_data_tinit_calc.csv'" + kCounts +
-                                     " -o '" + (d / "a.json") + "' --kalibr '" + (d / "imu.yaml") + "'",
-                                 d);
+  const cli::Result r =
+      cli::run("allan --format cuyo -i '" + kDir + "example_data_tinit_calc.csv'" + kCounts + " -o '" +
+                   (d / "a.json") + "' --kalibr '" + (d / "imu.yaml") + "'",
+               d);
   INFO(r.err);
   REQUIRE(r.status == 0);
   INFO(r.out);

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "cli_run.hpp"
@@ -64,8 +65,20 @@ TEST_CASE("allan refuses a dynamic and a rate-table run, and --allow-motion warn
   const cli::Result b = cli::run("allan -i " + q(rt) + " -o " + q(dir() / "rt.json"), dir());
   CHECK(b.status == 1);
   CHECK_THAT(b.err, Catch::Contains("rotations among them"));
+  // The same run without its label column (the 9th field, after temp).
+  std::istringstream in(cli::slurp(rt));
+  std::string line, unlabelled;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] != '#') {
+      std::size_t at = 0;
+      for (int k = 0; k < 8; ++k) at = line.find(',', at) + 1;
+      line.erase(at, line.find(',', at) + 1 - at);
+    }
+    unlabelled += line + "\n";
+  }
+  cli::write_text(dir() / "rt_nolabel.csv", unlabelled);
   const cli::Result c =
-      cli::run("allan -i " + q(rt) + " --columns gx,gy,gz,ax,ay,az -o " + q(dir() / "rt.json"), dir());
+      cli::run("allan -i " + q(dir() / "rt_nolabel.csv") + " -o " + q(dir() / "rt.json"), dir());
   CHECK(c.status == 1);
   CHECK_THAT(c.err, Catch::Contains("deg/s from the record's median"));
 }
@@ -80,9 +93,9 @@ TEST_CASE("allan: a constant channel gets no fit, the other axes do", "[allan][s
     text += line;
   }
   cli::write_text(dir() / "const.csv", text);
-  const cli::Result r = cli::run(
-      "allan -i " + q(dir() / "const.csv") + " -o " + q(dir() / "const.json") + " --kalibr " + q(dir() / "c.yaml"),
-      dir());
+  const cli::Result r = cli::run("allan -i " + q(dir() / "const.csv") + " -o " + q(dir() / "const.json") +
+                                     " --kalibr " + q(dir() / "c.yaml"),
+                                 dir());
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.err, Catch::Contains("gy: no noise fit (the other axes are fitted): a constant channel"));
@@ -105,8 +118,9 @@ TEST_CASE("allan: a constant channel gets no fit, the other axes do", "[allan][s
 }
 
 TEST_CASE("allan detects a simulated sensor filter band and leaves it out of the fit", "[allan][static]") {
-  const std::string f = simulated("filt", "--scenario static --preset mpu6050-class --duration 600 "
-                                          "--sensor-filter-hz 20");
+  const std::string f = simulated("filt",
+                                  "--scenario static --preset mpu6050-class --duration 600 "
+                                  "--sensor-filter-hz 20");
   CHECK_THAT(cli::slurp(f), Catch::Contains("# sensor_filter_hz=20"));
   const cli::Result r = cli::run("allan -i " + q(f) + " --columns gx,ax -o " + q(dir() / "filt.json"), dir());
   INFO(r.err);
@@ -129,9 +143,8 @@ TEST_CASE("allan detects a simulated sensor filter band and leaves it out of the
   CHECK(k["noise_fit"]["gx"]["tau_cut"].get<double>() == Approx(0.5));
   CHECK(k["noise_fit"]["gx"]["cut"] == "--filter-hz");
   // The simulator refuses a filter at or above Nyquist.
-  const cli::Result bad = cli::run("simulate --scenario static --duration 10 --sensor-filter-hz 100 -o " +
-                                       q(dir() / "bad.csv"),
-                                   dir());
+  const cli::Result bad = cli::run(
+      "simulate --scenario static --duration 10 --sensor-filter-hz 100 -o " + q(dir() / "bad.csv"), dir());
   CHECK(bad.status == 1);
   CHECK_THAT(bad.err, Catch::Contains("below Nyquist"));
 }

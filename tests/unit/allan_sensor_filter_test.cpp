@@ -33,7 +33,8 @@ TEST_CASE("sensor filter: DC gain 1, -3 dB at the cutoff, steady start, range ch
       if (k > 2000) peak = std::max(peak, std::fabs(y));
     }
     INFO("f " << f << " Hz: peak " << peak);
-    // Butterworth |H(f)| = 1 / sqrt(1 + (f'/F)^4) with the bilinear warp f' = tan(pi f / fs) / tan(pi F / fs) F.
+    // Butterworth |H(f)| = 1 / sqrt(1 + (f'/F)^4) with the bilinear warp f' = tan(pi f / fs) / tan(pi F / fs)
+    // F.
     const double w = std::tan(M_PI * f / 200.0) / std::tan(M_PI * 20.0 / 200.0);
     CHECK(peak == Approx(1.0 / std::sqrt(1.0 + std::pow(w, 4))).margin(2e-3));
     if (f == 20.0) CHECK(peak == Approx(gain).margin(2e-3));
@@ -42,9 +43,11 @@ TEST_CASE("sensor filter: DC gain 1, -3 dB at the cutoff, steady start, range ch
   CHECK_THROWS_AS(sim::SensorFilter(0.0, 200.0), InputError);
 }
 
-TEST_CASE("the noise fit holds on a filtered MEMS record: N within 5 %, B within 20 %", "[allan][noise_fit][sim]") {
+TEST_CASE("the noise fit holds on a filtered MEMS record: N within 5 %, B within 20 %",
+          "[allan][noise_fit][sim]") {
   const auto t0 = std::chrono::steady_clock::now();
-  sim::ImuSpec spec = sim::mpu6050_class();  // 200 Hz; gyro 0.3 deg/sqrt(h), 20 deg/h; accel 400 ug/sqrt(Hz), 60 ug
+  sim::ImuSpec spec =
+      sim::mpu6050_class();  // 200 Hz; gyro 0.3 deg/sqrt(h), 20 deg/h; accel 400 ug/sqrt(Hz), 60 ug
   sim::ScenarioOptions opts;
   opts.duration_s = 3600.0;
   opts.sensor_filter_hz = 0.2 * spec.rate_hz / 2.0;
@@ -71,12 +74,13 @@ TEST_CASE("the noise fit holds on a filtered MEMS record: N within 5 %, B within
     const noise::NoiseFit ff = noise::fit_noise(x, tau0, flag);
     const noise::NoiseFit fn = noise::fit_noise(x, tau0, none);
     const noise::SlopeReadings r = noise::slope_readings(fd);
-    std::printf("%s: N/truth detected %.4f (cut %.3g s) flag %.4f none %.4f; B/truth detected %.3f flag %.3f; "
-                "N reading/truth %.4f; rms %.3f\n",
-                axis, fd.terms.white / s.white_density, fd.tau_cut, ff.terms.white / s.white_density,
-                fn.terms.white / s.white_density, fd.terms.bias_instability / s.bias_instability,
-                ff.terms.bias_instability / s.bias_instability, r.white->value / s.white_density,
-                fd.rms_rel_residual);
+    std::printf(
+        "%s: N/truth detected %.4f (cut %.3g s) flag %.4f none %.4f; B/truth detected %.3f flag %.3f; "
+        "N reading/truth %.4f; rms %.3f\n",
+        axis, fd.terms.white / s.white_density, fd.tau_cut, ff.terms.white / s.white_density,
+        fn.terms.white / s.white_density, fd.terms.bias_instability / s.bias_instability,
+        ff.terms.bias_instability / s.bias_instability, r.white->value / s.white_density,
+        fd.rms_rel_residual);
     CHECK(fd.cut_reason == "detected");
     CHECK(fd.tau_cut > 0.0);
     CHECK(ff.tau_cut == Approx(10.0 / opts.sensor_filter_hz));

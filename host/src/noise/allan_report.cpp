@@ -173,6 +173,7 @@ namespace {
 struct KalibrPair {
   double white = -1.0, walk = -1.0;
   std::vector<std::string> white_bounds, walk_bounds;  // axes that gave a bound
+  bool walk_is_bound = false;                          // the written random walk is a bound
 };
 
 void add_axis(KalibrPair& k, const AxisResult& a) {
@@ -183,13 +184,17 @@ void add_axis(KalibrPair& k, const AxisResult& a) {
     k.white_bounds.push_back(a.axis);
   }
   double rw = f.terms.random_walk;
-  if (rw == 0.0) {
+  const bool bound = rw == 0.0;
+  if (bound) {
     const AllanCurvePoint& last = f.last_used();
     rw = std::sqrt(last.avar * 3.0 / last.tau);
     k.walk_bounds.push_back(a.axis + " (tau " + format_number(last.tau) + " s)");
   }
   k.white = std::max(k.white, n);
-  k.walk = std::max(k.walk, rw);
+  if (rw > k.walk) {
+    k.walk = rw;
+    k.walk_is_bound = bound;
+  }
 }
 
 std::string joined(const std::vector<std::string>& v) {
@@ -233,12 +238,12 @@ std::string kalibr_yaml(const AllanRun& run) {
   if (accel.white >= 0) {
     y << "accelerometer_noise_density: " << format_number(accel.white) << "  # m/s^2/sqrt(Hz) (VRW)\n"
       << "accelerometer_random_walk: " << format_number(accel.walk) << "  # m/s^3/sqrt(Hz)"
-      << (accel.walk_bounds.empty() ? "" : " (bound from the longest tau)") << "\n";
+      << (accel.walk_is_bound ? " (bound from the longest tau)" : "") << "\n";
   }
   if (gyro.white >= 0) {
     y << "gyroscope_noise_density: " << format_number(gyro.white) << "  # rad/s/sqrt(Hz) (ARW)\n"
       << "gyroscope_random_walk: " << format_number(gyro.walk) << "  # rad/s^2/sqrt(Hz)"
-      << (gyro.walk_bounds.empty() ? "" : " (bound from the longest tau)") << "\n";
+      << (gyro.walk_is_bound ? " (bound from the longest tau)" : "") << "\n";
   }
   y << "update_rate: " << format_number(1.0 / run.tau0) << "  # Hz\n";
   return y.str();
