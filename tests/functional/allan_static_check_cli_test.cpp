@@ -61,7 +61,7 @@ TEST_CASE("allan refuses a dynamic and a rate-table run, and --allow-motion warn
   CHECK(warned);
 
   // Rate table about each axis: the labels say so; without labels the gyro means do.
-  const std::string rt = simulated("rt", "--scenario rate-test --preset mpu6050-class --duration-scale 0.2");
+  const std::string rt = simulated("rt", "--scenario rate-test --preset mpu6050-class --duration-scale 0.1");
   const cli::Result b = cli::run("allan -i " + q(rt) + " -o " + q(dir() / "rt.json"), dir());
   CHECK(b.status == 1);
   CHECK_THAT(b.err, Catch::Contains("rotations among them"));
@@ -119,7 +119,7 @@ TEST_CASE("allan: a constant channel gets no fit, the other axes do", "[allan][s
 
 TEST_CASE("allan detects a simulated sensor filter band and leaves it out of the fit", "[allan][static]") {
   const std::string f = simulated("filt",
-                                  "--scenario static --preset mpu6050-class --duration 600 "
+                                  "--scenario static --preset mpu6050-class --duration 300 "
                                   "--sensor-filter-hz 20");
   CHECK_THAT(cli::slurp(f), Catch::Contains("# sensor_filter_hz=20"));
   const cli::Result r = cli::run("allan -i " + q(f) + " --columns gx,ax -o " + q(dir() / "filt.json"), dir());
