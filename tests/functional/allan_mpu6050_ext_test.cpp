@@ -2,7 +2,7 @@
 // (example_data_tinit_calc.csv, 449 s at 100 Hz, raw counts read with the nominal 131 LSB/(deg/s)
 // and 16384 LSB/g). The record passes the static check; no filter band is found (its short-tau
 // deviations lie on the white-noise line); on every axis the edf-weighted fit's N agrees with the
-// IEEE 952 -1/2 line reading within 1 % and no fitted term exceeds its slope-reading bound; the
+// IEEE 952 -1/2 line reading (-1 % .. +2 %) and no fitted term exceeds its slope-reading bound; the
 // Kalibr yaml has non-zero random walks. The log's moving files (a hand-made 90 deg turn, the
 // 10-pose calibration log) are refused as not static.
 #include <catch2/catch.hpp>
@@ -43,7 +43,9 @@ TEST_CASE("allan on the MPU-6050 static log: fit and IEEE 952 readings agree", "
     CHECK(f["rms_rel_residual"].get<double>() < 0.05);
     const double n_fit = j["noise"][a]["white"]["value"].get<double>();
     CHECK(s["white"]["on_slope"] == true);
-    CHECK(s["white"]["value"].get<double>() == Approx(n_fit).epsilon(0.01));
+    // The reading bounds N from above (Q adds at the shortest taus): within -1 % .. +2 % of the fit.
+    CHECK(s["white"]["value"].get<double>() >= 0.99 * n_fit);
+    CHECK(s["white"]["value"].get<double>() <= 1.02 * n_fit);
     CHECK(s["white"]["lo"].get<double>() < s["white"]["value"].get<double>());
     CHECK(s["white"]["hi"].get<double>() > s["white"]["value"].get<double>());
     // Each reading bounds its term: the fit stays below the upper limit.
