@@ -13,6 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 include(ImucalEmbedded)   # imucal_embedded_flags: the enforced no-heap / no-exceptions subset
+include(ImucalSanitize)   # -DIMUCAL_SANITIZE=ON (ASan + UBSan), -DIMUCAL_FUZZ=ON (libFuzzer, fuzz/)
 
 add_subdirectory(common)
 add_subdirectory(target)
@@ -25,5 +26,8 @@ else()
   add_subdirectory(host)
   add_subdirectory(tests)
   add_subdirectory(bench)
+  if(IMUCAL_FUZZ)
+    add_subdirectory(fuzz)  # libFuzzer targets and their ctest smoke runs (docs/fuzzing.md)
+  endif()
   include(ImucalFirmware)  # builds the Cortex-M4F firmware as a sub-build when the toolchain exists
 endif()

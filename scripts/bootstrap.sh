@@ -13,6 +13,7 @@ packages=(
   binutils-arm-none-eabi qemu-system-arm                                     # firmware: tools, QEMU
   gnuplot-nox                               # Allan deviation plots
   clang-format                              # the source_format test (clang-format 14)
+  clang libclang-rt-14-dev llvm             # sanitize preset + fuzz/ (docs/fuzzing.md): libFuzzer, ASan/UBSan runtimes, llvm-symbolizer
   git                                       # the source_format test lists the tracked sources
 )
 missing=()

@@ -37,6 +37,7 @@ set(IMUCAL_TEST_LINKS
   evaluate_cli_test                  nlohmann_json::nlohmann_json
   export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
   ferraris_test                      imucal::calib
+  fuzz_regressions_test              imucal::model imucal::train
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json

@@ -136,7 +136,7 @@ imucal_status_t parse_temperature(ByteReader& r, TemperatureTerms<float>& t,
 imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept {
   if (size < 8) return IMUCAL_ERR_TRUNCATED;
   if (data == nullptr) return IMUCAL_ERR_NULL;
-  for (int i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     if (data[header_offset::kMagic + i] != kMagic[i]) return IMUCAL_ERR_BAD_MAGIC;
   }
   const std::uint16_t version = read_u16_le(data + header_offset::kVersion);

@@ -107,7 +107,7 @@ imucal_status_t blob_write(const Model& model, std::uint8_t* buf, std::size_t ca
   }
 
   for (std::size_t i = 0; i < kHeaderSize; ++i) buf[i] = 0;
-  for (int i = 0; i < 4; ++i) buf[header_offset::kMagic + i] = kMagic[i];
+  for (std::size_t i = 0; i < 4; ++i) buf[header_offset::kMagic + i] = kMagic[i];
   write_u16_le(buf + header_offset::kVersion, blob_version_for(model));
   write_u16_le(buf + header_offset::kHeaderSize, static_cast<std::uint16_t>(kHeaderSize));
   bool past_nul = false;

@@ -70,7 +70,7 @@ Sections read_section_list(const std::string& path) {
   json j;
   try {
     j = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   if (!j.is_object())

@@ -50,7 +50,12 @@ std::vector<double> read_column(const std::string& path, const ColumnReadOptions
     if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) {
       throw InputError(where(path, lineno) + "expected one finite number per line, got '" + text + "'");
     }
-    out.push_back(static_cast<double>((v - opt.offset) * opt.scale));
+    const double d = static_cast<double>((v - opt.offset) * opt.scale);
+    if (!std::isfinite(d)) {  // finite in long double, beyond the range of a double
+      throw InputError(where(path, lineno) + "'" + text +
+                       "' is beyond the range of a double (|v| < 1.8e308)");
+    }
+    out.push_back(d);
   }
   if (in.bad()) throw InputError(path + ": read error");
   if (out.empty()) throw InputError(path + ": no values");

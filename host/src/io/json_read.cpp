@@ -84,8 +84,8 @@ int JsonReader::integer_in(const json& j, const std::string& key, long long lo, 
   if (!j.is_number_integer()) fail(key, "must be an integer");
   const long long v = j.get<long long>();
   if (v < lo || v > hi) {
-    fail(key,
-         "= " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    // j.dump(), not v: an unsigned value beyond LLONG_MAX does not fit v.
+    fail(key, "= " + j.dump() + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return static_cast<int>(v);
 }

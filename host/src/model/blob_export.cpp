@@ -23,7 +23,7 @@ std::unique_ptr<Model> read_model(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   return std::make_unique<Model>(model_from_json(j, path));

@@ -68,7 +68,7 @@ json calibration_to_json(const Calibration& cal) {
   return j;
 }
 
-Calibration calibration_from_json(const json& j, const std::string& src) {
+Calibration calibration_from_json(const json& j, const std::string& src) try {
   if (!j.is_object()) throw InputError(src + ": not a JSON object");
   const std::string format = j.value("format", "");
   if (format != "imucal.calibration" && format != "imucal.model") {
@@ -99,13 +99,16 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
   gyro_units_code(cal.gyro.units, src);
   accel_units_code(cal.accel.units, src);
   return cal;
+} catch (const json::exception& e) {  // a value of another type than the key takes (found by fuzz/)
+  throw InputError(src + ": a key holds a value of the wrong type (" + e.what() +
+                   "): see docs/interfaces.md for the types");
 }
 
 Calibration read_calibration(const std::string& path) {
   json j;
   try {
     j = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   return calibration_from_json(j, path);

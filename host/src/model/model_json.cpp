@@ -205,13 +205,16 @@ json layer_json(LayerType type, std::uint32_t in, std::uint32_t out, Activation 
 
 const char* nn_mode_name(NnMode mode) { return mode == NnMode::kResidual ? "residual" : "replace"; }
 
-Model model_from_json(const json& j, const std::string& src) {
+Model model_from_json(const json& j, const std::string& src) try {
   const Calibration cal = calibration_from_json(j, src);
   Model m = calibration_to_model(cal);
   if (j.value("format", "") == "imucal.model" && j.contains("nn") && !j["nn"].is_null()) {
     parse_nn(j["nn"], m.nn, src);
   }
   return m;
+} catch (const json::exception& e) {  // a value of another type than the key takes (found by fuzz/)
+  throw InputError(src + ": a key holds a value of the wrong type (" + e.what() +
+                   "): see docs/interfaces.md for the types");
 }
 
 json model_to_json(const Model& m) {

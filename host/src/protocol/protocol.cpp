@@ -202,7 +202,7 @@ Protocol read_protocol(const std::string& path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   return parse_protocol(j, path);

@@ -483,7 +483,7 @@ ImuSpec load_imu_spec(const std::string& path, const std::string& preset) {
   json j;
   try {
     j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   if (preset.empty()) return imu_spec_from_json(j, path);

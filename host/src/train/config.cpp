@@ -286,7 +286,7 @@ TrainConfig read_train_config(const std::string& path) {
   json j;
   try {
     j = json::parse(read_file(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
   return parse_train_config(j, path);

@@ -51,7 +51,7 @@ void load_init_from(const TrainConfig& cfg, Network& net, Normalisation& z) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range (a number beyond a double)
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
   const auto m = std::make_unique<Model>(model_from_json(j, path));

@@ -111,7 +111,12 @@ Recording read_column_table(const std::string& path, const std::vector<std::stri
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (dst[i] == nullptr) continue;
       const long double v = parse_long(src, f[i], names[i], i);
-      dst[i]->push_back(transformed[i] ? static_cast<double>((v - offset) * scale) : static_cast<double>(v));
+      const double d = transformed[i] ? static_cast<double>((v - offset) * scale) : static_cast<double>(v);
+      if (!std::isfinite(d)) {  // finite in long double, beyond the range of a double
+        throw InputError(src.here() + "column '" + names[i] + "' (" + std::to_string(i + 1) +
+                         "): " + std::string(f[i]) + " is beyond the range of a double (|v| < 1.8e308)");
+      }
+      dst[i]->push_back(d);
     }
     rec.line.push_back(src.line_number());
   }

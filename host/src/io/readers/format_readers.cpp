@@ -68,6 +68,18 @@ void check_fields(const LineSource& src, const std::vector<std::string_view>& f,
 
 bool skip_line(std::string_view t) { return t.empty() || t[0] == '#' || t[0] == '%'; }
 
+// An xsens counter field (SampleTimeFine, PacketCounter): an integer in 0 .. 2^32-1 (a larger or
+// fractional value is no counter, and would not fit the tick arithmetic below).
+std::int64_t counter_field(const LineSource& src, std::string_view field, const std::string& name,
+                           int index) {
+  const double v = parse_number(src, field, name, index);
+  if (!(v >= 0.0) || v != std::floor(v) || v >= 4294967296.0) {
+    throw InputError(src.here() + "column '" + name + "' (" + std::to_string(index + 1) +
+                     "): expected an integer counter in 0 .. 2^32-1, got '" + std::string(field) + "'");
+  }
+  return static_cast<std::int64_t>(v);
+}
+
 double positive_rate(std::optional<double> r, const std::string& path, const std::string& what) {
   if (!r) throw InputError(path + ": " + what);
   if (!(*r > 0.0) || !std::isfinite(*r)) throw InputError(path + ": sample rate must be positive");
@@ -281,7 +293,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
     if (itemp >= 0) temp = parse_number(src, f[itemp], h.names[itemp], itemp);
     double time;
     if (ifine >= 0) {
-      const auto v = static_cast<std::int64_t>(parse_number(src, f[ifine], h.names[ifine], ifine));
+      const std::int64_t v = counter_field(src, f[ifine], h.names[ifine], ifine);
       if (row == 0)
         first_fine = v;
       else if (v < last_fine)
@@ -289,7 +301,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
       last_fine = v;
       time = double(v + fine_offset - first_fine) * 1e-4;
     } else {
-      const auto v = static_cast<std::int64_t>(parse_number(src, f[ipc], h.names[ipc], ipc));
+      const std::int64_t v = counter_field(src, f[ipc], h.names[ipc], ipc);
       if (row == 0)
         first_pc = v;
       else if (v < last_pc)
@@ -298,7 +310,7 @@ Recording read_xsens(const std::string& path, std::optional<double> rate_hz, con
       time = double(v + pc_offset - first_pc) / rate;
     }
     b->add(time, g, a, src.line_number(), src.here(), temp);
-    if (ipc >= 0) b->counter(parse_number(src, f[ipc], h.names[ipc], ipc));
+    if (ipc >= 0) b->counter(double(counter_field(src, f[ipc], h.names[ipc], ipc)));
     ++row;
   }
   if (!b) throw InputError(path + ": no header row naming Acc_X..Gyr_Z");
@@ -362,7 +374,12 @@ Recording read_euroc(const std::string& path_in, const Units& units) {
       g[i] = parse_number(src, f[1 + i], names[i], 1 + i);
       a[i] = parse_number(src, f[4 + i], names[3 + i], 4 + i);
     }
-    b.add(double(ns - t0) * 1e-9, g, a, src.line_number(), src.here());
+    std::int64_t since_t0 = 0;
+    if (__builtin_sub_overflow(ns, t0, &since_t0)) {
+      throw InputError(src.here() + "column 'timestamp' (1): " + std::string(f[0]) +
+                       " ns is out of range from the first timestamp " + std::to_string(t0) + " ns");
+    }
+    b.add(double(since_t0) * 1e-9, g, a, src.line_number(), src.here());
   }
   Recording r = b.finish(units.gyro.value_or(GyroUnit::kRadPerS), units.accel.value_or(AccelUnit::kMPerS2));
   r.metadata["format"] = "euroc";

@@ -56,6 +56,10 @@ void RecordingBuilder::keep_counter() {
 
 void RecordingBuilder::add(double t, const double gyro[3], const double accel[3], std::size_t line,
                            const std::string& here, double temp, std::string_view label) {
+  if (!std::isfinite(t)) {
+    throw InputError(here + "time " + format_number(t) +
+                     " s is not finite (check the sample rate: t = row / rate)");
+  }
   if (!(t > last_t_)) {
     throw InputError(here + "time " + format_number(t) + " s does not increase (previous " +
                      format_number(last_t_) + " s)");
