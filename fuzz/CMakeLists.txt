@@ -42,4 +42,8 @@ imucal_fuzz_target(blob blob imucal::runtime)
 imucal_fuzz_target(recording recording imucal::io)
 imucal_fuzz_target(calibration_json calibration_json imucal::model)
 imucal_fuzz_target(model_json model_json imucal::model)
-imucal_fuzz_target(train_config train_config imucal::train)
+# The training config reader alone (train/config.cpp, and loss.cpp for parse_loss), not the whole
+# train module with the simulator, the calibrations and Ceres, which it does not call.
+imucal_fuzz_target(train_config train_config imucal::model)
+target_sources(fuzz_train_config PRIVATE ${PROJECT_SOURCE_DIR}/host/src/train/config.cpp
+                                         ${PROJECT_SOURCE_DIR}/host/src/train/loss.cpp)

@@ -14,6 +14,16 @@
 using namespace imucal::host;
 using namespace imucal::host::readers;
 
+// AddressSanitizer (the sanitize build, docs/fuzzing.md) keeps freed blocks in quarantine and adds
+// shadow memory: the peak RSS then measures the sanitizer, not the reader.
+#if defined(__SANITIZE_ADDRESS__)
+#define IMUCAL_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IMUCAL_TEST_ASAN 1
+#endif
+#endif
+
 TEST_CASE("reader errors: file, line, column, what was expected", "[readers]") {
   cli::TempDir d;
   cli::write_text(d / "c.csv", "Fs,100\nax,ay,az,gx,gy,gz\n1,2,3,4,5,6\n1,2,x3,4,5,6\n");
@@ -71,6 +81,10 @@ TEST_CASE("readers stream: memory grows with the kept columns, not the text", "[
   REQUIRE(r.rows() == rows);
   const double grown = double(after.ru_maxrss - before.ru_maxrss) * 1024.0;  // bytes (Linux: KiB)
   INFO("file " << file_bytes << " B, peak growth " << grown << " B");
+#ifdef IMUCAL_TEST_ASAN
+  WARN("peak-RSS bound not checked under AddressSanitizer (quarantine, shadow memory)");
+  return;
+#endif
   // 7 columns + the line index, doubled by vector growth at worst: ~128 B per row; the text is ~260 B per
   // row.
   CHECK(grown < 0.75 * double(file_bytes));
