@@ -23,7 +23,8 @@ std::string fix_for(const std::string& sensor, const std::string& held, const st
 
 }  // namespace
 
-void require_blob_units(const Recording& rec, const Model& blob, const std::string& blob_source) {
+std::optional<std::string> blob_units_mismatch(const Recording& rec, const Model& blob,
+                                               const std::string& blob_source) {
   const std::string held[2] = {rec.metadata_or("gyro_units", unit_name(GyroUnit::kRadPerS)),
                                rec.metadata_or("accel_units", unit_name(AccelUnit::kMPerS2))};
   const std::string want[2] = {unit_name(static_cast<GyroUnit>(blob.gyro.units)),
@@ -31,10 +32,14 @@ void require_blob_units(const Recording& rec, const Model& blob, const std::stri
   const char* sensor[2] = {"gyro", "accel"};
   for (int i = 0; i < 2; ++i) {
     if (held[i] == want[i]) continue;
-    throw InputError(rec.source + ": " + sensor[i] + " held in " + held[i] + ", but " + blob_source +
-                     " corrects " + sensor[i] + " in " + want[i] + ": " +
-                     fix_for(sensor[i], held[i], want[i]));
+    return rec.source + ": " + sensor[i] + " held in " + held[i] + ", but " + blob_source + " corrects " +
+           sensor[i] + " in " + want[i] + ": " + fix_for(sensor[i], held[i], want[i]);
   }
+  return std::nullopt;
+}
+
+void require_blob_units(const Recording& rec, const Model& blob, const std::string& blob_source) {
+  if (const auto m = blob_units_mismatch(rec, blob, blob_source)) throw InputError(*m);
 }
 
 }  // namespace imucal::host

@@ -4,6 +4,7 @@
 // Used by `imucal apply` and `imucal evaluate`.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "imucal/model.hpp"
@@ -11,6 +12,9 @@
 
 namespace imucal::host {
 
+// The mismatch's one-line message, or nothing when the units agree.
+std::optional<std::string> blob_units_mismatch(const Recording& rec, const Model& blob,
+                                               const std::string& blob_source);
 // Throws InputError "REC: gyro held in X, but BLOB expects Y: ..." saying which flag fixes it.
 void require_blob_units(const Recording& rec, const Model& blob, const std::string& blob_source);
 

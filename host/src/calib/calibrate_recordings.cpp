@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
 #include "calib/calibrate.hpp"
 #include "calib/ferraris.hpp"
 #include "calib/multi_position.hpp"
@@ -60,6 +61,54 @@ std::optional<double> metadata_number(const Recording& r, const char* key) {
 double gravity_for(const CalibrateRequest& req, const Recording& r, double fallback) {
   if (req.gravity_m_s2) return *req.gravity_m_s2;
   return metadata_number(r, "gravity_m_s2").value_or(fallback);
+}
+
+// The saturation ranges of the calibration, in the recording's units: the flags, else metadata
+// gyro_range / accel_range, else the simulator's imu_spec (SI: only when the recording is held in
+// rad/s and m/s2), else none (0). A source is named in the summary; none is said too.
+void carry_ranges(const CalibrateRequest& req, const Recording& rec, CalibrateOutcome& out) {
+  Calibration& cal = out.calibration;
+  std::optional<nlohmann::json> spec;
+  const std::string spec_text = rec.metadata_or("imu_spec", "");
+  if (!spec_text.empty()) {
+    try {
+      spec = nlohmann::json::parse(spec_text);
+    } catch (const nlohmann::json::exception&) {
+      spec.reset();
+    }
+  }
+  struct Part {
+    const char* name;
+    const std::optional<double>& flag;
+    SensorCal& sensor;
+    const char* spec_key;  // in the spec's units (deg/s, m/s2)
+    double spec_to_si;
+    const char* si_units;
+  };
+  const Part parts[2] = {{"gyro", req.gyro_range, cal.gyro, "range_deg_per_s", M_PI / 180.0, "rad/s"},
+                         {"accel", req.accel_range, cal.accel, "range_m_per_s2", 1.0, "m/s2"}};
+  std::string none;
+  for (const Part& p : parts) {
+    const std::string meta_key = std::string(p.name) + "_range";
+    if (p.flag) {
+      p.sensor.range = *p.flag;
+    } else if (const std::optional<double> m = metadata_number(rec, meta_key.c_str())) {
+      if (!(*m >= 0) || !std::isfinite(*m))
+        throw InputError(rec.source + ": metadata " + meta_key + " must be a finite number >= 0");
+      p.sensor.range = *m;
+    } else if (spec && p.sensor.units == p.si_units && spec->contains(p.name) &&
+               (*spec)[p.name].is_object() && (*spec)[p.name].contains(p.spec_key) &&
+               (*spec)[p.name][p.spec_key].is_number()) {
+      p.sensor.range = (*spec)[p.name][p.spec_key].get<double>() * p.spec_to_si;
+    }
+    if (!(p.sensor.range > 0)) none += (none.empty() ? "" : " and ") + std::string(p.name);
+  }
+  if (!none.empty()) {
+    appendf(out.summary,
+            "  note: no %s saturation range (flags --gyro-range/--accel-range or metadata gyro_range/"
+            "accel_range): the blob will not flag saturated samples\n",
+            none.c_str());
+  }
 }
 
 CalibrateOutcome run_multi_position(const CalibrateRequest& req, const std::vector<Recording>& recs) {
@@ -119,7 +168,7 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
   return out;
 }
 
-CalibrateOutcome run_classical(const CalibrateRequest& req) {
+CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Recording>& recs) {
   CalibrateOptions opt;
   opt.method = parse_method(req.method);
   opt.latitude_deg = req.latitude_deg;
@@ -127,7 +176,6 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
   opt.rate_ref_rad_s = req.rate_ref_rad_s;
   opt.rate_tolerance = req.rate_tolerance;
   if (!req.segments.empty()) opt.segments = parse_segment_source(req.segments);
-  std::vector<Recording> recs = read_inputs(req);
   const CalibrationResult res = calibrate_detailed(recs, opt);
   CalibrateOutcome out{res.calibration, {}};
   const auto& g = res.gyro_quality.residual_rms;
@@ -138,6 +186,20 @@ CalibrateOutcome run_classical(const CalibrateRequest& req) {
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
+  // Six-position without rotations: the gyro scale stays identity; say so, not only in the JSON.
+  std::string axes;
+  for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
+    const std::string prefix = "gyro scale factor ";
+    if (note.is_string() && note.get<std::string>().rfind(prefix, 0) == 0)
+      axes += (axes.empty() ? "" : ", ") + note.get<std::string>().substr(prefix.size(), 1);
+  }
+  if (!axes.empty()) {
+    appendf(
+        out.summary,
+        "  note: gyro scale factor %s not estimated (no rot_<axis>_cw/ccw rotations found): the gyro matrix "
+        "diagonal stays 1 (identity); record rotations at the rate reference for it (see quality.notes)\n",
+        axes.c_str());
+  }
   if (req.temp_degree != 0) {
     if (opt.method != Method::kLsq) throw InputError("calibrate: --temp-degree needs --method lsq");
     TemperatureFitOptions t;
@@ -160,9 +222,12 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   }
   if (req.temp_degree != 0 && req.method != "lsq")
     throw InputError("calibrate: --temp-degree needs --method lsq");
-  if (req.method == "multi-position") return run_multi_position(req, read_inputs(req));
-  if (req.method == "ferraris") return run_ferraris(req, read_inputs(req));
-  return run_classical(req);
+  const std::vector<Recording> recs = read_inputs(req);
+  CalibrateOutcome out = req.method == "multi-position" ? run_multi_position(req, recs)
+                         : req.method == "ferraris"     ? run_ferraris(req, recs)
+                                                        : run_classical(req, recs);
+  carry_ranges(req, recs.front(), out);
+  return out;
 }
 
 }  // namespace imucal::host::calib

@@ -34,6 +34,9 @@ struct CalibrateRequest {
   std::string sections;                 // ferraris: JSON section list ("": the labels)
   int temp_degree = 0;  // lsq: temperature terms of this degree (0 none, 1..3; temperature_fit.hpp)
   std::optional<double> temp_ref_c;  // their T_ref, deg C (unset: middle of the fitted range)
+  // Saturation ranges in the recordings' units (unset: metadata gyro_range / accel_range, else the
+  // simulator's imu_spec metadata when held in SI, else none); written to the calibration.
+  std::optional<double> gyro_range, accel_range;
 };
 
 struct CalibrateOutcome {

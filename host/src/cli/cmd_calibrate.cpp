@@ -18,6 +18,7 @@
 #include "calib/calibrate_recordings.hpp"
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
+#include "cli/numeric_checks.hpp"
 #include "io/readers/read_recording.hpp"
 #include "model/calibration.hpp"
 
@@ -34,6 +35,9 @@ struct CalibrateArgs {
   CLI::Option* init_static_opt = nullptr;
   double temp_ref = 0.0;
   CLI::Option* temp_ref_opt = nullptr;
+  double gyro_range = 0.0, accel_range = 0.0;
+  CLI::Option* gyro_range_opt = nullptr;
+  CLI::Option* accel_range_opt = nullptr;
 };
 
 calib::CalibrateRequest request_from(const CalibrateArgs& a) {
@@ -45,6 +49,8 @@ calib::CalibrateRequest request_from(const CalibrateArgs& a) {
   if (a.input.rate_given()) r.rate_hz = a.input.rate;
   if (*a.init_static_opt) r.init_static_s = a.init_static;
   if (*a.temp_ref_opt) r.temp_ref_c = a.temp_ref;
+  if (*a.gyro_range_opt) r.gyro_range = a.gyro_range;
+  if (*a.accel_range_opt) r.accel_range = a.accel_range;
   return r;
 }
 
@@ -72,16 +78,19 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("-o,--output", args->req.output, "calibration JSON to write")->required();
   args->latitude_opt = cmd->add_option("--latitude", args->latitude,
                                        "site latitude, deg: models the vertical Earth rate and WGS84 gravity "
-                                       "(default: metadata latitude_deg, else none)");
+                                       "(default: metadata latitude_deg, else none)")
+                           ->check(checks::in_range(-90.0, 90.0));
   args->gravity_opt =
       cmd->add_option("--gravity", args->gravity,
                       "local gravity, m/s^2 (default: metadata gravity_m_s2, else WGS84 at the "
-                      "latitude, else 9.80665)");
-  cmd->add_option("--rate-ref", args->req.rate_ref_rad_s, "turntable rate reference K, rad/s (default 1)");
+                      "latitude, else 9.80665)")
+          ->check(checks::positive());
+  cmd->add_option("--rate-ref", args->req.rate_ref_rad_s, "turntable rate reference K, rad/s (default 1)")
+      ->check(checks::positive());
   cmd->add_option("--rate-tolerance", args->req.rate_tolerance,
                   "classical: each rotation's bias-corrected rate must be within this fraction of K\n"
                   "(dimensionless, default 0.05; raise it for a gyro whose scale error is larger)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(checks::in_range(0.0, 1.0));
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")
@@ -91,12 +100,16 @@ void register_calibrate(CLI::App& app) {
                   "ferraris' rate; overrides the file's)");
   args->init_static_opt =
       cmd->add_option("--init-static", args->init_static,
-                      "multi-position: initial static time, s (default: metadata init_static_s)");
+                      "multi-position: initial static time, s (default: metadata init_static_s)")
+          ->check(checks::non_negative());
   cmd->add_option("--min-pose", args->req.min_pose_s,
-                  "multi-position: shortest static pose kept, s (default 1)");
-  cmd->add_option("--window", args->req.window_s, "multi-position: variance window, s (default 1)");
+                  "multi-position: shortest static pose kept, s (default 1)")
+      ->check(checks::positive());
+  cmd->add_option("--window", args->req.window_s, "multi-position: variance window, s (default 1)")
+      ->check(checks::positive());
   cmd->add_option("--rotation-deg", args->req.rotation_deg,
-                  "ferraris: known angle of each rotation section, deg (default -360: one clockwise turn)");
+                  "ferraris: known angle of each rotation section, deg (default -360: one clockwise turn)")
+      ->check(checks::non_zero());
   cmd->add_option(
       "--sections", args->req.sections,
       "ferraris: JSON section list {\"x_p\": {\"start\": ROW, \"end\": ROW}, ...} (default: the labels)");
@@ -107,7 +120,21 @@ void register_calibrate(CLI::App& app) {
       ->check(CLI::Range(0, 3));
   args->temp_ref_opt =
       cmd->add_option("--temp-ref", args->temp_ref,
-                      "T_ref of the temperature terms, deg C (default: middle of the fitted range)");
+                      "T_ref of the temperature terms, deg C (default: middle of the fitted range)")
+          ->check(checks::in_range(-100.0, 200.0));
+  args->gyro_range_opt =
+      cmd->add_option(
+             "--gyro-range", args->gyro_range,
+             "|gyro| at which the sensor saturates, in the recording's gyro units (rad/s or counts),\n"
+             "written to CAL.json and the blob so saturated samples are flagged (default: metadata\n"
+             "gyro_range, else the simulator's imu_spec, else none)")
+          ->check(checks::non_negative());
+  args->accel_range_opt =
+      cmd->add_option(
+             "--accel-range", args->accel_range,
+             "|accel| at which the sensor saturates, in the recording's accel units (m/s2 or counts)\n"
+             "(default: metadata accel_range, else the simulator's imu_spec, else none)")
+          ->check(checks::non_negative());
   cmd->callback([args] { run_calibrate(*args); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
+#include "cli/std_streams.hpp"
 #include "io/convert_recording.hpp"
 
 namespace imucal::host {
@@ -20,8 +21,8 @@ struct ConvertArgs {
 
 void run_convert(const ConvertArgs& a) {
   require_input(a.in, !a.input.empty());
-  const ConvertResult r = convert_recording(a.in.format, a.input, read_options(a.in), a.output);
-  std::printf("%s\n", r.summary.c_str());
+  const ConvertResult r = convert_recording(a.in.format, stdin_path(a.input), read_options(a.in), a.output);
+  std::fprintf(a.output == "-" ? stderr : stdout, "%s\n", r.summary.c_str());  // -o -: the csv is stdout
 }
 
 }  // namespace
@@ -35,9 +36,9 @@ void register_convert(CLI::App& app) {
       "other columns of a csv input; '# key=value' metadata with the units held (gyro_units,\n"
       "accel_units), the file's (source_gyro_units, ...), source_format, rate_hz and the dropped\n"
       "samples found. Without a t column, t = counter / --rate or row / --rate. Written atomically.");
-  cmd->add_option("-i,--input", args->input, "recording to convert (not with --format imutk)")
-      ->check(CLI::ExistingPath);
-  cmd->add_option("-o,--output", args->output, "csv to write")->required();
+  cmd->add_option("-i,--input", args->input, "recording to convert (not with --format imutk); - reads stdin")
+      ->check(existing_path_or_stdin());
+  cmd->add_option("-o,--output", args->output, "csv to write; - writes stdout")->required();
   add_input_flags(cmd, args->in, "sample rate, Hz: formats without time, or overriding the file's");
   cmd->callback([args] { run_convert(*args); });
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "demo/demo.hpp"
 #include "io/errors.hpp"
 
@@ -28,7 +29,8 @@ void register_demo(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--duration-scale", opt->duration_scale,
                   "scale the simulated hold times (< 1: faster, less accurate)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(checks::positive());
   cmd->callback([opt] {
     if (!opt->out_dir.empty()) {
       std::error_code ec;

@@ -8,6 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
+#include "cli/numeric_checks.hpp"
+#include "cli/std_streams.hpp"
 #include "eval/evaluate_files.hpp"
 
 namespace imucal::host {
@@ -20,12 +22,13 @@ struct EvaluateArgs {
   bool no_classical = false, no_oracle = false;
   InputFlags in;
   std::string protocol;  // truth-less checks (eval/truthless_checks.hpp)
+  bool force = false;
 };
 
 void run_evaluate(const EvaluateArgs& a) {
   eval::EvaluateFilesOptions opt;
   require_input(a.in, !a.inputs.empty());
-  opt.inputs = a.inputs;
+  for (const std::string& in : a.inputs) opt.inputs.push_back(stdin_path(in));
   opt.format = a.in.format;
   opt.read = read_options(a.in);
   opt.models = a.models;
@@ -35,6 +38,8 @@ void run_evaluate(const EvaluateArgs& a) {
   opt.eval.classical_part = !a.no_classical;
   opt.eval.oracle = !a.no_oracle;
   opt.protocol = a.protocol;
+  opt.force = a.force;
+  opt.warn = [](const std::string& m) { std::fprintf(stderr, "imucal evaluate: %s\n", m.c_str()); };
   eval::evaluate_files(opt, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
 }
 
@@ -51,15 +56,18 @@ void register_evaluate(CLI::App& app) {
       "Figures per axis: RMS of the error's means over --window seconds (deg/h, ug; the white noise\n"
       "averaged down), RMS per sample, mean; '/oracle' = the window RMS over the oracle's.\n"
       "The recording is read by the one reader (--format, unit flags) and must be held in each\n"
-      "blob's units. A recording without truth columns gets the checks that need none (with\n"
-      "--protocol: commanded rates and known angles too).");
-  cmd->add_option("-i,--input", args->inputs,
-                  "recording(s), with truth columns or not (then --protocol), any --format (not with imutk)")
-      ->check(CLI::ExistingPath);
+      "blob's units, by its sensor, at its rate, not corrected already (--force overrides, printed as\n"
+      "such); a corrected file (imucal apply) gets no oracle row. A recording without truth columns\n"
+      "gets the checks that need none (with --protocol: commanded rates and known angles too).");
+  cmd->add_option(
+         "-i,--input", args->inputs,
+         "recording(s), with truth columns or not (then --protocol), any --format (not with imutk);\n"
+         "- reads stdin")
+      ->check(existing_path_or_stdin());
   cmd->add_option("-m,--model", args->models, "blob file(s) (imucal export / imucal train)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--name", args->names, "row name for each --model, in order (default: file stem)");
-  cmd->add_option("--window", args->window_s, "averaging window, s (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--window", args->window_s, "averaging window, s (default 1)")->check(checks::positive());
   cmd->add_flag("--no-classical", args->no_classical, "no '<name> classical' rows");
   cmd->add_flag("--no-oracle", args->no_oracle, "no oracle row");
   add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
@@ -70,6 +78,9 @@ void register_evaluate(CLI::App& app) {
          "truth columns gets those checks only (statics only without --protocol)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
+  cmd->add_flag("--force", args->force,
+                "evaluate a blob even when sensor id, units, rate, temperature or an earlier correction do\n"
+                "not match the recording (each mismatch is printed on stderr)");
   cmd->callback([args] { run_evaluate(*args); });
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "model/blob_export.hpp"
 
 namespace imucal::host {
@@ -37,11 +38,13 @@ void register_export(CLI::App& app) {
                   "and `NAME_size`");
   cmd->add_option("--c-dir", args->c_dir, "folder for the C files (default: the folder of -o, else .)");
   cmd->add_option("--sensor-id", args->sensor_id, "override the sensor id (<= 31 ASCII characters)");
-  cmd->add_option("--rate", args->rate_hz, "override the sample rate, Hz");
+  cmd->add_option("--rate", args->rate_hz, "override the sample rate, Hz")->check(checks::positive());
   cmd->add_option("--gyro-range", args->gyro_range,
-                  "|gyro| at which samples are flagged saturated, in the gyro's units (0: none)");
+                  "|gyro| at which samples are flagged saturated, in the gyro's units (0: none)")
+      ->check(checks::non_negative());
   cmd->add_option("--accel-range", args->accel_range,
-                  "|accel| at which samples are flagged saturated, in the accel's units (0: none)");
+                  "|accel| at which samples are flagged saturated, in the accel's units (0: none)")
+      ->check(checks::non_negative());
   cmd->callback([args] { run_export(*args); });
 }
 

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/numeric_checks.hpp"
 #include "io/errors.hpp"
 #include "sim/scenario_protocol.hpp"
 #include "sim/scenarios.hpp"
@@ -184,9 +185,9 @@ void register_simulate(CLI::App& app) {
       ->check(unsigned_check("--seed"));
   cmd->add_option("--duration-scale", args->duration_scale,
                   "multiply every hold time by K (> 0); transitions keep their length. Default 1")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--duration", args->duration_s, "static scenario only: length in seconds (default 3600)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--rates", args->rates,
                   "step-rates only: the rate levels in rad/s, in order, as FROM:TO:COUNT (linspace,\n"
                   "COUNT >= 1, FROM > TO allowed: 1:-1:119 = the thesis' halved steps) or a,b,c.\n"
@@ -199,17 +200,17 @@ void register_simulate(CLI::App& app) {
       ->check(unsigned_check("--motion-seed"));
   cmd->add_option("--motion-amplitude", args->motion_amplitude,
                   "dynamic only: scales body rates and linear accelerations, (0, 10], default 1")
-      ->check(CLI::Range(0.0, 10.0));
+      ->check(checks::in_range(0.0, 10.0));
   cmd->add_option("--rate-dither", args->rate_dither,
                   "rate-test / step-rates: servo dither of every rate hold, a fraction of its rate in\n"
                   "[0, 0.2] (square wave: the rate alternates between w (1 + d) and w (1 - d)); default 0")
-      ->check(CLI::Range(0.0, 0.2));
+      ->check(checks::in_range(0.0, 0.2));
   cmd->add_option("--rate-dither-hz", args->rate_dither_hz, "frequency of --rate-dither, Hz (default 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--tilt-rate", args->tilt_rate,
                   "six-position / rate-test: make every pose change a slow tilt at this rate, deg/s\n"
                   "(1 s ramps, constant rate between); default 0 = the smooth 2 s + 4 s per 180 deg tips")
-      ->check(CLI::Range(0.0, 90.0));
+      ->check(checks::in_range(0.0, 90.0));
   cmd->add_flag("--horizontal-table", args->horizontal_table,
                 "rate-test: the table axis is horizontal (x, y spun in the z_up pose, z in the x_up\n"
                 "pose), so the other axes turn through gravity and the Earth rate during the holds");
@@ -218,7 +219,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--drop-fraction", args->drop_fraction,
                   "drop each sample with this probability, [0, 0.5] (seeded by --drop-seed); writes the\n"
                   "counter column (+1 per nominal sample, gaps where samples were dropped)")
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(checks::in_range(0.0, 0.5));
   cmd->add_option("--drop-gaps", args->drop_gaps,
                   "drop the samples with t in [START, START + LENGTH), s, as START:LENGTH[,...]; writes\n"
                   "the counter column");

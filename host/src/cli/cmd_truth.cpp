@@ -14,6 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
+#include "cli/numeric_checks.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
@@ -110,26 +111,26 @@ void register_truth(CLI::App& app) {
                   "output recording (csv) with truth columns, written atomically")
       ->required();
   cmd->add_option("--window", args->match.window_s, "detection window, s (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--steady-factor", args->match.steady_factor,
                   "steady: window std below this times the noise floor (default 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option(
          "--static-rate", args->static_rate_deg_s,
          "a steady segment with |mean gyro| below this is static, deg/s (default 5.73 = 0.1 rad/s);\n"
          "raise it above a large gyro bias")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--split-fraction", args->match.split_fraction,
                   "cut a steady segment where the gyro level changes by more than this fraction of the\n"
                   "smallest step between consecutive protocol holds (default 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--min-segment", args->match.min_segment_s,
                   "drop steady segments shorter than this, s (default one window)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::non_negative());
   cmd->add_option("--guard", args->match.guard_s,
                   "drop this much at both ends of every steady segment, s (default one window): the tail\n"
                   "of a smooth ramp looks steady before it reaches the level")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::non_negative());
   cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
   add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->add_flag("--no-ramps", args->no_ramps,

@@ -1,5 +1,7 @@
 #include "cli/input_flags.hpp"
 
+#include "cli/numeric_checks.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -28,7 +30,7 @@ void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help)
           ->check(CLI::IsMember(readers::format_names()));
   f.acc_opt = cmd->add_option("--acc", f.acc, "imutk: accelerometer file (t x y z), instead of -i");
   f.gyro_opt = cmd->add_option("--gyro", f.gyro, "imutk: gyroscope file (t x y z), instead of -i");
-  f.rate_opt = cmd->add_option("--rate", f.rate, rate_help)->check(CLI::PositiveNumber);
+  f.rate_opt = cmd->add_option("--rate", f.rate, rate_help)->check(checks::positive());
   f.gyro_units_opt =
       cmd->add_option("--gyro-units", f.gyro_units,
                       "units of the file's gyro: rad/s | deg/s (converted to rad/s) | counts (kept)\n"
@@ -42,11 +44,11 @@ void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help)
   f.gyro_scale_opt = cmd->add_option("--gyro-counts-per-deg-s", f.gyro_counts_per_deg_s,
                                      "gyro in counts, converted to rad/s with this nominal sensitivity,\n"
                                      "counts per deg/s (datasheet; e.g. MPU-6050 +-250 deg/s: 131)")
-                         ->check(CLI::PositiveNumber);
+                         ->check(checks::positive());
   f.accel_scale_opt = cmd->add_option("--accel-counts-per-g", f.accel_counts_per_g,
                                       "accel in counts, converted to m/s2 with this nominal sensitivity,\n"
                                       "counts per g = 9.80665 m/s2 (e.g. MPU-6050 +-2 g: 16384)")
-                          ->check(CLI::PositiveNumber);
+                          ->check(checks::positive());
   f.column_names_opt = cmd->add_option("--column-names", f.column_names,
                                        "column format: names of the fields of a line, comma separated, '-'\n"
                                        "skips one (default by count: 1 value, 6 gx..az, 7 t,gx..az)")

@@ -4,15 +4,23 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "cli/usage_hints.hpp"
+#include "imucal/blob_layout.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "imucal: calibrate MEMS IMUs (bias, scale factor, non-orthogonality) and correct their\n"
       "samples with an allocation-free runtime. Units are SI unless a flag says otherwise."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "imucal 0.1.0 (blob format 1)");
+  // The blob formats this build reads and writes (common/include/imucal/blob_layout.hpp).
+  app.set_version_flag("--version", "imucal 0.1.0 (blob formats 1 to " +
+                                        std::to_string(imucal::kFormatVersion) + ": writes 1, or " +
+                                        std::to_string(imucal::kFormatVersionTemperature) +
+                                        " for a calibration with temperature terms)");
+  app.footer("imucal help [COMMAND]: this text, or the command's (also COMMAND --help).");
   imucal::host::register_simulate(app);
   imucal::host::register_calibrate(app);
   imucal::host::register_export(app);
@@ -24,6 +32,8 @@ int main(int argc, char** argv) {
   imucal::host::register_evaluate(app);
   imucal::host::register_convert(app);
   imucal::host::register_truth(app);
+  const int usage = imucal::host::check_usage(app, argc, argv);  // help CMD, misspelt commands and flags
+  if (usage >= 0) return usage;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

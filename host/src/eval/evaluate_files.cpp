@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "apply/blob_pairing.hpp"
 #include "apply/load_runtime.hpp"
-#include "apply/recording_units.hpp"
 #include "eval/truthless_checks.hpp"
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
@@ -52,7 +52,10 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
                            : std::make_unique<protocol::Protocol>(protocol::read_protocol(opt.protocol));
   for (const std::string& in : inputs) {
     const Recording rec = read_evaluation_recording(opt.format, in, opt.read);
-    for (std::size_t i = 0; i < blobs.size(); ++i) require_blob_units(rec, *models[i], blobs[i].source);
+    for (std::size_t i = 0; i < blobs.size(); ++i) {
+      for (const std::string& m : enforce_pairing(rec, *models[i], blobs[i].source, opt.force))
+        if (opt.warn) opt.warn("--force: evaluated despite: " + m);
+    }
     const bool truth = rec.has(kTruthColumns[0]);
     if (!truth && !opt.json.empty())
       throw InputError(in +

@@ -26,6 +26,8 @@ struct EvaluateFilesOptions {
   EvaluateOptions eval;
   std::string protocol;          // --protocol: also the truth-less checks (eval/truthless_checks.hpp)
   protocol::MatchOptions match;  // its segmentation
+  bool force = false;            // evaluate despite pairing faults (apply/blob_pairing.hpp)
+  std::function<void(const std::string&)> warn;  // where the faults let through by force go
 };
 
 // One recording for evaluation through the one reader (NaN/inf samples kept, the runtime flags

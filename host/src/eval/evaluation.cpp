@@ -6,6 +6,7 @@
 
 #include "apply/apply_runtime.hpp"
 #include "apply/load_runtime.hpp"
+#include "apply/provenance.hpp"
 #include "eval/oracle.hpp"
 #include "imucal/runtime.hpp"
 #include "model/blob_file.hpp"
@@ -79,7 +80,8 @@ TestEvaluation evaluate_recording(const Recording& test, const std::vector<Named
     m->nn = NnSection{};  // the same calibration, its network dropped
     ev.rows.push_back({b.name + " classical", run_blob(encode_blob(*m), b.source, test, opt.window_s)});
   }
-  if (opt.oracle && !test.metadata_or("imu_spec", "").empty()) {
+  // No oracle on a corrected file: its samples no longer carry the simulator's errors.
+  if (opt.oracle && !test.metadata_or("imu_spec", "").empty() && !is_corrected(test)) {
     ev.rows.push_back({"oracle", correction_error(oracle_correction(test), opt.window_s)});
   }
   return ev;

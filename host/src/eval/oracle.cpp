@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apply/provenance.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "model/classical_params.hpp"
@@ -11,6 +12,12 @@
 namespace imucal::host::eval {
 
 Recording oracle_correction(const Recording& in) {
+  if (is_corrected(in)) {
+    throw InputError(
+        in.source + ": already corrected (metadata corrected=true, by " +
+        in.metadata_or(kCorrectedByKey, "?") +
+        "): the oracle removes the simulator's errors from raw samples; evaluate the raw recording");
+  }
   const std::string spec_text = in.metadata_or("imu_spec", "");
   if (spec_text.empty()) {
     throw InputError(in.source + ": no imu_spec metadata: the oracle needs a recording from imucal simulate");

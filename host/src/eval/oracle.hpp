@@ -16,7 +16,8 @@
 namespace imucal::host::eval {
 
 // A copy of `simulated` with gx..az replaced by the oracle's values. Throws InputError naming the
-// recording when it has no imu_spec metadata or lacks the truth or temp columns.
+// recording when it has no imu_spec metadata, lacks the truth or temp columns, or was corrected
+// already (metadata corrected=true, apply/provenance.hpp).
 Recording oracle_correction(const Recording& simulated);
 
 }  // namespace imucal::host::eval

@@ -11,12 +11,28 @@
 #include <sstream>
 
 #include "io/errors.hpp"
+#include "io/temp_cleanup.hpp"
 
 namespace imucal::host {
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  if (path_ == "-") {  // stdout
+    direct_ = true;
+    const int fd = ::dup(STDOUT_FILENO);
+    f_ = fd >= 0 ? ::fdopen(fd, "wb") : nullptr;
+    if (f_ == nullptr) throw InputError("-: cannot write to stdout: " + std::string(std::strerror(errno)));
+    return;
+  }
+  // A device or FIFO reached through links (/dev/stdout -> /proc/self/fd/1 -> pipe:[N]): direct.
+  const fs::file_status final_st = fs::status(path_, ec);
+  if (fs::exists(final_st) && !fs::is_regular_file(final_st) && !fs::is_directory(final_st)) {
+    direct_ = true;
+    f_ = std::fopen(path_.c_str(), "wb");
+    if (f_ == nullptr) throw InputError(path_ + ": cannot open for writing: " + std::strerror(errno));
+    return;
+  }
   std::string target = path_;
   // Write through a symlink (even a dangling one) to its target, keeping the link.
   for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(target, ec)); ++hops) {
@@ -34,8 +50,10 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   }
   target_ = target;
   tmp_ = target + ".tmp." + std::to_string(::getpid());
+  cleanup_slot_ = register_temp_file(tmp_);  // unlinked if SIGINT/SIGTERM arrives before commit
   f_ = std::fopen(tmp_.c_str(), "wb");
   if (f_ == nullptr) {
+    unregister_temp_file(cleanup_slot_);
     throw InputError(path_ + ": cannot open for writing: " + std::strerror(errno));
   }
 }
@@ -43,6 +61,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 AtomicFile::~AtomicFile() {
   if (f_ != nullptr) std::fclose(f_);
   if (!committed_ && !direct_) std::remove(tmp_.c_str());
+  unregister_temp_file(cleanup_slot_);
 }
 
 void AtomicFile::write(std::string_view bytes) { write(bytes.data(), bytes.size()); }
@@ -68,6 +87,8 @@ void AtomicFile::commit() {
     throw InputError(path_ + ": cannot rename into place: " + std::strerror(errno));
   }
   committed_ = true;
+  unregister_temp_file(cleanup_slot_);
+  cleanup_slot_ = -1;
 }
 
 void write_file_atomic(const std::string& path, std::string_view bytes) {

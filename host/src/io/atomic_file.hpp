@@ -1,7 +1,9 @@
 // Output files that never exist half-written: bytes go to a temporary file beside the target
 // and are renamed over it only by commit(). Destroying an uncommitted AtomicFile removes the
 // temporary, so a failing command leaves no partial output. A symlink is written through (the
-// link stays); a device or FIFO such as /dev/stdout is written directly (no rename possible).
+// link stays); a device or FIFO such as /dev/stdout is written directly (no rename possible), and
+// so is "-" (stdout). While open, the temporary is registered with io/temp_cleanup.hpp: SIGINT,
+// SIGTERM or SIGHUP unlink it, so an interrupted command leaves no *.tmp.* file.
 #pragma once
 
 #include <cstdio>
@@ -29,6 +31,7 @@ class AtomicFile {
   std::FILE* f_ = nullptr;
   bool committed_ = false;
   bool direct_ = false;
+  int cleanup_slot_ = -1;  // io/temp_cleanup.hpp: the temporary is unlinked on SIGINT/SIGTERM
 };
 
 // Writes a whole file atomically.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/errors.hpp"
+#include "io/nearest_name.hpp"
 
 namespace imucal::host {
 
@@ -28,7 +29,14 @@ void JsonReader::known_keys(const json& j, const std::string& key,
                             const std::set<std::string>& allowed) const {
   object(j, key);
   for (auto it = j.begin(); it != j.end(); ++it) {
-    if (!allowed.count(it.key())) fail(key.empty() ? it.key() : key + "." + it.key(), "is not a known key");
+    if (allowed.count(it.key())) continue;
+    const std::vector<std::string> names(allowed.begin(), allowed.end());
+    std::string hint = did_you_mean(it.key(), names);
+    if (hint.empty()) {
+      for (const std::string& n : names) hint += (hint.empty() ? " (known: " : ", ") + n;
+      hint += ")";
+    }
+    fail(key.empty() ? it.key() : key + "." + it.key(), "is not a known key" + hint);
   }
 }
 

@@ -30,7 +30,8 @@ class JsonReader {
   // "must be an object"
   void object(const nlohmann::json& j, const std::string& key) const;
   // object(), then for the first member not in `allowed`: KEY.MEMBER (MEMBER at the top, key "")
-  // "is not a known key".
+  // "is not a known key (did you mean 'NEAREST'?)", or "... (known: A, B, ...)" when none is close
+  // (io/nearest_name.hpp).
   void known_keys(const nlohmann::json& j, const std::string& key,
                   const std::set<std::string>& allowed) const;
   // "must be a string"

@@ -19,12 +19,16 @@ using nlohmann::json;
 SensorCal read_sensor(const json& j, const JsonReader& r, const std::string& name,
                       const std::string& default_units) {
   if (!j.is_object()) r.fail(name, "must be an object with bias and matrix");
+  if (name == "gyro")
+    r.known_keys(j, name, {"bias", "matrix", "units", "range", "g_sensitivity"});
+  else
+    r.known_keys(j, name, {"bias", "matrix", "units", "range"});
   if (!j.contains("bias") || !j.contains("matrix")) r.fail(name, "needs 'bias' and 'matrix'");
   SensorCal s;
   s.bias = r.vec3(j["bias"], name + ".bias");
   s.matrix = r.mat3(j["matrix"], name + ".matrix");
-  s.units = j.value("units", default_units);
-  if (j.contains("range")) s.range = r.finite(j["range"], name + ".range");
+  s.units = j.contains("units") ? r.string(j["units"], name + ".units") : default_units;
+  if (j.contains("range")) s.range = r.non_negative(j["range"], name + ".range");
   if (std::abs(s.matrix.determinant()) < 1e-9) r.fail(name + ".matrix", "is singular");
   return s;
 }
@@ -82,16 +86,28 @@ Calibration calibration_from_json(const json& j, const std::string& src) {
   if (version > 1)
     throw InputError(src + ": version " + std::to_string(version) + " is newer than this imucal (1)");
   Calibration cal;
-  if (!j.contains("gyro") || !j.contains("accel")) throw InputError(src + ": needs 'gyro' and 'accel'");
   const JsonReader r(src);
+  // Unknown keys are refused by name: a misspelt key would otherwise be dropped without a word
+  // (`g_sensitivty`: no G; `unit`: a raw-count calibration labelled SI). An imucal.model also
+  // holds the network, the trainer's summary and inspect's blob facts.
+  if (format == "imucal.model")
+    r.known_keys(j, "",
+                 {"format", "version", "sensor_id", "rate_hz", "gyro", "accel", "temperature", "quality",
+                  "nn", "training", "blob"});
+  else if (j.contains("nn"))
+    r.fail("nn", "is read only in an imucal.model document: set \"format\": \"imucal.model\"");
+  else
+    r.known_keys(j, "",
+                 {"format", "version", "sensor_id", "rate_hz", "gyro", "accel", "temperature", "quality"});
+  if (!j.contains("gyro") || !j.contains("accel")) throw InputError(src + ": needs 'gyro' and 'accel'");
   cal.gyro = read_sensor(j["gyro"], r, "gyro", unit_name(GyroUnit::kRadPerS));
   cal.accel = read_sensor(j["accel"], r, "accel", unit_name(AccelUnit::kMPerS2));
   if (j["gyro"].contains("g_sensitivity")) {
     cal.g_sensitivity = r.mat3(j["gyro"]["g_sensitivity"], "gyro.g_sensitivity");
     cal.has_g_sensitivity = true;
   }
-  cal.sensor_id = j.value("sensor_id", std::string("unknown"));
-  if (j.contains("rate_hz")) cal.rate_hz = r.finite(j["rate_hz"], "rate_hz");
+  cal.sensor_id = j.contains("sensor_id") ? r.string(j["sensor_id"], "sensor_id") : std::string("unknown");
+  if (j.contains("rate_hz")) cal.rate_hz = r.non_negative(j["rate_hz"], "rate_hz");
   if (j.contains("quality")) cal.quality = j["quality"];
   if (j.contains("temperature") && !j["temperature"].is_null()) {
     cal.temperature = temperature_from_json(j["temperature"], src);

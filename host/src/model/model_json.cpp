@@ -81,6 +81,10 @@ void append(NnSection& nn, const std::vector<double>& v, const std::string& /*sr
 }
 
 void parse_nn(const json& j, NnSection& nn, const std::string& src) {
+  const JsonReader r(src);
+  r.known_keys(
+      j, "nn",
+      {"mode", "inputs", "input_mean", "input_std", "outputs", "output_mean", "output_std", "layers"});
   const std::string mode = j.value("mode", "residual");
   if (mode == "residual")
     nn.mode = NnMode::kResidual;
@@ -124,8 +128,10 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
     const std::string key = "nn.layers[" + std::to_string(l) + "]";
     NnLayerDesc& d = nn.layers[l];
     d.weight_offset = nn.n_weights;
+    r.object(L, key);
     const std::string type = L.value("type", "");
     if (type == "dense") {
+      r.known_keys(L, key, {"type", "in", "out", "activation", "weight", "bias"});
       d.type = LayerType::kDense;
       d.in = dim(L, "in", src, key);
       d.out = dim(L, "out", src, key);
@@ -134,6 +140,8 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
       append(nn, matrix(L.value("weight", json()), src, key + ".weight", d.out, d.in), src);
       append(nn, numbers(L.value("bias", json()), src, key + ".bias", d.out), src);
     } else if (type == "lstm") {
+      r.known_keys(L, key,
+                   {"type", "input_size", "hidden_size", "weight_ih", "weight_hh", "bias_ih", "bias_hh"});
       d.type = LayerType::kLstm;
       d.in = dim(L, "input_size", src, key);
       d.out = dim(L, "hidden_size", src, key);
