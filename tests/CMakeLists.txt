@@ -66,6 +66,8 @@ set(IMUCAL_TEST_LINKS
   sim_spec_test                      imucal::sim
   simulate_cli_test                  imucal::sim
   static_detector_test               imucal::calib imucal::sim
+  strict_inputs_cli_test             imucal::model
+  strict_pairing_cli_test            imucal::eval
   temperature_fit_test               imucal::calib imucal::sim
   temperature_terms_test             imucal::model
   train_cli_test                     imucal::model

@@ -13,7 +13,9 @@
 namespace imucal::host {
 namespace {
 
-std::string blob_sensor_id(const Model& m) { return std::string(m.sensor_id, strnlen(m.sensor_id, kSensorIdBytes)); }
+std::string blob_sensor_id(const Model& m) {
+  return std::string(m.sensor_id, strnlen(m.sensor_id, kSensorIdBytes));
+}
 
 bool known_id(const std::string& id) { return !id.empty() && id != "unknown"; }
 
@@ -50,13 +52,15 @@ double recording_rate_hz(const Recording& rec) {
   return median > 0 ? 1.0 / median : 0.0;
 }
 
-std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob, const std::string& blob_src) {
+std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob,
+                                         const std::string& blob_src) {
   std::vector<PairingFault> f;
   const std::string& src = rec.source;
   if (rec.metadata_or(kCorrectedKey, "") == "true") {
     f.push_back({src + ": already corrected (metadata corrected=true, by " +
-                     rec.metadata_or(kCorrectedByKey, "?") + ", blob CRC " + rec.metadata_or(kBlobCrcKey, "?") +
-                     "): apply " + blob_src + " to the raw recording, or --force to correct it twice",
+                     rec.metadata_or(kCorrectedByKey, "?") + ", blob CRC " +
+                     rec.metadata_or(kBlobCrcKey, "?") + "): apply " + blob_src +
+                     " to the raw recording, or --force to correct it twice",
                  true});
   }
   const std::string rec_id = rec.metadata_or("sensor_id", ""), blob_id = blob_sensor_id(blob);
@@ -66,7 +70,8 @@ std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob
                      "', or --force to apply it anyway",
                  true});
   }
-  if (const auto units = blob_units_mismatch(rec, blob, blob_src)) f.push_back({*units + "; or --force to apply anyway", true});
+  if (const auto units = blob_units_mismatch(rec, blob, blob_src))
+    f.push_back({*units + "; or --force to apply anyway", true});
   const double rec_rate = recording_rate_hz(rec), blob_rate = static_cast<double>(blob.sample_rate_hz);
   if (rec_rate > 0 && blob_rate > 0 && std::abs(rec_rate / blob_rate - 1.0) > kRateTolerance) {
     const bool from_meta = metadata_rate(rec).has_value();

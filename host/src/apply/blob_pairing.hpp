@@ -25,7 +25,8 @@ struct PairingFault {
   bool forceable = true;  // --force applies anyway
 };
 
-std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob, const std::string& blob_source);
+std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob,
+                                         const std::string& blob_source);
 
 // The recording's sample rate, Hz: metadata rate_hz, else 1 / median(dt) of t; 0 when unknown.
 double recording_rate_hz(const Recording& rec);
@@ -33,7 +34,7 @@ double recording_rate_hz(const Recording& rec);
 // Throws InputError on the first fault ("...; --force to apply anyway" when forceable) unless
 // `force`; with `force`, returns the forceable faults it let through (the caller prints them) and
 // still throws on one that is not forceable.
-std::vector<std::string> enforce_pairing(const Recording& rec, const Model& blob, const std::string& blob_source,
-                                         bool force);
+std::vector<std::string> enforce_pairing(const Recording& rec, const Model& blob,
+                                         const std::string& blob_source, bool force);
 
 }  // namespace imucal::host

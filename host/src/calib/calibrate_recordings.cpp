@@ -48,6 +48,13 @@ std::vector<Recording> read_inputs(const CalibrateRequest& r) {
   return recs;
 }
 
+// A time in s, %8.2f, or %8.4g when that would run to hundreds of digits (t = 1e300 in a file).
+std::string seconds_text(double t) {
+  char b[48];
+  std::snprintf(b, sizeof b, std::abs(t) < 1e9 ? "%8.2f" : "%8.4g", t);
+  return b;
+}
+
 std::optional<double> metadata_number(const Recording& r, const char* key) {
   auto it = r.metadata.find(key);
   if (it == r.metadata.end()) return std::nullopt;
@@ -130,8 +137,8 @@ CalibrateOutcome run_multi_position(const CalibrateRequest& req, const std::vect
           r.poses.size(), r.multiplier, r.poses.size() - 1);
   for (std::size_t i = 0; i < r.poses.size(); ++i) {
     const auto& p = r.poses[i];
-    appendf(s, "  pose %2zu  %8.2f - %8.2f s  gravity dir %+.3f %+.3f %+.3f\n", i, p.t_start, p.t_end,
-            p.gravity_dir(0), p.gravity_dir(1), p.gravity_dir(2));
+    appendf(s, "  pose %2zu  %s - %s s  gravity dir %+.3f %+.3f %+.3f\n", i, seconds_text(p.t_start).c_str(),
+            seconds_text(p.t_end).c_str(), p.gravity_dir(0), p.gravity_dir(1), p.gravity_dir(2));
   }
   const auto& c = r.calibration;
   appendf(s, "  accel: gravity residual rms %.3g m/s2; M diag %.6g %.6g %.6g, b %.6g %.6g %.6g (%s)\n",

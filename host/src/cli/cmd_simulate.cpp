@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/memory_budget.hpp"
 #include "cli/numeric_checks.hpp"
 #include "io/errors.hpp"
 #include "sim/scenario_protocol.hpp"
@@ -144,6 +146,24 @@ void run(const SimulateArgs& a) {
   opt.drop_fraction = a.drop_fraction;
   if (!a.drop_gaps.empty()) opt.drop_gaps = parse_gaps(a.drop_gaps);
   opt.drop_seed = a.drop_seed;
+  // Refuse what cannot fit in memory before simulating (cli/memory_budget.hpp). The hold times
+  // scale with --duration-scale, the transitions do not: at a scale > 1 the samples are at most
+  // scale x those at scale 1 (computed, cheap); at <= 1 at most those at scale 1, which fit.
+  const double rate = spec.rate_hz;
+  if (a.scenario == "static") {
+    const double d = a.duration_s > 0 ? a.duration_s : 3600.0;
+    char what[96];
+    std::snprintf(what, sizeof what, "--duration %g s at %g Hz", d, rate);
+    require_simulation_fits(d * rate, what);
+  } else if (a.duration_scale > 1.0) {
+    sim::ScenarioOptions one = opt;
+    one.duration_scale = 1.0;
+    const double n1 = static_cast<double>(sim::scenario_truth(spec, a.scenario, one).size());
+    char what[96];
+    std::snprintf(what, sizeof what, "%s at --duration-scale %g, %g Hz", a.scenario.c_str(), a.duration_scale,
+                  rate);
+    require_simulation_fits(n1 * a.duration_scale, what);
+  }
   const sim::ExtraOutputs extra = sim::extra_outputs(spec, a.scenario, opt, a.protocol_out, a.no_truth);
   sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
   sim::write_extra_outputs(extra, a.out);

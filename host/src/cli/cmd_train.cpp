@@ -3,6 +3,8 @@
 // version 1) and, when the network fits the runtime's capacity, its blob MODEL.bin beside it.
 // A CSV log (epoch, learn_rate, train_loss, train_rmse, validation_loss, validation_rmse) goes to
 // --log, else training.log, else MODEL.train.csv. A progress bar is drawn only on a terminal.
+// -o (and MODEL.bin) are opened before the training, so an unwritable path fails at once; the log
+// is removed when the command fails or is interrupted (SIGINT/SIGTERM: io/temp_cleanup.hpp).
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -11,11 +13,14 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/temp_cleanup.hpp"
 #include "model/blob_file.hpp"
 #include "train/epoch_csv_log.hpp"
 #include "train/model_export.hpp"
@@ -56,13 +61,36 @@ std::string sibling(const std::string& path, const std::string& suffix) {
   return (p.parent_path() / (p.stem().string() + suffix)).string();
 }
 
+// The training log is removed again when the command fails or is interrupted: a log beside no
+// model would pass for the record of one.
+class LogOnSuccess {
+ public:
+  explicit LogOnSuccess(std::string path) : path_(std::move(path)), slot_(register_temp_file(path_)) {}
+  ~LogOnSuccess() {
+    if (!kept_) std::remove(path_.c_str());
+    unregister_temp_file(slot_);
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  std::string path_;
+  int slot_;
+  bool kept_ = false;
+};
+
 void run_train(const TrainArgs& a) {
   train::TrainConfig cfg = train::read_train_config(a.config);
   apply_input_flags(a.in, cfg);
+  // Whether -o and the blob beside it can be written is found out now, not after the training:
+  // their temporaries are opened here and renamed into place at the end.
+  AtomicFile model_file(a.output);
+  const std::string blob_path = sibling(a.output, ".bin");
+  AtomicFile blob_file(blob_path);
   const std::string log_path = !a.log.empty()     ? a.log
                                : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
                                                   : sibling(a.output, ".train.csv");
   train::EpochCsvLog log(log_path);
+  LogOnSuccess log_guard(log_path);
   train::TrainHooks hooks;
   hooks.on_epoch = [&](const train::EpochLog& e) { log.on_epoch(e); };
   std::optional<train::ProgressBar> bar;
@@ -75,13 +103,16 @@ void run_train(const TrainArgs& a) {
   if (bar) bar->finish();
   log.close();
   const nlohmann::json j = train::to_model_json(r, cfg);
-  write_file_atomic(a.output, j.dump(2) + "\n");
+  model_file.write(j.dump(2) + "\n");
   std::string why, blob_note;
-  const std::string blob_path = sibling(a.output, ".bin");
-  if (train::fits_runtime(r, cfg, &why)) {
-    const auto m = std::make_unique<Model>(train::to_model(r, cfg));
-    const auto blob = encode_blob(*m);
-    write_file_atomic(blob_path, std::string(blob.begin(), blob.end()));
+  const bool fits = train::fits_runtime(r, cfg, &why);
+  std::vector<std::uint8_t> blob;
+  if (fits) blob = encode_blob(*std::make_unique<Model>(train::to_model(r, cfg)));
+  model_file.commit();
+  log_guard.keep();
+  if (fits) {
+    blob_file.write(blob.data(), blob.size());
+    blob_file.commit();
     blob_note = " + " + blob_path;
   } else {
     std::fprintf(stderr, "imucal train: warning: no blob written (%s)\n", why.c_str());

@@ -16,7 +16,8 @@ std::string text(double v) {
 
 // A validator accepting a finite number for which ok(v) holds; `what` completes
 // "must be a finite number ...".
-CLI::Validator number_check(const std::string& name, const std::string& what, std::function<bool(double)> ok) {
+CLI::Validator number_check(const std::string& name, const std::string& what,
+                            std::function<bool(double)> ok) {
   return CLI::Validator(
       [what, ok](std::string& in) -> std::string {
         const char* s = in.c_str();

@@ -10,10 +10,10 @@
 
 namespace imucal::host::checks {
 
-CLI::Validator finite();                       // any finite number
-CLI::Validator positive();                     // finite, > 0
-CLI::Validator non_negative();                 // finite, >= 0
-CLI::Validator in_range(double lo, double hi); // finite, in [lo, hi]
-CLI::Validator non_zero();                     // finite, != 0
+CLI::Validator finite();                        // any finite number
+CLI::Validator positive();                      // finite, > 0
+CLI::Validator non_negative();                  // finite, >= 0
+CLI::Validator in_range(double lo, double hi);  // finite, in [lo, hi]
+CLI::Validator non_zero();                      // finite, != 0
 
 }  // namespace imucal::host::checks

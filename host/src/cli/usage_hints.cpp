@@ -77,8 +77,8 @@ int check_usage(CLI::App& app, int argc, char** argv) {
     if (!looks_like_flag(a)) continue;
     const std::string name = a[1] == '-' ? a.substr(0, a.find('=')) : a.substr(0, 2);
     if (sub->get_option_no_throw(name) != nullptr) continue;
-    std::fprintf(stderr, "imucal %s: unknown flag '%s'%s; see `imucal help %s`\n", first.c_str(), name.c_str(),
-                 did_you_mean(name, flag_names(*sub)).c_str(), first.c_str());
+    std::fprintf(stderr, "imucal %s: unknown flag '%s'%s; see `imucal help %s`\n", first.c_str(),
+                 name.c_str(), did_you_mean(name, flag_names(*sub)).c_str(), first.c_str());
     return 2;
   }
   return -1;

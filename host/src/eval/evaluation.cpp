@@ -41,7 +41,8 @@ bool identity_calibration(const Model& m) {
 std::string cell(double v) {
   char b[32];
   if (!std::isfinite(v)) return "       -";
-  std::snprintf(b, sizeof b, v >= 9999.5 ? "%8.3g" : "%8.1f", v);
+  // Large values in %g: a fixed-point 1e300 would be 300 digits (cut off by the buffer).
+  std::snprintf(b, sizeof b, std::abs(v) >= 9999.5 ? "%8.3g" : "%8.1f", v);
   return b;
 }
 
@@ -107,10 +108,10 @@ std::string evaluation_table(const TestEvaluation& ev) {
     const SensorError& a = r.error.accel;
     char gyro_ratio[32] = "", accel_ratio[32] = "";
     if (oracle) {
-      std::snprintf(gyro_ratio, sizeof gyro_ratio, "%8.3f",
-                    g.all.rms_window / oracle->error.gyro.all.rms_window);
-      std::snprintf(accel_ratio, sizeof accel_ratio, "%8.3f",
-                    a.all.rms_window / oracle->error.accel.all.rms_window);
+      const double gr = g.all.rms_window / oracle->error.gyro.all.rms_window;
+      const double ar = a.all.rms_window / oracle->error.accel.all.rms_window;
+      std::snprintf(gyro_ratio, sizeof gyro_ratio, std::abs(gr) >= 9999.5 ? "%8.3g" : "%8.3f", gr);
+      std::snprintf(accel_ratio, sizeof accel_ratio, std::abs(ar) >= 9999.5 ? "%8.3g" : "%8.3f", ar);
     }
     std::snprintf(line, sizeof line, "%-28s %s %s %s %s  %s %s  %8s  %s %8s %s\n", r.name.c_str(),
                   cell(g.axis[0].rms_window).c_str(), cell(g.axis[1].rms_window).c_str(),
