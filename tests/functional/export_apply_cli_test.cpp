@@ -140,13 +140,22 @@ TEST_CASE("apply twice keeps one status column; outputs go through symlinks", "[
   INFO(r.err);
   REQUIRE(r.status == 0);
   std::filesystem::create_symlink(d / "real.csv", d / "link.csv");
+  // Applying to a corrected file is refused (docs/interfaces.md 6.1, pairing) unless forced.
   r = cli::run(
       "apply --model '" + d / "cal.bin" + "' -i '" + d / "once.csv" + "' -o '" + d / "link.csv" + "'", d);
+  REQUIRE(r.status == 1);
+  REQUIRE_THAT(r.err, Catch::Contains("already corrected"));
+  r = cli::run(
+      "apply --force --model '" + d / "cal.bin" + "' -i '" + d / "once.csv" + "' -o '" + d / "link.csv" + "'",
+      d);
   REQUIRE(r.status == 0);
   REQUIRE(std::filesystem::is_symlink(d / "link.csv"));
   const std::string twice = cli::slurp(d / "real.csv");
-  // The reader's metadata lines (the units held, docs/interfaces.md 6.1), then one status column.
-  REQUIRE(twice.rfind("# accel_units=m/s2\n# gyro_units=rad/s\nt,gx,gy,gz,ax,ay,az,status\n", 0) == 0);
+  // The reader's metadata lines (the units held) and the provenance (docs/interfaces.md 6.1), then
+  // one status column.
+  REQUIRE(twice.rfind("# accel_units=m/s2\n# blob_format_version=1\n# blob_payload_crc32=0x", 0) == 0);
+  REQUIRE_THAT(twice, Catch::Contains("\n# corrected=true\n"));
+  REQUIRE_THAT(twice, Catch::Contains("\n# gyro_units=rad/s\nt,gx,gy,gz,ax,ay,az,status\n"));
 }
 
 TEST_CASE("bad input: one line on stderr, non-zero exit, no output", "[cli][errors]") {

@@ -22,6 +22,7 @@ std::string input_args(const cli::TempDir& d, const std::string& format, const s
   return "--format " + format + " -i '" + path + "'";
 }
 
+// The fixtures are 100 Hz, the blob 200 Hz: apply and evaluate need --force (the pairing check).
 const std::string kScale = " --rate 100 --gyro-counts-per-deg-s 131 --accel-counts-per-g 16384";
 
 }  // namespace
@@ -40,7 +41,7 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
                           "(file: gyro counts at 131 counts per deg/s, accel counts at 16384 counts per g)"));
 
     const cli::Result a =
-        cli::run("apply -m '" + kBlob + "' " + in + kScale + " -o '" + (d / "out.csv") + "'", d);
+        cli::run("apply --force -m '" + kBlob + "' " + in + kScale + " -o '" + (d / "out.csv") + "'", d);
     INFO(a.err);
     REQUIRE(a.status == 0);
     CHECK_THAT(a.out, Catch::Contains("corrected 64 samples"));
@@ -55,7 +56,7 @@ TEST_CASE("every format through convert, apply, allan, evaluate and train", "[fu
 
     // No truth columns in these files and too short for a static segment: evaluate reads them and
     // refuses (no check possible); train reads them and asks for the truth.
-    const cli::Result e = cli::run("evaluate -m '" + kBlob + "' " + in + kScale + " --no-oracle", d);
+    const cli::Result e = cli::run("evaluate --force -m '" + kBlob + "' " + in + kScale + " --no-oracle", d);
     CHECK(e.status == 1);
     CHECK_THAT(e.err, Catch::Contains("true_gx"));
     CHECK_THAT(e.err, Catch::Contains("no static segment was found"));
@@ -171,7 +172,8 @@ TEST_CASE("apply without t: t = row / rate (or counter / rate) written out", "[f
   cli::write_text(d / "cnt.csv",
                   "counter,gx,gy,gz,ax,ay,az\n3,0,0,0,0,0,9.8\n4,0,0,0,0,0,9.8\n6,0,0,0,0,0,9.8\n");
   const cli::Result c = cli::run(
-      "apply -m '" + kBlob + "' -i '" + (d / "cnt.csv") + "' --rate 100 -o '" + (d / "c.csv") + "'", d);
+      "apply --force -m '" + kBlob + "' -i '" + (d / "cnt.csv") + "' --rate 100 -o '" + (d / "c.csv") + "'",
+      d);
   REQUIRE(c.status == 0);
   CHECK_THAT(c.err, Catch::Contains("warning: "));
   CHECK_THAT(c.err, Catch::Contains("1 dropped samples in 1 counter gaps"));

@@ -72,7 +72,7 @@ TEST_CASE("calibration and model JSON refuse unknown keys by name, with the near
   CHECK(has(export_error(d, j), "'nn' is read only in an imucal.model document"));
   j = json::parse(kCal);
   j["format"] = "imucal.model";
-  json dense = {{"type", "dense"}, {"in", 1},        {"out", 1},
+  json dense = {{"type", "dense"},   {"in", 1},       {"out", 1},
                 {"weight", {{1.0}}}, {"bias", {0.0}}, {"activaton", "tanh"}};
   j["nn"] = {{"inputs", {"gz"}}, {"outputs", {"gz"}}, {"layers", {dense}}};
   CHECK(has(export_error(d, j), "'nn.layers[0].activaton' is not a known key (did you mean 'activation'?)"));
@@ -126,7 +126,8 @@ TEST_CASE("numeric flags are refused before any data is read, naming the flag", 
       {"calibrate --method lsq -i " + missing + " -o c2.json --rate nan", "--rate"},
       {"calibrate --method lsq -i " + missing + " -o c2.json --rate-ref 0", "--rate-ref"},
       {"calibrate --method ferraris -i " + missing + " -o c2.json --rotation-deg 0", "--rotation-deg"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --accel-counts-per-g nan", "--accel-counts-per-g"},
+      {"calibrate --method lsq -i " + missing + " -o c2.json --accel-counts-per-g nan",
+       "--accel-counts-per-g"},
       {"apply -m '" + d / "c.json" + "' -i " + missing + " -o o.csv --rate -1", "--rate"},
       {"evaluate -i " + missing + " --window nan", "--window"},
       {"simulate --scenario static --duration nan -o s.csv", "--duration"},

@@ -22,7 +22,8 @@ struct Fixture {
   cli::TempDir d;
   std::string csv = d / "six.csv", cal = d / "cal.json", blob = d / "cal.bin";
   Fixture() {
-    REQUIRE(cli::run("simulate --scenario six-position --duration-scale 0.05 -o '" + csv + "'", d).status == 0);
+    REQUIRE(cli::run("simulate --scenario six-position --duration-scale 0.05 -o '" + csv + "'", d).status ==
+            0);
     const cli::Result c = cli::run("calibrate --method six-position -i '" + csv + "' -o '" + cal + "'", d);
     REQUIRE(c.status == 0);
     calibrate_out = c.out;
@@ -33,7 +34,8 @@ struct Fixture {
     json j = json::parse(cli::slurp(cal));
     edit(j);
     cli::write_text(d / (name + ".json"), j.dump());
-    const cli::Result r = cli::run("export -i '" + d / (name + ".json") + "' -o '" + d / (name + ".bin") + "'", d);
+    const cli::Result r =
+        cli::run("export -i '" + d / (name + ".json") + "' -o '" + d / (name + ".bin") + "'", d);
     INFO(r.err);
     REQUIRE(r.status == 0);
     return d / (name + ".bin");
@@ -95,8 +97,8 @@ TEST_CASE("a network reading temp on a recording without a temp column is refuse
   const std::string nn = f.blob_with("nn", [](json& j) {
     j["format"] = "imucal.model";
     j.erase("quality");
-    json dense = {{"type", "dense"}, {"in", 1}, {"out", 1}, {"activation", "none"}, {"weight", {{0.5}}},
-                  {"bias", {0.0}}};
+    json dense = {{"type", "dense"},      {"in", 1},           {"out", 1},
+                  {"activation", "none"}, {"weight", {{0.5}}}, {"bias", {0.0}}};
     j["nn"] = {{"inputs", {"temp"}}, {"outputs", {"gz"}}, {"layers", {dense}}, {"mode", "residual"}};
   });
   // The recording without its temp column.
@@ -120,8 +122,8 @@ TEST_CASE("a network reading temp on a recording without a temp column is refuse
   REQUIRE(has(text.substr(text.find("\nt,"), 40), ",temp,"));
   cli::write_text(f.d / "notemp.csv", out);
   for (const std::string force : {"", "--force "}) {
-    const cli::Result r =
-        cli::run("apply " + force + "-m '" + nn + "' -i '" + f.d / "notemp.csv" + "' -o '" + f.d / "o.csv" + "'", f.d);
+    const cli::Result r = cli::run(
+        "apply " + force + "-m '" + nn + "' -i '" + f.d / "notemp.csv" + "' -o '" + f.d / "o.csv" + "'", f.d);
     INFO(r.err);
     CHECK(r.status == 1);
     CHECK(has(r.err, "no temp column, but the network of"));
@@ -191,7 +193,8 @@ TEST_CASE("six-position without rotations says on the console that the gyro scal
   CHECK(has(f.calibrate_out, "stays 1 (identity)"));
 }
 
-TEST_CASE("the evaluation table prints very large figures in %g, never as hundreds of digits", "[cli][pairing]") {
+TEST_CASE("the evaluation table prints very large figures in %g, never as hundreds of digits",
+          "[cli][pairing]") {
   using imucal::host::eval::EvaluationRow;
   using imucal::host::eval::TestEvaluation;
   TestEvaluation ev;
@@ -205,8 +208,8 @@ TEST_CASE("the evaluation table prints very large figures in %g, never as hundre
   ev.rows = {raw, oracle};
   const std::string table = imucal::host::eval::evaluation_table(ev);
   INFO(table);
-  CHECK(has(table, "-1e+300"));   // the mean
-  CHECK(has(table, "1e+300"));    // the /oracle ratio
+  CHECK(has(table, "-1e+300"));  // the mean
+  CHECK(has(table, "1e+300"));   // the /oracle ratio
   CHECK(has(table, "2e+200"));
   CHECK_FALSE(has(table, "0000000000"));
 }

@@ -62,13 +62,15 @@ TEST_CASE("a valid protocol parses with its units converted") {
 TEST_CASE("protocol refusals name the key") {
   json j = valid();
   j["extra"] = 1;
-  CHECK(error_of(j) == "P.json: 'extra' is not a known key");
+  CHECK(error_of(j) == "P.json: 'extra' is not a known key (known: format, segments, site, version)");
   j = valid();
   j["segments"][1]["rate_dps"] = 1;
-  CHECK(error_of(j) == "P.json: 'segments[1].rate_dps' is not a known key");
+  CHECK(error_of(j) ==
+        "P.json: 'segments[1].rate_dps' is not a known key (known: axis, duration_s, kind, ramp, "
+        "rate_deg_s, rate_rad_s)");
   j = valid();
   j["site"]["latitude"] = 1;
-  CHECK(error_of(j) == "P.json: 'site.latitude' is not a known key");
+  CHECK(error_of(j) == "P.json: 'site.latitude' is not a known key (did you mean 'latitude_deg'?)");
   j = valid();
   j["segments"][1]["rate_deg_s"] = "fast";
   CHECK(error_of(j) == "P.json: 'segments[1].rate_deg_s' must be a number");
@@ -98,7 +100,7 @@ TEST_CASE("protocol refusals name the key") {
   CHECK_THAT(error_of(j), Catch::StartsWith("P.json: 'segments[3].kind' = 'spin' is not a segment kind"));
   j = valid();
   j["segments"][4]["axis"] = "+z";  // a heading step is about Up: no axis
-  CHECK(error_of(j) == "P.json: 'segments[4].axis' is not a known key");
+  CHECK(error_of(j) == "P.json: 'segments[4].axis' is not a known key (known: angle_deg, duration_s, kind)");
   j = valid();
   j["version"] = 2;
   CHECK_THAT(error_of(j), Catch::StartsWith("P.json: 'version' = 2 is outside [1, 1]"));
