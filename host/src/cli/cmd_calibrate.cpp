@@ -19,6 +19,7 @@
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/std_streams.hpp"
 #include "io/readers/read_recording.hpp"
 #include "model/calibration.hpp"
 
@@ -45,6 +46,7 @@ calib::CalibrateRequest request_from(const CalibrateArgs& a) {
   if (*a.latitude_opt) r.latitude_deg = a.latitude;
   if (*a.gravity_opt) r.gravity_m_s2 = a.gravity;
   r.format = a.input.format;
+  for (std::string& in : r.inputs) in = stdin_path(in);  // - reads stdin
   r.read = read_options(a.input);
   if (a.input.rate_given()) r.rate_hz = a.input.rate;
   if (*a.init_static_opt) r.init_static_s = a.init_static;
@@ -74,7 +76,7 @@ void register_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"six-position", "rate-test", "lsq", "multi-position", "ferraris"}));
   cmd->add_option("-i,--input", args->req.inputs,
-                  "recording; repeat for several files (not with --format imutk)");
+                  "recording; repeat for several files (not with --format imutk); - reads stdin");
   cmd->add_option("-o,--output", args->req.output, "calibration JSON to write")->required();
   args->latitude_opt = cmd->add_option("--latitude", args->latitude,
                                        "site latitude, deg: models the vertical Earth rate and WGS84 gravity "

@@ -15,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/std_streams.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
@@ -40,7 +41,7 @@ Recording read_truth_input(const TruthArgs& a) {
   require_input(a.in, !a.input.empty());
   readers::ReadOptions o = read_options(a.in);
   o.allow_non_finite = true;
-  return readers::read_recording(a.in.format, a.input, o);
+  return readers::read_recording(a.in.format, stdin_path(a.input), o);
 }
 
 void require_finite_samples(const Recording& rec) {
@@ -102,8 +103,8 @@ void register_truth(CLI::App& app) {
       "gets NaN, which train and evaluate skip. A protocol that does not match is refused, naming the\n"
       "segment.");
   cmd->add_option("-i,--input", args->input,
-                  "recording without truth columns, any --format (not with --format imutk)")
-      ->check(CLI::ExistingPath);
+                  "recording without truth columns, any --format (not with --format imutk); - reads stdin")
+      ->check(existing_path_or_stdin());
   cmd->add_option("--protocol", args->protocol, "test protocol (imucal.protocol JSON)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -1,6 +1,7 @@
 // Will a command's in-memory work fit? `imucal simulate` holds the whole recording in memory
 // (the truth track, the recording's columns and the csv text: about kSimBytesPerSample bytes a
-// sample, measured on the default scenarios), so a duration that cannot fit is refused before
+// sample; measured peak RSS / samples: 635 for static 3600 s and step-rates, 700 for the short
+// dynamic run whose fixed costs dominate), so a duration that cannot fit is refused before
 // the simulation starts instead of being killed by the OOM killer hours later. Available memory:
 // /proc/meminfo MemAvailable, capped by RLIMIT_AS / RLIMIT_DATA when they are set.
 #pragma once
@@ -10,7 +11,7 @@
 
 namespace imucal::host {
 
-inline constexpr double kSimBytesPerSample = 400.0;
+inline constexpr double kSimBytesPerSample = 650.0;
 
 // Bytes the process may still allocate; 0 when unknown (then nothing is refused).
 double available_memory_bytes();
