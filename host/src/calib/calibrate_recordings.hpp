@@ -38,6 +38,9 @@ struct CalibrateRequest {
   double hold_window_s = 10.0;       // holds: window length, s (hold_fit.hpp)
   double hold_guard_s = 0.5;         // holds: left out at each end of a hold, s
   std::string accel_from;            // holds: CAL.json whose accelerometer part is used ("": fit it)
+  // Saturation ranges in the recordings' units (unset: metadata gyro_range / accel_range, else the
+  // simulator's imu_spec metadata when held in SI, else none); written to the calibration.
+  std::optional<double> gyro_range, accel_range;
 };
 
 struct CalibrateOutcome {

@@ -14,6 +14,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/input_flags.hpp"
+#include "cli/numeric_checks.hpp"
+#include "cli/std_streams.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
@@ -39,7 +41,7 @@ Recording read_truth_input(const TruthArgs& a) {
   require_input(a.in, !a.input.empty());
   readers::ReadOptions o = read_options(a.in);
   o.allow_non_finite = true;
-  return readers::read_recording(a.in.format, a.input, o);
+  return readers::read_recording(a.in.format, stdin_path(a.input), o);
 }
 
 void require_finite_samples(const Recording& rec) {
@@ -101,8 +103,8 @@ void register_truth(CLI::App& app) {
       "gets NaN, which train and evaluate skip. A protocol that does not match is refused, naming the\n"
       "segment.");
   cmd->add_option("-i,--input", args->input,
-                  "recording without truth columns, any --format (not with --format imutk)")
-      ->check(CLI::ExistingPath);
+                  "recording without truth columns, any --format (not with --format imutk); - reads stdin")
+      ->check(existing_path_or_stdin());
   cmd->add_option("--protocol", args->protocol, "test protocol (imucal.protocol JSON)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -110,26 +112,26 @@ void register_truth(CLI::App& app) {
                   "output recording (csv) with truth columns, written atomically")
       ->required();
   cmd->add_option("--window", args->match.window_s, "detection window, s (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--steady-factor", args->match.steady_factor,
                   "steady: window std below this times the noise floor (default 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option(
          "--static-rate", args->static_rate_deg_s,
          "a steady segment with |mean gyro| below this is static, deg/s (default 5.73 = 0.1 rad/s);\n"
          "raise it above a large gyro bias")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--split-fraction", args->match.split_fraction,
                   "cut a steady segment where the gyro level changes by more than this fraction of the\n"
                   "smallest step between consecutive protocol holds (default 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(checks::positive());
   cmd->add_option("--min-segment", args->match.min_segment_s,
                   "drop steady segments shorter than this, s (default one window)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::non_negative());
   cmd->add_option("--guard", args->match.guard_s,
                   "drop this much at both ends of every steady segment, s (default one window): the tail\n"
                   "of a smooth ramp looks steady before it reaches the level")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checks::non_negative());
   cmd->add_flag("--replace", args->replace, "overwrite truth columns the input already has");
   add_input_flags(cmd, args->in, "sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->add_flag("--no-ramps", args->no_ramps,
