@@ -12,3 +12,8 @@ target_compile_options(nn_bench PRIVATE -Wall -Wextra)
 target_compile_definitions(nn_bench PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(train_bench train_bench.cpp)  # training time per epoch: LSTM 3->16 Adam, FNN 60 LM
 target_link_libraries(train_bench PRIVATE imucal::train)
+# sigma_coverage: Monte Carlo coverage of every reported 1-sigma (six-position, rate-test, lsq,
+# multi-position) over seeds with the full noise model; `sigma_coverage [SEEDS] [PRESETS] [--white]`.
+add_executable(sigma_coverage sigma_coverage.cpp)
+target_link_libraries(sigma_coverage PRIVATE imucal::calib imucal::sim)
+target_compile_options(sigma_coverage PRIVATE -Wall -Wextra)

@@ -57,6 +57,7 @@ set(IMUCAL_TEST_LINKS
   runtime_no_alloc_test              imucal::runtime
   runtime_test                       imucal::model
   segments_test                      imucal::calib
+  sigma_coverage_test                imucal::calib imucal::sim
   sim_bench_options_test             imucal::sim
   sim_model_test                     imucal::sim
   sim_noise_test                     imucal::sim

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "calib/classical.hpp"
+#include "calib/correlated_noise.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
@@ -30,6 +31,8 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
       r.y = gyro ? p.gyro_mean(i) : p.accel_mean(i);
       r.var = gyro ? p.gyro_var(i) : p.accel_var(i);
       r.n = double(p.samples);
+      r.excess = gyro ? p.gyro_excess(i) : p.accel_excess(i);
+      r.file_share = p.file_share;
       rows[i].push_back(r);
     }
   }
@@ -48,7 +51,8 @@ SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, b
   }
 }
 
-json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::string& units) {
+json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::string& units,
+                    double excess_tau_s, const Eigen::Vector3d& excess) {
   json j;
   j["residual_rms"] = vector3_json(q.residual_rms);
   j["residual_rms_units"] = units;
@@ -59,12 +63,26 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
       "errors, the sigmas are then optimistic by about this factor";
   j["condition_number"] = std::isfinite(q.condition) ? json(q.condition) : json(nullptr);
   j["condition_of"] = "W^1/2 [x, 1] per output row (largest), x in " + units;
-  j["sigma"] = {
-      {"bias", vector3_json(est.bias_sigma)},
-      {"bias_units", units},
-      {"matrix", matrix3_json(est.matrix_sigma)},
-      {"matrix_units", "1 (dimensionless)"},
-      {"from", "white noise: within-pose sample variance / samples, propagated; 0 = not estimated"}};
+  j["sigma"] = {{"bias", vector3_json(est.bias_sigma)},
+                {"bias_units", units},
+                {"matrix", matrix3_json(est.matrix_sigma)},
+                {"matrix_units", "1 (dimensionless)"},
+                {"from",
+                 "white + correlated noise (flicker, drift): each pose mean's variance = within-pose sample "
+                 "variance / samples + correlated_excess, propagated; 0 = not estimated"}};
+  j["sigma_white"] = {{"bias", vector3_json(est.bias_sigma_white)},
+                      {"bias_units", units},
+                      {"matrix", matrix3_json(est.matrix_sigma_white)},
+                      {"matrix_units", "1 (dimensionless)"},
+                      {"from",
+                       "white noise only: within-pose sample variance / samples, propagated (too small "
+                       "when the noise has flicker or drift); 0 = not estimated"}};
+  j["correlated_excess"] = {{"variance", vector3_json(excess)},
+                            {"variance_units", "(" + units + ")^2"},
+                            {"block_s", excess_tau_s},
+                            {"from",
+                             "static segments in 4 blocks: Allan variance of the block means minus its white "
+                             "part (calib/correlated_noise.hpp), added to every pose mean's variance"}};
   return j;
 }
 
@@ -133,6 +151,8 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                      "with each axis up and down, and rotations at the rate reference)");
   }
   res.poses = make_poses(res.segments, res.site, opt.rate_ref_rad_s, opt.rate_tolerance);
+  res.correlated = correlated_noise(recs, res.segments);
+  add_correlated_noise(res.poses, res.segments, res.correlated);
 
   const SensorRows grows = sensor_rows(res.poses, true);
   const SensorRows arows = sensor_rows(res.poses, false);
@@ -197,8 +217,10 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     poses.push_back({{"label", p.label.name()}, {"segments", p.segments}, {"samples", p.samples}});
   }
   q["poses"] = poses;
-  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units);
-  q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units);
+  q["gyro"] =
+      sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s, res.correlated.gyro);
+  q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units, res.correlated.block_s,
+                              res.correlated.accel);
   q["notes"] = notes;
   cal.quality = q;
   return res;

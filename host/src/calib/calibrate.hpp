@@ -5,13 +5,15 @@
 //   lsq           the full 12 parameters per sensor, Eq. 3.6-3.10 (corrected), weighted by samples
 // to M = I + S + N and b (measured = M true + b, rad/s and m/s^2) with quality: method, gravity and
 // latitude used (and where from), segments, per-axis residual RMS, condition number, 1-sigma
-// white-noise uncertainties, each with units.
+// uncertainties (white + correlated noise, correlated_noise.hpp; and the white-noise-only
+// sigma_white), each with units.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "calib/correlated_noise.hpp"
 #include "calib/linear_fit.hpp"
 #include "calib/observations.hpp"
 #include "calib/segments.hpp"
@@ -43,6 +45,7 @@ struct CalibrationResult {
   std::vector<Pose> poses;
   SensorEstimate gyro, accel;
   FitQuality gyro_quality, accel_quality;
+  CorrelatedNoise correlated;  // the excess added to every pose mean's variance
 };
 
 // Throws InputError (one line naming the file(s)) on missing columns, missing poses, rates off the

@@ -8,12 +8,13 @@ namespace imucal::host::calib {
 namespace {
 
 // Two readings l1, l2 (variances v1, v2 of the means) at true inputs x1, x2 of a line l = m x + b.
+// v = white variance of the mean, e = its correlated excess (correlated_noise.hpp).
 struct TwoPoint {
-  double slope, slope_sigma;
+  double slope, slope_sigma, slope_sigma_white;
 };
-TwoPoint two_point(double x1, double l1, double v1, double x2, double l2, double v2) {
+TwoPoint two_point(double x1, double l1, double v1, double e1, double x2, double l2, double v2, double e2) {
   const double dx = x1 - x2;
-  return {(l1 - l2) / dx, std::sqrt(v1 + v2) / std::abs(dx)};
+  return {(l1 - l2) / dx, std::sqrt(v1 + e1 + v2 + e2) / std::abs(dx), std::sqrt(v1 + v2) / std::abs(dx)};
 }
 
 const Pose& need(const std::vector<Pose>& poses, const SegmentLabel& l) { return *find_pose(poses, l); }
@@ -31,15 +32,19 @@ void fit_six_position_static_test(const std::vector<Pose>& poses, ClassicalResul
     const Pose& up = need(poses, {Motion::kStatic, a, 1});
     const Pose& dn = need(poses, {Motion::kStatic, a, -1});
     const double vu = up.accel_var(a) / double(up.samples), vd = dn.accel_var(a) / double(dn.samples);
+    const double eu = up.accel_excess(a), ed = dn.accel_excess(a);
     const TwoPoint s =
-        two_point(up.accel_truth(a), up.accel_mean(a), vu, dn.accel_truth(a), dn.accel_mean(a), vd);
+        two_point(up.accel_truth(a), up.accel_mean(a), vu, eu, dn.accel_truth(a), dn.accel_mean(a), vd, ed);
     r.accel.matrix(a, a) = s.slope;
     r.accel.matrix_sigma(a, a) = s.slope_sigma;
+    r.accel.matrix_sigma_white(a, a) = s.slope_sigma_white;
     r.accel.bias(a) = (up.accel_mean(a) + dn.accel_mean(a)) / 2.0;
-    r.accel.bias_sigma(a) = std::sqrt(vu + vd) / 2.0;
+    r.accel.bias_sigma(a) = std::sqrt(vu + eu + vd + ed) / 2.0;
+    r.accel.bias_sigma_white(a) = std::sqrt(vu + vd) / 2.0;
     const double gu = up.gyro_var(a) / double(up.samples), gd = dn.gyro_var(a) / double(dn.samples);
     r.gyro.bias(a) = (up.gyro_mean(a) + dn.gyro_mean(a)) / 2.0;
-    r.gyro.bias_sigma(a) = std::sqrt(gu + gd) / 2.0;
+    r.gyro.bias_sigma(a) = std::sqrt(gu + up.gyro_excess(a) + gd + dn.gyro_excess(a)) / 2.0;
+    r.gyro.bias_sigma_white(a) = std::sqrt(gu + gd) / 2.0;
   }
 }
 
@@ -50,11 +55,12 @@ bool gyro_column(const std::vector<Pose>& poses, int j, bool off_diagonal, Senso
   if (!ccw || !cw) return false;
   for (int i = 0; i < 3; ++i) {
     if (i != j && !off_diagonal) continue;
-    const TwoPoint s =
-        two_point(ccw->gyro_truth(j), ccw->gyro_mean(i), ccw->gyro_var(i) / double(ccw->samples),
-                  cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples));
+    const TwoPoint s = two_point(
+        ccw->gyro_truth(j), ccw->gyro_mean(i), ccw->gyro_var(i) / double(ccw->samples), ccw->gyro_excess(i),
+        cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples), cw->gyro_excess(i));
     g.matrix(i, j) = s.slope;
     g.matrix_sigma(i, j) = s.slope_sigma;
+    g.matrix_sigma_white(i, j) = s.slope_sigma_white;
   }
   return true;
 }
@@ -88,9 +94,11 @@ ClassicalResult rate_test(const std::vector<Pose>& poses, const std::string& fil
     for (int i = 0; i < 3; ++i) {
       if (i == j) continue;
       const TwoPoint s = two_point(up.accel_truth(j), up.accel_mean(i), up.accel_var(i) / double(up.samples),
-                                   dn.accel_truth(j), dn.accel_mean(i), dn.accel_var(i) / double(dn.samples));
+                                   up.accel_excess(i), dn.accel_truth(j), dn.accel_mean(i),
+                                   dn.accel_var(i) / double(dn.samples), dn.accel_excess(i));
       r.accel.matrix(i, j) = s.slope;
       r.accel.matrix_sigma(i, j) = s.slope_sigma;
+      r.accel.matrix_sigma_white(i, j) = s.slope_sigma_white;
     }
   }
   return r;

@@ -9,8 +9,10 @@
 // Angle rate test (thesis 3.2) adds the off-diagonals N_ij (output i, input axis j):
 //   gyro:  N_ij = (l_i(rot_j_ccw) - l_i(rot_j_cw)) / (x_ccw - x_cw)   Eq. 3.3 (= /(2K)); ccw = +K
 //   accel: N_ij = (l_i(j_up) - l_i(j_down)) / (x_up - x_down)         the same form with K = g
-// Uncertainty: each reading l is a pose mean with variance sigma^2 / n (white noise), propagated
-// through the linear formulas above. Units: b in rad/s or m/s^2, M dimensionless.
+// Uncertainty: each reading l is a pose mean with variance sigma^2 / n (white noise) + c (its
+// correlated excess, correlated_noise.hpp), propagated through the linear formulas above
+// (matrix_sigma / bias_sigma; without c: matrix_sigma_white / bias_sigma_white). Units: b in rad/s or m/s^2,
+// M dimensionless.
 #pragma once
 
 #include <string>

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace imucal::host::calib {
@@ -34,18 +35,36 @@ SensorEstimate fit_rows(const SensorRows& rows) {
     const Eigen::Vector4d theta = qr.solve(y);
     est.matrix.row(i) = theta.head<3>().transpose();
     est.bias(i) = theta(3);
-    // Sandwich covariance: N^-1 (sum n sigma^2 a a^T) N^-1, N = A W A^T.
+    // Sandwich covariance: N^-1 (sum n^2 v a a^T) N^-1, N = A W A^T, v = var / n (+ excess).
     const Eigen::Matrix4d normal = a.transpose() * a;
-    Eigen::Matrix4d meat = Eigen::Matrix4d::Zero();
+    Eigen::Matrix4d meat = Eigen::Matrix4d::Zero(), meat_white = Eigen::Matrix4d::Zero();
+    std::map<std::size_t, Eigen::Vector4d> common;  // g_f per recording
     for (std::size_t k = 0; k < rows[i].size(); ++k) {
       Eigen::Vector4d ak;
       ak << rows[i][k].x, 1.0;
-      meat += rows[i][k].n * rows[i][k].var * ak * ak.transpose();
+      const double n = rows[i][k].n;
+      meat_white += n * rows[i][k].var * ak * ak.transpose();
+      meat += (n * rows[i][k].var + n * n * rows[i][k].excess) * ak * ak.transpose();
+      for (const auto& fs : rows[i][k].file_share) {
+        auto it = common.emplace(fs.first, Eigen::Vector4d::Zero()).first;
+        it->second += n * fs.second * std::sqrt(rows[i][k].excess) * ak;
+      }
     }
     const Eigen::Matrix4d ninv = normal.ldlt().solve(Eigen::Matrix4d::Identity());
-    const Eigen::Matrix4d cov = ninv * meat * ninv;
-    for (int j = 0; j < 3; ++j) est.matrix_sigma(i, j) = std::sqrt(std::max(0.0, cov(j, j)));
+    const Eigen::Matrix4d cov_white = ninv * meat_white * ninv;
+    // The excess independent from pose to pose, or common to all poses (slow flicker, drift):
+    // the larger of the two per parameter.
+    const Eigen::Matrix4d cov_indep = ninv * meat * ninv;
+    Eigen::Matrix4d meat_common = meat_white;
+    for (const auto& g : common) meat_common += g.second * g.second.transpose();
+    const Eigen::Matrix4d cov_common = ninv * meat_common * ninv;
+    const Eigen::Matrix4d cov = cov_indep.diagonal().cwiseMax(cov_common.diagonal()).asDiagonal();
+    for (int j = 0; j < 3; ++j) {
+      est.matrix_sigma(i, j) = std::sqrt(std::max(0.0, cov(j, j)));
+      est.matrix_sigma_white(i, j) = std::sqrt(std::max(0.0, cov_white(j, j)));
+    }
     est.bias_sigma(i) = std::sqrt(std::max(0.0, cov(3, 3)));
+    est.bias_sigma_white(i) = std::sqrt(std::max(0.0, cov_white(3, 3)));
   }
   return est;
 }

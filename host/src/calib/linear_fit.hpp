@@ -3,15 +3,23 @@
 //   y_k = M x_k + b,   A = [x_k; 1] (4 x K),  A~ = [y_k] (3 x K),  W = diag(n_k) samples per pose
 //   [M b] = A~ W A^T (A W A^T)^-1            (Eq. 3.10 corrected, weighted)
 // solved per row with a column-pivoting QR of W^1/2 A^T (never forming the normal equations).
-// White-noise uncertainty: a pose mean has variance sigma_ki^2 / n_k (sigma_ki^2 the sample variance
-// within the pose), so row i's parameters have covariance (sandwich through the normal equations)
-//   C_i = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T) (A W A^T)^-1.
-// Units: M dimensionless, b and residuals in the sensor's units (rad/s, m/s^2).
+// Uncertainty: a pose mean has variance v_k = sigma_ki^2 / n_k + c_ki (sigma_ki^2 the sample variance
+// within the pose, c_ki the correlated excess of correlated_noise.hpp), so row i's parameters have
+// covariance (sandwich through the normal equations, weights n_k)
+//   C_i = (A W A^T)^-1 (sum_k n_k^2 v_k a_k a_k^T) (A W A^T)^-1
+// with the excess either independent from pose to pose or common to all poses of one recording
+// (slow flicker, drift: files independent; each pose's share of a file by its samples),
+//   C_i,common = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + sum_f g_f g_f^T) (A W A^T)^-1,
+//   g_f = sum_k n_k share_kf sqrt(c_ki) a_k,
+// and the larger variance of the two per parameter -> matrix_sigma / bias_sigma; with c = 0 (white noise
+// alone) -> matrix_sigma_white / bias_sigma_white. Units: M dimensionless, b and residuals in the sensor's
+// units (rad/s, m/s^2).
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace imucal::host::calib {
@@ -21,6 +29,8 @@ struct FitRow {
   double y = 0.0;                               // pose mean of this output axis
   double var = 0.0;                             // per-sample variance of this output axis
   double n = 0.0;                               // samples (the weight)
+  double excess = 0.0;  // variance of the pose mean beyond white noise (correlated_noise.hpp)
+  std::vector<std::pair<std::size_t, double>> file_share;  // (recording, fraction of the samples)
 };
 using SensorRows = std::array<std::vector<FitRow>, 3>;  // by output axis
 
@@ -29,6 +39,9 @@ struct SensorEstimate {
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();          // b
   Eigen::Matrix3d matrix_sigma = Eigen::Matrix3d::Zero();  // 1-sigma of each M_ij (0: not estimated)
   Eigen::Vector3d bias_sigma = Eigen::Vector3d::Zero();    // 1-sigma of b
+  // The same from white noise alone (sigma_white: the within-pose variance / samples); <= the above.
+  Eigen::Matrix3d matrix_sigma_white = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d bias_sigma_white = Eigen::Vector3d::Zero();
 };
 
 struct FitQuality {

@@ -1,6 +1,9 @@
 #include "calib/multi_position.hpp"
 
+#include <algorithm>
 #include <utility>
+
+#include "calib/block_excess.hpp"
 
 #include "calib/multi_position_accel.hpp"
 #include "calib/multi_position_gyro.hpp"
@@ -25,13 +28,26 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.threshold = choice.threshold;
   res.warning = std::move(choice.warning);
 
-  const AccelResult accel = fit_accel_with_sigma(res.poses, opt.gravity, choice.fit);
+  AccelResult accel = fit_accel_with_sigma(res.poses, opt.gravity, choice.fit);
+  // A slow offset common to all poses (flicker, drift) leaves no residual but moves b_a one to one:
+  // its variance, the initial period's correlated excess, is added to b_a's.
+  const StaticPose& init = res.poses.front();
+  for (int i = 0; i < 3; ++i) {
+    res.accel_common_excess(i) =
+        std::max(0.0, block_excess(rec.col(kAccelColumns[std::size_t(i)]), init.begin, init.end));
+    const double s = accel.estimate.bias_sigma(i);
+    accel.estimate.bias_sigma(i) = std::sqrt(s * s + res.accel_common_excess(i));
+  }
   for (std::size_t i = 0; i < res.poses.size(); ++i) res.poses[i].gravity_dir = accel.dirs[i];
   res.geometry_condition = pose_geometry_condition(accel.dirs);
   res.accel = accel.estimate;
   res.accel_residual_rms = accel.residual_rms;
 
-  const GyroResult gyro = fit_gyro(rec.source, res.poses.front(), motions_between_poses(rec, res.poses));
+  Eigen::Vector3d init_excess;
+  for (int i = 0; i < 3; ++i) {
+    init_excess(i) = std::max(0.0, block_excess(rec.col(kGyroColumns[std::size_t(i)]), init.begin, init.end));
+  }
+  const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), init_excess);
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
 

@@ -12,7 +12,10 @@
 //          and standard error), so b_g is fitted and bounded.
 //   output measured = M true + b with M = C^-1 (error_model.hpp), in the recording's units
 //          (counts: b in counts, M in counts per m/s^2 / per rad/s). Per-parameter 1-sigma from
-//          ceres::Covariance scaled by the residual variance (chi^2 / dof), propagated to M.
+//          ceres::Covariance: accel scaled by the residual variance SSR / (P - 9), b_a's variance
+//          plus the initial period's correlated excess (block_excess.hpp: a slow offset common to
+//          all poses leaves no residual); gyro with every residual standardised (two passes,
+//          multi_position_gyro.hpp); propagated to M. What they do not cover: docs/calibration.md.
 // The threshold multiplier k of the static detector is searched over `multipliers`: among the
 // k whose poses number >= min_poses and whose gravity geometry has condition < condition_limit,
 // the one with the smallest dof-corrected accel residual sqrt(SSR / (P - 9)) wins. When none
@@ -61,6 +64,7 @@ struct MultiPositionResult {
   double accel_residual_rms = 0.0;  // m/s^2, over the poses
   double gyro_residual_rms = 0.0;   // rad (unit-vector difference), over the motions
   double geometry_condition = 0.0;
+  Eigen::Vector3d accel_common_excess = Eigen::Vector3d::Zero();  // (m/s^2)^2, added to b_a's variance
   std::string warning;  // ill-conditioned geometry: the orientations to add (empty: none)
 };
 

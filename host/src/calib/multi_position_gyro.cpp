@@ -15,17 +15,19 @@
 namespace imucal::host::calib {
 namespace {
 
-// u_end - R^T u_start with R the integrated gyro rotation over one motion.
+// (u_end - R^T u_start) / s with R the integrated gyro rotation over one motion, s its 1-sigma.
 struct GravityDirectionResidual {
   Motion motion;
+  double inv_sigma = 1.0;
   template <typename T>
   bool operator()(const T* c, const T* bias, T* r) const {
     gravity_direction_residual(motion, c, bias, r);
+    for (int i = 0; i < 3; ++i) r[i] *= T(inv_sigma);
     return true;
   }
-  static ceres::CostFunction* Create(const Motion& m) {
+  static ceres::CostFunction* Create(const Motion& m, double inv_sigma) {
     return new ceres::AutoDiffCostFunction<GravityDirectionResidual, 3, 9, 3>(
-        new GravityDirectionResidual{m});
+        new GravityDirectionResidual{m, inv_sigma});
   }
 };
 
@@ -49,11 +51,12 @@ struct GyroParams {
   Eigen::Matrix<double, 3, 3, Eigen::RowMajor> c;
 };
 
-GyroBiasPrior bias_prior_from(const StaticPose& p0) {
+GyroBiasPrior bias_prior_from(const StaticPose& p0, const Eigen::Vector3d& excess) {
   GyroBiasPrior prior;
   prior.mean = p0.gyro_mean;
   for (int i = 0; i < 3; ++i) {
-    prior.sigma(i) = std::sqrt(p0.gyro_var(i) / double(p0.samples()));
+    prior.sigma_white(i) = std::sqrt(p0.gyro_var(i) / double(p0.samples()));
+    prior.sigma(i) = std::sqrt(prior.sigma_white(i) * prior.sigma_white(i) + std::max(0.0, excess(i)));
     prior.sigma(i) = std::max(prior.sigma(i), 1e-9 * (std::abs(prior.mean(i)) + 1e-6));
   }
   return prior;
@@ -92,28 +95,45 @@ std::string axis_advice(const Eigen::Vector3d& turned) {
 
 }  // namespace
 
-GyroResult fit_gyro(const std::string& source, const StaticPose& initial,
-                    const std::vector<Motion>& motions) {
+GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
+                    const Eigen::Vector3d& prior_excess) {
   GyroResult res;
-  res.prior = bias_prior_from(initial);
+  res.prior = bias_prior_from(initial, prior_excess);
   const Eigen::Vector3d& b0 = res.prior.mean;
   GyroParams gp;
   gp.c = scale_and_sign_start(motions, b0);
   for (int i = 0; i < 3; ++i) gp.bias[i] = b0(i);
-  ceres::Problem gpb;
-  for (const auto& m : motions) {
-    gpb.AddResidualBlock(GravityDirectionResidual::Create(m), nullptr, gp.c.data(), gp.bias);
-  }
-  gpb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
-  ceres::Solver::Summary gsum;
-  ceres::Solve(multi_position_solver_options(), &gpb, &gsum);
-  res.iterations = gsum.iterations.size();
-  const Eigen::Vector3d bgv(gp.bias[0], gp.bias[1], gp.bias[2]);
-  const double gyro_ssr = motion_cost(motions, gp.c, bgv);
+  // Pass 1 with unit direction weights gives the direction residual's variance s^2 = SSR / (3 N - 9);
+  // pass 2 weights the directions by 1 / s, so that both terms are in units of their own 1-sigma
+  // and the covariance needs no scaling (scaling it all by s^2 would shrink the prior's part).
   const std::size_t nm = motions.size();
   res.motions = nm;
+  double inv_s = 1.0;
+  ceres::Solver::Summary gsum;
+  std::size_t iterations = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    ceres::Problem pb;
+    for (const auto& m : motions) {
+      pb.AddResidualBlock(GravityDirectionResidual::Create(m, inv_s), nullptr, gp.c.data(), gp.bias);
+    }
+    pb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
+    ceres::Solve(multi_position_solver_options(), &pb, &gsum);
+    iterations += gsum.iterations.size();
+    const Eigen::Vector3d b(gp.bias[0], gp.bias[1], gp.bias[2]);
+    const double ssr = motion_cost(motions, gp.c, b);
+    if (pass == 0 && 3 * nm > 9 && ssr > 0) inv_s = 1.0 / std::sqrt(ssr / double(3 * nm - 9));
+  }
+  ceres::Problem gpb;
+  for (const auto& m : motions) {
+    gpb.AddResidualBlock(GravityDirectionResidual::Create(m, inv_s), nullptr, gp.c.data(), gp.bias);
+  }
+  gpb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
+  res.iterations = iterations;
+  const Eigen::Vector3d bgv(gp.bias[0], gp.bias[1], gp.bias[2]);
+  const double gyro_ssr = motion_cost(motions, gp.c, bgv);
   res.residual_rms = nm ? std::sqrt(gyro_ssr / double(3 * nm)) : 0.0;
-  const double gyro_s2 = 3 * nm > 12 ? 2.0 * gsum.final_cost / double(3 * nm + 3 - 12) : 1.0;
+  res.direction_sigma = 1.0 / inv_s;
+  const double gyro_s2 = 1.0;  // the residuals are standardised
   const Eigen::Matrix3d cgm = gp.c;
   res.estimate.matrix = cgm.inverse();
   res.estimate.bias = bgv;

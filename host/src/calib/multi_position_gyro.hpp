@@ -2,11 +2,15 @@
 //   w = C_g (y - b_g), C_g full (9 parameters), in the accel frame (the poses' gravity_dir).
 //   minimise sum_p |u_p+1 - R_p^T u_p|^2 over the motions (multi_position_motions.hpp)
 //            + |(b_g - gbar_0) / sigma_0|^2,
-// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n) its
-// standard error (at least 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
+// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c) its
+// standard error (c the correlated excess of correlated_noise.hpp, flicker; at least
+// 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
 // Start: C_g = s D, D = diag of signs, s = 10^e for e in -9..3 step 0.05, the pair with the least
-// motion_cost. 1-sigma from ceres::Covariance scaled by the residual variance 2 cost / (3 N + 3 - 12)
-// (1 when 3 N <= 12), propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
+// motion_cost. Two passes: the first (unit weights) gives the direction residual's variance
+// s^2 = SSR / (3 N - 9), the second divides each direction residual by s; then every residual is
+// in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
+// covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
+// propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
 // gyro units, C_g rad/s per unit, residuals dimensionless ("rad").
 #pragma once
 
@@ -22,8 +26,9 @@
 namespace imucal::host::calib {
 
 struct GyroBiasPrior {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();   // gbar_0
-  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  // sigma_0
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();         // gbar_0
+  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();        // sigma_0 (white + correlated excess)
+  Eigen::Vector3d sigma_white = Eigen::Vector3d::Zero();  // sqrt(var / n), white noise only
 };
 
 struct GyroResult {
@@ -32,12 +37,15 @@ struct GyroResult {
   std::size_t motions = 0;     // N
   std::size_t iterations = 0;  // Levenberg-Marquardt iterations
   GyroBiasPrior prior;
+  double direction_sigma = 0.0;  // s, the 1-sigma of one direction residual component (pass 1)
   Eigen::Vector3d turned = Eigen::Vector3d::Zero();  // turned_about_axes at the fit, rad
   std::string turn_advice;                           // the axes turned too little about (empty: none)
 };
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no
 // covariance, a non-finite M), with the axes to turn about.
-GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions);
+// prior_excess: the initial pose mean's variance beyond white noise (correlated_noise.hpp), per axis.
+GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
+                    const Eigen::Vector3d& prior_excess = Eigen::Vector3d::Zero());
 
 }  // namespace imucal::host::calib

@@ -22,6 +22,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calib/segments.hpp"
@@ -33,12 +34,17 @@ struct Pose {
   SegmentLabel label;
   std::size_t samples = 0;
   std::size_t segments = 0;
-  Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();    // rad/s
-  Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero();     // per-sample variance, (rad/s)^2
-  Eigen::Vector3d accel_mean = Eigen::Vector3d::Zero();   // m/s^2
-  Eigen::Vector3d accel_var = Eigen::Vector3d::Zero();    // (m/s^2)^2
-  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();   // rad/s
-  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();  // m/s^2
+  Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero();   // rad/s
+  Eigen::Vector3d gyro_var = Eigen::Vector3d::Zero();    // per-sample variance, (rad/s)^2
+  Eigen::Vector3d accel_mean = Eigen::Vector3d::Zero();  // m/s^2
+  Eigen::Vector3d accel_var = Eigen::Vector3d::Zero();   // (m/s^2)^2
+  // Variance of the pose mean beyond white noise (correlated_noise.hpp; 0 until it is added):
+  // var(mean) = var / samples + excess, (rad/s)^2 and (m/s^2)^2.
+  Eigen::Vector3d gyro_excess = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_excess = Eigen::Vector3d::Zero();
+  std::vector<std::pair<std::size_t, double>> file_share;  // (recording, fraction of the samples)
+  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();    // rad/s
+  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();   // m/s^2
   std::array<bool, 3> gyro_row_usable{{true, true, true}};
   bool accel_usable = true;  // false when a segment's axis is horizontal
 };

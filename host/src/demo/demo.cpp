@@ -192,7 +192,7 @@ std::string format_report(const DemoResult& r) {
                 r.lsq.site.gravity_source.c_str());
   s += buf;
   s += "Calibration: true vs estimated (classical = Eq. 3.1-3.3 rate-test method; lsq = Eq. 3.6-3.10,\n"
-       "exported). error = lsq - true; 1-sigma = white-noise uncertainty of the lsq fit.\n";
+       "exported). error = lsq - true; 1-sigma = uncertainty of the lsq fit (white + correlated noise).\n";
   std::snprintf(buf, sizeof buf, "  %-17s %-6s %11s %11s %11s %9s %8s %7s  %s\n", "parameter", "unit", "true",
                 "classical", "lsq", "error", "1-sigma", "goal", "within");
   s += buf;

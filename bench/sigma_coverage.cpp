@@ -1,0 +1,180 @@
+// Monte Carlo coverage of every reported 1-sigma (issue #12, "Uncertainty that means what it says").
+// Per seed s: the simulator (full noise model: white + flicker + rate random walk + quantisation,
+// the preset's defaults) records the rig and the hand-held session, each method calibrates, and
+// every estimated parameter's z = (estimate - truth) / sigma is collected. Per parameter group
+// (method, sensor, bias / scale / misalignment) over seeds x axes it prints
+//   % |z| <= 1,  % |z| <= 2,  median |z|
+// For a Gaussian error with the right sigma: 68.3 %, 95.4 %, 0.674 (the issue's band: 58-78 % and
+// >= 90 %). A 1-sigma that is too small shows as a low % and a median far above 0.674.
+//   six-position / rate-test / lsq   sim "six-position" (seed s) + "rate-test" (seed s + 1), the
+//                                    site's latitude and gravity (as `imucal demo`); truth = spec.truth()
+//   multi-position                   sim::simulate_multi_position (seed s, its defaults); the truth in
+//                                    the fit's accel frame: M_a,true^-1 = Q U (QR), M_a ~ U^-1, M_g ~ M_g,true Q
+// Ferraris reports no 1-sigma (calib/ferraris.hpp) and `imucal allan` none for its noise terms
+// (noise_fit.hpp), so neither has a row.
+// Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
+//                       [--white]  (also print the white-noise-only sigmas, sigma_white)
+// Each seed takes ~1 s per preset on one core.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "calib/calibrate.hpp"
+#include "calib/multi_position.hpp"
+#include "io/errors.hpp"
+#include "sim/imu_spec.hpp"
+#include "sim/multi_position_scenario.hpp"
+#include "sim/simulate.hpp"
+
+using namespace imucal::host;
+
+namespace {
+
+struct Group {
+  std::vector<double> z;
+};
+
+std::map<std::string, Group> g_groups;  // key "preset | method | sensor group"
+std::vector<std::string> g_order;
+
+void add(const std::string& key, double err, double sigma) {
+  if (!(sigma > 0.0)) return;  // not estimated
+  if (!g_groups.count(key)) g_order.push_back(key);
+  g_groups[key].z.push_back(err / sigma);
+}
+
+// Every estimated entry of one sensor: bias, diagonal (scale), off-diagonal (misalignment).
+void collect(const std::string& prefix, const calib::SensorEstimate& est, const Eigen::Matrix3d& bias_sigma_m,
+             const Eigen::Vector3d& bias_sigma, const Eigen::Matrix3d& m_true, const Eigen::Vector3d& b_true) {
+  for (int i = 0; i < 3; ++i) {
+    add(prefix + " bias", est.bias(i) - b_true(i), bias_sigma(i));
+    for (int j = 0; j < 3; ++j) {
+      add(prefix + (i == j ? " scale" : " misalignment"), est.matrix(i, j) - m_true(i, j), bias_sigma_m(i, j));
+    }
+  }
+}
+
+void collect(const std::string& prefix, const calib::SensorEstimate& est, const Eigen::Matrix3d& m_true,
+             const Eigen::Vector3d& b_true) {
+  collect(prefix, est, est.matrix_sigma, est.bias_sigma, m_true, b_true);
+}
+
+void qr_positive(const Eigen::Matrix3d& c, Eigen::Matrix3d& q, Eigen::Matrix3d& u) {
+  Eigen::HouseholderQR<Eigen::Matrix3d> qr(c);
+  q = qr.householderQ();
+  u = qr.matrixQR().triangularView<Eigen::Upper>();
+  for (int i = 0; i < 3; ++i) {
+    if (u(i, i) < 0) {
+      u.row(i) *= -1;
+      q.col(i) *= -1;
+    }
+  }
+}
+
+void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
+  std::vector<Recording> recs;
+  recs.push_back(sim::simulate(spec, "six-position", seed));
+  recs.push_back(sim::simulate(spec, "rate-test", seed + 1000));
+  const Calibration truth = spec.truth();
+  calib::CalibrateOptions co;
+  co.latitude_deg = spec.site.latitude_deg;
+  co.gravity_m_s2 = spec.gravity();
+  for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
+    co.method = m;
+    const calib::CalibrationResult r = calib::calibrate_detailed(recs, co);
+    const std::string p = preset + " | " + calib::method_name(m);
+    collect(p + " | gyro", r.gyro, truth.gyro.matrix, truth.gyro.bias);
+    collect(p + " | accel", r.accel, truth.accel.matrix, truth.accel.bias);
+    if (white) {
+      collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white, truth.gyro.matrix,
+              truth.gyro.bias);
+      collect(p + " (white) | accel", r.accel, r.accel.matrix_sigma_white, r.accel.bias_sigma_white,
+              truth.accel.matrix, truth.accel.bias);
+    }
+  }
+}
+
+void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
+  sim::MultiPositionScenario sc;
+  const Recording rec = sim::simulate_multi_position(spec, seed, sc);
+  calib::MultiPositionOptions opt;
+  opt.gravity = spec.gravity();
+  opt.detect.init_static_s = sc.init_static_s - 1.0;
+  const calib::MultiPositionResult r = calib::calibrate_multi_position(rec, opt);
+  Eigen::Matrix3d q, u;
+  qr_positive(spec.accel.matrix().inverse(), q, u);
+  const std::string p = preset + " | multi-position";
+  collect(p + " | gyro", r.gyro, spec.gyro.matrix() * q, spec.gyro.bias);
+  collect(p + " | accel", r.accel, u.inverse(), spec.accel.bias);
+  (void)white;  // its sigmas are residual-scaled (no white-only variant)
+}
+
+double pct_within(const std::vector<double>& z, double k) {
+  std::size_t n = 0;
+  for (double v : z) n += std::abs(v) <= k;
+  return 100.0 * double(n) / double(z.size());
+}
+
+double median_abs(std::vector<double> z) {
+  for (double& v : z) v = std::abs(v);
+  std::sort(z.begin(), z.end());
+  const std::size_t n = z.size();
+  return n % 2 ? z[n / 2] : 0.5 * (z[n / 2 - 1] + z[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seeds = 60;
+  std::vector<std::string> presets = {"xsens-mti-g-710", "mpu6050-class"};
+  bool white = false;
+  int positional = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    if (s == "--white") {
+      white = true;
+    } else if (positional == 0) {
+      seeds = std::atoi(argv[a]);
+      ++positional;
+    } else {
+      presets.clear();
+      std::stringstream ss(s);
+      std::string item;
+      while (std::getline(ss, item, ',')) presets.push_back(item);
+    }
+  }
+  if (seeds < 1) {
+    std::fprintf(stderr, "usage: sigma_coverage [SEEDS >= 1] [PRESET,PRESET...] [--white]\n");
+    return 1;
+  }
+  try {
+    for (const auto& preset : presets) {
+      const sim::ImuSpec spec = sim::imu_preset(preset);
+      for (int s = 1; s <= seeds; ++s) {
+        rig_methods(preset, spec, std::uint64_t(s), white);
+        multi_position(preset, spec, std::uint64_t(s), white);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sigma_coverage: %s\n", e.what());
+    return 1;
+  }
+  std::printf("1-sigma coverage over %d seeds (n = seeds x axes; Gaussian: 68.3 %% / 95.4 %% / 0.674;\n", seeds);
+  std::printf("issue #12 band: 58-78 %% within 1 sigma, >= 90 %% within 2 sigma)\n");
+  std::printf("%-62s %5s %8s %8s %9s %s\n", "preset | method | sensor parameter", "n", "<=1sig%", "<=2sig%",
+              "med|z|", "");
+  for (const auto& key : g_order) {
+    const auto& z = g_groups[key].z;
+    const double p1 = pct_within(z, 1.0), p2 = pct_within(z, 2.0);
+    const bool ok = p1 >= 58.0 && p1 <= 78.0 && p2 >= 90.0;
+    std::printf("%-62s %5zu %8.1f %8.1f %9.3f %s\n", key.c_str(), z.size(), p1, p2, median_abs(z),
+                ok ? "ok" : "OUT");
+  }
+  return 0;
+}

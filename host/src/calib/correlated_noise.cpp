@@ -1,0 +1,58 @@
+#include "calib/correlated_noise.hpp"
+
+#include <algorithm>
+
+#include "io/channels.hpp"
+
+namespace imucal::host::calib {
+
+CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::vector<Segment>& segs) {
+  CorrelatedNoise c;
+  Eigen::Vector3d gs = Eigen::Vector3d::Zero(), as = Eigen::Vector3d::Zero();
+  double tau = 0.0;
+  for (const auto& s : segs) {
+    if (s.label.motion != Motion::kStatic || s.samples() < 40 || s.file >= recs.size()) continue;
+    const Recording& r = recs[s.file];
+    for (int i = 0; i < 3; ++i) {
+      gs(i) += block_excess(r.col(kGyroColumns[std::size_t(i)]), s.begin, s.end);
+      as(i) += block_excess(r.col(kAccelColumns[std::size_t(i)]), s.begin, s.end);
+    }
+    tau += (s.t_end - s.t_start) / 4.0;
+    ++c.segments;
+  }
+  if (c.segments == 0) return c;
+  const double k = double(c.segments);
+  c.gyro = (gs / k).cwiseMax(0.0);
+  c.accel = (as / k).cwiseMax(0.0);
+  c.block_s = tau / k;
+  return c;
+}
+
+void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& segs, const CorrelatedNoise& c) {
+  for (auto& p : poses) {
+    double sum = 0.0, sum2 = 0.0;
+    for (const auto& s : segs) {
+      if (s.label != p.label) continue;
+      const double n = double(s.samples());
+      sum += n;
+      sum2 += n * n;
+    }
+    const double f = sum > 0 ? sum2 / (sum * sum) : 0.0;
+    p.file_share.clear();
+    for (const auto& s : segs) {
+      if (s.label != p.label || sum <= 0) continue;
+      bool found = false;
+      for (auto& fs : p.file_share) {
+        if (fs.first == s.file) {
+          fs.second += double(s.samples()) / sum;
+          found = true;
+        }
+      }
+      if (!found) p.file_share.emplace_back(s.file, double(s.samples()) / sum);
+    }
+    p.gyro_excess = f * c.gyro;
+    p.accel_excess = f * c.accel;
+  }
+}
+
+}  // namespace imucal::host::calib
