@@ -9,11 +9,13 @@
 //   six-position / rate-test / lsq   sim "six-position" (seed s) + "rate-test" (seed s + 1), the
 //                                    site's latitude and gravity (as `imucal demo`); truth = spec.truth()
 //   multi-position                   sim::simulate_multi_position (seed s, its defaults); the truth in
-//                                    the fit's accel frame: M_a,true^-1 = Q U (QR), M_a ~ U^-1, M_g ~ M_g,true Q
+//                                    the fit's accel frame: M_a,true^-1 = Q U (QR), M_a ~ U^-1, M_g ~
+//                                    M_g,true Q
 // Ferraris reports no 1-sigma (calib/ferraris.hpp) and `imucal allan` none for its noise terms
 // (noise_fit.hpp), so neither has a row.
 // Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
+//                       [--rig-only]  (six-position, rate-test and lsq only)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
 #include <algorithm>
@@ -51,11 +53,13 @@ void add(const std::string& key, double err, double sigma) {
 
 // Every estimated entry of one sensor: bias, diagonal (scale), off-diagonal (misalignment).
 void collect(const std::string& prefix, const calib::SensorEstimate& est, const Eigen::Matrix3d& bias_sigma_m,
-             const Eigen::Vector3d& bias_sigma, const Eigen::Matrix3d& m_true, const Eigen::Vector3d& b_true) {
+             const Eigen::Vector3d& bias_sigma, const Eigen::Matrix3d& m_true,
+             const Eigen::Vector3d& b_true) {
   for (int i = 0; i < 3; ++i) {
     add(prefix + " bias", est.bias(i) - b_true(i), bias_sigma(i));
     for (int j = 0; j < 3; ++j) {
-      add(prefix + (i == j ? " scale" : " misalignment"), est.matrix(i, j) - m_true(i, j), bias_sigma_m(i, j));
+      add(prefix + (i == j ? " scale" : " misalignment"), est.matrix(i, j) - m_true(i, j),
+          bias_sigma_m(i, j));
     }
   }
 }
@@ -92,8 +96,8 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     collect(p + " | gyro", r.gyro, truth.gyro.matrix, truth.gyro.bias);
     collect(p + " | accel", r.accel, truth.accel.matrix, truth.accel.bias);
     if (white) {
-      collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white, truth.gyro.matrix,
-              truth.gyro.bias);
+      collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white,
+              truth.gyro.matrix, truth.gyro.bias);
       collect(p + " (white) | accel", r.accel, r.accel.matrix_sigma_white, r.accel.bias_sigma_white,
               truth.accel.matrix, truth.accel.bias);
     }
@@ -133,12 +137,14 @@ double median_abs(std::vector<double> z) {
 int main(int argc, char** argv) {
   int seeds = 60;
   std::vector<std::string> presets = {"xsens-mti-g-710", "mpu6050-class"};
-  bool white = false;
+  bool white = false, rig_only = false;
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     if (s == "--white") {
       white = true;
+    } else if (s == "--rig-only") {
+      rig_only = true;
     } else if (positional == 0) {
       seeds = std::atoi(argv[a]);
       ++positional;
@@ -158,14 +164,15 @@ int main(int argc, char** argv) {
       const sim::ImuSpec spec = sim::imu_preset(preset);
       for (int s = 1; s <= seeds; ++s) {
         rig_methods(preset, spec, std::uint64_t(s), white);
-        multi_position(preset, spec, std::uint64_t(s), white);
+        if (!rig_only) multi_position(preset, spec, std::uint64_t(s), white);
       }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sigma_coverage: %s\n", e.what());
     return 1;
   }
-  std::printf("1-sigma coverage over %d seeds (n = seeds x axes; Gaussian: 68.3 %% / 95.4 %% / 0.674;\n", seeds);
+  std::printf("1-sigma coverage over %d seeds (n = seeds x axes; Gaussian: 68.3 %% / 95.4 %% / 0.674;\n",
+              seeds);
   std::printf("issue #12 band: 58-78 %% within 1 sigma, >= 90 %% within 2 sigma)\n");
   std::printf("%-62s %5s %8s %8s %9s %s\n", "preset | method | sensor parameter", "n", "<=1sig%", "<=2sig%",
               "med|z|", "");

@@ -37,7 +37,8 @@ double median_abs(std::vector<double> z) {
 
 }  // namespace
 
-TEST_CASE("pose-mean variance white + excess matches the scatter of flicker noise means", "[sigma][coverage]") {
+TEST_CASE("pose-mean variance white + excess matches the scatter of flicker noise means",
+          "[sigma][coverage]") {
   const sim::ImuSpec spec = sim::xsens_mti_g710();
   const double rate = spec.rate_hz;
   const std::size_t n = std::size_t(120.0 * rate);
@@ -67,7 +68,8 @@ TEST_CASE("pose-mean variance white + excess matches the scatter of flicker nois
   CHECK(white / mc < 0.6);  // the white-noise figure alone does not cover
 }
 
-TEST_CASE("six-position and lsq gyro sigmas cover their errors on a flicker-dominated part", "[sigma][coverage]") {
+TEST_CASE("six-position and lsq gyro sigmas cover their errors on a flicker-dominated part",
+          "[sigma][coverage]") {
   const sim::ImuSpec spec = sim::mpu6050_class();
   const Calibration truth = spec.truth();
   std::vector<double> sp_bias, sp_scale, lsq_bias, lsq_scale;

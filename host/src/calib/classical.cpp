@@ -1,5 +1,6 @@
 #include "calib/classical.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/errors.hpp"
@@ -15,6 +16,14 @@ struct TwoPoint {
 TwoPoint two_point(double x1, double l1, double v1, double e1, double x2, double l2, double v2, double e2) {
   const double dx = x1 - x2;
   return {(l1 - l2) / dx, std::sqrt(v1 + e1 + v2 + e2) / std::abs(dx), std::sqrt(v1 + v2) / std::abs(dx)};
+}
+
+// 1-sigma of (l1 + l2) / 2 (a bias): white variances v, excesses e either independent or common
+// to the two poses (adjacent holds share the slow flicker), the larger of the two.
+double mean_sigma(double v1, double e1, double v2, double e2) {
+  const double indep = v1 + e1 + v2 + e2;
+  const double common = v1 + v2 + (std::sqrt(e1) + std::sqrt(e2)) * (std::sqrt(e1) + std::sqrt(e2));
+  return std::sqrt(std::max(indep, common)) / 2.0;
 }
 
 const Pose& need(const std::vector<Pose>& poses, const SegmentLabel& l) { return *find_pose(poses, l); }
@@ -39,11 +48,11 @@ void fit_six_position_static_test(const std::vector<Pose>& poses, ClassicalResul
     r.accel.matrix_sigma(a, a) = s.slope_sigma;
     r.accel.matrix_sigma_white(a, a) = s.slope_sigma_white;
     r.accel.bias(a) = (up.accel_mean(a) + dn.accel_mean(a)) / 2.0;
-    r.accel.bias_sigma(a) = std::sqrt(vu + eu + vd + ed) / 2.0;
+    r.accel.bias_sigma(a) = mean_sigma(vu, eu, vd, ed);
     r.accel.bias_sigma_white(a) = std::sqrt(vu + vd) / 2.0;
     const double gu = up.gyro_var(a) / double(up.samples), gd = dn.gyro_var(a) / double(dn.samples);
     r.gyro.bias(a) = (up.gyro_mean(a) + dn.gyro_mean(a)) / 2.0;
-    r.gyro.bias_sigma(a) = std::sqrt(gu + up.gyro_excess(a) + gd + dn.gyro_excess(a)) / 2.0;
+    r.gyro.bias_sigma(a) = mean_sigma(gu, up.gyro_excess(a), gd, dn.gyro_excess(a));
     r.gyro.bias_sigma_white(a) = std::sqrt(gu + gd) / 2.0;
   }
 }

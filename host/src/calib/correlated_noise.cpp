@@ -28,7 +28,8 @@ CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::
   return c;
 }
 
-void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& segs, const CorrelatedNoise& c) {
+void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& segs,
+                          const CorrelatedNoise& c) {
   for (auto& p : poses) {
     double sum = 0.0, sum2 = 0.0;
     for (const auto& s : segs) {

@@ -38,6 +38,7 @@ struct CorrelatedNoise {
 CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::vector<Segment>& segs);
 
 // c_pose of every pose (its segments: same label), into Pose::gyro_excess / accel_excess.
-void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& segs, const CorrelatedNoise& c);
+void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& segs,
+                          const CorrelatedNoise& c);
 
 }  // namespace imucal::host::calib
