@@ -20,5 +20,6 @@ void register_train(CLI::App& app);
 void register_evaluate(CLI::App& app);
 void register_convert(CLI::App& app);
 void register_truth(CLI::App& app);
+void register_align(CLI::App& app);
 
 }  // namespace imucal::host

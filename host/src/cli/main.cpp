@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   imucal::host::register_evaluate(app);
   imucal::host::register_convert(app);
   imucal::host::register_truth(app);
+  imucal::host::register_align(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
