@@ -12,3 +12,9 @@ target_compile_options(nn_bench PRIVATE -Wall -Wextra)
 target_compile_definitions(nn_bench PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(train_bench train_bench.cpp)  # training time per epoch: LSTM 3->16 Adam, FNN 60 LM
 target_link_libraries(train_bench PRIVATE imucal::train)
+# align_bench: the 20-seed, 30 min simulated alignment sweep of docs/align.md (worst / RMS offset
+# and skew error); `align_bench [seeds] [duration_scale]`.
+add_executable(align_bench align_bench.cpp)
+target_link_libraries(align_bench PRIVATE imucal::align imucal::sim)
+target_include_directories(align_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_compile_options(align_bench PRIVATE -Wall -Wextra)

@@ -12,6 +12,8 @@ target_link_libraries(imucal_catch_main PUBLIC Catch2::Catch2)
 # includes directly when no module brings it. A test that only runs the `imucal` binary
 # (cli_run.hpp) links none of them and is not listed.
 set(IMUCAL_TEST_LINKS
+  align_clock_test                   imucal::align imucal::sim
+  align_twistnsync_ext_test          nlohmann_json::nlohmann_json
   allan_cli_ext_test                 imucal::sim
   allan_column_reader_test           imucal::io
   allan_deviation_test               imucal::noise

@@ -22,7 +22,8 @@ std::string align_json(const AlignResult& r, const std::string& imu_path, const 
   j["format"] = "imucal.align";
   j["version"] = 1;
   j["convention"] =
-      "t_ref = (1 + skew) * t_imu + offset; t_imu, t_ref in s on each file's own clock, skew = skew_ppm * 1e-6";
+      "t_ref = (1 + skew) * t_imu + offset; t_imu, t_ref in s on each file's own clock, skew = skew_ppm * "
+      "1e-6";
   j["imu"] = imu_path;
   j["reference"] = reference_path;
   j["reference_kind"] = reference_kind;
@@ -60,7 +61,9 @@ std::string align_json(const AlignResult& r, const std::string& imu_path, const 
                  {"grid_s", r.coarse.coarse_step},
                  {"fine_grid_s", r.coarse.fine_step},
                  {"pearson", r.coarse.pearson},
-                 {"second_peak_ratio", r.coarse.ambiguity}};
+                 {"second_peak_ratio", r.coarse.ambiguity},
+                 {"skew_start_ppm", r.skew_start_ppm},
+                 {"skew_chunks", r.skew_chunks}};
   j["imu_period_s"] = r.imu_period_s;
   j["reference_period_s"] = r.reference_period_s;
   j["reference_motion_rad_s"] = r.motion_rad_s;
@@ -87,12 +90,13 @@ std::string align_summary(const AlignResult& r, const std::string& frame) {
                 f.residual_rms, f.signal_rms, f.used, r.rows_masked, r.rows_uncovered, f.rounds);
   s += b;
   for (const Stretch& m : f.masked) {
-    std::snprintf(b, sizeof b, "masked: %.3f .. %.3f s from the IMU's start (%zu samples, residual %.3g rad/s RMS)\n",
+    std::snprintf(b, sizeof b,
+                  "masked: %.3f .. %.3f s from the IMU's start (%zu samples, residual %.3g rad/s RMS)\n",
                   m.t_start, m.t_end, m.samples, m.rms);
     s += b;
   }
-  std::snprintf(b, sizeof b, "frame %s: best rotation reference -> IMU %.2f deg%s\n", frame.c_str(), r.rotation_deg,
-                frame == "fit" ? " (applied)" : " (not applied)");
+  std::snprintf(b, sizeof b, "frame %s: best rotation reference -> IMU %.2f deg%s\n", frame.c_str(),
+                r.rotation_deg, frame == "fit" ? " (applied)" : " (not applied)");
   s += b;
   return s;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "align/frame_rotation.hpp"
+#include "align/gaussian_smooth.hpp"
 #include "align/reference_signal.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
@@ -52,12 +53,14 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
   imu.require({kTimeColumn, kGyroColumns[0], kGyroColumns[1], kGyroColumns[2]});
   for (const char* c : kTruthColumns) {
     if (imu.has(c) && !opt_in.replace) {
-      throw InputError(imu.source + ": already has truth columns (true_gx..true_az): pass --replace to overwrite them");
+      throw InputError(imu.source +
+                       ": already has truth columns (true_gx..true_az): pass --replace to overwrite them");
     }
   }
   if (imu.metadata_or("gyro_units", "rad/s") == "counts") {
-    throw InputError(imu.source +
-                     ": gyro held in counts; the alignment compares rates in rad/s: give --gyro-counts-per-deg-s N");
+    throw InputError(
+        imu.source +
+        ": gyro held in counts; the alignment compares rates in rad/s: give --gyro-counts-per-deg-s N");
   }
   const std::size_t n = imu.rows();
   const std::vector<double>& tabs = imu.col(kTimeColumn);
@@ -69,19 +72,36 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
     t[i] = static_cast<double>(static_cast<long double>(tabs[i]) - t0);
     for (int c = 0; c < 3; ++c) w(c, i) = imu.col(kGyroColumns[c])[i];
     if (!w.col(i).allFinite()) {
-      throw InputError(where(imu.source, imu.line_of(i)) + "gyro not finite: the alignment needs every sample");
+      throw InputError(where(imu.source, imu.line_of(i)) +
+                       "gyro not finite: the alignment needs every sample");
     }
     wn[i] = w.col(i).norm();
   }
   out.imu_period_s = median_step(t);
   out.reference_period_s = ref.median_step();
   const ReferenceSignal sig(ref);
-  const std::vector<double> rn = sig.sample_norms();
+  // The fit's signals: both smoothed alike (gaussian_smooth.hpp), their one-sided ends left out.
+  out.smooth_s = opt_in.smooth_s.value_or(std::max(out.imu_period_s, out.reference_period_s));
+  ReferenceSeries ref_s = ref;
+  Eigen::Matrix3Xd w_s = w;
+  if (out.smooth_s > 0.0) {
+    for (auto& ch : ref_s.sig) ch = gaussian_smooth(ref.t_rel, ch, out.smooth_s);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> x(n);
+      for (std::size_t i = 0; i < n; ++i) x[i] = w(c, i);
+      x = gaussian_smooth(t, x, out.smooth_s);
+      for (std::size_t i = 0; i < n; ++i) w_s(c, i) = x[i];
+    }
+  }
+  const ReferenceSignal sig_s(ref_s, 3.0 * out.smooth_s);
+  const std::vector<double> rn = sig_s.sample_norms();
+  for (std::size_t i = 0; i < n; ++i) wn[i] = w_s.col(i).norm();
   out.motion_rad_s = std_dev(rn);
   if (out.motion_rad_s < opt_in.min_motion) {
-    throw InputError(ref.source + ": too little motion to align: the reference's rate norm varies by " +
-                     fmt("%.3g", out.motion_rad_s) + " rad/s (std), below " + fmt("%.3g", opt_in.min_motion) +
-                     " rad/s (--min-motion); record the reference and the IMU through a stretch of turns or shakes");
+    throw InputError(
+        ref.source + ": too little motion to align: the reference's rate norm varies by " +
+        fmt("%.3g", out.motion_rad_s) + " rad/s (std), below " + fmt("%.3g", opt_in.min_motion) +
+        " rad/s (--min-motion); record the reference and the IMU through a stretch of turns or shakes");
   }
   const long double rel = ref.t0 - t0;  // offset = lag + rel at skew 0
   CoarseOptions co = opt_in.coarse;
@@ -92,13 +112,19 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
   out.coarse = coarse_offset(t, wn, ref.t_rel, rn, co);
   out.coarse_offset_s = static_cast<double>(out.coarse.lag + rel);
   if (out.coarse.ambiguity > opt_in.max_ambiguity) {
-    throw InputError(ref.source + ": ambiguous correlation of the rate norms: a second peak at offset " +
-                     fmt("%.6f", static_cast<double>(out.coarse.second_lag + rel)) + " s is " +
-                     fmt("%.0f", 100.0 * out.coarse.ambiguity) + " % of the peak at " +
-                     fmt("%.6f", static_cast<double>(out.coarse.lag_coarse + rel)) +
-                     " s; record less periodic motion, or narrow the search with --offset-guess S --max-offset S");
+    throw InputError(
+        ref.source + ": ambiguous correlation of the rate norms: a second peak at offset " +
+        fmt("%.6f", static_cast<double>(out.coarse.second_lag + rel)) + " s is " +
+        fmt("%.0f", 100.0 * out.coarse.ambiguity) + " % of the peak at " +
+        fmt("%.6f", static_cast<double>(out.coarse.lag_coarse + rel)) +
+        " s; record less periodic motion, or narrow the search with --offset-guess S --max-offset S");
   }
-  out.fit = fit_clock(t, w, sig, out.coarse.lag, opt_in.fit);
+  const SkewStart s0 = chunk_skew(t, wn, ref.t_rel, rn, out.coarse, opt_in.chunk_s, 300e-6);
+  out.skew_start_ppm = s0.skew * 1e6;
+  out.skew_chunks = s0.chunks;
+  FitOptions fo = opt_in.fit;
+  fo.edge_s = 3.0 * out.smooth_s;
+  out.fit = fit_clock(t, w_s, sig_s, s0.lag_at_half, s0.skew, fo);
   const ClockFit& f = out.fit;
   // offset = tau0 + c - (1 + s)(t0 + t_mid); offset_mid = tau0 + c - t0 - t_mid.
   const long double tm = t0 + f.t_mid;
@@ -107,14 +133,15 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
   out.offset_mid_s = ref.t0 + f.c - tm;
   out.offset_mid_sigma_s = f.sigma_c;
   const double tmd = static_cast<double>(tm);
-  out.offset_sigma_s = std::sqrt(std::max(0.0, f.sigma_c * f.sigma_c + tmd * tmd * f.sigma_skew * f.sigma_skew -
-                                                   2.0 * tmd * f.cov_cs));
+  out.offset_sigma_s = std::sqrt(
+      std::max(0.0, f.sigma_c * f.sigma_c + tmd * tmd * f.sigma_skew * f.sigma_skew - 2.0 * tmd * f.cov_cs));
   out.skew_ppm = f.skew * 1e6;
   out.skew_sigma_ppm = f.sigma_skew * 1e6;
   if (f.sigma_c > opt_in.max_sigma_periods * out.imu_period_s) {
-    throw InputError(ref.source + ": too little motion to align: the offset's 1-sigma " + fmt("%.3g", f.sigma_c * 1e3) +
-                     " ms exceeds " + fmt("%.3g", opt_in.max_sigma_periods) + " IMU sample periods (" +
-                     fmt("%.3g", out.imu_period_s * 1e3) + " ms); record more rotation shared by both");
+    throw InputError(ref.source + ": too little motion to align: the offset's 1-sigma " +
+                     fmt("%.3g", f.sigma_c * 1e3) + " ms exceeds " + fmt("%.3g", opt_in.max_sigma_periods) +
+                     " IMU sample periods (" + fmt("%.3g", out.imu_period_s * 1e3) +
+                     " ms); record more rotation shared by both");
   }
 
   // The frame: the best rotation from the reference frame to the IMU's over the used samples.
@@ -132,8 +159,8 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
     out.rotation_deg = std::acos(std::clamp(a.dot(ref.axis), -1.0, 1.0)) / kDegToRad;
     if (out.rotation_deg > opt_in.max_frame_deg) {
       throw InputError(ref.source + ": the IMU turns about a body axis " + fmt("%.1f", out.rotation_deg) +
-                       " deg away from --axis (fitted direction " + fmt("%.3f", a(0)) + ", " + fmt("%.3f", a(1)) +
-                       ", " + fmt("%.3f", a(2)) + "): give the table's axis");
+                       " deg away from --axis (fitted direction " + fmt("%.3f", a(0)) + ", " +
+                       fmt("%.3f", a(1)) + ", " + fmt("%.3f", a(2)) + "): give the table's axis");
     }
   } else {
     const Eigen::Matrix3d R = kabsch_rotation(vs, ws);
@@ -141,9 +168,10 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
     if (opt_in.frame == "fit") {
       out.rotation = R;
     } else if (out.rotation_deg > opt_in.max_frame_deg) {
-      throw InputError(ref.source + ": the reference's frame is " + fmt("%.1f", out.rotation_deg) +
-                       " deg from the IMU's (best rotation of the rate vectors): pass --frame fit to rotate the "
-                       "reference into the IMU frame");
+      throw InputError(
+          ref.source + ": the reference's frame is " + fmt("%.1f", out.rotation_deg) +
+          " deg from the IMU's (best rotation of the rate vectors): pass --frame fit to rotate the "
+          "reference into the IMU frame");
     }
   }
 
@@ -156,7 +184,8 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
   if (!std::isfinite(lat)) lat = 0.0;
   double g = metadata_number(imu, "gravity_m_s2");
   if (!std::isfinite(g)) g = normal_gravity(lat);
-  const Eigen::Vector3d w_ie_n = kEarthRateRadPerS * Eigen::Vector3d(0.0, std::cos(lat * kDegToRad), std::sin(lat * kDegToRad));
+  const Eigen::Vector3d w_ie_n =
+      kEarthRateRadPerS * Eigen::Vector3d(0.0, std::cos(lat * kDegToRad), std::sin(lat * kDegToRad));
   const Eigen::Vector3d g_n(0.0, 0.0, g);
   std::optional<CubicSpline> accel, angle;
   if (!ref.accel.empty()) accel.emplace(ref.t_rel, ref.accel);
@@ -196,7 +225,8 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
       }
     } else if (ref.kind == ReferenceKind::kQuaternion) {
       const std::vector<double>& x = sig.times();
-      const std::size_t k = std::min(ref.q_nb.size() - 2, std::size_t(std::upper_bound(x.begin(), x.end(), tau) - x.begin()) - 1);
+      const std::size_t k = std::min(ref.q_nb.size() - 2,
+                                     std::size_t(std::upper_bound(x.begin(), x.end(), tau) - x.begin()) - 1);
       const double u = (tau - x[k]) / (x[k + 1] - x[k]);
       const Eigen::Quaterniond q = ref.q_nb[k].slerp(u, ref.q_nb[k + 1]);
       tg = out.rotation * (v + q.conjugate() * w_ie_n);
@@ -225,7 +255,8 @@ AlignResult align_recording(const Recording& imu, const ReferenceSeries& ref, co
   rec.numeric.erase(kTrueHeadingColumn);
   if (ref.kind == ReferenceKind::kAngle) rec.set_numeric(kTrueHeadingColumn, heading);
   for (const char* c : {"align_residual", "align_state"}) {
-    rec.column_order.erase(std::remove(rec.column_order.begin(), rec.column_order.end(), c), rec.column_order.end());
+    rec.column_order.erase(std::remove(rec.column_order.begin(), rec.column_order.end(), c),
+                           rec.column_order.end());
     rec.numeric.erase(c);
     rec.text.erase(c);
   }

@@ -39,8 +39,9 @@ void solve_affine(const std::vector<double>& t, const Eigen::Matrix3Xd& w, const
 }
 
 // One Gauss-Newton step; returns the normal matrix of the last linearisation.
-Eigen::MatrixXd gauss_newton(const std::vector<double>& t, const Eigen::Matrix3Xd& w, const ReferenceSignal& ref,
-                             const std::vector<double>& wt, double t_mid, bool fit_s, Params& p, int iters) {
+Eigen::MatrixXd gauss_newton(const std::vector<double>& t, const Eigen::Matrix3Xd& w,
+                             const ReferenceSignal& ref, const std::vector<double>& wt, double t_mid,
+                             bool fit_s, Params& p, int iters) {
   const int d = ref.dims();
   const int nt = fit_s ? 2 : 1, P = nt + 3 * d + 3;
   Eigen::MatrixXd N(P, P);
@@ -84,8 +85,8 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, const ReferenceSignal& ref, double lag,
-                   const FitOptions& opt) {
+ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, const ReferenceSignal& ref,
+                   double lag, double skew0, const FitOptions& opt) {
   const std::size_t n = t.size();
   const int d = ref.dims();
   ClockFit f;
@@ -94,8 +95,8 @@ ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, cons
   std::size_t hint = 0;
   double sum_t = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double tau = t[i] + lag;
-    if (ref.covered(tau, hint)) {
+    const double tau = t[i] + lag + opt.fixed_skew.value_or(skew0) * (t[i] - t.back() / 2);
+    if (ref.covered(tau, hint) && t[i] >= opt.edge_s && t[i] <= t.back() - opt.edge_s) {
       f.state[i] = SampleState::kUsed;
       sum_t += t[i];
       ++f.covered;
@@ -104,10 +105,13 @@ ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, cons
   const std::size_t P = (opt.fixed_skew ? 1 : 2) + 3 * d + 3;
   if (f.covered < 10 * P) {
     throw InputError("the reference covers " + std::to_string(f.covered) +
-                     " IMU samples at the correlation peak; the fit needs at least " + std::to_string(10 * P));
+                     " IMU samples at the correlation peak; the fit needs at least " +
+                     std::to_string(10 * P));
   }
   f.t_mid = sum_t / double(f.covered);
-  Params p{lag + f.t_mid, opt.fixed_skew.value_or(0.0), Eigen::MatrixXd::Identity(3, d), Eigen::Vector3d::Zero()};
+  const double s0 = opt.fixed_skew.value_or(skew0);
+  Params p{lag + f.t_mid + s0 * (f.t_mid - t.back() / 2), s0, Eigen::MatrixXd::Identity(3, d),
+           Eigen::Vector3d::Zero()};
   const std::vector<SampleState> covered_state = f.state;
   std::vector<SampleState> st = covered_state;
   std::vector<char> win_masked;
@@ -122,7 +126,7 @@ ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, cons
     std::size_t h = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double tau = q.c + (1.0 + q.s) * (t[i] - f.t_mid);
-      if (!ref.covered(tau, h)) continue;
+      if (!ref.covered(tau, h) || t[i] < opt.edge_s || t[i] > t.back() - opt.edge_s) continue;
       Eigen::Vector3d v, dv;
       ref.eval(tau, h, v, dv);
       const double e = (w.col(i) - q.A * v.head(d) - q.b).norm();
@@ -220,10 +224,11 @@ ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, cons
     ++f.used;
   }
   if (f.used * 2 < f.covered) {
-    throw InputError("the IMU and the reference disagree on " + std::to_string(f.covered - f.used) + " of the " +
-                     std::to_string(f.covered) +
-                     " covered samples (residual above the masking threshold): not the same motion, or frames not "
-                     "rigidly connected");
+    throw InputError(
+        "the IMU and the reference disagree on " + std::to_string(f.covered - f.used) + " of the " +
+        std::to_string(f.covered) +
+        " covered samples (residual above the masking threshold): not the same motion, or frames not "
+        "rigidly connected");
   }
   const double dof = 3.0 * double(f.used) - double(P);
   const double s2 = rss / dof;
@@ -231,8 +236,8 @@ ClockFit fit_clock(const std::vector<double>& t, const Eigen::Matrix3Xd& w, cons
   f.signal_rms = std::sqrt(sig / double(f.used));
   f.rho = r00 > 0.0 ? std::max(0.0, r01 / r00) : 0.0;
   f.inflation = std::sqrt((1.0 + f.rho) / std::max(1e-6, 1.0 - f.rho));
-  const Eigen::MatrixXd cov = N.ldlt().solve(Eigen::MatrixXd::Identity(N.rows(), N.cols())) * s2 *
-                              (f.inflation * f.inflation);
+  const Eigen::MatrixXd cov =
+      N.ldlt().solve(Eigen::MatrixXd::Identity(N.rows(), N.cols())) * s2 * (f.inflation * f.inflation);
   f.sigma_c = std::sqrt(cov(0, 0));
   if (!opt.fixed_skew) {
     f.sigma_skew = std::sqrt(cov(1, 1));

@@ -131,26 +131,47 @@ CoarseResult coarse_offset(const std::vector<double>& t_imu, const std::vector<d
     }
   }
   if (!any) {
-    throw InputError("no lag gives an overlap of " + std::to_string(opt.min_overlap * 100.0) +
-                     " % of the shorter recording within the search range: widen --max-offset or check the files");
+    throw InputError(
+        "no lag gives an overlap of " + std::to_string(opt.min_overlap * 100.0) +
+        " % of the shorter recording within the search range: widen --max-offset or check the files");
   }
   if (!(peak > 0.0)) throw InputError("the rate norms do not correlate at any lag (no common motion)");
-  // Main lobe: until c falls below half the peak on each side.
+  // Candidates: the raw peak and the 8 highest other local maxima; the one with the highest
+  // overlap-normalised (Pearson) correlation is the peak, and the ambiguity is the best Pearson of
+  // the candidates outside its main lobe (twice the width where c first falls below half of c(L0))
+  // over its own.
+  std::vector<std::pair<double, long>> maxima;
+  for (long L = -(na - 1); L <= nb - 1; ++L) {
+    if (!allowed(L)) continue;
+    const double v = at(L);
+    if (v > 0.0 && v >= at(L - 1) && v >= at(L + 1)) maxima.emplace_back(v, L);
+  }
+  std::sort(maxima.begin(), maxima.end(), [](auto& x, auto& y) { return x.first > y.first; });
+  if (maxima.size() > 9) maxima.resize(9);
+  double best_rho = -2.0;
+  for (const auto& m : maxima) {
+    const double rho = pearson(a, b, m.second);
+    if (rho > best_rho) {
+      best_rho = rho;
+      best = m.second;
+    }
+  }
+  peak = at(best);
   long lo = best, hi = best;
   while (allowed(lo - 1) && at(lo - 1) > 0.5 * peak) --lo;
   while (allowed(hi + 1) && at(hi + 1) > 0.5 * peak) ++hi;
   const long half_width = std::max(3L, std::max(best - lo, hi - best));
   double second = 0.0;
   long second_at = best;
-  for (long L = -(na - 1); L <= nb - 1; ++L) {
-    if (std::abs(L - best) <= 2 * half_width || !allowed(L)) continue;
-    const double v = at(L);
-    if (v > second && v >= at(L - 1) && v >= at(L + 1)) {
-      second = v;
-      second_at = L;
+  for (const auto& m : maxima) {
+    if (std::abs(m.second - best) <= 2 * half_width) continue;
+    const double rho = pearson(a, b, m.second);
+    if (rho > second) {
+      second = rho;
+      second_at = m.second;
     }
   }
-  r.ambiguity = second / peak;
+  r.ambiguity = best_rho > 0.0 ? second / best_rho : 1.0;
   r.second_lag = double(second_at) * h;
   r.lag_coarse = double(best) * h;
 
@@ -179,6 +200,60 @@ CoarseResult coarse_offset(const std::vector<double>& t_imu, const std::vector<d
   }
   r.lag = (double(fbest) + frac) * hf;
   return r;
+}
+
+SkewStart chunk_skew(const std::vector<double>& t_imu, const std::vector<double>& n_imu,
+                     const std::vector<double>& t_ref, const std::vector<double>& n_ref,
+                     const CoarseResult& coarse, double chunk_s, double max_skew) {
+  SkewStart out;
+  out.lag_at_half = coarse.lag;
+  const double T = t_imu.back();
+  const int chunks = static_cast<int>(T / chunk_s);
+  if (chunks < 3) return out;
+  const double hf = coarse.fine_step;
+  const std::vector<double> a = linear_grid(t_imu, n_imu, hf), b = linear_grid(t_ref, n_ref, hf);
+  const long per = static_cast<long>(std::floor(chunk_s / hf));
+  const long centre = std::lround(coarse.lag / hf);
+  const long span = std::lround((max_skew * T + 2.0 * coarse.coarse_step) / hf) + 2;
+  std::vector<double> tc, lc;
+  for (int k = 0; k < chunks; ++k) {
+    const long j0 = k * per;
+    if (j0 + per > static_cast<long>(a.size())) break;
+    const std::vector<double> piece(a.begin() + j0, a.begin() + j0 + per);
+    double best = -3.0;
+    long at = 0;
+    std::vector<double> rho(2 * span + 1);
+    for (long d = -span; d <= span; ++d) {
+      // chunk cell i (IMU cell j0 + i) against reference cell j0 + i + L.
+      rho[d + span] = pearson(piece, b, j0 + centre + d);
+      if (rho[d + span] > best) {
+        best = rho[d + span];
+        at = d;
+      }
+    }
+    if (best < 0.5) continue;
+    double frac = 0.0;
+    const long i = at + span;
+    if (i > 0 && i < 2 * span) {
+      const double den = rho[i - 1] - 2.0 * rho[i] + rho[i + 1];
+      if (den < 0.0) frac = std::clamp(0.5 * (rho[i - 1] - rho[i + 1]) / den, -0.5, 0.5);
+    }
+    tc.push_back((double(j0) + 0.5 * double(per)) * hf);
+    lc.push_back((double(centre + at) + frac) * hf);
+  }
+  if (tc.size() < 3) return out;
+  // Median of the pairwise slopes (Theil-Sen): robust to a chunk locked on a wrong peak.
+  std::vector<double> slopes;
+  for (std::size_t i = 0; i < tc.size(); ++i)
+    for (std::size_t j = i + 1; j < tc.size(); ++j) slopes.push_back((lc[j] - lc[i]) / (tc[j] - tc[i]));
+  std::nth_element(slopes.begin(), slopes.begin() + slopes.size() / 2, slopes.end());
+  out.skew = slopes[slopes.size() / 2];
+  std::vector<double> at_half;
+  for (std::size_t i = 0; i < tc.size(); ++i) at_half.push_back(lc[i] - out.skew * (tc[i] - 0.5 * T));
+  std::nth_element(at_half.begin(), at_half.begin() + at_half.size() / 2, at_half.end());
+  out.lag_at_half = at_half[at_half.size() / 2];
+  out.chunks = static_cast<int>(tc.size());
+  return out;
 }
 
 }  // namespace imucal::host::align

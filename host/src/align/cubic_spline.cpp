@@ -6,7 +6,8 @@
 
 namespace imucal::host::align {
 
-CubicSpline::CubicSpline(std::vector<double> x, const std::vector<std::vector<double>>& y) : x_(std::move(x)) {
+CubicSpline::CubicSpline(std::vector<double> x, const std::vector<std::vector<double>>& y)
+    : x_(std::move(x)) {
   const std::size_t n = x_.size();
   if (n < 3) throw InputError("cubic spline: needs at least 3 samples");
   for (std::size_t k = 1; k < n; ++k) {

@@ -8,7 +8,8 @@
 
 namespace imucal::host::align {
 
-Eigen::Matrix3d kabsch_rotation(const std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3d>& w) {
+Eigen::Matrix3d kabsch_rotation(const std::vector<Eigen::Vector3d>& v,
+                                const std::vector<Eigen::Vector3d>& w) {
   Eigen::Vector3d vm = Eigen::Vector3d::Zero(), wm = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < v.size(); ++i) {
     vm += v[i];

@@ -25,8 +25,8 @@ std::vector<double> numbers(const Recording& rec, const std::string& name) {
     char* end = nullptr;
     const double x = std::strtod(s.c_str(), &end);
     if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(x)) {
-      throw InputError(where(rec.source, rec.line_of(i)) + "column '" + name + "': expected a finite number, got '" +
-                       s + "'");
+      throw InputError(where(rec.source, rec.line_of(i)) + "column '" + name +
+                       "': expected a finite number, got '" + s + "'");
     }
     v.push_back(x);
   }
@@ -58,7 +58,8 @@ Eigen::Vector3d parse_axis(const std::string& text) {
   if (s == "x") return sign * Eigen::Vector3d::UnitX();
   if (s == "y") return sign * Eigen::Vector3d::UnitY();
   if (s == "z") return sign * Eigen::Vector3d::UnitZ();
-  throw InputError("--axis '" + text + "': expected x, y, z, -x, -y or -z (the IMU body axis the table turns about)");
+  throw InputError("--axis '" + text +
+                   "': expected x, y, z, -x, -y or -z (the IMU body axis the table turns about)");
 }
 
 double ReferenceSeries::median_step() const {
@@ -86,7 +87,8 @@ ReferenceSeries read_reference(const std::string& path, const ReferenceOptions& 
     throw InputError(path + ": the reference needs its own time column 't' (s, or --reference-time-unit)");
   }
   const std::vector<double> t = numbers(rec, "t");
-  if (t.size() < 10) throw InputError(path + ": " + std::to_string(t.size()) + " samples; a reference needs at least 10");
+  if (t.size() < 10)
+    throw InputError(path + ": " + std::to_string(t.size()) + " samples; a reference needs at least 10");
   for (std::size_t k = 1; k < t.size(); ++k) {
     if (!(t[k] > t[k - 1])) {
       throw InputError(where(path, rec.line_of(k)) + "column 't': expected time to increase, got " +
@@ -99,9 +101,11 @@ ReferenceSeries read_reference(const std::string& path, const ReferenceOptions& 
 
   const bool rate = has_column(rec, "gx") || has_column(rec, "gy") || has_column(rec, "gz");
   const bool angle = has_column(rec, "angle");
-  const bool quat = has_column(rec, "qw") || has_column(rec, "qx") || has_column(rec, "qy") || has_column(rec, "qz");
+  const bool quat =
+      has_column(rec, "qw") || has_column(rec, "qx") || has_column(rec, "qy") || has_column(rec, "qz");
   if (int(rate) + int(angle) + int(quat) != 1) {
-    throw InputError(path + ": a reference has exactly one of gx,gy,gz (rad/s), angle (rad) or qw,qx,qy,qz; found " +
+    throw InputError(path +
+                     ": a reference has exactly one of gx,gy,gz (rad/s), angle (rad) or qw,qx,qy,qz; found " +
                      std::to_string(int(rate) + int(angle) + int(quat)) + " of them");
   }
   if (rate) {
@@ -112,7 +116,8 @@ ReferenceSeries read_reference(const std::string& path, const ReferenceOptions& 
     }
   } else if (angle) {
     r.kind = ReferenceKind::kAngle;
-    if (opt.axis.empty()) throw InputError(path + ": an angle reference needs --axis (the IMU body axis of the table, e.g. z)");
+    if (opt.axis.empty())
+      throw InputError(path + ": an angle reference needs --axis (the IMU body axis of the table, e.g. z)");
     r.axis = parse_axis(opt.axis);
     r.sig.push_back(numbers(rec, "angle"));
   } else {
@@ -131,14 +136,12 @@ ReferenceSeries read_reference(const std::string& path, const ReferenceOptions& 
       if (k > 0 && q.coeffs().dot(r.q_nb[k - 1].coeffs()) < 0.0) q.coeffs() = -q.coeffs();
       r.q_nb[k] = q;
     }
-    r.sig.assign(3, std::vector<double>(t.size()));
+    r.sig.assign(4, std::vector<double>(t.size()));
     for (std::size_t k = 0; k < t.size(); ++k) {
-      const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == t.size() ? k : k + 1;
-      const Eigen::AngleAxisd d(r.q_nb[a].conjugate() * r.q_nb[b]);
-      // The relative rotation is in the body frame at a; rotate it to the body frame at k.
-      const Eigen::Vector3d w_a = d.axis() * d.angle() / (r.t_rel[b] - r.t_rel[a]);
-      const Eigen::Vector3d w = (r.q_nb[k].conjugate() * r.q_nb[a]) * w_a;
-      for (int c = 0; c < 3; ++c) r.sig[c][k] = w(c);
+      r.sig[0][k] = r.q_nb[k].w();
+      r.sig[1][k] = r.q_nb[k].x();
+      r.sig[2][k] = r.q_nb[k].y();
+      r.sig[3][k] = r.q_nb[k].z();
     }
   }
   return r;

@@ -30,7 +30,8 @@ struct AlignArgs {
   std::string reference_format = "csv", reference_time_unit = "s", time_unit = "s", axis, frame = "same";
   std::vector<std::string> reference_columns;
   double offset_guess = 0.0, max_offset = 0.0, skew_ppm = 0.0, latitude = 0.0;
-  CLI::Option *max_offset_opt = nullptr, *skew_opt = nullptr, *latitude_opt = nullptr;
+  double smooth = 0.0;
+  CLI::Option *max_offset_opt = nullptr, *skew_opt = nullptr, *latitude_opt = nullptr, *smooth_opt = nullptr;
   align::AlignOptions opt;
   InputFlags in;
 };
@@ -66,6 +67,7 @@ void run_align(AlignArgs& a) {
   }
   if (a.skew_opt->count() > 0) o.fit.fixed_skew = a.skew_ppm * 1e-6;
   if (a.latitude_opt->count() > 0) o.latitude_deg = a.latitude;
+  if (a.smooth_opt->count() > 0) o.smooth_s = a.smooth;
   const align::AlignResult r = align::align_recording(imu, ref, o);
   const std::string kind = align::reference_kind_name(ref.kind);
   // Both outputs complete before either is renamed into place.
@@ -107,40 +109,52 @@ void register_align(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", a->output, "output recording (csv) with truth columns, written atomically")
       ->required();
-  cmd->add_option("--json", a->json, "the estimate (imucal.align JSON: offset_s, skew_ppm, 1-sigma, residual)");
+  cmd->add_option("--json", a->json,
+                  "the estimate (imucal.align JSON: offset_s, skew_ppm, 1-sigma, residual)");
   cmd->add_option("--reference-format", a->reference_format,
                   "csv (header, default) | column (no header; name the fields with --reference-columns)")
       ->check(CLI::IsMember({"csv", "column"}));
   cmd->add_option("--reference-columns", a->reference_columns,
                   "column format: the reference's field names, e.g. gx,gy,gz,t ('-' skips one)")
       ->delimiter(',');
-  cmd->add_option("--reference-time-unit", a->reference_time_unit, "unit of the reference's t: s (default) | ms | us | ns")
+  cmd->add_option("--reference-time-unit", a->reference_time_unit,
+                  "unit of the reference's t: s (default) | ms | us | ns")
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   cmd->add_option("--time-unit", a->time_unit, "unit of the IMU's t column: s (default) | ms | us | ns")
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
-  cmd->add_option("--axis", a->axis, "angle reference: the IMU body axis the table turns about, pointing up (x|y|z|-x|-y|-z)");
+  cmd->add_option("--axis", a->axis,
+                  "angle reference: the IMU body axis the table turns about, pointing up (x|y|z|-x|-y|-z)");
   cmd->add_option("--frame", a->frame,
                   "same (default: the reference's frame is the IMU's; refused if the best rotation is above\n"
                   "5 deg) | fit (rotate the reference into the IMU frame by the least-squares rotation)")
       ->check(CLI::IsMember({"same", "fit"}));
   cmd->add_option("--offset-guess", a->offset_guess, "centre of the search with --max-offset, s (default 0)");
-  a->max_offset_opt = cmd->add_option("--max-offset", a->max_offset,
-                                      "search only |offset - offset guess| <= this, s (default: every lag with\n"
-                                      "half the shorter recording overlapping)")
-                          ->check(CLI::PositiveNumber);
-  a->skew_opt = cmd->add_option("--skew-ppm", a->skew_ppm, "fix the skew at this value, ppm, instead of fitting it");
+  a->max_offset_opt =
+      cmd->add_option("--max-offset", a->max_offset,
+                      "search only |offset - offset guess| <= this, s (default: every lag with\n"
+                      "half the shorter recording overlapping)")
+          ->check(CLI::PositiveNumber);
+  a->skew_opt =
+      cmd->add_option("--skew-ppm", a->skew_ppm, "fix the skew at this value, ppm, instead of fitting it");
   cmd->add_option("--mask-window", a->opt.fit.window_s, "masking window, s of IMU time (default 0.25)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--mask-factor", a->opt.fit.mask_factor,
                   "mask windows whose residual RMS exceeds this times the median window's (default 3)")
       ->check(CLI::PositiveNumber);
+  a->smooth_opt =
+      cmd->add_option("--smooth", a->smooth,
+                      "Gaussian sigma, s, that smooths both signals alike for the clock fit (default the\n"
+                      "longer sample period; 0: none; the truth is from the raw reference)")
+          ->check(CLI::NonNegativeNumber);
   cmd->add_option("--min-motion", a->opt.min_motion,
                   "refuse a reference whose rate norm varies less than this, rad/s std (default 0.05)")
       ->check(CLI::NonNegativeNumber);
-  a->latitude_opt = cmd->add_option("--latitude", a->latitude,
-                                    "latitude, deg, for the Earth rate and gravity of an angle or quaternion\n"
-                                    "reference (default: the IMU's latitude_deg metadata)");
-  cmd->add_option("--heading0", a->opt.heading0_deg, "angle reference: heading at angle 0, deg (default 0: body x East)");
+  a->latitude_opt =
+      cmd->add_option("--latitude", a->latitude,
+                      "latitude, deg, for the Earth rate and gravity of an angle or quaternion\n"
+                      "reference (default: the IMU's latitude_deg metadata)");
+  cmd->add_option("--heading0", a->opt.heading0_deg,
+                  "angle reference: heading at angle 0, deg (default 0: body x East)");
   cmd->add_flag("--replace", a->opt.replace, "overwrite truth columns the input already has");
   add_input_flags(cmd, a->in, "IMU sample rate, Hz: t = counter / rate or row / rate without a t column");
   cmd->callback([a] { run_align(*a); });
