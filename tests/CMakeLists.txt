@@ -13,6 +13,7 @@ target_link_libraries(imucal_catch_main PUBLIC Catch2::Catch2)
 # (cli_run.hpp) links none of them and is not listed.
 set(IMUCAL_TEST_LINKS
   align_clock_test                   imucal::align imucal::sim
+  align_train_evaluate_test          imucal::align imucal::sim nlohmann_json::nlohmann_json
   align_twistnsync_ext_test          nlohmann_json::nlohmann_json
   allan_cli_ext_test                 imucal::sim
   allan_column_reader_test           imucal::io

@@ -18,24 +18,28 @@ namespace {
 const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/twistnsync-gyro-pairs/";
 
 // PROVENANCE.md, s: the authors' offsets; the independent check from 1.3 s on; its rotation fit.
-constexpr double kAuthors[5] = {409725.1556556, 409725.1606291, 409725.1722126, 409725.1823002, 409725.1429096};
+constexpr double kAuthors[5] = {409725.1556556, 409725.1606291, 409725.1722126, 409725.1823002,
+                                409725.1429096};
 constexpr double kCheck[5] = {409725.161310, 409725.160993, 409725.161357, 409725.161165, 409725.161094};
-constexpr double kRotationFit[5] = {409725.161484, 409725.160743, 409725.161575, 409725.161035, 409725.161126};
+constexpr double kRotationFit[5] = {409725.161484, 409725.160743, 409725.161575, 409725.161035,
+                                    409725.161126};
 
 }  // namespace
 
-TEST_CASE("align: the five Twist-n-Sync pairs agree within 0.5 ms and with the independent check", "[align][ext]") {
+TEST_CASE("align: the five Twist-n-Sync pairs agree within 0.5 ms and with the independent check",
+          "[align][ext]") {
   cli::TempDir dir;
   double offset[5];
   for (int s = 0; s < 5; ++s) {
     const std::string n = std::to_string(s);
-    const cli::Result r = cli::run("align -i '" + kDir + "gyro_0-session_" + n +
-                                       ".csv' --format column --column-names gx,gy,gz,t --time-unit ns --reference '" +
-                                       kDir + "gyro_1-session_" + n +
-                                       ".csv' --reference-format column --reference-columns gx,gy,gz,t "
-                                       "--reference-time-unit ns --frame fit -o '" +
-                                       (dir / ("s" + n + ".csv")) + "' --json '" + (dir / ("s" + n + ".json")) + "'",
-                                   dir);
+    const cli::Result r =
+        cli::run("align -i '" + kDir + "gyro_0-session_" + n +
+                     ".csv' --format column --column-names gx,gy,gz,t --time-unit ns --reference '" + kDir +
+                     "gyro_1-session_" + n +
+                     ".csv' --reference-format column --reference-columns gx,gy,gz,t "
+                     "--reference-time-unit ns --frame fit -o '" +
+                     (dir / ("s" + n + ".csv")) + "' --json '" + (dir / ("s" + n + ".json")) + "'",
+                 dir);
     INFO(r.err);
     REQUIRE(r.status == 0);
     const nlohmann::json j = nlohmann::json::parse(cli::slurp(dir / ("s" + n + ".json")));

@@ -42,7 +42,8 @@ constexpr double kImuPeriod = 1.0 / 200.0;
 TEST_CASE("natural cubic spline interpolates a smooth signal on a jittered grid", "[align]") {
   std::mt19937_64 g(3);
   std::vector<double> x;
-  for (int k = 0; k < 400; ++k) x.push_back(k * 0.01 + 0.002 * std::uniform_real_distribution<double>(0, 1)(g));
+  for (int k = 0; k < 400; ++k)
+    x.push_back(k * 0.01 + 0.002 * std::uniform_real_distribution<double>(0, 1)(g));
   auto f = [](double t) { return std::sin(2.0 * t) + 0.3 * std::cos(5.0 * t); };
   auto df = [](double t) { return 2.0 * std::cos(2.0 * t) - 1.5 * std::sin(5.0 * t); };
   std::vector<double> y;
@@ -57,7 +58,8 @@ TEST_CASE("natural cubic spline interpolates a smooth signal on a jittered grid"
 }
 
 TEST_CASE("Kabsch recovers a known rotation from rate vectors", "[align]") {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(2.5, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
   std::vector<Eigen::Vector3d> v, w;
   std::mt19937_64 g(5);
   std::normal_distribution<double> n(0, 1);
@@ -75,9 +77,9 @@ TEST_CASE("a simulated reference on its own clock: offset and skew recovered, tr
   const align::ReferenceSeries ref = read_ref(c.reference_path);
   const align::AlignResult r = align::align_recording(align_sim::without_truth(c.imu), ref, {});
   const align_sim::Errors e = align_sim::errors(r, c);
-  INFO("offset " << c.clock.offset_s << " s, skew " << c.clock.skew * 1e6 << " ppm, errors " << e.offset_s * 1e6
-                 << " us, " << e.skew_ppm << " ppm, sigma " << e.offset_sigma_s * 1e6 << " us, " << e.skew_sigma_ppm
-                 << " ppm");
+  INFO("offset " << c.clock.offset_s << " s, skew " << c.clock.skew * 1e6 << " ppm, errors "
+                 << e.offset_s * 1e6 << " us, " << e.skew_ppm << " ppm, sigma " << e.offset_sigma_s * 1e6
+                 << " us, " << e.skew_sigma_ppm << " ppm");
   CHECK(std::abs(e.offset_s) <= 0.05 * kImuPeriod);
   CHECK(std::abs(e.offset_mid_s) <= 0.05 * kImuPeriod);
   // A 132 s recording: the 1 ppm goal is for 30 min (align_bench); here 3 ppm and 4 sigma.
@@ -98,7 +100,8 @@ TEST_CASE("a simulated reference on its own clock: offset and skew recovered, tr
     ++used;
     for (int k = 0; k < 3; ++k) {
       worst_g = std::max(worst_g, std::abs(out.col(kTruthColumns[k])[i] - c.imu.col(kTruthColumns[k])[i]));
-      worst_a = std::max(worst_a, std::abs(out.col(kTruthColumns[3 + k])[i] - c.imu.col(kTruthColumns[3 + k])[i]));
+      worst_a =
+          std::max(worst_a, std::abs(out.col(kTruthColumns[3 + k])[i] - c.imu.col(kTruthColumns[3 + k])[i]));
     }
   }
   CHECK(used > out.rows() * 8 / 10);
@@ -181,11 +184,26 @@ TEST_CASE("too little motion and an ambiguous peak are refused with the reason",
 
 namespace {
 
-// q_nb(t) = Rz(a(t)) Rx(b(t)) (a with a chirp, so that the rate norm does not repeat) and its body rate Rx(b)^T [0, 0, a'] + [b', 0, 0].
-double qa(double t) { return 0.6 * std::sin(2 * kPi * (0.02 * t + 0.002 * t * t)) + 0.4 * std::sin(2 * kPi * 0.377 * t + 0.5) + 0.25 * std::sin(2 * kPi * 0.719 * t + 2) + 0.8 * std::sin(2 * kPi * 0.213 * t) + 0.3 * std::sin(2 * kPi * 1.137 * t) + 0.5 * std::sin(2 * kPi * 0.0517 * t); }
-double qda(double t) { return 0.6 * std::cos(2 * kPi * (0.02 * t + 0.002 * t * t)) * 2 * kPi * (0.02 + 0.004 * t) + 0.4 * 2 * kPi * 0.377 * std::cos(2 * kPi * 0.377 * t + 0.5) + 0.25 * 2 * kPi * 0.719 * std::cos(2 * kPi * 0.719 * t + 2) + 0.8 * 2 * kPi * 0.213 * std::cos(2 * kPi * 0.213 * t) + 0.3 * 2 * kPi * 1.137 * std::cos(2 * kPi * 1.137 * t) + 0.5 * 2 * kPi * 0.0517 * std::cos(2 * kPi * 0.0517 * t); }
+// q_nb(t) = Rz(a(t)) Rx(b(t)) (a with a chirp, so that the rate norm does not repeat) and its body rate
+// Rx(b)^T [0, 0, a'] + [b', 0, 0].
+double qa(double t) {
+  return 0.6 * std::sin(2 * kPi * (0.02 * t + 0.002 * t * t)) + 0.4 * std::sin(2 * kPi * 0.377 * t + 0.5) +
+         0.25 * std::sin(2 * kPi * 0.719 * t + 2) + 0.8 * std::sin(2 * kPi * 0.213 * t) +
+         0.3 * std::sin(2 * kPi * 1.137 * t) + 0.5 * std::sin(2 * kPi * 0.0517 * t);
+}
+double qda(double t) {
+  return 0.6 * std::cos(2 * kPi * (0.02 * t + 0.002 * t * t)) * 2 * kPi * (0.02 + 0.004 * t) +
+         0.4 * 2 * kPi * 0.377 * std::cos(2 * kPi * 0.377 * t + 0.5) +
+         0.25 * 2 * kPi * 0.719 * std::cos(2 * kPi * 0.719 * t + 2) +
+         0.8 * 2 * kPi * 0.213 * std::cos(2 * kPi * 0.213 * t) +
+         0.3 * 2 * kPi * 1.137 * std::cos(2 * kPi * 1.137 * t) +
+         0.5 * 2 * kPi * 0.0517 * std::cos(2 * kPi * 0.0517 * t);
+}
 double qb(double t) { return 0.5 * std::sin(2 * kPi * 0.45 * t + 1) + 0.2 * std::sin(2 * kPi * 1.7 * t); }
-double qdb(double t) { return 0.5 * 2 * kPi * 0.45 * std::cos(2 * kPi * 0.45 * t + 1) + 0.2 * 2 * kPi * 1.7 * std::cos(2 * kPi * 1.7 * t); }
+double qdb(double t) {
+  return 0.5 * 2 * kPi * 0.45 * std::cos(2 * kPi * 0.45 * t + 1) +
+         0.2 * 2 * kPi * 1.7 * std::cos(2 * kPi * 1.7 * t);
+}
 Eigen::Quaterniond q_of(double t) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(qa(t), Eigen::Vector3d::UnitZ()) *
                             Eigen::AngleAxisd(qb(t), Eigen::Vector3d::UnitX()));
@@ -201,7 +219,8 @@ Eigen::Vector3d w_of(double t) {
 TEST_CASE("quaternion and angle references: attitude-derived gravity and Earth rate", "[align]") {
   Dir d;
   const double lat = 45.0, g = 9.8;
-  const Eigen::Vector3d wie = kEarthRateRadPerS * Eigen::Vector3d(0, std::cos(lat * kDegToRad), std::sin(lat * kDegToRad));
+  const Eigen::Vector3d wie =
+      kEarthRateRadPerS * Eigen::Vector3d(0, std::cos(lat * kDegToRad), std::sin(lat * kDegToRad));
   const double off = -4.2, skew = 80e-6;
   std::mt19937_64 gen(9);
   std::normal_distribution<double> noise(0.0, 0.003);
@@ -213,7 +232,8 @@ TEST_CASE("quaternion and angle references: attitude-derived gravity and Earth r
     std::vector<Eigen::Vector3d> tg, ta;
     for (int i = 0; i < 100 * 120; ++i) {
       const double t = i / 100.0;
-      const Eigen::Quaterniond q = angle ? Eigen::Quaterniond(Eigen::AngleAxisd(qa(t), Eigen::Vector3d::UnitZ())) : q_of(t);
+      const Eigen::Quaterniond q =
+          angle ? Eigen::Quaterniond(Eigen::AngleAxisd(qa(t), Eigen::Vector3d::UnitZ())) : q_of(t);
       const Eigen::Vector3d w = (angle ? Eigen::Vector3d(0, 0, qda(t)) : w_of(t)) + q.conjugate() * wie;
       tg.push_back(w);
       ta.push_back(q.conjugate() * Eigen::Vector3d(0, 0, g));
@@ -241,7 +261,8 @@ TEST_CASE("quaternion and angle references: attitude-derived gravity and Earth r
     align::AlignOptions o;
     o.latitude_deg = lat;
     const align::AlignResult r = align::align_recording(imu, align::read_reference(d / "ref.csv", ro), o);
-    INFO((angle ? "angle" : "quaternion") << " offset " << static_cast<double>(r.offset_s) << " skew " << r.skew_ppm);
+    INFO((angle ? "angle" : "quaternion")
+         << " offset " << static_cast<double>(r.offset_s) << " skew " << r.skew_ppm);
     CHECK(std::abs(static_cast<double>(r.offset_s) - off) < 0.05 / 100.0);
     CHECK(std::abs(r.skew_ppm - skew * 1e6) < 5.0);
     double wg = 0, wa = 0, wh = 0;
@@ -257,7 +278,8 @@ TEST_CASE("quaternion and angle references: attitude-derived gravity and Earth r
       }
       if (angle) wh = std::max(wh, std::abs(r.recording.col("true_heading")[i] - qa(i / 100.0)));
     }
-    INFO("offset error " << (static_cast<double>(r.offset_s) - off) * 1e6 << " us, worst rate error at row " << worst_at);
+    INFO("offset error " << (static_cast<double>(r.offset_s) - off) * 1e6 << " us, worst rate error at row "
+                         << worst_at);
     CHECK(used > 10000);
     CHECK(wg < 2e-3);  // rad/s: the rate from 120 Hz quaternions / a 120 Hz angle
     CHECK(wa < 2e-3);  // m/s^2

@@ -26,7 +26,8 @@ struct Case {
 };
 
 // duration_scale: the dynamic scenario's (1 = 440 s; 4.09 = 30 min).
-inline Case make_case(std::uint64_t seed, double duration_scale, const std::string& dir, bool with_accel = false) {
+inline Case make_case(std::uint64_t seed, double duration_scale, const std::string& dir,
+                      bool with_accel = false) {
   using namespace imucal::host;
   sim::ScenarioOptions so;
   so.duration_scale = duration_scale;

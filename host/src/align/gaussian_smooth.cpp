@@ -4,7 +4,8 @@
 
 namespace imucal::host::align {
 
-std::vector<double> gaussian_smooth(const std::vector<double>& t, const std::vector<double>& y, double sigma) {
+std::vector<double> gaussian_smooth(const std::vector<double>& t, const std::vector<double>& y,
+                                    double sigma) {
   const std::size_t n = t.size();
   std::vector<double> out(n);
   const double reach = 3.0 * sigma, k = 1.0 / (2.0 * sigma * sigma);

@@ -20,7 +20,7 @@ namespace imucal::host::align {
 struct SimulatedClock {
   double offset_s = 0.0, skew = 0.0;  // s, dimensionless
   double rate_hz = 100.0, jitter_s = 0.0;
-  double noise = 0.0, accel_noise = 0.0;  // rad/s, m/s^2 (white, per sample)
+  double noise = 0.0, accel_noise = 0.0;    // rad/s, m/s^2 (white, per sample)
   double start_trim = 0.0, end_trim = 0.0;  // s
   bool with_accel = false;
   Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // R_ref: IMU frame -> reference frame
