@@ -30,7 +30,8 @@ TEST_CASE("train and evaluate on aligned truth as on simulator truth", "[align][
   using namespace imucal::host;
   cli::TempDir d;
   for (const char* part : {"train", "test"}) {
-    align_sim::Case c = align_sim::make_case(std::string(part) == "train" ? 11 : 12, 0.3, d.path().string(), true);
+    align_sim::Case c =
+        align_sim::make_case(std::string(part) == "train" ? 11 : 12, 0.3, d.path().string(), true);
     c.clock.noise = 3e-4;
     write_csv(d / (std::string(part) + "_ref.csv"), align::simulated_reference(c.imu, c.clock));
     write_csv(d / (std::string(part) + "_sim.csv"), c.imu);
@@ -49,8 +50,9 @@ TEST_CASE("train and evaluate on aligned truth as on simulator truth", "[align][
       "model": { "inputs": ["gx","gy","gz"], "outputs": ["gx","gy","gz"],
                  "layers": [ { "type": "dense", "out": 3, "activation": "none" } ] },
       "training": { "max_epochs": 40, "rate_hz": 200 } })");
-    const cli::Result t =
-        cli::run("train -q --config '" + d / "cfg.json" + "' -o '" + d / (std::string("m_") + truth + ".json") + "'", d);
+    const cli::Result t = cli::run(
+        "train -q --config '" + d / "cfg.json" + "' -o '" + d / (std::string("m_") + truth + ".json") + "'",
+        d);
     INFO(t.err);
     REQUIRE(t.status == 0);
     for (const char* on : {"sim", "aligned"}) {
@@ -71,7 +73,7 @@ TEST_CASE("train and evaluate on aligned truth as on simulator truth", "[align][
       "gyro RMS of 1 s means, deg/h (trained on / evaluated on): sim/sim %.1f, aligned/sim %.1f, sim/aligned "
       "%.1f, aligned/aligned %.1f; raw %.1f\n",
       sim_sim, al_sim, sim_al, al_al, raw);
-  CHECK(al_sim < 0.2 * raw);                         // the correction works
-  CHECK(std::abs(al_sim / sim_sim - 1.0) <= 0.10);   // trained on aligned truth as on simulator truth
-  CHECK(std::abs(al_al / al_sim - 1.0) <= 0.10);     // evaluated on aligned truth as on simulator truth
+  CHECK(al_sim < 0.2 * raw);                        // the correction works
+  CHECK(std::abs(al_sim / sim_sim - 1.0) <= 0.10);  // trained on aligned truth as on simulator truth
+  CHECK(std::abs(al_al / al_sim - 1.0) <= 0.10);    // evaluated on aligned truth as on simulator truth
 }
