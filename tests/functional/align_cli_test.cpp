@@ -14,7 +14,8 @@ TEST_CASE("align --help lists the input flags and its own", "[functional][align]
     CHECK_THAT(h.out, Catch::Contains(flag));
 }
 
-TEST_CASE("align refuses a still reference and a reference without its columns, writing nothing", "[functional][align]") {
+TEST_CASE("align refuses a still reference and a reference without its columns, writing nothing",
+          "[functional][align]") {
   cli::TempDir d;
   std::string imu = "t,gx,gy,gz\n", ref = "t,gx,gy,gz\n", bad = "t,angle_deg\n";
   for (int i = 0; i < 2000; ++i) {
@@ -34,7 +35,8 @@ TEST_CASE("align refuses a still reference and a reference without its columns, 
   CHECK_THAT(r.err, Catch::Contains("too little motion to align"));
   CHECK_FALSE(cli::exists(d / "out.csv"));
   CHECK_FALSE(cli::exists(d / "a.json"));
-  r = cli::run("align -i '" + d / "imu.csv" + "' --reference '" + d / "bad.csv" + "' -o '" + d / "out.csv" + "'", d);
+  r = cli::run(
+      "align -i '" + d / "imu.csv" + "' --reference '" + d / "bad.csv" + "' -o '" + d / "out.csv" + "'", d);
   CHECK(r.status == 1);
   CHECK(cli::lines(r.err) == 1);
   CHECK_THAT(r.err, Catch::Contains("exactly one of gx,gy,gz"));
