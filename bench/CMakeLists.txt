@@ -17,3 +17,9 @@ target_link_libraries(train_bench PRIVATE imucal::train)
 add_executable(sigma_coverage sigma_coverage.cpp)
 target_link_libraries(sigma_coverage PRIVATE imucal::calib imucal::sim)
 target_compile_options(sigma_coverage PRIVATE -Wall -Wextra)
+# align_bench: the 20-seed, 30 min simulated alignment sweep of docs/align.md (worst / RMS offset
+# and skew error); `align_bench [seeds] [duration_scale]`.
+add_executable(align_bench align_bench.cpp)
+target_link_libraries(align_bench PRIVATE imucal::align imucal::sim)
+target_include_directories(align_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_compile_options(align_bench PRIVATE -Wall -Wextra)

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   imucal::host::register_truth(app);
   const int usage = imucal::host::check_usage(app, argc, argv);  // help CMD, misspelt commands and flags
   if (usage >= 0) return usage;
+  imucal::host::register_align(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
