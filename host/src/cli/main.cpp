@@ -32,9 +32,9 @@ int main(int argc, char** argv) {
   imucal::host::register_evaluate(app);
   imucal::host::register_convert(app);
   imucal::host::register_truth(app);
+  imucal::host::register_align(app);
   const int usage = imucal::host::check_usage(app, argc, argv);  // help CMD, misspelt commands and flags
   if (usage >= 0) return usage;
-  imucal::host::register_align(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
