@@ -254,19 +254,7 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
             "(-K..+K..-K) or in a shuffled order, or hold the temperature; --temp-degree 0 fits "
             "without temperature terms");
       }
-      sc.bias(i) = f.b;
-      sc.matrix.row(i) = f.m.transpose();
-      if (L.g_sens) {
-        cal.g_sensitivity.row(i) = f.g.transpose();
-        cal.has_g_sensitivity = true;
-      }
-      double(&bias)[3][kMaxTempDegree] = gyro ? tt.gyro_bias : tt.accel_bias;
-      double(&scale)[3][kMaxTempDegree] = gyro ? tt.gyro_scale : tt.accel_scale;
-      for (int n = 1; n <= N; ++n) {
-        bias[i][n - 1] = f.beta[std::size_t(n - 1)] / std::pow(h, n);
-        scale[i][n - 1] = f.kappa[std::size_t(n - 1)] / std::pow(h, n);
-      }
-      (gyro ? tt.gyro_quad : tt.accel_quad)[i] = f.q;
+      store_row(f, gyro, i, h, L.g_sens, cal);
       rms(i) = f.rms;
       quad(i) = f.q;
     }

@@ -140,6 +140,24 @@ bool g_observable(const std::vector<RowObs>& obs) {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S).eigenvalues()(0) > g * g / 16.0;
 }
 
+void store_row(const RowFit& f, bool gyro, int i, double h, bool g_fitted, Calibration& cal) {
+  SensorCal& sc = gyro ? cal.gyro : cal.accel;
+  sc.bias(i) = f.b;
+  sc.matrix.row(i) = f.m.transpose();
+  if (g_fitted) {
+    cal.g_sensitivity.row(i) = f.g.transpose();
+    cal.has_g_sensitivity = true;
+  }
+  TemperatureTerms<double>& tt = cal.temperature;
+  double(&bias)[3][kMaxTempDegree] = gyro ? tt.gyro_bias : tt.accel_bias;
+  double(&scale)[3][kMaxTempDegree] = gyro ? tt.gyro_scale : tt.accel_scale;
+  for (std::size_t n = 1; n <= f.beta.size(); ++n) {
+    bias[i][n - 1] = f.beta[n - 1] / std::pow(h, double(n));
+    scale[i][n - 1] = f.kappa[n - 1] / std::pow(h, double(n));
+  }
+  (gyro ? tt.gyro_quad : tt.accel_quad)[i] = f.q;
+}
+
 int distinct_levels(const std::vector<RowObs>& obs, int i) {
   double xmax = 0.0;
   for (const RowObs& o : obs) xmax = std::max(xmax, std::abs(o.x(i)));

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/calibration.hpp"
+
 namespace imucal::host::calib {
 
 struct RowObs {
@@ -62,5 +64,9 @@ bool g_observable(const std::vector<RowObs>& obs);
 // The number of distinct levels of x_i among the windows (levels closer than 5 % of the largest
 // |x_i| count once): q_i needs three (e.g. -K, 0, +K).
 int distinct_levels(const std::vector<RowObs>& obs, int i);
+
+// Writes row i of a fit into cal: b_i and M_i of the gyro (gyro) or accel, G_i when g_fitted, the
+// polynomial coefficients per degC^n (the fit's are per u^n, u = dT / h) and q_i.
+void store_row(const RowFit& f, bool gyro, int i, double h, bool g_fitted, Calibration& cal);
 
 }  // namespace imucal::host::calib

@@ -225,20 +225,8 @@ TemperatureFitResult fit_temperature_terms(const std::vector<Recording>& recs, c
                            : "") +
             "): add poses / rotations at other temperatures or lower --temp-degree");
       }
-      if (L.g_sens) {
-        cal.g_sensitivity.row(i) = f.g.transpose();
-        cal.has_g_sensitivity = true;
-      }
+      store_row(f, gyro, i, h, L.g_sens, cal);
       out[s].g_fitted[i] = L.g_sens;
-      sc.bias(i) = f.b;
-      sc.matrix.row(i) = f.m.transpose();
-      double(&bias)[3][kMaxTempDegree] = gyro ? tt.gyro_bias : tt.accel_bias;
-      double(&scale)[3][kMaxTempDegree] = gyro ? tt.gyro_scale : tt.accel_scale;
-      for (int n = 1; n <= N; ++n) {
-        bias[i][n - 1] = f.beta[std::size_t(n - 1)] / std::pow(h, n);
-        scale[i][n - 1] = f.kappa[std::size_t(n - 1)] / std::pow(h, n);
-      }
-      (gyro ? tt.gyro_quad : tt.accel_quad)[i] = f.q;
       out[s].quad(i) = f.q;
       out[s].rms(i) = f.rms;
       out[s].rms_linear(i) = linear_rms(obs, sl, i);
