@@ -213,3 +213,31 @@ TEST_CASE("the evaluation table prints very large figures in %g, never as hundre
   CHECK(has(table, "2e+200"));
   CHECK_FALSE(has(table, "0000000000"));
 }
+
+TEST_CASE("calibrate and train refuse a corrected recording; evaluate labels its own row 'input (corrected)'",
+          "[cli][pairing]") {
+  Fixture f;
+  const std::string once = f.d / "once.csv";
+  REQUIRE(cli::run("apply -m '" + f.blob + "' -i '" + f.csv + "' -o '" + once + "'", f.d).status == 0);
+  const std::string cal2 = f.d / "cal2.json";
+  cli::Result r = cli::run("calibrate --method six-position -i '" + once + "' -o '" + cal2 + "'", f.d);
+  CHECK(r.status == 1);
+  CHECK(has(r.err, "once.csv: corrected already (metadata corrected=true, by " + f.blob));
+  CHECK(has(r.err, "calibrate fits the raw samples' errors"));
+  CHECK_FALSE(cli::exists(cal2));
+  cli::write_text(f.d / "cfg.json", R"({ "data": { "train": ["once.csv"], "format": "csv" },
+    "calibration": "fit", "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
+    "model": { "inputs": ["gx","gy","gz"], "outputs": ["gx","gy","gz"], "mode": "residual",
+               "layers": [ { "type": "dense", "out": 3 } ] },
+    "training": { "optimizer": "adam", "max_epochs": 2, "mini_batch_size": 32, "sequence_length": 200,
+                  "initial_learn_rate": 0.001, "split": [0.8, 0.2], "seed": 1 } })");
+  r = cli::run("train --config '" + f.d / "cfg.json" + "' -o '" + f.d / "m.json" + "'", f.d);
+  CHECK(r.status == 1);
+  CHECK(has(r.err, "corrected already"));
+  CHECK(has(r.err, "train fits the raw samples' errors"));
+  CHECK_FALSE(cli::exists(f.d / "m.json"));
+  r = cli::run("evaluate -i '" + once + "'", f.d);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.out, "input (corrected)"));
+  CHECK_FALSE(has(r.out, "\nraw"));
+}

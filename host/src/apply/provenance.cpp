@@ -26,6 +26,4 @@ void mark_corrected(Recording& out, const std::vector<std::uint8_t>& blob, const
   out.metadata["blob_format_version"] = std::to_string(model.format_version);
 }
 
-bool is_corrected(const Recording& rec) { return rec.metadata_or(kCorrectedKey, "") == "true"; }
-
 }  // namespace imucal::host

@@ -3,7 +3,8 @@
 // header's payload CRC-32), blob_sensor_id, blob_format_version; and the simulator's keys that
 // describe the raw samples' errors are dropped (imu_spec, truth_calibration: an oracle built from
 // them on corrected samples would remove the errors a second time). The recording's own
-// sensor_id and the truth columns stay. apply/blob_pairing.hpp refuses a corrected input.
+// sensor_id and the truth columns stay. apply/blob_pairing.hpp refuses a corrected input;
+// calibrate and train refuse it too (io/corrected_mark.hpp).
 #pragma once
 
 #include <cstdint>
@@ -11,19 +12,14 @@
 #include <vector>
 
 #include "imucal/model.hpp"
+#include "io/corrected_mark.hpp"  // the keys, is_corrected()
 #include "io/recording.hpp"
 
 namespace imucal::host {
-
-inline constexpr const char* kCorrectedKey = "corrected";
-inline constexpr const char* kCorrectedByKey = "corrected_by";
-inline constexpr const char* kBlobCrcKey = "blob_payload_crc32";
 
 // "0x" and 8 hex digits of the payload CRC-32 of a blob's bytes (they passed the loader).
 std::string blob_payload_crc_text(const std::vector<std::uint8_t>& blob);
 void mark_corrected(Recording& out, const std::vector<std::uint8_t>& blob, const Model& model,
                     const std::string& blob_source);
-// Whether the recording was written by `imucal apply` (metadata corrected=true).
-bool is_corrected(const Recording& rec);
 
 }  // namespace imucal::host

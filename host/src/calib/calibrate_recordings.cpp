@@ -10,6 +10,7 @@
 #include "calib/hold_fit.hpp"
 #include "calib/multi_position.hpp"
 #include "calib/temperature_fit.hpp"
+#include "io/corrected_mark.hpp"
 #include "io/errors.hpp"
 #include "io/readers/read_recording.hpp"
 #include "io/recording.hpp"
@@ -37,6 +38,7 @@ __attribute__((format(printf, 2, 3))) void appendf(std::string& s, const char* f
 std::vector<Recording> read_inputs(const CalibrateRequest& r) {
   std::vector<Recording> recs = readers::read_recordings(r.format, r.inputs, r.read);
   for (const Recording& rec : recs) {
+    refuse_corrected_input(rec, "calibrate");
     for (const char* key : {"gyro_units", "accel_units"}) {
       if (rec.metadata_or(key, "") != recs.front().metadata_or(key, "")) {
         throw InputError(

@@ -72,7 +72,11 @@ TestEvaluation evaluate_recording(const Recording& test, const std::vector<Named
                                   const EvaluateOptions& opt) {
   TestEvaluation ev;
   ev.source = test.source;
-  if (opt.raw) ev.rows.push_back({"raw", correction_error(test, opt.window_s)});
+  // The input's own row: "raw", or "input (corrected)" for a file `imucal apply` wrote, whose
+  // samples are no longer raw.
+  if (opt.raw)
+    ev.rows.push_back(
+        {is_corrected(test) ? "input (corrected)" : "raw", correction_error(test, opt.window_s)});
   for (const NamedBlob& b : models) {
     ev.rows.push_back({b.name, run_blob(b.bytes, b.source, test, opt.window_s)});
     if (!opt.classical_part) continue;

@@ -7,6 +7,7 @@
 
 #include "calib/truth_calibration.hpp"
 #include "io/channels.hpp"
+#include "io/corrected_mark.hpp"
 #include "io/errors.hpp"
 #include "io/readers/read_recording.hpp"
 #include "train/early_stopping.hpp"
@@ -124,6 +125,7 @@ std::vector<Recording> read_training_recordings(const TrainConfig& cfg) {
       recs.push_back(readers::read_recording(cfg.format, resolve_path(cfg, f), ro));
   }
   for (const Recording& rec : recs) {
+    refuse_corrected_input(rec, "train");
     for (const char* c : kSampleColumns) {  // only the truth may be masked
       if (!rec.has(c)) continue;
       const std::vector<double>& x = rec.col(c);
