@@ -241,3 +241,33 @@ TEST_CASE("calibrate and train refuse a corrected recording; evaluate labels its
   CHECK(has(r.out, "input (corrected)"));
   CHECK_FALSE(has(r.out, "\nraw"));
 }
+
+TEST_CASE("a pairing that cannot be checked is said on stderr: a recording without sensor_id or rate",
+          "[cli][pairing]") {
+  Fixture f;
+  // The same recording with its sensor_id and rate_hz metadata lines dropped, and no t column.
+  std::string text = cli::slurp(f.csv), kept;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = text.find('\n', at);
+    const std::string line = text.substr(at, end - at + 1);
+    at = end == std::string::npos ? text.size() : end + 1;
+    if (line.rfind("# sensor_id=", 0) == 0 || line.rfind("# rate_hz=", 0) == 0) continue;
+    kept += line;
+  }
+  cli::write_text(f.d / "anon.csv", kept);
+  cli::Result r =
+      cli::run("apply -m '" + f.blob + "' -i '" + f.d / "anon.csv" + "' -o '" + f.d / "o.csv" + "'", f.d);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.err, "imucal apply: note: " + f.d / "anon.csv" + " states no sensor_id (metadata) and " +
+                       f.blob +
+                       " calibrates sensor 'xsens-mti-g-710': the pairing by sensor was not checked"));
+  r = cli::run("evaluate -i '" + f.d / "anon.csv" + "' -m '" + f.blob + "'", f.d);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.err, "imucal evaluate: note: "));
+  // The original recording names its sensor: no note.
+  r = cli::run("apply -m '" + f.blob + "' -i '" + f.csv + "' -o '" + f.d / "o2.csv" + "'", f.d);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(has(r.err, "note:"));
+}

@@ -19,6 +19,7 @@ ApplyFileResult apply_blob_to_file(const std::string& blob_path, const std::stri
   const std::unique_ptr<Model> model = decode_blob(bytes, blob_path);
   ApplyFileResult res;
   res.forced = enforce_pairing(in, *model, blob_path, force);
+  res.notes = pairing_notes(in, *model, blob_path);
   for (const char* k : {"format", "gyro_units_in_file", "accel_units_in_file"}) in.metadata.erase(k);
   res.input_summary = readers::describe_recording(in);
   Recording out = apply_runtime(*rt, in, &res.stats);

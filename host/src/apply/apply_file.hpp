@@ -18,6 +18,7 @@ struct ApplyFileResult {
   ApplyStats stats;
   std::string input_summary;        // readers::describe_recording of the input
   std::vector<std::string> forced;  // pairing faults let through by `force` (to print as such)
+  std::vector<std::string> notes;   // pairing checks that could not be made (blob_pairing.hpp)
 };
 
 // Throws InputError naming the file on a refused blob, an unreadable recording or a pairing fault

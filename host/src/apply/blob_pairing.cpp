@@ -99,6 +99,26 @@ std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob
   return f;
 }
 
+std::vector<std::string> pairing_notes(const Recording& rec, const Model& blob, const std::string& blob_src) {
+  std::vector<std::string> notes;
+  const std::string rec_id = rec.metadata_or("sensor_id", ""), blob_id = blob_sensor_id(blob);
+  if (!known_id(rec_id) || !known_id(blob_id)) {
+    notes.push_back("note: " + rec.source +
+                    (known_id(rec_id) ? " (sensor '" + rec_id + "')" : " states no sensor_id (metadata)") +
+                    " and " + blob_src +
+                    (known_id(blob_id) ? " calibrates sensor '" + blob_id + "'" : " states no sensor id") +
+                    ": the pairing by sensor was not checked (set sensor_id in the recording's metadata, or "
+                    "--sensor-id at export)");
+  }
+  if (recording_rate_hz(rec) <= 0 || !(blob.sample_rate_hz > 0)) {
+    notes.push_back("note: " +
+                    std::string(recording_rate_hz(rec) <= 0 ? rec.source + " has no rate_hz and no t"
+                                                            : blob_src + " states no sample rate") +
+                    ": the pairing by sample rate was not checked");
+  }
+  return notes;
+}
+
 std::vector<std::string> enforce_pairing(const Recording& rec, const Model& blob, const std::string& blob_src,
                                          bool force) {
   std::vector<std::string> forced;

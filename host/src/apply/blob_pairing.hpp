@@ -31,6 +31,13 @@ std::vector<PairingFault> pairing_faults(const Recording& rec, const Model& blob
 // The recording's sample rate, Hz: metadata rate_hz, else 1 / median(dt) of t; 0 when unknown.
 double recording_rate_hz(const Recording& rec);
 
+// The checks that could not be made, one line each ("note: REC states no sensor_id (metadata):
+// not checked against BLOB's sensor 'ID'; ..."), for apply/evaluate to print on stderr: a pairing
+// that was not checked is said, not passed over in silence. Sensor id (either side absent or
+// "unknown") and sample rate (either side unknown).
+std::vector<std::string> pairing_notes(const Recording& rec, const Model& blob,
+                                       const std::string& blob_source);
+
 // Throws InputError on the first fault ("...; --force to apply anyway" when forceable) unless
 // `force`; with `force`, returns the forceable faults it let through (the caller prints them) and
 // still throws on one that is not forceable.

@@ -26,6 +26,7 @@ void run_apply(const ApplyArgs& a) {
       apply_blob_to_file(a.model, a.in.format, stdin_path(a.input), read_options(a.in), a.output, a.force);
   for (const std::string& m : r.forced)
     std::fprintf(stderr, "imucal apply: --force: applied despite: %s\n", m.c_str());
+  for (const std::string& m : r.notes) std::fprintf(stderr, "imucal apply: %s\n", m.c_str());
   // With -o - the corrected csv is stdout: the count goes to stderr.
   std::fprintf(a.output == "-" ? stderr : stdout,
                "corrected %zu samples (%zu flagged: see the status column) -> %s\n", r.stats.samples,

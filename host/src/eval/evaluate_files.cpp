@@ -55,6 +55,8 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
     for (std::size_t i = 0; i < blobs.size(); ++i) {
       for (const std::string& m : enforce_pairing(rec, *models[i], blobs[i].source, opt.force))
         if (opt.warn) opt.warn("--force: evaluated despite: " + m);
+      for (const std::string& m : pairing_notes(rec, *models[i], blobs[i].source))
+        if (opt.warn) opt.warn(m);
     }
     const bool truth = rec.has(kTruthColumns[0]);
     if (!truth && !opt.json.empty())
