@@ -23,3 +23,8 @@ add_executable(align_bench align_bench.cpp)
 target_link_libraries(align_bench PRIVATE imucal::align imucal::sim)
 target_include_directories(align_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 target_compile_options(align_bench PRIVATE -Wall -Wextra)
+# read_bench: MB/s and peak RSS of reading a csv recording through the one reader;
+# `read_bench --make FILE ROWS [COLS]` writes a test file, `read_bench FILE [repeats]` reads it.
+add_executable(read_bench read_bench.cpp)
+target_link_libraries(read_bench PRIVATE imucal::io)
+target_compile_options(read_bench PRIVATE -Wall -Wextra)

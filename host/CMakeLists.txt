@@ -3,7 +3,8 @@
 # One static library per folder of host/src (a module), linked along the include graph, which is
 # acyclic (a module includes only the modules it links):
 #
-#   io          readers, the Recording, atomic files, errors, units, names, JSON  common, Eigen, JSON
+#   io          readers, the Recording, atomic files, errors, units, names, JSON  common, Eigen, JSON,
+#                                                                                 fast_float
 #   model       the calibration and model JSON files, blob files                  io, runtime
 #   sim         the simulated IMU (Table 5.1), scenarios                          io, model
 #   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
@@ -23,6 +24,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(FastFloat 3.9 REQUIRED)  # libfast-float-dev: the csv reader's number parser
 
 # imucal_host_module(NAME [DEPS target ...]): imucal_<NAME> (alias imucal::<NAME>) from
 # src/<NAME>/**/*.cpp; the include root is src/, so a module's headers are "<NAME>/file.hpp".
@@ -36,7 +38,7 @@ function(imucal_host_module name)
   target_link_libraries(imucal_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_json)
+imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_json FastFloat::fast_float)
 imucal_host_module(model DEPS imucal::io imucal::runtime)
 imucal_host_module(sim DEPS imucal::io imucal::model)
 imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)

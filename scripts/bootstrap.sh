@@ -9,6 +9,7 @@ packages=(
   build-essential cmake pkg-config          # compiler, make, CMake 3.25
   libeigen3-dev libceres-dev                # Eigen 3.4, Ceres 2.1 (least squares, autodiff)
   nlohmann-json3-dev libcli11-dev catch2    # JSON, command line, tests
+  libfast-float-dev                         # the csv reader's number parser (fast_float)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib      # firmware: C, C++ headers
   binutils-arm-none-eabi qemu-system-arm                                     # firmware: tools, QEMU
   gnuplot-nox                               # Allan deviation plots

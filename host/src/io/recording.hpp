@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "io/row_lines.hpp"
+
 namespace imucal::host {
 
 struct Recording {
@@ -21,7 +23,7 @@ struct Recording {
   std::map<std::string, std::vector<double>> numeric;    // recognised numeric columns
   std::map<std::string, std::vector<std::string>> text;  // label and unknown columns, verbatim
   std::map<std::string, std::string> metadata;
-  std::vector<std::size_t> line;          // source line number of each row (1-based)
+  RowLines line;                          // source line number of each row (1-based)
   std::size_t header_line = 0;            // line of the header row (0: not read from a file)
   std::set<std::string> float32_columns;  // written with float32 shortest digits (runtime outputs)
 
@@ -48,7 +50,8 @@ struct CsvReadOptions {
   bool require_increasing_time = true;
 };
 
-// Reads the csv format; throws InputError("FILE:LINE: ...") on any defect.
+// Reads the csv format; throws InputError("FILE:LINE: ...") on any defect (io/csv_read.cpp: the
+// file in large blocks, numbers parsed in place).
 Recording read_csv(const std::string& path, const CsvReadOptions& opt = {});
 
 // Shortest decimal text that reads back to exactly the same double.
