@@ -221,7 +221,9 @@ TEST_CASE("SIGINT during a command leaves no *.tmp.* file", "[strict][signal]") 
     "model": { "inputs": ["gx","gy","gz"], "outputs": ["gx","gy","gz"], "mode": "residual",
                "layers": [ { "type": "lstm", "hidden_size": 16 }, { "type": "dense", "out": 3 } ] },
     "training": { "optimizer": "adam", "max_epochs": 100000, "mini_batch_size": 32, "sequence_length": 200,
-                  "initial_learn_rate": 0.001, "split": [0.8, 0.2], "seed": 1 } })");
+                  "initial_learn_rate": 0.001, "split": [0.8, 0.2], "seed": 1,
+                  "validation_patience": 0 } })");
+  // (no early stopping: the run lasts until the signal, however fast the reading and the epochs)
   const pid_t pid = ::fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
