@@ -3,9 +3,13 @@
 # a single-axis rate table produces -- step rates, each axis up in turn, 21 levels from -1 to +1
 # rad/s held 20 s, on the nonlinear preset over a drifting temperature, truth from the test protocol
 # only (`simulate --no-truth` + `imucal truth`) -- scored on three unseen tests: +1 to -1 rad/s in 41
-# halved steps held 10 s, three-axis dynamic motion, and -1 to +2 rad/s.
+# halved steps held 10 s, three-axis dynamic motion, and -1 to +2 rad/s. The structured model's rows:
+# on the table's holds alone (the accelerometer from a six-position test's CAL.json: --accel-from), and
+# with the six-position recording (truth from its protocol) among the holds, whose up and down poses
+# observe the gyro g-sensitivity G and the accelerometer jointly with the rate holds. Two hybrids on
+# top of the latter: a network on 1 s window means, and a network whose only input is temperature.
 #   scripts/step-generalisation.sh [OUT_DIR]      (default build/step-generalisation)
-# Needs build/bin/imucal. A few minutes on 2 cores.
+# Needs build/bin/imucal. About two minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/build/step-generalisation}
@@ -42,13 +46,17 @@ for sweep in one-way two-way; do
     start=$((start + 7))
   done
 done
-# The accelerometer is not observable from up-only poses (bias and scale confounded): a six-position
-# test at one temperature gives it (no temperature terms). With a rate test beside it, the same
-# files give the classical calibration (lsq) of the first row of the table.
+# The accelerometer is not observable from up-only poses (bias and scale confounded), nor is the
+# gyro's G (row i sees b_i + G_i . f at three f): a six-position test at one temperature observes both.
+# Recorded as a bench would (no truth columns), it gives the classical calibration (lsq, with a rate
+# test) of the first row and the accelerometer of --accel-from; with truth from its protocol, its
+# static holds join the rate holds in the structured fit.
 spec six.json 30 0 1
-"$imucal" simulate --scenario six-position --imu six.json --seed 99 -o six.csv > /dev/null
+"$imucal" simulate --scenario six-position --imu six.json --seed 99 --no-truth --protocol-out six.protocol.json \
+  -o six_bench.csv > /dev/null
+"$imucal" truth -i six_bench.csv --protocol six.protocol.json -o six_truth.csv | tail -n 1
 "$imucal" simulate --scenario rate-test --imu six.json --seed 98 -o rate.csv > /dev/null
-"$imucal" calibrate --method lsq -i six.csv -i rate.csv -o six.cal.json > /dev/null
+"$imucal" calibrate --method lsq -i six_bench.csv -i rate.csv -o six.cal.json > /dev/null
 
 echo "== unseen tests (simulator truth, for scoring only)"
 spec test_steps.json 24 10 600
@@ -75,12 +83,53 @@ for sweep in one-way two-way; do
     fi
   done
 done
+echo "  structured (two-way) + six-position statics among the holds (G and the accelerometer fitted jointly):"
+"$imucal" calibrate --method holds "${train[@]}" -i six_truth.csv --temp-degree 1 -o structured-six.cal.json |
+  tail -n +2
+"$imucal" export -i structured-six.cal.json -o structured-six.bin > /dev/null
 "$imucal" export -i six.cal.json -o six.bin > /dev/null
+
+# Hybrids on top of structured-six, on the same training files: (1) a dense 7 -> 16 tanh -> 3 residual
+# trained on 1 s window means of the holds (rows whose truth is finite and constant, 200 samples at
+# 200 Hz: the noise averaged out of the inputs, as the structured fit's windows); (2) a dense 1 -> 8
+# tanh -> 3 residual whose only input is temperature (it cannot see the rates, so it cannot learn the
+# training levels). Both Levenberg-Marquardt, 40 epochs, split 0.8/0.2 in 40 blocks.
+window_means() {  # CSV -> the means of 200-row windows of constant finite truth, metadata kept
+  awk -v W=200 'BEGIN { FS = OFS = "," }
+    /^#/ { print; next }
+    !hdr { hdr = 1; print; nc = NF
+           for (i = 1; i <= NF; i++) { if ($i ~ /^true_[ga][xyz]$/) tol[i] = ($i ~ /^true_g/) ? 1e-3 : 2e-2
+                                       if ($i == "label") lab = i }
+           next }
+    { for (i in tol) if (tolower($i) == "nan") { n = 0; next }
+      if (n > 0) for (i in tol) { d = $i - first[i]; if (d < 0) d = -d; if (d > tol[i]) n = 0 }
+      if (n == 0) { for (i = 1; i <= nc; i++) { s[i] = 0; first[i] = $i }; l = lab ? $lab : "" }
+      for (i = 1; i <= nc; i++) if (i != lab) s[i] += $i
+      if (++n == W) { line = ""
+        for (i = 1; i <= nc; i++) line = line (i > 1 ? OFS : "") (i == lab ? l : sprintf("%.12g", s[i] / n))
+        print line; n = 0 } }' "$1"
+}
+files='"train_two-way_x.csv", "train_two-way_y.csv", "train_two-way_z.csv", "six_truth.csv"'
+for f in train_two-way_x train_two-way_y train_two-way_z six_truth; do window_means "$f.csv" > "means_$f.csv"; done
+hybrid() {  # NAME FILES INPUTS HIDDEN STRIDE
+  printf '{ "data": { "train": [%s] }, "calibration": "structured-six.cal.json",
+  "target": { "kind": "rate", "columns": ["true_gx", "true_gy", "true_gz"] },
+  "model": { "inputs": [%s], "outputs": ["gx", "gy", "gz"], "mode": "residual",
+             "layers": [ { "type": "dense", "out": %s, "activation": "tanh" }, { "type": "dense", "out": 3, "activation": "none" } ] },
+  "training": { "optimizer": "lm", "max_epochs": 40, "sample_stride": %s, "split": [0.8, 0.2], "split_blocks": 40, "seed": 1 } }\n' \
+    "$2" "$3" "$4" "$5" > "$1.train.json"
+  "$imucal" train --config "$1.train.json" -o "$1.json" -q 2> "$1.train.log" || { cat "$1.train.log"; exit 1; }
+  echo "  $1: trained ($4 hidden, stride $5) -> $1.bin"
+}
+mean_files='"means_train_two-way_x.csv", "means_train_two-way_y.csv", "means_train_two-way_z.csv", "means_six_truth.csv"'
+hybrid hybrid-window-means "$mean_files" '"gx", "gy", "gz", "ax", "ay", "az", "temp"' 16 1
+hybrid hybrid-temperature-only "$files" '"temp"' 8 5
 
 for t in test_halved_steps test_dynamic test_minus1_to_plus2; do
   echo "== $t"
   models=(-m six.bin --name classical-lsq)
-  for m in linear-one-way structured-one-way linear-two-way structured-two-way; do
+  for m in linear-one-way structured-one-way linear-two-way structured-two-way structured-six \
+    hybrid-window-means hybrid-temperature-only; do
     if [ -f "$m.bin" ]; then models+=(-m "$m.bin" --name "$m"); fi
   done
   "$imucal" evaluate -i "$t.csv" "${models[@]}"

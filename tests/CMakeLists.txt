@@ -46,6 +46,7 @@ set(IMUCAL_TEST_LINKS
   ferraris_test                      imucal::calib
   fuzz_regressions_test              imucal::model imucal::train
   hold_fit_test                      imucal::calib imucal::sim
+  hold_fit_six_position_test         imucal::eval imucal::sim
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json

@@ -125,6 +125,19 @@ Windows make_windows(const std::vector<Recording>& recs, const HoldFitOptions& o
   return out;
 }
 
+// Every axis of the windows' true specific force both above +g/2 and below -g/2 (poses up and down).
+bool up_and_down(const Windows& ws) {
+  for (int i = 0; i < 3; ++i) {
+    bool up = false, down = false;
+    for (const Window& w : ws.list) {
+      up = up || w.true_force(i) > 0.5 * 9.80665;
+      down = down || w.true_force(i) < -0.5 * 9.80665;
+    }
+    if (!up || !down) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOptions& opt) {
@@ -204,11 +217,19 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
       cal.accel = opt.accel_from->accel;
       quality["accel"] = {{"from", "--accel-from"}};
       summary += "  accel: taken from --accel-from\n";
+      if (up_and_down(ws)) {
+        summary +=
+            "  note: these holds have every axis both up and down (e.g. a six-position recording among "
+            "them), "
+            "which observes the accelerometer: without --accel-from it is fitted here, with its temperature "
+            "terms\n";
+      }
       continue;
     }
     SensorCal& sc = gyro ? cal.gyro : cal.accel;
     json qs;
     Eigen::Vector3d rms, quad;
+    Eigen::Matrix3d g_sigma = Eigen::Matrix3d::Zero();
     std::vector<std::string> not_fitted;
     for (int i = 0; i < 3; ++i) {
       std::vector<RowObs> obs;
@@ -236,8 +257,9 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
             " parameters are not observable from its " + std::to_string(obs.size()) + " windows" +
             (gyro ? std::string(
                         ": record rate holds about every axis (each axis up in turn), at several rates")
-                  : std::string(": bias and scale need each axis both up and down (or give the accelerometer "
-                                "part with --accel-from CAL.json, e.g. from a six-position test)")) +
+                  : std::string(": bias and scale need each axis both up and down: add a six-position "
+                                "recording with truth (`imucal truth` from its protocol) to the -i files, or "
+                                "give the accelerometer part with --accel-from CAL.json")) +
             (N > 0 ? fmt(", over >= %.0f K of temperature", need) : std::string()));
       }
       // q and the scale tempcos confounded (levels swept in step with a monotonic temperature drift:
@@ -255,6 +277,7 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
             "without temperature terms");
       }
       store_row(f, gyro, i, h, L.g_sens, cal);
+      g_sigma.row(i) = f.g_sigma.transpose();
       rms(i) = f.rms;
       quad(i) = f.q;
     }
@@ -264,6 +287,12 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
     qs["residual_rms_" + u] = vector3_json(rms);
     qs["scale_quadratic_per_" + u] = vector3_json(quad);
     qs["not_fitted"] = not_fitted;
+    if (gyro && cal.has_g_sensitivity) {
+      qs["g_sensitivity_sigma"] = matrix3_json(g_sigma);
+      qs["g_sensitivity_units"] = "rad/s per m/s2";
+      qs["g_sensitivity_sigma_from"] =
+          "the windows' residual scatter, windows independent (optimistic when the bias drifts)";
+    }
     quality[gyro ? "gyro" : "accel"] = qs;
     const double k = gyro ? kRadSToDegH : 1e6 / 9.80665;
     summary += fmt(gyro ? "  gyro window residual rms %.3g %.3g %.3g deg/h"
@@ -272,14 +301,24 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
                fmt(gyro ? ", quadratic scale %.3g %.3g %.3g per rad/s\n"
                         : ", quadratic scale %.3g %.3g %.3g per m/s2\n",
                    quad(0), quad(1), quad(2));
+    if (gyro && cal.has_g_sensitivity) {
+      const Eigen::Matrix3d& G = cal.g_sensitivity;
+      const double u = kRadSToDegH * 9.80665;  // rad/s per m/s^2 -> deg/h per g
+      summary += fmt("  gyro g-sensitivity G fitted (deg/h per g): diag %.3g %.3g %.3g", G(0, 0) * u,
+                     G(1, 1) * u, G(2, 2) * u) +
+                 fmt(" (1-sigma %.2g %.2g %.2g)", g_sigma(0, 0) * u, g_sigma(1, 1) * u, g_sigma(2, 2) * u) +
+                 fmt(", largest off-diagonal |G_ij| %.3g\n",
+                     (G - Eigen::Matrix3d(G.diagonal().asDiagonal())).cwiseAbs().maxCoeff() * u);
+    }
     if (!not_fitted.empty()) {
       std::string list;
       for (const auto& p : not_fitted) list += (list.empty() ? "" : ", ") + p;
       summary +=
           std::string("  warning: ") + (gyro ? "gyro" : "accel") +
           " terms not observable from these holds, left at 0: " + list +
-          (gyro ? " (q needs three or more rate levels per axis and --temp-degree >= 1; G needs the table "
-                  "with each axis up and down)\n"
+          (gyro ? " (q needs three or more rate levels per axis and --temp-degree >= 1; G needs poses with "
+                  "each axis up and down: add a six-position recording with truth to the -i files, `imucal "
+                  "truth` from its protocol; unfitted, it shows up as a bias that depends on attitude)\n"
                 : " (q needs three levels per axis: up, down and level)\n");
     }
   }

@@ -9,9 +9,15 @@
 // the fit learns the sensor's error function rather than the training levels' distribution.
 // Per row, q is fitted when its true input takes three or more distinct levels, G (gyro rows) when
 // the windows' specific forces span three directions; the console names what was not fitted.
+// A rate table with each axis up in turn gives three directions of f but only one sign each: row i
+// sees b_i + G_i . f at three f, four unknowns, so G is not fitted. A six-position recording with
+// truth (`imucal truth` from its protocol) among the inputs adds each axis down: its static holds
+// observe G (and the accelerometer) jointly with the rate holds, at its own temperature.
 // A row whose remaining parameters are not observable (e.g. an accelerometer row from poses with
 // every axis up but none down: bias and scale confounded) is refused with what to record, unless
 // `accel_from` supplies the accelerometer part (a CAL.json from a six-position test).
+// G's 1-sigma (quality.gyro.g_sensitivity_sigma) is from the windows' residual scatter
+// (structured_row_fit.hpp).
 // Units: the recording's (rad/s, m/s^2), T deg C.
 #pragma once
 

@@ -121,6 +121,14 @@ bool fit_row(const std::vector<RowObs>& obs, const RowLayout& L, RowFit& f) {
   f.inflation_kappa.assign(std::size_t(N), 0.0);
   for (int n = 1; n <= N; ++n) f.inflation_kappa[std::size_t(n - 1)] = C(3 + N + n, 3 + N + n);
   f.inflation_q = L.quadratic ? C(L.iq(), L.iq()) : 0.0;
+  // (J^T W J)^-1 = D^-1 C D^-1 (D the column norms); s^2 the variance per unit weight (per sample)
+  if (L.g_sens && K > P) {
+    const double s2 = ss / double(K - P);
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Index j = L.ig() + c;
+      f.g_sigma(c) = std::sqrt(std::max(0.0, C(j, j)) * s2) / norm(j);
+    }
+  }
   return true;
 }
 

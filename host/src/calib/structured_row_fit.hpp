@@ -41,7 +41,10 @@ struct RowFit {
   std::vector<double> beta, kappa;              // in u: coefficient of u^n
   double q = 0.0;                               // quadratic scale, 1 per sensor unit (0 unless fitted)
   Eigen::Vector3d g = Eigen::Vector3d::Zero();  // the gyro row of G, rad/s per m/s^2 (0 unless fitted)
-  double rms = 0.0;                             // sample-weighted window residual RMS
+  // 1-sigma of g from the windows' scatter: s^2 (J^T W J)^-1 at the solution, s^2 = sum w r^2 / (K - P)
+  // (K windows, P parameters; the windows taken as independent, so optimistic when the bias drifts)
+  Eigen::Vector3d g_sigma = Eigen::Vector3d::Zero();
+  double rms = 0.0;  // sample-weighted window residual RMS
   // variance inflation factors (1 / (1 - R^2) of each column on the others) of kappa_n and q: above
   // kMaxInflation the term is not separable from the others on these windows
   std::vector<double> inflation_kappa;
