@@ -121,7 +121,8 @@ TEST_CASE("holds + six-position: G observed jointly, and the dynamic score impro
   CHECK(with < 0.3 * without);
 }
 
-TEST_CASE("holds + six-position: noisy G within its sigma, dynamic score better", "[holds][calib][g-sensitivity]") {
+TEST_CASE("holds + six-position: noisy G within its sigma, dynamic score better",
+          "[holds][calib][g-sensitivity]") {
   const sim::ImuSpec truth = spec_at(30.0, 0.0, 1.0);
   std::vector<Recording> recs = table_steps(true);
   HoldFitOptions o;

@@ -73,7 +73,8 @@ void register_calibrate(CLI::App& app) {
       "Without a turntable: multi-position (Tedaldi 2014, static poses by hand) and ferraris (six\n"
       "static sections + three known rotations, with the gyro g-sensitivity G).\n"
       "With truth columns (imucal truth / align, or simulated): holds, the structured model (bias, M,\n"
-      "quadratic scale, G, temperature polynomials) fitted on the means of rate holds.");
+      "quadratic scale, G, temperature polynomials) fitted on the means of rate holds; a six-position\n"
+      "recording with truth among the -i files observes G and the accelerometer jointly with them.");
   cmd->add_option("--method", args->req.method,
                   "six-position | rate-test | lsq | multi-position | ferraris | holds")
       ->required()
@@ -150,7 +151,8 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option(
       "--accel-from", args->req.accel_from,
       "holds: take the accelerometer part from this CAL.json (e.g. a six-position test) when the\n"
-      "holds do not observe it (every axis up, none down)");
+      "holds do not observe it (every axis up, none down; a six-position recording with truth among\n"
+      "the -i files observes it, and the gyro G, in the fit itself)");
   cmd->callback([args] { run_calibrate(*args); });
 }
 
