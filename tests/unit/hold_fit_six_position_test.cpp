@@ -93,6 +93,13 @@ TEST_CASE("holds + six-position: G observed jointly, and the dynamic score impro
   CHECK_FALSE(up_only.calibration.has_g_sensitivity);  // not observable: left at 0, and said
   CHECK(up_only.summary.find("G_x, G_y, G_z") != std::string::npos);
   CHECK(up_only.summary.find("six-position") != std::string::npos);
+  Calibration accel_and_g = accel;  // --accel-from brings the accelerometer only, and says so
+  accel_and_g.g_sensitivity = truth.g_sensitivity;
+  accel_and_g.has_g_sensitivity = true;
+  o.accel_from = &accel_and_g;
+  const HoldFitResult with_other_g = fit_on_holds(recs, o);
+  CHECK_FALSE(with_other_g.calibration.has_g_sensitivity);
+  CHECK(with_other_g.summary.find("not taken") != std::string::npos);
 
   recs.push_back(six_position(false, 0.1));
   o.accel_from = nullptr;  // each axis up and down: the accelerometer is observable too

@@ -217,6 +217,12 @@ HoldFitResult fit_on_holds(const std::vector<Recording>& recs, const HoldFitOpti
       cal.accel = opt.accel_from->accel;
       quality["accel"] = {{"from", "--accel-from"}};
       summary += "  accel: taken from --accel-from\n";
+      if (opt.accel_from->has_g_sensitivity) {
+        summary +=
+            "  note: the --accel-from calibration also has a gyro g-sensitivity G, which is not taken (only "
+            "its accelerometer part is): G is fitted here when the holds observe it (a six-position "
+            "recording with truth among them)\n";
+      }
       if (up_and_down(ws)) {
         summary +=
             "  note: these holds have every axis both up and down (e.g. a six-position recording among "
