@@ -15,7 +15,9 @@
 // (noise_fit.hpp), so neither has a row.
 // Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
-//                       [--rig-only]  (six-position, rate-test and lsq only)
+//                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
+//                       diagnostics: [--by-axis] (a group per output axis)
+//                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
 #include <algorithm>
@@ -44,9 +46,12 @@ struct Group {
 
 std::map<std::string, Group> g_groups;  // key "preset | method | sensor group"
 std::vector<std::string> g_order;
+bool g_by_axis = false;    // --by-axis: one group per output axis (diagnostics)
+bool g_walk_model = true;  // --no-walk-model: calibrate without the rate random walk K
 
-void add(const std::string& key, double err, double sigma) {
+void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
+  if (g_by_axis) key += std::string(" ") + "xyz"[axis];
   if (!g_groups.count(key)) g_order.push_back(key);
   g_groups[key].z.push_back(err / sigma);
 }
@@ -56,10 +61,10 @@ void collect(const std::string& prefix, const calib::SensorEstimate& est, const 
              const Eigen::Vector3d& bias_sigma, const Eigen::Matrix3d& m_true,
              const Eigen::Vector3d& b_true) {
   for (int i = 0; i < 3; ++i) {
-    add(prefix + " bias", est.bias(i) - b_true(i), bias_sigma(i));
+    add(prefix + " bias", est.bias(i) - b_true(i), bias_sigma(i), i);
     for (int j = 0; j < 3; ++j) {
-      add(prefix + (i == j ? " scale" : " misalignment"), est.matrix(i, j) - m_true(i, j),
-          bias_sigma_m(i, j));
+      add(prefix + (i == j ? " scale" : " misalignment"), est.matrix(i, j) - m_true(i, j), bias_sigma_m(i, j),
+          i);
     }
   }
 }
@@ -89,6 +94,10 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
   calib::CalibrateOptions co;
   co.latitude_deg = spec.site.latitude_deg;
   co.gravity_m_s2 = spec.gravity();
+  if (g_walk_model) {  // the preset's K, as a long static run's Allan fit gives it (--rate-random-walk)
+    co.gyro_rate_random_walk = Eigen::Vector3d::Constant(spec.gyro.rate_random_walk);
+    co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
+  }
   for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
     co.method = m;
     const calib::CalibrationResult r = calib::calibrate_detailed(recs, co);
@@ -137,7 +146,8 @@ double median_abs(std::vector<double> z) {
 int main(int argc, char** argv) {
   int seeds = 60;
   std::vector<std::string> presets = {"xsens-mti-g-710", "mpu6050-class"};
-  bool white = false, rig_only = false;
+  bool white = false, rig_only = false, mp_only = false;
+  std::vector<std::string> off;  // --off TERM: white | flicker | walk | quantisation (diagnostics)
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
@@ -145,6 +155,14 @@ int main(int argc, char** argv) {
       white = true;
     } else if (s == "--rig-only") {
       rig_only = true;
+    } else if (s == "--mp-only") {
+      mp_only = true;
+    } else if (s == "--no-walk-model") {
+      g_walk_model = false;
+    } else if (s == "--by-axis") {
+      g_by_axis = true;
+    } else if (s == "--off" && a + 1 < argc) {
+      off.push_back(argv[++a]);
     } else if (positional == 0) {
       seeds = std::atoi(argv[a]);
       ++positional;
@@ -161,9 +179,27 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& preset : presets) {
-      const sim::ImuSpec spec = sim::imu_preset(preset);
+      sim::ImuSpec spec = sim::imu_preset(preset);
+      for (const auto& term : off) {
+        for (sim::SensorSpec* ss : {&spec.gyro, &spec.accel}) {
+          if (term == "white") {
+            ss->white_density = 0.0;
+          } else if (term == "flicker") {
+            ss->bias_instability = 0.0;
+          } else if (term == "walk") {
+            ss->rate_random_walk = 0.0;
+          } else if (term == "quantisation") {
+            ss->adc_bits = 0;
+            ss->resolution = 0.0;
+          } else {
+            std::fprintf(stderr, "sigma_coverage: --off %s: expected white, flicker, walk or quantisation\n",
+                         term.c_str());
+            return 1;
+          }
+        }
+      }
       for (int s = 1; s <= seeds; ++s) {
-        rig_methods(preset, spec, std::uint64_t(s), white);
+        if (!mp_only) rig_methods(preset, spec, std::uint64_t(s), white);
         if (!rig_only) multi_position(preset, spec, std::uint64_t(s), white);
       }
     }

@@ -49,6 +49,7 @@ set(IMUCAL_TEST_LINKS
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json
+  multi_position_common_offset_test  imucal::calib imucal::sim
   multi_position_test                imucal::calib imucal::sim
   nn_activation_test                 imucal::runtime
   nn_golden_cli_test                 nlohmann_json::nlohmann_json
@@ -59,6 +60,7 @@ set(IMUCAL_TEST_LINKS
   nn_runtime_test                    imucal::runtime
   noise_edf_test                     imucal::noise
   noise_fit_test                     imucal::noise
+  random_walk_noise_test             imucal::calib imucal::sim
   readers_any_format_test            imucal::io
   protocol_parse_test                imucal::protocol
   protocol_truth_test                imucal::protocol imucal::sim

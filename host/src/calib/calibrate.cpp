@@ -6,6 +6,7 @@
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
+#include "calib/random_walk_noise.hpp"
 #include "io/errors.hpp"
 
 namespace imucal::host::calib {
@@ -33,6 +34,9 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
       r.n = double(p.samples);
       r.excess = gyro ? p.gyro_excess(i) : p.accel_excess(i);
       r.file_share = p.file_share;
+      r.pose = p.index;
+      r.walk_kernel = p.walk_kernel;
+      r.walk2 = gyro ? p.gyro_walk2(i) : p.accel_walk2(i);
       rows[i].push_back(r);
     }
   }
@@ -52,7 +56,7 @@ SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, b
 }
 
 json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::string& units,
-                    double excess_tau_s, const Eigen::Vector3d& excess) {
+                    double excess_tau_s, const Eigen::Vector3d& excess, const Eigen::Vector3d& walk) {
   json j;
   j["residual_rms"] = vector3_json(q.residual_rms);
   j["residual_rms_units"] = units;
@@ -83,6 +87,14 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                             {"from",
                              "static segments in 4 blocks: Allan variance of the block means minus its white "
                              "part (calib/correlated_noise.hpp), added to every pose mean's variance"}};
+  if (!walk.isZero(0.0)) {
+    j["rate_random_walk"] = {{"k", vector3_json(walk)},
+                             {"k_units", units + "/sqrt(s)"},
+                             {"from",
+                              "given (--rate-random-walk, a long static run's Allan K): the bias's walk from "
+                              "each recording's start, its covariance across the poses added to sigma "
+                              "(calib/random_walk_noise.hpp)"}};
+  }
   return j;
 }
 
@@ -153,6 +165,11 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   res.poses = make_poses(res.segments, res.site, opt.rate_ref_rad_s, opt.rate_tolerance);
   res.correlated = correlated_noise(recs, res.segments);
   add_correlated_noise(res.poses, res.segments, res.correlated);
+  {
+    std::vector<double> t0;
+    for (const auto& r : recs) t0.push_back(r.col("t").empty() ? 0.0 : r.col("t").front());
+    add_random_walk(res.poses, res.segments, t0, opt.gyro_rate_random_walk, opt.accel_rate_random_walk);
+  }
 
   const SensorRows grows = sensor_rows(res.poses, true);
   const SensorRows arows = sensor_rows(res.poses, false);
@@ -217,10 +234,10 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     poses.push_back({{"label", p.label.name()}, {"segments", p.segments}, {"samples", p.samples}});
   }
   q["poses"] = poses;
-  q["gyro"] =
-      sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s, res.correlated.gyro);
+  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s,
+                             res.correlated.gyro, opt.gyro_rate_random_walk);
   q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units, res.correlated.block_s,
-                              res.correlated.accel);
+                              res.correlated.accel, opt.accel_rate_random_walk);
   q["notes"] = notes;
   cal.quality = q;
   return res;

@@ -36,6 +36,10 @@ struct CalibrateOptions {
   double rate_tolerance = 0.05;        // detected rates must be within this fraction of K
   SegmentSource segments = SegmentSource::kDefault;
   double window_s = 1.0;  // detection window
+  // The bias's rate random walk K per axis (imucal allan's K of a long static run), for the sigmas
+  // only (random_walk_noise.hpp): rad/s/sqrt(s) and m/s^2/sqrt(s); 0 = not modelled.
+  Eigen::Vector3d gyro_rate_random_walk = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_rate_random_walk = Eigen::Vector3d::Zero();
 };
 
 struct CalibrationResult {

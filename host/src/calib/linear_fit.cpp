@@ -58,7 +58,26 @@ SensorEstimate fit_rows(const SensorRows& rows) {
     Eigen::Matrix4d meat_common = meat_white;
     for (const auto& g : common) meat_common += g.second * g.second.transpose();
     const Eigen::Matrix4d cov_common = ninv * meat_common * ninv;
-    const Eigen::Matrix4d cov = cov_indep.diagonal().cwiseMax(cov_common.diagonal()).asDiagonal();
+    Eigen::Matrix4d cov = cov_indep.diagonal().cwiseMax(cov_common.diagonal()).asDiagonal();
+    // The random walk: correlated across every pose of one recording (random_walk_noise.hpp).
+    Eigen::Matrix4d meat_walk = Eigen::Matrix4d::Zero();
+    bool walk = false;
+    for (std::size_t k = 0; k < rows[i].size(); ++k) {
+      const FitRow& rk = rows[i][k];
+      if (!(rk.walk2 > 0.0)) continue;
+      Eigen::Vector4d ak;
+      ak << rk.x, 1.0;
+      for (std::size_t l = 0; l < rows[i].size(); ++l) {
+        const FitRow& rl = rows[i][l];
+        if (!(rl.walk2 > 0.0) || rl.pose >= rk.walk_kernel.size()) continue;
+        Eigen::Vector4d al;
+        al << rl.x, 1.0;
+        meat_walk +=
+            rk.n * rl.n * std::sqrt(rk.walk2 * rl.walk2) * rk.walk_kernel[rl.pose] * ak * al.transpose();
+        walk = true;
+      }
+    }
+    if (walk) cov += Eigen::Matrix4d((ninv * meat_walk * ninv).diagonal().asDiagonal());
     for (int j = 0; j < 3; ++j) {
       est.matrix_sigma(i, j) = std::sqrt(std::max(0.0, cov(j, j)));
       est.matrix_sigma_white(i, j) = std::sqrt(std::max(0.0, cov_white(j, j)));

@@ -11,7 +11,9 @@
 // (slow flicker, drift: files independent; each pose's share of a file by its samples),
 //   C_i,common = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + sum_f g_f g_f^T) (A W A^T)^-1,
 //   g_f = sum_k n_k share_kf sqrt(c_ki) a_k,
-// and the larger variance of the two per parameter -> matrix_sigma / bias_sigma; with c = 0 (white noise
+// and the larger variance of the two per parameter, plus (when the rows carry a random walk K) the walk's
+//   (A W A^T)^-1 (sum_k sum_l n_k n_l K^2 G_kl a_k a_l^T) (A W A^T)^-1     (random_walk_noise.hpp)
+// -> matrix_sigma / bias_sigma; with c = 0 (white noise
 // alone) -> matrix_sigma_white / bias_sigma_white. Units: M dimensionless, b and residuals in the sensor's
 // units (rad/s, m/s^2).
 #pragma once
@@ -31,6 +33,10 @@ struct FitRow {
   double n = 0.0;                               // samples (the weight)
   double excess = 0.0;  // variance of the pose mean beyond white noise (correlated_noise.hpp)
   std::vector<std::pair<std::size_t, double>> file_share;  // (recording, fraction of the samples)
+  // The bias's rate random walk (random_walk_noise.hpp): cov(y_k, y_l) += walk2 walk_kernel_k[pose_l].
+  std::size_t pose = 0;             // the pose's index (into walk_kernel)
+  std::vector<double> walk_kernel;  // G(this pose, q) over every pose q, s; empty: no walk
+  double walk2 = 0.0;               // K^2 of this output axis, units^2 / s
 };
 using SensorRows = std::array<std::vector<FitRow>, 3>;  // by output axis
 

@@ -80,6 +80,38 @@ Eigen::Matrix3d scale_and_sign_start(const std::vector<Motion>& motions, const E
   return cg0;
 }
 
+// A slow bias offset d common to every motion (flicker, drift over the session: var c per axis,
+// not in the direction residuals' scatter) moves the fit like a shift of the motion residuals' b_g:
+//   d theta / d d = H^-1 J_m^T J_m,b,  H = J^T J (all residuals, standardised),
+// so cov(theta) gains K diag(c) K^T, K = H^-1 J_m^T J_m,b (12 x 3, theta = [C_g row-major, b_g]).
+Eigen::Matrix<double, 12, 12> common_offset_covariance(ceres::Problem& pb,
+                                                       const std::vector<ceres::ResidualBlockId>& motion_ids,
+                                                       ceres::ResidualBlockId prior_id, GyroParams& gp,
+                                                       const Eigen::Vector3d& c) {
+  Eigen::Matrix<double, 12, 12> out = Eigen::Matrix<double, 12, 12>::Zero();
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = {gp.c.data(), gp.bias};
+  eo.residual_blocks = motion_ids;
+  eo.residual_blocks.push_back(prior_id);
+  ceres::CRSMatrix crs;
+  if (!pb.Evaluate(eo, nullptr, nullptr, nullptr, &crs)) return out;
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int k = crs.rows[std::size_t(r)]; k < crs.rows[std::size_t(r) + 1]; ++k) {
+      j(r, crs.cols[std::size_t(k)]) = crs.values[std::size_t(k)];
+    }
+  }
+  if (j.cols() != 12) return out;
+  const Eigen::Index nm = Eigen::Index(3 * motion_ids.size());
+  const Eigen::MatrixXd jm = j.topRows(nm);
+  const Eigen::Matrix<double, 12, 12> h = j.transpose() * j;
+  const Eigen::Matrix<double, 12, 3> rhs = jm.transpose() * jm.rightCols(3);
+  const Eigen::Matrix<double, 12, 3> k = h.ldlt().solve(rhs);
+  if (!k.allFinite()) return out;
+  out = k * c.cwiseMax(0.0).asDiagonal() * k.transpose();
+  return out;
+}
+
 std::string axis_advice(const Eigen::Vector3d& turned) {
   std::string s;
   const double top = turned.maxCoeff();
@@ -124,10 +156,13 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
     if (pass == 0 && 3 * nm > 9 && ssr > 0) inv_s = 1.0 / std::sqrt(ssr / double(3 * nm - 9));
   }
   ceres::Problem gpb;
+  std::vector<ceres::ResidualBlockId> motion_ids;
   for (const auto& m : motions) {
-    gpb.AddResidualBlock(GravityDirectionResidual::Create(m, inv_s), nullptr, gp.c.data(), gp.bias);
+    motion_ids.push_back(
+        gpb.AddResidualBlock(GravityDirectionResidual::Create(m, inv_s), nullptr, gp.c.data(), gp.bias));
   }
-  gpb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
+  const ceres::ResidualBlockId prior_id =
+      gpb.AddResidualBlock(BiasPrior::Create(b0, res.prior.sigma), nullptr, gp.bias);
   res.iterations = iterations;
   const Eigen::Vector3d bgv(gp.bias[0], gp.bias[1], gp.bias[2]);
   const double gyro_ssr = motion_cost(motions, gp.c, bgv);
@@ -151,8 +186,17 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
       cov.GetCovarianceBlock(gp.bias, gp.bias, cb);
       Eigen::Matrix<double, 9, 9> full;
       for (int i = 0; i < 81; ++i) full(i / 9, i % 9) = cc[i] * gyro_s2;
+      Eigen::Vector3d bvar;
+      for (int i = 0; i < 3; ++i) bvar(i) = cb[4 * i] * gyro_s2;
+      if (!prior_excess.isZero(0.0)) {
+        const Eigen::Matrix<double, 12, 12> add =
+            common_offset_covariance(gpb, motion_ids, prior_id, gp, prior_excess);
+        full += add.topLeftCorner<9, 9>();
+        bvar += add.diagonal().tail<3>();
+        res.common_offset_added = true;
+      }
       res.estimate.matrix_sigma = inverse_sigma(cgm, full);
-      for (int i = 0; i < 3; ++i) res.estimate.bias_sigma(i) = std::sqrt(std::max(0.0, cb[4 * i] * gyro_s2));
+      for (int i = 0; i < 3; ++i) res.estimate.bias_sigma(i) = std::sqrt(std::max(0.0, bvar(i)));
       gyro_cov_ok = res.estimate.matrix_sigma.allFinite();
     }
   }

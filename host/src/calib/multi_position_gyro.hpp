@@ -10,7 +10,11 @@
 // s^2 = SSR / (3 N - 9), the second divides each direction residual by s; then every residual is
 // in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
 // covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
-// propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
+// plus a slow bias offset common to all motions (flicker over the session, variance c = the
+// initial period's excess, invisible in the direction residuals' scatter and moving b_g like a
+// shift of every motion's rates): cov += K diag(c) K^T, K = H^-1 J_m^T J_m,b (the fit's response
+// to that shift; H = J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g
+// columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
 // gyro units, C_g rad/s per unit, residuals dimensionless ("rad").
 #pragma once
 
@@ -40,6 +44,7 @@ struct GyroResult {
   double direction_sigma = 0.0;  // s, the 1-sigma of one direction residual component (pass 1)
   Eigen::Vector3d turned = Eigen::Vector3d::Zero();  // turned_about_axes at the fit, rad
   std::string turn_advice;                           // the axes turned too little about (empty: none)
+  bool common_offset_added = false;  // the sigmas include the session's common slow offset (see above)
 };
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no

@@ -43,8 +43,14 @@ struct Pose {
   Eigen::Vector3d gyro_excess = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_excess = Eigen::Vector3d::Zero();
   std::vector<std::pair<std::size_t, double>> file_share;  // (recording, fraction of the samples)
-  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();    // rad/s
-  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();   // m/s^2
+  // The bias's rate random walk (random_walk_noise.hpp; empty / 0 unless CalibrateOptions gives K):
+  // cov(mean_this, mean_q) = K^2 walk_kernel[q.index] per axis.
+  std::size_t index = 0;                                  // position in the pose vector
+  std::vector<double> walk_kernel;                        // G(this, q) over every pose q, s
+  Eigen::Vector3d gyro_walk2 = Eigen::Vector3d::Zero();   // K^2, (rad/s)^2 / s
+  Eigen::Vector3d accel_walk2 = Eigen::Vector3d::Zero();  // (m/s^2)^2 / s
+  Eigen::Vector3d gyro_truth = Eigen::Vector3d::Zero();   // rad/s
+  Eigen::Vector3d accel_truth = Eigen::Vector3d::Zero();  // m/s^2
   std::array<bool, 3> gyro_row_usable{{true, true, true}};
   bool accel_usable = true;  // false when a segment's axis is horizontal
 };
