@@ -15,7 +15,7 @@ target_link_libraries(train_bench PRIVATE imucal::train)
 # sigma_coverage: Monte Carlo coverage of every reported 1-sigma (six-position, rate-test, lsq,
 # multi-position) over seeds with the full noise model; `sigma_coverage [SEEDS] [PRESETS] [--white]`.
 add_executable(sigma_coverage sigma_coverage.cpp)
-target_link_libraries(sigma_coverage PRIVATE imucal::calib imucal::sim)
+target_link_libraries(sigma_coverage PRIVATE imucal::calib imucal::sim imucal::noise)
 target_compile_options(sigma_coverage PRIVATE -Wall -Wextra)
 # align_bench: the 20-seed, 30 min simulated alignment sweep of docs/align.md (worst / RMS offset
 # and skew error); `align_bench [seeds] [duration_scale]`.

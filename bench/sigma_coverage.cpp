@@ -11,11 +11,14 @@
 //   multi-position                   sim::simulate_multi_position (seed s, its defaults); the truth in
 //                                    the fit's accel frame: M_a,true^-1 = Q U (QR), M_a ~ U^-1, M_g ~
 //                                    M_g,true Q
-// Ferraris reports no 1-sigma (calib/ferraris.hpp) and `imucal allan` none for its noise terms
-// (noise_fit.hpp), so neither has a row.
+//   noise terms (--allan H)          the IEEE 952 readings' 68.3 % intervals (noise/slope_readings.hpp)
+//                                    on H-hour static records of the preset's noise, per axis
+// Ferraris reports no 1-sigma (calib/ferraris.hpp) and the five-term fit's terms carry none
+// (noise_fit.hpp; the readings beside them do), so neither has a row.
 // Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
 //                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
+//                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       diagnostics: [--by-axis] (a group per output axis)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 // Each seed takes ~1 s per preset on one core.
@@ -25,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,8 +36,13 @@
 #include "calib/calibrate.hpp"
 #include "calib/multi_position.hpp"
 #include "io/errors.hpp"
+#include "noise/edf.hpp"
+#include "noise/noise_fit.hpp"
+#include "noise/phase.hpp"
+#include "noise/slope_readings.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
+#include "sim/noise.hpp"
 #include "sim/simulate.hpp"
 
 using namespace imucal::host;
@@ -128,6 +137,57 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
   (void)white;  // its sigmas are residual-scaled (no white-only variant)
 }
 
+// The noise terms' 68.3 % intervals (noise/slope_readings.hpp: the IEEE 952 readings N, B, K of
+// `imucal allan`) against the simulator's truth: per seed and axis a static record of `hours` of
+// the preset's noise (white + flicker + random walk, quantised to its LSB), its OADEV fit and
+// readings; a reading "within 1 sigma" when its interval holds the true term, "within 2 sigma" when
+// the 95.4 % interval (same edf, chi-squared) does.
+struct IntervalGroup {
+  std::size_t n = 0, in1 = 0, in2 = 0, on_slope = 0;
+  double sum_ratio = 0.0;  // of reading / truth
+};
+std::map<std::string, IntervalGroup> g_intervals;
+std::vector<std::string> g_interval_order;
+
+void add_interval(const std::string& key, const std::optional<noise::SlopeReading>& r, double truth) {
+  if (!r || !(truth > 0.0)) return;
+  if (!g_intervals.count(key)) g_interval_order.push_back(key);
+  IntervalGroup& g = g_intervals[key];
+  ++g.n;
+  g.in1 += truth >= r->lo && truth <= r->hi;
+  const double sigma = 1.0;  // the reading's deviation, scaled: interval factors of a unit deviation
+  const noise::Interval two = noise::deviation_interval(sigma, r->edf, 0.954499736103642);
+  const noise::Interval one = noise::deviation_interval(sigma, r->edf);
+  // value = s * scale and lo = one.lo * s * scale: the 2-sigma bounds are value * two / one.
+  const double s_scaled = r->lo / one.lo;
+  g.in2 += truth >= two.lo * s_scaled && truth <= two.hi * s_scaled;
+  g.on_slope += r->on_slope;
+  g.sum_ratio += r->value / truth;
+}
+
+void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, double hours) {
+  const double rate = spec.rate_hz, tau0 = 1.0 / rate;
+  const std::size_t n = std::size_t(hours * 3600.0 * rate);
+  std::vector<double> x(n);
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
+    const double lsb = ss.lsb();
+    for (int axis = 0; axis < 3; ++axis) {
+      sim::AxisNoise an(ss.noise(), rate, seed, std::uint64_t(500 + 100 * sensor + 10 * axis));
+      for (auto& v : x) {
+        v = an.next();
+        if (lsb > 0.0) v = lsb * std::round(v / lsb);
+      }
+      const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0);
+      const noise::SlopeReadings r = noise::slope_readings(fit);
+      const std::string p = preset + " | allan reading | " + (sensor == 0 ? "gyro " : "accel ");
+      add_interval(p + "N (white)", r.white, ss.white_density);
+      add_interval(p + "B (bias instability)", r.bias_instability, ss.bias_instability);
+      add_interval(p + "K (rate random walk)", r.random_walk, ss.rate_random_walk);
+    }
+  }
+}
+
 double pct_within(const std::vector<double>& z, double k) {
   std::size_t n = 0;
   for (double v : z) n += std::abs(v) <= k;
@@ -147,6 +207,7 @@ int main(int argc, char** argv) {
   int seeds = 60;
   std::vector<std::string> presets = {"xsens-mti-g-710", "mpu6050-class"};
   bool white = false, rig_only = false, mp_only = false;
+  double allan_hours = 0.0;      // --allan H: also the noise terms' intervals on H-hour static records
   std::vector<std::string> off;  // --off TERM: white | flicker | walk | quantisation (diagnostics)
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
@@ -157,6 +218,11 @@ int main(int argc, char** argv) {
       rig_only = true;
     } else if (s == "--mp-only") {
       mp_only = true;
+    } else if (s == "--allan" && a + 1 < argc) {
+      allan_hours = std::atof(argv[++a]);
+    } else if (s == "--allan-only" && a + 1 < argc) {
+      allan_hours = std::atof(argv[++a]);
+      rig_only = mp_only = true;  // neither rig nor multi-position
     } else if (s == "--no-walk-model") {
       g_walk_model = false;
     } else if (s == "--by-axis") {
@@ -201,6 +267,7 @@ int main(int argc, char** argv) {
       for (int s = 1; s <= seeds; ++s) {
         if (!mp_only) rig_methods(preset, spec, std::uint64_t(s), white);
         if (!rig_only) multi_position(preset, spec, std::uint64_t(s), white);
+        if (allan_hours > 0.0) noise_terms(preset, spec, std::uint64_t(s), allan_hours);
       }
     }
   } catch (const std::exception& e) {
@@ -218,6 +285,22 @@ int main(int argc, char** argv) {
     const bool ok = p1 >= 58.0 && p1 <= 78.0 && p2 >= 90.0;
     std::printf("%-62s %5zu %8.1f %8.1f %9.3f %s\n", key.c_str(), z.size(), p1, p2, median_abs(z),
                 ok ? "ok" : "OUT");
+  }
+  if (!g_interval_order.empty()) {
+    std::printf(
+        "\nnoise terms: 68.3 %% interval of each IEEE 952 reading holds the true term (%.3g h records;\n"
+        "within 2 sigma: the 95.4 %% interval); on-slope %% = readings where the curve has the line's "
+        "slope\n",
+        allan_hours);
+    std::printf("%-62s %5s %8s %8s %9s %9s %s\n", "preset | allan reading | sensor term", "n", "<=1sig%",
+                "<=2sig%", "on-slope%", "read/true", "");
+    for (const auto& key : g_interval_order) {
+      const IntervalGroup& g = g_intervals[key];
+      const double p1 = 100.0 * double(g.in1) / double(g.n), p2 = 100.0 * double(g.in2) / double(g.n);
+      const bool ok = p1 >= 58.0 && p1 <= 78.0 && p2 >= 90.0;
+      std::printf("%-62s %5zu %8.1f %8.1f %9.1f %9.3f %s\n", key.c_str(), g.n, p1, p2,
+                  100.0 * double(g.on_slope) / double(g.n), g.sum_ratio / double(g.n), ok ? "ok" : "OUT");
+    }
   }
   return 0;
 }

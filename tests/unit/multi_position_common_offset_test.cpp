@@ -34,7 +34,8 @@ TEST_CASE("multi-position gyro: a common slow offset moves b_g one to one", "[si
   const auto without = calib::fit_gyro("synthetic", init, motions, Eigen::Vector3d::Zero());
   CHECK(with.common_offset_added);
   for (int i = 0; i < 3; ++i) {
-    const double gain = std::pow(with.estimate.bias_sigma(i), 2) - std::pow(without.estimate.bias_sigma(i), 2);
+    const double gain =
+        std::pow(with.estimate.bias_sigma(i), 2) - std::pow(without.estimate.bias_sigma(i), 2);
     INFO("axis " << i << ": gain " << gain << " for c " << c(i));
     CHECK(gain == Approx(c(i)).epsilon(0.02));
   }

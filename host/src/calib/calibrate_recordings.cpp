@@ -184,6 +184,8 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
   opt.rate_ref_rad_s = req.rate_ref_rad_s;
   opt.rate_tolerance = req.rate_tolerance;
   if (!req.segments.empty()) opt.segments = parse_segment_source(req.segments);
+  opt.gyro_rate_random_walk = Eigen::Vector3d::Constant(req.gyro_rate_random_walk);
+  opt.accel_rate_random_walk = Eigen::Vector3d::Constant(req.accel_rate_random_walk);
   const CalibrationResult res = calibrate_detailed(recs, opt);
   CalibrateOutcome out{res.calibration, {}};
   const auto& g = res.gyro_quality.residual_rms;

@@ -41,6 +41,9 @@ struct CalibrateRequest {
   // Saturation ranges in the recordings' units (unset: metadata gyro_range / accel_range, else the
   // simulator's imu_spec metadata when held in SI, else none); written to the calibration.
   std::optional<double> gyro_range, accel_range;
+  // six-position / rate-test / lsq sigmas: the bias's rate random walk K, every axis (a long static
+  // run's Allan K, imucal allan), the recordings' units / sqrt(s); 0 = not modelled.
+  double gyro_rate_random_walk = 0.0, accel_rate_random_walk = 0.0;
 };
 
 struct CalibrateOutcome {

@@ -56,14 +56,16 @@ Eigen::MatrixXd pose_walk_kernel(const std::vector<Pose>& poses, const std::vect
   return g;
 }
 
-void add_random_walk(std::vector<Pose>& poses, const std::vector<Segment>& segs, const std::vector<double>& t0,
-                     const Eigen::Vector3d& gyro_k, const Eigen::Vector3d& accel_k) {
+void add_random_walk(std::vector<Pose>& poses, const std::vector<Segment>& segs,
+                     const std::vector<double>& t0, const Eigen::Vector3d& gyro_k,
+                     const Eigen::Vector3d& accel_k) {
   if (gyro_k.isZero(0.0) && accel_k.isZero(0.0)) return;
   const Eigen::MatrixXd g = pose_walk_kernel(poses, segs, t0);
   for (std::size_t p = 0; p < poses.size(); ++p) {
     poses[p].index = p;
     poses[p].walk_kernel.resize(poses.size());
-    for (std::size_t q = 0; q < poses.size(); ++q) poses[p].walk_kernel[q] = g(Eigen::Index(p), Eigen::Index(q));
+    for (std::size_t q = 0; q < poses.size(); ++q)
+      poses[p].walk_kernel[q] = g(Eigen::Index(p), Eigen::Index(q));
     poses[p].gyro_walk2 = gyro_k.cwiseAbs2();
     poses[p].accel_walk2 = accel_k.cwiseAbs2();
   }

@@ -4,8 +4,8 @@
 // back to back, or a repeatable turn-on bias; the recordings' walks independent). The mean of a
 // window [a, b] then carries K m_W, and two windows [a, b], [c, d] of one recording (t from its
 // start) have
-//   k = cov(m_W[a,b], m_W[c,d]) = ( (m_1 + m_2) / 2 - (G(b - c) + G(a - d) - G(b - d) - G(a - c)) / (2 T_1 T_2) )
-//   m = window midpoint, T = length, G(x) = |x|^3 / 6        (E[min(t, t')] averaged, exact)
+//   k = cov(m_W[a,b], m_W[c,d]) = ( (m_1 + m_2) / 2 - (G(b - c) + G(a - d) - G(b - d) - G(a - c)) / (2 T_1
+//   T_2) ) m = window midpoint, T = length, G(x) = |x|^3 / 6        (E[min(t, t')] averaged, exact)
 // (same window: a + T / 3; disjoint, [a, b] first: (a + b) / 2), s. A pose (segments j, sample weights
 // w_j = n_j / sum n) and a pose q: G_pq = sum_j sum_l w_j w_l k(j, l) (same recording only), so the
 // covariance of the pose means is K_i^2 G (units^2). K is not measurable within short holds
@@ -32,8 +32,9 @@ Eigen::MatrixXd pose_walk_kernel(const std::vector<Pose>& poses, const std::vect
 
 // Sets every pose's index, walk_kernel (its row of G) and gyro_walk2 / accel_walk2 (K^2 per axis);
 // nothing when both K are zero (the poses then carry no walk: bit-identical sigmas).
-void add_random_walk(std::vector<Pose>& poses, const std::vector<Segment>& segs, const std::vector<double>& t0,
-                     const Eigen::Vector3d& gyro_k, const Eigen::Vector3d& accel_k);
+void add_random_walk(std::vector<Pose>& poses, const std::vector<Segment>& segs,
+                     const std::vector<double>& t0, const Eigen::Vector3d& gyro_k,
+                     const Eigen::Vector3d& accel_k);
 
 // G between two poses (0 when no walk was added), s.
 double walk_cov(const Pose& p, const Pose& q);

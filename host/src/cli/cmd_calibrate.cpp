@@ -97,6 +97,14 @@ void register_calibrate(CLI::App& app) {
                   "(dimensionless, default 0.05; raise it for a gyro whose scale error is larger)")
       ->check(checks::in_range(0.0, 1.0));
   cmd->add_option(
+         "--gyro-rate-random-walk", args->req.gyro_rate_random_walk,
+         "six-position, rate-test, lsq sigmas: the gyro bias's rate random walk K (imucal allan's K of\n"
+         "a long static run), rad/s/sqrt(s) or counts/sqrt(s); default 0: not in the sigmas")
+      ->check(checks::non_negative());
+  cmd->add_option("--accel-rate-random-walk", args->req.accel_rate_random_walk,
+                  "the same for the accelerometer, m/s^2/sqrt(s) or counts/sqrt(s)")
+      ->check(checks::non_negative());
+  cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")
       ->check(CLI::IsMember({"auto", "label"}));
