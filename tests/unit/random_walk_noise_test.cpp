@@ -6,17 +6,13 @@
 //      K^2 (G_uu + G_dd +- 2 G_ud) / (4 | (2g)^2), G from that discrete sum;
 //   3. lsq: with every pose in one recording and equal weights the walk's bias variance of a
 //      fit whose bias is the plain mean of the poses is K^2 mean_kl G_kl.
-//   4. the pooled block excess (block_excess.hpp): exact on noise-free ramps, and over 30 white-noise
-//      slices a third of one slice's scatter or less (the multi-position sigmas feed on it).
 // (The multi-position common offset: multi_position_common_offset_test.cpp.)
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <random>
 #include <vector>
 
-#include "calib/block_excess.hpp"
 #include "calib/calibrate.hpp"
 #include "calib/classical.hpp"
 #include "calib/linear_fit.hpp"
@@ -132,33 +128,4 @@ TEST_CASE("six-position and lsq sigmas gain the walk's exact variance", "[sigma]
   mean_g /= double(segs.size() * segs.size());
   CHECK(std::pow(fw.bias_sigma(0), 2) - std::pow(f0.bias_sigma(0), 2) ==
         Approx(k * k * mean_g).epsilon(0.01));
-}
-
-TEST_CASE("pooled block excess: exact on ramps, less scatter than one slice", "[sigma][block_excess]") {
-  // A noise-free ramp x_k = r k: block means differ by r b, so A = (r b)^2 / 2, d^2 = r^2 / 2 and the
-  // excess is (r b)^2 / 2 - r^2 / (2 b), every slice alike: the pool equals it.
-  std::vector<double> ramp(4000);
-  for (std::size_t k = 0; k < ramp.size(); ++k) ramp[k] = 1e-3 * double(k);
-  const double b = 200.0, r = 1e-3;
-  const double one = calib::block_excess(ramp, 0, 800);
-  CHECK(one == Approx(r * r * b * b / 2.0 - r * r / (2.0 * b)));
-  CHECK(calib::pooled_block_excess(ramp, {{0, 800}, {800, 1600}, {2000, 2800}}) == Approx(one));
-  CHECK(calib::pooled_block_excess(ramp, {{0, 30}}) == 0.0);  // < 40 samples: skipped
-
-  // White noise (true excess 0): 30 slices pooled scatter ~1/sqrt(30) of one slice.
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> w(0.0, 1.0);
-  std::vector<double> x(30 * 800);
-  double s1 = 0.0, sp = 0.0;
-  const int reps = 60;
-  std::vector<std::pair<std::size_t, std::size_t>> slices;
-  for (std::size_t s = 0; s < 30; ++s) slices.emplace_back(s * 800, (s + 1) * 800);
-  for (int rep = 0; rep < reps; ++rep) {
-    for (auto& v : x) v = w(rng);
-    const double e1 = calib::block_excess(x, 0, 800), ep = calib::pooled_block_excess(x, slices);
-    s1 += e1 * e1;
-    sp += ep * ep;
-  }
-  INFO("rms single " << std::sqrt(s1 / reps) << ", pooled " << std::sqrt(sp / reps));
-  CHECK(std::sqrt(sp / reps) < 0.35 * std::sqrt(s1 / reps));
 }

@@ -7,20 +7,10 @@
 #pragma once
 
 #include <cstddef>
-#include <utility>
 #include <vector>
 
 namespace imucal::host::calib {
 
 double block_excess(const std::vector<double>& x, std::size_t begin, std::size_t end);
-
-// The excess pooled over several slices [begin, end) of one column (static segments of one
-// recording, the same slow noise): each slice's excess e_s weighted by the inverse variance of its
-// Allan estimate (3 differences of block means: var ~ 2 A_s^2 / 3, A_s = d_s^2 / b_s + c), c from
-// an unweighted first pass (>= 0), then sum w_s e_s / sum w_s, not clipped. A single slice's
-// excess rests on 3 differences (chi-squared, 3 dof: a 1-sigma of 82 %): pooling keeps the sigma
-// it feeds from scattering (heavy tails in z). Slices of fewer than 40 samples are skipped; none: 0.
-double pooled_block_excess(const std::vector<double>& x,
-                           const std::vector<std::pair<std::size_t, std::size_t>>& slices);
 
 }  // namespace imucal::host::calib

@@ -31,14 +31,10 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   AccelResult accel = fit_accel_with_sigma(res.poses, opt.gravity, choice.fit);
   // A slow offset common to all poses (flicker, drift) leaves no residual but moves b_a one to one:
   // its variance, the initial period's correlated excess, is added to b_a's.
-  // The excess pooled over the initial period and every static pose (block_excess.hpp): one
-  // period's 3 differences alone scatter it by 82 %.
   const StaticPose& init = res.poses.front();
-  std::vector<std::pair<std::size_t, std::size_t>> slices;
-  for (const auto& p : res.poses) slices.emplace_back(p.begin, p.end);
   for (int i = 0; i < 3; ++i) {
     res.accel_common_excess(i) =
-        std::max(0.0, pooled_block_excess(rec.col(kAccelColumns[std::size_t(i)]), slices));
+        std::max(0.0, block_excess(rec.col(kAccelColumns[std::size_t(i)]), init.begin, init.end));
     const double s = accel.estimate.bias_sigma(i);
     accel.estimate.bias_sigma(i) = std::sqrt(s * s + res.accel_common_excess(i));
   }
@@ -49,7 +45,7 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
 
   Eigen::Vector3d init_excess;
   for (int i = 0; i < 3; ++i) {
-    init_excess(i) = std::max(0.0, pooled_block_excess(rec.col(kGyroColumns[std::size_t(i)]), slices));
+    init_excess(i) = std::max(0.0, block_excess(rec.col(kGyroColumns[std::size_t(i)]), init.begin, init.end));
   }
   const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), init_excess);
   res.gyro = gyro.estimate;
