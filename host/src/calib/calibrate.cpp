@@ -91,7 +91,8 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
     j["rate_random_walk"] = {{"k", vector3_json(walk)},
                              {"k_units", units + "/sqrt(s)"},
                              {"from",
-                              "given (--rate-random-walk, a long static run's Allan K): the bias's walk from "
+                              "given (--gyro-rate-random-walk / --accel-rate-random-walk, a long static "
+                              "run's Allan K): the bias's walk from "
                               "each recording's start, its covariance across the poses added to sigma "
                               "(calib/random_walk_noise.hpp)"}};
   }

@@ -61,27 +61,30 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
                   {"common_excess", vector3_json(res.accel_common_excess)},
                   {"common_excess_units", "(" + cal.accel.units + ")^2"}}},
                 {"frame", "accel frame: C_a = M_a^-1 upper triangular (z along the accel z axis)"}};
-  q["gyro"] = {{"residual_rms", res.gyro_residual_rms},
-               {"residual_rms_units", "rad (|u_end - R^T u_start| per component)"},
-               {"motions", nm},
-               {"turned_rad", vector3_json(gyro.turned)},
-               {"iterations", gyro.iterations},
-               {"bias_prior",
-                {{"mean", vector3_json(gyro.prior.mean)},
-                 {"sigma", vector3_json(gyro.prior.sigma)},
-                 {"sigma_white", vector3_json(gyro.prior.sigma_white)},
-                 {"from",
-                  "initial static period: sigma = sqrt(var / n + correlated excess) (flicker, "
-                  "calib/correlated_noise.hpp), sigma_white = sqrt(var / n)"}}},
-               {"direction_sigma", gyro.direction_sigma},
-               {"sigma",
-                {{"bias", vector3_json(res.gyro.bias_sigma)},
-                 {"bias_units", cal.gyro.units},
-                 {"matrix", matrix3_json(res.gyro.matrix_sigma)},
-                 {"matrix_units", gu},
-                 {"from",
-                  "ceres::Covariance with each direction residual divided by its 1-sigma "
-                  "(direction_sigma, from a first pass) and the prior by sigma_0, propagated to M = C^-1"}}}};
+  q["gyro"] = {
+      {"residual_rms", res.gyro_residual_rms},
+      {"residual_rms_units", "rad (|u_end - R^T u_start| per component)"},
+      {"motions", nm},
+      {"turned_rad", vector3_json(gyro.turned)},
+      {"iterations", gyro.iterations},
+      {"bias_prior",
+       {{"mean", vector3_json(gyro.prior.mean)},
+        {"sigma", vector3_json(gyro.prior.sigma)},
+        {"sigma_white", vector3_json(gyro.prior.sigma_white)},
+        {"from",
+         "initial static period: sigma = sqrt(var / n + correlated excess) (flicker, "
+         "calib/correlated_noise.hpp), sigma_white = sqrt(var / n)"}}},
+      {"direction_sigma", gyro.direction_sigma},
+      {"sigma",
+       {{"bias", vector3_json(res.gyro.bias_sigma)},
+        {"bias_units", cal.gyro.units},
+        {"matrix", matrix3_json(res.gyro.matrix_sigma)},
+        {"matrix_units", gu},
+        {"from",
+         "ceres::Covariance with each direction residual divided by its 1-sigma "
+         "(direction_sigma, from a first pass) and the prior by sigma_0, + a slow bias offset common "
+         "to every motion (variance = the prior's correlated excess) through the fit's response "
+         "K c K^T, propagated to M = C^-1"}}}};
   json notes = json::array();
   notes.push_back("the Earth's rate is not modelled (integration intervals are short)");
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);
