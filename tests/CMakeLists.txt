@@ -76,6 +76,7 @@ set(IMUCAL_TEST_LINKS
   sim_scenario_test                  imucal::sim
   sim_spec_test                      imucal::sim
   simulate_cli_test                  imucal::sim
+  simulate_stream_test               imucal::sim
   static_detector_test               imucal::calib imucal::sim
   strict_inputs_cli_test             imucal::model
   strict_pairing_cli_test            imucal::eval

@@ -1,7 +1,7 @@
 // Issue #12 "Strict inputs": calibration and model JSON refuse unknown keys by name with the nearest
 // valid key; every JSON and blob under models/ still loads. Numeric flags are checked before any
 // data is read, naming the flag (0, NaN, negative). train finds an unwritable -o before training
-// and leaves no log on failure; simulate refuses a duration that cannot fit in memory; SIGINT
+// and leaves no log on failure; simulate refuses a duration whose csv cannot fit on the disk; SIGINT
 // leaves no *.tmp.* file. The command line: unknown subcommand and misspelt flag get the nearest
 // name, `imucal help [CMD]`, `--version` names the blob formats, `-` is stdin/stdout.
 #include <catch2/catch.hpp>
@@ -202,13 +202,17 @@ TEST_CASE("train: an unwritable -o fails before training, and no log is left beh
     CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
 }
 
-TEST_CASE("simulate refuses a duration that cannot fit in memory, before simulating", "[strict][sim]") {
+TEST_CASE("simulate refuses a duration whose csv cannot fit on the disk, before simulating",
+          "[strict][sim]") {
   cli::TempDir d;
   const cli::Result r = cli::run("simulate --scenario static --duration 1e9 -o '" + d / "s.csv" + "'", d);
   CHECK(r.status == 1);
-  CHECK(has(r.err, "need about"));
-  CHECK(has(r.err, "in memory, more than the"));
+  CHECK(has(r.err, "2e+11 rows (--duration 1e+09 s at 200 Hz) make about"));
+  CHECK(has(r.err, "of csv ("));
+  CHECK(has(r.err, "free for"));
   CHECK_FALSE(cli::exists(d / "s.csv"));
+  for (const auto& e : std::filesystem::directory_iterator(d.path()))
+    CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
 }
 
 TEST_CASE("SIGINT during a command leaves no *.tmp.* file", "[strict][signal]") {

@@ -19,12 +19,13 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/memory_budget.hpp"
 #include "cli/numeric_checks.hpp"
+#include "cli/output_budget.hpp"
 #include "io/errors.hpp"
 #include "sim/scenario_protocol.hpp"
 #include "sim/scenarios.hpp"
 #include "sim/sensor_filter.hpp"
+#include "sim/simulate_stream.hpp"
 #include "sim/simulate_to_files.hpp"
 
 namespace imucal::host {
@@ -150,27 +151,21 @@ void run(const SimulateArgs& a) {
   opt.drop_seed = a.drop_seed;
   opt.sensor_filter_hz = a.sensor_filter_hz;
   if (a.sensor_filter_hz != 0.0) sim::check_sensor_filter(a.sensor_filter_hz, spec.rate_hz);
-  // Refuse what cannot fit in memory before simulating (cli/memory_budget.hpp). The hold times
-  // scale with --duration-scale, the transitions do not: at a scale > 1 the samples are at most
-  // scale x those at scale 1 (computed, cheap); at <= 1 at most those at scale 1, which fit.
-  const double rate = spec.rate_hz;
+  // The recording streams to disk (sim/simulate_stream.hpp), so its memory does not grow with the
+  // duration; what must fit is the file: refuse before simulating when it cannot (cli/output_budget.hpp).
+  const double rows = static_cast<double>(sim::scenario_samples(spec, a.scenario, opt));
+  const double row_bytes = sim::csv_row_bytes(spec, a.scenario, a.seed, opt, !a.no_truth);
+  char what[128];
   if (a.scenario == "static") {
-    const double d = a.duration_s > 0 ? a.duration_s : 3600.0;
-    char what[96];
-    std::snprintf(what, sizeof what, "--duration %g s at %g Hz", d, rate);
-    require_simulation_fits(d * rate, what);
-  } else if (a.duration_scale > 1.0) {
-    sim::ScenarioOptions one = opt;
-    one.duration_scale = 1.0;
-    const double n1 = static_cast<double>(sim::scenario_truth(spec, a.scenario, one).size());
-    char what[96];
+    std::snprintf(what, sizeof what, "--duration %g s at %g Hz", a.duration_s > 0 ? a.duration_s : 3600.0,
+                  spec.rate_hz);
+  } else {
     std::snprintf(what, sizeof what, "%s at --duration-scale %g, %g Hz", a.scenario.c_str(), a.duration_scale,
-                  rate);
-    require_simulation_fits(n1 * a.duration_scale, what);
+                  spec.rate_hz);
   }
+  require_output_fits(rows, row_bytes, what, a.out);
   const sim::ExtraOutputs extra = sim::extra_outputs(spec, a.scenario, opt, a.protocol_out, a.no_truth);
-  sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth);
-  sim::write_extra_outputs(extra, a.out);
+  sim::simulate_to_files(spec, a.scenario, a.seed, opt, a.out, a.truth, extra);
 }
 
 }  // namespace

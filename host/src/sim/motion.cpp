@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+
+#include "io/errors.hpp"
 
 namespace imucal::host::sim {
 namespace {
@@ -99,6 +102,12 @@ MotionEngine::MotionEngine(double rate_hz, double gravity, const Eigen::Vector3d
       heading_(heading_rad) {}
 
 std::size_t MotionEngine::count(double seconds) const {
+  if (!(seconds * rate_hz_ < 1e15)) {  // also NaN; llround would overflow beyond 9.2e18
+    char what[96];
+    std::snprintf(what, sizeof what, "%g s at %g Hz", seconds, rate_hz_);
+    throw InputError(std::string("simulate: a motion of ") + what +
+                     " has more than 1e15 samples: shorten --duration or --duration-scale");
+  }
   const double n = std::llround(seconds * rate_hz_);
   return n < 1 ? 1 : static_cast<std::size_t>(n);
 }
@@ -108,6 +117,10 @@ void MotionEngine::emit(const Eigen::Quaterniond& q, const Eigen::Vector3d& w_nb
   const Eigen::Matrix3d r_bn = q.toRotationMatrix().transpose();
   const Eigen::Vector3d w = w_nb_b + r_bn * earth_n_;
   const Eigen::Vector3d f = r_bn * (Eigen::Vector3d(0.0, 0.0, gravity_) + a_n);
+  if (sink_) {
+    sink_(TruthSample{{w(0), w(1), w(2)}, {f(0), f(1), f(2)}, heading, &label});
+    return;
+  }
   track_.wx.push_back(w(0));
   track_.wy.push_back(w(1));
   track_.wz.push_back(w(2));
@@ -141,7 +154,8 @@ void MotionEngine::rotate_about(const Eigen::Vector3d& axis_n, Profile profile, 
   };
   const Eigen::Quaterniond q0 = q_;
   const double h0 = heading_;
-  for (std::size_t i = 0; i < n; ++i) {
+  samples_ += n;
+  for (std::size_t i = 0; i < n && !count_only_; ++i) {
     const double t = static_cast<double>(i) / rate_hz_;
     double angle, rate;
     angle_rate(t, angle, rate);
@@ -214,6 +228,8 @@ void MotionEngine::move_to(Pose p) {
 
 void MotionEngine::dynamic(const DynamicMotion& m, double seconds, const std::string& label) {
   const std::size_t n = count(seconds);
+  samples_ += n;
+  if (count_only_) return;
   const double T = static_cast<double>(n) / rate_hz_;
   auto w_at = [&](double t) {
     const double e = envelope(t, T, m.envelope_s);

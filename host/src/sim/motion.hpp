@@ -15,7 +15,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace imucal::host::sim {
@@ -32,6 +34,15 @@ struct TruthTrack {
   std::vector<std::string> label;
   std::size_t size() const { return wx.size(); }
 };
+
+// One sample of the truth, as a sink receives it (MotionEngine::set_sink): the row of TruthTrack.
+struct TruthSample {
+  double w[3];               // w_ib^b, rad/s
+  double f[3];               // f^b, m/s^2
+  double heading;            // rad
+  const std::string* label;  // valid during the call only
+};
+using TruthSink = std::function<void(const TruthSample&)>;
 
 // a(t) = sum_i amp_i sin(2 pi freq_i t + phase_i)
 struct Sinusoid {
@@ -71,6 +82,13 @@ class MotionEngine {
                      int axis = -1);
   void dynamic(const DynamicMotion& m, double seconds, const std::string& label);
 
+  // With a sink, every sample goes to it as it is made and track() stays empty (memory bounded
+  // whatever the duration); without one (the default) samples are appended to track().
+  void set_sink(TruthSink sink) { sink_ = std::move(sink); }
+  // Count only: no sample is made or kept, samples() counts them (each motion's count is exact; the
+  // attitude after dynamic() is left where it started, which changes no later count in scenarios.hpp).
+  void set_count_only() { count_only_ = true; }
+  std::size_t samples() const { return samples_; }
   TruthTrack& track() { return track_; }
   const Eigen::Quaterniond& attitude() const { return q_; }
   double heading() const { return heading_; }
@@ -95,6 +113,9 @@ class MotionEngine {
   double heading_;
   double tilt_rate_ = 0.0;
   TruthTrack track_;
+  TruthSink sink_;
+  bool count_only_ = false;
+  std::size_t samples_ = 0;
 };
 
 }  // namespace imucal::host::sim

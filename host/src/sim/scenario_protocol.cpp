@@ -1,6 +1,5 @@
 #include "sim/scenario_protocol.hpp"
 
-#include "io/atomic_file.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 
@@ -82,11 +81,6 @@ ExtraOutputs extra_outputs(const ImuSpec& spec, const std::string& scenario, con
   x.no_truth = no_truth;
   if (!protocol_path.empty()) x.protocol = scenario_protocol(spec, scenario, o);
   return x;
-}
-
-void write_extra_outputs(const ExtraOutputs& x, const std::string& csv_path) {
-  if (x.no_truth) write_csv(csv_path, without_truth(read_csv(csv_path)));
-  if (!x.protocol_path.empty()) write_file_atomic(x.protocol_path, x.protocol.dump(2) + "\n");
 }
 
 Recording without_truth(Recording rec) {

@@ -24,7 +24,8 @@ namespace imucal::host::sim {
 nlohmann::json scenario_protocol(const ImuSpec& spec, const std::string& scenario, const ScenarioOptions& o);
 
 // What `simulate --protocol-out P.json --no-truth` adds, prepared before the recording is
-// written (so a scenario without a protocol fails first) and written after it.
+// written (so a scenario without a protocol fails first); simulate_to_files() leaves the true_*
+// columns out of the streamed csv and writes the protocol beside it (simulate_to_files.hpp).
 struct ExtraOutputs {
   std::string protocol_path;  // "" = none
   nlohmann::json protocol;
@@ -32,8 +33,6 @@ struct ExtraOutputs {
 };
 ExtraOutputs extra_outputs(const ImuSpec& spec, const std::string& scenario, const ScenarioOptions& o,
                            const std::string& protocol_path, bool no_truth);
-// Drops the true_* columns from csv_path (rewritten atomically) and writes the protocol.
-void write_extra_outputs(const ExtraOutputs& x, const std::string& csv_path);
 
 // The recording without its true_* columns (true_gx..true_az, true_heading, true_temp).
 Recording without_truth(Recording rec);

@@ -239,7 +239,12 @@ DynamicMotion dynamic_motion(std::uint64_t seed, double amplitude) {
   return m;
 }
 
-TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o) {
+namespace {
+
+// The scenario's motion into `e`'s sink or track (scenario_truth, scenario_stream).
+// count != nullptr: count only (MotionEngine::set_count_only), the count into *count.
+TruthTrack run_scenario(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o,
+                        const TruthSink* sink, std::size_t* count = nullptr) {
   std::string known;
   for (const auto& s : kScenarios) known += (known.empty() ? "" : ", ") + std::string(s.name);
   bool found = false;
@@ -258,13 +263,33 @@ TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const Sc
                      " Hz, got " + format_number(o.rate_dither_hz));
   }
   e.set_tilt_rate(o.tilt_rate_deg_s * kDegToRad);
+  if (sink != nullptr) e.set_sink(*sink);
+  if (count != nullptr) e.set_count_only();
   if (name == "six-position") six_position(e, k);
   if (name == "rate-test") rate_test(e, k, o);
   if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis, o);
   if (name == "dynamic") dynamic(e, k, dynamic_motion(o.motion_seed, o.motion_amplitude));
   if (name == "heading-steps") heading_steps(e, k);
   if (name == "static") e.hold((o.duration_s > 0 ? o.duration_s : 3600.0) * k, "z_up");
+  if (count != nullptr) *count = e.samples();
   return std::move(e.track());
+}
+
+}  // namespace
+
+TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o) {
+  return run_scenario(spec, name, o, nullptr);
+}
+
+void scenario_stream(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o,
+                     const TruthSink& sink) {
+  run_scenario(spec, name, o, &sink);
+}
+
+std::size_t scenario_samples(const ImuSpec& spec, const std::string& name, const ScenarioOptions& o) {
+  std::size_t n = 0;
+  run_scenario(spec, name, o, nullptr, &n);
+  return n;
 }
 
 TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale,

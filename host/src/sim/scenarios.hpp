@@ -75,6 +75,12 @@ std::string scenario_summary(const std::string& name);  // one line, for --help
 TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, const ScenarioOptions& options);
 TruthTrack scenario_truth(const ImuSpec& spec, const std::string& name, double duration_scale,
                           double duration_s);
+// The same samples, in the same order, handed to `sink` one by one as they are made (nothing kept:
+// the memory does not grow with the duration). Same refusals as scenario_truth.
+void scenario_stream(const ImuSpec& spec, const std::string& name, const ScenarioOptions& options,
+                     const TruthSink& sink);
+// scenario_truth(...).size(), counted without making a sample (cheap at any duration).
+std::size_t scenario_samples(const ImuSpec& spec, const std::string& name, const ScenarioOptions& options);
 
 // from + (to - from) i / (count - 1), i = 0..count-1 (count >= 1; {from} for count 1).
 std::vector<double> linspace(double from, double to, int count);

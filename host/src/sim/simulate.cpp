@@ -7,20 +7,12 @@
 #include "io/errors.hpp"
 #include "io/units.hpp"
 #include "model/earth.hpp"
-#include "sim/deterministic_errors.hpp"
-#include "sim/gaussian_rng.hpp"
-#include "sim/sensor_filter.hpp"
+#include "sim/sensor_chain.hpp"
 
 namespace imucal::host::sim {
 namespace {
 
 constexpr const char* kCounterColumn = "counter";
-
-double quantise_and_clip(double v, double lsb, double range) {
-  if (lsb > 0.0) v = std::nearbyint(v / lsb) * lsb;
-  if (range > 0.0) v = std::clamp(v, -range, range);
-  return v;
-}
 
 std::string levels_text(const std::vector<double>& v) {
   std::string s;
@@ -98,17 +90,12 @@ void add_metadata(Recording& rec, const ImuSpec& spec, const std::string& scenar
 // The counter column, the dropped samples and the missing t column (ScenarioOptions): the
 // recording as a logger with those defects would have written it; the truth columns stay aligned
 // with the samples that are kept.
-void apply_recording_defects(Recording& rec, const ScenarioOptions& opt, std::uint64_t noise_seed) {
+void apply_recording_defects(Recording& rec, const ScenarioOptions& opt, std::uint64_t seed_of_noise) {
   const std::size_t n = rec.rows();
   const std::vector<double>& t = rec.col(kTimeColumn);
   std::vector<bool> keep(n, true);
-  GaussianRng rng(opt.drop_seed != 0 ? opt.drop_seed : noise_seed, 0xD209ULL);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (opt.drop_fraction > 0.0 && rng.uniform_open() < opt.drop_fraction) keep[k] = false;
-    for (const auto& [start, length] : opt.drop_gaps) {
-      if (t[k] >= start && t[k] < start + length) keep[k] = false;
-    }
-  }
+  SampleDrops drops(opt, seed_of_noise);
+  for (std::size_t k = 0; k < n; ++k) keep[k] = drops.keep(t[k]);
   std::vector<std::string> counter;
   for (std::size_t k = 0; k < n; ++k)
     if (keep[k]) counter.push_back(std::to_string(k));
@@ -134,60 +121,49 @@ void apply_recording_defects(Recording& rec, const ScenarioOptions& opt, std::ui
   }
 }
 
+// t gx gy gz ax ay az temp label true_gx .. true_az true_heading
+std::vector<std::string> simulated_columns() {
+  std::vector<std::string> order = time_and_sensor_columns();
+  for (const char* c : {kTempColumn, kLabelColumn}) order.emplace_back(c);
+  order.insert(order.end(), kTruthColumns.begin(), kTruthColumns.end());
+  order.emplace_back(kTrueHeadingColumn);
+  return order;
+}
+
 }  // namespace
+
+Recording simulation_header(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
+                            const ScenarioOptions& opt) {
+  Recording rec;
+  rec.source = "simulate:" + scenario;
+  rec.column_order = simulated_columns();
+  add_metadata(rec, spec, scenario, seed, opt);
+  if (opt.writes_counter()) {
+    auto& order = rec.column_order;
+    order.insert(order.begin(), kCounterColumn);
+    if (!opt.write_time) order.erase(std::find(order.begin(), order.end(), std::string(kTimeColumn)));
+  }
+  return rec;
+}
 
 Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
                    const ScenarioOptions& opt) {
   TruthTrack tr = scenario_truth(spec, scenario, opt);
   const std::size_t n = tr.size();
-
-  const DeterministicErrors model(spec);
-
-  // The scenario's name is mixed into the seed: recordings of different scenarios never share a
-  // noise realisation, even with the same --seed (FNV-1a 64 of the name).
-  std::uint64_t name_hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : scenario) name_hash = (name_hash ^ c) * 0x100000001b3ULL;
-  const std::uint64_t noise_seed = seed ^ name_hash;
-  std::vector<AxisNoise> gyro_noise, accel_noise;
-  for (int i = 0; i < 3; ++i) {
-    gyro_noise.emplace_back(spec.gyro.noise(), spec.rate_hz, noise_seed, 100 + 10 * i);
-    accel_noise.emplace_back(spec.accel.noise(), spec.rate_hz, noise_seed, 200 + 10 * i);
-  }
-  std::vector<SensorFilter> filters;  // gx gy gz ax ay az (sensor_filter.hpp)
-  if (opt.sensor_filter_hz != 0.0) filters.assign(6, SensorFilter(opt.sensor_filter_hz, spec.rate_hz));
-  const double lsb_g = opt.noise ? spec.gyro.lsb() : 0.0;
-  const double lsb_a = opt.noise ? spec.accel.lsb() : 0.0;
-
+  SensorChain chain(spec, scenario, seed, opt);
   std::vector<double> t(n), out[6], temp(n);
   for (auto& c : out) c.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    t[k] = static_cast<double>(k) / spec.rate_hz;
     const double w[3] = {tr.wx[k], tr.wy[k], tr.wz[k]};
     const double f[3] = {tr.fx[k], tr.fy[k], tr.fz[k]};
-    temp[k] = spec.temperature.at(t[k]);
-    double yg[3], ya[3];
-    model.output(w, f, temp[k], yg, ya);
-    for (int i = 0; i < 3; ++i) {
-      if (opt.noise) {
-        yg[i] += gyro_noise[i].next();
-        ya[i] += accel_noise[i].next();
-      }
-      if (!filters.empty()) {
-        yg[i] = filters[i].next(yg[i]);
-        ya[i] = filters[3 + i].next(ya[i]);
-      }
-      out[i][k] = quantise_and_clip(yg[i], lsb_g, spec.gyro.range);
-      out[3 + i][k] = quantise_and_clip(ya[i], lsb_a, spec.accel.range);
-    }
+    double y[6];
+    chain.next(w, f, t[k], temp[k], y);
+    for (int i = 0; i < 6; ++i) out[i][k] = y[i];
   }
 
   Recording rec;
   rec.source = "simulate:" + scenario;
-  // t gx gy gz ax ay az temp label true_gx .. true_az true_heading
-  rec.column_order = time_and_sensor_columns();
-  for (const char* c : {kTempColumn, kLabelColumn}) rec.column_order.emplace_back(c);
-  rec.column_order.insert(rec.column_order.end(), kTruthColumns.begin(), kTruthColumns.end());
-  rec.column_order.emplace_back(kTrueHeadingColumn);
+  rec.column_order = simulated_columns();
   rec.numeric[kTimeColumn] = std::move(t);
   for (int i = 0; i < 6; ++i) rec.numeric[kSensorColumns[i]] = std::move(out[i]);
   rec.numeric[kTempColumn] = std::move(temp);
@@ -196,7 +172,7 @@ Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64
   for (int i = 0; i < 6; ++i) rec.numeric[kTruthColumns[i]] = std::move(*truth[i]);
   rec.numeric[kTrueHeadingColumn] = std::move(tr.heading);
   add_metadata(rec, spec, scenario, seed, opt);
-  if (opt.writes_counter()) apply_recording_defects(rec, opt, noise_seed);
+  if (opt.writes_counter()) apply_recording_defects(rec, opt, noise_seed(seed, scenario));
   return rec;
 }
 

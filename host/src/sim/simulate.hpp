@@ -30,7 +30,14 @@
 
 namespace imucal::host::sim {
 
+// The whole recording in memory (about 650 bytes a sample with the truth track; for long runs
+// write it with simulate_csv_stream() instead, simulate_stream.hpp).
 Recording simulate(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
                    const ScenarioOptions& options = {});
+
+// What simulate() returns without its rows: source, metadata and column_order (the counter first
+// and no t column as the options ask), for a writer that streams the rows.
+Recording simulation_header(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
+                            const ScenarioOptions& options = {});
 
 }  // namespace imucal::host::sim
