@@ -10,8 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -255,4 +258,40 @@ TEST_CASE("SIGINT during a command leaves no *.tmp.* file", "[strict][signal]") 
     CHECK_FALSE(has(e.path().filename().string(), "train.csv"));
   }
   CHECK_FALSE(cli::exists(d / "m.json"));
+}
+
+TEST_CASE("SIGINT while simulate streams leaves the old file and no *.tmp.*", "[strict][signal][sim]") {
+  cli::TempDir d;
+  cli::write_text(d / "s.csv", "old\n");
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string out = d / "s.csv", truth = d / "s.cal.json";
+    ::execl(IMUCAL_BINARY, IMUCAL_BINARY, "simulate", "--scenario", "static", "--duration", "36000",
+            "--truth", truth.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the temporary holds rows (streaming has started: more than the metadata), then interrupt.
+  std::uintmax_t streamed = 0;
+  for (int i = 0; i < 2400 && streamed < 2'000'000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    for (const auto& e : std::filesystem::directory_iterator(d.path())) {
+      std::error_code ec;
+      if (has(e.path().filename().string(), ".tmp.")) streamed = std::max(streamed, e.file_size(ec));
+    }
+  }
+  CHECK(streamed >= 2'000'000);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGINT);
+  for (const auto& e : std::filesystem::directory_iterator(d.path())) {
+    INFO(e.path());
+    CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
+  }
+  std::ifstream old_file(d / "s.csv");
+  std::string old_text((std::istreambuf_iterator<char>(old_file)), std::istreambuf_iterator<char>());
+  CHECK(old_text == "old\n");
+  CHECK_FALSE(cli::exists(d / "s.cal.json"));
 }

@@ -115,7 +115,8 @@ std::vector<Case> cases() {
   return c;
 }
 
-std::string streamed(const Case& c, bool truth_columns, std::size_t chunk_rows, std::size_t* max_rows = nullptr) {
+std::string streamed(const Case& c, bool truth_columns, std::size_t chunk_rows,
+                     std::size_t* max_rows = nullptr) {
   std::string out;
   bool header = true;
   simulate_csv_stream(c.spec, c.scenario, c.seed, c.opt, truth_columns, chunk_rows, [&](std::string_view t) {
@@ -133,7 +134,8 @@ std::size_t first_difference(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-TEST_CASE("the streamed csv is the in-memory one, byte for byte, every scenario and option", "[sim][stream]") {
+TEST_CASE("the streamed csv is the in-memory one, byte for byte, every scenario and option",
+          "[sim][stream]") {
   for (const Case& c : cases()) {
     INFO(c.name);
     const Recording rec = simulate(c.spec, c.scenario, c.seed, c.opt);

@@ -29,7 +29,8 @@ std::uint64_t noise_seed(std::uint64_t seed, const std::string& scenario);
 
 class SensorChain {
  public:
-  SensorChain(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed, const ScenarioOptions& opt);
+  SensorChain(const ImuSpec& spec, const std::string& scenario, std::uint64_t seed,
+              const ScenarioOptions& opt);
   // Sample k (the next one): true rate w (rad/s) and specific force f (m/s^2) in; t_k (s), T_k (deg C)
   // and the six outputs gx gy gz (rad/s) ax ay az (m/s^2) out.
   void next(const double w[3], const double f[3], double& t, double& temp, double out[6]);

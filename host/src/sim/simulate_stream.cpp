@@ -15,8 +15,26 @@ namespace imucal::host::sim {
 namespace {
 
 // Where each csv column's cell comes from: a slot of the per-sample values, the counter or the label.
-enum Source : int { kT, kG0, kG1, kG2, kA0, kA1, kA2, kTemp, kW0, kW1, kW2, kF0, kF1, kF2, kHeading, kValues,
-                    kCounter = kValues, kLabel };
+enum Source : int {
+  kT,
+  kG0,
+  kG1,
+  kG2,
+  kA0,
+  kA1,
+  kA2,
+  kTemp,
+  kW0,
+  kW1,
+  kW2,
+  kF0,
+  kF1,
+  kF2,
+  kHeading,
+  kValues,
+  kCounter = kValues,
+  kLabel
+};
 
 int source_of(const std::string& column) {
   if (column == "counter") return kCounter;
