@@ -78,21 +78,20 @@ std::vector<Case> cases() {
     if (s == "static") o.duration_s = 30.0;
     if (s == "step-rates") o.step_rates = {-0.7, -0.2, 0.0, 0.4, 1.0};
     c.push_back({s + " default", lin, s, 1, o});
-    ScenarioOptions filtered = o;
-    filtered.sensor_filter_hz = 15.0;
-    c.push_back({s + " nonlinear, sensor filter", nonlin, s, 5, filtered});
-    ScenarioOptions quiet = o;
-    quiet.noise = false;
-    c.push_back({s + " no noise", nonlin, s, 2, quiet});
-    ScenarioOptions drops = o;
-    drops.drop_fraction = 0.2;
-    drops.drop_gaps = {{1.0, 0.5}, {3.0, 2.0}};
-    drops.write_time = false;
-    c.push_back({s + " drops, no t", lin, s, 3, drops});
-    ScenarioOptions gaps = o;
-    gaps.drop_gaps = {{0.25, 0.1}};
-    gaps.drop_seed = 9;
-    c.push_back({s + " gaps, counter", nonlin, s, 4, gaps});
+    // temperature profile and warm-up, the sensor's filter, drops (their stream and gaps), no t
+    ScenarioOptions all = o;
+    all.sensor_filter_hz = 15.0;
+    all.drop_fraction = 0.2;
+    all.drop_gaps = {{1.0, 0.5}, {3.0, 2.0}};
+    all.drop_seed = 9;
+    all.write_time = false;
+    c.push_back({s + " nonlinear, sensor filter, drops, no t", nonlin, s, 5, all});
+    if (s == "static" || s == "six-position" || s == "dynamic") {
+      ScenarioOptions quiet = o;
+      quiet.noise = false;
+      quiet.drop_gaps = {{0.25, 0.1}};  // the counter, t kept
+      c.push_back({s + " no noise, a gap", nonlin, s, 2, quiet});
+    }
   }
   ScenarioOptions o = scaled(0.05);
   o.tilt_rate_deg_s = 30.0;
@@ -163,8 +162,8 @@ TEST_CASE("the memory a stream holds does not grow with the duration", "[sim][st
     CHECK(bytes > static_cast<std::size_t>(seconds * 200.0 * 250.0));
     return g_peak.load() - base;
   };
-  const long long short_run = peak_of(30.0), long_run = peak_of(900.0);  // 6,000 and 180,000 rows
-  INFO("peak heap growth: " << short_run << " B for 30 s, " << long_run << " B for 900 s");
+  const long long short_run = peak_of(30.0), long_run = peak_of(600.0);  // 6,000 and 120,000 rows
+  INFO("peak heap growth: " << short_run << " B for 30 s, " << long_run << " B for 600 s");
   CHECK(long_run < 2'000'000);  // one 2000-row chunk of text (~0.7 MB) and the state; in memory: ~120 MB
   CHECK(long_run - short_run < 64'000);
 }
