@@ -1,7 +1,7 @@
 // Issue #12 "Strict inputs": calibration and model JSON refuse unknown keys by name with the nearest
 // valid key; every JSON and blob under models/ still loads. Numeric flags are checked before any
 // data is read, naming the flag (0, NaN, negative). train finds an unwritable -o before training
-// and leaves no log on failure; simulate refuses a duration that cannot fit in memory; SIGINT
+// and leaves no log on failure; simulate refuses a duration whose csv cannot fit on the disk; SIGINT
 // leaves no *.tmp.* file. The command line: unknown subcommand and misspelt flag get the nearest
 // name, `imucal help [CMD]`, `--version` names the blob formats, `-` is stdin/stdout.
 #include <catch2/catch.hpp>
@@ -10,8 +10,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -202,13 +205,17 @@ TEST_CASE("train: an unwritable -o fails before training, and no log is left beh
     CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
 }
 
-TEST_CASE("simulate refuses a duration that cannot fit in memory, before simulating", "[strict][sim]") {
+TEST_CASE("simulate refuses a duration whose csv cannot fit on the disk, before simulating",
+          "[strict][sim]") {
   cli::TempDir d;
   const cli::Result r = cli::run("simulate --scenario static --duration 1e9 -o '" + d / "s.csv" + "'", d);
   CHECK(r.status == 1);
-  CHECK(has(r.err, "need about"));
-  CHECK(has(r.err, "in memory, more than the"));
+  CHECK(has(r.err, "2e+11 rows (--duration 1e+09 s at 200 Hz) make about"));
+  CHECK(has(r.err, "of csv ("));
+  CHECK(has(r.err, "free for"));
   CHECK_FALSE(cli::exists(d / "s.csv"));
+  for (const auto& e : std::filesystem::directory_iterator(d.path()))
+    CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
 }
 
 TEST_CASE("SIGINT during a command leaves no *.tmp.* file", "[strict][signal]") {
@@ -253,4 +260,40 @@ TEST_CASE("SIGINT during a command leaves no *.tmp.* file", "[strict][signal]") 
     CHECK_FALSE(has(e.path().filename().string(), "train.csv"));
   }
   CHECK_FALSE(cli::exists(d / "m.json"));
+}
+
+TEST_CASE("SIGINT while simulate streams leaves the old file and no *.tmp.*", "[strict][signal][sim]") {
+  cli::TempDir d;
+  cli::write_text(d / "s.csv", "old\n");
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string out = d / "s.csv", truth = d / "s.cal.json";
+    ::execl(IMUCAL_BINARY, IMUCAL_BINARY, "simulate", "--scenario", "static", "--duration", "36000",
+            "--truth", truth.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the temporary holds rows (streaming has started: more than the metadata), then interrupt.
+  std::uintmax_t streamed = 0;
+  for (int i = 0; i < 2400 && streamed < 2'000'000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    for (const auto& e : std::filesystem::directory_iterator(d.path())) {
+      std::error_code ec;
+      if (has(e.path().filename().string(), ".tmp.")) streamed = std::max(streamed, e.file_size(ec));
+    }
+  }
+  CHECK(streamed >= 2'000'000);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGINT);
+  for (const auto& e : std::filesystem::directory_iterator(d.path())) {
+    INFO(e.path());
+    CHECK_FALSE(has(e.path().filename().string(), ".tmp."));
+  }
+  std::ifstream old_file(d / "s.csv");
+  std::string old_text((std::istreambuf_iterator<char>(old_file)), std::istreambuf_iterator<char>());
+  CHECK(old_text == "old\n");
+  CHECK_FALSE(cli::exists(d / "s.cal.json"));
 }
