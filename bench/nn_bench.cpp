@@ -21,6 +21,7 @@
 #include "imucal/correction.hpp"
 #include "imucal/runtime.hpp"
 #include "model/blob_file.hpp"
+#include "model/host_runtime.hpp"
 #include "model/model_json.hpp"
 #include "reference/forward_pass.hpp"
 
@@ -129,12 +130,12 @@ int main(int argc, char** argv) {
   }
   const auto model = std::make_unique<Model>(host::model_from_json(nlohmann::json::parse(in), path));
   const std::vector<std::uint8_t> blob = host::encode_blob(*model);
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<host::HostRuntime>();
   if (rt->load(blob.data(), blob.size()) != IMUCAL_OK) return 1;
   auto cal_only = std::make_unique<Model>(*model);
   cal_only->nn = NnSection{};
   const std::vector<std::uint8_t> cal_blob = host::encode_blob(*cal_only);
-  auto rt_cal = std::make_unique<Runtime>();
+  auto rt_cal = std::make_unique<host::HostRuntime>();
   if (rt_cal->load(cal_blob.data(), cal_blob.size()) != IMUCAL_OK) return 1;
 
   const Stream st(n);

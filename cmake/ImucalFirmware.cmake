@@ -115,6 +115,13 @@ imucal_add_test(NAME nn_firmware_parity LABEL hil SOURCES ${_fw_hil}/nn_firmware
 add_dependencies(nn_firmware_parity imucal_firmware)
 set_tests_properties(nn_firmware_parity PROPERTIES TIMEOUT 600)
 
+# The guarded budgets (target/firmware/budgets.txt): memory, runtime text, stack and instructions
+# per sample of every configuration measured under QEMU; fails on growth above 3 %.
+add_test(NAME firmware_budgets
+         COMMAND ${CMAKE_COMMAND} -DBUDGETS=${PROJECT_SOURCE_DIR}/target/firmware/budgets.txt
+                 -DQEMU=${IMUCAL_QEMU_ARM} -DFW_DIR=${_fw_dir} -P ${_fw_hil}/check_budgets.cmake)
+set_tests_properties(firmware_budgets PROPERTIES LABELS hil TIMEOUT 600)
+
 get_filename_component(_fw_count_sh ${PROJECT_SOURCE_DIR}/../shared/tools/qemu-insn-count/count.sh ABSOLUTE)
 find_program(IMUCAL_HOST_GCC gcc)
 find_program(IMUCAL_BASH bash)

@@ -6,3 +6,13 @@ add_library(imucal_common STATIC
 target_include_directories(imucal_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(imucal_common PRIVATE imucal_embedded_flags)
 add_library(imucal::common ALIAS imucal_common)
+# Network capacities a blob may describe (common/include/imucal/capacity.hpp); empty: the header's
+# defaults. The runtime's RAM follows the blob (its arena), not these.
+set(IMUCAL_MAX_NN_WIDTH "" CACHE STRING "Widest dense layer / LSTM hidden size a blob may have (default 128)")
+set(IMUCAL_MAX_NN_WEIGHTS "" CACHE STRING "Most network weights (floats) a blob may have (default 32768)")
+set(IMUCAL_MAX_BLOB_BYTES "" CACHE STRING "Largest blob in bytes (default 262144)")
+foreach(_cap IMUCAL_MAX_NN_WIDTH IMUCAL_MAX_NN_WEIGHTS IMUCAL_MAX_BLOB_BYTES)
+  if(NOT "${${_cap}}" STREQUAL "")
+    target_compile_definitions(imucal_common PUBLIC ${_cap}=${${_cap}})
+  endif()
+endforeach()

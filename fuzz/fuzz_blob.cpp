@@ -22,8 +22,9 @@
 namespace {
 
 imucal::Model g_model;
-imucal::Runtime g_runtime;
+imucal::StaticRuntime<imucal::kMaxArenaBytes> g_runtime;  // any blob within the capacities
 imucal_runtime_t g_c_runtime;
+IMUCAL_ARENA(g_c_arena, imucal::kMaxArenaBytes);
 std::uint8_t g_written[imucal::kMaxBlobBytes];
 
 void run_samples(imucal::Runtime& rt) {
@@ -54,7 +55,7 @@ void try_blob(const std::uint8_t* data, std::size_t size) {
   const imucal_status_t lst = g_runtime.load(data, size);
   if (lst == IMUCAL_OK && st != IMUCAL_OK) fuzz::broken("the runtime loads a blob blob_parse refuses");
   if (st != IMUCAL_OK) return;
-  imucal_runtime_init(&g_c_runtime);
+  imucal_runtime_init_arena(&g_c_runtime, &g_c_arena, sizeof g_c_arena);
   if (imucal_load(&g_c_runtime, data, size) != lst) fuzz::broken("C and C++ load disagree");
   if (lst != IMUCAL_OK) return;
   run_samples(g_runtime);

@@ -1,7 +1,14 @@
 # target/: the runtime that goes on the device. Depends on common/ only.
 add_library(imucal_runtime STATIC
   src/runtime.cpp
-  src/runtime_c.cpp)
+  src/runtime_c.cpp
+  src/runtime_correct.cpp)
 target_include_directories(imucal_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(imucal_runtime PUBLIC imucal_common PRIVATE imucal_embedded_flags)
 add_library(imucal::runtime ALIAS imucal_runtime)
+# -DIMUCAL_RUNTIME_NN=OFF: a classical-only runtime (no network code; a blob with a network is
+# refused with IMUCAL_ERR_UNSUPPORTED).
+option(IMUCAL_RUNTIME_NN "Runtime with the network path (OFF: classical-only, smallest code)" ON)
+if(NOT IMUCAL_RUNTIME_NN)
+  target_compile_definitions(imucal_runtime PRIVATE IMUCAL_RUNTIME_NN=0)
+endif()

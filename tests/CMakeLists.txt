@@ -65,6 +65,7 @@ set(IMUCAL_TEST_LINKS
   readers_errors_test                imucal::io
   readers_formats_test               imucal::io
   runtime_no_alloc_test              imucal::runtime
+  runtime_memory_test                imucal::runtime
   runtime_test                       imucal::model
   segments_test                      imucal::calib
   sigma_coverage_test                imucal::calib imucal::sim
@@ -149,6 +150,13 @@ foreach(level unit functional hil)
     imucal_add_test(NAME ${name} LABEL ${level} SOURCES ${src})
   endforeach()
 endforeach()
+
+# The figures the docs quote are target/firmware/budgets.txt's (firmware_budgets measures them).
+add_test(NAME budget_docs
+         COMMAND ${CMAKE_COMMAND} -DBUDGETS=${PROJECT_SOURCE_DIR}/target/firmware/budgets.txt
+                 "-DDOCS=${PROJECT_SOURCE_DIR}/target/firmware/README.md;${PROJECT_SOURCE_DIR}/docs/nn-runtime.md"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/hil/check_budgets.cmake)
+set_tests_properties(budget_docs PROPERTIES LABELS unit)
 
 # The sources keep the project's clang-format style (.clang-format; scripts/format.sh applies it).
 # Needs a git checkout (the file list) and clang-format 14, Debian 12's, which bootstrap.sh installs:

@@ -48,7 +48,17 @@ imucal_status_t read_channels(ByteReader& r, Channel* dst, std::size_t n,
   return IMUCAL_OK;
 }
 
-imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept {
+// Floats into dst, or (dst null: a spec-only parse) only checked for finiteness.
+bool read_or_check_floats(ByteReader& r, float* dst, std::size_t n) noexcept {
+  if (dst != nullptr) return read_floats(r, dst, n);
+  bool all_finite = true;
+  for (std::size_t i = 0; i < n; ++i) all_finite = finite(r.f32()) && all_finite;
+  return all_finite;
+}
+
+// weights: where the layers' weights go (kMaxNnWeights floats), or null to check them only.
+imucal_status_t parse_nn(ByteReader& r, NnShape& nn, NnArrays& arr, float* weights,
+                         bool& finite_ok) noexcept {
   const std::uint32_t mode = r.u32();
   nn.n_inputs = r.u32();
   nn.n_outputs = r.u32();
@@ -64,17 +74,17 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
   const NnDims dims{nn.n_layers, nn.n_inputs, nn.n_outputs, 0};
   if (check_nn_capacity(dims) != IMUCAL_OK) return IMUCAL_ERR_CAPACITY;
   imucal_status_t st =
-      read_channels(r, nn.input_channel, nn.n_inputs, static_cast<std::uint32_t>(Channel::kCount));
+      read_channels(r, arr.input_channel, nn.n_inputs, static_cast<std::uint32_t>(Channel::kCount));
   if (st != IMUCAL_OK) return st;
-  finite_ok = read_floats(r, nn.input_mean, nn.n_inputs) && finite_ok;
-  finite_ok = read_floats(r, nn.input_std, nn.n_inputs) && finite_ok;
-  st =
-      read_channels(r, nn.output_channel, nn.n_outputs, static_cast<std::uint32_t>(Channel::kTemp));
+  finite_ok = read_floats(r, arr.input_mean, nn.n_inputs) && finite_ok;
+  finite_ok = read_floats(r, arr.input_std, nn.n_inputs) && finite_ok;
+  st = read_channels(r, arr.output_channel, nn.n_outputs,
+                     static_cast<std::uint32_t>(Channel::kTemp));
   if (st != IMUCAL_OK) return st;
-  finite_ok = read_floats(r, nn.output_mean, nn.n_outputs) && finite_ok;
-  finite_ok = read_floats(r, nn.output_std, nn.n_outputs) && finite_ok;
+  finite_ok = read_floats(r, arr.output_mean, nn.n_outputs) && finite_ok;
+  finite_ok = read_floats(r, arr.output_std, nn.n_outputs) && finite_ok;
   for (std::uint32_t i = 0; i < nn.n_inputs; ++i) {
-    if (!(nn.input_std[i] > 0.0f)) return IMUCAL_ERR_BAD_VALUE;
+    if (!(arr.input_std[i] > 0.0f)) return IMUCAL_ERR_BAD_VALUE;
   }
   std::uint32_t width = nn.n_inputs;
   std::uint32_t used = 0;
@@ -98,7 +108,8 @@ imucal_status_t parse_nn(ByteReader& r, NnSection& nn, bool& finite_ok) noexcept
     if (d.in != width) return IMUCAL_ERR_BAD_VALUE;  // layers chain: in == previous out
     const std::size_t count = layer_weight_count(d.type, d.in, d.out);
     d.weight_offset = used;
-    finite_ok = read_floats(r, nn.weights + used, count) && finite_ok;
+    finite_ok =
+        read_or_check_floats(r, weights != nullptr ? weights + used : nullptr, count) && finite_ok;
     used += static_cast<std::uint32_t>(count);
     width = d.out;
   }
@@ -133,9 +144,68 @@ imucal_status_t parse_temperature(ByteReader& r, TemperatureTerms<float>& t,
   return IMUCAL_OK;
 }
 
-}  // namespace
+// The spec-only forms: the arrays and the temperature terms read into this frame, checked, and
+// dropped (the runtime's load() stays within its stack budget; it copies them from the blob).
+__attribute__((noinline)) imucal_status_t check_nn(ByteReader& r, NnShape& nn,
+                                                   bool& finite_ok) noexcept {
+  NnArrays arr;
+  return parse_nn(r, nn, arr, nullptr, finite_ok);
+}
 
-imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept {
+__attribute__((noinline)) imucal_status_t check_temperature(ByteReader& r, std::uint32_t& degree,
+                                                            bool& finite_ok) noexcept {
+  TemperatureTerms<float> t;
+  const imucal_status_t st = parse_temperature(r, t, finite_ok);
+  degree = t.degree;
+  return st;
+}
+
+imucal_status_t parse_nn_of(ByteReader& r, Model& out, bool& finite_ok) noexcept {
+  return parse_nn(r, out.nn, out.nn, out.nn.weights, finite_ok);
+}
+imucal_status_t parse_nn_of(ByteReader& r, ModelSpec& out, bool& finite_ok) noexcept {
+  return check_nn(r, out.nn, finite_ok);
+}
+// A classical-only runtime's view: a network is refused (IMUCAL_ERR_UNSUPPORTED) unread.
+struct ClassicalSpec {
+  ModelSpec& spec;
+};
+imucal_status_t parse_nn_of(ByteReader& r, ClassicalSpec& out, bool&) noexcept {
+  NnShape& nn = out.spec.nn;
+  const std::uint32_t mode = r.u32();
+  nn.n_inputs = r.u32();
+  nn.n_outputs = r.u32();
+  nn.n_layers = r.u32();
+  if (!r.ok()) return IMUCAL_ERR_SIZE;
+  if (mode > static_cast<std::uint32_t>(NnMode::kReplace)) return IMUCAL_ERR_BAD_VALUE;
+  if (mode != static_cast<std::uint32_t>(NnMode::kNone)) return IMUCAL_ERR_UNSUPPORTED;
+  nn.mode = NnMode::kNone;
+  if (nn.n_inputs != 0 || nn.n_outputs != 0 || nn.n_layers != 0) return IMUCAL_ERR_BAD_VALUE;
+  return IMUCAL_OK;
+}
+imucal_status_t parse_temperature_of(ByteReader& r, Model& out, bool& finite_ok) noexcept {
+  return parse_temperature(r, out.temperature, finite_ok);
+}
+imucal_status_t parse_temperature_of(ByteReader& r, ModelSpec& out, bool& finite_ok) noexcept {
+  return check_temperature(r, out.temperature_degree, finite_ok);
+}
+void clear_temperature(Model& out) noexcept { out.temperature = TemperatureTerms<float>{}; }
+void clear_temperature(ModelSpec& out) noexcept { out.temperature_degree = 0; }
+imucal_status_t parse_temperature_of(ByteReader& r, ClassicalSpec& out, bool& finite_ok) noexcept {
+  return check_temperature(r, out.spec.temperature_degree, finite_ok);
+}
+void clear_temperature(ClassicalSpec& out) noexcept { out.spec.temperature_degree = 0; }
+ModelSpec& fields(ClassicalSpec& out) noexcept { return out.spec; }
+template <typename M>
+M& fields(M& out) noexcept {
+  return out;
+}
+
+// M: Model, ModelSpec or ClassicalSpec; fields(out) is the struct the header and calibration go
+// into, parse_nn_of / parse_temperature_of the sections' forms.
+template <typename M>
+imucal_status_t parse_blob(const std::uint8_t* data, std::size_t size, M& sink) noexcept {
+  auto& out = fields(sink);
   if (size < 8) return IMUCAL_ERR_TRUNCATED;
   if (data == nullptr) return IMUCAL_ERR_NULL;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -198,11 +268,11 @@ imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& ou
   if (out.gyro.range < 0.0f || out.accel.range < 0.0f) return IMUCAL_ERR_BAD_VALUE;
   if (!invertible(out.gyro.matrix) || !invertible(out.accel.matrix)) return IMUCAL_ERR_SINGULAR;
 
-  imucal_status_t st = parse_nn(r, out.nn, finite_ok);
+  imucal_status_t st = parse_nn_of(r, sink, finite_ok);
   if (st != IMUCAL_OK) return st;
-  out.temperature = TemperatureTerms<float>{};
+  clear_temperature(sink);
   if (version >= kFormatVersionTemperature) {
-    st = parse_temperature(r, out.temperature, finite_ok);
+    st = parse_temperature_of(r, sink, finite_ok);
     if (st != IMUCAL_OK) return st;
   }
   if (!finite_ok) return IMUCAL_ERR_NON_FINITE;
@@ -210,7 +280,64 @@ imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& ou
   return IMUCAL_OK;
 }
 
-std::size_t blob_payload_size(const NnSection& nn) noexcept {
+}  // namespace
+
+imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept {
+  return parse_blob(data, size, out);
+}
+
+imucal_status_t blob_parse_spec(const std::uint8_t* data, std::size_t size,
+                                ModelSpec& out) noexcept {
+  return parse_blob(data, size, out);
+}
+
+imucal_status_t blob_parse_spec_classical(const std::uint8_t* data, std::size_t size,
+                                          ModelSpec& out) noexcept {
+  ClassicalSpec sink{out};
+  return parse_blob(data, size, sink);
+}
+
+void blob_read_nn(const std::uint8_t* data, const NnShape& nn, NnArrays* arrays,
+                  float* weights) noexcept {
+  if (nn.mode == NnMode::kNone) return;
+  // The nn section (blob_layout.hpp): 16 fixed bytes, the input and output arrays, then per layer
+  // a 16-byte header and its weights.
+  const std::uint8_t* p = data + kHeaderSize + kCalibrationSectionSize + kNnSectionFixedSize;
+  const std::size_t n_in = nn.n_inputs, n_out = nn.n_outputs;
+  if (arrays != nullptr) {
+    for (std::size_t k = 0; k < n_in; ++k) {
+      arrays->input_channel[k] = static_cast<Channel>(read_u32_le(p + 4 * k));
+      arrays->input_mean[k] = read_f32_le(p + 4 * (n_in + k));
+      arrays->input_std[k] = read_f32_le(p + 4 * (2 * n_in + k));
+    }
+    const std::uint8_t* q = p + 12 * n_in;
+    for (std::size_t o = 0; o < n_out; ++o) {
+      arrays->output_channel[o] = static_cast<Channel>(read_u32_le(q + 4 * o));
+      arrays->output_mean[o] = read_f32_le(q + 4 * (n_out + o));
+      arrays->output_std[o] = read_f32_le(q + 4 * (2 * n_out + o));
+    }
+  }
+  p += 12 * (n_in + n_out);
+  for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
+    const NnLayerDesc& d = nn.layers[l];
+    p += 16;
+    const std::size_t count = layer_weight_count(d.type, d.in, d.out);
+    if (weights != nullptr) {
+      float* w = weights + d.weight_offset;
+      for (std::size_t i = 0; i < count; ++i) w[i] = read_f32_le(p + 4 * i);
+    }
+    p += 4 * count;
+  }
+}
+
+void blob_read_temperature(const std::uint8_t* data, std::size_t size,
+                           TemperatureTerms<float>& t) noexcept {
+  ByteReader r(data + (size - kTemperatureSectionSize), kTemperatureSectionSize);
+  bool finite_ok = true;
+  parse_temperature(r, t, finite_ok);
+}
+
+std::size_t blob_payload_size(const NnShape& nn) noexcept {
   std::size_t size = kCalibrationSectionSize + kNnSectionFixedSize;
   if (nn.mode == NnMode::kNone) return size;
   size +=

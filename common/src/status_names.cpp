@@ -21,6 +21,8 @@ extern "C" const char* imucal_status_name(imucal_status_t status) {
     case IMUCAL_ERR_BAD_VALUE: return "value out of its domain";
     case IMUCAL_ERR_UNSUPPORTED: return "feature not supported by this runtime";
     case IMUCAL_ERR_NOT_LOADED: return "no model loaded";
+    case IMUCAL_ERR_SENSOR_MISMATCH: return "blob is for another sensor id";
+    case IMUCAL_ERR_ARENA: return "arena smaller than the blob needs";
   }
   return "unknown status";
 }

@@ -65,6 +65,29 @@ if(IMUCAL_FIRMWARE_WITH_FIXTURE)
   imucal_add_bench(bench_fixture ${IMUCAL_FIXTURE_BLOB} ${_fixture_sym})
 endif()
 
+# bench_classical.elf: the same benchmark on a classical-only runtime, the smallest
+# configuration (budgets.txt holds its runtime text): IMUCAL_RUNTIME_NN=0 (no network code), and
+# the load-time code (blob parsing, load, the C API) at -Os, while the per-sample path
+# (runtime_correct.cpp) keeps IMUCAL_FIRMWARE_OPT. Its own copy of common/'s parser, built so.
+set(_rt ${PROJECT_SOURCE_DIR}/target/src)
+set(_cm ${PROJECT_SOURCE_DIR}/common/src)
+add_library(imucal_runtime_classical STATIC ${_rt}/runtime.cpp ${_rt}/runtime_c.cpp
+            ${_rt}/runtime_correct.cpp ${_cm}/blob_parse.cpp ${_cm}/status_names.cpp)
+target_include_directories(imucal_runtime_classical PUBLIC ${PROJECT_SOURCE_DIR}/target/include
+                           ${PROJECT_SOURCE_DIR}/common/include)
+target_compile_definitions(imucal_runtime_classical PRIVATE IMUCAL_RUNTIME_NN=0)
+target_link_libraries(imucal_runtime_classical PRIVATE imucal_cortex_m4f imucal_embedded_flags)
+set_source_files_properties(${_rt}/runtime.cpp ${_rt}/runtime_c.cpp ${_cm}/blob_parse.cpp
+                            ${_cm}/status_names.cpp PROPERTIES COMPILE_OPTIONS -Os)
+add_executable(bench_classical bench_main.cpp c_api_check.c ${IMUCAL_FIRMWARE_BLOB})
+set_target_properties(bench_classical PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      LINK_DEPENDS ${_ld})
+get_filename_component(_classical_blob_dir ${IMUCAL_FIRMWARE_BLOB} DIRECTORY)
+set_source_files_properties(${IMUCAL_FIRMWARE_BLOB} PROPERTIES INCLUDE_DIRECTORIES ${_classical_blob_dir})
+target_compile_definitions(bench_classical PRIVATE IMUCAL_FIRMWARE_BLOB_SYMBOL=${IMUCAL_BLOB_SYM})
+target_link_libraries(bench_classical PRIVATE imucal_runtime_classical imucal_fw_board imucal_embedded_flags)
+target_link_options(bench_classical PRIVATE -Wl,-Map=${CMAKE_BINARY_DIR}/bench_classical.map)
+
 # nn_bench.elf: the reference network model (models/golden: Eq. 2.13/2.14 + LSTM 6->16 + dense
 # 16->3) per-sample cost, Runtime::correct and each activation policy (bench_nn_main.cpp; run by
 # scripts/nn-firmware-bench.sh). Not named bench*.elf: its output is not bench_main's format.

@@ -55,6 +55,9 @@ struct Printed {
 };
 
 alignas(imucal::Runtime) unsigned char g_runtime_storage[sizeof(imucal::Runtime)];  // .bss
+// The runtime's arena: a classical blob needs at most its temperature terms (arena_required).
+constexpr std::size_t kArenaBytes = 512;
+alignas(imucal::kArenaAlign) unsigned char g_arena[kArenaBytes];
 std::uint32_t g_insns[kSamples];
 Printed g_printed[kPrinted];
 float g_c_gyro[3 * kCApi];
@@ -77,7 +80,10 @@ int main() {
   fw_print_kv("runtime_size", static_cast<std::uint32_t>(sizeof(imucal::Runtime)));
   fw_print_kv("c_runtime_storage", static_cast<std::uint32_t>(sizeof(imucal_runtime_t)));
 
-  auto* rt = ::new (static_cast<void*>(g_runtime_storage)) imucal::Runtime();
+  std::size_t required = 0;
+  const imucal_status_t req_status = imucal::Runtime::required_bytes(blob, blob_size, &required);
+  fw_print_kv("arena_required", static_cast<std::uint32_t>(required));
+  auto* rt = ::new (static_cast<void*>(g_runtime_storage)) imucal::Runtime(g_arena, kArenaBytes);
   const std::uint32_t sp = fw_stack_pointer();
 
   fw_stack_paint();
@@ -89,7 +95,11 @@ int main() {
   fw_line_str(&l, imucal_status_name(status));
   fw_line_end(&l);
   fw_print_kv("stack_load", stack_load);
-  if (status != IMUCAL_OK) {
+  // RAM of the runtime: the object and the part of its arena the blob uses.
+  fw_print_kv("arena_used", static_cast<std::uint32_t>(rt->arena_used_bytes()));
+  fw_print_kv("runtime_ram",
+              static_cast<std::uint32_t>(sizeof(imucal::Runtime) + rt->arena_used_bytes()));
+  if (status != IMUCAL_OK || req_status != IMUCAL_OK || required != rt->arena_used_bytes()) {
     fw_write0("status 1\n");
     return 1;
   }
@@ -166,6 +176,40 @@ int main() {
   fw_line_u32(&l, kCApi);
   fw_line_end(&l);
 
+  // The boot-check getters and bind through the C API against the C++ API's.
+  imucal_fw_c_api_meta meta{};
+  const int meta_status = imucal_fw_c_api_meta_run(blob, blob_size, &meta);
+  const bool meta_ok =
+      meta_status == 0 && std::strcmp(meta.sensor_id, rt->sensor_id()) == 0 &&
+      float_bits(meta.sample_rate_hz) == float_bits(rt->sample_rate_hz()) &&
+      meta.gyro_units == static_cast<std::uint32_t>(rt->gyro_units()) &&
+      meta.accel_units == static_cast<std::uint32_t>(rt->accel_units()) &&
+      (meta.has_network != 0) == rt->has_network() && meta.format_version == rt->format_version() &&
+      meta.blob_crc == rt->blob_crc() && meta.blob_crc == imucal::crc32(blob, blob_size) &&
+      meta.required_bytes == required && meta.arena_used_bytes == rt->arena_used_bytes() &&
+      meta.bind_ok == IMUCAL_OK && meta.bind_other == IMUCAL_ERR_SENSOR_MISMATCH &&
+      meta.flags_unbound == IMUCAL_SAMPLE_NOT_LOADED &&
+      meta.bind_unloaded == IMUCAL_ERR_NOT_LOADED && meta.reload == IMUCAL_OK;
+  fw_line_str(&l, "c_api_meta ");
+  fw_line_str(&l, meta_ok ? "ok" : "mismatch");
+  fw_line_str(&l, " sensor_id ");
+  fw_line_str(&l, meta.sensor_id);
+  fw_line_str(&l, " units ");
+  fw_line_u32(&l, meta.units);
+  fw_line_str(&l, " network ");
+  fw_line_i32(&l, meta.has_network);
+  fw_line_str(&l, " version ");
+  fw_line_u32(&l, meta.format_version);
+  fw_line_str(&l, " crc32 ");
+  fw_line_hex(&l, meta.blob_crc);
+  fw_line_str(&l, " bind ");
+  fw_line_i32(&l, meta.bind_ok);
+  fw_line_str(&l, " ");
+  fw_line_i32(&l, meta.bind_other);
+  fw_line_str(&l, " storage ");
+  fw_line_u32(&l, static_cast<std::uint32_t>(meta.storage_bytes));
+  fw_line_end(&l);
+
   for (std::uint32_t i = 0; i < kPrinted; ++i) {
     const Printed& p = g_printed[i];
     fw_line_str(&l, "sample ");
@@ -189,7 +233,7 @@ int main() {
   fw_line_str(&l, " of ");
   fw_line_u32(&l, fw_stack_size());
   fw_line_end(&l);
-  const int rc = c_status == 0 && c_mismatch == 0 ? 0 : 2;
+  const int rc = c_status == 0 && c_mismatch == 0 && meta_ok ? 0 : 2;
   fw_line_str(&l, "status ");
   fw_line_i32(&l, rc);
   fw_line_end(&l);

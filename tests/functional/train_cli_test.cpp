@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "imucal/capacity.hpp"
 #include "model/blob_file.hpp"
 #include "model/model_json.hpp"
 
@@ -112,8 +113,9 @@ TEST_CASE("imucal train: a network beyond the runtime's capacity gets MODEL.json
   nlohmann::json c = nlohmann::json::parse(example_config(R"(["sr.csv"])", 2));
   c["calibration"] = "none";
   c["model"]["inputs"] = {"gx", "gy", "gz"};
-  c["model"]["layers"] = nlohmann::json::array(
-      {{{"type", "dense"}, {"out", 40}, {"activation", "tanh"}}, {{"type", "dense"}, {"out", 3}}});
+  c["model"]["layers"] =
+      nlohmann::json::array({{{"type", "dense"}, {"out", imucal::kMaxNnWidth + 1}, {"activation", "tanh"}},
+                             {{"type", "dense"}, {"out", 3}}});
   c["training"] = {{"optimizer", "lm"}, {"max_epochs", 2}, {"split", {0.6, 0.2, 0.2}}, {"seed", 1}};
   cli::write_text(dir / "cfg.json", c.dump());
   const cli::Result r =
@@ -123,7 +125,7 @@ TEST_CASE("imucal train: a network beyond the runtime's capacity gets MODEL.json
   CHECK(r.err.find("no blob written") != std::string::npos);
   CHECK(!cli::exists(dir / "f.bin"));
   const nlohmann::json j = nlohmann::json::parse(cli::slurp(dir / "f.json"));
-  CHECK(j["nn"]["layers"][0]["out"] == 40);
-  CHECK(j["nn"]["layers"][0]["weight"].size() == 40);
+  CHECK(j["nn"]["layers"][0]["out"] == imucal::kMaxNnWidth + 1);
+  CHECK(j["nn"]["layers"][0]["weight"].size() == imucal::kMaxNnWidth + 1);
   CHECK(j["training"].contains("test_rmse"));
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "../unit/test_runtime.hpp"
 #include "bench_stream.h"
 #include "float_bits.hpp"
 #include "imucal/crc32.hpp"
@@ -44,7 +45,7 @@ using imucal::test::from_bits;
 using imucal::test::to_bits;
 using imucal::test::ulp_distance;
 
-imucal::Runtime g_rt;  // ~17 KiB: static, as on the target
+imucal::testing::TestRuntime g_rt;  // ~17 KiB: static, as on the target
 
 }  // namespace
 

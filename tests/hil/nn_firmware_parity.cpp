@@ -5,7 +5,7 @@
 // the same stream (target/firmware/bench_stream.h): 1000 samples from reset, NaN/inf ones
 // included. The firmware's Runtime::correct runs the fast activations (its default) and the
 // inline-assembly panel kernels, and fuses every a*b+c (VFMA); the x86 side runs
-// correct_sample<float, FastActivations> on the x86 Runtime's own prepared parameters (what an x86
+// correct_sample<float, FastActivations> on the blob prepared as the x86 Runtime prepares it (what an x86
 // build with IMUCAL_FAST_ACTIVATIONS=1 runs), with the C++ kernels, rounding twice without -mfma.
 // So: flags equal, NaN meets NaN, and |fw - x86| within 4 ulp of the value or, for a value that
 // is a small difference of large terms, of the channel's full scale (5 rad/s, 20 m/s^2), like
@@ -30,6 +30,8 @@
 #include <vector>
 
 #include "../../target/firmware/bench_stream.h"
+#include "../unit/prepared_network.hpp"
+#include "../unit/test_runtime.hpp"
 #include "float_bits.hpp"
 #include "imucal/correction.hpp"
 #include "imucal/runtime.hpp"
@@ -100,15 +102,10 @@ TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", 
   REQUIRE(bf.good());
   const std::vector<std::uint8_t> blob((std::istreambuf_iterator<char>(bf)),
                                        std::istreambuf_iterator<char>());
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   REQUIRE(rt->load(blob.data(), blob.size()) == IMUCAL_OK);
-  const Model& m = rt->model();
-  CorrectionParams<float> cal{};
-  REQUIRE(make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias,
-                                 m.gyro_g_sensitivity, cal));
-  const SampleLimits<float> lim{m.gyro.range, m.accel.range};
-  auto st_fast = std::make_unique<nn::NetworkState<float>>();
-  st_fast->reset();
+  imucal::testing::PreparedFloat fast(blob);  // the runtime's preparation, fixed-capacity forms
+  REQUIRE(fast.status == IMUCAL_OK);
   imucal_bench_stream st;
   imucal_bench_stream_init(&st, IMUCAL_BENCH_STREAM_SEED);
   double worst = 0, worst_default = 0;
@@ -117,8 +114,7 @@ TEST_CASE("network path: Cortex-M4F firmware == x86 runtime to float rounding", 
     ImuSample in;
     imucal_bench_stream_next(&st, in.gyro, in.accel, &in.temp);
     CorrectedSample out{}, def{};
-    const std::uint32_t flags = correct_sample<float, nn::FastActivations>(
-        cal, lim, rt->network(), m.nn.weights, *st_fast, in.gyro, in.accel, in.temp, out.gyro, out.accel);
+    const std::uint32_t flags = fast.step<nn::FastActivations>(in, out);
     const std::uint32_t flags_default = rt->correct(in, def);
     INFO("sample " << n);
     REQUIRE(flags == fw[n].flags);

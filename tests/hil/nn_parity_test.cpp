@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "../unit/blob_fixtures.hpp"
+#include "../unit/prepared_network.hpp"
+#include "../unit/test_runtime.hpp"
 #include "imucal/runtime.hpp"
 #include "model/model_json.hpp"
 #include "reference/forward_pass.hpp"
@@ -88,24 +90,15 @@ struct Parity {
 
 using FloatStep = std::function<std::uint32_t(const ImuSample&, CorrectedSample&)>;
 
-// The runtime's float path with an explicit activation policy, on the runtime's own loaded copy
-// (folded biases, panel layout): what a build with or without IMUCAL_FAST_ACTIVATIONS runs.
+// The runtime's float path with an explicit activation policy, prepared from the blob as the
+// runtime prepares it (folded biases, panel layout): what a build with or without
+// IMUCAL_FAST_ACTIVATIONS runs.
 template <typename Act>
-FloatStep policy_path(std::shared_ptr<Runtime> rt) {
-  auto cal = std::make_shared<CorrectionParams<float>>();
-  auto net = std::make_shared<nn::NetworkParams<float>>();
-  auto st = std::make_shared<nn::NetworkState<float>>();
-  const Model& m = rt->model();
-  REQUIRE(make_correction_params(m.accel.matrix, m.accel.bias, m.gyro.matrix, m.gyro.bias,
-                                 m.gyro_g_sensitivity, *cal));
-  *net = rt->network();  // the runtime's plan: panel layout of its weight copy
-  REQUIRE(net->packed);
-  st->reset();
-  const SampleLimits<float> lim{m.gyro.range, m.accel.range};
-  return [rt, cal, net, st, lim](const ImuSample& s, CorrectedSample& o) {
-    return correct_sample<float, Act>(*cal, lim, *net, rt->model().nn.weights, *st, s.gyro, s.accel, s.temp,
-                                      o.gyro, o.accel);
-  };
+FloatStep policy_path(const std::vector<std::uint8_t>& blob) {
+  auto p = std::make_shared<imucal::testing::PreparedFloat>(blob);
+  REQUIRE(p->status == IMUCAL_OK);
+  REQUIRE(p->net.packed);
+  return [p](const ImuSample& s, CorrectedSample& o) { return p->template step<Act>(s, o); };
 }
 
 enum class Path { kRuntime, kFast };
@@ -113,13 +106,13 @@ enum class Path { kRuntime, kFast };
 Parity run_parity(const json& j, int steps, Path path = Path::kRuntime) {
   const Model m = host::model_from_json(j, "parity-model");
   host::ForwardPass ref(m);
-  auto rt = std::make_shared<Runtime>();
+  auto rt = std::make_shared<imucal::testing::TestRuntime>();
   const auto blob = fixtures::encode(m);
   REQUIRE(!blob.empty());
   REQUIRE(rt->load(blob.data(), blob.size()) == IMUCAL_OK);
   const FloatStep float_step =
       path == Path::kFast
-          ? policy_path<nn::FastActivations>(rt)
+          ? policy_path<nn::FastActivations>(blob)
           : FloatStep([rt](const ImuSample& s, CorrectedSample& o) { return rt->correct(s, o); });
   std::mt19937 rng(2024);
   std::normal_distribution<float> step(0.0f, 1.0f);

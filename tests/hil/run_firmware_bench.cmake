@@ -28,7 +28,7 @@ if(MAP AND EXISTS ${MAP})
   foreach(line IN LISTS map_lines)
     if(line MATCHES "^Linker script and memory map")
       set(in_map ON)
-    elseif(in_map AND line MATCHES "libimucal_(runtime|common)\\.a\\(")
+    elseif(in_map AND line MATCHES "libimucal_(runtime|runtime_classical|common)\\.a\\(")
       if(line MATCHES "^ (\\.[^ ]+) +0x[0-9a-f]+ +0x([0-9a-f]+) ")
         set(sec ${CMAKE_MATCH_1})
         set(hex ${CMAKE_MATCH_2})
@@ -92,6 +92,8 @@ set(required
   "insns_per_sample min [0-9]+ median [0-9]+ max [0-9]+ samples [0-9]+"
   "stack_correct [0-9]+"
   "c_api ok"
+  "c_api_meta ok"
+  "runtime_ram [0-9]+"
   "stack_high_water [0-9]+ of [0-9]+"
   "status 0")
 foreach(re IN LISTS required)

@@ -8,6 +8,7 @@
 
 #include "blob_fixtures.hpp"
 #include "imucal/runtime.hpp"
+#include "test_runtime.hpp"
 
 using namespace imucal;
 
@@ -143,7 +144,7 @@ TEST_CASE("a model above the compiled capacity cannot be written", "[blob]") {
 }
 
 TEST_CASE("the runtime refuses a singular matrix and a network it cannot run yet", "[blob][runtime]") {
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   Model m = fixtures::calibration_model();
   for (int i = 0; i < 9; ++i) m.gyro.matrix[i] = 1.0f;
   auto b = fixtures::encode(m);

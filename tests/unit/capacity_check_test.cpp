@@ -51,14 +51,16 @@ TEST_CASE("each limit is named, with the value, the capacity and the layer", "[c
   CHECK(f.input_side);
 
   // Only the layers described so far count: layer 0 alone fits, with layer 1 the total does not.
+  constexpr auto W = static_cast<std::uint32_t>(kMaxNnWidth);
+  static_assert(4 * W * 16 + 4 * W * W + 8 * W > kMaxNnWeights, "layer 1 must not fit");
   const NnLayerDesc heavy[2] = {{LayerType::kLstm, 8, 16, Activation::kNone, 0},
-                                {LayerType::kLstm, 16, 32, Activation::kNone, 0}};
+                                {LayerType::kLstm, 16, W, Activation::kNone, 0}};
   REQUIRE(check_nn_capacity({2, 8, 3, 0}, heavy, 1, &f) == IMUCAL_OK);
   REQUIRE(check_nn_capacity({2, 8, 3, 0}, heavy, 2, &f) == IMUCAL_ERR_CAPACITY);
   CHECK(f.limit == CapacityLimit::kWeights);
   CHECK(f.layer == 1);
   const std::size_t total =
-      layer_weight_count(LayerType::kLstm, 8, 16) + layer_weight_count(LayerType::kLstm, 16, 32);
+      layer_weight_count(LayerType::kLstm, 8, 16) + layer_weight_count(LayerType::kLstm, 16, W);
   CHECK(f.value == total);
   CHECK(f.capacity == kMaxNnWeights);
 }
@@ -92,12 +94,15 @@ TEST_CASE("the model JSON reader words each limit as before", "[capacity][model_
   for (int l = 0; l < 5; ++l) j["nn"]["layers"].push_back(base["nn"]["layers"][0]);
   CHECK(message(j) == "m.json: 'nn.layers' has more than 4 layers");
   j = base;
-  j["nn"]["layers"][0]["out"] = 40;
-  CHECK(message(j) == "m.json: 'nn.layers[0].out' = 40 exceeds the runtime's capacity 32");
+  const std::string wide = std::to_string(kMaxNnWidth + 8), cap = std::to_string(kMaxNnWidth);
+  j["nn"]["layers"][0]["out"] = kMaxNnWidth + 8;
+  CHECK(message(j) == "m.json: 'nn.layers[0].out' = " + wide + " exceeds the runtime's capacity " + cap);
   j = base;
   j["nn"]["layers"][0] = {{"type", "lstm"}, {"input_size", 5000000000LL}, {"hidden_size", 3}};
-  CHECK(message(j) == "m.json: 'nn.layers[0].input_size' = 5000000000 exceeds the runtime's capacity 32");
-  // An LSTM 3 -> 32 with all its arrays: 4736 weights > 4096.
+  CHECK(message(j) == "m.json: 'nn.layers[0].input_size' = 5000000000 exceeds the runtime's capacity " + cap);
+  // An LSTM 3 -> kMaxNnWidth with all its arrays: more weights than kMaxNnWeights.
+  const std::size_t H = kMaxNnWidth;
+  static_assert(4 * kMaxNnWidth * 3 + 4 * kMaxNnWidth * kMaxNnWidth + 8 * kMaxNnWidth > kMaxNnWeights);
   auto zeros = [](std::size_t rows, std::size_t cols) {
     nlohmann::json m = nlohmann::json::array();
     for (std::size_t r = 0; r < rows; ++r) m.push_back(nlohmann::json(std::vector<double>(cols, 0.0)));
@@ -106,10 +111,11 @@ TEST_CASE("the model JSON reader words each limit as before", "[capacity][model_
   j = base;
   j["nn"]["layers"][0] = {{"type", "lstm"},
                           {"input_size", 3},
-                          {"hidden_size", 32},
-                          {"weight_ih", zeros(128, 3)},
-                          {"weight_hh", zeros(128, 32)},
-                          {"bias_ih", std::vector<double>(128, 0.0)},
-                          {"bias_hh", std::vector<double>(128, 0.0)}};
-  CHECK(message(j) == "m.json: the network has more weights than the runtime's capacity 4096");
+                          {"hidden_size", H},
+                          {"weight_ih", zeros(4 * H, 3)},
+                          {"weight_hh", zeros(4 * H, H)},
+                          {"bias_ih", std::vector<double>(4 * H, 0.0)},
+                          {"bias_hh", std::vector<double>(4 * H, 0.0)}};
+  CHECK(message(j) ==
+        "m.json: the network has more weights than the runtime's capacity " + std::to_string(kMaxNnWeights));
 }

@@ -7,8 +7,9 @@
 #include "blob_fixtures.hpp"
 #include "counting_new.hpp"
 #include "imucal/runtime.hpp"
+#include "test_runtime.hpp"
 
-static imucal::Runtime g_runtime;
+static imucal::testing::TestRuntime g_runtime;
 
 TEST_CASE("a network runtime does not allocate", "[nn][runtime][memory]") {
   const auto blob = fixtures::encode(fixtures::network_model());

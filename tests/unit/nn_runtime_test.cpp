@@ -14,6 +14,7 @@
 #include "imucal/byte_io.hpp"
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
+#include "test_runtime.hpp"
 
 using namespace imucal;
 
@@ -33,8 +34,8 @@ Model net_model(bool with_temp) {
   return m;
 }
 
-std::unique_ptr<Runtime> load(const Model& m) {
-  auto rt = std::make_unique<Runtime>();
+std::unique_ptr<imucal::testing::TestRuntime> load(const Model& m) {
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   const auto b = fixtures::encode(m);
   REQUIRE(!b.empty());
   REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
@@ -156,7 +157,7 @@ TEST_CASE("a saturated sample is corrected by the network but does not advance i
 TEST_CASE("blobs above the compiled capacity are refused at load", "[nn][runtime][capacity]") {
   const Model m = fixtures::network_model();
   const auto good = fixtures::encode(m);
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   REQUIRE(rt->load(good.data(), good.size()) == IMUCAL_OK);
   const std::size_t nn0 = kHeaderSize + kCalibrationSectionSize;
   const std::size_t l0 = layer0_offset(m);

@@ -8,8 +8,9 @@
 #include "counting_new.hpp"
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
+#include "test_runtime.hpp"
 
-static imucal::Runtime g_runtime;  // caller-owned static storage, as on a device
+static imucal::testing::TestRuntime g_runtime;  // caller-owned static storage, as on a device
 
 TEST_CASE("load and correct do not allocate", "[runtime][memory]") {
   const auto blob = fixtures::encode(fixtures::calibration_model());

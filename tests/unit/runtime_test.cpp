@@ -14,12 +14,13 @@
 #include "imucal/runtime.hpp"
 #include "model/calibration.hpp"
 #include "model/classical_params.hpp"
+#include "test_runtime.hpp"
 
 using namespace imucal;
 
 namespace {
-std::unique_ptr<Runtime> loaded(const Model& m) {
-  auto rt = std::make_unique<Runtime>();
+std::unique_ptr<imucal::testing::TestRuntime> loaded(const Model& m) {
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   const auto b = fixtures::encode(m);
   REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
   return rt;
@@ -87,7 +88,7 @@ TEST_CASE("saturated input is corrected and flagged", "[runtime]") {
 }
 
 TEST_CASE("an unloaded runtime flags every sample", "[runtime]") {
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   CorrectedSample out{};
   REQUIRE(rt->correct(ImuSample{{0, 0, 0}, {0, 0, 0}, 0}, out) == IMUCAL_SAMPLE_NOT_LOADED);
   REQUIRE(std::isnan(out.gyro[0]));

@@ -14,11 +14,13 @@
 #include <string>
 
 #include "blob_fixtures.hpp"
+#include "imucal/blob_codec.hpp"
 #include "imucal/runtime.hpp"
 #include "io/errors.hpp"
 #include "model/calibration.hpp"
 #include "model/classical_params.hpp"
 #include "model/model_json.hpp"
+#include "test_runtime.hpp"
 
 using namespace imucal;
 
@@ -56,8 +58,8 @@ Model temperature_model() {
   return m;
 }
 
-std::unique_ptr<Runtime> loaded(const std::vector<std::uint8_t>& b) {
-  auto rt = std::make_unique<Runtime>();
+std::unique_ptr<imucal::testing::TestRuntime> loaded(const std::vector<std::uint8_t>& b) {
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
   return rt;
 }
@@ -271,12 +273,14 @@ TEST_CASE("every blob committed under models/ still loads, without temperature t
                           "models/golden/format_v1_network.bin", "models/golden/reference_model.bin"}) {
     INFO(rel);
     const auto b = file_bytes(rel);
-    auto rt = std::make_unique<Runtime>();
+    auto rt = std::make_unique<imucal::testing::TestRuntime>();
     REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
-    CHECK(rt->model().format_version == 1);
-    CHECK(rt->model().temperature.degree == 0);
+    CHECK(rt->format_version() == 1);
+    CHECK(rt->temperature().degree == 0);
     // and a model without terms is still written as that very version-1 blob
-    CHECK(fixtures::encode(rt->model()).size() == b.size());
+    auto m = std::make_unique<Model>();
+    REQUIRE(blob_parse(b.data(), b.size(), *m) == IMUCAL_OK);
+    CHECK(fixtures::encode(*m) == b);
   }
   CHECK(fixtures::encode(fixtures::calibration_model()) ==
         file_bytes("models/golden/format_v1_calibration.bin"));

@@ -19,8 +19,28 @@ namespace imucal {
 // inverse. On failure `out` is left in an unspecified but valid state.
 imucal_status_t blob_parse(const std::uint8_t* data, std::size_t size, Model& out) noexcept;
 
+// The same checks, keeping less (ModelSpec: no network arrays or weights, no temperature terms;
+// each of them is still read and checked). What the target runtime decodes first, on its stack;
+// then it copies the rest straight from the blob into its arena (the two functions below).
+imucal_status_t blob_parse_spec(const std::uint8_t* data, std::size_t size,
+                                ModelSpec& out) noexcept;
+
+// The same for a classical-only runtime: a blob with a network is refused with
+// IMUCAL_ERR_UNSUPPORTED once its mode is read (its network is not decoded; no code for it).
+imucal_status_t blob_parse_spec_classical(const std::uint8_t* data, std::size_t size,
+                                          ModelSpec& out) noexcept;
+
+// From a blob that blob_parse_spec() accepted with `nn`: the network's arrays (if arrays is
+// non-null) and its weights (if weights is non-null: nn.n_weights floats, layer l at
+// nn.layers[l].weight_offset), as blob_parse() stores them.
+void blob_read_nn(const std::uint8_t* data, const NnShape& nn, NnArrays* arrays,
+                  float* weights) noexcept;
+// From such a blob of `size` bytes with temperature terms: the terms, as blob_parse() stores them.
+void blob_read_temperature(const std::uint8_t* data, std::size_t size,
+                           TemperatureTerms<float>& t) noexcept;
+
 // Exact payload size for a model's nn dimensions (calibration + nn section), for writers.
-std::size_t blob_payload_size(const NnSection& nn) noexcept;
+std::size_t blob_payload_size(const NnShape& nn) noexcept;
 // The same for a whole model: + the temperature section when it has temperature terms.
 std::size_t blob_payload_size(const Model& model) noexcept;
 // The version blob_write() gives a model: 1 without temperature terms, 2 with them.

@@ -2,8 +2,7 @@
 // one check of a network's dimensions against them, check_nn_capacity(), which every reader and
 // writer of a network calls (blob_parse, blob_write, make_network_params, the host's JSON reader
 // and trainer). A blob whose dimensions exceed these is refused at load with IMUCAL_ERR_CAPACITY;
-// nothing else in the runtime depends on a blob's size. Raising a number raises RAM use
-// accordingly.
+// the runtime's RAM is what the blob needs (its arena, runtime.hpp), not these numbers.
 #pragma once
 
 #include <cstddef>
@@ -14,13 +13,31 @@
 
 namespace imucal {
 
+// The network capacities are a configuration: -DIMUCAL_MAX_NN_WIDTH=... etc. (CMake cache
+// variables of the same names set them for the host and the firmware build alike). They bound what
+// a blob may describe; the target runtime's RAM does not depend on them (the network lives in the
+// arena the application gives it, sized by the blob: runtime.hpp). The host's Model holds
+// kMaxNnWeights floats (4 bytes each). Defaults: the thesis's networks (a 60-100-neuron dense
+// hidden layer, an LSTM of 60 feeding a dense layer of 60) fit.
+#ifndef IMUCAL_MAX_NN_WIDTH
+#define IMUCAL_MAX_NN_WIDTH 128
+#endif
+#ifndef IMUCAL_MAX_NN_WEIGHTS
+#define IMUCAL_MAX_NN_WEIGHTS 32768
+#endif
+#ifndef IMUCAL_MAX_BLOB_BYTES
+#define IMUCAL_MAX_BLOB_BYTES 262144
+#endif
+
 inline constexpr std::size_t kSensorIdBytes = 32;  // NUL-padded ASCII, at least one NUL
 inline constexpr std::size_t kMaxNnInputs = 8;     // channels picked from a corrected sample
 inline constexpr std::size_t kMaxNnOutputs = 6;    // gx gy gz ax ay az
 inline constexpr std::size_t kMaxNnLayers = 4;
-inline constexpr std::size_t kMaxNnWidth = 32;      // dense out / LSTM hidden size
-inline constexpr std::size_t kMaxNnWeights = 4096;  // floats over all layers (16 KiB)
-inline constexpr std::size_t kMaxBlobBytes = 64u * 1024u;
+inline constexpr std::size_t kMaxNnWidth = IMUCAL_MAX_NN_WIDTH;      // dense out / LSTM hidden
+inline constexpr std::size_t kMaxNnWeights = IMUCAL_MAX_NN_WEIGHTS;  // floats over all layers
+inline constexpr std::size_t kMaxBlobBytes = IMUCAL_MAX_BLOB_BYTES;
+static_assert(kMaxNnWidth >= 1 && kMaxNnWidth <= 4096, "IMUCAL_MAX_NN_WIDTH: 1..4096");
+static_assert(kMaxNnWeights >= 1 && kMaxNnWeights <= (1u << 26), "IMUCAL_MAX_NN_WEIGHTS: 1..2^26");
 
 // The limit a network exceeds.
 enum class CapacityLimit : std::uint8_t { kNone, kLayers, kInputs, kOutputs, kWeights, kWidth };

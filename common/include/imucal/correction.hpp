@@ -51,24 +51,30 @@ struct ClassicalModel {
   bool use_g_sens;
 };
 
-// Step 1 prepared: the same layout with M^-1 in place of M, and the temperature terms
-// (temperature.hpp; degree 0 unless set after make_correction_params).
+// Step 1 prepared: the same layout with M^-1 in place of M (ClassicalParams), and with the
+// temperature terms (CorrectionParams; temperature.hpp, degree 0 unless set after
+// make_correction_params). The target runtime keeps the temperature terms apart (in its arena,
+// only when the blob has them) and calls the overloads that take them separately.
 template <typename T>
-struct CorrectionParams {
+struct ClassicalParams {
   T accel_bias[3];
   T accel_inv[9];  // M_a^-1
   T gyro_bias[3];
   T gyro_inv[9];  // M_g^-1
   T gyro_g_sens[9];
   bool use_g_sens;
+};
+
+template <typename T>
+struct CorrectionParams : ClassicalParams<T> {
   TemperatureTerms<T> temp;
 };
 
 // Fills the inverses from M; false when either M is singular.
 template <typename T, typename S>
-inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const S gyro_m[9],
-                                   const S gyro_b[3], const S g_sens[9],
-                                   CorrectionParams<T>& p) noexcept {
+inline bool make_classical_params(const S accel_m[9], const S accel_b[3], const S gyro_m[9],
+                                  const S gyro_b[3], const S g_sens[9],
+                                  ClassicalParams<T>& p) noexcept {
   double am[9], gm[9], ai[9], gi[9];
   bool any_g = false;
   for (int i = 0; i < 9; ++i) {
@@ -88,8 +94,16 @@ inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const
     p.gyro_bias[i] = static_cast<T>(gyro_b[i]);
   }
   p.use_g_sens = any_g;
-  p.temp = TemperatureTerms<T>{};
   return true;
+}
+
+// The same, and no temperature terms.
+template <typename T, typename S>
+inline bool make_correction_params(const S accel_m[9], const S accel_b[3], const S gyro_m[9],
+                                   const S gyro_b[3], const S g_sens[9],
+                                   CorrectionParams<T>& p) noexcept {
+  p.temp = TemperatureTerms<T>{};
+  return make_classical_params(accel_m, accel_b, gyro_m, gyro_b, g_sens, p);
 }
 
 // The same from a ClassicalModel.
@@ -103,7 +117,7 @@ inline bool make_correction_params(const ClassicalModel<S>& m, CorrectionParams<
 // of the calibration). Each output may be its own input (in place). Ignores p.temp: for a
 // calibration with temperature terms it is the correction at T_ref; use the overload with temp.
 template <typename T>
-inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
+inline void correct_classical(const ClassicalParams<T>& p, const T gyro_meas[3],
                               const T accel_meas[3], T gyro_out[3], T accel_out[3]) noexcept {
   sensor_inverse(p.accel_inv, p.accel_bias, accel_meas, accel_out);
   sensor_inverse(p.gyro_inv, p.gyro_bias, gyro_meas, gyro_out,
@@ -115,10 +129,9 @@ inline void correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3]
 // IMUCAL_SAMPLE_TEMP_CLIPPED / IMUCAL_SAMPLE_TEMP_NON_FINITE (temperature.hpp) or 0. In place as
 // above.
 template <typename T>
-inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
-                                       const T accel_meas[3], T temp, T gyro_out[3],
-                                       T accel_out[3]) noexcept {
-  const TemperatureTerms<T>& t = p.temp;
+inline std::uint32_t correct_classical(const ClassicalParams<T>& p, const TemperatureTerms<T>& t,
+                                       const T gyro_meas[3], const T accel_meas[3], T temp,
+                                       T gyro_out[3], T accel_out[3]) noexcept {
   if (t.degree == 0) {
     correct_classical(p, gyro_meas, accel_meas, gyro_out, accel_out);
     return IMUCAL_SAMPLE_OK;
@@ -142,6 +155,15 @@ inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyr
   return flags;
 }
 
+// The same with the terms of p.temp.
+template <typename T>
+inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
+                                       const T accel_meas[3], T temp, T gyro_out[3],
+                                       T accel_out[3]) noexcept {
+  return correct_classical(static_cast<const ClassicalParams<T>&>(p), p.temp, gyro_meas, accel_meas,
+                           temp, gyro_out, accel_out);
+}
+
 // The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f +
 // b_g (G f only when use_g_sens). Outputs must not alias the inputs.
 template <typename T>
@@ -154,9 +176,10 @@ inline void forward_classical(const ClassicalModel<T>& m, const T gyro_true[3],
 
 // Steps 2-5 on a corrected sample s (gx gy gz ax ay az temp, in place): the network's named
 // outputs replaced by corrected + y (residual) or y (replace). commit: advance the LSTM state.
-template <typename T, typename Act>
-inline void correct_network(const nn::NetworkParams<T>& p, const T* weights,
-                            nn::NetworkState<T>& st, T s[nn::kSampleChannels],
+// Plan, State: nn::NetworkParams / nn::NetworkState or the target runtime's arena forms (the same
+// members, network.hpp).
+template <typename T, typename Act, typename Plan, typename State>
+inline void correct_network(const Plan& p, const T* weights, State& st, T s[nn::kSampleChannels],
                             bool commit) noexcept {
   T y[kMaxNnOutputs];
   nn::network_forward<T, Act>(p, weights, st, s, y);
@@ -174,14 +197,16 @@ struct SampleLimits {
   T accel_range = T(0);
 };
 
-// The whole per-sample path: flags, step 1, then 2-5 when net.mode != kNone. Returns the
-// IMUCAL_SAMPLE_* flags. Runs blind: everything was validated when p and net were made.
-template <typename T, typename Act>
-inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLimits<T>& lim,
-                                    const nn::NetworkParams<T>& net, const T* weights,
-                                    nn::NetworkState<T>& st, const T gyro_in[3],
-                                    const T accel_in[3], T temp, T gyro_out[3],
-                                    T accel_out[3]) noexcept {
+// The whole per-sample path: flags, step 1 (temperature terms t), then 2-5 when net.mode !=
+// kNone. Returns the IMUCAL_SAMPLE_* flags. Runs blind: everything was validated when p, t and net
+// were made. Plan, State as correct_network.
+// The input flags and step 1 of correct_sample (all of it for a model without a network).
+template <typename T>
+inline std::uint32_t correct_sample_classical(const ClassicalParams<T>& p,
+                                              const TemperatureTerms<T>& t,
+                                              const SampleLimits<T>& lim, const T gyro_in[3],
+                                              const T accel_in[3], T temp, T gyro_out[3],
+                                              T accel_out[3]) noexcept {
   using std::fabs;
   using std::isfinite;
   const T nan = std::numeric_limits<T>::quiet_NaN();
@@ -200,7 +225,7 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
        fabs(accel_in[2]) >= lim.accel_range)) {
     flags |= IMUCAL_SAMPLE_ACCEL_SATURATED;
   }
-  flags |= correct_classical(p, gyro_in, accel_in, temp, gyro_out, accel_out);
+  flags |= correct_classical(p, t, gyro_in, accel_in, temp, gyro_out, accel_out);
   if (!accel_ok) {
     for (int i = 0; i < 3; ++i) accel_out[i] = nan;
     if (p.use_g_sens) {
@@ -210,7 +235,21 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
   if (!gyro_ok) {
     for (int i = 0; i < 3; ++i) gyro_out[i] = nan;
   }
+  return flags;
+}
+
+template <typename T, typename Act, typename Plan, typename State>
+inline std::uint32_t correct_sample(const ClassicalParams<T>& p, const TemperatureTerms<T>& t,
+                                    const SampleLimits<T>& lim, const Plan& net, const T* weights,
+                                    State& st, const T gyro_in[3], const T accel_in[3], T temp,
+                                    T gyro_out[3], T accel_out[3]) noexcept {
+  using std::isfinite;
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  std::uint32_t flags =
+      correct_sample_classical(p, t, lim, gyro_in, accel_in, temp, gyro_out, accel_out);
   if (net.mode == NnMode::kNone) return flags;
+  const bool gyro_ok = (flags & IMUCAL_SAMPLE_GYRO_NON_FINITE) == 0;
+  const bool accel_ok = (flags & IMUCAL_SAMPLE_ACCEL_NON_FINITE) == 0;
   const bool net_temp_bad = net.uses_temp && !isfinite(temp);
   if (net_temp_bad) flags |= IMUCAL_SAMPLE_TEMP_NON_FINITE;
   T s[nn::kSampleChannels] = {gyro_out[0],  gyro_out[1],  gyro_out[2], accel_out[0],
@@ -226,6 +265,17 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
     accel_out[i] = s[3 + i];
   }
   return flags;
+}
+
+// The same with p.temp, a NetworkParams and a NetworkState (the host's and the benches' form).
+template <typename T, typename Act>
+inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLimits<T>& lim,
+                                    const nn::NetworkParams<T>& net, const T* weights,
+                                    nn::NetworkState<T>& st, const T gyro_in[3],
+                                    const T accel_in[3], T temp, T gyro_out[3],
+                                    T accel_out[3]) noexcept {
+  return correct_sample<T, Act>(static_cast<const ClassicalParams<T>&>(p), p.temp, lim, net,
+                                weights, st, gyro_in, accel_in, temp, gyro_out, accel_out);
 }
 
 }  // namespace imucal

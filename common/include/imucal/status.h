@@ -14,24 +14,27 @@ extern "C" {
 
 typedef enum imucal_status {
   IMUCAL_OK = 0,
-  IMUCAL_ERR_NULL = 1,            /* null pointer argument */
-  IMUCAL_ERR_TRUNCATED = 2,       /* fewer bytes than the header or the header's sizes need */
-  IMUCAL_ERR_BAD_MAGIC = 3,       /* first four bytes are not "IMUC" */
-  IMUCAL_ERR_VERSION_NEWER = 4,   /* format version above what this runtime was built for */
-  IMUCAL_ERR_VERSION_INVALID = 5, /* format version 0 */
-  IMUCAL_ERR_HEADER_SIZE = 6,     /* header_size field differs from the version's header size */
-  IMUCAL_ERR_HEADER_CRC = 7,      /* header CRC-32 mismatch */
-  IMUCAL_ERR_PAYLOAD_CRC = 8,     /* payload CRC-32 mismatch */
-  IMUCAL_ERR_SIZE = 9,            /* buffer size differs from header_size + payload_size, or a
-                                     section's size does not match its dimensions */
-  IMUCAL_ERR_RESERVED = 10,       /* a reserved field or flag bit is non-zero */
-  IMUCAL_ERR_SENSOR_ID = 11,      /* sensor id not NUL-terminated or not printable ASCII */
-  IMUCAL_ERR_NON_FINITE = 12,     /* a NaN or infinity among the numbers */
-  IMUCAL_ERR_SINGULAR = 13,       /* a calibration matrix M is not invertible */
-  IMUCAL_ERR_CAPACITY = 14,       /* dimensions above the compiled capacity */
-  IMUCAL_ERR_BAD_VALUE = 15,      /* an enum code, index or range out of its domain */
-  IMUCAL_ERR_UNSUPPORTED = 16,    /* a valid feature this runtime build does not implement */
-  IMUCAL_ERR_NOT_LOADED = 17      /* correct() before a successful load() */
+  IMUCAL_ERR_NULL = 1,             /* null pointer argument */
+  IMUCAL_ERR_TRUNCATED = 2,        /* fewer bytes than the header or the header's sizes need */
+  IMUCAL_ERR_BAD_MAGIC = 3,        /* first four bytes are not "IMUC" */
+  IMUCAL_ERR_VERSION_NEWER = 4,    /* format version above what this runtime was built for */
+  IMUCAL_ERR_VERSION_INVALID = 5,  /* format version 0 */
+  IMUCAL_ERR_HEADER_SIZE = 6,      /* header_size field differs from the version's header size */
+  IMUCAL_ERR_HEADER_CRC = 7,       /* header CRC-32 mismatch */
+  IMUCAL_ERR_PAYLOAD_CRC = 8,      /* payload CRC-32 mismatch */
+  IMUCAL_ERR_SIZE = 9,             /* buffer size differs from header_size + payload_size, or a
+                                      section's size does not match its dimensions */
+  IMUCAL_ERR_RESERVED = 10,        /* a reserved field or flag bit is non-zero */
+  IMUCAL_ERR_SENSOR_ID = 11,       /* sensor id not NUL-terminated or not printable ASCII */
+  IMUCAL_ERR_NON_FINITE = 12,      /* a NaN or infinity among the numbers */
+  IMUCAL_ERR_SINGULAR = 13,        /* a calibration matrix M is not invertible */
+  IMUCAL_ERR_CAPACITY = 14,        /* dimensions above the compiled capacity */
+  IMUCAL_ERR_BAD_VALUE = 15,       /* an enum code, index or range out of its domain */
+  IMUCAL_ERR_UNSUPPORTED = 16,     /* a valid feature this runtime build does not implement */
+  IMUCAL_ERR_NOT_LOADED = 17,      /* correct() before a successful load() */
+  IMUCAL_ERR_SENSOR_MISMATCH = 18, /* bind(): the loaded blob is for another sensor id */
+  IMUCAL_ERR_ARENA = 19            /* the arena given to the runtime is smaller than the blob needs
+                                      (imucal_required_bytes) */
 } imucal_status_t;
 
 /* Per-sample flags, OR-ed together. 0 means the sample was corrected normally. */

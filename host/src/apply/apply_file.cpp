@@ -12,7 +12,7 @@ ApplyFileResult apply_blob_to_file(const std::string& blob_path, const std::stri
                                    const std::string& input, const readers::ReadOptions& opt_in,
                                    const std::string& output_csv, bool force) {
   const std::vector<std::uint8_t> bytes = read_blob_file(blob_path);
-  const std::unique_ptr<Runtime> rt = load_runtime(bytes, blob_path);
+  const std::unique_ptr<HostRuntime> rt = load_runtime(bytes, blob_path);
   readers::ReadOptions opt = opt_in;
   opt.allow_non_finite = true;  // the runtime flags NaN/inf samples itself
   Recording in = readers::read_recording(format, input, opt);

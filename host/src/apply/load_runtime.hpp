@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "imucal/runtime.hpp"
+#include "model/host_runtime.hpp"
 
 namespace imucal::host {
 
-std::unique_ptr<Runtime> load_runtime(const std::vector<std::uint8_t>& bytes, const std::string& source);
+std::unique_ptr<HostRuntime> load_runtime(const std::vector<std::uint8_t>& bytes, const std::string& source);
 
 }  // namespace imucal::host

@@ -12,6 +12,7 @@
 #include "model/blob_file.hpp"
 #include "model/classical_params.hpp"
 #include "model/earth.hpp"
+#include "model/host_runtime.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/simulate.hpp"
 
@@ -99,7 +100,7 @@ DemoResult run_demo(const DemoOptions& opt) {
   r.lsq.calibration = cal;
   r.blob = encode_blob(calibration_to_model(cal));
 
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<HostRuntime>();
   const imucal_status_t st = rt->load(r.blob.data(), r.blob.size());
   if (st != IMUCAL_OK)
     throw InputError(std::string("demo: the runtime refused the blob: ") + imucal_status_name(st));

@@ -16,7 +16,7 @@ namespace {
 
 CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source,
                          const Recording& test, double window_s) {
-  const std::unique_ptr<Runtime> rt = load_runtime(bytes, source);
+  const std::unique_ptr<HostRuntime> rt = load_runtime(bytes, source);
   return correction_error(apply_runtime(*rt, test), window_s);
 }
 

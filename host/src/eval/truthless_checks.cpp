@@ -160,7 +160,7 @@ TruthlessReport truthless_checks(const Recording& rec, const std::vector<NamedBl
 
   rep.rows.push_back(check_row("raw", rec, spans, g, lat));
   for (const NamedBlob& b : models) {
-    const std::unique_ptr<Runtime> rt = load_runtime(b.bytes, b.source);
+    const std::unique_ptr<HostRuntime> rt = load_runtime(b.bytes, b.source);
     rep.rows.push_back(check_row(b.name, apply_runtime(*rt, rec), spans, g, lat));
   }
   return rep;

@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "imucal/blob_codec.hpp"
-#include "imucal/runtime.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "model/host_runtime.hpp"
 
 namespace imucal::host {
 
@@ -24,7 +24,7 @@ std::unique_ptr<Model> decode_blob(const std::vector<std::uint8_t>& bytes, const
   imucal_status_t st = blob_parse(bytes.data(), bytes.size(), *m);
   if (st == IMUCAL_OK) {
     // The runtime's own load is the final word (it also checks what it needs to run a network).
-    auto rt = std::make_unique<Runtime>();
+    auto rt = std::make_unique<HostRuntime>();
     st = rt->load(bytes.data(), bytes.size());
   }
   if (st != IMUCAL_OK) {

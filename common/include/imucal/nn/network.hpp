@@ -6,6 +6,13 @@
 //   the layers in list order (kernels.hpp); LSTM (h, c) carried between samples
 //   y_o = v_o * output_std[o] + output_mean[o]
 //
+// network_forward() is written against members, not types: a Plan has mode, n_inputs, n_outputs,
+// n_layers, uses_temp, packed, input_channel[k], input_mean[k], input_inv_std[k],
+// output_channel[o], output_mean[o], output_std[o] and layers[l] (LayerPlan); a State has cur,
+// h(b, l, H), c(b, l, H), gates() and buf(i). NetworkParams / NetworkState below are the
+// fixed-capacity forms (host, benches); the target runtime's are sized by the blob and live in its
+// arena (target/src/runtime_arena.hpp). Both run the same kernels in the same order: the same sums.
+//
 // State: every LSTM layer's (h, c) is double-buffered. A step reads buffer `cur` and writes the
 // other; commit() makes the new one current. A sample that must not change the state is simply
 // not committed, so nothing is ever copied. reset() zeroes both buffers (PyTorch's default h0, c0).
@@ -53,27 +60,31 @@ struct NetworkParams {
 
 template <typename T>
 struct NetworkState {
-  T h[2][kMaxNnLayers][kMaxNnWidth];
-  T c[2][kMaxNnLayers][kMaxNnWidth];
+  T h_[2][kMaxNnLayers][kMaxNnWidth];
+  T c_[2][kMaxNnLayers][kMaxNnWidth];
   std::uint32_t cur;
   // Scratch of one step (not state): the 4H gate pre-activations and two dense ping-pong buffers.
-  T gates[4 * kMaxNnWidth];
-  T buf[2][kMaxNnWidth];
+  T gates_[4 * kMaxNnWidth];
+  T buf_[2][kMaxNnWidth];
 
   void reset() noexcept {
     for (std::uint32_t b = 0; b < 2; ++b) {
       for (std::uint32_t l = 0; l < kMaxNnLayers; ++l) {
         for (std::uint32_t j = 0; j < kMaxNnWidth; ++j) {
-          h[b][l][j] = T(0);
-          c[b][l][j] = T(0);
+          h_[b][l][j] = T(0);
+          c_[b][l][j] = T(0);
         }
       }
     }
     cur = 0;
   }
   void commit() noexcept { cur ^= 1u; }
+  T* h(std::uint32_t b, std::uint32_t l, std::uint32_t) noexcept { return h_[b][l]; }
+  T* c(std::uint32_t b, std::uint32_t l, std::uint32_t) noexcept { return c_[b][l]; }
+  T* gates() noexcept { return gates_; }
+  T* buf(std::uint32_t i) noexcept { return buf_[i]; }
   // The h buffers as pack_network's scratch at load time (kPanelScratch elements); reset() after.
-  T* load_scratch() noexcept { return &h[0][0][0]; }
+  T* load_scratch() noexcept { return &h_[0][0][0]; }
   static_assert(2 * kMaxNnLayers * kMaxNnWidth >= kPanelScratch, "h must hold a panel block");
 };
 
@@ -138,14 +149,16 @@ inline imucal_status_t make_network_params(const NnSection& nn, NetworkParams<T>
 
 // In place: b_ih += b_hh and b_hh = 0 for every LSTM layer (the same function, PyTorch's
 // equations; one addition fewer per gate per sample). Call once, after make_network_params().
-template <typename T>
-inline void fold_lstm_biases(const NetworkParams<T>& p, T* weights) noexcept {
+// Plan: NetworkParams or the runtime's arena plan (bias_hh = bias + 4 out, the blob's order).
+template <typename T, typename Plan>
+inline void fold_lstm_biases(const Plan& p, T* weights) noexcept {
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
-    const LayerPlan& L = p.layers[l];
+    const auto& L = p.layers[l];
     if (L.type != LayerType::kLstm) continue;
-    for (std::uint32_t r = 0; r < 4 * L.out; ++r) {
-      weights[L.bias + r] += weights[L.bias_hh + r];
-      weights[L.bias_hh + r] = T(0);
+    const std::uint32_t bias_hh = L.bias + 4u * L.out;
+    for (std::uint32_t r = 0; r < 4u * L.out; ++r) {
+      weights[L.bias + r] += weights[bias_hh + r];
+      weights[bias_hh + r] = T(0);
     }
   }
 }
@@ -153,12 +166,13 @@ inline void fold_lstm_biases(const NetworkParams<T>& p, T* weights) noexcept {
 // In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh) from row-major to panels
 // (kernels.hpp), and p.packed = true. Biases stay where they are. Call once, after
 // make_network_params() (and fold_lstm_biases(), which does not care about the layout); a second
-// call does nothing. scratch: kPanelScratch elements, not overlapping `weights`.
-template <typename T>
-inline void pack_network(NetworkParams<T>& p, T* weights, T* scratch) noexcept {
+// call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols of the largest
+// block, runtime_arena.hpp), not overlapping `weights`.
+template <typename T, typename Plan>
+inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
   if (p.packed) return;
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
-    const LayerPlan& L = p.layers[l];
+    const auto& L = p.layers[l];
     if (L.type == LayerType::kLstm) {
       pack_panels(weights + L.w_ih, 4 * L.out, L.in, scratch);
       pack_panels(weights + L.w_hh, 4 * L.out, L.out, scratch);
@@ -171,29 +185,33 @@ inline void pack_network(NetworkParams<T>& p, T* weights, T* scratch) noexcept {
 
 // Steps 2-4 on a classically corrected sample s (gx gy gz ax ay az temp): y = the de-normalised
 // network outputs. Writes the LSTM layers' next state; the caller commits it (or not).
-template <typename T, typename Act>
-inline void network_forward(const NetworkParams<T>& p, const T* w, NetworkState<T>& st,
-                            const T s[kSampleChannels], T y[kMaxNnOutputs]) noexcept {
+template <typename T, typename Act, typename Plan, typename State>
+inline void network_forward(const Plan& p, const T* w, State& st, const T s[kSampleChannels],
+                            T y[kMaxNnOutputs]) noexcept {
   const std::uint32_t cur = st.cur & 1u, nxt = cur ^ 1u;
-  T* u = st.buf[0];
+  T* const buf0 = st.buf(0);
+  T* const buf1 = st.buf(1);
+  T* u = buf0;
   for (std::uint32_t k = 0; k < p.n_inputs; ++k) {
     u[k] = (s[p.input_channel[k]] - p.input_mean[k]) * p.input_inv_std[k];
   }
   const T* x = u;
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
-    const LayerPlan& L = p.layers[l];
+    const auto& L = p.layers[l];
     if (L.type == LayerType::kLstm) {
+      T* const h_nxt = st.h(nxt, l, L.out);
       if (p.packed) {
         lstm_forward_panels<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
-                                    st.h[cur][l], st.c[cur][l], st.h[nxt][l], st.c[nxt][l],
-                                    st.gates);
+                                    st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt,
+                                    st.c(nxt, l, L.out), st.gates());
       } else {
-        lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x, st.h[cur][l],
-                             st.c[cur][l], st.h[nxt][l], st.c[nxt][l], st.gates);
+        lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
+                             st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt, st.c(nxt, l, L.out),
+                             st.gates());
       }
-      x = st.h[nxt][l];
+      x = h_nxt;
     } else {
-      T* out = x == st.buf[0] ? st.buf[1] : st.buf[0];
+      T* out = x == buf0 ? buf1 : buf0;
       if (p.packed) {
         dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
       } else {

@@ -1,0 +1,151 @@
+// What the runtime keeps in the application's arena, sized by the blob (runtime.hpp), and where:
+//   [temperature terms]  TemperatureTerms<float>, only when the blob has them (184 bytes)
+//   [network]            only when the blob has one:
+//     ArenaNetwork       the plan (counts, pointers) and the state's bookkeeping
+//     inputs             channel (u8) x n_in, mean x n_in, 1/std x n_in          (floats: 4 bytes)
+//     outputs            channel (u8) x n_out, mean x n_out, std x n_out
+//     layers             ArenaLayer x n_layers
+//     weights            n_weights floats: the blob's, LSTM biases folded, matrices in panels
+//     state              per LSTM layer (h, c) double-buffered: 4 H floats; gates 4 max(H);
+//                        two ping-pong buffers of max(n_in, dense outs) floats each. load() uses
+//                        the same bytes first as pack_panels' scratch (panel_rows(rows) x cols
+//                        floats of the largest matrix block), so the region is the larger of both.
+// Every block starts at a multiple of kArenaAlign. arena_layout() is the one computation of these
+// offsets; Runtime::required_bytes() returns its total, load() carves the arena with it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "imucal/model.hpp"
+#include "imucal/nn/kernels.hpp"
+#include "imucal/nn/network.hpp"
+#include "imucal/runtime.hpp"
+
+namespace imucal::detail {
+
+// A layer of the plan (LayerPlan's members, in/out narrowed: widths are <= kMaxNnWidth <= 4096).
+struct ArenaLayer {
+  LayerType type;
+  Activation activation;
+  std::uint16_t in, out;
+  std::uint32_t w_ih, w_hh, bias;  // offsets into the weights (LayerPlan)
+};
+
+// The network of a loaded blob: a Plan and a State for nn::network_forward (network.hpp).
+struct ArenaNetwork {
+  NnMode mode;
+  std::uint8_t n_inputs, n_outputs, n_layers;
+  bool uses_temp;
+  bool packed;
+  const std::uint8_t* input_channel;
+  const float* input_mean;
+  const float* input_inv_std;
+  const std::uint8_t* output_channel;
+  const float* output_mean;
+  const float* output_std;
+  const ArenaLayer* layers;
+  const float* weights;
+  // State: layer l's h[b] at hc + off[l] + b H, c[b] at hc + off[l] + (2 + b) H.
+  std::uint32_t cur;
+  std::uint32_t hc_floats;
+  float* hc;
+  float* gates_;
+  float* buf_[2];
+  std::uint32_t off[kMaxNnLayers];
+
+  float* h(std::uint32_t b, std::uint32_t l, std::uint32_t H) noexcept {
+    return hc + off[l] + b * H;
+  }
+  float* c(std::uint32_t b, std::uint32_t l, std::uint32_t H) noexcept {
+    return hc + off[l] + (2u + b) * H;
+  }
+  float* gates() noexcept { return gates_; }
+  float* buf(std::uint32_t i) noexcept { return buf_[i]; }
+  void commit() noexcept { cur ^= 1u; }
+  void reset() noexcept {
+    for (std::uint32_t i = 0; i < hc_floats; ++i) hc[i] = 0.0f;
+    cur = 0;
+  }
+};
+
+// Byte offsets into the arena (0: absent), and the total.
+struct ArenaLayout {
+  std::size_t temperature = 0;
+  std::size_t network = 0;
+  std::size_t input_channel = 0, input_mean = 0, input_inv_std = 0;
+  std::size_t output_channel = 0, output_mean = 0, output_std = 0;
+  std::size_t layers = 0;
+  std::size_t weights = 0;
+  std::size_t region = 0;          // state (and load-time pack scratch)
+  std::size_t hc_floats = 0;       // (h, c) of every LSTM layer, both buffers
+  std::size_t gates_floats = 0;    // 4 max(H)
+  std::size_t buf_floats = 0;      // each of the two buffers
+  std::size_t region_floats = 0;   // max(state, scratch)
+  std::size_t total = 0;
+};
+
+constexpr std::size_t align_up(std::size_t n) noexcept {
+  return (n + (kArenaAlign - 1)) & ~(kArenaAlign - 1);
+}
+
+// The layout for a blob that blob_parse_spec() accepted (spec.nn within the compiled capacity).
+inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
+  ArenaLayout a;
+  std::size_t at = 0;
+  if (spec.temperature_degree != 0) {
+    a.temperature = at;
+    at += align_up(sizeof(TemperatureTerms<float>));
+  }
+  const NnShape& nn = spec.nn;
+  if (nn.mode == NnMode::kNone) {
+    a.total = at;
+    return a;
+  }
+  const std::size_t n_in = nn.n_inputs, n_out = nn.n_outputs;
+  a.network = at;
+  at += align_up(sizeof(ArenaNetwork));
+  a.input_channel = at;
+  at += align_up(n_in);
+  a.input_mean = at;
+  at += align_up(4 * n_in);
+  a.input_inv_std = at;
+  at += align_up(4 * n_in);
+  a.output_channel = at;
+  at += align_up(n_out);
+  a.output_mean = at;
+  at += align_up(4 * n_out);
+  a.output_std = at;
+  at += align_up(4 * n_out);
+  a.layers = at;
+  at += align_up(sizeof(ArenaLayer) * nn.n_layers);
+  a.weights = at;
+  at += align_up(4 * static_cast<std::size_t>(nn.n_weights));
+  std::size_t max_h = 0, max_buf = n_in, scratch = 0;
+  for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
+    const NnLayerDesc& d = nn.layers[l];
+    const std::size_t in = d.in, out = d.out;
+    if (d.type == LayerType::kLstm) {
+      a.hc_floats += 4 * out;
+      max_h = out > max_h ? out : max_h;
+      const std::size_t rows = 4 * out;
+      const std::size_t blk = nn::panel_rows(static_cast<std::uint32_t>(rows));
+      const std::size_t s = blk * (in > out ? in : out);
+      scratch = s > scratch ? s : scratch;
+    } else {
+      max_buf = out > max_buf ? out : max_buf;
+      const std::size_t s = nn::panel_rows(static_cast<std::uint32_t>(out)) * in;
+      scratch = s > scratch ? s : scratch;
+    }
+  }
+  a.gates_floats = 4 * max_h;
+  a.buf_floats = max_buf;
+  const std::size_t state = a.hc_floats + a.gates_floats + 2 * a.buf_floats;
+  a.region_floats = state > scratch ? state : scratch;
+  a.region = at;
+  at += align_up(4 * a.region_floats);
+  a.total = at;
+  return a;
+}
+
+}  // namespace imucal::detail
