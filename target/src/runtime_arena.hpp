@@ -69,30 +69,31 @@ struct ArenaNetwork {
   }
 };
 
-// Byte offsets into the arena (0: absent), and the total.
+// Byte offsets into the arena (0: absent), and the total (32-bit: load() keeps it in its frame).
 struct ArenaLayout {
-  std::size_t temperature = 0;
-  std::size_t network = 0;
-  std::size_t input_channel = 0, input_mean = 0, input_inv_std = 0;
-  std::size_t output_channel = 0, output_mean = 0, output_std = 0;
-  std::size_t layers = 0;
-  std::size_t weights = 0;
-  std::size_t region = 0;          // state (and load-time pack scratch)
-  std::size_t hc_floats = 0;       // (h, c) of every LSTM layer, both buffers
-  std::size_t gates_floats = 0;    // 4 max(H)
-  std::size_t buf_floats = 0;      // each of the two buffers
-  std::size_t region_floats = 0;   // max(state, scratch)
-  std::size_t total = 0;
+  std::uint32_t temperature = 0;
+  std::uint32_t network = 0;
+  std::uint32_t input_channel = 0, input_mean = 0, input_inv_std = 0;
+  std::uint32_t output_channel = 0, output_mean = 0, output_std = 0;
+  std::uint32_t layers = 0;
+  std::uint32_t weights = 0;
+  std::uint32_t region = 0;         // state (and load-time pack scratch)
+  std::uint32_t hc_floats = 0;      // (h, c) of every LSTM layer, both buffers
+  std::uint32_t gates_floats = 0;   // 4 max(H)
+  std::uint32_t buf_floats = 0;     // each of the two buffers
+  std::uint32_t region_floats = 0;  // max(state, scratch)
+  std::uint32_t total = 0;
 };
 
-constexpr std::size_t align_up(std::size_t n) noexcept {
-  return (n + (kArenaAlign - 1)) & ~(kArenaAlign - 1);
+constexpr std::uint32_t align_up(std::size_t n) noexcept {
+  return static_cast<std::uint32_t>((n + (kArenaAlign - 1)) & ~(kArenaAlign - 1));
 }
 
-// The layout for a blob that blob_parse_spec() accepted (spec.nn within the compiled capacity).
+// The layout for a blob that blob_parse_spec() accepted (spec.nn within the compiled capacity,
+// so every offset fits 32 bits: kMaxArenaBytes).
 inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
   ArenaLayout a;
-  std::size_t at = 0;
+  std::uint32_t at = 0;
   if (spec.temperature_degree != 0) {
     a.temperature = at;
     at += align_up(sizeof(TemperatureTerms<float>));
@@ -102,48 +103,46 @@ inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
     a.total = at;
     return a;
   }
-  const std::size_t n_in = nn.n_inputs, n_out = nn.n_outputs;
+  const std::uint32_t n_in = nn.n_inputs, n_out = nn.n_outputs;
   a.network = at;
   at += align_up(sizeof(ArenaNetwork));
   a.input_channel = at;
   at += align_up(n_in);
   a.input_mean = at;
-  at += align_up(4 * n_in);
+  at += align_up(4u * n_in);
   a.input_inv_std = at;
-  at += align_up(4 * n_in);
+  at += align_up(4u * n_in);
   a.output_channel = at;
   at += align_up(n_out);
   a.output_mean = at;
-  at += align_up(4 * n_out);
+  at += align_up(4u * n_out);
   a.output_std = at;
-  at += align_up(4 * n_out);
+  at += align_up(4u * n_out);
   a.layers = at;
   at += align_up(sizeof(ArenaLayer) * nn.n_layers);
   a.weights = at;
-  at += align_up(4 * static_cast<std::size_t>(nn.n_weights));
-  std::size_t max_h = 0, max_buf = n_in, scratch = 0;
+  at += align_up(4u * nn.n_weights);
+  std::uint32_t max_h = 0, max_buf = n_in, scratch = 0;
   for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
     const NnLayerDesc& d = nn.layers[l];
-    const std::size_t in = d.in, out = d.out;
+    const std::uint32_t in = d.in, out = d.out;
+    std::uint32_t s = 0;
     if (d.type == LayerType::kLstm) {
-      a.hc_floats += 4 * out;
+      a.hc_floats += 4u * out;
       max_h = out > max_h ? out : max_h;
-      const std::size_t rows = 4 * out;
-      const std::size_t blk = nn::panel_rows(static_cast<std::uint32_t>(rows));
-      const std::size_t s = blk * (in > out ? in : out);
-      scratch = s > scratch ? s : scratch;
+      s = nn::panel_rows(4u * out) * (in > out ? in : out);
     } else {
       max_buf = out > max_buf ? out : max_buf;
-      const std::size_t s = nn::panel_rows(static_cast<std::uint32_t>(out)) * in;
-      scratch = s > scratch ? s : scratch;
+      s = nn::panel_rows(out) * in;
     }
+    scratch = s > scratch ? s : scratch;
   }
-  a.gates_floats = 4 * max_h;
+  a.gates_floats = 4u * max_h;
   a.buf_floats = max_buf;
-  const std::size_t state = a.hc_floats + a.gates_floats + 2 * a.buf_floats;
+  const std::uint32_t state = a.hc_floats + a.gates_floats + 2u * a.buf_floats;
   a.region_floats = state > scratch ? state : scratch;
   a.region = at;
-  at += align_up(4 * a.region_floats);
+  at += align_up(4u * static_cast<std::size_t>(a.region_floats));
   a.total = at;
   return a;
 }

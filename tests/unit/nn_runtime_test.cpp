@@ -195,6 +195,12 @@ TEST_CASE("the C API runs a network exactly like the C++ API", "[nn][runtime]") 
   auto c_rt = std::make_unique<imucal_runtime_t>();
   imucal_runtime_init(c_rt.get());
   REQUIRE(imucal_runtime_size() <= IMUCAL_RUNTIME_STORAGE_BYTES);
+  // the inline arena holds a classical blob's; a network needs the application's, sized by it
+  REQUIRE(imucal_load(c_rt.get(), b.data(), b.size()) == IMUCAL_ERR_ARENA);
+  std::size_t need = 0;
+  REQUIRE(imucal_required_bytes(b.data(), b.size(), &need) == IMUCAL_OK);
+  std::vector<std::max_align_t> arena(need / sizeof(std::max_align_t) + 1);
+  imucal_runtime_init_arena(c_rt.get(), arena.data(), need);
   REQUIRE(imucal_load(c_rt.get(), b.data(), b.size()) == IMUCAL_OK);
   for (int n = 0; n < 200; ++n) {
     if (n == 100) {

@@ -43,8 +43,8 @@ struct PreparedFloat {
 
   template <typename Act>
   std::uint32_t step(const ImuSample& in, CorrectedSample& out) {
-    return correct_sample<float, Act>(cal, lim, net, m->nn.weights, *st, in.gyro, in.accel, in.temp,
-                                      out.gyro, out.accel);
+    return correct_sample<float, Act>(cal, lim, net, m->nn.weights, *st, in.gyro, in.accel, in.temp, out.gyro,
+                                      out.accel);
   }
 };
 

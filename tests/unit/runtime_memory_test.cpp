@@ -76,7 +76,8 @@ std::unique_ptr<Model> thesis_model(const std::vector<NnLayerDesc>& layers) {
   for (std::size_t l = 0; l < layers.size(); ++l) {
     nn.layers[l] = layers[l];
     nn.layers[l].weight_offset = used;
-    const auto n = static_cast<std::uint32_t>(layer_weight_count(layers[l].type, layers[l].in, layers[l].out));
+    const auto n =
+        static_cast<std::uint32_t>(layer_weight_count(layers[l].type, layers[l].in, layers[l].out));
     for (std::uint32_t i = 0; i < n; ++i) nn.weights[used + i] = u(rng);
     used += n;
   }
