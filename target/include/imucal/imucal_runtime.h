@@ -32,7 +32,11 @@ extern "C" {
 /* Bytes of the runtime object itself (sizeof(imucal::Runtime), checked at compile time; pointers
  * make it larger on a 64-bit host), and of the inline arena imucal_runtime_init() gives it: what
  * any classical blob needs (its temperature terms). */
-#define IMUCAL_RUNTIME_CORE_BYTES (sizeof(void*) > 4 ? 288u : 224u)
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define IMUCAL_RUNTIME_CORE_BYTES 288u
+#else
+#define IMUCAL_RUNTIME_CORE_BYTES 224u
+#endif
 #define IMUCAL_RUNTIME_INLINE_ARENA_BYTES 184u
 #define IMUCAL_RUNTIME_STORAGE_BYTES (IMUCAL_RUNTIME_CORE_BYTES + IMUCAL_RUNTIME_INLINE_ARENA_BYTES)
 
