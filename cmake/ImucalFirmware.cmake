@@ -93,6 +93,9 @@ ExternalProject_Add(imucal_firmware
     -DIMUCAL_FIRMWARE_BLOB_C=${IMUCAL_FIRMWARE_BLOB}
     -DIMUCAL_FIRMWARE_BLOB_SYMBOL=${_fw_blob_sym}
     -DIMUCAL_FIRMWARE_OPT=${IMUCAL_FIRMWARE_OPT}
+    -DIMUCAL_MAX_NN_WIDTH=${IMUCAL_MAX_NN_WIDTH}
+    -DIMUCAL_MAX_NN_WEIGHTS=${IMUCAL_MAX_NN_WEIGHTS}
+    -DIMUCAL_MAX_BLOB_BYTES=${IMUCAL_MAX_BLOB_BYTES}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${_fw_byproducts})
@@ -114,6 +117,13 @@ endforeach()
 imucal_add_test(NAME nn_firmware_parity LABEL hil SOURCES ${_fw_hil}/nn_firmware_parity.cpp LIBS imucal::runtime)
 add_dependencies(nn_firmware_parity imucal_firmware)
 set_tests_properties(nn_firmware_parity PROPERTIES TIMEOUT 600)
+
+# The guarded budgets (target/firmware/budgets.txt): memory, runtime text, stack and instructions
+# per sample of every configuration measured under QEMU; fails on growth above 3 %.
+add_test(NAME firmware_budgets
+         COMMAND ${CMAKE_COMMAND} -DBUDGETS=${PROJECT_SOURCE_DIR}/target/firmware/budgets.txt
+                 -DQEMU=${IMUCAL_QEMU_ARM} -DFW_DIR=${_fw_dir} -P ${_fw_hil}/check_budgets.cmake)
+set_tests_properties(firmware_budgets PROPERTIES LABELS hil TIMEOUT 600)
 
 get_filename_component(_fw_count_sh ${PROJECT_SOURCE_DIR}/../shared/tools/qemu-insn-count/count.sh ABSOLUTE)
 find_program(IMUCAL_HOST_GCC gcc)

@@ -14,6 +14,7 @@
 #include "imucal/byte_io.hpp"
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
+#include "test_runtime.hpp"
 
 using namespace imucal;
 
@@ -33,8 +34,8 @@ Model net_model(bool with_temp) {
   return m;
 }
 
-std::unique_ptr<Runtime> load(const Model& m) {
-  auto rt = std::make_unique<Runtime>();
+std::unique_ptr<imucal::testing::TestRuntime> load(const Model& m) {
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   const auto b = fixtures::encode(m);
   REQUIRE(!b.empty());
   REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
@@ -156,7 +157,7 @@ TEST_CASE("a saturated sample is corrected by the network but does not advance i
 TEST_CASE("blobs above the compiled capacity are refused at load", "[nn][runtime][capacity]") {
   const Model m = fixtures::network_model();
   const auto good = fixtures::encode(m);
-  auto rt = std::make_unique<Runtime>();
+  auto rt = std::make_unique<imucal::testing::TestRuntime>();
   REQUIRE(rt->load(good.data(), good.size()) == IMUCAL_OK);
   const std::size_t nn0 = kHeaderSize + kCalibrationSectionSize;
   const std::size_t l0 = layer0_offset(m);
@@ -194,6 +195,12 @@ TEST_CASE("the C API runs a network exactly like the C++ API", "[nn][runtime]") 
   auto c_rt = std::make_unique<imucal_runtime_t>();
   imucal_runtime_init(c_rt.get());
   REQUIRE(imucal_runtime_size() <= IMUCAL_RUNTIME_STORAGE_BYTES);
+  // the inline arena holds a classical blob's; a network needs the application's, sized by it
+  REQUIRE(imucal_load(c_rt.get(), b.data(), b.size()) == IMUCAL_ERR_ARENA);
+  std::size_t need = 0;
+  REQUIRE(imucal_required_bytes(b.data(), b.size(), &need) == IMUCAL_OK);
+  std::vector<std::max_align_t> arena(need / sizeof(std::max_align_t) + 1);
+  imucal_runtime_init_arena(c_rt.get(), arena.data(), need);
   REQUIRE(imucal_load(c_rt.get(), b.data(), b.size()) == IMUCAL_OK);
   for (int n = 0; n < 200; ++n) {
     if (n == 100) {
