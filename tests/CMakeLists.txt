@@ -76,6 +76,8 @@ set(IMUCAL_TEST_LINKS
   sim_scenario_test                  imucal::sim
   sim_spec_test                      imucal::sim
   simulate_cli_test                  imucal::sim
+  slot_boot_test                     imucal::runtime
+  slot_power_cut_test                imucal::runtime
   static_detector_test               imucal::calib imucal::sim
   strict_inputs_cli_test             imucal::model
   strict_pairing_cli_test            imucal::eval

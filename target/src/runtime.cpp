@@ -20,6 +20,7 @@ void fill_nan3(float v[3]) noexcept {
 
 imucal_status_t Runtime::load(const std::uint8_t* data, std::size_t size) noexcept {
   loaded_ = false;
+  identity_ = false;
   imucal_status_t st = blob_parse(data, size, model_);
   if (st != IMUCAL_OK) return st;
   if (!make_correction_params(model_.accel.matrix, model_.accel.bias, model_.gyro.matrix,
@@ -38,9 +39,24 @@ imucal_status_t Runtime::load(const std::uint8_t* data, std::size_t size) noexce
   return IMUCAL_OK;
 }
 
+void Runtime::load_identity() noexcept {
+  loaded_ = false;
+  identity_ = true;
+}
+
 void Runtime::reset() noexcept { state_.reset(); }
 
 std::uint32_t Runtime::correct(const ImuSample& in, CorrectedSample& out) noexcept {
+  if (!loaded_ && identity_) {
+    std::uint32_t flags = IMUCAL_SAMPLE_UNCALIBRATED;
+    for (int i = 0; i < 3; ++i) {
+      out.gyro[i] = in.gyro[i];
+      out.accel[i] = in.accel[i];
+      if (!std::isfinite(in.gyro[i])) flags |= IMUCAL_SAMPLE_GYRO_NON_FINITE;
+      if (!std::isfinite(in.accel[i])) flags |= IMUCAL_SAMPLE_ACCEL_NON_FINITE;
+    }
+    return flags;
+  }
   if (!loaded_) {
     fill_nan3(out.gyro);
     fill_nan3(out.accel);

@@ -49,4 +49,10 @@ void imucal_reset(imucal_runtime_t* rt) {
   if (rt != nullptr) as_runtime(rt)->reset();
 }
 
+imucal_status_t imucal_load_identity(imucal_runtime_t* rt) {
+  if (rt == nullptr) return IMUCAL_ERR_NULL;
+  as_runtime(rt)->load_identity();
+  return IMUCAL_OK;
+}
+
 }  // extern "C"

@@ -50,6 +50,9 @@ typedef enum imucal_status {
 /* temperature outside the calibration's fitted range: its temperature terms held at the nearest
  * end of the range (temperature.hpp) */
 #define IMUCAL_SAMPLE_TEMP_CLIPPED 0x20u
+/* no calibration for this sensor (identity set by load_identity, e.g. by the slot boot when no
+ * slot is usable): outputs = inputs, every sample carries this flag (PX4's behaviour) */
+#define IMUCAL_SAMPLE_UNCALIBRATED 0x40u
 /* no valid blob loaded: outputs are NaN */
 #define IMUCAL_SAMPLE_NOT_LOADED 0x80000000u
 

@@ -35,6 +35,8 @@ imucal_status_t imucal_load(imucal_runtime_t* rt, const uint8_t* blob, size_t si
 uint32_t imucal_correct(imucal_runtime_t* rt, const float gyro_in[3], const float accel_in[3],
                         float temp_c, float gyro_out[3], float accel_out[3]);
 void imucal_reset(imucal_runtime_t* rt);
+/* Identity instead of a blob: outputs = inputs, every sample IMUCAL_SAMPLE_UNCALIBRATED. */
+imucal_status_t imucal_load_identity(imucal_runtime_t* rt);
 
 #ifdef __cplusplus
 }

@@ -52,10 +52,15 @@ class Runtime {
   // Corrects one sample; returns IMUCAL_SAMPLE_* flags (0 = normal).
   std::uint32_t correct(const ImuSample& in, CorrectedSample& out) noexcept;
 
+  // Identity instead of a blob (nothing valid for this sensor): outputs = inputs, every sample
+  // flagged IMUCAL_SAMPLE_UNCALIBRATED (+ the non-finite flags); loaded() stays false.
+  void load_identity() noexcept;
+
   // Clears sample-to-sample state (the NN's recurrent state); the loaded model stays.
   void reset() noexcept;
 
   bool loaded() const noexcept { return loaded_; }
+  bool identity() const noexcept { return identity_; }
   const Model& model() const noexcept { return model_; }
   // The prepared network (offsets, 1/std, layout) that goes with model().nn.weights.
   const nn::NetworkParams<float>& network() const noexcept { return net_; }
@@ -67,6 +72,7 @@ class Runtime {
   nn::NetworkParams<float> net_{};
   nn::NetworkState<float> state_{};
   bool loaded_ = false;
+  bool identity_ = false;
 };
 
 }  // namespace imucal
