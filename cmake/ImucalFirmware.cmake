@@ -7,6 +7,8 @@
 # tests (label hil):
 #   firmware_link_check        nm: no malloc/free, _sbrk/_write stubs, printf, operator new,
 #                              __cxa_throw, __cxa_allocate_exception... in bench.elf
+#   firmware_slots_qemu        slots_check.elf (A/B calibration slots from C) under QEMU; and
+#   firmware_slots_link_check  the nm check on it
 #   firmware_link_rejects_*    a probe using malloc / printf / operator new / __cxa_throw must fail
 #                              to link with the firmware's link rules
 #   firmware_qemu_bench        bench.elf on QEMU mps2-an386 with -icount: text/data/bss, runtime
@@ -83,6 +85,7 @@ set(_fw_byproducts "")
 foreach(v ${_fw_variants})
   list(APPEND _fw_byproducts ${_fw_dir}/${v}.elf ${_fw_dir}/${v}.map)
 endforeach()
+list(APPEND _fw_byproducts ${_fw_dir}/slots_check.elf)
 ExternalProject_Add(imucal_firmware
   SOURCE_DIR ${PROJECT_SOURCE_DIR}
   BINARY_DIR ${_fw_dir}
@@ -101,6 +104,15 @@ add_test(NAME firmware_link_check
          COMMAND ${CMAKE_COMMAND} -DNM=${IMUCAL_ARM_NM} -DELF=${_fw_dir}/bench.elf
                  -P ${_fw_hil}/check_firmware_symbols.cmake)
 set_tests_properties(firmware_link_check PROPERTIES LABELS hil TIMEOUT 180)
+# The A/B slots from C on the firmware (target/firmware/slots_main.c): run under QEMU, and the
+# same nm check as bench.elf (the slot code linked with the firmware's no-syscall rules).
+add_test(NAME firmware_slots_qemu
+         COMMAND ${CMAKE_COMMAND} -DQEMU=${IMUCAL_QEMU_ARM} -DELF=${_fw_dir}/slots_check.elf
+                 -P ${_fw_hil}/run_firmware_slots.cmake)
+add_test(NAME firmware_slots_link_check
+         COMMAND ${CMAKE_COMMAND} -DNM=${IMUCAL_ARM_NM} -DELF=${_fw_dir}/slots_check.elf
+                 -P ${_fw_hil}/check_firmware_symbols.cmake)
+set_tests_properties(firmware_slots_qemu firmware_slots_link_check PROPERTIES LABELS hil TIMEOUT 180)
 foreach(probe malloc printf new throw)
   add_test(NAME firmware_link_rejects_${probe}
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${_fw_dir} -DPROBE=${probe}

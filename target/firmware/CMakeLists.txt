@@ -78,6 +78,15 @@ if(EXISTS ${_nn_blob})
   target_link_options(nn_bench PRIVATE -Wl,-Map=${CMAKE_BINARY_DIR}/nn_bench.map)
 endif()
 
+# slots_check.elf: the A/B calibration slots (imucal/slots.h) from C on a RAM-backed NOR flash,
+# with the main blob (slots_main.c; run and nm-checked by cmake/ImucalFirmware.cmake).
+add_executable(slots_check slots_main.c ${IMUCAL_FIRMWARE_BLOB})
+set_target_properties(slots_check PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      LINK_DEPENDS ${_ld})
+set_source_files_properties(slots_main.c PROPERTIES COMPILE_OPTIONS "-std=c11;-pedantic-errors")
+target_compile_definitions(slots_check PRIVATE IMUCAL_FIRMWARE_BLOB_SYMBOL=${IMUCAL_BLOB_SYM})
+target_link_libraries(slots_check PRIVATE imucal_runtime imucal_common imucal_fw_board imucal_embedded_flags)
+
 # Link probes (not built by default): each references one thing the embedded subset forbids and
 # must fail to link. tests/hil/run_link_probe.cmake builds them and expects the undefined symbol.
 foreach(probe malloc printf new throw)

@@ -135,7 +135,8 @@ imucal_status_t boot(const imucal_slots_t* slots, const char* expected_sensor_id
   }
   const bool candidate[2] = {scan(*slots, 0, result.slot[0]), scan(*slots, 1, result.slot[1])};
   // Newest first; on a tie (which the writer never produces) A first.
-  const int first = candidate[1] && (!candidate[0] || result.slot[1].sequence > result.slot[0].sequence) ? 1 : 0;
+  const int first =
+      candidate[1] && (!candidate[0] || result.slot[1].sequence > result.slot[0].sequence) ? 1 : 0;
   const int order[2] = {first, 1 - first};
   for (int index : order) {
     if (!candidate[index]) continue;

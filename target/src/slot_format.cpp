@@ -12,7 +12,8 @@ bool valid_layout(const imucal_slots_t& slots) noexcept {
   if (f == nullptr || f->read == nullptr || f->erase_page == nullptr || f->program == nullptr) {
     return false;
   }
-  if (f->page_size == 0u || !valid_write_size(f->write_size) || f->page_size % f->write_size != 0u) {
+  if (f->page_size == 0u || !valid_write_size(f->write_size) ||
+      f->page_size % f->write_size != 0u) {
     return false;
   }
   const std::uint64_t size = slots.slot_size;

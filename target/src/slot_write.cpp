@@ -126,7 +126,8 @@ extern "C" imucal_slot_write_status_t imucal_slot_write(const imucal_slots_t* sl
   if (st != IMUCAL_SLOT_WRITE_OK) return st;
   const std::uint32_t crc = imucal::crc32(blob, n);
   std::uint32_t crc_back = 0u;
-  if (!crc_of_range(flash, base + g.payload_offset, n, crc_back)) return IMUCAL_SLOT_WRITE_ERR_FLASH;
+  if (!crc_of_range(flash, base + g.payload_offset, n, crc_back))
+    return IMUCAL_SLOT_WRITE_ERR_FLASH;
   if (crc_back != crc) return IMUCAL_SLOT_WRITE_ERR_VERIFY;
   // 3. the header
   Header header;
@@ -140,6 +141,7 @@ extern "C" imucal_slot_write_status_t imucal_slot_write(const imucal_slots_t* sl
   // 4. the commit marker
   st = program_unit(flash, base + g.marker_offset, kCommit, kCommitBytes, g.marker_unit);
   if (st != IMUCAL_SLOT_WRITE_OK) return st;
-  if (written_slot != nullptr) *written_slot = target == 0 ? IMUCAL_BOOT_SLOT_A : IMUCAL_BOOT_SLOT_B;
+  if (written_slot != nullptr)
+    *written_slot = target == 0 ? IMUCAL_BOOT_SLOT_A : IMUCAL_BOOT_SLOT_B;
   return IMUCAL_SLOT_WRITE_OK;
 }

@@ -65,8 +65,9 @@ imucal_status_t imucal_slots_boot(const imucal_slots_t* slots, const char* expec
 }
 
 uint32_t imucal_slot_payload_offset(uint32_t write_size) {
-  return imucal::slot::valid_write_size(write_size) ? imucal::slot::geometry(write_size).payload_offset
-                                                    : 0u;
+  return imucal::slot::valid_write_size(write_size)
+             ? imucal::slot::geometry(write_size).payload_offset
+             : 0u;
 }
 
 const char* imucal_boot_source_name(imucal_boot_source_t source) {

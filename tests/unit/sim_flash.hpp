@@ -52,8 +52,7 @@ struct SimFlash {
 
   // Physical result of programming `data` over `old`.
   std::uint8_t programmed(std::uint8_t old, std::uint8_t data) const {
-    return erased == 0xFFu ? static_cast<std::uint8_t>(old & data)
-                           : static_cast<std::uint8_t>(old | data);
+    return erased == 0xFFu ? static_cast<std::uint8_t>(old & data) : static_cast<std::uint8_t>(old | data);
   }
   std::uint8_t random_bits() { return static_cast<std::uint8_t>(rng() & 0xFFu); }
 
@@ -101,8 +100,8 @@ struct SimFlash {
     if (size == 0u || offset % write_size != 0u || size % write_size != 0u ||
         static_cast<std::uint64_t>(offset) + size > mem.size() ||
         offset / page_size != (offset + size - 1u) / page_size) {
-      violations.push_back("program of " + std::to_string(size) + " B at " +
-                           std::to_string(offset) + ": unaligned, out of range or across a page");
+      violations.push_back("program of " + std::to_string(size) + " B at " + std::to_string(offset) +
+                           ": unaligned, out of range or across a page");
       return -2;
     }
     for (std::uint32_t i = 0; i < size; ++i) {

@@ -46,8 +46,7 @@ struct Bench {
   }
   imucal_boot_source_t write(imucal_boot_source_t in_use, const std::vector<std::uint8_t>& blob) {
     imucal_boot_source_t written = IMUCAL_BOOT_NONE;
-    REQUIRE(imucal_slot_write(&slots, in_use, blob.data(), blob.size(), &written) ==
-            IMUCAL_SLOT_WRITE_OK);
+    REQUIRE(imucal_slot_write(&slots, in_use, blob.data(), blob.size(), &written) == IMUCAL_SLOT_WRITE_OK);
     REQUIRE(flash.violations.empty());
     return written;
   }
@@ -59,8 +58,8 @@ const std::vector<std::uint8_t>& cal() {
   return b;
 }
 const std::vector<std::uint8_t>& ref() {
-  static const auto b = slotfix::with_sensor_id(
-      slotfix::read_model("models/golden/reference_model.bin"), slotfix::kSensor);
+  static const auto b =
+      slotfix::with_sensor_id(slotfix::read_model("models/golden/reference_model.bin"), slotfix::kSensor);
   return b;
 }
 
@@ -91,8 +90,7 @@ TEST_CASE("slot layout: header, commit marker and payload at the documented offs
   CHECK(imucal_slot_payload_offset(128) == 0);
 }
 
-TEST_CASE("empty flash boots identity: outputs = inputs, every sample flagged uncalibrated",
-          "[slots]") {
+TEST_CASE("empty flash boots identity: outputs = inputs, every sample flagged uncalibrated", "[slots]") {
   Bench b;
   const imucal_boot_result_t r = b.boot();
   CHECK(r.source == IMUCAL_BOOT_NONE);
@@ -223,8 +221,7 @@ TEST_CASE("each refusal falls back to the other slot and names its reason", "[sl
   }
 }
 
-TEST_CASE("the writer never touches the slot in use, even when the other slot is newer",
-          "[slots]") {
+TEST_CASE("the writer never touches the slot in use, even when the other slot is newer", "[slots]") {
   Bench b;
   REQUIRE(b.write(IMUCAL_BOOT_NONE, cal()) == IMUCAL_BOOT_SLOT_A);
   // B gets a newer blob for another sensor: boot stays on A.
@@ -249,10 +246,9 @@ TEST_CASE("writer refusals leave the flash as it was", "[slots]") {
         IMUCAL_SLOT_WRITE_ERR_SIZE);
   CHECK(imucal_slot_write(&b.slots, IMUCAL_BOOT_SLOT_A, cal().data(), 0, nullptr) ==
         IMUCAL_SLOT_WRITE_ERR_SIZE);
-  CHECK(imucal_slot_write(&b.slots, IMUCAL_BOOT_SLOT_A, nullptr, 10, nullptr) ==
-        IMUCAL_SLOT_WRITE_ERR_NULL);
-  CHECK(imucal_slot_write(&b.slots, static_cast<imucal_boot_source_t>(7), cal().data(),
-                          cal().size(), nullptr) == IMUCAL_SLOT_WRITE_ERR_IN_USE);
+  CHECK(imucal_slot_write(&b.slots, IMUCAL_BOOT_SLOT_A, nullptr, 10, nullptr) == IMUCAL_SLOT_WRITE_ERR_NULL);
+  CHECK(imucal_slot_write(&b.slots, static_cast<imucal_boot_source_t>(7), cal().data(), cal().size(),
+                          nullptr) == IMUCAL_SLOT_WRITE_ERR_IN_USE);
   imucal_slots_t bad = b.slots;
   bad.slot_offset[1] = 4096;  // overlaps A
   CHECK(imucal_slot_write(&bad, IMUCAL_BOOT_SLOT_A, cal().data(), cal().size(), nullptr) ==
@@ -269,8 +265,8 @@ TEST_CASE("writer refusals leave the flash as it was", "[slots]") {
         IMUCAL_SLOT_WRITE_ERR_LAYOUT);
   // A bad geometry at boot: identity and BAD_VALUE.
   imucal_boot_result_t r{};
-  CHECK(imucal::boot_from_slots(bad, slotfix::kSensor, *b.rt, b.scratch.data(), b.scratch.size(),
-                                r) == IMUCAL_ERR_BAD_VALUE);
+  CHECK(imucal::boot_from_slots(bad, slotfix::kSensor, *b.rt, b.scratch.data(), b.scratch.size(), r) ==
+        IMUCAL_ERR_BAD_VALUE);
   CHECK(r.source == IMUCAL_BOOT_NONE);
   CHECK(b.rt->identity());
   // Sequence numbers exhausted.
@@ -323,8 +319,8 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
     static imucal_runtime_t c_rt;
     imucal_runtime_init(&c_rt);
     imucal_boot_result_t rc{};
-    REQUIRE(imucal_slots_boot(&b.slots, slotfix::kSensor, &c_rt, b.scratch.data(),
-                              b.scratch.size(), &rc) == IMUCAL_OK);
+    REQUIRE(imucal_slots_boot(&b.slots, slotfix::kSensor, &c_rt, b.scratch.data(), b.scratch.size(), &rc) ==
+            IMUCAL_OK);
     CHECK(rc.source == r.source);
     CHECK(rc.slot[0].state == r.slot[0].state);
     CHECK(rc.slot[1].sequence == r.slot[1].sequence);
@@ -343,8 +339,7 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
   static imucal_runtime_t c_rt;
   imucal_runtime_init(&c_rt);
   imucal_boot_result_t rc{};
-  CHECK(imucal_slots_boot(nullptr, slotfix::kSensor, &c_rt, nullptr, 0, &rc) ==
-        IMUCAL_ERR_BAD_VALUE);
+  CHECK(imucal_slots_boot(nullptr, slotfix::kSensor, &c_rt, nullptr, 0, &rc) == IMUCAL_ERR_BAD_VALUE);
   CHECK(rc.source == IMUCAL_BOOT_NONE);
   CHECK(imucal_slots_boot(nullptr, nullptr, &c_rt, nullptr, 0, &rc) == IMUCAL_ERR_NULL);
   float g[3], a[3];
@@ -354,8 +349,7 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
   CHECK(a[2] == 9.8f);
   CHECK(imucal_load_identity(nullptr) == IMUCAL_ERR_NULL);
   CHECK(std::string(imucal_slot_state_name(IMUCAL_SLOT_SENSOR_MISMATCH)) == "blob for another sensor");
-  CHECK(std::string(imucal_boot_source_name(static_cast<imucal_boot_source_t>(9))) ==
-        "unknown boot source");
+  CHECK(std::string(imucal_boot_source_name(static_cast<imucal_boot_source_t>(9))) == "unknown boot source");
 }
 
 TEST_CASE("the simulated flash enforces NOR rules and tears writes at a cut", "[slots][sim]") {
@@ -363,8 +357,8 @@ TEST_CASE("the simulated flash enforces NOR rules and tears writes at a cut", "[
   const std::uint8_t data[8] = {0x0F, 0xF0, 0x00, 0xFF, 0x12, 0x34, 0x56, 0x78};
   REQUIRE(f.program(0, data, 8) == 0);
   CHECK(f.mem[0] == 0x0F);
-  CHECK(f.program(0, data, 8) == -2);  // a unit programmed twice
-  CHECK(f.program(4, data, 8) == -2);  // unaligned
+  CHECK(f.program(0, data, 8) == -2);    // a unit programmed twice
+  CHECK(f.program(4, data, 8) == -2);    // unaligned
   CHECK(f.program(252, data, 8) == -2);  // across a page
   CHECK(f.violations.size() == 3);
   f.violations.clear();

@@ -29,8 +29,7 @@ inline std::vector<std::uint8_t> read_model(const std::string& rel) {
 }
 
 // The same model with another sensor id, re-encoded.
-inline std::vector<std::uint8_t> with_sensor_id(const std::vector<std::uint8_t>& blob,
-                                                const char* id) {
+inline std::vector<std::uint8_t> with_sensor_id(const std::vector<std::uint8_t>& blob, const char* id) {
   auto m = std::make_unique<imucal::Model>();
   if (imucal::blob_parse(blob.data(), blob.size(), *m) != IMUCAL_OK) {
     throw std::runtime_error("with_sensor_id: blob does not parse");

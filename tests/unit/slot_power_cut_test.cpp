@@ -82,17 +82,16 @@ struct Rig {
   imucal_boot_result_t boot(bool mapped) {
     imucal_boot_result_t r{};
     dev_mapped.mapped = flash.mem.data();
-    const imucal_status_t st = imucal::boot_from_slots(mapped ? slots_mapped : slots_read,
-                                                       slotfix::kSensor, *rt, scratch.data(),
-                                                       scratch.size(), r);
+    const imucal_status_t st = imucal::boot_from_slots(mapped ? slots_mapped : slots_read, slotfix::kSensor,
+                                                       *rt, scratch.data(), scratch.size(), r);
     if (st != IMUCAL_OK) FAIL("boot_from_slots: " << imucal_status_name(st));
     return r;
   }
 };
 
-Outcome classify(Rig& rig, const imucal_boot_result_t& r, const Fingerprint& old_fp,
-                 std::uint32_t old_crc, bool old_none, const Fingerprint& new_fp,
-                 std::uint32_t new_crc, const Fingerprint& identity_fp) {
+Outcome classify(Rig& rig, const imucal_boot_result_t& r, const Fingerprint& old_fp, std::uint32_t old_crc,
+                 bool old_none, const Fingerprint& new_fp, std::uint32_t new_crc,
+                 const Fingerprint& identity_fp) {
   const Fingerprint fp = slotfix::fingerprint(*rig.rt);
   if (r.source == IMUCAL_BOOT_NONE) return fp == identity_fp ? Outcome::kNone : Outcome::kMix;
   const std::uint32_t crc = r.slot[r.source == IMUCAL_BOOT_SLOT_A ? 0 : 1].payload_crc32;
@@ -144,8 +143,7 @@ Tally run_update(Rig& rig, const Geometry& g, const Update& u, std::vector<std::
   const std::vector<std::uint8_t> final_state = f.mem;
   const imucal_boot_result_t after = rig.boot(false);
   const Outcome final_outcome = t.done;
-  REQUIRE(classify(rig, after, old_fp, old_crc, old_none, new_fp, new_crc, identity_fp) ==
-          final_outcome);
+  REQUIRE(classify(rig, after, old_fp, old_crc, old_none, new_fp, new_crc, identity_fp) == final_outcome);
 
   // The marker's last byte is the last event but for the padding of its program unit.
   const std::uint32_t marker_unit = ((8u + g.write - 1u) / g.write) * g.write;
@@ -166,10 +164,11 @@ Tally run_update(Rig& rig, const Geometry& g, const Update& u, std::vector<std::
           imucal_slot_write(&rig.slots_read, before.source, u.blob.data(), n, nullptr);
       f.power_on();
       auto where = [&] {
-        return std::string(g.name) + ", " + u.name + ", " + (clean ? "clean" : "torn") +
-               " cut at event " + std::to_string(k) + " of " + std::to_string(events);
+        return std::string(g.name) + ", " + u.name + ", " + (clean ? "clean" : "torn") + " cut at event " +
+               std::to_string(k) + " of " + std::to_string(events);
       };
-      if (st != IMUCAL_SLOT_WRITE_ERR_FLASH) FAIL(where() << ": write returned " << imucal_slot_write_status_name(st));
+      if (st != IMUCAL_SLOT_WRITE_ERR_FLASH)
+        FAIL(where() << ": write returned " << imucal_slot_write_status_name(st));
       if (!f.violations.empty()) FAIL(where() << ": " << f.violations.front());
       if (std::memcmp(f.mem.data(), snapshot.data(), lo) != 0 ||
           std::memcmp(f.mem.data() + hi, snapshot.data() + hi, f.mem.size() - hi) != 0) {
@@ -187,7 +186,8 @@ Tally run_update(Rig& rig, const Geometry& g, const Update& u, std::vector<std::
       } else if (o == Outcome::kOld || o == Outcome::kNone) {
         ok = (o == Outcome::kNone) == old_none && (!u.valid || !marker_done);
       }
-      if (!ok) FAIL(where() << ": boot gave " << outcome_name(o) << " from " << imucal_boot_source_name(r.source));
+      if (!ok)
+        FAIL(where() << ": boot gave " << outcome_name(o) << " from " << imucal_boot_source_name(r.source));
       ++t.cuts;
       (o == Outcome::kOld ? t.old_ : o == Outcome::kNew ? t.new_ : t.none) += 1;
 
@@ -196,7 +196,8 @@ Tally run_update(Rig& rig, const Geometry& g, const Update& u, std::vector<std::
       ++t.rewrites;
       const imucal_slot_write_status_t again =
           imucal_slot_write(&rig.slots_read, r.source, u.blob.data(), n, nullptr);
-      if (again != IMUCAL_SLOT_WRITE_OK) FAIL(where() << ": rewrite returned " << imucal_slot_write_status_name(again));
+      if (again != IMUCAL_SLOT_WRITE_OK)
+        FAIL(where() << ": rewrite returned " << imucal_slot_write_status_name(again));
       const imucal_boot_result_t r2 = rig.boot(k % 2 == 0);
       const Outcome o2 = classify(rig, r2, old_fp, old_crc, old_none, new_fp, new_crc, identity_fp);
       if (o2 != final_outcome) FAIL(where() << ": after the rewrite boot gave " << outcome_name(o2));
@@ -213,14 +214,13 @@ TEST_CASE("a power cut at any flash write of an update boots the old or the new 
           "[slots][power-cut]") {
   const std::vector<std::uint8_t> cal = slotfix::read_model("models/xsens-mti-g-710-default.bin");
   const std::vector<std::uint8_t> net = slotfix::read_model("models/golden/format_v1_network.bin");
-  const std::vector<std::uint8_t> ref_ours = slotfix::with_sensor_id(
-      slotfix::read_model("models/golden/reference_model.bin"), slotfix::kSensor);
+  const std::vector<std::uint8_t> ref_ours =
+      slotfix::with_sensor_id(slotfix::read_model("models/golden/reference_model.bin"), slotfix::kSensor);
   const std::vector<Update> updates = {
       {"empty -> A (classical, 228 B)", cal, true, IMUCAL_BOOT_SLOT_A},
       {"A -> B (reference LSTM, 6716 B)", ref_ours, true, IMUCAL_BOOT_SLOT_B},
       {"B -> A (network, 1196 B)", net, true, IMUCAL_BOOT_SLOT_A},
-      {"other sensor -> B (1196 B)", slotfix::with_sensor_id(net, "mpu6050-0001"), false,
-       IMUCAL_BOOT_SLOT_B},
+      {"other sensor -> B (1196 B)", slotfix::with_sensor_id(net, "mpu6050-0001"), false, IMUCAL_BOOT_SLOT_B},
       {"corrupted payload -> B (228 B)", slotfix::corrupted(slotfix::other_calibration()), false,
        IMUCAL_BOOT_SLOT_B},
       {"A -> B (classical, 228 B)", slotfix::other_calibration(), true, IMUCAL_BOOT_SLOT_B},
@@ -232,19 +232,22 @@ TEST_CASE("a power cut at any flash write of an update boots the old or the new 
       {"512 B pages, 16 B writes, erased 0x00", 512, 16, 0x00, 8192},
   };
   Tally total;
-  std::printf("slot power-cut test: every programmed byte and every page erase of each update is a\n"
-              "cut point, cut torn (partly done, random bits) and clean (just before it)\n");
+  std::printf(
+      "slot power-cut test: every programmed byte and every page erase of each update is a\n"
+      "cut point, cut torn (partly done, random bits) and clean (just before it)\n");
   for (const Geometry& g : geometries) {
     Rig rig(g);
     std::vector<std::uint8_t> current;
     std::printf("\n%s, slots of %u B:\n", g.name, g.slot);
-    std::printf("  %-34s %6s %6s %5s %6s %6s %4s %5s %8s %5s\n", "update", "erases", "bytes",
-                "calls", "cuts", "old", "new", "none", "rewrites", "uncut");
+    std::printf("  %-34s %6s %6s %5s %6s %6s %4s %5s %8s %5s\n", "update", "erases", "bytes", "calls", "cuts",
+                "old", "new", "none", "rewrites", "uncut");
     for (const Update& u : updates) {
       const Tally t = run_update(rig, g, u, current, identity_fp);
-      std::printf("  %-34s %6lld %6lld %5lld %6lld %6lld %4lld %5lld %8lld %5s\n", u.name,
-                  t.erases, t.program_bytes, t.program_calls, t.cuts, t.old_, t.new_, t.none,
-                  t.rewrites, t.done == Outcome::kNew ? "new" : t.done == Outcome::kOld ? "old" : "none");
+      std::printf("  %-34s %6lld %6lld %5lld %6lld %6lld %4lld %5lld %8lld %5s\n", u.name, t.erases,
+                  t.program_bytes, t.program_calls, t.cuts, t.old_, t.new_, t.none, t.rewrites,
+                  t.done == Outcome::kNew   ? "new"
+                  : t.done == Outcome::kOld ? "old"
+                                            : "none");
       total.cuts += t.cuts;
       total.old_ += t.old_;
       total.new_ += t.new_;
@@ -252,8 +255,9 @@ TEST_CASE("a power cut at any flash write of an update boots the old or the new 
       total.rewrites += t.rewrites;
     }
   }
-  std::printf("\nall: %lld cuts: %lld old, %lld new, %lld none (identity: only while the first "
-              "update was cut), 0 mixed; %lld rewrites after a cut, all ending as the uncut run\n",
-              total.cuts, total.old_, total.new_, total.none, total.rewrites);
+  std::printf(
+      "\nall: %lld cuts: %lld old, %lld new, %lld none (identity: only while the first "
+      "update was cut), 0 mixed; %lld rewrites after a cut, all ending as the uncut run\n",
+      total.cuts, total.old_, total.new_, total.none, total.rewrites);
   REQUIRE(total.cuts == total.old_ + total.new_ + total.none);
 }

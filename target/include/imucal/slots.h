@@ -13,14 +13,14 @@
  *   0           slot header, 32 bytes (programmed as a unit of round_up(32, W) bytes):
  *                 0 u8[4] magic "IMSL"     4 u16 layout_version (1)   6 u16 header_size (32)
  *                 8 u32 sequence (1 .. 0xFFFFFFFE; larger = newer)
- *                12 u32 payload_size (bytes of the blob)   16 u32 payload_crc32 (CRC-32 of the blob)
- *                20 u32 flags (0)   24 u32 reserved (0)   28 u32 header_crc32 (CRC-32 of bytes 0..27)
- *   H = round_up(32, W)
- *               commit marker, 8 bytes "IMCOMMIT" (programmed as a unit of round_up(8, W) bytes)
+ *                12 u32 payload_size (bytes of the blob)   16 u32 payload_crc32 (CRC-32 of the
+ * blob) 20 u32 flags (0)   24 u32 reserved (0)   28 u32 header_crc32 (CRC-32 of bytes 0..27) H =
+ * round_up(32, W) commit marker, 8 bytes "IMCOMMIT" (programmed as a unit of round_up(8, W) bytes)
  *   P = H + round_up(8, W)
  *               payload: the imucal blob itself (docs/blob-format.md), payload_size bytes; its
  *               last program unit is padded with erased_value.
- *   For W <= 8: marker at 32, payload at 40.   CRC-32 is the zlib one (common/include/imucal/crc32.hpp).
+ *   For W <= 8: marker at 32, payload at 40.   CRC-32 is the zlib one
+ * (common/include/imucal/crc32.hpp).
  *
  * Update sequence (imucal_slot_write), into the slot NOT in use (the other one than the boot took):
  *   1. erase the pages the new image covers, first page (the header) first;
@@ -61,10 +61,10 @@ extern "C" {
 /* The flash device, implemented by the application. Offsets are absolute device offsets. Each
  * function returns 0 on success, anything else on failure. */
 typedef struct imucal_flash {
-  void* ctx;              /* passed back to every call */
-  uint32_t page_size;     /* erase unit, bytes */
-  uint32_t write_size;    /* program unit, bytes: 1, 2, 4, 8, 16, 32 or 64; divides page_size */
-  uint8_t erased_value;   /* every byte after an erase: 0xFF for NOR */
+  void* ctx;            /* passed back to every call */
+  uint32_t page_size;   /* erase unit, bytes */
+  uint32_t write_size;  /* program unit, bytes: 1, 2, 4, 8, 16, 32 or 64; divides page_size */
+  uint8_t erased_value; /* every byte after an erase: 0xFF for NOR */
   int (*read)(void* ctx, uint32_t offset, uint8_t* dst, uint32_t size);
   int (*erase_page)(void* ctx, uint32_t offset); /* offset is page-aligned */
   int (*program)(void* ctx, uint32_t offset, const uint8_t* src, uint32_t size);
@@ -73,7 +73,8 @@ typedef struct imucal_flash {
   const uint8_t* mapped;
 } imucal_flash_t;
 
-/* Two slots of slot_size bytes (a multiple of page_size) at page-aligned, non-overlapping offsets. */
+/* Two slots of slot_size bytes (a multiple of page_size) at page-aligned, non-overlapping offsets.
+ */
 typedef struct imucal_slots {
   const imucal_flash_t* flash;
   uint32_t slot_offset[2]; /* [0] slot A, [1] slot B */
@@ -81,19 +82,19 @@ typedef struct imucal_slots {
 } imucal_slots_t;
 
 typedef enum imucal_boot_source {
-  IMUCAL_BOOT_NONE = 0,   /* no slot usable: identity, every sample IMUCAL_SAMPLE_UNCALIBRATED */
+  IMUCAL_BOOT_NONE = 0, /* no slot usable: identity, every sample IMUCAL_SAMPLE_UNCALIBRATED */
   IMUCAL_BOOT_SLOT_A = 1,
   IMUCAL_BOOT_SLOT_B = 2
 } imucal_boot_source_t;
 
 /* What boot found in one slot. Values are part of the outside contract: append, never renumber. */
 typedef enum imucal_slot_state {
-  IMUCAL_SLOT_EMPTY = 0,           /* the 32 header bytes are all erased_value */
-  IMUCAL_SLOT_BAD_HEADER = 1,      /* magic, version, size, flags or header CRC wrong (torn/foreign) */
-  IMUCAL_SLOT_BAD_SIZE = 2,        /* payload_size 0 or beyond the slot's end */
-  IMUCAL_SLOT_UNCOMMITTED = 3,     /* header valid, commit marker missing or torn */
-  IMUCAL_SLOT_BAD_PAYLOAD = 4,     /* payload CRC-32 differs from the header's */
-  IMUCAL_SLOT_READ_ERROR = 5,      /* the flash read() failed */
+  IMUCAL_SLOT_EMPTY = 0,       /* the 32 header bytes are all erased_value */
+  IMUCAL_SLOT_BAD_HEADER = 1,  /* magic, version, size, flags or header CRC wrong (torn/foreign) */
+  IMUCAL_SLOT_BAD_SIZE = 2,    /* payload_size 0 or beyond the slot's end */
+  IMUCAL_SLOT_UNCOMMITTED = 3, /* header valid, commit marker missing or torn */
+  IMUCAL_SLOT_BAD_PAYLOAD = 4, /* payload CRC-32 differs from the header's */
+  IMUCAL_SLOT_READ_ERROR = 5,  /* the flash read() failed */
   IMUCAL_SLOT_SCRATCH_SMALL = 6,   /* the blob does not fit the scratch buffer given to boot */
   IMUCAL_SLOT_BLOB_REFUSED = 7,    /* imucal_load refused the blob: why in blob_status */
   IMUCAL_SLOT_SENSOR_MISMATCH = 8, /* the blob is valid but for another sensor id */
@@ -117,13 +118,13 @@ typedef struct imucal_boot_result {
 /* Results of imucal_slot_write. */
 typedef enum imucal_slot_write_status {
   IMUCAL_SLOT_WRITE_OK = 0,
-  IMUCAL_SLOT_WRITE_ERR_NULL = 1,      /* null slots, flash, callback or blob */
-  IMUCAL_SLOT_WRITE_ERR_LAYOUT = 2,    /* geometry invalid (see imucal_slots_t, imucal_flash_t) */
-  IMUCAL_SLOT_WRITE_ERR_SIZE = 3,      /* blob empty or larger than slot_size - payload offset */
-  IMUCAL_SLOT_WRITE_ERR_FLASH = 4,     /* read/erase/program returned non-zero */
-  IMUCAL_SLOT_WRITE_ERR_VERIFY = 5,    /* read-back differs (erase or program did not take) */
-  IMUCAL_SLOT_WRITE_ERR_SEQUENCE = 6,  /* sequence numbers exhausted (0xFFFFFFFE reached) */
-  IMUCAL_SLOT_WRITE_ERR_IN_USE = 7     /* in_use is not an imucal_boot_source_t value */
+  IMUCAL_SLOT_WRITE_ERR_NULL = 1,     /* null slots, flash, callback or blob */
+  IMUCAL_SLOT_WRITE_ERR_LAYOUT = 2,   /* geometry invalid (see imucal_slots_t, imucal_flash_t) */
+  IMUCAL_SLOT_WRITE_ERR_SIZE = 3,     /* blob empty or larger than slot_size - payload offset */
+  IMUCAL_SLOT_WRITE_ERR_FLASH = 4,    /* read/erase/program returned non-zero */
+  IMUCAL_SLOT_WRITE_ERR_VERIFY = 5,   /* read-back differs (erase or program did not take) */
+  IMUCAL_SLOT_WRITE_ERR_SEQUENCE = 6, /* sequence numbers exhausted (0xFFFFFFFE reached) */
+  IMUCAL_SLOT_WRITE_ERR_IN_USE = 7    /* in_use is not an imucal_boot_source_t value */
 } imucal_slot_write_status_t;
 
 /* Boot: validates both slots, loads the newest usable blob for `expected_sensor_id` into `rt`
