@@ -86,8 +86,10 @@ static uint32_t mismatches(imucal_runtime_t* rt, imucal_runtime_t* ref) {
       memcpy(gr, g, sizeof gr);
       memcpy(ar, a, sizeof ar);
       fr = IMUCAL_SAMPLE_UNCALIBRATED;
-      if (!isfinite(g[0]) || !isfinite(g[1]) || !isfinite(g[2])) fr |= IMUCAL_SAMPLE_GYRO_NON_FINITE;
-      if (!isfinite(a[0]) || !isfinite(a[1]) || !isfinite(a[2])) fr |= IMUCAL_SAMPLE_ACCEL_NON_FINITE;
+      if (!isfinite(g[0]) || !isfinite(g[1]) || !isfinite(g[2]))
+        fr |= IMUCAL_SAMPLE_GYRO_NON_FINITE;
+      if (!isfinite(a[0]) || !isfinite(a[1]) || !isfinite(a[2]))
+        fr |= IMUCAL_SAMPLE_ACCEL_NON_FINITE;
     }
     /* by bits: a NaN output compares equal to the same NaN */
     if (f != fr || memcmp(go, gr, sizeof go) != 0 || memcmp(ao, ar, sizeof ao) != 0) ++bad;
@@ -164,9 +166,10 @@ int main(void) {
   imucal_slots_boot(&slots, id, &g_rt, g_scratch, sizeof g_scratch, &r);
   imucal_bench_end();
   insns = ticks_to_insns((imucal_bench_t0 - imucal_bench_t1) & 0x00FFFFFFu);
-  report("first write", &r,
-         w == IMUCAL_SLOT_WRITE_OK && written == IMUCAL_BOOT_SLOT_A && r.source == IMUCAL_BOOT_SLOT_A,
-         mismatches(&g_rt, &g_ref));
+  report(
+      "first write", &r,
+      w == IMUCAL_SLOT_WRITE_OK && written == IMUCAL_BOOT_SLOT_A && r.source == IMUCAL_BOOT_SLOT_A,
+      mismatches(&g_rt, &g_ref));
 
   w = imucal_slot_write(&slots, r.source, blob, size, &written);
   imucal_slots_boot(&slots, id, &g_rt, g_scratch, sizeof g_scratch, &r);

@@ -27,7 +27,8 @@ struct Bench {
   simflash::SimFlash flash;
   imucal_flash_t dev{};
   imucal_slots_t slots{};
-  std::unique_ptr<imucal::Runtime> rt = std::make_unique<imucal::Runtime>();
+  std::unique_ptr<slotfix::TestRuntime> holder = slotfix::make_runtime();
+  imucal::Runtime* rt = &holder->rt;
   std::vector<std::uint8_t> scratch = std::vector<std::uint8_t>(16384);
 
   Bench(std::uint32_t page = 256, std::uint32_t write = 1, std::uint8_t erased = 0xFF,
@@ -317,7 +318,7 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
     CHECK(slotfix::fingerprint(*b.rt) == slotfix::fingerprint_of(ref()));
 
     static imucal_runtime_t c_rt;
-    imucal_runtime_init(&c_rt);
+    slotfix::init_c_runtime(&c_rt);
     imucal_boot_result_t rc{};
     REQUIRE(imucal_slots_boot(&b.slots, slotfix::kSensor, &c_rt, b.scratch.data(), b.scratch.size(), &rc) ==
             IMUCAL_OK);
@@ -337,7 +338,7 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
     }
   }
   static imucal_runtime_t c_rt;
-  imucal_runtime_init(&c_rt);
+  slotfix::init_c_runtime(&c_rt);
   imucal_boot_result_t rc{};
   CHECK(imucal_slots_boot(nullptr, slotfix::kSensor, &c_rt, nullptr, 0, &rc) == IMUCAL_ERR_BAD_VALUE);
   CHECK(rc.source == IMUCAL_BOOT_NONE);

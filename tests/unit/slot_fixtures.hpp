@@ -15,11 +15,35 @@
 
 #include "blob_fixtures.hpp"
 #include "imucal/blob_codec.hpp"
+#include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
 
 namespace slotfix {
 
 inline constexpr const char* kSensor = "xsens-mti-g-710";
+
+// A runtime that loads every blob these tests use (networks included). The runtime whose memory
+// is sized by the blob (imucal_runtime.h then defines IMUCAL_RUNTIME_INLINE_ARENA_BYTES) gets an
+// arena for any blob within the capacities; the fixed-storage runtime needs none.
+struct TestRuntime {
+#ifdef IMUCAL_RUNTIME_INLINE_ARENA_BYTES
+  alignas(imucal::kArenaAlign) unsigned char arena[imucal::kMaxArenaBytes];
+  imucal::Runtime rt{arena, sizeof arena};
+#else
+  imucal::Runtime rt;
+#endif
+};
+inline std::unique_ptr<TestRuntime> make_runtime() { return std::make_unique<TestRuntime>(); }
+
+// The same for the C API: imucal_runtime_init, with an arena when the runtime takes one.
+inline void init_c_runtime(imucal_runtime_t* rt) {
+#ifdef IMUCAL_RUNTIME_INLINE_ARENA_BYTES
+  static IMUCAL_ARENA(arena, imucal::kMaxArenaBytes);
+  imucal_runtime_init_arena(rt, &arena, sizeof arena);
+#else
+  imucal_runtime_init(rt);
+#endif
+}
 
 inline std::vector<std::uint8_t> read_model(const std::string& rel) {
   const std::string path = std::string(IMUCAL_SOURCE_DIR) + "/" + rel;
@@ -88,13 +112,14 @@ inline Fingerprint fingerprint(imucal::Runtime& rt) {
 
 // Fingerprint of a runtime loaded straight from `blob` (or identity when blob is empty).
 inline Fingerprint fingerprint_of(const std::vector<std::uint8_t>& blob) {
-  auto rt = std::make_unique<imucal::Runtime>();
+  auto holder = make_runtime();
+  imucal::Runtime& rt = holder->rt;
   if (blob.empty()) {
-    rt->load_identity();
-  } else if (rt->load(blob.data(), blob.size()) != IMUCAL_OK) {
+    rt.load_identity();
+  } else if (rt.load(blob.data(), blob.size()) != IMUCAL_OK) {
     throw std::runtime_error("fingerprint_of: blob does not load");
   }
-  return fingerprint(*rt);
+  return fingerprint(rt);
 }
 
 }  // namespace slotfix

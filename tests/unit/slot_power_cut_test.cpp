@@ -58,7 +58,8 @@ struct Rig {
   imucal_flash_t dev_mapped{};
   imucal_slots_t slots_read{};
   imucal_slots_t slots_mapped{};
-  std::unique_ptr<imucal::Runtime> rt = std::make_unique<imucal::Runtime>();
+  std::unique_ptr<slotfix::TestRuntime> holder = slotfix::make_runtime();
+  imucal::Runtime* rt = &holder->rt;
   std::vector<std::uint8_t> scratch = std::vector<std::uint8_t>(16384);
 
   explicit Rig(const Geometry& g) : flash(3 * g.page + 2 * g.slot, g.page, g.write, g.erased) {
