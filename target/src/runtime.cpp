@@ -128,6 +128,7 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
 
 void Runtime::unload() noexcept {
   loaded_ = false;
+  identity_ = false;
   temp_ = &kNoTemperature;
   net_ = nullptr;
   arena_used_ = 0;
@@ -192,6 +193,11 @@ imucal_status_t Runtime::load(const std::uint8_t* data, std::size_t size) noexce
   arena_used_ = layout.total;
   loaded_ = true;
   return IMUCAL_OK;
+}
+
+void Runtime::load_identity() noexcept {
+  unload();
+  identity_ = true;
 }
 
 imucal_status_t Runtime::bind(const char* expected_sensor_id) noexcept {

@@ -119,4 +119,10 @@ size_t imucal_arena_used_bytes(const imucal_runtime_t* rt) {
   return rt != nullptr ? as_runtime(rt)->arena_used_bytes() : 0u;
 }
 
+imucal_status_t imucal_load_identity(imucal_runtime_t* rt) {
+  if (rt == nullptr) return IMUCAL_ERR_NULL;
+  as_runtime(rt)->load_identity();
+  return IMUCAL_OK;
+}
+
 }  // extern "C"

@@ -1,5 +1,6 @@
 // imucal::Runtime, the per-sample side: correct() (correction.hpp's correct_sample on the loaded
 // parameters and arena network) and reset(). noexcept, bounded, no allocation.
+#include <cmath>
 #include <limits>
 
 #include "imucal/runtime.hpp"
@@ -28,6 +29,16 @@ void Runtime::reset() noexcept {
 }
 
 std::uint32_t Runtime::correct(const ImuSample& in, CorrectedSample& out) noexcept {
+  if (!loaded_ && identity_) {  // load_identity(): outputs = inputs, flagged uncalibrated
+    std::uint32_t flags = IMUCAL_SAMPLE_UNCALIBRATED;
+    for (int i = 0; i < 3; ++i) {
+      out.gyro[i] = in.gyro[i];
+      out.accel[i] = in.accel[i];
+      if (!std::isfinite(in.gyro[i])) flags |= IMUCAL_SAMPLE_GYRO_NON_FINITE;
+      if (!std::isfinite(in.accel[i])) flags |= IMUCAL_SAMPLE_ACCEL_NON_FINITE;
+    }
+    return flags;
+  }
   if (!loaded_) {
     fill_nan3(out.gyro);
     fill_nan3(out.accel);

@@ -89,6 +89,8 @@ uint32_t imucal_format_version(const imucal_runtime_t* rt);
 uint32_t imucal_blob_crc(const imucal_runtime_t* rt);       /* CRC-32 (zlib's) of the whole blob */
 size_t imucal_arena_bytes(const imucal_runtime_t* rt);      /* the arena it was given */
 size_t imucal_arena_used_bytes(const imucal_runtime_t* rt); /* what the loaded blob uses */
+/* Identity instead of a blob: outputs = inputs, every sample IMUCAL_SAMPLE_UNCALIBRATED. */
+imucal_status_t imucal_load_identity(imucal_runtime_t* rt);
 
 #ifdef __cplusplus
 }

@@ -92,6 +92,11 @@ class Runtime {
   // Corrects one sample; returns IMUCAL_SAMPLE_* flags (0 = normal).
   std::uint32_t correct(const ImuSample& in, CorrectedSample& out) noexcept;
 
+  // Identity instead of a blob (nothing valid for this sensor): outputs = inputs, every sample
+  // flagged IMUCAL_SAMPLE_UNCALIBRATED (+ the non-finite flags); loaded() stays false. A load()
+  // or a refused bind() ends it.
+  void load_identity() noexcept;
+
   // Clears sample-to-sample state (the NN's recurrent state); the loaded model stays.
   void reset() noexcept;
 
@@ -101,6 +106,8 @@ class Runtime {
   imucal_status_t bind(const char* expected_sensor_id) noexcept;
 
   bool loaded() const noexcept { return loaded_; }
+  // Whether load_identity() is in force (outputs = inputs, flagged uncalibrated).
+  bool identity() const noexcept { return identity_; }
   // Metadata of the loaded blob ("", 0 when nothing is loaded).
   const char* sensor_id() const noexcept { return sensor_id_; }
   float sample_rate_hz() const noexcept { return sample_rate_hz_; }  // the blob's nominal rate
@@ -134,6 +141,7 @@ class Runtime {
   std::uint16_t format_version_ = 0;
   std::uint8_t gyro_units_ = 0, accel_units_ = 0;
   bool loaded_ = false;
+  bool identity_ = false;
   char sensor_id_[kSensorIdBytes] = {};
 
   static const TemperatureTerms<float> kNoTemperature;
