@@ -2,35 +2,30 @@
 # toolchains/arm-none-eabi-cortex-m4f.cmake, or `cmake --preset cortex-m4f`; the host build
 # drives this as an ExternalProject, cmake/ImucalFirmware.cmake).
 #
-# The CPU flags live here, not in the toolchain file (DESIGN note 12), and are applied to the
-# runtime libraries too so that every object shares the hard-float ABI. The link has no C++ runtime
+# The CPU flags come from the toolchain file (CMAKE_<LANG>_FLAGS_INIT), so every object of the
+# build, the runtime libraries included, shares the hard-float ABI; the runtime's own compile flags
+# (IMUCAL_FIRMWARE_OPT, sections) are cmake/ImucalEmbedded.cmake's. The link has no C++ runtime
 # and no syscall stubs (-nostdlib; newlib-nano's libc only for memcpy/memset, libm, libgcc), so a
 # malloc, printf, operator new or throw anywhere fails the link (DESIGN note 13); the
 # imucal_link_probe_* targets demonstrate it and firmware_link_check checks the symbols with nm.
 include(${CMAKE_CURRENT_SOURCE_DIR}/ImucalBlob.cmake)
 
-set(IMUCAL_FIRMWARE_CPU_FLAGS -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
-set(IMUCAL_FIRMWARE_OPT -O2 CACHE STRING "Optimisation flag of the whole cross build (-O2, -O3, -Os)")
 set(IMUCAL_FIRMWARE_STACK_SIZE 8192 CACHE STRING "Firmware stack bytes (linker script)")
 set(_ld ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)
 
-# Compile flags for everything in the cross build: CPU, IMUCAL_FIRMWARE_OPT (placed after the
-# build type's flags, so it wins over Release's -O3),
+# Compile flags of the firmware's own sources (the CPU flags are the toolchain's):
+# IMUCAL_FIRMWARE_OPT (placed after the build type's flags, so it wins over Release's -O3),
 # no exceptions/RTTI, one section per function/object for --gc-sections. -fno-math-errno lets
 # std::isfinite/fabs stay builtins. -fstack-usage writes each object's .su (static frame sizes).
 add_library(imucal_cortex_m4f INTERFACE)
 target_compile_options(imucal_cortex_m4f INTERFACE
-  ${IMUCAL_FIRMWARE_CPU_FLAGS} ${IMUCAL_FIRMWARE_OPT} -ffunction-sections -fdata-sections -fno-math-errno -fstack-usage
+  ${IMUCAL_FIRMWARE_OPT} -ffunction-sections -fdata-sections -fno-math-errno -fstack-usage
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit>)
 target_link_options(imucal_cortex_m4f INTERFACE
-  ${IMUCAL_FIRMWARE_CPU_FLAGS} -nostdlib -T${_ld} -Wl,--gc-sections
-  -Wl,--defsym=IMUCAL_STACK_SIZE=${IMUCAL_FIRMWARE_STACK_SIZE})
+  -nostdlib -T${_ld} -Wl,--gc-sections -Wl,--defsym=IMUCAL_STACK_SIZE=${IMUCAL_FIRMWARE_STACK_SIZE})
 # newlib-nano libc (string functions only get pulled in), libm, libgcc; no libnosys/librdimon,
 # no libstdc++/libsupc++.
 target_link_libraries(imucal_cortex_m4f INTERFACE -Wl,--start-group c_nano m gcc -Wl,--end-group)
-foreach(lib imucal_common imucal_runtime)
-  target_link_libraries(${lib} PRIVATE imucal_cortex_m4f)
-endforeach()
 
 # Board support: startup, semihosting, stack paint, SysTick, line output.
 add_library(imucal_fw_board STATIC startup.c fw_support.c bench_markers.c)

@@ -129,7 +129,7 @@ DemoResult run_demo(const DemoOptions& opt) {
     };
     add(kBlobName, std::string(r.blob.begin(), r.blob.end()));
     add(kCalName, calibration_to_json(cal).dump(2) + "\n");
-    add(std::string(kCFile) + ".h", blob_c_header(kCArray, r.blob.size()));
+    add(std::string(kCFile) + ".h", blob_c_header(kCArray, r.blob));
     add(std::string(kCFile) + ".c", blob_c_source(r.blob, kCArray, std::string(kCFile) + ".h"));
     for (auto& f : files) {
       f->commit();

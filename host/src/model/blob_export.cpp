@@ -55,7 +55,7 @@ BlobExportResult export_blob(const BlobExportOptions& a) {
   }
   std::string c_src, c_hdr;
   if (!a.c_array.empty()) {
-    c_hdr = blob_c_header(a.c_array, blob.size());
+    c_hdr = blob_c_header(a.c_array, blob);
     c_src = blob_c_source(blob, a.c_array, a.c_array + ".h");
   }
   // Write everything to temporaries first, then rename: no partial set of outputs on failure.

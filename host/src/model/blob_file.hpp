@@ -16,10 +16,12 @@ std::vector<std::uint8_t> encode_blob(const Model& m);  // throws InputError if 
 std::unique_ptr<Model> decode_blob(const std::vector<std::uint8_t>& bytes, const std::string& source);
 std::vector<std::uint8_t> read_blob_file(const std::string& path);
 
-// NAME.c / NAME.h: `extern const unsigned char NAME[]` (4-byte aligned) and
-// `extern const unsigned int NAME_size`. The C identifier must be valid.
+// NAME.c / NAME.h: `extern const unsigned char NAME[]` (4-byte aligned by IMUCAL_BLOB_ALIGN:
+// C11 _Alignas, C++11 alignas, or the IAR / Arm Compiler 5 / GCC / Clang / MSVC spelling) and
+// `extern const unsigned int NAME_size`. The C identifier must be valid. The header names the
+// blob's format version and size.
 std::string blob_c_source(const std::vector<std::uint8_t>& blob, const std::string& name,
                           const std::string& header_file);
-std::string blob_c_header(const std::string& name, std::size_t size);
+std::string blob_c_header(const std::string& name, const std::vector<std::uint8_t>& blob);
 
 }  // namespace imucal::host
