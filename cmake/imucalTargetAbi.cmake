@@ -90,14 +90,14 @@ function(imucal_check_consumer_abi built_abi built_flags ok_var msg_var)
   imucal_probe_target_abi(abi FLAGS ${dir_opts})
   if(NOT abi STREQUAL built_abi)
     set(${ok_var} FALSE PARENT_SCOPE)
-    set(${msg_var}
-        "this installed imucal runtime was built for the ABI\n    ${built_abi}\n  (flags: ${built_flags}) "
+    string(CONCAT msg
+        "this installed imucal runtime was built for the ABI\n    ${built_abi}\n  (flags: ${built_flags})\n  "
         "but this project compiles for\n    ${abi}\n  (CMAKE_C_FLAGS: '${CMAKE_C_FLAGS}'). Objects of the "
         "two would fail to link or fault at run time. Configure this project with the same CPU "
         "flags for every target (the toolchain file imucal was built with, e.g. "
         "toolchains/arm-none-eabi-cortex-m4f.cmake from imucal's source tree), or build imucal with "
         "your flags (add_subdirectory, or a cross build + cmake --install with your toolchain file). "
-        "A project that sets its CPU flags per target can skip this check with -DIMUCAL_ABI_CHECK=OFF."
-        PARENT_SCOPE)
+        "A project that sets its CPU flags per target can skip this check with -DIMUCAL_ABI_CHECK=OFF.")
+    set(${msg_var} "${msg}" PARENT_SCOPE)
   endif()
 endfunction()

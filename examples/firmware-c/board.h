@@ -6,10 +6,10 @@
 
 #include <stdint.h>
 
-void board_puts(const char* s);        /* a NUL-terminated string */
-void board_put_u32(uint32_t v);        /* decimal */
-void board_put_hex(uint32_t v);        /* 8 lower-case hex digits, no prefix */
-void board_put_fixed(float v);         /* sign and 5 decimals ("+0.00012"), "nan", "inf" */
+void board_puts(const char* s);                        /* a NUL-terminated string */
+void board_put_u32(uint32_t v);                        /* decimal */
+void board_put_hex(uint32_t v);                        /* 8 lower-case hex digits, no prefix */
+void board_put_fixed(float v);                         /* sign and 5 decimals ("+0.00012"), "nan", "inf" */
 void board_exit(int status) __attribute__((noreturn)); /* QEMU exits with this status */
 
 #endif /* EXAMPLE_BOARD_H */

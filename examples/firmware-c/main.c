@@ -34,8 +34,8 @@
 static imucal_runtime_t g_imu_cal;
 
 /* Raw samples as the driver would deliver them (sensor frame, rad/s and m/s^2, deg C): at rest,
-   then turning about z at 0.5 rad/s tilted by (0.3, -0.2) m/s^2, then a dropped gyro reading (NaN) and an accel reading past
-   the blob's 50 m/s^2 range, both of which come back flagged. */
+   then turning about z at 0.5 rad/s, tilted, then a dropped gyro reading (NaN) and an accel
+   reading past the blob's 50 m/s^2 range, both of which come back flagged. */
 typedef struct raw_sample {
   float gyro[3];
   float accel[3];
@@ -91,17 +91,23 @@ static void print_vector(const char* name, const float v[3], const char* unit) {
   board_puts(unit);
 }
 
+static void print_float_bits(const float* v, int n) {
+  int k;
+  for (k = 0; k < n; ++k) {
+    board_puts(" ");
+    board_put_hex(float_bits(v[k]));
+  }
+}
+
 static void print_bits(uint32_t i, const raw_sample* in, const float gyro[3], const float accel[3],
                        uint32_t flags) {
-  int k;
   board_puts("bits ");
   board_put_u32(i);
-  for (k = 0; k < 3; ++k) { board_puts(" "); board_put_hex(float_bits(in->gyro[k])); }
-  for (k = 0; k < 3; ++k) { board_puts(" "); board_put_hex(float_bits(in->accel[k])); }
-  board_puts(" ");
-  board_put_hex(float_bits(in->temp_c));
-  for (k = 0; k < 3; ++k) { board_puts(" "); board_put_hex(float_bits(gyro[k])); }
-  for (k = 0; k < 3; ++k) { board_puts(" "); board_put_hex(float_bits(accel[k])); }
+  print_float_bits(in->gyro, 3);
+  print_float_bits(in->accel, 3);
+  print_float_bits(&in->temp_c, 1);
+  print_float_bits(gyro, 3);
+  print_float_bits(accel, 3);
   board_puts(" ");
   board_put_hex(flags);
   board_puts("\n");

@@ -58,6 +58,5 @@ __attribute__((section(".isr_vector"), used)) const struct {
   isr_fn system[15];
 } g_vectors = {__stack_top,
                {Reset_Handler, NMI_Handler, HardFault_Handler, MemManage_Handler, BusFault_Handler,
-                UsageFault_Handler, 0, 0, 0, 0, Default_Handler /* SVC */,
-                Default_Handler /* DebugMon */, 0, Default_Handler /* PendSV */,
-                Default_Handler /* SysTick */}};
+                UsageFault_Handler, 0, 0, 0, 0, Default_Handler /* SVC */, Default_Handler /* DebugMon */, 0,
+                Default_Handler /* PendSV */, Default_Handler /* SysTick */}};
