@@ -21,11 +21,13 @@ file(READ ${WORK}/test_blob.c src)
 if(NOT src MATCHES "IMUCAL_BLOB_ALIGN const unsigned char test_blob\\[")
   message(FATAL_ERROR "test_blob.c does not define the array with IMUCAL_BLOB_ALIGN:\n${src}")
 endif()
-set(check "#include \"test_blob.c\"\n"
-          "typedef char test_blob_aligned[(__alignof__(test_blob) >= 4) ? 1 : -1];\n"
-          "int main(void) { return (test_blob[0] == 0x49 && test_blob_size > 64u) ? 0 : 1; }\n")
-file(WRITE ${WORK}/check.c ${check})
-file(WRITE ${WORK}/check.cpp ${check})
+set(check [=[
+#include "test_blob.c"
+typedef char test_blob_aligned[(__alignof__(test_blob) >= 4) ? 1 : -1];
+int main(void) { return (test_blob[0] == 0x49 && test_blob_size > 64u) ? 0 : 1; }
+]=])
+file(WRITE ${WORK}/check.c "${check}")
+file(WRITE ${WORK}/check.cpp "${check}")
 
 set(n 0)
 foreach(combo "CC;c89;c" "CC;c99;c" "CC;c11;c" "CXX;c++11;cpp" "CXX;c++17;cpp"
