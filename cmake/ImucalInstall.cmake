@@ -16,8 +16,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/common/include/ ${PROJECT_SOURCE_DIR}/ta
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT runtime
         FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
 install(TARGETS imucal_runtime imucal_common EXPORT imucalTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime)
 install(EXPORT imucalTargets NAMESPACE imucal:: DESTINATION ${IMUCAL_INSTALL_CMAKEDIR} COMPONENT runtime)
 
 # The ABI this build compiled the runtime for (imucal_check_build_abi), recorded in the config.
