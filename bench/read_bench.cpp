@@ -50,7 +50,8 @@ int make_file(const char* path, std::size_t rows, int cols) {
 
 int main(int argc, char** argv) {
   if (argc >= 4 && std::string(argv[1]) == "--make")
-    return make_file(argv[2], static_cast<std::size_t>(std::atof(argv[3])), argc > 4 ? std::atoi(argv[4]) : 7);
+    return make_file(argv[2], static_cast<std::size_t>(std::atof(argv[3])),
+                     argc > 4 ? std::atoi(argv[4]) : 7);
   if (argc < 2) {
     std::fprintf(stderr, "usage: read_bench FILE.csv [repeats] | read_bench --make FILE.csv ROWS [COLS]\n");
     return 2;

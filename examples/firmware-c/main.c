@@ -54,18 +54,18 @@ static const raw_sample kStream[] = {
 };
 #define STREAM_LENGTH (sizeof kStream / sizeof kStream[0])
 
-/* Is the loaded blob for this sensor? 1 if so. The blob header holds the sensor id at offset 8,
-   32 bytes, NUL-padded (docs/blob-format.md); imucal_load has already checked that it is
-   NUL-terminated printable ASCII and covered by the header CRC. (Once the C API has
-   imucal_bind(rt, expected_id), this whole function is `return imucal_bind(rt, expected) ==
-   IMUCAL_OK;`.) */
-static int check_sensor(imucal_runtime_t* rt, const uint8_t* blob, const char* expected) {
-  const char* id = (const char*)(blob + 8);
-  (void)rt;
+/* Is the loaded blob for this sensor? 1 if so. imucal_bind compares the blob's sensor id (exact,
+   case-sensitive) with the one this firmware expects; on a mismatch it unloads the runtime
+   (IMUCAL_ERR_SENSOR_MISMATCH), so a wrong blob can never correct a sample. */
+static int check_sensor(imucal_runtime_t* rt, const char* expected) {
+  imucal_status_t st;
   board_puts("sensor ");
-  board_puts(id);
-  if (strncmp(id, expected, 32) != 0) {
-    board_puts(" mismatch, expected ");
+  board_puts(imucal_sensor_id(rt)); /* before bind: a refused bind unloads the runtime */
+  st = imucal_bind(rt, expected);
+  if (st != IMUCAL_OK) {
+    board_puts(" ");
+    board_puts(imucal_status_name(st));
+    board_puts(", expected ");
     board_puts(expected);
     board_puts("\n");
     return 0;
@@ -138,7 +138,7 @@ int main(void) {
 
   /* 2. Bind: a valid blob for another sensor is as wrong as a corrupt one. A product would run
         uncalibrated (raw samples, flagged) and report it; the example stops. */
-  if (!check_sensor(&g_imu_cal, blob, EXAMPLE_SENSOR_ID)) return 2;
+  if (!check_sensor(&g_imu_cal, EXAMPLE_SENSOR_ID)) return 2;
 
   /* 3. Correct each sample (noexcept, allocation-free, constant time per sample). */
   for (i = 0; i < STREAM_LENGTH; ++i) {

@@ -44,7 +44,8 @@ TEST_CASE("csv reader: every value is the double std::from_chars reads", "[reade
       std::memcpy(&v, &b, sizeof v);
     } while (!std::isfinite(v));
     const double small = std::ldexp(static_cast<double>(bits(rng) >> 11), -53) - 0.5;
-    text += std::to_string(r) + "," + imucal::host::format_number(v) + "," + imucal::host::format_number(small) + "\n";
+    text += std::to_string(r) + "," + imucal::host::format_number(v) + "," +
+            imucal::host::format_number(small) + "\n";
     want.push_back(v);
     want.push_back(small);
   }
@@ -80,16 +81,25 @@ TEST_CASE("csv reader: every value is the double std::from_chars reads", "[reade
 TEST_CASE("csv reader: messages name the line and the column; the field count first", "[readers][csv]") {
   cli::TempDir d;
   const std::string p = d / "in.csv";
-  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2\n1,x,2\n"), Contains(p + ":3: column 'gx': expected a number, got 'x'"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2\n1,1\n"), Contains(p + ":3: expected 3 fields as in the header, got 2"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2,3\n"), Contains(p + ":2: expected 3 fields as in the header, got 4"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2\n1,x,2\n"),
+                    Contains(p + ":3: column 'gx': expected a number, got 'x'"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2\n1,1\n"),
+                    Contains(p + ":3: expected 3 fields as in the header, got 2"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2,3\n"),
+                    Contains(p + ":2: expected 3 fields as in the header, got 4"));
   // A bad value on a row of the wrong width: the width is what is reported.
-  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,x\n"), Contains(p + ":2: expected 3 fields as in the header, got 2"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,\n"), Contains(p + ":2: column 'gy': expected a number, got ''"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,nan\n"), Contains(p + ":2: column 'gx': value is nan (not finite)"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1e400\n"), Contains(p + ":2: column 'gx': 1e400 is beyond the range of a double"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1e5x\n"), Contains(p + ":2: column 'gx': expected a number, got '1e5x'"));
-  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1 2\n"), Contains(p + ":2: column 'gx': expected a number, got '1 2'"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,x\n"),
+                    Contains(p + ":2: expected 3 fields as in the header, got 2"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,\n"),
+                    Contains(p + ":2: column 'gy': expected a number, got ''"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,nan\n"),
+                    Contains(p + ":2: column 'gx': value is nan (not finite)"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1e400\n"),
+                    Contains(p + ":2: column 'gx': 1e400 is beyond the range of a double"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1e5x\n"),
+                    Contains(p + ":2: column 'gx': expected a number, got '1e5x'"));
+  CHECK_THROWS_WITH(read_text(d, "t,gx\n0,1 2\n"),
+                    Contains(p + ":2: column 'gx': expected a number, got '1 2'"));
   CHECK_THROWS_WITH(read_text(d, "t,gx\n0,++1\n"), Contains("expected a number, got '++1'"));
   CHECK_THROWS_WITH(read_text(d, "t,gx\n1,0\n# c\n1,0\n"),
                     Contains(p + ":4: column 't': time goes backwards or repeats (1 after 1)"));
@@ -103,10 +113,11 @@ TEST_CASE("csv reader: BOM, CRLF, comments, metadata, long lines, no final newli
           "[readers][csv]") {
   cli::TempDir d;
   const std::string label(5u << 20, 'L');  // longer than a 4 MiB block
-  const Recording r = read_text(
-      d, "\xEF\xBB\xBF# sensor_id = abc\r\n# imucal rate_hz=200\r\nt,gx,label,,\r\n0,1,a,,\r\n\r\n# mid\r\n  \r\n"
-         "0.005,2," +
-             label + "\r\n0.01,3,c");
+  const Recording r = read_text(d,
+                                "\xEF\xBB\xBF# sensor_id = abc\r\n# imucal "
+                                "rate_hz=200\r\nt,gx,label,,\r\n0,1,a,,\r\n\r\n# mid\r\n  \r\n"
+                                "0.005,2," +
+                                    label + "\r\n0.01,3,c");
   CHECK(r.metadata.at("sensor_id") == "abc");
   CHECK(r.metadata.at("rate_hz") == "200");
   REQUIRE(r.rows() == 3);

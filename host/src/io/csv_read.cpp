@@ -158,7 +158,8 @@ Columns read_header(std::string_view t, const std::string& path, std::size_t lin
   std::set<std::string> seen;
   for (std::size_t i = 0; i < c.header.size(); ++i) {
     const std::string& h = c.header[i];
-    if (h.empty()) throw InputError(where(path, lineno) + "column " + std::to_string(i + 1) + " has an empty name");
+    if (h.empty())
+      throw InputError(where(path, lineno) + "column " + std::to_string(i + 1) + " has an empty name");
     if (!seen.insert(h).second) throw InputError(where(path, lineno) + "column '" + h + "' appears twice");
     rec.column_order.push_back(h);
   }
@@ -173,7 +174,8 @@ Columns read_header(std::string_view t, const std::string& path, std::size_t lin
 
 class RowParser {
  public:
-  RowParser(const std::string& path, const CsvReadOptions& opt, const Columns& c) : path_(path), opt_(opt), c_(c) {}
+  RowParser(const std::string& path, const CsvReadOptions& opt, const Columns& c)
+      : path_(path), opt_(opt), c_(c) {}
 
   // One data row (the line untrimmed, not blank, not a comment).
   void parse(std::string_view line, std::size_t lineno) {
@@ -185,7 +187,7 @@ class RowParser {
     for (std::size_t i = 0; i < nh; ++i) {
       const char* next = c_.num[i] != nullptr ? fast_number(p, end, i) : nullptr;
       if (next == nullptr) next = slow_field(p, end, i);
-      if (next == end && i + 1 < nh) check_field_count();  // too few fields: throws
+      if (next == end && i + 1 < nh) check_field_count();   // too few fields: throws
       if (next != end && i + 1 == nh) check_field_count();  // more fields than the header names
       p = next == end ? end : next + 1;
     }
@@ -220,7 +222,9 @@ class RowParser {
     return comma;
   }
 
-  std::size_t fields() const { return 1 + static_cast<std::size_t>(std::count(line_.begin(), line_.end(), ',')); }
+  std::size_t fields() const {
+    return 1 + static_cast<std::size_t>(std::count(line_.begin(), line_.end(), ','));
+  }
   // The count is checked before any value (as a row of the wrong width is reported first).
   void check_field_count() const {
     const std::size_t n = fields();
