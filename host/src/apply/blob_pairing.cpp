@@ -110,10 +110,11 @@ std::vector<std::string> pairing_notes(const Recording& rec, const Model& blob, 
                     ": the pairing by sensor was not checked (set sensor_id in the recording's metadata, or "
                     "--sensor-id at export)");
   }
-  if (recording_rate_hz(rec) <= 0 || !(blob.sample_rate_hz > 0)) {
+  const bool rec_rate_known = recording_rate_hz(rec) > 0;  // a median over every step of t: once
+  if (!rec_rate_known || !(blob.sample_rate_hz > 0)) {
     notes.push_back("note: " +
-                    std::string(recording_rate_hz(rec) <= 0 ? rec.source + " has no rate_hz and no t"
-                                                            : blob_src + " states no sample rate") +
+                    std::string(!rec_rate_known ? rec.source + " has no rate_hz and no t"
+                                                : blob_src + " states no sample rate") +
                     ": the pairing by sample rate was not checked");
   }
   return notes;

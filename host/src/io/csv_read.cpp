@@ -27,6 +27,7 @@
 
 #include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/readers/text_lines.hpp"
 #include "io/recording.hpp"
 
 namespace imucal::host {
@@ -36,18 +37,13 @@ constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-std::string_view trim(std::string_view s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && blank(s[b])) ++b;
-  while (e > b && blank(s[e - 1])) --e;
-  return s.substr(b, e - b);
-}
+using readers::trim_view;  // blanks, tabs and CR off both ends
 
 std::vector<std::string> split_commas(std::string_view line) {
   std::vector<std::string> out;
   for (;;) {
     const std::size_t comma = line.find(',');
-    out.emplace_back(trim(line.substr(0, comma)));
+    out.emplace_back(trim_view(line.substr(0, comma)));
     if (comma == std::string_view::npos) break;
     line.remove_prefix(comma + 1);
   }
@@ -55,13 +51,13 @@ std::vector<std::string> split_commas(std::string_view line) {
 }
 
 void parse_metadata(std::string_view comment, std::map<std::string, std::string>& meta) {
-  std::string_view body = trim(comment);
-  if (body.substr(0, 7) == "imucal ") body = trim(body.substr(7));
+  std::string_view body = trim_view(comment);
+  if (body.substr(0, 7) == "imucal ") body = trim_view(body.substr(7));
   const std::size_t eq = body.find('=');
   if (eq == std::string_view::npos || eq == 0) return;
-  const std::string_view key = trim(body.substr(0, eq));
+  const std::string_view key = trim_view(body.substr(0, eq));
   if (key.find(' ') != std::string_view::npos) return;
-  meta[std::string(key)] = std::string(trim(body.substr(eq + 1)));
+  meta[std::string(key)] = std::string(trim_view(body.substr(eq + 1)));
 }
 
 enum class Parsed { kNumber, kNotANumber, kOutOfRange };
@@ -214,7 +210,7 @@ class RowParser {
   const char* slow_field(const char* p, const char* end, std::size_t i) {
     const char* comma = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
     if (comma == nullptr) comma = end;
-    const std::string_view cell = trim(std::string_view(p, static_cast<std::size_t>(comma - p)));
+    const std::string_view cell = trim_view(std::string_view(p, static_cast<std::size_t>(comma - p)));
     if (c_.num[i] != nullptr)
       c_.num[i]->push_back(number(cell, i));
     else
@@ -321,7 +317,7 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
       continue;
     }
     if (!rows) {
-      cols = read_header(trim(line), path, lineno, rec);
+      cols = read_header(trim_view(line), path, lineno, rec);
       rows = std::make_unique<RowParser>(path, opt, cols);
       reserve_rows(src, file_bytes, consumed, cols);
       continue;
