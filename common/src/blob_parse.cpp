@@ -16,7 +16,7 @@ bool finite(float v) noexcept { return std::isfinite(v); }
 bool invertible(const float m[9]) noexcept {
   double md[9], inv[9];
   for (int i = 0; i < 9; ++i) md[i] = static_cast<double>(m[i]);
-  if (!mat3_inverse(md, inv, 1e-12)) return false;
+  if (!mat3_inverse_f64(md, inv, 1e-12)) return false;
   for (int i = 0; i < 9; ++i) {
     if (!(inv[i] <= 3.0e38 && inv[i] >= -3.0e38)) return false;
   }

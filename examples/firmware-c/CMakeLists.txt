@@ -44,4 +44,7 @@ target_compile_options(imucal_example PRIVATE -Wall -Wextra -Wdouble-promotion -
 # or C++ exception anywhere is then an undefined reference at link time.
 target_link_options(imucal_example PRIVATE -nostdlib -T${_ld} -Wl,--gc-sections
                     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/imucal_example.map)
-target_link_libraries(imucal_example PRIVATE imucal::runtime -Wl,--start-group c_nano m gcc -Wl,--end-group)
+# imucal::common named before the toolchain's libraries: CMake would append it (a dependency of
+# imucal::runtime) after them, and its soft-double calls would find libgcc already passed.
+target_link_libraries(imucal_example PRIVATE imucal::runtime imucal::common
+                      -Wl,--start-group c_nano m gcc -Wl,--end-group)

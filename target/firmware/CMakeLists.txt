@@ -67,13 +67,14 @@ endif()
 set(_rt ${PROJECT_SOURCE_DIR}/target/src)
 set(_cm ${PROJECT_SOURCE_DIR}/common/src)
 add_library(imucal_runtime_classical STATIC ${_rt}/runtime.cpp ${_rt}/runtime_c.cpp
-            ${_rt}/runtime_correct.cpp ${_cm}/blob_parse.cpp ${_cm}/status_names.cpp)
+            ${_rt}/runtime_correct.cpp ${_cm}/blob_parse.cpp ${_cm}/mat3_inverse.cpp
+            ${_cm}/status_names.cpp)
 target_include_directories(imucal_runtime_classical PUBLIC ${PROJECT_SOURCE_DIR}/target/include
                            ${PROJECT_SOURCE_DIR}/common/include)
 target_compile_definitions(imucal_runtime_classical PRIVATE IMUCAL_RUNTIME_NN=0)
 target_link_libraries(imucal_runtime_classical PRIVATE imucal_cortex_m4f imucal_embedded_flags)
 set_source_files_properties(${_rt}/runtime.cpp ${_rt}/runtime_c.cpp ${_cm}/blob_parse.cpp
-                            ${_cm}/status_names.cpp PROPERTIES COMPILE_OPTIONS -Os)
+                            ${_cm}/mat3_inverse.cpp ${_cm}/status_names.cpp PROPERTIES COMPILE_OPTIONS -Os)
 add_executable(bench_classical bench_main.cpp c_api_check.c ${IMUCAL_FIRMWARE_BLOB})
 set_target_properties(bench_classical PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       LINK_DEPENDS ${_ld})
@@ -82,6 +83,15 @@ set_source_files_properties(${IMUCAL_FIRMWARE_BLOB} PROPERTIES INCLUDE_DIRECTORI
 target_compile_definitions(bench_classical PRIVATE IMUCAL_FIRMWARE_BLOB_SYMBOL=${IMUCAL_BLOB_SYM})
 target_link_libraries(bench_classical PRIVATE imucal_runtime_classical imucal_fw_board imucal_embedded_flags)
 target_link_options(bench_classical PRIVATE -Wl,-Map=${CMAKE_BINARY_DIR}/bench_classical.map)
+# classical_cpp.elf: the smallest C++ firmware on that runtime (load, bind, getters, correct; no C
+# API, no status texts): its map gives budgets.txt's classical_text, bench_classical.map (with the
+# C API and imucal_status_name) classical_c_text.
+add_executable(classical_cpp classical_cpp_main.cpp ${IMUCAL_FIRMWARE_BLOB})
+set_target_properties(classical_cpp PROPERTIES SUFFIX .elf RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      LINK_DEPENDS ${_ld})
+target_compile_definitions(classical_cpp PRIVATE IMUCAL_FIRMWARE_BLOB_SYMBOL=${IMUCAL_BLOB_SYM})
+target_link_libraries(classical_cpp PRIVATE imucal_runtime_classical imucal_fw_board imucal_embedded_flags)
+target_link_options(classical_cpp PRIVATE -Wl,-Map=${CMAKE_BINARY_DIR}/classical_cpp.map)
 
 # nn_bench.elf: the reference network model (models/golden: Eq. 2.13/2.14 + LSTM 6->16 + dense
 # 16->3) per-sample cost, Runtime::correct and each activation policy (bench_nn_main.cpp; run by

@@ -17,8 +17,6 @@
 
 namespace imucal {
 
-const TemperatureTerms<float> Runtime::kNoTemperature{};
-
 namespace {
 
 // The checks load() makes before it touches the runtime: the blob (blob_parse_spec), a network
@@ -129,7 +127,7 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
 void Runtime::unload() noexcept {
   loaded_ = false;
   identity_ = false;
-  temp_ = &kNoTemperature;
+  temp_ = nullptr;
   net_ = nullptr;
   arena_used_ = 0;
   blob_crc_ = 0;

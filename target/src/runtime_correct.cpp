@@ -46,12 +46,12 @@ std::uint32_t Runtime::correct(const ImuSample& in, CorrectedSample& out) noexce
   }
 #if IMUCAL_RUNTIME_NN
   if (net_ != nullptr) {
-    return correct_sample<float, nn::TargetActivations>(cal_, *temp_, limits_, *net_, net_->weights,
+    return correct_sample<float, nn::TargetActivations>(cal_, temp_, limits_, *net_, net_->weights,
                                                         *net_, in.gyro, in.accel, in.temp, out.gyro,
                                                         out.accel);
   }
 #endif
-  return correct_sample_classical(cal_, *temp_, limits_, in.gyro, in.accel, in.temp, out.gyro,
+  return correct_sample_classical(cal_, temp_, limits_, in.gyro, in.accel, in.temp, out.gyro,
                                   out.accel);
 }
 

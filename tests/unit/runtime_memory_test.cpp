@@ -107,7 +107,8 @@ TEST_CASE("a classical blob needs no arena; temperature terms need theirs", "[ru
   CHECK(small.rt->load(temp.data(), temp.size()) == IMUCAL_ERR_ARENA);
   REQUIRE(exact.rt->load(temp.data(), temp.size()) == IMUCAL_OK);
   CHECK(exact.rt->arena_used_bytes() == need);
-  CHECK(exact.rt->temperature().degree == 1);
+  REQUIRE(exact.rt->temperature() != nullptr);
+  CHECK(exact.rt->temperature()->degree == 1);
   // the C API's inline arena holds any classical blob's
   imucal_runtime_t c;
   imucal_runtime_init(&c);

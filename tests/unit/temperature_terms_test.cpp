@@ -276,7 +276,7 @@ TEST_CASE("every blob committed under models/ still loads, without temperature t
     auto rt = std::make_unique<imucal::testing::TestRuntime>();
     REQUIRE(rt->load(b.data(), b.size()) == IMUCAL_OK);
     CHECK(rt->format_version() == 1);
-    CHECK(rt->temperature().degree == 0);
+    CHECK(rt->temperature() == nullptr);  // no terms: none in the arena
     // and a model without terms is still written as that very version-1 blob
     auto m = std::make_unique<Model>();
     REQUIRE(blob_parse(b.data(), b.size(), *m) == IMUCAL_OK);

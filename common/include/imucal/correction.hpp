@@ -84,7 +84,7 @@ inline bool make_classical_params(const S accel_m[9], const S accel_b[3], const 
     any_g = any_g || g_sens[i] != S(0);
   }
   // Inverses in double whatever T is, then rounded once: the best T-precision M^-1.
-  if (!mat3_inverse(am, ai, 1e-12) || !mat3_inverse(gm, gi, 1e-12)) return false;
+  if (!mat3_inverse_f64(am, ai, 1e-12) || !mat3_inverse_f64(gm, gi, 1e-12)) return false;
   for (int i = 0; i < 9; ++i) {
     p.accel_inv[i] = static_cast<T>(ai[i]);
     p.gyro_inv[i] = static_cast<T>(gi[i]);
@@ -124,18 +124,19 @@ inline void correct_classical(const ClassicalParams<T>& p, const T gyro_meas[3],
                  p.use_g_sens ? p.gyro_g_sens : nullptr, accel_out);
 }
 
-// Step 1 with the sample's temperature (deg C): the overload above when p.temp.degree is 0 (flags
-// 0, temp unread), else the temperature-compensated form of the header. Returns
+// Step 1 with the sample's temperature (deg C): the overload above when t is null or its degree
+// is 0 (flags 0, temp unread), else the temperature-compensated form of the header. Returns
 // IMUCAL_SAMPLE_TEMP_CLIPPED / IMUCAL_SAMPLE_TEMP_NON_FINITE (temperature.hpp) or 0. In place as
 // above.
 template <typename T>
-inline std::uint32_t correct_classical(const ClassicalParams<T>& p, const TemperatureTerms<T>& t,
+inline std::uint32_t correct_classical(const ClassicalParams<T>& p, const TemperatureTerms<T>* tp,
                                        const T gyro_meas[3], const T accel_meas[3], T temp,
                                        T gyro_out[3], T accel_out[3]) noexcept {
-  if (t.degree == 0) {
+  if (tp == nullptr || tp->degree == 0) {
     correct_classical(p, gyro_meas, accel_meas, gyro_out, accel_out);
     return IMUCAL_SAMPLE_OK;
   }
+  const TemperatureTerms<T>& t = *tp;
   T dT;
   const std::uint32_t flags = temp_offset(t, temp, dT);
   T da[3], dg[3];
@@ -160,8 +161,8 @@ template <typename T>
 inline std::uint32_t correct_classical(const CorrectionParams<T>& p, const T gyro_meas[3],
                                        const T accel_meas[3], T temp, T gyro_out[3],
                                        T accel_out[3]) noexcept {
-  return correct_classical(static_cast<const ClassicalParams<T>&>(p), p.temp, gyro_meas, accel_meas,
-                           temp, gyro_out, accel_out);
+  return correct_classical(static_cast<const ClassicalParams<T>&>(p), &p.temp, gyro_meas,
+                           accel_meas, temp, gyro_out, accel_out);
 }
 
 // The forward model step 1 inverts, true -> measured: f_hat = M_a f + b_a, w_hat = M_g w + G f +
@@ -197,34 +198,37 @@ struct SampleLimits {
   T accel_range = T(0);
 };
 
-// The whole per-sample path: flags, step 1 (temperature terms t), then 2-5 when net.mode !=
-// kNone. Returns the IMUCAL_SAMPLE_* flags. Runs blind: everything was validated when p, t and net
-// were made. Plan, State as correct_network.
-// The input flags and step 1 of correct_sample (all of it for a model without a network).
+// One sensor's input flags: non_finite when a component is NaN/inf, else saturated when range > 0
+// and some |component| >= range, else 0.
+template <typename T>
+inline std::uint32_t input_flags(const T v[3], T range, std::uint32_t non_finite,
+                                 std::uint32_t saturated) noexcept {
+  using std::fabs;
+  using std::isfinite;
+  if (!(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]))) return non_finite;
+  if (range > T(0) && (fabs(v[0]) >= range || fabs(v[1]) >= range || fabs(v[2]) >= range)) {
+    return saturated;
+  }
+  return IMUCAL_SAMPLE_OK;
+}
+
+// The whole per-sample path: flags, step 1 (temperature terms t, nullptr: none), then 2-5 when
+// net.mode != kNone. Returns the IMUCAL_SAMPLE_* flags. Runs blind: everything was validated when
+// p, t and net were made. Plan, State as correct_network. The input flags and step 1 of
+// correct_sample (all of it for a model without a network).
 template <typename T>
 inline std::uint32_t correct_sample_classical(const ClassicalParams<T>& p,
-                                              const TemperatureTerms<T>& t,
+                                              const TemperatureTerms<T>* t,
                                               const SampleLimits<T>& lim, const T gyro_in[3],
                                               const T accel_in[3], T temp, T gyro_out[3],
                                               T accel_out[3]) noexcept {
-  using std::fabs;
-  using std::isfinite;
   const T nan = std::numeric_limits<T>::quiet_NaN();
-  std::uint32_t flags = IMUCAL_SAMPLE_OK;
-  const bool gyro_ok = isfinite(gyro_in[0]) && isfinite(gyro_in[1]) && isfinite(gyro_in[2]);
-  const bool accel_ok = isfinite(accel_in[0]) && isfinite(accel_in[1]) && isfinite(accel_in[2]);
-  if (!gyro_ok) flags |= IMUCAL_SAMPLE_GYRO_NON_FINITE;
-  if (!accel_ok) flags |= IMUCAL_SAMPLE_ACCEL_NON_FINITE;
-  if (gyro_ok && lim.gyro_range > T(0) &&
-      (fabs(gyro_in[0]) >= lim.gyro_range || fabs(gyro_in[1]) >= lim.gyro_range ||
-       fabs(gyro_in[2]) >= lim.gyro_range)) {
-    flags |= IMUCAL_SAMPLE_GYRO_SATURATED;
-  }
-  if (accel_ok && lim.accel_range > T(0) &&
-      (fabs(accel_in[0]) >= lim.accel_range || fabs(accel_in[1]) >= lim.accel_range ||
-       fabs(accel_in[2]) >= lim.accel_range)) {
-    flags |= IMUCAL_SAMPLE_ACCEL_SATURATED;
-  }
+  std::uint32_t flags = input_flags(gyro_in, lim.gyro_range, IMUCAL_SAMPLE_GYRO_NON_FINITE,
+                                    IMUCAL_SAMPLE_GYRO_SATURATED) |
+                        input_flags(accel_in, lim.accel_range, IMUCAL_SAMPLE_ACCEL_NON_FINITE,
+                                    IMUCAL_SAMPLE_ACCEL_SATURATED);
+  const bool gyro_ok = (flags & IMUCAL_SAMPLE_GYRO_NON_FINITE) == 0;
+  const bool accel_ok = (flags & IMUCAL_SAMPLE_ACCEL_NON_FINITE) == 0;
   flags |= correct_classical(p, t, gyro_in, accel_in, temp, gyro_out, accel_out);
   if (!accel_ok) {
     for (int i = 0; i < 3; ++i) accel_out[i] = nan;
@@ -239,7 +243,7 @@ inline std::uint32_t correct_sample_classical(const ClassicalParams<T>& p,
 }
 
 template <typename T, typename Act, typename Plan, typename State>
-inline std::uint32_t correct_sample(const ClassicalParams<T>& p, const TemperatureTerms<T>& t,
+inline std::uint32_t correct_sample(const ClassicalParams<T>& p, const TemperatureTerms<T>* t,
                                     const SampleLimits<T>& lim, const Plan& net, const T* weights,
                                     State& st, const T gyro_in[3], const T accel_in[3], T temp,
                                     T gyro_out[3], T accel_out[3]) noexcept {
@@ -274,7 +278,7 @@ inline std::uint32_t correct_sample(const CorrectionParams<T>& p, const SampleLi
                                     nn::NetworkState<T>& st, const T gyro_in[3],
                                     const T accel_in[3], T temp, T gyro_out[3],
                                     T accel_out[3]) noexcept {
-  return correct_sample<T, Act>(static_cast<const ClassicalParams<T>&>(p), p.temp, lim, net,
+  return correct_sample<T, Act>(static_cast<const ClassicalParams<T>&>(p), &p.temp, lim, net,
                                 weights, st, gyro_in, accel_in, temp, gyro_out, accel_out);
 }
 

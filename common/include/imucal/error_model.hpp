@@ -26,33 +26,42 @@ inline void mat3_mul_vec(const T m[9], const T x[3], T y[3]) noexcept {
   }
 }
 
-// Inverse of a 3x3 matrix by the adjugate. Returns false (and leaves inv untouched) when
-// |det| <= tiny * (max |m_ij|)^3, i.e. when M is numerically singular for the scalar type.
+// Inverse of a 3x3 matrix by the adjugate: inv = adj(M) / det, adj(M)_k = m[a] m[b] - m[c] m[d]
+// with the indices of kAdjugateTerms. Returns false (and leaves inv untouched) when
+// |det| <= tiny * (max |m_ij|)^3, i.e. when M is numerically singular for the scalar type. A
+// table and one loop, not nine written-out cofactors: on a part without a double FPU each product
+// is a call, and the loop is a fraction of the code. In double, out of line, once for the whole
+// build: mat3_inverse_f64 (common/src/mat3_inverse.cpp).
+struct Mat3AdjugateTerm {
+  unsigned char a, b, c, d;
+};
+inline constexpr Mat3AdjugateTerm kAdjugateTerms[9] = {
+    {4, 8, 5, 7}, {2, 7, 1, 8}, {1, 5, 2, 4},  // row 0 of adj(M)
+    {5, 6, 3, 8}, {0, 8, 2, 6}, {2, 3, 0, 5},  // row 1
+    {3, 7, 4, 6}, {1, 6, 0, 7}, {0, 4, 1, 3},  // row 2
+};
+
 template <typename T>
 inline bool mat3_inverse(const T m[9], T inv[9], T tiny) noexcept {
-  const T c00 = m[4] * m[8] - m[5] * m[7];
-  const T c01 = m[5] * m[6] - m[3] * m[8];
-  const T c02 = m[3] * m[7] - m[4] * m[6];
-  const T det = m[0] * c00 + m[1] * c01 + m[2] * c02;
+  T adj[9];
   T scale = T(0);
-  for (int i = 0; i < 9; ++i) {
-    const T a = m[i] < T(0) ? -m[i] : m[i];
+  for (int k = 0; k < 9; ++k) {
+    const Mat3AdjugateTerm& e = kAdjugateTerms[k];
+    adj[k] = m[e.a] * m[e.b] - m[e.c] * m[e.d];
+    const T a = m[k] < T(0) ? -m[k] : m[k];
     if (a > scale) scale = a;
   }
+  const T det = m[0] * adj[0] + m[1] * adj[3] + m[2] * adj[6];
   const T abs_det = det < T(0) ? -det : det;
   if (!(abs_det > tiny * scale * scale * scale)) return false;
   const T r = T(1) / det;
-  inv[0] = c00 * r;
-  inv[1] = (m[2] * m[7] - m[1] * m[8]) * r;
-  inv[2] = (m[1] * m[5] - m[2] * m[4]) * r;
-  inv[3] = c01 * r;
-  inv[4] = (m[0] * m[8] - m[2] * m[6]) * r;
-  inv[5] = (m[2] * m[3] - m[0] * m[5]) * r;
-  inv[6] = c02 * r;
-  inv[7] = (m[1] * m[6] - m[0] * m[7]) * r;
-  inv[8] = (m[0] * m[4] - m[1] * m[3]) * r;
+  for (int k = 0; k < 9; ++k) inv[k] = adj[k] * r;
   return true;
 }
+
+// mat3_inverse<double>, compiled once (common/src/mat3_inverse.cpp): what the blob parser and
+// the runtime's load use, so a firmware carries one copy.
+bool mat3_inverse_f64(const double m[9], double inv[9], double tiny) noexcept;
 
 // Forward model of one sensor, true -> measured: y = M x + b (+ G f when g is non-null).
 template <typename T>

@@ -117,9 +117,9 @@ class Runtime {
   std::uint32_t format_version() const noexcept { return format_version_; }
   std::uint32_t blob_crc() const noexcept { return blob_crc_; }  // CRC-32 of the whole blob
   // The classical correction as loaded: M^-1, b and G of both sensors (Eq. 2.13/2.14), the
-  // temperature terms (degree 0: none) and the saturation ranges.
+  // temperature terms (nullptr: the blob has none) and the saturation ranges.
   const ClassicalParams<float>& classical() const noexcept { return cal_; }
-  const TemperatureTerms<float>& temperature() const noexcept { return *temp_; }
+  const TemperatureTerms<float>* temperature() const noexcept { return temp_; }
   const SampleLimits<float>& limits() const noexcept { return limits_; }
 
   std::size_t arena_bytes() const noexcept { return arena_bytes_; }
@@ -131,7 +131,7 @@ class Runtime {
 
   ClassicalParams<float> cal_{};
   SampleLimits<float> limits_{};
-  const TemperatureTerms<float>* temp_ = &kNoTemperature;
+  const TemperatureTerms<float>* temp_ = nullptr;  // in the arena; nullptr: none
   detail::ArenaNetwork* net_ = nullptr;
   unsigned char* arena_ = nullptr;
   std::size_t arena_bytes_ = 0;
@@ -143,8 +143,6 @@ class Runtime {
   bool loaded_ = false;
   bool identity_ = false;
   char sensor_id_[kSensorIdBytes] = {};
-
-  static const TemperatureTerms<float> kNoTemperature;
 };
 
 // A Runtime with its arena inside (compile-time capacity): ArenaBytes >= required_bytes() of every

@@ -1,11 +1,11 @@
 // Activation functions of the network kernels, written once for every scalar type (double on the
 // host's reference path, float on the target). Two policies, chosen at compile time:
 //
-//   FastActivations (the Cortex-M4F's default) tanh: a [9/6] rational, x P(x^2) / Q(x^2), +-1
+//   FastActivations (the target runtime's default, on the Cortex-M4F and on x86)
+//                                            tanh: a [9/6] rational, x P(x^2) / Q(x^2), +-1
 //                                            from |x| = 7.75; sigmoid(x) = 1/2 + tanh(x/2) / 2
 //                                            with the 1/2 folded into the coefficients
-//   ExactActivations (x86's default, -DIMUCAL_FAST_ACTIVATIONS=0; always the host's double
-//                     reference path)
+//   ExactActivations (-DIMUCAL_FAST_ACTIVATIONS=0; always the host's double reference path)
 //                                            tanh(x) = std::tanh(x)               (tanhf)
 //                                            sigmoid(x) = 1 / (1 + std::exp(-x))  (expf)
 //
@@ -103,23 +103,17 @@ struct FastActivations {
   }
 };
 
-// The target runtime's policy (the host's reference path always uses ExactActivations):
-// -DIMUCAL_FAST_ACTIVATIONS=1 / =0 choose; without it, fast on the Cortex-M4F (hard-float ARM) and
-// libm on x86. Why x86 keeps libm by default: `imucal apply` is checked against the golden vector
-// to 1e-5 *plain* relative error (tests/functional/nn_golden_cli_test.cpp), and at step 1728 the
-// output is a -7e-5 difference of ~1e-3 terms, so the test needs libm-level (< 1 ulp) network
-// outputs; the fast policy's 4e-7 is well inside the 1e-5 parity measure (nn_parity_test) but not
-// inside that. Build x86 with -DIMUCAL_FAST_ACTIVATIONS=1 to run the firmware's arithmetic.
-#if defined(IMUCAL_FAST_ACTIVATIONS)
-#if IMUCAL_FAST_ACTIVATIONS
-#define IMUCAL_NN_FAST_ACTIVATIONS 1
-#else
+// The target runtime's policy (the host's reference path always uses ExactActivations): fast
+// everywhere, so x86 (`imucal apply`, the hardware-in-loop tests) runs the firmware's arithmetic;
+// -DIMUCAL_FAST_ACTIVATIONS=0 chooses libm. The golden test
+// (tests/functional/nn_golden_cli_test.cpp) measures an output against the size of its summands
+// (corrected + network residual): at step 1728 an output is a -7e-5 difference of ~1e-3 terms,
+// where a plain relative error would ask for libm-level (< 1 ulp) activations, not for a correct
+// network.
+#if defined(IMUCAL_FAST_ACTIVATIONS) && !IMUCAL_FAST_ACTIVATIONS
 #define IMUCAL_NN_FAST_ACTIVATIONS 0
-#endif
-#elif defined(__arm__) && defined(__ARM_FP)
-#define IMUCAL_NN_FAST_ACTIVATIONS 1
 #else
-#define IMUCAL_NN_FAST_ACTIVATIONS 0
+#define IMUCAL_NN_FAST_ACTIVATIONS 1
 #endif
 #if IMUCAL_NN_FAST_ACTIVATIONS
 using TargetActivations = FastActivations;
