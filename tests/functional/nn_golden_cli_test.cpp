@@ -2,9 +2,12 @@
 // + LSTM 6->16 + dense 16->3, residual; scripts/make_golden_nn.py) through `imucal export` and
 // `imucal apply`, against (a) a long-double reference written here straight from the PyTorch
 // equations, and (b) the checked-in golden vector models/golden/reference_output.csv (float64,
-// pure Python). Every one of the 2000 steps, every channel, 1e-5 relative.
+// pure Python). Every one of the 2000 steps, every channel, 1e-5 relative to the size of the
+// output's summands (|corrected| + |network residual|: an output that is a difference of nearly
+// equal terms is held to the terms' rounding, not to its own tiny magnitude).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -78,8 +81,10 @@ std::vector<LD> solve3(const std::vector<std::vector<LD>>& m, const std::vector<
   return x;
 }
 
-// The independent reference: the model JSON read here, the PyTorch equations written out.
-std::vector<std::vector<LD>> reference(const json& model, const Table& in) {
+// The independent reference: the model JSON read here, the PyTorch equations written out. scale:
+// per step and channel, |corrected| + |residual| (an output channel in residual mode), else |value|.
+std::vector<std::vector<LD>> reference(const json& model, const Table& in,
+                                       std::vector<std::vector<LD>>& scale) {
   const json& nn = model["nn"];
   const auto gm = mat(model["gyro"]["matrix"]), am = mat(model["accel"]["matrix"]);
   const auto gb = vec(model["gyro"]["bias"]), ab = vec(model["accel"]["bias"]);
@@ -131,19 +136,27 @@ std::vector<std::vector<LD>> reference(const json& model, const Table& in) {
       c[j] = fg * c[j] + ig * gg;
       h[j] = og * std::tanh(c[j]);
     }
+    std::vector<LD> sc(6);
+    for (int k = 0; k < 6; ++k) sc[k] = std::fabs(s[k]);
     for (std::size_t o = 0; o < outputs.size(); ++o) {
       LD y = db[o];
       for (std::size_t k = 0; k < H; ++k) y += dw[o][k] * h[k];
       y = y * ostd[o] + omean[o];
-      s[outputs[o]] = nn["mode"] == "residual" ? s[outputs[o]] + y : y;
+      const bool residual = nn["mode"] == "residual";
+      sc[outputs[o]] = residual ? std::fabs(s[outputs[o]]) + std::fabs(y) : std::fabs(y);
+      s[outputs[o]] = residual ? s[outputs[o]] + y : y;
     }
+    scale.push_back(sc);
     s.pop_back();
     out.push_back(s);
   }
   return out;
 }
 
-double rel(LD a, LD ref) { return static_cast<double>(std::fabs(a - ref) / std::fabs(ref)); }
+// |a - ref| relative to the summands' size (>= |ref|).
+double rel(LD a, LD ref, LD scale) {
+  return static_cast<double>(std::fabs(a - ref) / std::max(std::fabs(ref), scale));
+}
 
 }  // namespace
 
@@ -174,7 +187,8 @@ TEST_CASE("reference model: export + apply match an independent reference and th
   REQUIRE(in.rows.size() >= 1000);
   REQUIRE(out.rows.size() == in.rows.size());
   REQUIRE(golden.rows.size() == in.rows.size());
-  const auto ref = reference(model, in);
+  std::vector<std::vector<LD>> scale;
+  const auto ref = reference(model, in, scale);
 
   const char* names[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
   double worst_apply = 0, worst_golden = 0, worst_apply_golden = 0;
@@ -184,9 +198,9 @@ TEST_CASE("reference model: export + apply match an independent reference and th
     for (int k = 0; k < 6; ++k) {
       const LD a = out.rows[n][out.col(names[k])];
       const LD g = golden.rows[n][golden.col(names[k])];
-      worst_apply = std::max(worst_apply, rel(a, ref[n][k]));
-      worst_golden = std::max(worst_golden, rel(g, ref[n][k]));
-      worst_apply_golden = std::max(worst_apply_golden, rel(a, g));
+      worst_apply = std::max(worst_apply, rel(a, ref[n][k], scale[n][k]));
+      worst_golden = std::max(worst_golden, rel(g, ref[n][k], 0.0L));  // plain relative
+      worst_apply_golden = std::max(worst_apply_golden, rel(a, g, scale[n][k]));
     }
   }
   WARN("reference model, 2000 steps: apply (float32) vs long double "

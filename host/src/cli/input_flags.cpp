@@ -25,7 +25,7 @@ void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help)
   f.command = cmd->get_name();
   f.format_opt =
       cmd->add_option("--format", f.format,
-                      "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc | column\n"
+                      "input format: csv (default) | imutk | imucal | cuyo | xsens | euroc | column | npy\n"
                       "(docs/interfaces.md 2.3)")
           ->check(CLI::IsMember(readers::format_names()));
   f.acc_opt = cmd->add_option("--acc", f.acc, "imutk: accelerometer file (t x y z), instead of -i");
@@ -49,10 +49,12 @@ void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help)
                                       "accel in counts, converted to m/s2 with this nominal sensitivity,\n"
                                       "counts per g = 9.80665 m/s2 (e.g. MPU-6050 +-2 g: 16384)")
                           ->check(checks::positive());
-  f.column_names_opt = cmd->add_option("--column-names", f.column_names,
-                                       "column format: names of the fields of a line, comma separated, '-'\n"
-                                       "skips one (default by count: 1 value, 6 gx..az, 7 t,gx..az)")
-                           ->delimiter(',');
+  f.column_names_opt =
+      cmd->add_option("--column-names", f.column_names,
+                      "column / npy formats: names of the fields of a line (the array's\n"
+                      "columns), comma separated, '-' skips one (default by count: 1 value,\n"
+                      "6 gx..az, 7 t,gx..az; a structured .npy: its field names)")
+          ->delimiter(',');
 }
 
 readers::ReadOptions read_options(const InputFlags& f) {

@@ -1,10 +1,10 @@
 // The input flags every command that reads a recording shares (calibrate, apply, allan, train, truth,
 // evaluate, convert), declared once and turned into the one reader's options
 // (io/readers/read_recording.hpp):
-//   --format csv|imutk|imucal|cuyo|xsens|euroc|column   --acc FILE --gyro FILE (imutk)
+//   --format csv|imutk|imucal|cuyo|xsens|euroc|column|npy   --acc FILE --gyro FILE (imutk)
 //   --rate HZ   --gyro-units rad/s|deg/s|counts   --accel-units m/s2|g|counts
 //   --gyro-counts-per-deg-s N   --accel-counts-per-g N   (nominal sensitivity: counts -> SI)
-//   --column-names a,b,...      (column format: the fields' names, '-' skips one)
+//   --column-names a,b,...      (column / npy formats: the fields' names, '-' skips one)
 // Reader warnings (dropped samples, gaps in t) go to stderr as "imucal CMD: warning: ...".
 #pragma once
 

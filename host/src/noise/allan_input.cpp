@@ -55,7 +55,7 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
   in.source = opt.format == "imutk" ? opt.read.acc_path + " + " + opt.read.gyro_path : path;
   std::optional<double> tau0 = opt.tau0_s;
   if (!tau0 && opt.rate_hz) tau0 = 1.0 / *opt.rate_hz;
-  const bool column = opt.format == "column";
+  const bool column = opt.format == "column" || opt.format == "npy";  // offset/scale applied in the reader
   readers::ReadOptions ro = opt.read;
   ro.need_sensors = false;
   ro.allow_non_finite = false;

@@ -20,6 +20,8 @@
 //           6 gx gy gz ax ay az, 7 t gx gy gz ax ay az. Every field but t and counter becomes
 //           (v - offset) * scale, parsed in long double (a 10 MHz frequency record keeps its digits).
 //           No time unless a field is t (or counter): read_recording makes it. Default units: SI.
+//   npy     NumPy .npy (numpy.save): float/int/bool columns, C or Fortran order, or a structured
+//           array of named fields; read in blocks straight into the kept columns. Default: SI.
 //   euroc   imu0/data.csv (or a folder holding it, or mav0/imu0/data.csv): #timestamp [ns],
 //           w_RS_S_x..z [rad s^-1], a_RS_S_x..z [m s^-2]; t = (ts - ts_0) 1e-9. Default: SI.
 #pragma once
@@ -49,5 +51,11 @@ Recording read_euroc(const std::string& path, const Units& units);
 // The columns as read, numeric, no unit conversion (read_recording applies the units).
 Recording read_column_table(const std::string& path, const std::vector<std::string>& names,
                             long double offset = 0.0L, long double scale = 1.0L);
+// The `npy` format (npy_header.hpp): a 1-D or 2-D numeric array, its columns named as the column
+// format's (names, else by count), or a structured array, named by its fields (names renames
+// them). Every column but t and counter becomes (v - offset) * scale. NaN / inf refused unless
+// allow_non_finite (then only outside t and counter). Row numbers stand for lines in messages.
+Recording read_npy(const std::string& path, const std::vector<std::string>& names, long double offset,
+                   long double scale, bool allow_non_finite);
 
 }  // namespace imucal::host::readers

@@ -98,11 +98,13 @@ Recording read_text_table(const std::string& format, const std::string& path, co
     CsvReadOptions c;
     c.allow_non_finite = opt.allow_non_finite;
     r = read_csv(path, c);
+  } else if (format == "npy") {
+    r = read_npy(path, opt.column_names, opt.column_offset, opt.column_scale, opt.allow_non_finite);
   } else {
     r = read_column_table(path, opt.column_names, opt.column_offset, opt.column_scale);
   }
   if (opt.need_sensors) {
-    if (format == "column" && r.has("value") && !r.has(kGyroColumns[0])) {
+    if ((format == "column" || format == "npy") && r.has("value") && !r.has(kGyroColumns[0])) {
       throw InputError(path +
                        ": a column file with one series ('value'); this command needs gx gy gz ax ay "
                        "az: name the fields with --column-names (e.g. t,gx,gy,gz,ax,ay,az)");
@@ -117,15 +119,15 @@ Recording read_text_table(const std::string& format, const std::string& path, co
 }  // namespace
 
 std::vector<std::string> format_names() {
-  return {"csv", "imutk", "imucal", "cuyo", "xsens", "euroc", "column"};
+  return {"csv", "imutk", "imucal", "cuyo", "xsens", "euroc", "column", "npy"};
 }
 
-std::string format_names_text() { return "csv, imutk, imucal, cuyo, xsens, euroc or column"; }
+std::string format_names_text() { return "csv, imutk, imucal, cuyo, xsens, euroc, column or npy"; }
 
 Recording read_recording(const std::string& format, const std::string& path, const ReadOptions& opt) {
   const Units u = checked_units(opt.units);
   Recording r;
-  if (format == "csv" || format == "column")
+  if (format == "csv" || format == "column" || format == "npy")
     r = read_text_table(format, path, opt, u);
   else if (format == "imucal")
     r = read_imucal(path, opt.rate_hz, u);
