@@ -64,7 +64,8 @@ TEST_CASE("npy: a 2-D float64 array of 7 columns is t gx gy gz ax ay az, bit for
   std::string data;
   for (int r = 0; r < 50; ++r)
     for (int c = 0; c < 7; ++c) put(data, c == 0 ? 0.01 * r : value(r, c));
-  const auto p = write(d, "a.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (50, 7), }", data));
+  const auto p =
+      write(d, "a.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (50, 7), }", data));
   const Recording rec = read_npy(p, {}, 0.0L, 1.0L, false);
   REQUIRE(rec.rows() == 50);
   REQUIRE(rec.column_order == std::vector<std::string>{"t", "gx", "gy", "gz", "ax", "ay", "az"});
@@ -95,11 +96,11 @@ TEST_CASE("npy: a structured array is named by its fields; padding and mixed typ
   cli::TempDir d;
   std::string data;
   for (int r = 0; r < 10; ++r) {
-    put(data, 0.005 * r);                              // t  <f8
+    put(data, 0.005 * r);                                                           // t  <f8
     for (int c = 0; c < 3; ++c) put(data, static_cast<std::int16_t>(100 * c - r));  // g  <i2
-    put(data, std::int16_t{0});                        // 2 bytes of padding
+    put(data, std::int16_t{0});                                                     // 2 bytes of padding
     for (int c = 0; c < 3; ++c) put(data, static_cast<std::int32_t>(16384 * (c == 2) + r));  // a  <i4
-    put(data, static_cast<std::uint8_t>(r));           // counter |u1
+    put(data, static_cast<std::uint8_t>(r));                                                 // counter |u1
   }
   const std::string dict =
       "{'descr': [('t', '<f8'), ('gx', '<i2'), ('gy', '<i2'), ('gz', '<i2'), ('', '|V2'), ('ax', '<i4'), "
@@ -119,7 +120,8 @@ TEST_CASE("npy: big-endian int16 and a 1-D series; offset and scale act on the v
   cli::TempDir d;
   std::string data;
   for (int r = 0; r < 30; ++r) put(data, static_cast<std::int16_t>(-300 + 17 * r), true);
-  const auto p = write(d, "v.npy", npy_file("{'descr': '>i2', 'fortran_order': False, 'shape': (30,), }", data));
+  const auto p =
+      write(d, "v.npy", npy_file("{'descr': '>i2', 'fortran_order': False, 'shape': (30,), }", data));
   const Recording rec = read_npy(p, {}, 10.0L, 0.5L, false);
   REQUIRE(rec.column_order == std::vector<std::string>{"value"});
   CHECK(rec.col("value")[0] == (-300.0 - 10.0) * 0.5);
@@ -140,7 +142,8 @@ TEST_CASE("npy: the same numbers as the csv of the same recording, through read_
     }
     csv += line + "\n";
   }
-  const auto np = write(d, "r.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (40, 7), }", data));
+  const auto np =
+      write(d, "r.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (40, 7), }", data));
   const auto cp = write(d, "r.csv", csv);
   imucal::host::readers::ReadOptions o;
   o.need_sensors = true;
@@ -169,16 +172,18 @@ TEST_CASE("npy: refusals name the file and what to do") {
   for (int i = 0; i < 12; ++i) put(six, 1.0 * i);
   const std::string hdr6 = "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 6), }";
   refused("magic.npy", "t,gx\n1,2\n", "not a NumPy .npy file");
-  refused("object.npy", npy_file("{'descr': '|O', 'fortran_order': False, 'shape': (2, 6), }", six), "dtype '|O'");
+  refused("object.npy", npy_file("{'descr': '|O', 'fortran_order': False, 'shape': (2, 6), }", six),
+          "dtype '|O'");
   refused("complex.npy", npy_file("{'descr': '<c16', 'fortran_order': False, 'shape': (1, 6), }", six),
           "not a numeric scalar type");
   refused("cut.npy", npy_file(hdr6, six.substr(0, 90)), "file cut short");
   refused("trail.npy", npy_file(hdr6, six + "xx"), "trailing bytes");
   refused("dims.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 2, 6), }", six),
           "3 dimensions");
-  refused("five.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 6), }", six), "--column-names",
-          {"t", "gx", "gy"});
-  refused("sub.npy", npy_file("{'descr': [('g', '<f8', (3,))], 'fortran_order': False, 'shape': (2,), }", six),
+  refused("five.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 6), }", six),
+          "--column-names", {"t", "gx", "gy"});
+  refused("sub.npy",
+          npy_file("{'descr': [('g', '<f8', (3,))], 'fortran_order': False, 'shape': (2,), }", six),
           "sub-array");
   refused("syntax.npy", npy_file("{'descr': '<f8' 'fortran_order': False}", six), "expected ',' or '}'");
   refused("nokey.npy", npy_file("{'descr': '<f8', 'shape': (2, 6), }", six), "no 'fortran_order' key");

@@ -27,6 +27,7 @@
 
 #include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/huge_pages.hpp"
 #include "io/readers/text_lines.hpp"
 #include "io/recording.hpp"
 
@@ -262,21 +263,6 @@ class RowParser {
   std::size_t lineno_ = 0;
   double last_t_ = -INFINITY;
 };
-
-// Asks the kernel for transparent huge pages over a large reserved column (Linux `madvise`
-// mode): one fault per 2 MiB instead of per 4 KiB as the column fills. Advice only; ignored
-// where unsupported.
-void huge_pages(void* p, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto b = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const auto e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
 
 // Room for the rows still to come: the file's remaining bytes over the mean line length of what
 // is buffered, plus 2 %, so no column grows by doubling (a short estimate only means one growth).

@@ -15,13 +15,8 @@ namespace imucal::host::readers {
 namespace {
 
 std::vector<std::string> default_names(std::size_t fields, const LineSource& src) {
-  if (fields == 1) return {"value"};
-  std::vector<std::string> n = column_list(kSensorColumns);
-  if (fields == 6) return n;
-  if (fields == 7) {
-    n.insert(n.begin(), kTimeColumn);
-    return n;
-  }
+  std::vector<std::string> n = names_by_count(fields);
+  if (!n.empty()) return n;
   throw InputError(
       src.here() + "column format: " + std::to_string(fields) +
       " numbers a line; name them with --column-names (e.g. t,gx,gy,gz,ax,ay,az; '-' skips one)");
@@ -40,6 +35,17 @@ long double parse_long(const LineSource& src, std::string_view f, const std::str
 }
 
 }  // namespace
+
+std::vector<std::string> names_by_count(std::size_t fields) {
+  if (fields == 1) return {"value"};
+  std::vector<std::string> n = column_list(kSensorColumns);
+  if (fields == 6) return n;
+  if (fields == 7) {
+    n.insert(n.begin(), kTimeColumn);
+    return n;
+  }
+  return {};
+}
 
 Recording read_column_table(const std::string& path, const std::vector<std::string>& names_in,
                             long double offset, long double scale) {

@@ -48,6 +48,9 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
 Recording read_cuyo(const std::string& path, std::optional<double> rate_hz, const Units& units);
 Recording read_xsens(const std::string& path, std::optional<double> rate_hz, const Units& units);
 Recording read_euroc(const std::string& path, const Units& units);
+// The column and npy formats' names for a line of `fields` numbers when none are given: 1 value,
+// 6 gx gy gz ax ay az, 7 t gx gy gz ax ay az; empty for any other count.
+std::vector<std::string> names_by_count(std::size_t fields);
 // The columns as read, numeric, no unit conversion (read_recording applies the units).
 Recording read_column_table(const std::string& path, const std::vector<std::string>& names,
                             long double offset = 0.0L, long double scale = 1.0L);

@@ -1,5 +1,5 @@
 // The `npy` format (NumPy .npy); see format_readers.hpp and npy_header.hpp. The data is read in
-// blocks of about 1 MiB and decoded straight into the kept columns: memory is the columns imucal
+// blocks of 4 MiB and decoded straight into the kept columns: memory is the columns imucal
 // keeps (8 bytes a number), whatever the file's type.
 #include <algorithm>
 #include <cerrno>
@@ -12,6 +12,7 @@
 
 #include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/huge_pages.hpp"
 #include "io/readers/format_readers.hpp"
 #include "io/readers/npy_header.hpp"
 #include "io/readers/time_base.hpp"
@@ -22,13 +23,8 @@ namespace {
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
 std::vector<std::string> default_names(const std::string& path, std::size_t fields) {
-  if (fields == 1) return {"value"};
-  std::vector<std::string> n = column_list(kSensorColumns);
-  if (fields == 6) return n;
-  if (fields == 7) {
-    n.insert(n.begin(), kTimeColumn);
-    return n;
-  }
+  std::vector<std::string> n = names_by_count(fields);
+  if (!n.empty()) return n;
   throw InputError(path + ": .npy array of " + std::to_string(fields) +
                    " columns; name them with --column-names (e.g. t,gx,gy,gz,ax,ay,az; '-' skips one) "
                    "or save a structured array with named fields");
@@ -82,7 +78,8 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
   const std::size_t got = std::fread(head, 1, sizeof head, f.get());
   const std::size_t header_bytes = npy_header_bytes(head, got);
   if (header_bytes == 0) {
-    throw InputError(path + ": not a NumPy .npy file (no \\x93NUMPY magic; --format npy reads numpy.save's files)");
+    throw InputError(path +
+                     ": not a NumPy .npy file (no \\x93NUMPY magic; --format npy reads numpy.save's files)");
   }
   std::vector<unsigned char> hb(header_bytes);
   std::memcpy(hb.data(), head, std::min(got, header_bytes));
@@ -97,22 +94,25 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
   const std::size_t elem = h.structured ? h.item_bytes : h.fields[0].type.bytes;
   const std::size_t row_bytes = h.structured ? h.item_bytes : elem * cols;
   if (rows == 0 || cols == 0) throw InputError(path + ": .npy array is empty (shape has a 0)");
-  if (row_bytes != 0 && rows > (std::size_t(1) << 62) / row_bytes) throw InputError(path + ": .npy shape too large");
+  if (row_bytes != 0 && rows > (std::size_t(1) << 62) / row_bytes)
+    throw InputError(path + ": .npy shape too large");
   const std::size_t data_bytes = rows * row_bytes;
   if (std::fseek(f.get(), 0, SEEK_END) != 0) throw InputError(path + ": cannot seek");
   const long end = std::ftell(f.get());
   const std::size_t have = end < 0 ? 0 : static_cast<std::size_t>(end) - h.data_offset;
   if (have != data_bytes) {
-    throw InputError(path + ": .npy data is " + std::to_string(have) + " bytes, the header's shape and dtype need " +
-                     std::to_string(data_bytes) + (have < data_bytes ? " (file cut short)" : " (trailing bytes)"));
+    throw InputError(path + ": .npy data is " + std::to_string(have) +
+                     " bytes, the header's shape and dtype need " + std::to_string(data_bytes) +
+                     (have < data_bytes ? " (file cut short)" : " (trailing bytes)"));
   }
 
   std::vector<std::string> names;
   if (!names_in.empty()) {
     names = names_in;
     if (names.size() != cols) {
-      throw InputError(path + ": --column-names gives " + std::to_string(names.size()) + " names, the .npy array has " +
-                       std::to_string(cols) + (h.structured ? " fields" : " columns"));
+      throw InputError(path + ": --column-names gives " + std::to_string(names.size()) +
+                       " names, the .npy array has " + std::to_string(cols) +
+                       (h.structured ? " fields" : " columns"));
     }
   } else if (h.structured) {
     for (const NpyField& fl : h.fields) names.push_back(fl.name);
@@ -135,6 +135,7 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
     rec.column_order.push_back(n);
     std::vector<double>& v = rec.numeric[n];
     v.reserve(rows);
+    huge_pages(v.data(), rows * sizeof(double));
     kept.push_back({i, n, &v, n != kTimeColumn && n != kCounterColumn});
   }
   if (kept.empty()) throw InputError(path + ": every column is skipped ('-')");
@@ -149,8 +150,9 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
     c.out->push_back(v);
   };
 
-  if (std::fseek(f.get(), static_cast<long>(h.data_offset), SEEK_SET) != 0) throw InputError(path + ": cannot seek");
-  const std::size_t block_bytes = std::size_t(1) << 20;
+  if (std::fseek(f.get(), static_cast<long>(h.data_offset), SEEK_SET) != 0)
+    throw InputError(path + ": cannot seek");
+  const std::size_t block_bytes = std::size_t(4) << 20;
   if (h.fortran_order && !h.structured && cols > 1) {
     // Column-major: each column is rows x elem bytes, one after the other.
     const std::size_t per = std::max<std::size_t>(1, block_bytes / elem);
@@ -160,11 +162,14 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
       for (std::size_t r0 = 0; r0 < rows; r0 += per) {
         const std::size_t n = std::min(per, rows - r0);
         if (col == nullptr) {
-          if (std::fseek(f.get(), static_cast<long>(n * elem), SEEK_CUR) != 0) throw InputError(path + ": cannot seek");
+          if (std::fseek(f.get(), static_cast<long>(n * elem), SEEK_CUR) != 0)
+            throw InputError(path + ": cannot seek");
           continue;
         }
-        if (std::fread(buf.data(), elem, n, f.get()) != n) throw InputError(path + ": read error in the data");
-        for (std::size_t r = 0; r < n; ++r) store(*col, decode(buf.data() + r * elem, h.fields[0].type), r0 + r);
+        if (std::fread(buf.data(), elem, n, f.get()) != n)
+          throw InputError(path + ": read error in the data");
+        for (std::size_t r = 0; r < n; ++r)
+          store(*col, decode(buf.data() + r * elem, h.fields[0].type), r0 + r);
       }
     }
   } else {
@@ -172,7 +177,8 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
     std::vector<unsigned char> buf(per * row_bytes);
     for (std::size_t r0 = 0; r0 < rows; r0 += per) {
       const std::size_t n = std::min(per, rows - r0);
-      if (std::fread(buf.data(), row_bytes, n, f.get()) != n) throw InputError(path + ": read error in the data");
+      if (std::fread(buf.data(), row_bytes, n, f.get()) != n)
+        throw InputError(path + ": read error in the data");
       for (std::size_t r = 0; r < n; ++r) {
         const unsigned char* row = buf.data() + r * row_bytes;
         for (const Column& c : kept) {

@@ -47,8 +47,8 @@ class LiteralParser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(file_ + ": .npy header: " + what + " at character " + std::to_string(p_ + 1) +
-                     " of '" + std::string(t_) + "'");
+    throw InputError(file_ + ": .npy header: " + what + " at character " + std::to_string(p_ + 1) + " of '" +
+                     std::string(t_) + "'");
   }
   bool at_end() const { return p_ >= t_.size(); }
   void skip() {
@@ -194,10 +194,12 @@ NpyHeader parse_npy_header(const std::string& file, const unsigned char* b, std:
   if (total == 0) throw InputError(file + ": not a NumPy .npy file (no \\x93NUMPY magic)");
   const unsigned major = b[6];
   if (major < 1 || major > 3) {
-    throw InputError(file + ": .npy format version " + std::to_string(major) + "." +
-                     std::to_string(b[7]) + " (expected 1.0, 2.0 or 3.0)");
+    throw InputError(file + ": .npy format version " + std::to_string(major) + "." + std::to_string(b[7]) +
+                     " (expected 1.0, 2.0 or 3.0)");
   }
-  if (size < total) throw InputError(file + ": .npy header is cut short (" + std::to_string(size) + " of " + std::to_string(total) + " bytes)");
+  if (size < total)
+    throw InputError(file + ": .npy header is cut short (" + std::to_string(size) + " of " +
+                     std::to_string(total) + " bytes)");
   const std::size_t start = major == 1 ? 10 : 12;
   std::string_view text(reinterpret_cast<const char*>(b + start), total - start);
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ' || text.back() == '\0'))
@@ -255,7 +257,8 @@ NpyHeader parse_npy_header(const std::string& file, const unsigned char* b, std:
   const std::size_t dims = h.shape.size();
   if (h.structured ? dims != 1 : (dims != 1 && dims != 2)) {
     throw InputError(file + ": .npy array of " + std::to_string(dims) + " dimensions (expected " +
-                     (h.structured ? "a 1-D structured array" : "1-D (one series) or 2-D (rows x columns)") + ")");
+                     (h.structured ? "a 1-D structured array" : "1-D (one series) or 2-D (rows x columns)") +
+                     ")");
   }
   return h;
 }

@@ -30,10 +30,10 @@ struct NpyField {
 struct NpyHeader {
   std::vector<NpyField> fields;  // one (plain array) or the named fields, in order
   bool structured = false;
-  std::size_t item_bytes = 0;    // bytes of one element (a structured record)
+  std::size_t item_bytes = 0;  // bytes of one element (a structured record)
   bool fortran_order = false;
   std::vector<std::size_t> shape;
-  std::size_t data_offset = 0;   // bytes from the file's start to the data
+  std::size_t data_offset = 0;  // bytes from the file's start to the data
 };
 
 // Parses the header at the start of `bytes` (at least the whole header; `file` names it in
