@@ -28,3 +28,9 @@ target_compile_options(align_bench PRIVATE -Wall -Wextra)
 add_executable(read_bench read_bench.cpp)
 target_link_libraries(read_bench PRIVATE imucal::io)
 target_compile_options(read_bench PRIVATE -Wall -Wextra)
+# multi_position_bench: CPU and wall time of calibrate_multi_position on imu_tk's Xsens data and of
+# its gyro start-value scan; `multi_position_bench [DIR of xsens_*.mat] [repeats]`.
+add_executable(multi_position_bench multi_position_bench.cpp)
+target_link_libraries(multi_position_bench PRIVATE imucal::calib)
+target_compile_options(multi_position_bench PRIVATE -Wall -Wextra)
+target_compile_definitions(multi_position_bench PRIVATE IMUCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

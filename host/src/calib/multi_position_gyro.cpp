@@ -5,10 +5,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include "calib/inverse_sigma.hpp"
+#include "calib/multi_position_gyro_start.hpp"
 #include "calib/multi_position_solver.hpp"
 #include "io/errors.hpp"
 
@@ -60,24 +60,6 @@ GyroBiasPrior bias_prior_from(const StaticPose& p0, const Eigen::Vector3d& exces
     prior.sigma(i) = std::max(prior.sigma(i), 1e-9 * (std::abs(prior.mean(i)) + 1e-6));
   }
   return prior;
-}
-
-// C_g = s D (D = diag of signs), s and D by a scan on the integrated-rotation residual.
-Eigen::Matrix3d scale_and_sign_start(const std::vector<Motion>& motions, const Eigen::Vector3d& b0) {
-  Eigen::Matrix3d cg0 = Eigen::Matrix3d::Identity();
-  double best = std::numeric_limits<double>::infinity();
-  for (int signs = 0; signs < 8; ++signs) {
-    Eigen::Vector3d d(signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1);
-    for (double e = -9.0; e <= 3.0; e += 0.05) {
-      const Eigen::Matrix3d c = std::pow(10.0, e) * d.asDiagonal().toDenseMatrix();
-      const double cost = motion_cost(motions, c, b0);
-      if (cost < best) {
-        best = cost;
-        cg0 = c;
-      }
-    }
-  }
-  return cg0;
 }
 
 // A slow bias offset d common to every motion (flicker, drift over the session: var c per axis,
@@ -133,7 +115,7 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
   res.prior = bias_prior_from(initial, prior_excess);
   const Eigen::Vector3d& b0 = res.prior.mean;
   GyroParams gp;
-  gp.c = scale_and_sign_start(motions, b0);
+  gp.c = gyro_scale_and_sign_start(motions, b0);
   for (int i = 0; i < 3; ++i) gp.bias[i] = b0(i);
   // Pass 1 with unit direction weights gives the direction residual's variance s^2 = SSR / (3 N - 9);
   // pass 2 weights the directions by 1 / s, so that both terms are in units of their own 1-sigma

@@ -23,14 +23,17 @@ std::vector<Motion> motions_between_poses(const Recording& rec, const std::vecto
   return motions;
 }
 
+double motion_residual_sq(const Motion& m, const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>& c,
+                          const Eigen::Vector3d& b) {
+  double r[3];
+  gravity_direction_residual(m, c.data(), b.data(), r);
+  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+}
+
 double motion_cost(const std::vector<Motion>& motions, const Eigen::Matrix3d& c, const Eigen::Vector3d& b) {
   double cost = 0.0;
   const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> cr = c;
-  for (const auto& m : motions) {
-    double r[3];
-    gravity_direction_residual(m, cr.data(), b.data(), r);
-    cost += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  }
+  for (const auto& m : motions) cost += motion_residual_sq(m, cr, b);
   return cost;
 }
 

@@ -56,7 +56,11 @@ void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r
   for (int i = 0; i < 3; ++i) r[i] = T(m.u_end(i)) - pred[i];
 }
 
-// sum over the motions of |r|^2 at C_g = c, b_g = b.
+// |r|^2 of one motion at C_g = c (row-major), b_g = b: (r0^2 + r1^2) + r2^2.
+double motion_residual_sq(const Motion& m, const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>& c,
+                          const Eigen::Vector3d& b);
+
+// sum over the motions of |r|^2 at C_g = c, b_g = b (motion_residual_sq added in motion order).
 double motion_cost(const std::vector<Motion>& motions, const Eigen::Matrix3d& c, const Eigen::Vector3d& b);
 
 // How far the unit turned about each calibrated axis: sum over the motions of
