@@ -42,7 +42,9 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string dir = argc > 1 ? argv[1] : std::string(IMUCAL_SOURCE_DIR) + "/../shared/data/ext/imutk-xsens";
+  const std::string dir = argc > 1 && argv[1][0] != 0
+                              ? std::string(argv[1])
+                              : std::string(IMUCAL_SOURCE_DIR) + "/../shared/data/ext/imutk-xsens";
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   readers::ReadOptions ro;
   ro.acc_path = dir + "/xsens_acc.mat";
@@ -70,14 +72,16 @@ int main(int argc, char** argv) {
     const double s0 = cpu_s();
     const Eigen::Matrix3d c = calib::gyro_scale_and_sign_start(motions, r.poses.front().gyro_mean);
     scan.push_back(cpu_s() - s0);
-    if (k == 0) std::printf("start C_g = %.6g diag(%g, %g, %g)\n", std::abs(c(0, 0)), c(0, 0), c(1, 1), c(2, 2));
+    if (k == 0)
+      std::printf("start C_g = %.6g diag(%g, %g, %g)\n", std::abs(c(0, 0)), c(0, 0), c(1, 1), c(2, 2));
   }
   std::printf("multi_position_bench: %s, %zu rows, %zu poses, %zu motions; read %.3f s CPU\n", dir.c_str(),
               rec.rows(), r.poses.size(), r.poses.size() - 1, read_cpu);
-  std::printf("fit (calibrate_multi_position), %d runs: CPU best %.4f s median %.4f s; wall best %.4f s median "
-              "%.4f s\n",
-              repeats, *std::min_element(cpu.begin(), cpu.end()), median(cpu),
-              *std::min_element(wall.begin(), wall.end()), median(wall));
+  std::printf(
+      "fit (calibrate_multi_position), %d runs: CPU best %.4f s median %.4f s; wall best %.4f s median "
+      "%.4f s\n",
+      repeats, *std::min_element(cpu.begin(), cpu.end()), median(cpu),
+      *std::min_element(wall.begin(), wall.end()), median(wall));
   std::printf("gyro start-value scan alone: CPU best %.4f s median %.4f s\n",
               *std::min_element(scan.begin(), scan.end()), median(scan));
   std::printf("residuals: accel rms %.9g m/s2 over %zu poses, gyro rms %.9g rad over %zu motions\n",

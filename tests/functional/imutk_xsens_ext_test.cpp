@@ -2,21 +2,71 @@
 // 50 s static then ~37 hand-placed poses. The multi-position fit (calib/multi_position.hpp) must
 // find the poses and land within 0.3 % of the datasheet sensitivities quoted there:
 // accel diag(415, 413, 415) counts per m/s^2, gyro diag(4778, 4758, 4766) counts per rad/s.
-#include <catch2/catch.hpp>
-
-#include "cli_run.hpp"
-#include "model/calibration.hpp"
-
+// Its result is also held to 1e-9 (relative) of the result before the fast start-value scan, and
+// the scan (multi_position_gyro_start.hpp) to the candidate of the full scan.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "calib/multi_position.hpp"
+#include "calib/multi_position_gyro_start.hpp"
+#include "calib/multi_position_motions.hpp"
+#include "cli_run.hpp"
 #include "io/readers/read_recording.hpp"
+#include "model/calibration.hpp"
+
+// multi_position_motions.hpp brings ceres/rotation.h and with it glog's CHECK (abort, not counted):
+// Catch's CHECK instead.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 
 namespace {
 const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
+
+// The fit on this data as it was before the start-value scan was made fast (commit d945f6a, `imucal
+// calibrate` above, the JSON's shortest round-trip digits): a change of the method has to change
+// these on purpose. M row-major (counts per m/s^2, per rad/s), b counts, 1-sigma the same units.
+struct Golden {
+  double accel_m[9], accel_b[3], accel_m_sigma[9], accel_b_sigma[3];
+  double gyro_m[9], gyro_b[3], gyro_m_sigma[9], gyro_b_sigma[3];
+  double accel_rms, gyro_rms;  // m/s^2, rad
+};
+const Golden kBefore = {
+    {414.4243716314539, 1.401919609641317, 3.828047368290844, -0.0, 412.03009282619445, 8.803163419916624,
+     0.0, -0.0, 414.6200043594143},
+    {33123.83448891024, 33275.14323785965, 32364.50567346135},
+    {0.02606448769542089, 0.050693823131161934, 0.19117483487801862, 0.0, 0.013824142675254794,
+     0.048777320827829936, 0.0, 0.0, 0.015796972165096984},
+    {0.24274644863284836, 0.22111021449119742, 0.1484953968348459},
+    {4778.477766981328, -28.082043705230827, -6.5310372732230615, -45.04963353442328, 4765.2099495150205,
+     255.76777913640308, -121.18009947674717, 12.512961426910623, 4774.115110207636},
+    {32776.77096034061, 32459.5858911261, 32512.040667253055},
+    {3.0780373903254037, 4.533407022626616, 5.431260788271048, 4.679257180217324, 2.982869669172371,
+     6.452023118321465, 5.0694566808201085, 4.773355474703237, 4.3586150332167035},
+    {0.35835134328968526, 1.1100350557123715, 0.7136518865403133},
+    0.0009780072099460075,
+    0.005096805360255548};
+
+// |a - b| <= 1e-9 max(|a|, |b|), or both 0.
+bool same_to_1e9(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
+
+Recording xsens() {
+  readers::ReadOptions ro;
+  ro.acc_path = kDir + "xsens_acc.mat";
+  ro.gyro_path = kDir + "xsens_gyro.mat";
+  return readers::read_recording("imutk", "", ro);
 }
+
+calib::MultiPositionOptions xsens_options() {
+  calib::MultiPositionOptions opt;
+  opt.gravity = 9.81744;
+  opt.detect.init_static_s = 50.0;
+  return opt;
+}
+}  // namespace
 
 TEST_CASE("imutk-xsens: multi-position sensitivities within 0.3 % of the datasheet",
           "[ext][multi_position]") {
@@ -66,4 +116,47 @@ TEST_CASE("imutk-xsens: the documented imucal calibrate command", "[ext][cli][mu
   CHECK(cal.quality["poses"].size() == 40);
   CHECK(cal.quality["accel"]["residual_rms_units"] == "m/s2");
   CHECK(cal.quality["gyro"]["sigma"]["matrix"][0][0].get<double>() > 0);
+}
+
+TEST_CASE("imutk-xsens: the multi-position fit unchanged to 1e-9 (M, b, their 1-sigma, residuals)",
+          "[ext][multi_position]") {
+  const calib::MultiPositionResult r = calib::calibrate_multi_position(xsens(), xsens_options());
+  REQUIRE(r.poses.size() == 40);
+  for (int k = 0; k < 9; ++k) {
+    const int i = k / 3, j = k % 3;
+    INFO("M(" << i << ", " << j << ")");
+    CHECK(same_to_1e9(r.accel.matrix(i, j), kBefore.accel_m[k]));
+    CHECK(same_to_1e9(r.accel.matrix_sigma(i, j), kBefore.accel_m_sigma[k]));
+    CHECK(same_to_1e9(r.gyro.matrix(i, j), kBefore.gyro_m[k]));
+    CHECK(same_to_1e9(r.gyro.matrix_sigma(i, j), kBefore.gyro_m_sigma[k]));
+  }
+  for (int i = 0; i < 3; ++i) {
+    INFO("b(" << i << ")");
+    CHECK(same_to_1e9(r.accel.bias(i), kBefore.accel_b[i]));
+    CHECK(same_to_1e9(r.accel.bias_sigma(i), kBefore.accel_b_sigma[i]));
+    CHECK(same_to_1e9(r.gyro.bias(i), kBefore.gyro_b[i]));
+    CHECK(same_to_1e9(r.gyro.bias_sigma(i), kBefore.gyro_b_sigma[i]));
+  }
+  CHECK(same_to_1e9(r.accel_residual_rms, kBefore.accel_rms));
+  CHECK(same_to_1e9(r.gyro_residual_rms, kBefore.gyro_rms));
+}
+
+TEST_CASE("imutk-xsens: the gyro start scan picks the full scan's candidate", "[ext][multi_position]") {
+  const Recording rec = xsens();
+  const calib::MultiPositionResult r = calib::calibrate_multi_position(rec, xsens_options());
+  const std::vector<calib::Motion> motions = calib::motions_between_poses(rec, r.poses);
+  const Eigen::Vector3d b0 = r.poses.front().gyro_mean;
+  // The full scan: every candidate's motion_cost, the least, the first on a tie.
+  Eigen::Matrix3d full = Eigen::Matrix3d::Identity();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Matrix3d& c : calib::gyro_start_candidates()) {
+    const double cost = calib::motion_cost(motions, c, b0);
+    if (cost < best) {
+      best = cost;
+      full = c;
+    }
+  }
+  CHECK(calib::gyro_scale_and_sign_start(motions, b0) == full);
+  CHECK(full(0, 0) > 0);  // 10^-3.7 rad/s per count, all signs +
+  CHECK(std::abs(std::log10(full(0, 0)) + 3.7) < 1e-9);
 }

@@ -36,7 +36,8 @@ Eigen::Matrix3d full_scan(const std::vector<Motion>& motions, const Eigen::Vecto
   return best_c;
 }
 
-std::vector<Motion> simulated_motions(const Eigen::Matrix3d& c_true, const Eigen::Vector3d& b0, unsigned seed) {
+std::vector<Motion> simulated_motions(const Eigen::Matrix3d& c_true, const Eigen::Vector3d& b0,
+                                      unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -25,7 +25,8 @@ MotionReach motion_reach(const Motion& m, const Eigen::Vector3d& b0) {
   MotionReach r;
   r.delta = (m.u_end - m.u_start).norm();
   r.steps = m.dt.size();
-  for (std::size_t k = 0; k < m.dt.size(); ++k) r.reach += ((m.y[k] - b0) + (m.y[k + 1] - b0)).norm() * 0.5 * m.dt[k];
+  for (std::size_t k = 0; k < m.dt.size(); ++k)
+    r.reach += ((m.y[k] - b0) + (m.y[k + 1] - b0)).norm() * 0.5 * m.dt[k];
   return r;
 }
 
@@ -46,7 +47,8 @@ std::vector<Eigen::Matrix3d> gyro_start_candidates() {
   std::vector<Eigen::Matrix3d> out;
   for (int signs = 0; signs < 8; ++signs) {
     Eigen::Vector3d d(signs & 1 ? -1 : 1, signs & 2 ? -1 : 1, signs & 4 ? -1 : 1);
-    for (double e = -9.0; e <= 3.0; e += 0.05) out.push_back(std::pow(10.0, e) * d.asDiagonal().toDenseMatrix());
+    for (double e = -9.0; e <= 3.0; e += 0.05)
+      out.push_back(std::pow(10.0, e) * d.asDiagonal().toDenseMatrix());
   }
   return out;
 }
