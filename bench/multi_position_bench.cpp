@@ -4,14 +4,16 @@
 // calib::calibrate_multi_position on it `repeats` times (default 5) with the options of the
 // documented command (gravity 9.81744 m/s^2, 50 s initial static period) and prints, per fit, the
 // best and median process CPU time and wall time in seconds, the time of the gyro start-value scan
-// alone (gyro_scale_and_sign_start on the fit's motions, s), the read time (s) and the residuals
-// (accel rms m/s^2, gyro rms rad). Not a ctest test: timings depend on the machine; compare builds
-// by running them alternately in the same session.
+// alone (gyro_scale_and_sign_start on the fit's motions, s) beside the full scan it replaced (every
+// candidate's motion_cost, as before; it must pick the same start, else exit 1), the read time (s)
+// and the residuals (accel rms m/s^2, gyro rms rad). Not a ctest test: timings depend on the machine; compare
+// builds by running them alternately in the same session.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
   calib::MultiPositionOptions opt;
   opt.gravity = 9.81744;
   opt.detect.init_static_s = 50.0;
-  std::vector<double> cpu, wall, scan;
+  std::vector<double> cpu, wall, scan, full_scan;
   calib::MultiPositionResult r;
   for (int k = 0; k < repeats; ++k) {
     const double c0 = cpu_s(), w0 = wall_s();
@@ -74,6 +76,22 @@ int main(int argc, char** argv) {
     scan.push_back(cpu_s() - s0);
     if (k == 0)
       std::printf("start C_g = %.6g diag(%g, %g, %g)\n", std::abs(c(0, 0)), c(0, 0), c(1, 1), c(2, 2));
+    // The full scan as the fit did it before (d945f6a): every candidate's motion_cost, strict <.
+    const double f0 = cpu_s();
+    Eigen::Matrix3d full = Eigen::Matrix3d::Identity();
+    double best = std::numeric_limits<double>::infinity();
+    for (const Eigen::Matrix3d& cand : calib::gyro_start_candidates()) {
+      const double cost = calib::motion_cost(motions, cand, r.poses.front().gyro_mean);
+      if (cost < best) {
+        best = cost;
+        full = cand;
+      }
+    }
+    full_scan.push_back(cpu_s() - f0);
+    if (full != c) {
+      std::fprintf(stderr, "multi_position_bench: the scan's start differs from the full scan's\n");
+      return 1;
+    }
   }
   std::printf("multi_position_bench: %s, %zu rows, %zu poses, %zu motions; read %.3f s CPU\n", dir.c_str(),
               rec.rows(), r.poses.size(), r.poses.size() - 1, read_cpu);
@@ -82,8 +100,12 @@ int main(int argc, char** argv) {
       "%.4f s\n",
       repeats, *std::min_element(cpu.begin(), cpu.end()), median(cpu),
       *std::min_element(wall.begin(), wall.end()), median(wall));
-  std::printf("gyro start-value scan alone: CPU best %.4f s median %.4f s\n",
-              *std::min_element(scan.begin(), scan.end()), median(scan));
+  std::printf(
+      "gyro start-value scan alone: CPU best %.4f s median %.4f s; the full scan (as before) best %.4f s "
+      "median %.4f s, the same start: %.1fx\n",
+      *std::min_element(scan.begin(), scan.end()), median(scan),
+      *std::min_element(full_scan.begin(), full_scan.end()), median(full_scan),
+      median(full_scan) / median(scan));
   std::printf("residuals: accel rms %.9g m/s2 over %zu poses, gyro rms %.9g rad over %zu motions\n",
               r.accel_residual_rms, r.poses.size(), r.gyro_residual_rms, r.poses.size() - 1);
   return 0;
