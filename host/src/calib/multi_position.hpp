@@ -23,7 +23,8 @@
 // notes naming the orientations to add; when none is below it (or too few poses), the error says
 // which orientations to add ("add a pose with -Y up") instead of returning NaN.
 // Parts: multi_position_threshold (the search), multi_position_accel, multi_position_motions (the
-// integration between poses), multi_position_gyro, multi_position_quality (the CAL.json report).
+// integration between poses), multi_position_gyro (its start: multi_position_gyro_start),
+// multi_position_quality (the CAL.json report).
 #pragma once
 
 #include <Eigen/Core>

@@ -4,13 +4,17 @@
 // dimensionless; multi_position_motions.hpp), the first in that scan order on a tie.
 // Exact, not approximate: the chosen candidate is the one the full scan (1,928 integrations of every
 // motion) picks, with every cost it compares computed by the same arithmetic in the same order.
-// It is found without integrating every motion for every candidate by two bounds that hold in
-// floating point for sums of non-negative terms:
-//   (1) a partial sum in the scan's motion order never decreases as terms are added, so a
-//       candidate whose partial sum already exceeds the best total cannot win: stop it there;
-//   (2) a sum over a few short "probe" motions, times (1 - 4 (n + 1) eps), is below the full total:
-//       the candidates are visited in increasing order of that bound and the visit ends when the
-//       bound exceeds the best total.
+// It is found without integrating every motion for every candidate, by a best-first search on a
+// lower bound of each candidate's total that holds in floating point:
+//   per motion not yet integrated, its floor max(0, |u_end - u_start| - s A)^2, A = sum_k
+//   |y_k - b0 + y_k+1 - b0| dt_k / 2 (the integrated rotation turns by at most s A, so R^T u_start is within
+//   s A of u_start), widened by 1e-9 and 16 eps per step for rounding; per motion integrated, its exact cost;
+//   their sum times (1 - 4 (n + 1) eps).
+// The candidate of least bound integrates its next motion (shortest first); one with every motion
+// integrated is totalled exactly as motion_cost adds it; the search ends when the least bound
+// exceeds the best total. A motion whose cost is NaN or infinite removes its candidate (its total
+// could never be below the best). On imu_tk's Xsens data 80-90x faster than the full scan
+// (bench/multi_position_bench.cpp).
 // Units: C_g rad/s per gyro unit, b0 in the gyro's units.
 #pragma once
 
