@@ -6,16 +6,17 @@
 // standard error (c the correlated excess of correlated_noise.hpp, flicker; at least
 // 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
 // Start: C_g = s D, D = diag of signs, s = 10^e for e in -9..3 step 0.05, the pair with the least
-// motion_cost (multi_position_gyro_start.hpp: exact, without integrating every candidate fully). Two passes:
-// the first (unit weights) gives the direction residual's variance s^2 = SSR / (3 N - 9), the second divides
-// each direction residual by s; then every residual is in units of its own 1-sigma and ceres::Covariance is
-// the 1-sigma as is (scaling the whole covariance by s^2 instead, as before, shrank the prior's part: a bias
-// sigma ~100x too small), plus a slow bias offset common to all motions (flicker over the session, variance c
-// = the initial period's excess, invisible in the direction residuals' scatter and moving b_g like a shift of
-// every motion's rates): cov += K diag(c) K^T, K = H^-1 J_m^T J_m,b (the fit's response to that shift; H =
-// J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g columns); propagated to M_g =
-// C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's gyro units, C_g rad/s per unit, residuals
-// dimensionless ("rad").
+// motion_cost. Two passes: the first (unit weights) gives the direction residual's variance
+// s^2 = SSR / (3 N - 9), the second divides each direction residual by s; then every residual is
+// in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
+// covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
+// plus a slow bias offset common to all motions (flicker over the session, variance c = the
+// initial period's excess, invisible in the direction residuals' scatter and moving b_g like a
+// shift of every motion's rates): cov += K diag(c) K^T, K = H^-1 J_m^T J_m,b (the fit's response
+// to that shift; H = J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g
+// columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
+// gyro units, C_g rad/s per unit, residuals dimensionless ("rad").
+// The start-value scan itself: multi_position_gyro_start.hpp (exact, best-first).
 #pragma once
 
 #include <Eigen/Core>
