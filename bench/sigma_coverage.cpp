@@ -19,7 +19,10 @@
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
 //                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
-//                       diagnostics: [--by-axis] (a group per output axis)
+//                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
+//                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
+//                                    multi-position gyro bias error beside the noise's mean over the
+//                                    initial period and over the motions)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
@@ -57,6 +60,8 @@ std::map<std::string, Group> g_groups;  // key "preset | method | sensor group"
 std::vector<std::string> g_order;
 bool g_by_axis = false;    // --by-axis: one group per output axis (diagnostics)
 bool g_walk_model = true;  // --no-walk-model: calibrate without the rate random walk K
+bool g_mp_diag = false;    // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+double g_init_s = 0.0;     // --init-s S: the multi-position initial static period, s (0: its default)
 
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
@@ -124,6 +129,7 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
 
 void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
   sim::MultiPositionScenario sc;
+  if (g_init_s > 0.0) sc.init_static_s = g_init_s;
   const Recording rec = sim::simulate_multi_position(spec, seed, sc);
   calib::MultiPositionOptions opt;
   opt.gravity = spec.gravity();
@@ -134,7 +140,36 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
   const std::string p = preset + " | multi-position";
   collect(p + " | gyro", r.gyro, spec.gyro.matrix() * q, spec.gyro.bias);
   collect(p + " | accel", r.accel, u.inverse(), spec.accel.bias);
-  (void)white;  // its sigmas are residual-scaled (no white-only variant)
+  (void)white;      // its sigmas are residual-scaled (no white-only variant)
+  if (g_mp_diag) {  // the gyro noise e = y - (M w_true + b) averaged over the init period, the motions
+    const Eigen::Matrix3d mg = spec.gyro.matrix();
+    const std::size_t n = rec.rows();
+    for (int i = 0; i < 3; ++i) {
+      double si = 0, sm = 0;
+      std::size_t ni = 0, nmo = 0;
+      const calib::StaticPose& p0 = r.poses.front();
+      for (std::size_t k = 0; k < n; ++k) {
+        Eigen::Vector3d w(rec.col("true_gx")[k], rec.col("true_gy")[k], rec.col("true_gz")[k]);
+        const double e = rec.col(std::string("g") + "xyz"[i])[k] - (mg * w)(i)-spec.gyro.bias(i);
+        if (k >= p0.begin && k < p0.end) {
+          si += e;
+          ++ni;
+        }
+        bool in_motion = false;
+        for (std::size_t q = 0; q + 1 < r.poses.size(); ++q)
+          if (k >= r.poses[q].end && k < r.poses[q + 1].begin) in_motion = true;
+        if (in_motion) {
+          sm += e;
+          ++nmo;
+        }
+      }
+      std::printf(
+          "diag seed %llu axis %d err %.3e sigma %.3e prior_sigma(bias of r.gyro) e_init %.3e e_motion "
+          "%.3e\n",
+          (unsigned long long)seed, i, r.gyro.bias(i) - spec.gyro.bias(i), r.gyro.bias_sigma(i),
+          si / double(ni), sm / double(nmo));
+    }
+  }
 }
 
 // The noise terms' 68.3 % intervals (noise/slope_readings.hpp: the IEEE 952 readings N, B, K of
@@ -144,12 +179,37 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
 // the 95.4 % interval (same edf, chi-squared) does.
 struct IntervalGroup {
   std::size_t n = 0, in1 = 0, in2 = 0, on_slope = 0;
-  double sum_ratio = 0.0;  // of reading / truth
+  std::size_t dev_in1 = 0, dev_in2 = 0;      // the interval holds the true deviation at the reading's tau
+  std::size_t slope_in1 = 0, slope_in2 = 0;  // of the on-slope readings: the interval holds the term
+  double sum_ratio = 0.0;                    // of reading / truth
 };
+
+// The simulator's exact Allan variance of one axis at tau (s), sensor units^2 (sim/noise.hpp):
+// white N^2 / tau + rounding to the LSB (white, lsb^2 / 12 per sample: lsb^2 tau0 / (12 tau)) +
+// each flicker pole (a Gauss-Markov process of variance s^2 and correlation time T, x = tau / T:
+// s^2 (2x - 3 + 4 e^-x - e^-2x) / x^2) + the random walk K^2 tau / 3.
+double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
+  const sim::AxisNoiseParams p = ss.noise();
+  const double lsb = ss.lsb();
+  double v = p.white_density * p.white_density / tau + lsb * lsb / (12.0 * rate_hz * tau) +
+             p.rate_random_walk * p.rate_random_walk * tau / 3.0;
+  if (p.bias_instability > 0.0) {
+    const double s2 = p.bias_instability * p.bias_instability *
+                      std::log(std::pow(10.0, 1.0 / p.band.poles_per_decade)) / 3.14159265358979323846;
+    for (double tc : sim::FlickerNoise::correlation_times(p.band)) {
+      const double x = tau / tc;
+      v += s2 * (2.0 * x - 3.0 + 4.0 * std::exp(-x) - std::exp(-2.0 * x)) / (x * x);
+    }
+  }
+  return v;
+}
 std::map<std::string, IntervalGroup> g_intervals;
 std::vector<std::string> g_interval_order;
 
-void add_interval(const std::string& key, const std::optional<noise::SlopeReading>& r, double truth) {
+// truth: the term; dev_scaled: the true deviation at the reading's tau times the reading's scale
+// (sqrt(tau) for N, 1 / 0.664 for B, sqrt(3 / tau) for K), what the interval is the interval of.
+void add_interval(const std::string& key, const std::optional<noise::SlopeReading>& r, double truth,
+                  const sim::SensorSpec& ss, double rate_hz, int term) {
   if (!r || !(truth > 0.0)) return;
   if (!g_intervals.count(key)) g_interval_order.push_back(key);
   IntervalGroup& g = g_intervals[key];
@@ -161,7 +221,15 @@ void add_interval(const std::string& key, const std::optional<noise::SlopeReadin
   // value = s * scale and lo = one.lo * s * scale: the 2-sigma bounds are value * two / one.
   const double s_scaled = r->lo / one.lo;
   g.in2 += truth >= two.lo * s_scaled && truth <= two.hi * s_scaled;
+  const double scale = term == 0 ? std::sqrt(r->tau) : term == 1 ? 1.0 / 0.66428 : std::sqrt(3.0 / r->tau);
+  const double dev = std::sqrt(true_avar(ss, rate_hz, r->tau)) * scale;
+  g.dev_in1 += dev >= r->lo && dev <= r->hi;
+  g.dev_in2 += dev >= two.lo * s_scaled && dev <= two.hi * s_scaled;
   g.on_slope += r->on_slope;
+  if (r->on_slope) {
+    g.slope_in1 += truth >= r->lo && truth <= r->hi;
+    g.slope_in2 += truth >= two.lo * s_scaled && truth <= two.hi * s_scaled;
+  }
   g.sum_ratio += r->value / truth;
 }
 
@@ -181,9 +249,9 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
       const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0);
       const noise::SlopeReadings r = noise::slope_readings(fit);
       const std::string p = preset + " | allan reading | " + (sensor == 0 ? "gyro " : "accel ");
-      add_interval(p + "N (white)", r.white, ss.white_density);
-      add_interval(p + "B (bias instability)", r.bias_instability, ss.bias_instability);
-      add_interval(p + "K (rate random walk)", r.random_walk, ss.rate_random_walk);
+      add_interval(p + "N (white)", r.white, ss.white_density, ss, rate, 0);
+      add_interval(p + "B (bias instability)", r.bias_instability, ss.bias_instability, ss, rate, 1);
+      add_interval(p + "K (rate random walk)", r.random_walk, ss.rate_random_walk, ss, rate, 2);
     }
   }
 }
@@ -225,6 +293,10 @@ int main(int argc, char** argv) {
       rig_only = mp_only = true;  // neither rig nor multi-position
     } else if (s == "--no-walk-model") {
       g_walk_model = false;
+    } else if (s == "--init-s" && a + 1 < argc) {
+      g_init_s = std::atof(argv[++a]);
+    } else if (s == "--mp-diag") {
+      g_mp_diag = true;
     } else if (s == "--by-axis") {
       g_by_axis = true;
     } else if (s == "--off" && a + 1 < argc) {
@@ -292,14 +364,24 @@ int main(int argc, char** argv) {
         "within 2 sigma: the 95.4 %% interval); on-slope %% = readings where the curve has the line's "
         "slope\n",
         allan_hours);
-    std::printf("%-62s %5s %8s %8s %9s %9s %s\n", "preset | allan reading | sensor term", "n", "<=1sig%",
-                "<=2sig%", "on-slope%", "read/true", "");
+    std::printf(
+        "dev<=1sig%% / dev<=2sig%%: the same intervals against the simulator's exact Allan deviation at\n"
+        "the reading's tau (the chi-squared / edf interval math itself)\n");
+    std::printf(
+        "slope<=1sig%% / slope<=2sig%%: the term's coverage over the on-slope readings only (those\n"
+        "printed without \"<=\": the others are bounds)\n");
+    std::printf("%-62s %5s %8s %8s %9s %9s %10s %10s %12s %12s %s\n", "preset | allan reading | sensor term",
+                "n", "<=1sig%", "<=2sig%", "on-slope%", "read/true", "dev<=1sig%", "dev<=2sig%",
+                "slope<=1sig%", "slope<=2sig%", "");
     for (const auto& key : g_interval_order) {
       const IntervalGroup& g = g_intervals[key];
       const double p1 = 100.0 * double(g.in1) / double(g.n), p2 = 100.0 * double(g.in2) / double(g.n);
       const bool ok = p1 >= 58.0 && p1 <= 78.0 && p2 >= 90.0;
-      std::printf("%-62s %5zu %8.1f %8.1f %9.1f %9.3f %s\n", key.c_str(), g.n, p1, p2,
-                  100.0 * double(g.on_slope) / double(g.n), g.sum_ratio / double(g.n), ok ? "ok" : "OUT");
+      const double ns = double(std::max<std::size_t>(g.on_slope, 1));
+      std::printf("%-62s %5zu %8.1f %8.1f %9.1f %9.3f %10.1f %10.1f %12.1f %12.1f %s\n", key.c_str(), g.n, p1,
+                  p2, 100.0 * double(g.on_slope) / double(g.n), g.sum_ratio / double(g.n),
+                  100.0 * double(g.dev_in1) / double(g.n), 100.0 * double(g.dev_in2) / double(g.n),
+                  100.0 * double(g.slope_in1) / ns, 100.0 * double(g.slope_in2) / ns, ok ? "ok" : "OUT");
     }
   }
   return 0;

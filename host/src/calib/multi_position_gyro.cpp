@@ -135,7 +135,8 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
   GyroParams gp;
   gp.c = scale_and_sign_start(motions, b0);
   for (int i = 0; i < 3; ++i) gp.bias[i] = b0(i);
-  // Pass 1 with unit direction weights gives the direction residual's variance s^2 = SSR / (3 N - 9);
+  // Pass 1 with unit direction weights gives the direction residual's variance s^2 = SSR / (2 N - 12)
+  // (two unit vectors: their difference lies in the tangent plane, 2 dof per motion; 12 parameters);
   // pass 2 weights the directions by 1 / s, so that both terms are in units of their own 1-sigma
   // and the covariance needs no scaling (scaling it all by s^2 would shrink the prior's part).
   const std::size_t nm = motions.size();
@@ -153,7 +154,7 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
     iterations += gsum.iterations.size();
     const Eigen::Vector3d b(gp.bias[0], gp.bias[1], gp.bias[2]);
     const double ssr = motion_cost(motions, gp.c, b);
-    if (pass == 0 && 3 * nm > 9 && ssr > 0) inv_s = 1.0 / std::sqrt(ssr / double(3 * nm - 9));
+    if (pass == 0 && 2 * nm > 12 && ssr > 0) inv_s = 1.0 / std::sqrt(ssr / double(2 * nm - 12));
   }
   ceres::Problem gpb;
   std::vector<ceres::ResidualBlockId> motion_ids;

@@ -7,7 +7,8 @@
 // 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
 // Start: C_g = s D, D = diag of signs, s = 10^e for e in -9..3 step 0.05, the pair with the least
 // motion_cost. Two passes: the first (unit weights) gives the direction residual's variance
-// s^2 = SSR / (3 N - 9), the second divides each direction residual by s; then every residual is
+// s^2 = SSR / (2 N - 12) (2 dof per motion: the difference of two unit vectors lies in the tangent
+// plane; 12 parameters), the second divides each direction residual by s; then every residual is
 // in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
 // covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
 // plus a slow bias offset common to all motions (flicker over the session, variance c = the
