@@ -20,6 +20,7 @@
 //                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
+//                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions)
@@ -277,6 +278,8 @@ int main(int argc, char** argv) {
   bool white = false, rig_only = false, mp_only = false;
   double allan_hours = 0.0;      // --allan H: also the noise terms' intervals on H-hour static records
   std::vector<std::string> off;  // --off TERM: white | flicker | walk | quantisation (diagnostics)
+  double flicker_tau_max =
+      0.0;  // --flicker-tau-max S: the flicker's longest correlation time, s (0: preset's)
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
@@ -293,6 +296,8 @@ int main(int argc, char** argv) {
       rig_only = mp_only = true;  // neither rig nor multi-position
     } else if (s == "--no-walk-model") {
       g_walk_model = false;
+    } else if (s == "--flicker-tau-max" && a + 1 < argc) {
+      flicker_tau_max = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {
       g_init_s = std::atof(argv[++a]);
     } else if (s == "--mp-diag") {
@@ -318,6 +323,7 @@ int main(int argc, char** argv) {
   try {
     for (const auto& preset : presets) {
       sim::ImuSpec spec = sim::imu_preset(preset);
+      if (flicker_tau_max > 0.0) spec.gyro.flicker.tau_max_s = spec.accel.flicker.tau_max_s = flicker_tau_max;
       for (const auto& term : off) {
         for (sim::SensorSpec* ss : {&spec.gyro, &spec.accel}) {
           if (term == "white") {

@@ -52,6 +52,7 @@ set(IMUCAL_TEST_LINKS
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json
   multi_position_common_offset_test  imucal::calib imucal::sim
+  multi_position_direction_dof_test  imucal::calib
   multi_position_test                imucal::calib imucal::sim
   nn_activation_test                 imucal::runtime
   nn_golden_cli_test                 nlohmann_json::nlohmann_json

@@ -9,6 +9,7 @@
 //      (Gaussian: 0.674; the sample median of 18 has a 1-sigma of ~0.2);
 //   3. multi-position gyro bias over 6 seeds: median |z| within 0.2..1.8 (was ~2000 when the
 //      prior term was scaled by the direction residual's variance).
+// The direction residual's degrees of freedom: multi_position_direction_dof_test.cpp.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>

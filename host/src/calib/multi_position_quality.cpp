@@ -72,8 +72,8 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"sigma", vector3_json(gyro.prior.sigma)},
         {"sigma_white", vector3_json(gyro.prior.sigma_white)},
         {"from",
-         "initial static period: sigma = sqrt(var / n + correlated excess) (flicker, "
-         "calib/correlated_noise.hpp), sigma_white = sqrt(var / n)"}}},
+         "initial static period: sigma = sqrt(var / n + correlated excess) (flicker up to the "
+         "period's length only: record >= 100 s), sigma_white = sqrt(var / n)"}}},
       {"direction_sigma", gyro.direction_sigma},
       {"sigma",
        {{"bias", vector3_json(res.gyro.bias_sigma)},
@@ -82,7 +82,7 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"matrix_units", gu},
         {"from",
          "ceres::Covariance with each direction residual divided by its 1-sigma "
-         "(direction_sigma, from a first pass) and the prior by sigma_0, + a slow bias offset common "
+         "(direction_sigma = sqrt(SSR / (2N - 12)), pass 1) and the prior by sigma_0, + a slow offset common "
          "to every motion (variance = the prior's correlated excess) through the fit's response "
          "K c K^T, propagated to M = C^-1"}}}};
   json notes = json::array();

@@ -77,6 +77,9 @@ nlohmann::ordered_json reading_json(const SlopeReading& r, NoiseTerm term, Senso
   j["edf"] = r.edf;
   j["slope"] = r.slope;
   j["on_slope"] = r.on_slope;
+  // What lo / hi are the 68.3 % interval of: the term where the curve has the line's slope, else
+  // only the measured deviation at tau, scaled (an upper bound of the term, not its interval).
+  j["interval_of"] = r.on_slope ? "term" : "deviation";
   j["line"] = line;
   return j;
 }

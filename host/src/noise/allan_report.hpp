@@ -13,7 +13,9 @@
 //         "noise_fit_failed": {"<axis>": message},           (axes whose fit could not be made)
 //         "slope_readings": {"<axis>": {"white"|"bias_instability"|"random_walk": {"value", "lo",
 //                            "hi", "unit", "customary", "customary_lo", "customary_hi",
-//                            "customary_unit", "tau", "edf", "slope", "on_slope", "line"}}},
+//                            "customary_unit", "tau", "edf", "slope", "on_slope", "interval_of":
+//                            "term" (on_slope) | "deviation" (lo / hi bound the deviation at tau
+//                            only: the reading is an upper bound of the term), "line"}}},
 //         "static_check": {"static", "checked", "findings", "motion_allowed"}}
 //        A deviation that has no point at a tau of the merged list is null there, n 0.
 //  CSV   axis,tau_s,<dev>,n_<dev>,...   one row per axis and tau, empty cells for null.

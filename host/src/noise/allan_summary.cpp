@@ -26,7 +26,8 @@ void term_line(std::ostringstream& o, const char* label, double fit, const std::
   if (r) {
     o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " ["
       << num(r->lo * f) << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau)
-      << " s (edf " << num(r->edf) << (r->on_slope ? "" : ", slope not reached: a bound") << ")";
+      << " s (edf " << num(r->edf)
+      << (r->on_slope ? "" : ", slope not reached: a bound; the interval is the deviation's") << ")";
   }
   o << "\n";
 }
