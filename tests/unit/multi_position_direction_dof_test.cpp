@@ -49,7 +49,8 @@ TEST_CASE("multi-position direction residual has two degrees of freedom per moti
   }
   const double per_motion = sum_r2 / trials / var_theta;
   INFO("E|r|^2 / sigma_theta^2 = " << per_motion << " (2 tangent components; 3 would be isotropic)");
-  CHECK(per_motion > 1.9);
-  CHECK(per_motion < 2.1);
-  CHECK(sum_radial2 < 1e-3 * sum_r2);
+  // REQUIRE, not CHECK: glog (through ceres/rotation.h) redefines CHECK as its own abort macro.
+  REQUIRE(per_motion > 1.9);
+  REQUIRE(per_motion < 2.1);
+  REQUIRE(sum_radial2 < 1e-3 * sum_r2);
 }
