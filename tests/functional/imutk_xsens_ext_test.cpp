@@ -26,9 +26,12 @@ using namespace imucal::host;
 namespace {
 const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
 
-// The fit on this data as it was before the start-value scan was made fast (commit d945f6a, `imucal
-// calibrate` above, the JSON's shortest round-trip digits): a change of the method has to change
-// these on purpose. M row-major (counts per m/s^2, per rad/s), b counts, 1-sigma the same units.
+// The fit on this data (`imucal calibrate` above, the JSON's shortest round-trip digits): a change
+// of the method has to change these on purpose. The fast start-value scan gives the full scan's
+// result byte for byte (commit d945f6a's, checked with cmp); the gyro values moved once, on purpose,
+// with the direction residual's degrees of freedom SSR/(2N - 12) (was SSR/(3N - 9)): gyro 1-sigma
+// about 1.3x, the estimates by the prior's new weight. M row-major (counts per m/s^2, per rad/s), b counts,
+// 1-sigma the same units.
 struct Golden {
   double accel_m[9], accel_b[3], accel_m_sigma[9], accel_b_sigma[3];
   double gyro_m[9], gyro_b[3], gyro_m_sigma[9], gyro_b_sigma[3];
@@ -41,14 +44,14 @@ const Golden kBefore = {
     {0.02606448769542089, 0.050693823131161934, 0.19117483487801862, 0.0, 0.013824142675254794,
      0.048777320827829936, 0.0, 0.0, 0.015796972165096984},
     {0.24274644863284836, 0.22111021449119742, 0.1484953968348459},
-    {4778.477766981328, -28.082043705230827, -6.5310372732230615, -45.04963353442328, 4765.2099495150205,
-     255.76777913640308, -121.18009947674717, 12.512961426910623, 4774.115110207636},
-    {32776.77096034061, 32459.5858911261, 32512.040667253055},
-    {3.0780373903254037, 4.533407022626616, 5.431260788271048, 4.679257180217324, 2.982869669172371,
-     6.452023118321465, 5.0694566808201085, 4.773355474703237, 4.3586150332167035},
-    {0.35835134328968526, 1.1100350557123715, 0.7136518865403133},
+    {4778.467005299282, -28.096150972679876, -6.508511908841481, -45.084815928284264, 4765.232533313081,
+     255.73446917989912, -121.282372205914, 12.596201566078076, 4774.175473745648},
+    {32776.925324460266, 32459.661183995122, 32511.983939122594},
+    {3.929962548228974, 5.782477621298554, 6.9374446423924745, 5.957333694275257, 3.8066634993618487,
+     8.252430850034303, 6.4715643596916195, 6.095211457118431, 5.564824296428362},
+    {0.36337115896294714, 1.1380259935855976, 0.7325988711059429},
     0.0009780072099460075,
-    0.005096805360255548};
+    0.00512083374834698};
 
 // |a - b| <= 1e-9 max(|a|, |b|), or both 0.
 bool same_to_1e9(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }
