@@ -2,7 +2,7 @@
 // 50 s static then ~37 hand-placed poses. The multi-position fit (calib/multi_position.hpp) must
 // find the poses and land within 0.3 % of the datasheet sensitivities quoted there:
 // accel diag(415, 413, 415) counts per m/s^2, gyro diag(4778, 4758, 4766) counts per rad/s.
-// Its result is also held to 1e-9 (relative) of the result before the fast start-value scan, and
+// Its result is also held to 1e-9 (relative) of the golden values below (kBefore), and
 // the scan (multi_position_gyro_start.hpp) to the candidate of the full scan.
 #include <algorithm>
 #include <cmath>
