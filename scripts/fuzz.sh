@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long fuzz run of one target, outside ctest (docs/fuzzing.md), one core, niced:
+# Long fuzz run of one target, outside ctest (docs/fuzzing.md), one core, niced (NICE=15 by default):
 #   scripts/fuzz.sh TARGET [-runs=N | -max_total_time=S] [more libFuzzer flags]
 # TARGET: blob, recording, calibration_json, model_json, train_config (fuzz/CMakeLists.txt).
 # Needs the sanitize build (cmake --preset sanitize && cmake --build build/sanitize --target fuzz_TARGET;
@@ -17,7 +17,7 @@ mkdir -p "$build/fuzz/corpus/$target" "$build/fuzz/artifacts" "$build/fuzz/logs"
 log=$build/fuzz/logs/$target.log
 (($#)) || set -- -max_total_time=600
 status=0
-nice -n 10 "$exe" -seed=1 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+nice -n "${NICE:-15}" "$exe" -seed=1 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$build/fuzz/artifacts/${target}-" "$@" \
   "$build/fuzz/corpus/$target" "$build/fuzz/seeds/$target" >"$log" 2>&1 || status=$?
 grep -E '^#[0-9]+ +DONE|^Done|stat::number_of_executed_units|stat::average_exec_per_sec|ERROR|SUMMARY' "$log" | tail -6

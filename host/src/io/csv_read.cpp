@@ -78,10 +78,12 @@ Parsed parse_double(std::string_view s, double& v) {
   return Parsed::kNumber;
 }
 
-// The file as lines, read block by block; a line longer than a block grows the buffer.
+// The file as lines, read block by block; a line longer than a block grows the buffer. A regular
+// file shorter than a block gets a buffer of its size (+1 byte to see the end), not 4 MiB.
 class LineSource {
  public:
-  explicit LineSource(std::FILE* f) : f_(f), buf_(kBlockBytes) {}
+  LineSource(std::FILE* f, std::size_t file_bytes)
+      : f_(f), buf_(file_bytes > 0 ? std::min(kBlockBytes, file_bytes + 1) : kBlockBytes) {}
   // The next line without its '\n'; false at the end of the file.
   bool next(std::string_view& line) {
     for (;;) {
@@ -300,7 +302,7 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
   const std::size_t file_bytes = regular_file_bytes(file.get());
   Recording rec;
   rec.source = path;
-  LineSource src(file.get());
+  LineSource src(file.get(), file_bytes);
   Columns cols;
   std::unique_ptr<RowParser> rows;
   std::string_view line;
