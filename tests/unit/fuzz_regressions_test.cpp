@@ -111,3 +111,34 @@ TEST_CASE("fuzz: a JSON value of the wrong type is an InputError naming the file
   CHECK_THROWS_AS(model_from_json(parse(model), "m.json"), InputError);
   CHECK_THROWS_WITH(model_from_json(parse(model), "m.json"), Contains("m.json: "));
 }
+
+TEST_CASE("fuzz: a finite double beyond the blob's float is refused by key, not stored as inf",
+          "[fuzz][json]") {
+  const auto parse = [](const std::string& text) { return nlohmann::json::parse(text); };
+  // fuzz_model_json: 'gyro.matrix' [0][1] = 4.4e88 read, became inf in the float model, was written
+  // back as null and did not read back (model_json-crash-2d1872b2..., after 94,306 executions).
+  const auto model = [](const std::string& gyro_m01, const std::string& nn) {
+    return R"({ "format": "imucal.model", "version": 1,
+      "gyro": { "bias": [0,0,0], "matrix": [[1,)" +
+           gyro_m01 + R"(,0],[0,1,0],[0,0,1]] },
+      "accel": { "bias": [0,0,0], "matrix": [[1,0,0],[0,1,0],[0,0,1]] })" +
+           nn + " }";
+  };
+  CHECK_THROWS_WITH(model_from_json(parse(model("4.4e88", "")), "m.json"),
+                    Contains("m.json: 'gyro.matrix' holds 4.4e+88, beyond the range of the blob's float"));
+  CHECK_THROWS_WITH(calibration_to_model(calibration_from_json(parse(model("-1e39", "")), "c.json")),
+                    Contains("'gyro.matrix' holds -1e+39, beyond the range of the blob's float"));
+  const std::string nn = R"(, "nn": { "inputs": ["gz"], "outputs": ["gz"],
+      "layers": [ { "type": "dense", "in": 1, "out": 1, "activation": "none", "weight": [[W]], "bias": [0] } ] })";
+  const auto with_weight = [&](const std::string& w) {
+    std::string s = nn;
+    s.replace(s.find('W'), 1, w);
+    return model("0", s);
+  };
+  CHECK_THROWS_WITH(model_from_json(parse(with_weight("1e300")), "m.json"),
+                    Contains("m.json: a weight of 'nn.layers' is beyond the range of the blob's float"));
+  // The largest float still reads, and the model reads back once written.
+  const imucal::Model m = model_from_json(parse(model("3.4e38", "")), "m.json");
+  CHECK(m.gyro.matrix[1] == Approx(3.4e38f));
+  CHECK_NOTHROW(model_from_json(parse(model_to_json(m).dump()), "back.json"));
+}

@@ -1,6 +1,7 @@
 #include "model/calibration.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <Eigen/LU>
@@ -134,6 +135,40 @@ void write_calibration(const std::string& path, const Calibration& cal) {
   write_file_atomic(path, calibration_to_json(cal).dump(2) + "\n");
 }
 
+namespace {
+
+// A finite double the blob's float cannot hold would become inf there (found by fuzz/): refused by key.
+float to_float(double v, const std::string& key) {
+  const auto f = static_cast<float>(v);
+  if (std::isfinite(v) && !std::isfinite(f)) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    throw InputError("'" + key + "' holds " + text +
+                     ", beyond the range of the blob's float (|v| <= 3.4e38): check the value");
+  }
+  return f;
+}
+
+// The same for the temperature terms (converted together by common/ convert_temperature_terms).
+void require_float_terms(const TemperatureTerms<double>& in, const TemperatureTerms<float>& out) {
+  auto lost = [](double d, float f) { return std::isfinite(d) && !std::isfinite(f); };
+  bool bad = lost(in.t_ref, out.t_ref) || lost(in.t_min, out.t_min) || lost(in.t_max, out.t_max);
+  for (int i = 0; i < 3; ++i) {
+    bad = bad || lost(in.gyro_quad[i], out.gyro_quad[i]) || lost(in.accel_quad[i], out.accel_quad[i]);
+    for (std::uint32_t n = 0; n < kMaxTempDegree; ++n)
+      bad = bad || lost(in.gyro_bias[i][n], out.gyro_bias[i][n]) ||
+            lost(in.gyro_scale[i][n], out.gyro_scale[i][n]) ||
+            lost(in.accel_bias[i][n], out.accel_bias[i][n]) ||
+            lost(in.accel_scale[i][n], out.accel_scale[i][n]);
+  }
+  if (bad)
+    throw InputError(
+        "'temperature' holds a value beyond the range of the blob's float (|v| <= 3.4e38): "
+        "check its coefficients and temperatures");
+}
+
+}  // namespace
+
 Model calibration_to_model(const Calibration& cal) {
   Model m;
   const std::string& id = cal.sensor_id;
@@ -145,22 +180,23 @@ Model calibration_to_model(const Calibration& cal) {
   }
   std::memset(m.sensor_id, 0, sizeof m.sensor_id);
   std::memcpy(m.sensor_id, id.data(), id.size());
-  m.sample_rate_hz = static_cast<float>(cal.rate_hz);
+  m.sample_rate_hz = to_float(cal.rate_hz, "rate_hz");
   m.gyro.units = gyro_units_code(cal.gyro.units, "calibration");
   m.accel.units = accel_units_code(cal.accel.units, "calibration");
   for (int r = 0; r < 3; ++r) {
-    m.gyro.bias[r] = static_cast<float>(cal.gyro.bias(r));
-    m.accel.bias[r] = static_cast<float>(cal.accel.bias(r));
+    m.gyro.bias[r] = to_float(cal.gyro.bias(r), "gyro.bias");
+    m.accel.bias[r] = to_float(cal.accel.bias(r), "accel.bias");
     for (int c = 0; c < 3; ++c) {
-      m.gyro.matrix[3 * r + c] = static_cast<float>(cal.gyro.matrix(r, c));
-      m.accel.matrix[3 * r + c] = static_cast<float>(cal.accel.matrix(r, c));
+      m.gyro.matrix[3 * r + c] = to_float(cal.gyro.matrix(r, c), "gyro.matrix");
+      m.accel.matrix[3 * r + c] = to_float(cal.accel.matrix(r, c), "accel.matrix");
       m.gyro_g_sensitivity[3 * r + c] =
-          cal.has_g_sensitivity ? static_cast<float>(cal.g_sensitivity(r, c)) : 0.0f;
+          cal.has_g_sensitivity ? to_float(cal.g_sensitivity(r, c), "gyro.g_sensitivity") : 0.0f;
     }
   }
-  m.gyro.range = static_cast<float>(cal.gyro.range);
-  m.accel.range = static_cast<float>(cal.accel.range);
+  m.gyro.range = to_float(cal.gyro.range, "gyro.range");
+  m.accel.range = to_float(cal.accel.range, "accel.range");
   convert_temperature_terms(cal.temperature, m.temperature);
+  require_float_terms(cal.temperature, m.temperature);
   return m;
 }
 

@@ -75,9 +75,14 @@ Activation activation_from(const std::string& a, const std::string& src, const s
 }
 
 // Within capacity: require_capacity() has checked the layer's weight count, the arrays have its shape.
-// (The source name is unused since that check moved out; the parameter stays until the callers change.)
-void append(NnSection& nn, const std::vector<double>& v, const std::string& /*src*/) {
-  for (double x : v) nn.weights[nn.n_weights++] = static_cast<float>(x);
+// A weight beyond a float (inf in the blob) is refused (found by fuzz/).
+void append(NnSection& nn, const std::vector<double>& v, const std::string& src) {
+  for (double x : v) {
+    nn.weights[nn.n_weights++] = static_cast<float>(x);
+    if (!std::isfinite(nn.weights[nn.n_weights - 1]))
+      throw InputError(src +
+                       ": a weight of 'nn.layers' is beyond the range of the blob's float (|w| <= 3.4e38)");
+  }
 }
 
 void parse_nn(const json& j, NnSection& nn, const std::string& src) {
@@ -118,6 +123,16 @@ void parse_nn(const json& j, NnSection& nn, const std::string& src) {
     nn.output_mean[i] = static_cast<float>(om[i]);
     nn.output_std[i] = static_cast<float>(os[i]);
   }
+  for (const auto* v : {nn.input_mean, nn.input_std})
+    for (std::uint32_t i = 0; i < nn.n_inputs; ++i)
+      if (!std::isfinite(v[i]))
+        throw InputError(src +
+                         ": 'nn.input_mean' / 'nn.input_std' hold a value beyond the blob's float (3.4e38)");
+  for (const auto* v : {nn.output_mean, nn.output_std})
+    for (std::uint32_t i = 0; i < nn.n_outputs; ++i)
+      if (!std::isfinite(v[i]))
+        throw InputError(
+            src + ": 'nn.output_mean' / 'nn.output_std' hold a value beyond the blob's float (3.4e38)");
   if (!j.contains("layers") || !j["layers"].is_array() || j["layers"].empty())
     throw InputError(src + ": 'nn.layers' must be a non-empty array");
   dims.n_layers = j["layers"].size();
@@ -215,7 +230,12 @@ const char* nn_mode_name(NnMode mode) { return mode == NnMode::kResidual ? "resi
 
 Model model_from_json(const json& j, const std::string& src) try {
   const Calibration cal = calibration_from_json(j, src);
-  Model m = calibration_to_model(cal);
+  Model m;
+  try {
+    m = calibration_to_model(cal);
+  } catch (const InputError& e) {  // name the file (a value beyond a float: found by fuzz/)
+    throw InputError(src + ": " + e.what());
+  }
   if (j.value("format", "") == "imucal.model" && j.contains("nn") && !j["nn"].is_null()) {
     parse_nn(j["nn"], m.nn, src);
   }
