@@ -152,6 +152,19 @@ TEST_CASE("npy: the same numbers as the csv of the same recording, through read_
   for (const char* c : {"t", "gx", "gy", "gz", "ax", "ay", "az"}) CHECK(a.col(c) == b.col(c));
   CHECK(a.metadata.at("gyro_units") == "rad/s");
   CHECK(a.metadata.at("format") == "npy");
+  // three named columns where six sensors are needed: the message names the flag, not a header row
+  std::string three;
+  for (int i = 0; i < 6; ++i) put(three, 0.1 * i);
+  const auto tp =
+      write(d, "g.npy", npy_file("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }", three));
+  o.column_names = {"gx", "gy", "gz"};
+  try {
+    imucal::host::readers::read_recording("npy", tp, o);
+    FAIL("accepted a recording without accelerometer columns");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("missing column(s) ax, ay, az (name the fields with --column-names)") !=
+          std::string::npos);
+  }
 }
 
 TEST_CASE("npy: refusals name the file and what to do") {

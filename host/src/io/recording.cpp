@@ -46,7 +46,11 @@ void Recording::require(const std::vector<std::string>& names) const {
   }
   if (!missing.empty()) {
     const std::string at = header_line > 0 ? where(source, header_line) : source + ": ";
-    throw InputError(at + "missing column(s) " + missing + " (the header row must name them)");
+    const std::string format = metadata_or("format", "csv");
+    const bool named_by_flag = format == "column" || format == "npy";  // no header row to name them
+    throw InputError(
+        at + "missing column(s) " + missing +
+        (named_by_flag ? " (name the fields with --column-names)" : " (the header row must name them)"));
   }
 }
 
