@@ -17,15 +17,21 @@
 //   tanh:    |fast - libm| <= 5e-7 absolute for every float x, and <= 5e-7 relative for |x| <= 7.9
 //   sigmoid: |fast - libm| <= 2.5e-7 absolute for every float x
 // NaN in gives NaN out for both policies, +-inf gives the limits, and the results never leave
-// [-1, 1] / [0, 1]. Cost on the Cortex-M4F: ~19 instructions for tanh, ~20 for sigmoid (one
-// compare, 7 Horner steps, one VDIV), against ~60-90 for newlib's tanhf / expf.
+// [-1, 1] / [0, 1]. Cost on the Cortex-M4F: ~18 instructions for tanh, ~19 for sigmoid (one
+// compare, 11 arithmetic instructions for P and Q in power form with the coefficients in registers,
+// one VDIV), against ~60-90 for newlib's tanhf / expf. In the LSTM cell (kernels.hpp lstm_cell)
+// the sigmoids run as (1 + tanh(z/2)) / 2 on tanh's coefficients, four gates per range check.
 #pragma once
 
 #include <cmath>
 
+#define IMUCAL_ACT_INLINE inline __attribute__((always_inline))
+
 namespace imucal::nn {
 
 struct ExactActivations {
+  static constexpr bool kRationalTanh =
+      false;  // kernels.hpp lstm_cell: sigmoid and tanh as written
   template <typename T>
   static T tanh(T x) noexcept {
     return std::tanh(x);
@@ -46,53 +52,73 @@ inline constexpr double kTanhP[5] = {1.0, 1.27330178397979050e-01, 2.71760279820
                                      7.32418035761034412e-06, -6.43974872813752875e-09};
 inline constexpr double kTanhQ[4] = {1.0, 4.60662326738424823e-01, 2.29401561049239146e-02,
                                      1.99485878669200706e-04};
-// Evaluated with Q monic (P and Q divided by Q's leading coefficient): Q's first Horner step is
-// an addition. For the sigmoid, 1/2 tanh(x/2) = x Ps(x^2) / Qs(x^2) with Ps(t) = 16 P(t/4) / q3,
+// Evaluated with Q monic (P and Q divided by Q's leading coefficient): Q's leading term is t^3.
+// For the sigmoid, 1/2 tanh(x/2) = x Ps(x^2) / Qs(x^2) with Ps(t) = 16 P(t/4) / q3,
 // Qs(t) = 64 Q(t/4) / q3 (monic again): the same rational, the argument's scaling folded in.
 inline constexpr double kTanhScale = 1.0 / kTanhQ[3];
 inline constexpr double kSigScale = 64.0 / kTanhQ[3];
-}  // namespace detail
+// fast_tanh's rational holds for t = x^2 below this (|x| < 7.75), +-1 from there.
+inline constexpr double kTanhLimitSquared = 60.0625;
 
 // Both: t = x^2; if !(t >= bound) the rational (NaN goes this way and stays NaN), else the limit.
-// One comparison on t (no clamping of x), 4 + 3 Horner steps, one division.
+// One comparison on t (no clamping of x), one division. P and Q are evaluated in power form on the
+// shared powers t^2, t^3, t^4, not by Horner: with the coefficients held in registers every term is
+// one multiply-add that leaves its coefficient intact (a Horner step overwrites its accumulator, so
+// on the Cortex-M4F each costs a copy of the coefficient and a VFMA): 3 + 5 + 3 arithmetic
+// instructions for P and Q against 14. Q is monic, so its leading term is the power t^3 itself.
 template <typename T>
-inline T fast_tanh(T x) noexcept {
-  using namespace detail;
-  constexpr double s = kTanhScale;
+IMUCAL_ACT_INLINE T tanh_rational(T x, T t, const T (&c)[8]) noexcept {
+  const T t2 = t * t;
+  const T t3 = t2 * t;
+  const T t4 = t2 * t2;
+  T p = t4 * c[4];
+  p = t3 * c[3] + p;
+  p = t2 * c[2] + p;
+  p = t * c[1] + p;
+  p = p + c[0];
+  T q = t2 * c[7] + t3;
+  q = t * c[6] + q;
+  q = q + c[5];
+  return x * (p / q);  // p / q == 1 exactly at t == 0: tiny and subnormal x come back as x
+}
+
+// The coefficients of fast_tanh (P then Q's three lower ones) and of fast_sigmoid, in T.
+template <typename T>
+struct RationalCoefficients {
+  static constexpr double s = kTanhScale;
+  static constexpr double g = kSigScale;
+  static constexpr T tanh_c[8] = {T(kTanhP[0] * s), T(kTanhP[1] * s), T(kTanhP[2] * s),
+                                  T(kTanhP[3] * s), T(kTanhP[4] * s), T(kTanhQ[0] * s),
+                                  T(kTanhQ[1] * s), T(kTanhQ[2] * s)};
+  static constexpr T sigmoid_c[8] = {T(kTanhP[0] * g / 4.0),    T(kTanhP[1] * g / 16.0),
+                                     T(kTanhP[2] * g / 64.0),   T(kTanhP[3] * g / 256.0),
+                                     T(kTanhP[4] * g / 1024.0), T(kTanhQ[0] * g),
+                                     T(kTanhQ[1] * g / 4.0),    T(kTanhQ[2] * g / 16.0)};
+};
+}  // namespace detail
+
+template <typename T>
+IMUCAL_ACT_INLINE T fast_tanh(T x) noexcept {
   const T t = x * x;
-  if (__builtin_expect(!(t >= T(60.0625)), 1)) {  // |x| < 7.75: the usual case, laid out first
-    T p = t * T(kTanhP[4] * s) + T(kTanhP[3] * s);
-    p = t * p + T(kTanhP[2] * s);
-    p = t * p + T(kTanhP[1] * s);
-    p = t * p + T(kTanhP[0] * s);
-    T q = t + T(kTanhQ[2] * s);
-    q = t * q + T(kTanhQ[1] * s);
-    q = t * q + T(kTanhQ[0] * s);
-    return x * (p / q);  // p / q == 1 exactly at t == 0: tiny and subnormal x come back as x
+  if (__builtin_expect(!(t >= T(detail::kTanhLimitSquared)),
+                       1)) {  // |x| < 7.75: the usual case, laid out first
+    return detail::tanh_rational(x, t, detail::RationalCoefficients<T>::tanh_c);
   }
   return x > T(0) ? T(1) : T(-1);
 }
 
 // sigmoid(x) = 1/2 + tanh(x/2) / 2, the same rational as fast_tanh with x/2 folded into it.
 template <typename T>
-inline T fast_sigmoid(T x) noexcept {
-  using namespace detail;
-  constexpr double s = kSigScale;
+IMUCAL_ACT_INLINE T fast_sigmoid(T x) noexcept {
   const T t = x * x;
   if (__builtin_expect(!(t >= T(240.25)), 1)) {  // |x| < 15.5
-    T p = t * T(kTanhP[4] * s / 1024.0) + T(kTanhP[3] * s / 256.0);
-    p = t * p + T(kTanhP[2] * s / 64.0);
-    p = t * p + T(kTanhP[1] * s / 16.0);
-    p = t * p + T(kTanhP[0] * s / 4.0);
-    T q = t + T(kTanhQ[2] * s / 16.0);
-    q = t * q + T(kTanhQ[1] * s / 4.0);
-    q = t * q + T(kTanhQ[0] * s);
-    return T(0.5) + x * (p / q);
+    return T(0.5) + detail::tanh_rational(x, t, detail::RationalCoefficients<T>::sigmoid_c);
   }
   return x > T(0) ? T(1) : T(0);
 }
 
 struct FastActivations {
+  static constexpr bool kRationalTanh = true;  // kernels.hpp lstm_cell: every gate on tanh_rational
   template <typename T>
   static T tanh(T x) noexcept {
     return fast_tanh(x);

@@ -27,8 +27,9 @@
 // Speed (Cortex-M4F): a panel block keeps its B accumulators in registers for the whole row
 // block; on the M4F (float, FPv4) the 8- and 4-row blocks are a few lines of inline assembly
 // (GCC does not merge VFP loads into VLDM): one VLDMIA loads 16 weights (two columns of 8 rows or
-// four of 4), one VLDMIA the matching x values, then 16 VFMA: 1.25 instructions per multiply-add
-// against 2.4 for the row-major blocks (one VLDR per weight). The LSTM runs W_ih then W_hh of a
+// four of 4), one VLDMIA the matching x values, then 16 VFMA: 1.25 instructions per multiply-add,
+// 1.16 for the 8-row block's four-column turn, against 2.4 for the row-major blocks (one VLDR per
+// weight). The LSTM runs W_ih then W_hh of a
 // row block into the same accumulators, starting from the folded bias (no separate bias copy).
 #pragma once
 
@@ -36,6 +37,7 @@
 
 #include "imucal/blob_layout.hpp"
 #include "imucal/capacity.hpp"
+#include "imucal/nn/activations.hpp"
 
 namespace imucal::nn {
 
@@ -121,6 +123,9 @@ IMUCAL_NN_INLINE void activate_all(Activation act, T* y, std::uint32_t out) noex
 
 // The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
 //   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
+// A policy with a tanh_rational (FastActivations) runs every gate through the one tanh rational,
+// sigmoid(z) = (1 + tanh(z/2)) / 2 (activations.hpp), so that its eight coefficients stay in
+// registers for the whole loop, and checks the four gates' range at once (lstm_cell_half below).
 template <typename T, typename Act>
 IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
                                 T* c_out) noexcept {
@@ -128,10 +133,41 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
   const T* zf = gates + hidden;
   const T* zg = gates + 2 * hidden;
   const T* zo = gates + 3 * hidden;
-  for (std::uint32_t j = 0; j < hidden; ++j) {
-    const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
-    c_out[j] = cj;
-    h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
+  if constexpr (Act::kRationalTanh) {
+    using detail::RationalCoefficients;
+    using detail::tanh_rational;
+    constexpr T kLimit = T(detail::kTanhLimitSquared);
+    for (std::uint32_t j = 0; j < hidden; ++j) {
+      const T ui = T(0.5) * zi[j], uf = T(0.5) * zf[j], g = zg[j], uo = T(0.5) * zo[j];
+      const T ti = ui * ui, tf = uf * uf, tg = g * g, to = uo * uo;
+      T ri, rf, rg, ro;
+      // Every t >= 0 and a rounded sum of non-negative terms is >= each of them, so a sum below
+      // the limit puts each gate on the rational; NaN or any gate beyond it takes fast_tanh's
+      // branch, gate by gate (the same result the gate would get alone).
+      if (__builtin_expect(((ti + tf) + (tg + to)) < kLimit, 1)) {
+        const auto& k = RationalCoefficients<T>::tanh_c;
+        ri = tanh_rational(ui, ti, k);
+        rf = tanh_rational(uf, tf, k);
+        rg = tanh_rational(g, tg, k);
+        ro = tanh_rational(uo, to, k);
+      } else {
+        ri = fast_tanh(ui);
+        rf = fast_tanh(uf);
+        rg = fast_tanh(g);
+        ro = fast_tanh(uo);
+      }
+      // c' = (1 + rf)/2 c + (1 + ri)/2 rg = ((c + rf c) + (rg + ri rg)) / 2, h' = (tc + ro tc) / 2
+      const T cj = T(0.5) * ((c[j] + rf * c[j]) + (rg + ri * rg));
+      c_out[j] = cj;
+      const T tc = fast_tanh(cj);
+      h_out[j] = T(0.5) * (tc + ro * tc);
+    }
+  } else {
+    for (std::uint32_t j = 0; j < hidden; ++j) {
+      const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
+      c_out[j] = cj;
+      h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
+    }
   }
 }
 
@@ -203,15 +239,58 @@ inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __
 // Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
 // VLDMIA for the weights and x. s0-s27 are clobbered (the compiler saves s16-s27 as the ABI wants).
 template <>
-inline void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
-                                       const float* __restrict x, const float* y_in,
-                                       float* y_out) noexcept {
+IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
+                                                 const float* __restrict x, const float* y_in,
+                                                 float* y_out) noexcept {
+  // Four columns a turn (one VLDMIA of four x, two of 16 weights, 32 VFMA: 37 instructions for 32
+  // multiply-adds), then two and one for the rest of n; the column order of every sum is k = 0, 1,
+  // ...
   std::uint32_t m;
   __asm__ volatile(
       "vldmia %[yi], {s0-s7}\n\t"
-      "lsrs %[m], %[n], #1\n\t"
+      "lsrs %[m], %[n], #2\n\t"
       "beq 2f\n"
       "1:\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vldmia %[x]!, {s24-s27}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "vfma.f32 s4, s12, s24\n\t"
+      "vfma.f32 s5, s13, s24\n\t"
+      "vfma.f32 s6, s14, s24\n\t"
+      "vfma.f32 s7, s15, s24\n\t"
+      "vfma.f32 s0, s16, s25\n\t"
+      "vfma.f32 s1, s17, s25\n\t"
+      "vfma.f32 s2, s18, s25\n\t"
+      "vfma.f32 s3, s19, s25\n\t"
+      "vfma.f32 s4, s20, s25\n\t"
+      "vfma.f32 s5, s21, s25\n\t"
+      "vfma.f32 s6, s22, s25\n\t"
+      "vfma.f32 s7, s23, s25\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vfma.f32 s0, s8, s26\n\t"
+      "vfma.f32 s1, s9, s26\n\t"
+      "vfma.f32 s2, s10, s26\n\t"
+      "vfma.f32 s3, s11, s26\n\t"
+      "vfma.f32 s4, s12, s26\n\t"
+      "vfma.f32 s5, s13, s26\n\t"
+      "vfma.f32 s6, s14, s26\n\t"
+      "vfma.f32 s7, s15, s26\n\t"
+      "vfma.f32 s0, s16, s27\n\t"
+      "vfma.f32 s1, s17, s27\n\t"
+      "vfma.f32 s2, s18, s27\n\t"
+      "vfma.f32 s3, s19, s27\n\t"
+      "vfma.f32 s4, s20, s27\n\t"
+      "vfma.f32 s5, s21, s27\n\t"
+      "vfma.f32 s6, s22, s27\n\t"
+      "vfma.f32 s7, s23, s27\n\t"
+      "subs %[m], %[m], #1\n\t"
+      "bne 1b\n"
+      "2:\n\t"
+      "tst %[n], #2\n\t"
+      "beq 3f\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
       "vldmia %[x]!, {s24-s25}\n\t"
       "vfma.f32 s0, s8, s24\n\t"
@@ -230,11 +309,9 @@ inline void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t 
       "vfma.f32 s5, s21, s25\n\t"
       "vfma.f32 s6, s22, s25\n\t"
       "vfma.f32 s7, s23, s25\n\t"
-      "subs %[m], %[m], #1\n\t"
-      "bne 1b\n"
-      "2:\n\t"
+      "3:\n\t"
       "tst %[n], #1\n\t"
-      "beq 3f\n\t"
+      "beq 4f\n\t"
       "vldmia %[p]!, {s8-s15}\n\t"
       "vldmia %[x]!, {s24}\n\t"
       "vfma.f32 s0, s8, s24\n\t"
@@ -244,14 +321,14 @@ inline void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t 
       "vfma.f32 s4, s12, s24\n\t"
       "vfma.f32 s5, s13, s24\n\t"
       "vfma.f32 s6, s14, s24\n\t"
-      "vfma.f32 s7, s15, s24\n"
-      "3:\n\t"
+      "vfma.f32 s7, s15, s24\n\t"
+      "4:\n\t"
       "vstmia %[yo], {s0-s7}"
       : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
       : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
       : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
-        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "cc",
-        "memory");
+        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
+        "s27", "cc", "memory");
 }
 
 template <>
