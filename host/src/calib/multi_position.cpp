@@ -1,6 +1,7 @@
 #include "calib/multi_position.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "calib/block_excess.hpp"
@@ -50,6 +51,16 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), init_excess);
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
+  const double rest_s = init.t_end - init.t_start;
+  if (rest_s < kMinRestForBiasSigmaS) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "initial rest %.3g s is shorter than %.0f s: the gyro bias 1-sigma covers flicker (bias "
+                  "instability) only up to the rest's length and is too small when the bias wanders "
+                  "slower; record an initial rest of >= %.0f s (--init-static)",
+                  rest_s, kMinRestForBiasSigmaS, kMinRestForBiasSigmaS);
+    res.rest_warning = buf;
+  }
 
   Calibration& cal = res.calibration;
   cal.accel.matrix = res.accel.matrix;
