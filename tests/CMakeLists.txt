@@ -45,6 +45,7 @@ set(IMUCAL_TEST_LINKS
   evaluate_cli_test                  nlohmann_json::nlohmann_json
   export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
   ferraris_test                      imucal::calib
+  flicker_kernel_test                imucal::calib imucal::sim
   fuzz_regressions_test              imucal::model imucal::train
   hold_fit_test                      imucal::calib imucal::sim
   hold_fit_six_position_test         imucal::eval imucal::sim

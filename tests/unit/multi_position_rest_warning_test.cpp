@@ -1,8 +1,8 @@
-// The multi-position gyro bias 1-sigma holds only with an initial rest of at least
-// kMinRestForBiasSigmaS (calib/multi_position.hpp: its prior sees flicker up to the rest's length;
-// bench/sigma_coverage with the full noise model on the mpu6050 class: 41 % / 69 % within 1 / 2
-// sigma at 30 s, in the band at 120 s). A shorter rest is not silent: the result carries the
-// warning, CAL.json's notes have it, and a long enough rest has none.
+// The multi-position gyro bias 1-sigma covers flicker only up to about a quarter of the initial
+// rest (calib/multi_position.hpp, kMinRestForBiasSigmaS; bench/sigma_coverage with the full noise
+// model on the mpu6050 class, 60 seeds: 41 % / 69 % within 1 / 2 sigma at a 30 s rest, 51 % / 84 %
+// at 120 s). A rest shorter than 100 s is not silent: the result carries the warning, CAL.json's
+// notes have it, and a 120 s rest has none.
 #include <catch2/catch.hpp>
 
 #include <string>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calib/flicker_kernel.hpp"
 #include "calib/random_walk_noise.hpp"
 #include "io/errors.hpp"
 
@@ -15,10 +16,19 @@ namespace {
 struct TwoPoint {
   double slope, slope_sigma, slope_sigma_white;
 };
+// f: the flicker excess of l1 - l2 from where the two poses' segments lie (flicker_kernel.hpp:
+// c F); NaN when not known (different recordings): then e1 + e2, independent.
 TwoPoint two_point(double x1, double l1, double v1, double e1, double x2, double l2, double v2, double e2,
-                   double w) {
+                   double w, double f) {
   const double dx = x1 - x2;
-  return {(l1 - l2) / dx, std::sqrt(v1 + e1 + v2 + e2 + w) / std::abs(dx), std::sqrt(v1 + v2) / std::abs(dx)};
+  const double flicker = std::isfinite(f) ? f : e1 + e2;
+  return {(l1 - l2) / dx, std::sqrt(v1 + v2 + flicker + w) / std::abs(dx), std::sqrt(v1 + v2) / std::abs(dx)};
+}
+
+// c F of the difference of two pose means (flicker_kernel.hpp), c of the output axis; NaN when F is
+// not known.
+double flicker_var(const Pose& p1, const Pose& p2, double c) {
+  return std::max(0.0, c) * flicker_difference_factor(p1, p2);
 }
 
 // 1-sigma of (l1 + l2) / 2 (a bias): white variances v, excesses e either independent or common
@@ -52,8 +62,9 @@ void fit_six_position_static_test(const std::vector<Pose>& poses, ClassicalResul
     const double vu = up.accel_var(a) / double(up.samples), vd = dn.accel_var(a) / double(dn.samples);
     const double eu = up.accel_excess(a), ed = dn.accel_excess(a);
     const double k2a = up.accel_walk2(a), k2g = up.gyro_walk2(a);
-    const TwoPoint s = two_point(up.accel_truth(a), up.accel_mean(a), vu, eu, dn.accel_truth(a),
-                                 dn.accel_mean(a), vd, ed, walk_var(up, dn, k2a, -1.0));
+    const TwoPoint s =
+        two_point(up.accel_truth(a), up.accel_mean(a), vu, eu, dn.accel_truth(a), dn.accel_mean(a), vd, ed,
+                  walk_var(up, dn, k2a, -1.0), flicker_var(up, dn, up.accel_flicker_c(a)));
     r.accel.matrix(a, a) = s.slope;
     r.accel.matrix_sigma(a, a) = s.slope_sigma;
     r.accel.matrix_sigma_white(a, a) = s.slope_sigma_white;
@@ -75,10 +86,10 @@ bool gyro_column(const std::vector<Pose>& poses, int j, bool off_diagonal, Senso
   if (!ccw || !cw) return false;
   for (int i = 0; i < 3; ++i) {
     if (i != j && !off_diagonal) continue;
-    const TwoPoint s = two_point(ccw->gyro_truth(j), ccw->gyro_mean(i),
-                                 ccw->gyro_var(i) / double(ccw->samples), ccw->gyro_excess(i),
-                                 cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples),
-                                 cw->gyro_excess(i), walk_var(*ccw, *cw, ccw->gyro_walk2(i), -1.0));
+    const TwoPoint s = two_point(
+        ccw->gyro_truth(j), ccw->gyro_mean(i), ccw->gyro_var(i) / double(ccw->samples), ccw->gyro_excess(i),
+        cw->gyro_truth(j), cw->gyro_mean(i), cw->gyro_var(i) / double(cw->samples), cw->gyro_excess(i),
+        walk_var(*ccw, *cw, ccw->gyro_walk2(i), -1.0), flicker_var(*ccw, *cw, ccw->gyro_flicker_c(i)));
     g.matrix(i, j) = s.slope;
     g.matrix_sigma(i, j) = s.slope_sigma;
     g.matrix_sigma_white(i, j) = s.slope_sigma_white;
@@ -114,10 +125,10 @@ ClassicalResult rate_test(const std::vector<Pose>& poses, const std::string& fil
     const Pose& dn = need(poses, {Motion::kStatic, j, -1});
     for (int i = 0; i < 3; ++i) {
       if (i == j) continue;
-      const TwoPoint s = two_point(up.accel_truth(j), up.accel_mean(i), up.accel_var(i) / double(up.samples),
-                                   up.accel_excess(i), dn.accel_truth(j), dn.accel_mean(i),
-                                   dn.accel_var(i) / double(dn.samples), dn.accel_excess(i),
-                                   walk_var(up, dn, up.accel_walk2(i), -1.0));
+      const TwoPoint s = two_point(
+          up.accel_truth(j), up.accel_mean(i), up.accel_var(i) / double(up.samples), up.accel_excess(i),
+          dn.accel_truth(j), dn.accel_mean(i), dn.accel_var(i) / double(dn.samples), dn.accel_excess(i),
+          walk_var(up, dn, up.accel_walk2(i), -1.0), flicker_var(up, dn, up.accel_flicker_c(i)));
       r.accel.matrix(i, j) = s.slope;
       r.accel.matrix_sigma(i, j) = s.slope_sigma;
       r.accel.matrix_sigma_white(i, j) = s.slope_sigma_white;

@@ -11,7 +11,12 @@
 //   accel: N_ij = (l_i(j_up) - l_i(j_down)) / (x_up - x_down)         the same form with K = g
 // Uncertainty: each reading l is a pose mean with variance sigma^2 / n (white noise) + c (its
 // correlated excess, correlated_noise.hpp), propagated through the linear formulas above
-// (matrix_sigma / bias_sigma; without c: matrix_sigma_white / bias_sigma_white). A bias (the sum
+// (matrix_sigma / bias_sigma; without c: matrix_sigma_white / bias_sigma_white). A slope (the
+// difference l1 - l2 of two poses of one recording) takes the excess as flicker from where the
+// poses' segments lie, c F (flicker_kernel.hpp): F = 2 for two adjacent holds (as two independent
+// excesses), less for the rate test's interleaved reversals, whose shared slow wander cancels
+// (counted as independent before: the mpu6050 class's gyro scale sigma too wide, 80 % / 99.4 %
+// within 1 / 2 sigma over 60 seeds); poses of different recordings add their excesses. A bias (the sum
 // of the up and down means) takes the larger of c independent and c common to the two poses
 // (adjacent holds share the slow flicker: var = (v_up + v_down + (sqrt c_up + sqrt c_down)^2) / 4). Units: b
 // in rad/s or m/s^2, M dimensionless.

@@ -53,6 +53,12 @@ void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& 
     }
     p.gyro_excess = f * c.gyro;
     p.accel_excess = f * c.accel;
+    p.windows.clear();
+    for (const auto& s : segs) {
+      if (s.label == p.label) p.windows.push_back({s.file, s.t_start, s.t_end, double(s.samples())});
+    }
+    p.gyro_flicker_c = c.gyro;
+    p.accel_flicker_c = c.accel;
   }
 }
 

@@ -56,8 +56,8 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
     char buf[320];
     std::snprintf(buf, sizeof buf,
                   "initial rest %.3g s is shorter than %.0f s: the gyro bias 1-sigma covers flicker (bias "
-                  "instability) only up to the rest's length and is too small when the bias wanders "
-                  "slower; record an initial rest of >= %.0f s (--init-static)",
+                  "instability) only up to about a quarter of the rest and is too small when the bias "
+                  "wanders slower; record an initial rest of >= %.0f s (--init-static)",
                   rest_s, kMinRestForBiasSigmaS, kMinRestForBiasSigmaS);
     res.rest_warning = buf;
   }

@@ -30,6 +30,13 @@
 
 namespace imucal::host::calib {
 
+// One segment of a pose, where it lies in its recording (flicker_kernel.hpp).
+struct PoseWindow {
+  std::size_t file = 0;
+  double t_start = 0.0, t_end = 0.0;  // s
+  double samples = 0.0;
+};
+
 struct Pose {
   SegmentLabel label;
   std::size_t samples = 0;
@@ -43,6 +50,11 @@ struct Pose {
   Eigen::Vector3d gyro_excess = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_excess = Eigen::Vector3d::Zero();
   std::vector<std::pair<std::size_t, double>> file_share;  // (recording, fraction of the samples)
+  // Its segments and the recordings' excess c (correlated_noise.hpp), for the flicker in a
+  // difference of two pose means (flicker_kernel.hpp); empty / 0 until the excess is added.
+  std::vector<PoseWindow> windows;
+  Eigen::Vector3d gyro_flicker_c = Eigen::Vector3d::Zero();   // (rad/s)^2
+  Eigen::Vector3d accel_flicker_c = Eigen::Vector3d::Zero();  // (m/s^2)^2
   // The bias's rate random walk (random_walk_noise.hpp; empty / 0 unless CalibrateOptions gives K):
   // cov(mean_this, mean_q) = K^2 walk_kernel[q.index] per axis.
   std::size_t index = 0;                                  // position in the pose vector
