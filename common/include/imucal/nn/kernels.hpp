@@ -34,10 +34,24 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "imucal/blob_layout.hpp"
 #include "imucal/capacity.hpp"
 #include "imucal/nn/activations.hpp"
+
+// Which block kernels this target gets (below): the M4F's inline assembly, the compiler's vector
+// extension elsewhere (GCC, clang), else the plain templates.
+#if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_ARCH_7EM__)
+#define IMUCAL_NN_PANEL_ASM 1
+#else
+#define IMUCAL_NN_PANEL_ASM 0
+#endif
+#if !IMUCAL_NN_PANEL_ASM && (defined(__GNUC__) || defined(__clang__))
+#define IMUCAL_NN_VECTOR_EXT 1
+#else
+#define IMUCAL_NN_VECTOR_EXT 0
+#endif
 
 namespace imucal::nn {
 
@@ -121,11 +135,56 @@ IMUCAL_NN_INLINE void activate_all(Activation act, T* y, std::uint32_t out) noex
   }
 }
 
+#if IMUCAL_NN_VECTOR_EXT
+namespace detail {
+// B floats in one vector of the compiler's vector extension, loaded and stored unaligned.
+template <std::uint32_t B>
+struct PanelVector {
+  typedef float type __attribute__((vector_size(B * sizeof(float)), aligned(alignof(float))));
+  typedef std::int32_t mask
+      __attribute__((vector_size(B * sizeof(float)), aligned(alignof(float))));
+};
+// fast_tanh on every lane without branches: the rational everywhere, +-1 (u's sign) selected
+// where t = u^2 >= the limit (NaN compares false and keeps the rational's NaN): per lane the
+// value fast_tanh gives.
+template <typename V, typename M>
+IMUCAL_NN_INLINE V tanh_lanes(V u, V t) noexcept {
+  const auto& k = RationalCoefficients<float>::tanh_c;
+  const V r = tanh_rational(u, t, k);
+  const M sign = reinterpret_cast<M>(u) & M{} + std::int32_t(0x80000000u);
+  const V lim = reinterpret_cast<V>(sign | (M{} + std::int32_t(0x3f800000)));
+  return t >= float(kTanhLimitSquared) ? lim : r;
+}
+}  // namespace detail
+
+// lstm_cell's FastActivations update (below) on 8 units at a time: returns the units done.
+IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float* c,
+                                                std::uint32_t hidden, float* h_out,
+                                                float* c_out) noexcept {
+  using V = detail::PanelVector<8>::type;
+  using M = detail::PanelVector<8>::mask;
+  std::uint32_t j = 0;
+  for (; j + 8 <= hidden; j += 8) {
+    const auto at = [&](const float* p) { return *reinterpret_cast<const V*>(p + j); };
+    const V ui = 0.5f * at(gates), uf = 0.5f * at(gates + hidden);
+    const V g = at(gates + 2 * hidden), uo = 0.5f * at(gates + 3 * hidden), cj0 = at(c);
+    const V ri = detail::tanh_lanes<V, M>(ui, ui * ui), rf = detail::tanh_lanes<V, M>(uf, uf * uf);
+    const V rg = detail::tanh_lanes<V, M>(g, g * g), ro = detail::tanh_lanes<V, M>(uo, uo * uo);
+    const V cj = 0.5f * ((cj0 + rf * cj0) + (rg + ri * rg));
+    *reinterpret_cast<V*>(c_out + j) = cj;
+    const V tc = detail::tanh_lanes<V, M>(cj, cj * cj);
+    *reinterpret_cast<V*>(h_out + j) = 0.5f * (tc + ro * tc);
+  }
+  return j;
+}
+#endif
+
 // The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
 //   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
 // A policy with a tanh_rational (FastActivations) runs every gate through the one tanh rational,
 // sigmoid(z) = (1 + tanh(z/2)) / 2 (activations.hpp), so that its eight coefficients stay in
-// registers for the whole loop, and checks the four gates' range at once (lstm_cell_half below).
+// registers for the whole loop, and checks the four gates' range at once (the loop below); with
+// the compiler's vector extension (x86, the host) eight units at a time (lstm_cell_vector above).
 template <typename T, typename Act>
 IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
                                 T* c_out) noexcept {
@@ -137,7 +196,13 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
     using detail::RationalCoefficients;
     using detail::tanh_rational;
     constexpr T kLimit = T(detail::kTanhLimitSquared);
+#if IMUCAL_NN_VECTOR_EXT
+    std::uint32_t j0 = 0;
+    if constexpr (std::is_same_v<T, float>) j0 = lstm_cell_vector(gates, c, hidden, h_out, c_out);
+    for (std::uint32_t j = j0; j < hidden; ++j) {
+#else
     for (std::uint32_t j = 0; j < hidden; ++j) {
+#endif
       const T ui = T(0.5) * zi[j], uf = T(0.5) * zf[j], g = zg[j], uo = T(0.5) * zo[j];
       const T ti = ui * ui, tf = uf * uf, tg = g * g, to = uo * uo;
       T ri, rf, rg, ro;
@@ -234,8 +299,7 @@ inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __
   for (std::uint32_t j = 0; j < B; ++j) y_out[j] = a[j];
 }
 
-#if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_ARCH_7EM__)
-#define IMUCAL_NN_PANEL_ASM 1
+#if IMUCAL_NN_PANEL_ASM
 // Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
 // VLDMIA for the weights and x. s0-s27 are clobbered (the compiler saves s16-s27 as the ABI wants).
 template <>
@@ -380,8 +444,32 @@ inline void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t 
       : "s0", "s1", "s2", "s3", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", "s16", "s17",
         "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26", "s27", "cc", "memory");
 }
-#else
-#define IMUCAL_NN_PANEL_ASM 0
+#endif
+
+#if IMUCAL_NN_VECTOR_EXT
+// Elsewhere (x86, the host tests): the 8- and 4-row blocks in the compiler's vector extension
+// (GCC, clang; SSE, AVX or NEON as the target has them, no intrinsics): one vector of B lanes
+// holds the B accumulators, and each column is one vector multiply-add, lane j computing exactly
+// the scalar a[j] += p[j] * x[k] of the template above (same order; fused where the scalar code
+// is).
+template <>
+IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
+                                                 const float* __restrict x, const float* y_in,
+                                                 float* y_out) noexcept {
+  using V = detail::PanelVector<8>::type;
+  V a = *reinterpret_cast<const V*>(y_in);
+  for (std::uint32_t k = 0; k < n; ++k, p += 8) a += *reinterpret_cast<const V*>(p) * x[k];
+  *reinterpret_cast<V*>(y_out) = a;
+}
+template <>
+IMUCAL_NN_INLINE void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
+                                                 const float* __restrict x, const float* y_in,
+                                                 float* y_out) noexcept {
+  using V = detail::PanelVector<4>::type;
+  V a = *reinterpret_cast<const V*>(y_in);
+  for (std::uint32_t k = 0; k < n; ++k, p += 4) a += *reinterpret_cast<const V*>(p) * x[k];
+  *reinterpret_cast<V*>(y_out) = a;
+}
 #endif
 
 // The last 1-3 rows of a panel-packed matrix (a B-row block, B < 4), summed like gemv_acc's single
