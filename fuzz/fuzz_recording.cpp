@@ -75,7 +75,7 @@ void check(const Recording& r, bool allow_non_finite) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 2) return 0;
-  const std::vector<std::string> formats = readers::format_names();
+  static const std::vector<std::string> formats = readers::format_names();
   const std::string& format = formats[data[0] % formats.size()];
   readers::ReadOptions opt = options(data[1]);
   const std::uint8_t* body = data + 2;

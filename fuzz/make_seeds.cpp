@@ -4,8 +4,10 @@
 //                    calibration only, LSTM + dense network, + degree-2 temperature terms)
 //   recording        the reader fixture in every format (tests/unit/readers_fixtures.hpp), each
 //                    under a few option bytes, and models/golden/reference_input.csv
-//   calibration_json models/*.cal.json, and the fixtures' models as calibration JSON
-//   model_json       models/golden/reference_model.json, models/*.cal.json, the fixtures as models
+//   calibration_json models/*.cal.json (as is, and compact without 'quality'), and the fixtures'
+//                    models as calibration JSON
+//   model_json       models/golden/reference_model.json, models/*.cal.json (both forms), the fixtures
+//                    as models
 //   train_config     the example of docs/training.md and variants (imutk, angle target, lm)
 #include <filesystem>
 #include <fstream>
@@ -115,6 +117,13 @@ int main(int argc, char** argv) {
       if (n.size() > 9 && n.substr(n.size() - 9) == ".cal.json") {
         put(out / "calibration_json", n, read_bytes(e.path()));
         put(out / "model_json", n, read_bytes(e.path()));
+        // The same without the free-form 'quality' report (8 of its 13 kB, kept as opaque JSON), in
+        // one line: it fits under scripts/fuzz.sh's -max_len, which truncates the file above.
+        nlohmann::json c = nlohmann::json::parse(read_bytes(e.path()));
+        c["quality"] = {{"method", c["quality"].value("method", "")}};
+        const std::string stem = n.substr(0, n.size() - 9);
+        put(out / "calibration_json", stem + ".compact.cal.json", c.dump());
+        put(out / "model_json", stem + ".compact.cal.json", c.dump());
       }
     }
     put(out / "model_json", "reference_model.json", read_bytes(src / "models/golden/reference_model.json"));
