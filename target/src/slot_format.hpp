@@ -5,11 +5,23 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 
 #include "imucal/slots.h"
 
 namespace imucal {
 namespace slot {
+
+// The integer a C caller passed as an enum argument. C lets any int through an enum parameter; in
+// C++ reading a value beyond the enumerators' bit range as the enum type is undefined (UBSan: "load
+// of value 7, which is not a valid value for type 'imucal_boot_source_t'"), so read its bytes.
+template <typename E>
+inline std::underlying_type_t<E> enum_value(const E& e) noexcept {
+  std::underlying_type_t<E> v;
+  std::memcpy(&v, &e, sizeof v);
+  return v;
+}
 
 inline constexpr std::uint8_t kMagic[4] = {'I', 'M', 'S', 'L'};
 inline constexpr std::uint16_t kLayoutVersion = 1;

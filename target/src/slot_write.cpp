@@ -88,7 +88,9 @@ extern "C" imucal_slot_write_status_t imucal_slot_write(const imucal_slots_t* sl
     return IMUCAL_SLOT_WRITE_ERR_NULL;
   }
   if (!valid_layout(*slots)) return IMUCAL_SLOT_WRITE_ERR_LAYOUT;
-  if (in_use != IMUCAL_BOOT_NONE && in_use != IMUCAL_BOOT_SLOT_A && in_use != IMUCAL_BOOT_SLOT_B) {
+  const auto in_use_value = enum_value(in_use);  // only a valid value is read as the enum below
+  if (in_use_value != IMUCAL_BOOT_NONE && in_use_value != IMUCAL_BOOT_SLOT_A &&
+      in_use_value != IMUCAL_BOOT_SLOT_B) {
     return IMUCAL_SLOT_WRITE_ERR_IN_USE;
   }
   const Geometry g = geometry(flash.write_size);

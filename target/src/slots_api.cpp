@@ -70,8 +70,10 @@ uint32_t imucal_slot_payload_offset(uint32_t write_size) {
              : 0u;
 }
 
+// The names switch on the argument's integer (slot_format.hpp enum_value): a C caller may pass any
+// int.
 const char* imucal_boot_source_name(imucal_boot_source_t source) {
-  switch (source) {
+  switch (imucal::slot::enum_value(source)) {
     case IMUCAL_BOOT_NONE: return "none (identity, uncalibrated)";
     case IMUCAL_BOOT_SLOT_A: return "slot A";
     case IMUCAL_BOOT_SLOT_B: return "slot B";
@@ -80,7 +82,7 @@ const char* imucal_boot_source_name(imucal_boot_source_t source) {
 }
 
 const char* imucal_slot_state_name(imucal_slot_state_t state) {
-  switch (state) {
+  switch (imucal::slot::enum_value(state)) {
     case IMUCAL_SLOT_EMPTY: return "empty (erased)";
     case IMUCAL_SLOT_BAD_HEADER: return "bad header (torn or foreign)";
     case IMUCAL_SLOT_BAD_SIZE: return "payload size beyond the slot";
@@ -97,7 +99,7 @@ const char* imucal_slot_state_name(imucal_slot_state_t state) {
 }
 
 const char* imucal_slot_write_status_name(imucal_slot_write_status_t status) {
-  switch (status) {
+  switch (imucal::slot::enum_value(status)) {
     case IMUCAL_SLOT_WRITE_OK: return "ok";
     case IMUCAL_SLOT_WRITE_ERR_NULL: return "null argument";
     case IMUCAL_SLOT_WRITE_ERR_LAYOUT: return "invalid slot or flash geometry";

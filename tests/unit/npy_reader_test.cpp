@@ -55,7 +55,14 @@ std::string write(const cli::TempDir& d, const std::string& name, const std::str
   return p;
 }
 
-double value(int row, int col) { return (col == 0 ? 0.01 * row : 0.1 * col + 1e-3 * row) - 0.35; }
+// In separate statements: clang's default -ffp-contract=on makes `0.1 * col + 1e-3 * row` one fused
+// multiply-add when it folds a constant call (value(17, 6)) but two roundings at run time, 1 ulp apart.
+double value(int row, int col) {
+  const double a = col == 0 ? 0.01 * row : 0.1 * col;
+  const double b = col == 0 ? 0.0 : 1e-3 * row;
+  const double sum = a + b;
+  return sum - 0.35;
+}
 
 }  // namespace
 

@@ -351,6 +351,10 @@ TEST_CASE("mapped flash, 0x00-erased flash and the C API give the same boot", "[
   CHECK(imucal_load_identity(nullptr) == IMUCAL_ERR_NULL);
   CHECK(std::string(imucal_slot_state_name(IMUCAL_SLOT_SENSOR_MISMATCH)) == "blob for another sensor");
   CHECK(std::string(imucal_boot_source_name(static_cast<imucal_boot_source_t>(9))) == "unknown boot source");
+  // Values a C caller may pass beyond the enumerators (run under UBSan: no enum load of them).
+  CHECK(std::string(imucal_slot_state_name(static_cast<imucal_slot_state_t>(99))) == "unknown slot state");
+  CHECK(std::string(imucal_slot_write_status_name(static_cast<imucal_slot_write_status_t>(99))) ==
+        "unknown slot write status");
 }
 
 TEST_CASE("the simulated flash enforces NOR rules and tears writes at a cut", "[slots][sim]") {
