@@ -3,12 +3,13 @@
 // that names the file (and line, column) and says what was expected. The fuzz targets run only in
 // the sanitize build; these run in every build.
 #include <catch2/catch.hpp>
-
+#include <cmath>
 #include <string>
 
 #include "../functional/cli_run.hpp"
 #include "io/errors.hpp"
 #include "io/readers/read_recording.hpp"
+#include "model/blob_file.hpp"
 #include "model/calibration.hpp"
 #include "model/model_json.hpp"
 #include "train/config.hpp"
@@ -141,4 +142,27 @@ TEST_CASE("fuzz: a finite double beyond the blob's float is refused by key, not 
   const imucal::Model m = model_from_json(parse(model("3.4e38", "")), "m.json");
   CHECK(m.gyro.matrix[1] == Approx(3.4e38f));
   CHECK_NOTHROW(model_from_json(parse(model_to_json(m).dump()), "back.json"));
+}
+
+TEST_CASE("fuzz: a range of -0 reads as 0, so a model written back encodes to the same blob bytes",
+          "[fuzz][json]") {
+  // fuzz_model_json (2026-12-17, after 3,567,853 executions, model_json-crash-5f0f151e...):
+  // "range": -0.0 passed '>= 0', reached the blob as the float -0 (sign bit set); written back the
+  // range was left out (no range) and encoded as +0: the same model, two blobs, two CRCs.
+  const std::string text = R"({ "format": "imucal.model", "version": 1,
+      "gyro": { "bias": [0,0,0], "matrix": [[1,0,0],[0,1,0],[0,0,1]], "range": 7.85 },
+      "accel": { "bias": [0,0,0], "matrix": [[1,0,0],[0,1,0],[0,0,1]], "range": -0.0 } })";
+  const imucal::Model m = model_from_json(nlohmann::json::parse(text), "m.json");
+  CHECK(m.accel.range == 0.0f);
+  CHECK_FALSE(std::signbit(m.accel.range));
+  const imucal::Model back = model_from_json(nlohmann::json::parse(model_to_json(m).dump()), "back.json");
+  CHECK(encode_blob(back) == encode_blob(m));
+  const Calibration c = calibration_from_json(nlohmann::json::parse(text), "c.json");
+  CHECK_FALSE(std::signbit(c.accel.range));
+  CHECK_THROWS_WITH(
+      calibration_from_json(nlohmann::json::parse(R"({ "format": "imucal.calibration", "version": 1,
+      "gyro": { "bias": [0,0,0], "matrix": [[1,0,0],[0,1,0],[0,0,1]] },
+      "accel": { "bias": [0,0,0], "matrix": [[1,0,0],[0,1,0],[0,0,1]], "range": -1e-300 } })"),
+                            "c.json"),
+      Contains("'accel.range' must be >= 0"));
 }

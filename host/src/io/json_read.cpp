@@ -71,7 +71,7 @@ double JsonReader::finite(const json& j, const std::string& key) const {
 double JsonReader::non_negative(const json& j, const std::string& key) const {
   const double v = finite(j, key);
   if (v < 0) fail(key, "must be >= 0");
-  return v;
+  return v == 0 ? 0.0 : v;  // -0 is 0: its sign bit would reach the blob (found by fuzz/)
 }
 
 double JsonReader::positive(const json& j, const std::string& key) const {
