@@ -1,0 +1,19 @@
+// Figure data of an experiment: series/<id>.csv (header row, numbers only) and the figure's entry
+// in experiment.json. A figure spec ("figures" in the config) is
+//   {"id", "title", "quantity": "rate" | "angle", "channels": ["gx", ...],
+//    "sources": [{"csv": "apply/x.csv", "label": "network"}, ...], "bounds": [...], "max_points": N}
+// rate:  y = the block means of (corrected - truth) per channel (rad/s or m/s^2), blocks of
+//        ceil(samples / max_points) samples (the thesis's Figs. 5.11, 5.13 "predicted - reference");
+// angle: y = e(t) = int (w - w_true) dt per gyro channel in rad, aligned at the first sample
+//        (Figs. 5.29-5.32), sampled every block. x = t (s) at the block's middle.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace imucal::host::experiment {
+
+nlohmann::ordered_json build_figures(const nlohmann::json& specs, const std::string& run_dir,
+                                     const std::string& source);
+
+}  // namespace imucal::host::experiment
