@@ -258,7 +258,13 @@ void training_table(const JsonReader& r, const nlohmann::json& s, const std::str
     const std::string mf = r.string(ms[i].at("model"), mk + ".model");
     const nlohmann::json m = load(dir, mf);
     const auto& t = at(m, "training", mf);
-    const std::string u = t.value("rmse_units", "");
+    // The RMSE's unit from what the network outputs: rad (angle target), rad/s, m/s^2, or both.
+    std::string u = t.value("target", "rate") == "angle" ? "rad" : "";
+    if (u.empty() && m.contains("nn") && m.at("nn").is_object()) {
+      bool g = false, a = false;
+      for (const auto& o : m.at("nn").value("outputs", nlohmann::json::array())) (o.get<std::string>()[0] == 'g' ? g : a) = true;
+      u = g && a ? "rad/s | m/s^2" : g ? "rad/s" : "m/s^2";
+    }
     if (unit.empty()) unit = u;
     if (u != unit) throw InputError(mf + ": RMSE in " + u + ", the table's other models in " + unit + ": put it in its own table");
     auto n = [&](const char* k) { return t.contains(k) && t.at(k).is_number() ? ojson(t.at(k).get<double>()) : ojson(nullptr); };
