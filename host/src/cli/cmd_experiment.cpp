@@ -40,7 +40,8 @@ std::string experiments_dir(const ExperimentArgs& a) {
   if (!a.dir.empty()) return a.dir;
   if (const char* e = std::getenv("IMUCAL_EXPERIMENTS_DIR"); e && *e) return e;
   std::error_code ec;
-  const fs::path installed = fs::path(experiment::self_executable()).parent_path() / "../share/imucal/experiments/thesis";
+  const fs::path installed =
+      fs::path(experiment::self_executable()).parent_path() / "../share/imucal/experiments/thesis";
   if (fs::is_directory(installed, ec)) return installed.lexically_normal().string();
   return IMUCAL_EXPERIMENTS_DIR;
 }
@@ -79,16 +80,18 @@ void register_experiment(CLI::App& app) {
       "every step succeeded (docs/experiments.md). --list names them with their thesis sections.");
   cmd->add_option("name", a->name, "experiment name (see --list)");
   cmd->add_flag("--list", a->list, "list the experiments: name, thesis section and table, one line each");
-  cmd->add_flag("--all", a->all, "run every experiment, one subfolder DIR/NAME each, and DIR/experiments.json");
+  cmd->add_flag("--all", a->all,
+                "run every experiment, one subfolder DIR/NAME each, and DIR/experiments.json");
   cmd->add_option("-o,--out-dir", a->out, "output folder DIR (refused if it exists, unless --force)");
   cmd->add_option("--scale", a->scale,
                   "multiply the config's durations and epochs by K (> 0; 1 = the documented size; tests use "
                   "small K). Recorded in experiment.json scale")
       ->capture_default_str()
       ->check(checks::positive());
-  cmd->add_option("--experiments-dir", a->dir,
-                  "folder of the experiment configs (*.json); default $IMUCAL_EXPERIMENTS_DIR, else the installed "
-                  "share/imucal/experiments/thesis, else " IMUCAL_EXPERIMENTS_DIR);
+  cmd->add_option(
+      "--experiments-dir", a->dir,
+      "folder of the experiment configs (*.json); default $IMUCAL_EXPERIMENTS_DIR, else the installed "
+      "share/imucal/experiments/thesis, else " IMUCAL_EXPERIMENTS_DIR);
   cmd->add_option("--nice", a->nice, "niceness added to every step's process (0..19)")
       ->capture_default_str()
       ->check(CLI::Range(0, 19));
@@ -102,7 +105,8 @@ void register_experiment(CLI::App& app) {
       return;
     }
     if (a->all == !a->name.empty())
-      throw CLI::ValidationError("experiment", "give one NAME, or --all, or --list (imucal experiment --list)");
+      throw CLI::ValidationError("experiment",
+                                 "give one NAME, or --all, or --list (imucal experiment --list)");
     if (a->out.empty()) throw CLI::RequiredError("-o,--out-dir");
     std::string extra;
     if (a->scale != 1.0) extra += " --scale " + cmd->get_option("--scale")->as<std::string>();
@@ -114,19 +118,30 @@ void register_experiment(CLI::App& app) {
       if (ec) throw InputError(a->out + ": cannot create: " + ec.message());
       for (const auto& c : all) {
         if (!a->quiet) std::printf("== %s (%s)\n", c.name.c_str(), c.thesis_section.c_str());
-        const auto r = experiment::run_experiment(
-            c, options(*a, (fs::path(a->out) / c.name).string(), "imucal experiment " + c.name + " -o DIR" + extra));
-        if (!a->quiet) std::printf("%s: %.1f s -> %s/%s/experiment.json\n", c.name.c_str(), r.seconds, a->out.c_str(), c.name.c_str());
-        index.push_back({{"name", c.name}, {"dir", c.name}, {"thesis_section", c.thesis_section}, {"title", c.title}, {"seconds", r.seconds}});
+        const auto r =
+            experiment::run_experiment(c, options(*a, (fs::path(a->out) / c.name).string(),
+                                                  "imucal experiment " + c.name + " -o DIR" + extra));
+        if (!a->quiet)
+          std::printf("%s: %.1f s -> %s/%s/experiment.json\n", c.name.c_str(), r.seconds, a->out.c_str(),
+                      c.name.c_str());
+        index.push_back({{"name", c.name},
+                         {"dir", c.name},
+                         {"thesis_section", c.thesis_section},
+                         {"title", c.title},
+                         {"seconds", r.seconds}});
       }
-      const nlohmann::ordered_json doc{{"format", "imucal.experiment-set"}, {"version", 1}, {"experiments", index}};
+      const nlohmann::ordered_json doc{
+          {"format", "imucal.experiment-set"}, {"version", 1}, {"experiments", index}};
       write_file_atomic((fs::path(a->out) / "experiments.json").string(), doc.dump(1) + "\n");
       return;
     }
     const auto c = experiment::load_named(dir, a->name);
-    const auto r = experiment::run_experiment(c, options(*a, a->out, "imucal experiment " + c.name + " -o DIR" + extra));
-    std::printf("imucal experiment %s (thesis %s): %zu steps, %zu tables, %zu figures, %.1f s -> %s/experiment.json\n",
-                c.name.c_str(), c.thesis_section.c_str(), r.steps, r.tables, r.figures, r.seconds, a->out.c_str());
+    const auto r =
+        experiment::run_experiment(c, options(*a, a->out, "imucal experiment " + c.name + " -o DIR" + extra));
+    std::printf(
+        "imucal experiment %s (thesis %s): %zu steps, %zu tables, %zu figures, %.1f s -> "
+        "%s/experiment.json\n",
+        c.name.c_str(), c.thesis_section.c_str(), r.steps, r.tables, r.figures, r.seconds, a->out.c_str());
   });
 }
 

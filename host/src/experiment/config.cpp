@@ -60,8 +60,9 @@ Config load_config(const std::string& path) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   JsonReader r(path);
-  r.known_keys(j, "", {"format", "version", "name", "title", "thesis_section", "thesis_reference",
-                       "description", "scale", "steps", "tables", "figures"});
+  r.known_keys(j, "",
+               {"format", "version", "name", "title", "thesis_section", "thesis_reference", "description",
+                "scale", "steps", "tables", "figures"});
   for (const char* k : {"format", "version", "name", "title", "thesis_section", "description", "steps"})
     if (!j.contains(k)) r.fail(k, "is required");
   if (r.string(j.at("format"), "format") != "imucal.experiment-config")
@@ -71,10 +72,12 @@ Config load_config(const std::string& path) {
   c.source = path;
   c.name = r.string(j.at("name"), "name");
   const std::string stem = fs::path(path).stem().string();
-  if (c.name != stem) r.fail("name", "is '" + c.name + "' but the file is " + stem + ".json: make them agree");
+  if (c.name != stem)
+    r.fail("name", "is '" + c.name + "' but the file is " + stem + ".json: make them agree");
   c.title = r.string(j.at("title"), "title");
   c.thesis_section = r.string(j.at("thesis_section"), "thesis_section");
-  if (j.contains("thesis_reference")) c.thesis_reference = r.string(j.at("thesis_reference"), "thesis_reference");
+  if (j.contains("thesis_reference"))
+    c.thesis_reference = r.string(j.at("thesis_reference"), "thesis_reference");
   c.description = r.string(j.at("description"), "description");
   if (j.contains("scale")) {
     const auto& s = j.at("scale");
@@ -106,8 +109,9 @@ Config load_config(const std::string& path) {
 std::vector<Config> load_all(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(dir + ": no experiments folder here (expected experiments/thesis/*.json): give "
-                           "--experiments-dir DIR");
+    throw InputError(dir +
+                     ": no experiments folder here (expected experiments/thesis/*.json): give "
+                     "--experiments-dir DIR");
   std::vector<Config> all;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".json") all.push_back(load_config(e.path().string()));

@@ -80,8 +80,8 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
   std::ostringstream out;
   std::string line;
   std::vector<std::string> header;
-  std::vector<double> tol;   // > 0: truth column and its tolerance
-  std::vector<bool> text;    // column kept as text (first row of the run)
+  std::vector<double> tol;  // > 0: truth column and its tolerance
+  std::vector<bool> text;   // column kept as text (first row of the run)
   std::vector<double> sum, first;
   std::vector<std::string> first_text;
   std::size_t n = 0, rows = 0, ln = 0;
@@ -109,7 +109,8 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
       first_text.assign(f.size(), "");
       continue;
     }
-    if (f.size() != header.size()) throw InputError(where(in_path, ln) + "expected " + std::to_string(header.size()) + " fields");
+    if (f.size() != header.size())
+      throw InputError(where(in_path, ln) + "expected " + std::to_string(header.size()) + " fields");
     std::vector<double> v(f.size(), 0.0);
     bool finite_truth = true;
     for (std::size_t i = 0; i < f.size(); ++i) {
@@ -151,7 +152,8 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
       n = 0;
     }
   }
-  if (rows == 0) throw InputError(in_path + ": no run of " + std::to_string(w) + " rows with constant truth to average");
+  if (rows == 0)
+    throw InputError(in_path + ": no run of " + std::to_string(w) + " rows with constant truth to average");
   write_file_atomic(out_path, out.str());
   return rows;
 }

@@ -22,16 +22,22 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
     const auto& s = specs[i];
     r.known_keys(s, key, {"id", "title", "quantity", "channels", "sources", "bounds", "max_points"});
     const std::string id = r.string(s.at("id"), key + ".id");
-    if (id.empty() || id.find_first_of("/ .") != std::string::npos) r.fail(key + ".id", "must be a word (it names series/ID.csv)");
-    const std::string quantity = s.contains("quantity") ? r.string(s.at("quantity"), key + ".quantity") : "rate";
+    if (id.empty() || id.find_first_of("/ .") != std::string::npos)
+      r.fail(key + ".id", "must be a word (it names series/ID.csv)");
+    const std::string quantity =
+        s.contains("quantity") ? r.string(s.at("quantity"), key + ".quantity") : "rate";
     if (quantity != "rate" && quantity != "angle") r.fail(key + ".quantity", "must be rate or angle");
     const auto channels = r.strings(s.at("channels"), key + ".channels");
     for (const auto& c : channels) {
       const bool gyro = c == "gx" || c == "gy" || c == "gz";
       const bool accel = c == "ax" || c == "ay" || c == "az";
-      if (!gyro && !(accel && quantity == "rate")) r.fail(key + ".channels", "'" + c + "': expected gx gy gz (or ax ay az for rate)");
+      if (!gyro && !(accel && quantity == "rate"))
+        r.fail(key + ".channels", "'" + c + "': expected gx gy gz (or ax ay az for rate)");
     }
-    const std::size_t max_points = s.contains("max_points") ? std::size_t(r.integer_in(s.at("max_points"), key + ".max_points", 10, 100000)) : 2000;
+    const std::size_t max_points =
+        s.contains("max_points")
+            ? std::size_t(r.integer_in(s.at("max_points"), key + ".max_points", 10, 100000))
+            : 2000;
     const auto& srcs = s.at("sources");
     if (!srcs.is_array() || srcs.empty()) r.fail(key + ".sources", "must be a non-empty array");
     std::vector<std::vector<double>> ys;
@@ -41,7 +47,8 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
     for (std::size_t k = 0; k < srcs.size(); ++k) {
       const std::string sk = key + ".sources[" + std::to_string(k) + "]";
       r.known_keys(srcs[k], sk, {"csv", "label"});
-      const std::string f = r.string(srcs[k].at("csv"), sk + ".csv"), label = r.string(srcs[k].at("label"), sk + ".label");
+      const std::string f = r.string(srcs[k].at("csv"), sk + ".csv"),
+                        label = r.string(srcs[k].at("label"), sk + ".label");
       std::vector<std::string> names = {"t"};
       for (const auto& c : channels) {
         names.push_back(c);
@@ -55,7 +62,9 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
       std::vector<double> x;
       for (std::size_t b = 0; b + block <= n; b += block) x.push_back(t[b + block / 2]);
       if (xs.empty()) xs = x;
-      if (x.size() != xs.size()) throw InputError(f + ": " + std::to_string(n) + " samples, the figure's other source has a different length: plot them apart");
+      if (x.size() != xs.size())
+        throw InputError(f + ": " + std::to_string(n) +
+                         " samples, the figure's other source has a different length: plot them apart");
       for (const auto& c : channels) {
         const auto &v = cols.at(c), &vt = cols.at("true_" + c);
         std::vector<double> y;
@@ -84,7 +93,8 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
         header += "," + colname;
         const bool gyro = c[0] == 'g';
         const std::string unit = quantity == "angle" ? "rad" : gyro ? "rad/s" : "m/s^2";
-        yaxes.push_back(ojson{{"column", colname}, {"label", label + " - reference, " + c.substr(1)}, {"unit", unit}});
+        yaxes.push_back(
+            ojson{{"column", colname}, {"label", label + " - reference, " + c.substr(1)}, {"unit", unit}});
       }
     }
     std::string csv = header + "\n";
@@ -107,7 +117,8 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
         const auto& bj = s.at("bounds")[b];
         const std::string bk = key + ".bounds[" + std::to_string(b) + "]";
         r.known_keys(bj, bk, {"value", "label", "unit"});
-        bounds.push_back(ojson{{"value", r.finite(bj.at("value"), bk + ".value")}, {"label", r.string(bj.at("label"), bk + ".label")},
+        bounds.push_back(ojson{{"value", r.finite(bj.at("value"), bk + ".value")},
+                               {"label", r.string(bj.at("label"), bk + ".label")},
                                {"unit", r.string(bj.at("unit"), bk + ".unit")}});
       }
     }

@@ -16,7 +16,9 @@ namespace imucal::host::experiment {
 std::string self_executable() {
   char buf[4096];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) throw InputError(std::string("/proc/self/exe: cannot read the executable's path: ") + std::strerror(errno));
+  if (n <= 0)
+    throw InputError(std::string("/proc/self/exe: cannot read the executable's path: ") +
+                     std::strerror(errno));
   return std::string(buf, std::size_t(n));
 }
 

@@ -53,7 +53,9 @@ RunResult run_experiment(const Config& c, const RunOptions& o) {
   const fs::path out = fs::absolute(o.out_dir).lexically_normal();
   std::error_code ec;
   if (fs::exists(out, ec) && !o.force)
-    throw InputError(out.string() + ": exists already: remove it, choose another -o, or give --force to replace it after the run succeeds");
+    throw InputError(out.string() +
+                     ": exists already: remove it, choose another -o, or give --force to replace it after "
+                     "the run succeeds");
   fs::create_directories(out.parent_path(), ec);
   if (ec) throw InputError(out.parent_path().string() + ": cannot create: " + ec.message());
   Staging st;
@@ -87,14 +89,15 @@ RunResult run_experiment(const Config& c, const RunOptions& o) {
           std::size_t e = text.find_last_not_of("\n");
           if (e != std::string::npos) {
             const std::size_t b = text.rfind('\n', e);
-            last = text.substr(b == std::string::npos ? 0 : b + 1, e - (b == std::string::npos ? 0 : b + 1) + 1);
+            last =
+                text.substr(b == std::string::npos ? 0 : b + 1, e - (b == std::string::npos ? 0 : b + 1) + 1);
           }
         } catch (const std::exception&) {
         }
         if (!o.quiet) std::printf("failed\n");
-        throw InputError("experiment " + c.name + ": step " + std::to_string(i + 1) + " '" + s.name + "' (" + command +
-                         ") failed with exit status " + std::to_string(rc) + "; its log: " + (st.failed / log).string() +
-                         (last.empty() ? "" : "; last line: " + last));
+        throw InputError("experiment " + c.name + ": step " + std::to_string(i + 1) + " '" + s.name + "' (" +
+                         command + ") failed with exit status " + std::to_string(rc) + "; its log: " +
+                         (st.failed / log).string() + (last.empty() ? "" : "; last line: " + last));
       }
     } else if (s.kind == Step::Kind::kWrite) {
       const nlohmann::json doc = expand_json(s.json, o.scale, where);
@@ -103,18 +106,22 @@ RunResult run_experiment(const Config& c, const RunOptions& o) {
       write_file_atomic((st.dir / log).string(), "wrote " + s.write_path + "\n");
     } else {
       command = "window-means " + s.means_input + " " + s.means_output + " " + fmt_scale(s.means_samples);
-      const std::size_t rows = write_window_means((st.dir / s.means_input).string(), (st.dir / s.means_output).string(),
-                                                  std::size_t(s.means_samples));
-      write_file_atomic((st.dir / log).string(), "window means of " + fmt_scale(s.means_samples) + " samples: " + s.means_input +
-                                                     " -> " + s.means_output + ", " + std::to_string(rows) + " rows\n");
+      const std::size_t rows =
+          write_window_means((st.dir / s.means_input).string(), (st.dir / s.means_output).string(),
+                             std::size_t(s.means_samples));
+      write_file_atomic((st.dir / log).string(), "window means of " + fmt_scale(s.means_samples) +
+                                                     " samples: " + s.means_input + " -> " + s.means_output +
+                                                     ", " + std::to_string(rows) + " rows\n");
     }
     for (const auto& f : s.outputs)
       if (!fs::exists(st.dir / f, ec))
-        throw InputError("experiment " + c.name + ": step " + std::to_string(i + 1) + " '" + s.name + "' left no " + f +
+        throw InputError("experiment " + c.name + ": step " + std::to_string(i + 1) + " '" + s.name +
+                         "' left no " + f +
                          " (the config lists it among its outputs); its log: " + (st.failed / log).string());
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
     if (!o.quiet) std::printf("%.1f s\n", secs);
-    steps.push_back(ojson{{"name", s.name}, {"command", command}, {"log", log}, {"outputs", s.outputs}, {"seconds", secs}});
+    steps.push_back(ojson{
+        {"name", s.name}, {"command", command}, {"log", log}, {"outputs", s.outputs}, {"seconds", secs}});
   }
 
   ojson tables = build_tables(c.tables, st.dir.string(), c.source);
@@ -122,7 +129,8 @@ RunResult run_experiment(const Config& c, const RunOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ojson scale{{"factor", c.scale_factor * o.scale},
               {"note", o.scale == 1.0 ? c.scale_note
-                                      : c.scale_note + "; then x " + fmt_scale(o.scale) + " (--scale " + fmt_scale(o.scale) + ")"}};
+                                      : c.scale_note + "; then x " + fmt_scale(o.scale) + " (--scale " +
+                                            fmt_scale(o.scale) + ")"}};
   ojson doc{{"format", "imucal.experiment"},
             {"version", 1},
             {"name", c.name},

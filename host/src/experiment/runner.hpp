@@ -13,12 +13,12 @@ namespace imucal::host::experiment {
 
 struct RunOptions {
   std::string out_dir;
-  double scale = 1.0;     // --scale K: durations and epochs times K on top of the config's size
-  int nice = 10;          // niceness added to every step's process
-  bool force = false;     // replace an existing DIR (after the new run succeeded)
-  bool quiet = false;     // no progress lines on stdout
-  std::string command;    // the command line, for experiment.json
-  std::string version;    // imucal's version string
+  double scale = 1.0;   // --scale K: durations and epochs times K on top of the config's size
+  int nice = 10;        // niceness added to every step's process
+  bool force = false;   // replace an existing DIR (after the new run succeeded)
+  bool quiet = false;   // no progress lines on stdout
+  std::string command;  // the command line, for experiment.json
+  std::string version;  // imucal's version string
 };
 
 struct RunResult {

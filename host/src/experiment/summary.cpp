@@ -34,12 +34,18 @@ ojson col(const std::string& name, const std::string& unit) { return ojson{{"nam
 ojson num_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
 
 const nlohmann::json& at(const nlohmann::json& j, const std::string& key, const std::string& file) {
-  if (!j.is_object() || !j.contains(key)) throw InputError(file + ": no '" + key + "' (expected from the step that wrote it)");
+  if (!j.is_object() || !j.contains(key))
+    throw InputError(file + ": no '" + key + "' (expected from the step that wrote it)");
   return j.at(key);
 }
 
-ojson table(const std::string& id, const std::string& title, ojson columns, ojson rows, const std::string& note) {
-  return ojson{{"id", id}, {"title", title}, {"columns", std::move(columns)}, {"rows", std::move(rows)}, {"note", note}};
+ojson table(const std::string& id, const std::string& title, ojson columns, ojson rows,
+            const std::string& note) {
+  return ojson{{"id", id},
+               {"title", title},
+               {"columns", std::move(columns)},
+               {"rows", std::move(rows)},
+               {"note", note}};
 }
 
 std::string str_or(const JsonReader& r, const nlohmann::json& j, const std::string& key, const std::string& k,
@@ -50,9 +56,11 @@ std::string str_or(const JsonReader& r, const nlohmann::json& j, const std::stri
 // ---- calibration ---------------------------------------------------------------------------
 void calibration_tables(const JsonReader& r, const nlohmann::json& s, const std::string& key,
                         const std::string& dir, ojson& out) {
-  r.known_keys(s, key, {"kind", "id", "title", "truth", "estimate", "estimate_name", "second", "second_name",
-                        "thesis", "note"});
-  const std::string tf = r.string(s.at("truth"), key + ".truth"), ef = r.string(s.at("estimate"), key + ".estimate");
+  r.known_keys(s, key,
+               {"kind", "id", "title", "truth", "estimate", "estimate_name", "second", "second_name",
+                "thesis", "note"});
+  const std::string tf = r.string(s.at("truth"), key + ".truth"),
+                    ef = r.string(s.at("estimate"), key + ".estimate");
   const nlohmann::json truth = load(dir, tf), est = load(dir, ef);
   nlohmann::json second;
   std::string sf;
@@ -61,7 +69,8 @@ void calibration_tables(const JsonReader& r, const nlohmann::json& s, const std:
     second = load(dir, sf);
   }
   const nlohmann::json thesis = s.contains("thesis") ? s.at("thesis") : nlohmann::json::object();
-  r.known_keys(thesis, key + ".thesis", {"gyro_bias_deg_h", "accel_bias_ug", "gyro_scale_percent", "accel_scale_percent"});
+  r.known_keys(thesis, key + ".thesis",
+               {"gyro_bias_deg_h", "accel_bias_ug", "gyro_scale_percent", "accel_scale_percent"});
   const std::string id = str_or(r, s, key, "id", "calibration");
   const std::string title = str_or(r, s, key, "title", "calibration against the truth");
   const std::string en = str_or(r, s, key, "estimate_name", "estimate");
@@ -74,9 +83,11 @@ void calibration_tables(const JsonReader& r, const nlohmann::json& s, const std:
     const double v = bias ? sg.at("bias").at(i).get<double>() : sg.at("matrix").at(i).at(i).get<double>();
     return v > 0 ? v : NAN;  // 0 = not estimated
   };
-  auto value = [&](const nlohmann::json& c, const std::string& file, const std::string& sensor, bool bias, int i) {
+  auto value = [&](const nlohmann::json& c, const std::string& file, const std::string& sensor, bool bias,
+                   int i) {
     const auto& sj = at(c, sensor, file);
-    return bias ? at(sj, "bias", file).at(i).get<double>() : at(sj, "matrix", file).at(i).at(i).get<double>() - 1.0;
+    return bias ? at(sj, "bias", file).at(i).get<double>()
+                : at(sj, "matrix", file).at(i).at(i).get<double>() - 1.0;
   };
   auto second_value = [&](const std::string& sensor, bool bias, int i) -> double {
     if (second.is_null()) return NAN;
@@ -95,7 +106,8 @@ void calibration_tables(const JsonReader& r, const nlohmann::json& s, const std:
                                      {"accel", "bias", "ug", "accel_bias_ug", true, kUg},
                                      {"gyro", "scale factor", "%", "gyro_scale_percent", false, 100.0},
                                      {"accel", "scale factor", "%", "accel_scale_percent", false, 100.0}};
-  const std::vector<std::pair<std::string, std::vector<int>>> groups = {{"gyro_bias", {0}}, {"accel_bias", {1}}, {"scale", {2, 3}}};
+  const std::vector<std::pair<std::string, std::vector<int>>> groups = {
+      {"gyro_bias", {0}}, {"accel_bias", {1}}, {"scale", {2, 3}}};
   for (const auto& g : groups) {
     const std::string unit = blocks[std::size_t(g.second[0])].unit;
     ojson columns = ojson::array({col("quantity", ""), col("truth", unit), col(en, unit), col("error", unit),
@@ -114,13 +126,16 @@ void calibration_tables(const JsonReader& r, const nlohmann::json& s, const std:
         if (!second.is_null()) row.push_back(num_or_null(second_value(bl.sensor, bl.bias, i) * bl.factor));
         // The thesis gives one magnitude per quantity; shown with the truth's sign.
         if (thesis.contains(bl.thesis_key))
-          row.push_back(std::copysign(r.finite(thesis.at(bl.thesis_key), key + ".thesis." + bl.thesis_key), t));
+          row.push_back(
+              std::copysign(r.finite(thesis.at(bl.thesis_key), key + ".thesis." + bl.thesis_key), t));
         else
           row.push_back(nullptr);
         rows.push_back(std::move(row));
       }
     }
-    const std::string gt = g.first == "scale" ? "scale factor (M_ii - 1)" : g.first == "gyro_bias" ? "gyro bias" : "accel bias";
+    const std::string gt = g.first == "scale"       ? "scale factor (M_ii - 1)"
+                           : g.first == "gyro_bias" ? "gyro bias"
+                                                    : "accel bias";
     out.push_back(table(id + "_" + g.first, title + ": " + gt, std::move(columns), std::move(rows), note));
   }
 }
@@ -135,14 +150,15 @@ double metric_of(const nlohmann::json& row, const std::string& sensor, const std
   return v.is_number() ? v.get<double>() : NAN;
 }
 
-void evaluation_table(const JsonReader& r, const nlohmann::json& s, const std::string& key, const std::string& dir,
-                      ojson& out) {
+void evaluation_table(const JsonReader& r, const nlohmann::json& s, const std::string& key,
+                      const std::string& dir, ojson& out) {
   r.known_keys(s, key, {"kind", "id", "title", "sensor", "axis", "metric", "rows", "columns", "note"});
   const std::string sensor = str_or(r, s, key, "sensor", "gyro");
   if (sensor != "gyro" && sensor != "accel") r.fail(key + ".sensor", "must be gyro or accel");
   const std::string axis = str_or(r, s, key, "axis", "all");
   const std::string metric = str_or(r, s, key, "metric", "rms_window");
-  if (metric != "rms_window" && metric != "rms" && metric != "mean") r.fail(key + ".metric", "must be rms_window, rms or mean");
+  if (metric != "rms_window" && metric != "rms" && metric != "mean")
+    r.fail(key + ".metric", "must be rms_window, rms or mean");
   const std::string unit = sensor == "gyro" ? "deg/h" : "ug";
   ojson columns = ojson::array({col("test", "")});
   const auto& cs = s.at("columns");
@@ -150,7 +166,8 @@ void evaluation_table(const JsonReader& r, const nlohmann::json& s, const std::s
     const std::string ck = key + ".columns[" + std::to_string(c) + "]";
     r.known_keys(cs[c], ck, {"name", "model", "best_of"});
     columns.push_back(col(r.string(cs[c].at("name"), ck + ".name"), unit));
-    if (cs[c].contains("best_of")) columns.push_back(col(r.string(cs[c].at("name"), ck + ".name") + ": method", ""));
+    if (cs[c].contains("best_of"))
+      columns.push_back(col(r.string(cs[c].at("name"), ck + ".name") + ": method", ""));
   }
   ojson rows = ojson::array();
   const auto& rs = s.at("rows");
@@ -161,7 +178,9 @@ void evaluation_table(const JsonReader& r, const nlohmann::json& s, const std::s
     const nlohmann::json ev = load(dir, ef);
     const auto& tests = at(ev, "tests", ef);
     const int ti = rs[i].contains("test") ? r.integer_in(rs[i].at("test"), rk + ".test", 0, 1000) : 0;
-    if (std::size_t(ti) >= tests.size()) throw InputError(ef + ": has " + std::to_string(tests.size()) + " tests, the summary wants test " + std::to_string(ti));
+    if (std::size_t(ti) >= tests.size())
+      throw InputError(ef + ": has " + std::to_string(tests.size()) + " tests, the summary wants test " +
+                       std::to_string(ti));
     const auto& mrows = at(tests[std::size_t(ti)], "rows", ef);
     auto find = [&](const std::string& name) -> const nlohmann::json& {
       for (const auto& m : mrows)
@@ -185,20 +204,23 @@ void evaluation_table(const JsonReader& r, const nlohmann::json& s, const std::s
         row.push_back(num_or_null(best));
         row.push_back(who);
       } else {
-        row.push_back(num_or_null(metric_of(find(r.string(cs[c].at("model"), key + ".columns.model")), sensor, axis, metric, ef)));
+        row.push_back(num_or_null(
+            metric_of(find(r.string(cs[c].at("model"), key + ".columns.model")), sensor, axis, metric, ef)));
       }
     }
     rows.push_back(std::move(row));
   }
   std::string note = str_or(r, s, key, "note", "");
-  note += std::string(note.empty() ? "" : " ") + "Values: " + metric + " of the " + sensor + " error (" + axis +
-          " axes), " + unit + (metric == "rms_window" ? ", RMS of the error's means over the evaluation window" : "") + ".";
-  out.push_back(table(str_or(r, s, key, "id", "evaluation"), str_or(r, s, key, "title", "evaluation"), std::move(columns),
-                      std::move(rows), note));
+  note += std::string(note.empty() ? "" : " ") + "Values: " + metric + " of the " + sensor + " error (" +
+          axis + " axes), " + unit +
+          (metric == "rms_window" ? ", RMS of the error's means over the evaluation window" : "") + ".";
+  out.push_back(table(str_or(r, s, key, "id", "evaluation"), str_or(r, s, key, "title", "evaluation"),
+                      std::move(columns), std::move(rows), note));
 }
 
 // ---- angle ---------------------------------------------------------------------------------
-double angle_metric(const std::string& dir, const std::string& rel, const std::string& axis, const std::string& metric) {
+double angle_metric(const std::string& dir, const std::string& rel, const std::string& axis,
+                    const std::string& metric) {
   const std::string g = "g" + axis, tg = "true_g" + axis;
   const Columns c = read_columns((fs::path(dir) / rel).string(), {"t", g, tg});
   const auto &t = c.at("t"), &w = c.at(g), &wt = c.at(tg);
@@ -219,12 +241,14 @@ double angle_metric(const std::string& dir, const std::string& rel, const std::s
   return std::sqrt(sum2 / double(n)) * deg;
 }
 
-void angle_table(const JsonReader& r, const nlohmann::json& s, const std::string& key, const std::string& dir, ojson& out) {
+void angle_table(const JsonReader& r, const nlohmann::json& s, const std::string& key, const std::string& dir,
+                 ojson& out) {
   r.known_keys(s, key, {"kind", "id", "title", "axis", "metric", "rows", "columns", "note"});
   const std::string axis = str_or(r, s, key, "axis", "z");
   if (axis != "x" && axis != "y" && axis != "z") r.fail(key + ".axis", "must be x, y or z");
   const std::string metric = str_or(r, s, key, "metric", "rms");
-  if (metric != "rms" && metric != "final" && metric != "max") r.fail(key + ".metric", "must be rms, final or max");
+  if (metric != "rms" && metric != "final" && metric != "max")
+    r.fail(key + ".metric", "must be rms, final or max");
   ojson columns = ojson::array({col("trajectory", "")});
   const auto names = r.strings(s.at("columns"), key + ".columns");
   for (const auto& n : names) columns.push_back(col(n, "deg"));
@@ -234,20 +258,22 @@ void angle_table(const JsonReader& r, const nlohmann::json& s, const std::string
     const std::string rk = key + ".rows[" + std::to_string(i) + "]";
     r.known_keys(rs[i], rk, {"label", "files"});
     const auto files = r.strings(rs[i].at("files"), rk + ".files");
-    if (files.size() != names.size()) r.fail(rk + ".files", "needs one file per column (" + std::to_string(names.size()) + ")");
+    if (files.size() != names.size())
+      r.fail(rk + ".files", "needs one file per column (" + std::to_string(names.size()) + ")");
     ojson row = ojson::array({r.string(rs[i].at("label"), rk + ".label")});
     for (const auto& f : files) row.push_back(num_or_null(angle_metric(dir, f, axis, metric)));
     rows.push_back(std::move(row));
   }
   std::string note = str_or(r, s, key, "note", "");
-  note += std::string(note.empty() ? "" : " ") + "Values: " + metric + " over time of the integrated " + axis +
-          "-rate error e(t) = int (w - w_true) dt, aligned at the first sample, deg.";
+  note += std::string(note.empty() ? "" : " ") + "Values: " + metric + " over time of the integrated " +
+          axis + "-rate error e(t) = int (w - w_true) dt, aligned at the first sample, deg.";
   out.push_back(table(str_or(r, s, key, "id", "angle"), str_or(r, s, key, "title", "integrated angle error"),
                       std::move(columns), std::move(rows), note));
 }
 
 // ---- training ------------------------------------------------------------------------------
-void training_table(const JsonReader& r, const nlohmann::json& s, const std::string& key, const std::string& dir, ojson& out) {
+void training_table(const JsonReader& r, const nlohmann::json& s, const std::string& key,
+                    const std::string& dir, ojson& out) {
   r.known_keys(s, key, {"kind", "id", "title", "models", "note"});
   ojson rows = ojson::array();
   std::string unit;
@@ -262,28 +288,36 @@ void training_table(const JsonReader& r, const nlohmann::json& s, const std::str
     std::string u = t.value("target", "rate") == "angle" ? "rad" : "";
     if (u.empty() && m.contains("nn") && m.at("nn").is_object()) {
       bool g = false, a = false;
-      for (const auto& o : m.at("nn").value("outputs", nlohmann::json::array())) (o.get<std::string>()[0] == 'g' ? g : a) = true;
+      for (const auto& o : m.at("nn").value("outputs", nlohmann::json::array()))
+        (o.get<std::string>()[0] == 'g' ? g : a) = true;
       u = g && a ? "rad/s | m/s^2" : g ? "rad/s" : "m/s^2";
     }
     if (unit.empty()) unit = u;
-    if (u != unit) throw InputError(mf + ": RMSE in " + u + ", the table's other models in " + unit + ": put it in its own table");
-    auto n = [&](const char* k) { return t.contains(k) && t.at(k).is_number() ? ojson(t.at(k).get<double>()) : ojson(nullptr); };
+    if (u != unit)
+      throw InputError(mf + ": RMSE in " + u + ", the table's other models in " + unit +
+                       ": put it in its own table");
+    auto n = [&](const char* k) {
+      return t.contains(k) && t.at(k).is_number() ? ojson(t.at(k).get<double>()) : ojson(nullptr);
+    };
     const auto& sm = t.contains("samples") ? t.at("samples") : nlohmann::json::object();
     auto c = [&](const char* k) { return sm.contains(k) ? ojson(sm.at(k).get<double>()) : ojson(nullptr); };
-    rows.push_back(ojson::array({r.string(ms[i].at("label"), mk + ".label"), t.value("optimizer", ""), n("epochs"),
-                                 n("best_epoch"), t.value("stop_reason", ""), c("train"), c("validation"), c("test"),
-                                 n("final_train_rmse"), n("validation_rmse"), n("test_rmse")}));
+    rows.push_back(
+        ojson::array({r.string(ms[i].at("label"), mk + ".label"), t.value("optimizer", ""), n("epochs"),
+                      n("best_epoch"), t.value("stop_reason", ""), c("train"), c("validation"), c("test"),
+                      n("final_train_rmse"), n("validation_rmse"), n("test_rmse")}));
   }
-  ojson columns = ojson::array({col("model", ""), col("optimizer", ""), col("epochs", ""), col("best epoch", ""),
-                                col("stop reason", ""), col("train samples", ""), col("validation samples", ""),
-                                col("test samples", ""), col("train RMSE", unit), col("validation RMSE", unit),
-                                col("test RMSE", unit)});
-  out.push_back(table(str_or(r, s, key, "id", "training"), str_or(r, s, key, "title", "training"), std::move(columns),
-                      std::move(rows), str_or(r, s, key, "note", "")));
+  ojson columns =
+      ojson::array({col("model", ""), col("optimizer", ""), col("epochs", ""), col("best epoch", ""),
+                    col("stop reason", ""), col("train samples", ""), col("validation samples", ""),
+                    col("test samples", ""), col("train RMSE", unit), col("validation RMSE", unit),
+                    col("test RMSE", unit)});
+  out.push_back(table(str_or(r, s, key, "id", "training"), str_or(r, s, key, "title", "training"),
+                      std::move(columns), std::move(rows), str_or(r, s, key, "note", "")));
 }
 
 // ---- options -------------------------------------------------------------------------------
-void options_table(const JsonReader& r, const nlohmann::json& s, const std::string& key, const std::string& dir, ojson& out) {
+void options_table(const JsonReader& r, const nlohmann::json& s, const std::string& key,
+                   const std::string& dir, ojson& out) {
   r.known_keys(s, key, {"kind", "id", "title", "configs", "rows", "note"});
   const auto configs = r.strings(s.at("configs"), key + ".configs");
   std::vector<nlohmann::json> docs;
@@ -295,7 +329,10 @@ void options_table(const JsonReader& r, const nlohmann::json& s, const std::stri
   for (std::size_t i = 0; i < rs.size(); ++i) {
     const std::string rk = key + ".rows[" + std::to_string(i) + "]";
     r.known_keys(rs[i], rk, {"option", "thesis", "key"});
-    ojson row = ojson::array({r.string(rs[i].at("option"), rk + ".option"), ojson(rs[i].at("thesis"))});
+    const auto& th = rs[i].at("thesis");
+    if (!th.is_number() && !th.is_string() && !th.is_null())
+      r.fail(rk + ".thesis", "must be a number, a string or null");
+    ojson row = ojson::array({r.string(rs[i].at("option"), rk + ".option"), ojson(th)});
     const std::string path = rs[i].contains("key") ? r.string(rs[i].at("key"), rk + ".key") : "";
     for (const auto& d : docs) {
       const nlohmann::json* p = &d;
@@ -307,12 +344,20 @@ void options_table(const JsonReader& r, const nlohmann::json& s, const std::stri
         if (b == std::string::npos) break;
         a = b + 1;
       }
-      row.push_back(path.empty() || !p ? ojson(nullptr) : ojson(*p));
+      // A cell is a number, a string or null: lists and flags are shown as their JSON text.
+      if (path.empty() || !p)
+        row.push_back(nullptr);
+      else if (p->is_number() || p->is_string())
+        row.push_back(ojson(*p));
+      else
+        row.push_back(p->dump());
     }
     rows.push_back(std::move(row));
   }
   std::string note = str_or(r, s, key, "note", "");
-  note += std::string(note.empty() ? "" : " ") + "null: not set in the config (the trainer's default, docs/training.md) or no such option in imucal.";
+  note +=
+      std::string(note.empty() ? "" : " ") +
+      "null: not set in the config (the trainer's default, docs/training.md) or no such option in imucal.";
   out.push_back(table(str_or(r, s, key, "id", "options"), str_or(r, s, key, "title", "training options"),
                       std::move(columns), std::move(rows), note));
 }
@@ -338,7 +383,8 @@ ojson build_tables(const nlohmann::json& specs, const std::string& run_dir, cons
     else if (kind == "options")
       options_table(r, s, key, run_dir, out);
     else
-      r.fail(key + ".kind", "'" + kind + "' is not a table kind (calibration, evaluation, angle, training, options)");
+      r.fail(key + ".kind",
+             "'" + kind + "' is not a table kind (calibration, evaluation, angle, training, options)");
   }
   return out;
 }
