@@ -43,6 +43,8 @@ set(IMUCAL_TEST_LINKS
   error_model_test                   imucal::runtime
   eval_test                          imucal::eval
   evaluate_cli_test                  nlohmann_json::nlohmann_json
+  experiment_cli_test                nlohmann_json::nlohmann_json
+  experiment_config_test             imucal::experiment
   export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
   ferraris_test                      imucal::calib
   fuzz_regressions_test              imucal::model imucal::train

@@ -56,7 +56,9 @@ int run_child(const std::string& exe, const std::vector<std::string>& args, cons
       ::close(devnull);
     }
     if (nice_increment > 0) (void)!::nice(nice_increment);
-    ::execv(exe.c_str(), argv.data());
+    // /proc/self/exe, not its path: the same executable even when the file was replaced meanwhile
+    (void)exe;
+    ::execv("/proc/self/exe", argv.data());
     ::_exit(127);
   }
   int status = 0;

@@ -340,7 +340,11 @@ void options_table(const JsonReader& r, const nlohmann::json& s, const std::stri
       while (!path.empty() && p) {
         const std::size_t b = path.find('.', a);
         const std::string part = path.substr(a, b == std::string::npos ? std::string::npos : b - a);
-        p = (p->is_object() && p->contains(part)) ? &p->at(part) : nullptr;
+        const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+        if (p->is_array() && index)
+          p = std::stoul(part) < p->size() ? &p->at(std::stoul(part)) : nullptr;
+        else
+          p = (p->is_object() && p->contains(part)) ? &p->at(part) : nullptr;
         if (b == std::string::npos) break;
         a = b + 1;
       }
