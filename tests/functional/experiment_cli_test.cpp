@@ -14,7 +14,8 @@ using nlohmann::json;
 namespace {
 
 json run_experiment(const std::string& name, const std::string& scale, const cli::TempDir& dir) {
-  const auto r = cli::run("experiment " + name + " -q --nice 0 --scale " + scale + " -o '" + (dir / name) + "'", dir);
+  const auto r =
+      cli::run("experiment " + name + " -q --nice 0 --scale " + scale + " -o '" + (dir / name) + "'", dir);
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
   const json doc = json::parse(cli::slurp(dir / (name + "/experiment.json")));
@@ -40,7 +41,8 @@ json run_experiment(const std::string& name, const std::string& scale, const cli
     const std::string csv = cli::slurp(dir / (name + "/" + f.at("csv").get<std::string>()));
     const std::string header = csv.substr(0, csv.find('\n'));
     CHECK(header.find(f.at("x").at("column").get<std::string>()) == 0);
-    for (const auto& y : f.at("y")) CHECK(header.find(y.at("column").get<std::string>()) != std::string::npos);
+    for (const auto& y : f.at("y"))
+      CHECK(header.find(y.at("column").get<std::string>()) != std::string::npos);
     CHECK(csv.find('#') == std::string::npos);
   }
   return doc;
@@ -67,8 +69,9 @@ TEST_CASE("experiment --list names every experiment with its thesis section") {
   cli::TempDir dir;
   const auto r = cli::run("experiment --list", dir);
   REQUIRE(r.status == 0);
-  for (const char* s : {"spst ", "5.2", "Table 5.2", "static-lstm", "5.3.1", "dynamic-lstm", "5.3.2", "fnn-lm", "5.3.3", "step-rates",
-                        "5.3.4", "strapdown", "5.5.1", "heading-steps", "5.5.2", "Table 5.8"})
+  for (const char* s :
+       {"spst ", "5.2", "Table 5.2", "static-lstm", "5.3.1", "dynamic-lstm", "5.3.2", "fnn-lm", "5.3.3",
+        "step-rates", "5.3.4", "strapdown", "5.5.1", "heading-steps", "5.5.2", "Table 5.8"})
     CHECK(r.out.find(s) != std::string::npos);
 }
 
@@ -83,11 +86,13 @@ TEST_CASE("experiment refuses an unknown name, a missing -o and a failing step, 
   CHECK(r.status == 2);
   // A config whose second step fails: the error names the step and its log; no DIR.
   std::filesystem::create_directories(dir / "cfgs");
-  cli::write_text(dir / "cfgs/broken.json", R"({"format": "imucal.experiment-config", "version": 1, "name": "broken",
+  cli::write_text(dir / "cfgs/broken.json",
+                  R"({"format": "imucal.experiment-config", "version": 1, "name": "broken",
     "title": "t", "thesis_section": "5.2", "description": "d",
     "steps": [{"name": "sim", "run": "simulate --scenario six-position --duration-scale 0.05 -o sim/six.csv", "outputs": ["sim/six.csv"]},
               {"name": "cal", "run": "calibrate --method lsq -i sim/missing.csv -o cal/x.json", "outputs": ["cal/x.json"]}]})");
-  r = cli::run("experiment broken -q --experiments-dir '" + (dir / "cfgs") + "' -o '" + (dir / "out") + "'", dir);
+  r = cli::run("experiment broken -q --experiments-dir '" + (dir / "cfgs") + "' -o '" + (dir / "out") + "'",
+               dir);
   CHECK(r.status == 1);
   CHECK(r.err.find("step 2 'cal'") != std::string::npos);
   CHECK(r.err.find("logs/02-cal.log") != std::string::npos);
@@ -106,7 +111,8 @@ TEST_CASE("spst reproduces Table 5.2 within the classical chain's sigma") {
   const json doc = run_experiment("spst", "0.25", dir);
   for (const char* id : {"table_5_2_gyro_bias", "table_5_2_accel_bias", "table_5_2_scale"}) {
     const json& t = table(doc, id);
-    const int truth = column(t, "truth"), err = column(t, "error"), sig = column(t, "1-sigma"), th = column(t, "thesis");
+    const int truth = column(t, "truth"), err = column(t, "error"), sig = column(t, "1-sigma"),
+              th = column(t, "thesis");
     REQUIRE(t.at("rows").size() >= 3);
     for (const auto& row : t.at("rows")) {
       INFO(row.dump());
@@ -127,7 +133,8 @@ TEST_CASE("step-rates: imucal's best near the oracle on every unseen test, the t
   const json doc = run_experiment("step-rates", "0.25", dir);
   const json& t = table(doc, "unseen_tests_gyro");
   REQUIRE(t.at("rows").size() == 4);
-  const int net = column(t, "thesis-style network"), best = column(t, "imucal best"), oracle = column(t, "oracle"), raw = column(t, "raw");
+  const int net = column(t, "thesis-style network"), best = column(t, "imucal best"),
+            oracle = column(t, "oracle"), raw = column(t, "raw");
   for (const auto& row : t.at("rows")) {
     INFO(row.dump());
     const double o = row[std::size_t(oracle)].get<double>();
@@ -151,15 +158,19 @@ TEST_CASE("strapdown and heading-steps: classical and oracle heading errors smal
   const json h = run_experiment("heading-steps", "0.1", dir);
   const json& e = table(h, "rate_error");
   const auto& row = e.at("rows")[0];
-  CHECK(row[std::size_t(column(e, "imucal best"))].get<double>() < 1.5 * row[std::size_t(column(e, "oracle"))].get<double>());
+  CHECK(row[std::size_t(column(e, "imucal best"))].get<double>() <
+        1.5 * row[std::size_t(column(e, "oracle"))].get<double>());
 }
 
-TEST_CASE("static-lstm, dynamic-lstm, fnn-lm: the classical chain near the oracle; the 60-neuron FNN fits the runtime") {
+TEST_CASE(
+    "static-lstm, dynamic-lstm, fnn-lm: the classical chain near the oracle; the 60-neuron FNN fits the "
+    "runtime") {
   cli::TempDir dir;
   const json st = run_experiment("static-lstm", "0.2", dir);
   const json& g = table(st, "static_gyro_bias");
   for (const auto& row : g.at("rows"))
-    CHECK(std::fabs(row[std::size_t(column(g, "imucal best (classical lsq)"))].get<double>()) < 30.0);  // deg/h, raw 700
+    CHECK(std::fabs(row[std::size_t(column(g, "imucal best (classical lsq)"))].get<double>()) <
+          30.0);  // deg/h, raw 700
   const json fl = run_experiment("fnn-lm", "0.3", dir);
   CHECK(cli::exists(dir / "fnn-lm/models/fnn-lm.bin"));
   const json model = json::parse(cli::slurp(dir / "fnn-lm/models/fnn-lm.json"));
