@@ -106,6 +106,34 @@ TEST_CASE("experiment refuses an unknown name, a missing -o and a failing step, 
   CHECK(r.err.find("exists already") != std::string::npos);
 }
 
+TEST_CASE("experiment --all runs every config of a folder into its own subfolder and writes the index") {
+  cli::TempDir dir;
+  std::filesystem::create_directories(dir / "cfgs");
+  for (const char* name : {"a-six", "b-six"})
+    cli::write_text(dir / (std::string("cfgs/") + name + ".json"),
+                    std::string(R"({"format": "imucal.experiment-config", "version": 1, "name": ")") + name +
+                        R"(", "title": "t", "thesis_section": "5.2", "description": "d",
+      "steps": [{"name": "sim", "run": "simulate --scenario six-position --duration-scale ${S:0.1} --truth cal/truth.json -o sim/six.csv",
+                 "outputs": ["sim/six.csv", "cal/truth.json"]},
+                {"name": "cal", "run": "calibrate --method six-position -i sim/six.csv -o cal/six.json", "outputs": ["cal/six.json"]}],
+      "tables": [{"kind": "calibration", "truth": "cal/truth.json", "estimate": "cal/six.json"}]})");
+  const auto r = cli::run(
+      "experiment --all -q --nice 0 --experiments-dir '" + (dir / "cfgs") + "' -o '" + (dir / "all") + "'",
+      dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  const json index = json::parse(cli::slurp(dir / "all/experiments.json"));
+  CHECK(index.at("format") == "imucal.experiment-set");
+  REQUIRE(index.at("experiments").size() == 2);
+  CHECK(index.at("experiments")[0].at("name") == "a-six");
+  for (const char* name : {"a-six", "b-six"}) {
+    const json doc = json::parse(cli::slurp(dir / (std::string("all/") + name + "/experiment.json")));
+    CHECK(doc.at("tables").size() == 3);
+    const auto& accel = doc.at("tables")[1];
+    for (const auto& row : accel.at("rows")) CHECK(std::fabs(row[3].get<double>()) < 100.0);  // ug, of 5000
+  }
+}
+
 TEST_CASE("spst reproduces Table 5.2 within the classical chain's sigma") {
   cli::TempDir dir;
   const json doc = run_experiment("spst", "0.25", dir);

@@ -48,9 +48,9 @@ std::string experiments_dir(const ExperimentArgs& a) {
 
 void list(const std::string& dir) {
   const auto all = experiment::load_all(dir);
-  std::printf("%-14s %-8s %-12s %s\n", "name", "section", "reference", "description");
+  std::printf("%-14s %-8s %-16s %s\n", "name", "section", "reference", "description");
   for (const auto& c : all)
-    std::printf("%-14s %-8s %-12s %s\n", c.name.c_str(), c.thesis_section.c_str(),
+    std::printf("%-14s %-8s %-16s %s\n", c.name.c_str(), c.thesis_section.c_str(),
                 c.thesis_reference.empty() ? "-" : c.thesis_reference.c_str(), c.description.c_str());
   std::printf("(%zu experiments in %s; imucal experiment NAME -o DIR runs one)\n", all.size(), dir.c_str());
 }
