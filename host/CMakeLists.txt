@@ -17,6 +17,7 @@
 #               checks (|a| = g, Earth rate, commanded rates, known angles)       calib, protocol
 #   demo        the whole chain on the simulated default                          calib, sim, apply
 #   align       a reference on its own clock: offset, skew, truth columns         io, model
+#   report      the HTML report of a run directory (`imucal report`), gnuplot     io
 #   cli         the `imucal` command: flags, one call into a module, printing     all of the above, CLI11
 #
 # Each test links the modules it tests (tests/CMakeLists.txt); CLI11 reaches only the command.
@@ -50,10 +51,11 @@ imucal_host_module(reference DEPS imucal::io imucal::common)
 imucal_host_module(eval DEPS imucal::io imucal::model imucal::sim imucal::apply imucal::calib imucal::protocol)
 imucal_host_module(demo DEPS imucal::calib imucal::sim imucal::apply)
 imucal_host_module(align DEPS imucal::io imucal::model)
+imucal_host_module(report DEPS imucal::io)
 
 # The command: cli/ is not a library; its sources are the executable.
 file(GLOB IMUCAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(imucal ${IMUCAL_CLI_SOURCES})
 target_compile_options(imucal PRIVATE -Wall -Wextra)
 target_link_libraries(imucal PRIVATE imucal::calib imucal::noise imucal::train imucal::eval imucal::demo
-                      imucal::apply imucal::align CLI11::CLI11)
+                      imucal::apply imucal::align imucal::report CLI11::CLI11)

@@ -3,10 +3,12 @@
 // back by the shared model_json parser), MODEL.bin and the CSV log; a bad config fails with one
 // line naming the file and the key, and writes no model.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "imucal/capacity.hpp"
@@ -60,9 +62,20 @@ TEST_CASE("imucal train: the documented example config -> model JSON, blob and l
   std::istringstream log(cli::slurp(dir / "m.train.csv"));
   std::string line;
   std::getline(log, line);
-  CHECK(line == "epoch,learn_rate,train_loss,train_rmse,validation_loss,validation_rmse");
+  CHECK(line ==
+        "epoch,learn_rate,train_loss,train_rmse,validation_loss,validation_rmse,train_rmse_gx,train_rmse_gy,"
+        "train_rmse_gz,validation_rmse_gx,validation_rmse_gy,validation_rmse_gz");
   int rows = 0;
-  while (std::getline(log, line)) ++rows;
+  while (std::getline(log, line)) {
+    ++rows;
+    // The per-output RMSEs (rad/s) combine to train_rmse: sqrt of the mean of their squares.
+    std::vector<double> v;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(c.empty() ? NAN : std::stod(c));
+    REQUIRE(v.size() == 12);
+    CHECK(std::sqrt((v[6] * v[6] + v[7] * v[7] + v[8] * v[8]) / 3) == Approx(v[3]).epsilon(1e-6));
+    CHECK(std::sqrt((v[9] * v[9] + v[10] * v[10] + v[11] * v[11]) / 3) == Approx(v[5]).epsilon(1e-6));
+  }
   CHECK(rows == 3);
   // Same config, same seed: the same bytes.
   REQUIRE(

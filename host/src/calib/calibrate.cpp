@@ -1,5 +1,7 @@
 #include "calib/calibrate.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -97,6 +99,25 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                               "(calib/random_walk_noise.hpp)"}};
   }
   return j;
+}
+
+// A pose's mean minus the fitted model, y - (M x + b), per axis in the sensor's units (null for a
+// row the fit did not use), and for a static pose the gravity magnitude residual
+// |M_a^-1 (y_a - b_a)| - |f_true| (m/s^2): what the report plots per pose.
+void add_pose_residuals(json& pose, const Pose& p, const SensorEstimate& gyro, const SensorEstimate& accel) {
+  const Eigen::Vector3d g = p.gyro_mean - (gyro.matrix * p.gyro_truth + gyro.bias);
+  const Eigen::Vector3d a = p.accel_mean - (accel.matrix * p.accel_truth + accel.bias);
+  json gr = json::array(), ar = json::array();
+  for (int i = 0; i < 3; ++i) {
+    gr.push_back(p.gyro_row_usable[i] ? json(g(i)) : json(nullptr));
+    ar.push_back(p.accel_usable ? json(a(i)) : json(nullptr));
+  }
+  pose["gyro_residual"] = gr;
+  pose["accel_residual"] = ar;
+  if (p.accel_usable && p.label.motion == Motion::kStatic) {
+    const Eigen::Vector3d f = accel.matrix.inverse() * (p.accel_mean - accel.bias);
+    pose["gravity_residual_m_s2"] = f.norm() - p.accel_truth.norm();
+  }
 }
 
 double sample_rate(const Recording& r) {
@@ -232,7 +253,9 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   q["segments"] = segs;
   json poses = json::array();
   for (const auto& p : res.poses) {
-    poses.push_back({{"label", p.label.name()}, {"segments", p.segments}, {"samples", p.samples}});
+    json pose = {{"label", p.label.name()}, {"segments", p.segments}, {"samples", p.samples}};
+    add_pose_residuals(pose, p, res.gyro, res.accel);
+    poses.push_back(pose);
   }
   q["poses"] = poses;
   q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s,

@@ -1,5 +1,7 @@
 #include "calib/multi_position_quality.hpp"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <string>
 
@@ -37,11 +39,15 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
   }
   q["threshold_search"] = search;
   json poses = json::array();
+  // Each pose's gravity magnitude residual |f| - g, f = M_a^-1 (mean - b_a) in m/s^2 (the report's plot).
+  const Eigen::Matrix3d accel_inverse = res.accel.matrix.inverse();
   for (const auto& p : res.poses) {
+    const double f = (accel_inverse * (p.accel_mean - res.accel.bias)).norm();
     poses.push_back({{"start_s", p.t_start},
                      {"end_s", p.t_end},
                      {"samples", p.samples()},
-                     {"gravity_dir", vector3_json(p.gravity_dir)}});
+                     {"gravity_dir", vector3_json(p.gravity_dir)},
+                     {"gravity_residual_m_s2", f - opt.gravity}});
   }
   q["poses"] = poses;
   q["pose_geometry_condition"] = res.geometry_condition;

@@ -17,7 +17,7 @@ namespace {
 
 struct EvaluateArgs {
   std::vector<std::string> inputs, models, names;
-  std::string json;
+  std::string json, series;
   double window_s = 1.0;
   bool no_classical = false, no_oracle = false;
   InputFlags in;
@@ -34,6 +34,7 @@ void run_evaluate(const EvaluateArgs& a) {
   opt.models = a.models;
   opt.names = a.names;
   opt.json = a.json;
+  opt.series = a.series;
   opt.eval.window_s = a.window_s;
   opt.eval.classical_part = !a.no_classical;
   opt.eval.oracle = !a.no_oracle;
@@ -78,6 +79,9 @@ void register_evaluate(CLI::App& app) {
          "truth columns gets those checks only (statics only without --protocol)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
+  cmd->add_option("--series", args->series,
+                  "also write every row's corrected and true samples averaged over --window (t_s in s,\n"
+                  "gyro rad/s, accel m/s^2) as CSV, for plots over time (imucal report)");
   cmd->add_flag("--force", args->force,
                 "evaluate a blob even when sensor id, units, rate, temperature or an earlier correction do\n"
                 "not match the recording (each mismatch is printed on stderr)");

@@ -89,7 +89,7 @@ void run_train(const TrainArgs& a) {
   const std::string log_path = !a.log.empty()     ? a.log
                                : !cfg.log.empty() ? train::resolve_path(cfg, cfg.log)
                                                   : sibling(a.output, ".train.csv");
-  train::EpochCsvLog log(log_path);
+  train::EpochCsvLog log(log_path, cfg.outputs);
   LogOnSuccess log_guard(log_path);
   train::TrainHooks hooks;
   hooks.on_epoch = [&](const train::EpochLog& e) { log.on_epoch(e); };

@@ -21,5 +21,6 @@ void register_evaluate(CLI::App& app);
 void register_convert(CLI::App& app);
 void register_truth(CLI::App& app);
 void register_align(CLI::App& app);
+void register_report(CLI::App& app);
 
 }  // namespace imucal::host

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   imucal::host::register_convert(app);
   imucal::host::register_truth(app);
   imucal::host::register_align(app);
+  imucal::host::register_report(app);
   const int usage = imucal::host::check_usage(app, argc, argv);  // help CMD, misspelt commands and flags
   if (usage >= 0) return usage;
   try {

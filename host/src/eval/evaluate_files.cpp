@@ -63,6 +63,11 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
       throw InputError(in +
                        ": no truth columns (true_gx..true_az): --json covers recordings with truth; drop "
                        "--json for it or add the columns (imucal truth)");
+    if (!truth && !opt.series.empty())
+      throw InputError(
+          in +
+          ": no truth columns (true_gx..true_az): --series plots corrected against true samples; "
+          "drop --series for it or add the columns (imucal truth)");
     if (!truth || proto) {
       const TruthlessReport checks = truthless_checks(rec, blobs, proto.get(), opt.match);
       if (!truth && checks.possible.empty()) {
@@ -75,15 +80,27 @@ void evaluate_files(const EvaluateFilesOptions& opt, const std::function<void(co
       print(truthless_table(checks));
     }
     if (!truth) continue;
-    evs.push_back(evaluate_recording(rec, blobs, opt.eval));
+    EvaluateOptions eo = opt.eval;
+    eo.series = !opt.series.empty();
+    evs.push_back(evaluate_recording(rec, blobs, eo));
     print(evaluation_table(evs.back()));
     if (&in != &inputs.back()) print("\n");
   }
+  // Both outputs complete before either is renamed into place.
+  std::unique_ptr<AtomicFile> json_file, series_file;
   if (!opt.json.empty()) {
-    AtomicFile f(opt.json);
-    f.write(evaluation_to_json(evs, opt.eval).dump(2) + "\n");
-    f.commit();
+    json_file = std::make_unique<AtomicFile>(opt.json);
+    json_file->write(evaluation_to_json(evs, opt.eval).dump(2) + "\n");
   }
+  if (!opt.series.empty()) {
+    std::vector<NamedSeries> all;
+    for (const TestEvaluation& ev : evs)
+      for (const EvaluationRow& r : ev.rows) all.push_back({ev.source, r.name, r.series});
+    series_file = std::make_unique<AtomicFile>(opt.series);
+    series_file->write(window_series_csv(all, opt.eval.window_s));
+  }
+  if (json_file) json_file->commit();
+  if (series_file) series_file->commit();
 }
 
 }  // namespace imucal::host::eval

@@ -23,6 +23,7 @@ struct EvaluateFilesOptions {
   std::vector<std::string> models;  // blob files
   std::vector<std::string> names;   // one per model, or none (file stems)
   std::string json;                 // "": no JSON
+  std::string series;               // "": no --series CSV (window_series.hpp), else written with the JSON
   EvaluateOptions eval;
   std::string protocol;          // --protocol: also the truth-less checks (eval/truthless_checks.hpp)
   protocol::MatchOptions match;  // its segmentation

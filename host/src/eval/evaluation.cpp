@@ -14,10 +14,17 @@
 namespace imucal::host::eval {
 namespace {
 
-CorrectionError run_blob(const std::vector<std::uint8_t>& bytes, const std::string& source,
-                         const Recording& test, double window_s) {
+// A row: the corrected recording's error figures and, when asked, its window means.
+EvaluationRow row_of(const std::string& name, const Recording& corrected, const EvaluateOptions& opt) {
+  EvaluationRow r{name, correction_error(corrected, opt.window_s), {}};
+  if (opt.series) r.series = window_series(corrected, opt.window_s);
+  return r;
+}
+
+EvaluationRow run_blob(const std::string& name, const std::vector<std::uint8_t>& bytes,
+                       const std::string& source, const Recording& test, const EvaluateOptions& opt) {
   const std::unique_ptr<HostRuntime> rt = load_runtime(bytes, source);
-  return correction_error(apply_runtime(*rt, test), window_s);
+  return row_of(name, apply_runtime(*rt, test), opt);
 }
 
 // True when the blob's calibration changes nothing (M = I, b = 0, G = 0): its "classical part"
@@ -74,20 +81,18 @@ TestEvaluation evaluate_recording(const Recording& test, const std::vector<Named
   ev.source = test.source;
   // The input's own row: "raw", or "input (corrected)" for a file `imucal apply` wrote, whose
   // samples are no longer raw.
-  if (opt.raw)
-    ev.rows.push_back(
-        {is_corrected(test) ? "input (corrected)" : "raw", correction_error(test, opt.window_s)});
+  if (opt.raw) ev.rows.push_back(row_of(is_corrected(test) ? "input (corrected)" : "raw", test, opt));
   for (const NamedBlob& b : models) {
-    ev.rows.push_back({b.name, run_blob(b.bytes, b.source, test, opt.window_s)});
+    ev.rows.push_back(run_blob(b.name, b.bytes, b.source, test, opt));
     if (!opt.classical_part) continue;
     std::unique_ptr<Model> m = decode_blob(b.bytes, b.source);
     if (m->nn.mode == NnMode::kNone || m->nn.n_layers == 0 || identity_calibration(*m)) continue;
     m->nn = NnSection{};  // the same calibration, its network dropped
-    ev.rows.push_back({b.name + " classical", run_blob(encode_blob(*m), b.source, test, opt.window_s)});
+    ev.rows.push_back(run_blob(b.name + " classical", encode_blob(*m), b.source, test, opt));
   }
   // No oracle on a corrected file: its samples no longer carry the simulator's errors.
   if (opt.oracle && !test.metadata_or("imu_spec", "").empty() && !is_corrected(test)) {
-    ev.rows.push_back({"oracle", correction_error(oracle_correction(test), opt.window_s)});
+    ev.rows.push_back(row_of("oracle", oracle_correction(test), opt));
   }
   return ev;
 }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "eval/correction_error.hpp"
+#include "eval/window_series.hpp"
 #include "io/recording.hpp"
 
 namespace imucal::host::eval {
@@ -28,6 +29,7 @@ struct NamedBlob {
 struct EvaluationRow {
   std::string name;
   CorrectionError error;
+  WindowSeries series;  // filled only with EvaluateOptions::series (window_series.hpp)
 };
 
 struct TestEvaluation {
@@ -41,6 +43,7 @@ struct EvaluateOptions {
   bool classical_part = true;  // add "<model> classical" rows for blobs with a network
   bool oracle = true;          // add the oracle row when the recording allows it
   bool raw = true;
+  bool series = false;  // also each row's window means (evaluate --series)
 };
 
 // Throws InputError when a blob is refused by the runtime's loader or the recording lacks columns.

@@ -1,17 +1,14 @@
-// gnuplot driver for the Allan plot; see allan_plot.hpp.
+// The Allan plot through the one gnuplot driver (io/gnuplot.hpp); see allan_plot.hpp.
 #include "noise/allan_plot.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/gnuplot.hpp"
 #include "io/recording.hpp"
 #include "noise/noise_units.hpp"
 
@@ -20,30 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Removes the temporary directory on every path out.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "imucal-plot-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw InputError("--plot: cannot create a temporary directory");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-bool gnuplot_available() {
-  const int rc = std::system("command -v gnuplot >/dev/null 2>&1");
-  return rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0;
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 
 std::string unit_of(const std::string& axis, Deviation d) {
   const SensorKind k = kind_of_axis(axis);
@@ -54,24 +28,21 @@ std::string unit_of(const std::string& axis, Deviation d) {
 }  // namespace
 
 void write_allan_plot(const std::string& png_path, const AllanRun& run) {
-  if (!gnuplot_available()) {
-    throw InputError("--plot: gnuplot not found on PATH (install the Debian package gnuplot-nox)");
-  }
   if (run.axes.empty()) throw InputError("--plot: nothing to plot");
-  TempDir dir;
+  const GnuplotJob job("--plot");
   const std::size_t panels = run.axes.size();
   const std::size_t cols = panels <= 1 ? 1 : panels <= 4 ? 2 : 3;
   const std::size_t rows = (panels + cols - 1) / cols;
   std::ostringstream gp;
   gp << "set terminal pngcairo size " << 560 * cols << "," << 440 * rows << " font 'Sans,10'\n"
-     << "set output " << quoted((dir.path / "plot.png").string()) << "\n"
+     << "set output " << quoted(job.path("plot.png").string()) << "\n"
      << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
      << "set grid xtics ytics mxtics mytics lc rgb '#dddddd'\nset key top right font ',8'\n"
      << "set xlabel 'tau [s]'\n";
   if (panels > 1) gp << "set multiplot layout " << rows << "," << cols << "\n";
   for (std::size_t a = 0; a < panels; ++a) {
     const AxisResult& ax = run.axes[a];
-    const fs::path data = dir.path / ("axis" + std::to_string(a) + ".dat");
+    const fs::path data = job.path("axis" + std::to_string(a) + ".dat");
     std::ofstream d(data);
     const DeviationSeries& s = ax.series.front();
     double tmin = INFINITY, tmax = 0.0;
@@ -127,18 +98,7 @@ void write_allan_plot(const std::string& png_path, const AllanRun& run) {
   }
   if (panels > 1) gp << "unset multiplot\n";
   gp << "set output\n";
-  const fs::path script = dir.path / "allan.gp";
-  std::ofstream(script) << gp.str();
-  const fs::path err = dir.path / "gnuplot.err";
-  const std::string cmd = "gnuplot " + quoted(script.string()) + " 2>" + quoted(err.string());
-  const int rc = std::system(cmd.c_str());
-  if (rc == -1 || !WIFEXITED(rc) || WEXITSTATUS(rc) != 0 || !fs::exists(dir.path / "plot.png")) {
-    std::ifstream e(err);
-    std::string first;
-    std::getline(e, first);
-    throw InputError(png_path + ": gnuplot failed" + (first.empty() ? std::string() : ": " + first));
-  }
-  write_file_atomic(png_path, read_file((dir.path / "plot.png").string()));
+  write_file_atomic(png_path, job.run(gp.str(), "plot.png", png_path));
 }
 
 }  // namespace imucal::host::noise

@@ -29,12 +29,13 @@ EpochLog AdamEpochs::run_epoch(int epoch, Network& net, TrainingObjective& objec
   const double lr = learn_rate(epoch);
   log.learn_rate = lr;
   if (cfg_.shuffle && !objective.stateful()) objective.shuffle(shuffle_rng_);
-  double loss_sum = 0.0, sq = 0.0, weight = 0.0;
+  double loss_sum = 0.0, sq = 0.0, weight = 0.0, mask = 0.0;
+  Eigen::VectorXd rows, batch_rows;
   int batches = 0;
   const auto mb = static_cast<std::size_t>(cfg_.mini_batch_size);
   objective.for_each_training_batch(net, mb, [&](std::size_t k, std::size_t n, const Batch& b) {
     double phys = 0.0;
-    const LossValue v = objective.loss_and_gradient(net, b, &dropout_rng_, grad_, &phys);
+    const LossValue v = objective.loss_and_gradient(net, b, &dropout_rng_, grad_, &phys, &batch_rows);
     if (v.weight <= 0) return;
     if (!grad_.allFinite()) {
       throw InputError(cfg_.source + ": the gradient became non-finite at epoch " + std::to_string(epoch) +
@@ -44,12 +45,17 @@ EpochLog AdamEpochs::run_epoch(int epoch, Network& net, TrainingObjective& objec
     loss_sum += v.loss;
     sq += phys;
     weight += v.weight;
+    mask += b.mask.sum();
+    if (rows.size() == 0) rows = Eigen::VectorXd::Zero(batch_rows.size());
+    rows += batch_rows;
     ++batches;
     if (on_batch) on_batch({epoch, k + 1, n, batches, loss_sum / batches});
   });
   const double nan = std::numeric_limits<double>::quiet_NaN();
   log.train_loss = batches ? loss_sum / batches : nan;
   log.train_rmse = weight > 0 ? std::sqrt(sq / weight) : nan;
+  for (Eigen::Index k = 0; k < rows.size(); ++k)
+    log.train_rmse_outputs.push_back(mask > 0 ? std::sqrt(rows(k) / mask) : nan);
   return log;
 }
 

@@ -15,7 +15,7 @@ EpochLog LmEpochs::run_epoch(int epoch, Network& net, TrainingObjective& objecti
       [&] { return objective.sse(net); });
   log.learn_rate = lm_.mu();
   log.train_loss = cfg_.loss == LossKind::kMse ? sse / objective.residual_weight() : sse;
-  log.train_rmse = objective.evaluate(net, Part::kTrain).second;
+  log.train_rmse = objective.evaluate(net, Part::kTrain, &log.train_rmse_outputs).second;
   if (on_batch) on_batch({epoch, 1, 1, 1, log.train_loss});
   return log;
 }

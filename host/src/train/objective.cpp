@@ -87,12 +87,14 @@ void TrainingObjective::for_each_training_batch(Network& net, std::size_t window
 
 // Forward a batch; loss (in z units, or rad for the angle), physical squared error; optional dy.
 LossValue TrainingObjective::batch_loss(Network& net, const Batch& b, sim::GaussianRng* dropout, MatrixXd* dy,
-                                        double* phys_sq) const {
+                                        double* phys_sq, VectorXd* phys_sq_outputs) const {
   const MatrixXd& y = net.forward(b.x, b.T, b.B, dropout);
   if (cfg_.target == TargetKind::kRate) {
     const LossValue v = masked_loss(cfg_.loss, y, b.target, b.mask, dy);
     const MatrixXd e = ((y - b.target).array().colwise() * norm_.out_std.array()).matrix();
-    *phys_sq = (e.array().square().rowwise() * b.mask.transpose().array()).sum();
+    const VectorXd rows = (e.array().square().rowwise() * b.mask.transpose().array()).rowwise().sum();
+    *phys_sq = rows.sum();
+    if (phys_sq_outputs) *phys_sq_outputs = rows;
     return v;
   }
   const bool residual = cfg_.mode == NnMode::kResidual;
@@ -104,12 +106,13 @@ LossValue TrainingObjective::batch_loss(Network& net, const Batch& b, sim::Gauss
     dy->row(0) = norm_.out_std(0) * dr.transpose();
   }
   *phys_sq = v.sum_sq;
+  if (phys_sq_outputs) *phys_sq_outputs = VectorXd::Constant(1, v.sum_sq);  // the one output (angle)
   return v;
 }
 
 LossValue TrainingObjective::loss_and_gradient(Network& net, const Batch& b, sim::GaussianRng* dropout,
-                                               VectorXd& grad, double* phys_sq) {
-  const LossValue v = batch_loss(net, b, dropout, &dy_, phys_sq);
+                                               VectorXd& grad, double* phys_sq, VectorXd* phys_sq_outputs) {
+  const LossValue v = batch_loss(net, b, dropout, &dy_, phys_sq, phys_sq_outputs);
   if (v.weight <= 0) return v;
   grad.setZero();
   net.backward(dy_, grad);
@@ -157,22 +160,32 @@ double TrainingObjective::residual_weight() {
   return weight;
 }
 
-std::pair<double, double> TrainingObjective::evaluate(Network& net, Part p) {
+std::pair<double, double> TrainingObjective::evaluate(Network& net, Part p,
+                                                      std::vector<double>* rmse_outputs) {
   const std::vector<Window>& w = windows_.part[static_cast<int>(p)];
+  if (rmse_outputs) rmse_outputs->clear();
   if (w.empty()) return {kNaN, kNaN};
   const std::size_t mb = static_cast<std::size_t>(cfg_.mini_batch_size);
   const std::size_t B = stateful_ ? std::max<std::size_t>(mb, 1)  // streams as in training
                         : T_ == 1 ? 8192                          // single samples
                                   : std::max<std::size_t>(mb, 16);
-  double sq = 0.0, phys = 0.0, weight = 0.0;
+  double sq = 0.0, phys = 0.0, weight = 0.0, mask = 0.0;
+  VectorXd rows, batch_rows;
   for_each_batch(net, w, B, [&](std::size_t, std::size_t, const Batch& b) {
     double p = 0.0;
-    const LossValue v = batch_loss(net, b, nullptr, nullptr, &p);
+    const LossValue v = batch_loss(net, b, nullptr, nullptr, &p, &batch_rows);
     sq += v.sum_sq;
     weight += v.weight;
     phys += p;
+    mask += b.mask.sum();
+    if (rows.size() == 0) rows = VectorXd::Zero(batch_rows.size());
+    rows += batch_rows;
   });
   const double loss = cfg_.loss == LossKind::kMse ? (weight > 0 ? sq / weight : kNaN) : sq;
+  if (rmse_outputs) {
+    for (Index k = 0; k < rows.size(); ++k)
+      rmse_outputs->push_back(mask > 0 ? std::sqrt(rows(k) / mask) : kNaN);
+  }
   return {loss, weight > 0 ? std::sqrt(phys / weight) : kNaN};
 }
 

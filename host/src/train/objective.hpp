@@ -50,10 +50,11 @@ class TrainingObjective {
   bool stateful() const { return stateful_; }
   // The training windows in their current order, in batches of `windows_per_batch`.
   void for_each_training_batch(Network& net, std::size_t windows_per_batch, const BatchVisitor& visit);
-  // The batch's loss (dropout drawn from `dropout` when not null) and its physical squared error;
-  // when the batch carries loss (weight > 0), grad = dL/dw by backpropagation (through time).
+  // The batch's loss (dropout drawn from `dropout` when not null) and its physical squared error
+  // (per output in `phys_sq_outputs` when not null: the sum of m e^2 of each output, its weight the
+  // batch's sum of m); when the batch carries loss (weight > 0), grad = dL/dw by backpropagation.
   LossValue loss_and_gradient(Network& net, const Batch& b, sim::GaussianRng* dropout, Eigen::VectorXd& grad,
-                              double* phys_sq);
+                              double* phys_sq, Eigen::VectorXd* phys_sq_outputs = nullptr);
 
   // Levenberg-Marquardt: the residual blocks of the training part (`block` samples per Jacobian
   // block for the rate target, 16 windows per block for the angle target), their SSE at net.params,
@@ -62,14 +63,15 @@ class TrainingObjective {
   double sse(Network& net);
   double residual_weight();
 
-  // (loss, RMSE) over a part, no dropout; NaN for an empty part.
-  std::pair<double, double> evaluate(Network& net, Part p);
+  // (loss, RMSE) over a part, no dropout; NaN for an empty part. `rmse_outputs`, when not null,
+  // receives the RMSE of each output in its unit (empty for an empty part).
+  std::pair<double, double> evaluate(Network& net, Part p, std::vector<double>* rmse_outputs = nullptr);
 
  private:
   void for_each_batch(Network& net, const std::vector<Window>& w, std::size_t B,
                       const BatchVisitor& visit) const;
   LossValue batch_loss(Network& net, const Batch& b, sim::GaussianRng* dropout, Eigen::MatrixXd* dy,
-                       double* phys_sq) const;
+                       double* phys_sq, Eigen::VectorXd* phys_sq_outputs = nullptr) const;
   const std::vector<Batch>& fixed_batches();
 
   const TrainConfig& cfg_;

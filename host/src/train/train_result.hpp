@@ -20,6 +20,9 @@ struct EpochLog {
   double learn_rate = 0.0;  // Adam: the rate of the epoch; LM: mu after the epoch
   double train_loss = 0.0, train_rmse = 0.0;
   double validation_loss = 0.0, validation_rmse = 0.0;  // NaN without a validation part
+  // The same RMSE per output (model.outputs order, each in its own unit: rad/s, m/s^2; the angle
+  // target: its one output, rad); empty validation without a validation part.
+  std::vector<double> train_rmse_outputs, validation_rmse_outputs;
 };
 
 struct TrainResult {

@@ -86,7 +86,8 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
   r.stop_reason = "max_epochs";
   for (int epoch = 1; epoch <= cfg.max_epochs; ++epoch) {
     EpochLog log = optimiser->run_epoch(epoch, r.net, objective, hooks.on_batch);
-    std::tie(log.validation_loss, log.validation_rmse) = objective.evaluate(r.net, Part::kValidation);
+    std::tie(log.validation_loss, log.validation_rmse) =
+        objective.evaluate(r.net, Part::kValidation, &log.validation_rmse_outputs);
     r.history.push_back(log);
     if (hooks.on_epoch) hooks.on_epoch(log);
     if (!std::isfinite(log.train_loss)) {
