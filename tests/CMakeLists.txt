@@ -71,6 +71,7 @@ set(IMUCAL_TEST_LINKS
   protocol_truth_test                imucal::protocol imucal::sim
   readers_errors_test                imucal::io
   readers_formats_test               imucal::io
+  report_cli_test                    nlohmann_json::nlohmann_json
   runtime_no_alloc_test              imucal::runtime
   runtime_memory_test                imucal::runtime
   runtime_test                       imucal::model
@@ -149,6 +150,13 @@ else()
   set(IMUCAL_HAVE_EXT_DATA OFF)
 endif()
 
+# Tests named *_browser_test.cpp open a page in Debian's chromium (headless): registered only when
+# it is found here (bootstrap.sh installs it).
+find_program(IMUCAL_CHROMIUM NAMES chromium chromium-browser)
+if(NOT IMUCAL_CHROMIUM)
+  message(STATUS "imucal: *_browser_test not registered (needs chromium)")
+endif()
+
 foreach(level unit functional hil)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${level}/*_test.cpp)
   foreach(src ${tests})
@@ -157,9 +165,16 @@ foreach(level unit functional hil)
     if(name MATCHES "_ext_test$" AND NOT IMUCAL_HAVE_EXT_DATA)
       continue()
     endif()
+    if(name MATCHES "_browser_test$" AND NOT IMUCAL_CHROMIUM)
+      continue()
+    endif()
     imucal_add_test(NAME ${name} LABEL ${level} SOURCES ${src})
   endforeach()
 endforeach()
+
+if(TARGET report_browser_test)
+  target_compile_definitions(report_browser_test PRIVATE IMUCAL_CHROMIUM="${IMUCAL_CHROMIUM}")
+endif()
 
 # The figures the docs quote are target/firmware/budgets.txt's (firmware_budgets measures them).
 add_test(NAME budget_docs

@@ -22,10 +22,11 @@ void run_report(const ReportArgs& a) {
   std::string out = a.output;
   while (out.size() > 1 && out.back() == '/') out.pop_back();
   std::printf(
-      "imucal report: %s -> %s/index.html: %zu calibration, %zu noise, %zu training, %zu evaluation (%zu over "
+      "imucal report: %s -> %s/index.html: %zu calibration, %zu noise, %zu training, %zu evaluation (%zu "
+      "over "
       "time), %zu experiment section(s), %zu image(s)\n",
-      a.input.c_str(), out.c_str(), s.calibrations, s.allans, s.trainings, s.evaluations, s.series, s.experiments,
-      s.images);
+      a.input.c_str(), out.c_str(), s.calibrations, s.allans, s.trainings, s.evaluations, s.series,
+      s.experiments, s.images);
   for (const std::string& n : s.notes) std::fprintf(stderr, "imucal report: note: %s\n", n.c_str());
 }
 
@@ -43,7 +44,9 @@ void register_report(CLI::App& app) {
       "fit and slope readings; training: RMSE per epoch per output (deg/h, ug); evaluation: the table\n"
       "against the oracle, predicted vs reference over time with the thesis's bias bounds. Figures\n"
       "need gnuplot. OUT is replaced only when it is an earlier report (or empty).");
-  cmd->add_option("-i,--input", args->input, "run directory to report on")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("-i,--input", args->input, "run directory to report on")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("-o,--output", args->output, "report folder to write (OUT/index.html)")->required();
   cmd->add_option("--title", args->title, "the page's title")->capture_default_str();
   cmd->callback([args] { run_report(*args); });

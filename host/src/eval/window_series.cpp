@@ -18,7 +18,8 @@ double rate_of(const Recording& r) {
   }
   const std::string fs = r.metadata_or("rate_hz", "");
   if (!fs.empty()) return std::stod(fs);
-  throw InputError(r.source + ": no t column and no rate_hz metadata: the window length needs the sample rate");
+  throw InputError(r.source +
+                   ": no t column and no rate_hz metadata: the window length needs the sample rate");
 }
 
 std::string cell(double v) {

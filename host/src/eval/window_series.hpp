@@ -15,8 +15,8 @@
 namespace imucal::host::eval {
 
 struct WindowSeries {
-  std::vector<double> t;                         // s
-  std::array<std::vector<double>, 6> y, truth;   // gx gy gz (rad/s), ax ay az (m/s^2)
+  std::vector<double> t;                        // s
+  std::array<std::vector<double>, 6> y, truth;  // gx gy gz (rad/s), ax ay az (m/s^2)
 };
 
 // Throws InputError like correction_error (columns, window length).

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "io/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/errors.hpp"
 
 namespace imucal::host {
 namespace {
@@ -63,7 +63,8 @@ fs::path GnuplotJob::write(const std::string& name, const std::string& text) con
   return p;
 }
 
-std::string GnuplotJob::run(const std::string& script, const std::string& output, const std::string& target) const {
+std::string GnuplotJob::run(const std::string& script, const std::string& output,
+                            const std::string& target) const {
   const fs::path gp = write(output + ".gp", script);
   const fs::path err = path(output + ".err");
   const fs::path out = path(output);

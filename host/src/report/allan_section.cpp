@@ -52,7 +52,8 @@ void allan_section(ReportContext& c, const JsonInput& in) {
       {"file", in.rel},
       {"source", at(d, "source").is_string() ? at(d, "source").get<std::string>() : "?"},
       {"data type", at(d, "data_type").is_string() ? at(d, "data_type").get<std::string>() : "?"},
-      {"sample interval tau0", with_unit(at(d, "tau0"), "s") + " (" + with_unit(at(d, "rate_hz"), "Hz") + ")"}};
+      {"sample interval tau0",
+       with_unit(at(d, "tau0"), "s") + " (" + with_unit(at(d, "rate_hz"), "Hz") + ")"}};
   const json& sc = at(d, "static_check");
   if (sc.is_object()) {
     std::string s = at(sc, "static") == true ? "static" : "NOT static";
@@ -123,8 +124,9 @@ void allan_section(ReportContext& c, const JsonInput& in) {
       for (int i = 0; i <= 120 && t1 > 0; ++i) {
         const double t = t0 * std::pow(t1 / t0, i / 120.0);
         double s2 = 0;
-        const double terms[5] = {3 * v[0] * v[0] / (t * t), v[1] * v[1] / t, 2 * std::log(2.0) / M_PI * v[2] * v[2],
-                                 v[3] * v[3] * t / 3, v[4] * v[4] * t * t / 2};
+        const double terms[5] = {3 * v[0] * v[0] / (t * t), v[1] * v[1] / t,
+                                 2 * std::log(2.0) / M_PI * v[2] * v[2], v[3] * v[3] * t / 3,
+                                 v[4] * v[4] * t * t / 2};
         for (double x : terms)
           if (std::isfinite(x)) s2 += x;
         model.x.push_back(t);
@@ -134,12 +136,15 @@ void allan_section(ReportContext& c, const JsonInput& in) {
       for (int k = 0; k < 5; ++k) {
         const json& term = at(noise, kTerms[k]);
         if (!term.is_object()) continue;
-        term_rows.push_back({text_cell(axis), text_cell(kTermNames[k]), number_cell(num(at(term, "customary"))),
-                             text_cell(at(term, "customary_unit").is_string() ? at(term, "customary_unit").get<std::string>() : ""),
-                             number_cell(num(at(term, "value"))),
-                             text_cell(at(term, "unit").is_string() ? at(term, "unit").get<std::string>() : "")});
+        term_rows.push_back(
+            {text_cell(axis), text_cell(kTermNames[k]), number_cell(num(at(term, "customary"))),
+             text_cell(at(term, "customary_unit").is_string() ? at(term, "customary_unit").get<std::string>()
+                                                              : ""),
+             number_cell(num(at(term, "value"))),
+             text_cell(at(term, "unit").is_string() ? at(term, "unit").get<std::string>() : "")});
         if (k >= 1 && k <= 3 && number_or_nan(at(term, "value")) > 0)
-          p.notes.push_back(std::string(kTermNames[k]).substr(0, 1) + " = " + customary_text(term) + " (fit)");
+          p.notes.push_back(std::string(kTermNames[k]).substr(0, 1) + " = " + customary_text(term) +
+                            " (fit)");
       }
     }
     const json& sr = at(at(d, "slope_readings"), axis);
@@ -158,13 +163,16 @@ void allan_section(ReportContext& c, const JsonInput& in) {
           if (std::abs(tau[i] - t) <= 1e-9 * std::max(1.0, t)) y = dev[i];
         pts.x.push_back(t);
         pts.y.push_back(y);
-        const std::string cu_unit = at(r, "customary_unit").is_string() ? at(r, "customary_unit").get<std::string>() : "";
+        const std::string cu_unit =
+            at(r, "customary_unit").is_string() ? at(r, "customary_unit").get<std::string>() : "";
         slope_rows.push_back({text_cell(axis), text_cell(k), number_cell(num(at(r, "customary"))),
                               number_cell(num(at(r, "customary_lo")) + " .. " + num(at(r, "customary_hi"))),
                               text_cell(cu_unit), number_cell(with_unit(at(r, "tau"), "s")),
                               text_cell(at(r, "on_slope") == true ? "yes" : "no (a bound)"),
                               text_cell(at(r, "line").is_string() ? at(r, "line").get<std::string>() : "")});
-        p.notes.push_back(std::string(k == std::string("white") ? "N" : k == std::string("random_walk") ? "K" : "B") +
+        p.notes.push_back(std::string(k == std::string("white")         ? "N"
+                                      : k == std::string("random_walk") ? "K"
+                                                                        : "B") +
                           " = " + num(at(r, "customary")) + " [" + num(at(r, "customary_lo"), 3) + ", " +
                           num(at(r, "customary_hi"), 3) + "] " + cu_unit + " (slope)");
       }
@@ -173,26 +181,29 @@ void allan_section(ReportContext& c, const JsonInput& in) {
     if (fit.is_object()) {
       std::string pinned;
       if (at(fit, "pinned_at_zero").is_array())
-        for (const json& t : at(fit, "pinned_at_zero")) pinned += (pinned.empty() ? "" : ", ") + t.get<std::string>();
+        for (const json& t : at(fit, "pinned_at_zero"))
+          pinned += (pinned.empty() ? "" : ", ") + t.get<std::string>();
       std::string warn;
       if (at(fit, "warnings").is_array())
         for (const json& w : at(fit, "warnings")) warn += (warn.empty() ? "" : "; ") + w.get<std::string>();
-      fit_rows.push_back({text_cell(axis), number_cell(num(at(fit, "points"))),
-                          number_cell(with_unit(at(fit, "tau_min"), "s") + " .. " + with_unit(at(fit, "tau_max"), "s")),
-                          number_cell(num(at(fit, "rms_rel_residual"))), text_cell(pinned.empty() ? "-" : pinned),
-                          text_cell(warn.empty() ? "-" : warn)});
+      fit_rows.push_back(
+          {text_cell(axis), number_cell(num(at(fit, "points"))),
+           number_cell(with_unit(at(fit, "tau_min"), "s") + " .. " + with_unit(at(fit, "tau_max"), "s")),
+           number_cell(num(at(fit, "rms_rel_residual"))), text_cell(pinned.empty() ? "-" : pinned),
+           text_cell(warn.empty() ? "-" : warn)});
     } else if (at(at(d, "noise_fit_failed"), axis).is_string()) {
       fit_rows.push_back({text_cell(axis), text_cell("-"), text_cell("-"), text_cell("-"), text_cell("-"),
                           text_cell("no fit: " + at(at(d, "noise_fit_failed"), axis).get<std::string>())});
     }
     fig.panels.push_back(p);
   }
-  c.figure(fig, "allan", "Allan deviation per axis of " + in.rel,
-           "Overlapping Allan deviation of each axis (gyro in deg/h, accel in ug, against the cluster time tau "
-           "in s) with its 68.3 % chi-squared confidence bars (Howe's edf), the five-term IEEE 952 fit (black) "
-           "and the slope readings (red: N on the -1/2 line at tau = 1 s, B at the flat minimum / 0.664, K on "
-           "the +1/2 line at 3 s), their values printed top left in customary units. Source: " +
-               in.rel + ".");
+  c.figure(
+      fig, "allan", "Allan deviation per axis of " + in.rel,
+      "Overlapping Allan deviation of each axis (gyro in deg/h, accel in ug, against the cluster time tau "
+      "in s) with its 68.3 % chi-squared confidence bars (Howe's edf), the five-term IEEE 952 fit (black) "
+      "and the slope readings (red: N on the -1/2 line at tau = 1 s, B at the flat minimum / 0.664, K on "
+      "the +1/2 line at 3 s), their values printed top left in customary units. Source: " +
+          in.rel + ".");
   if (!term_rows.empty())
     c.html.table({"axis", "term", "value", "unit", "SI value", "SI unit"}, term_rows,
                  "Fitted noise terms (weighted non-negative least squares on the Allan variance; 0 = pinned "

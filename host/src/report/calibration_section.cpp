@@ -22,21 +22,24 @@ const json& at(const json& j, const char* key) {
 }
 
 double el(const json& v, std::size_t i) { return v.is_array() && i < v.size() ? number_or_nan(v[i]) : NAN; }
-double el(const json& m, std::size_t i, std::size_t k) { return m.is_array() && i < m.size() ? el(m[i], k) : NAN; }
+double el(const json& m, std::size_t i, std::size_t k) {
+  return m.is_array() && i < m.size() ? el(m[i], k) : NAN;
+}
 
 const char* const kAxis[3] = {"x", "y", "z"};
 
 // Rows of the parameter table of one sensor.
 void sensor_rows(const json& sensor, const json& quality, bool gyro, std::vector<std::vector<Cell>>& rows) {
   if (!sensor.is_object()) return;
-  const std::string units = at(sensor, "units").is_string() ? at(sensor, "units").get<std::string>()
-                                                             : (gyro ? "rad/s" : "m/s2");
+  const std::string units =
+      at(sensor, "units").is_string() ? at(sensor, "units").get<std::string>() : (gyro ? "rad/s" : "m/s2");
   const Customary c = customary_of(units);
   const bool si = units != "counts";
   const json& sigma = at(at(quality, gyro ? "gyro" : "accel"), "sigma");
   const std::string name = gyro ? "gyro" : "accel";
   for (std::size_t i = 0; i < 3; ++i) {
-    rows.push_back({text_cell(name + " bias " + kAxis[i]), number_cell(num(c.factor * el(at(sensor, "bias"), i))),
+    rows.push_back({text_cell(name + " bias " + kAxis[i]),
+                    number_cell(num(c.factor * el(at(sensor, "bias"), i))),
                     number_cell(num(c.factor * el(at(sigma, "bias"), i))), text_cell(c.unit)});
   }
   for (std::size_t i = 0; i < 3; ++i) {
@@ -141,12 +144,13 @@ void classical_poses(ReportContext& c, const JsonInput& in, const json& poses, c
   gyro.lines.push_back({0.0, "", "#888888"});
   fig.panels = {accel, gyro};
   if (any) {
-    c.figure(fig, "cal-residuals", "calibration residual per pose of " + in.rel,
-             "Residual of every pose: the pose's mean minus the fitted model M x + b, per axis (accel in " +
-                 ac.unit + ", gyro in " + gc.unit +
-                 "), and for static poses the gravity magnitude |M_a^-1 (mean - b_a)| - g. The gyro of a static "
-                 "pose constrains only its vertical axis (the other two are not used, not drawn). Source: " +
-                 in.rel + " quality.poses.");
+    c.figure(
+        fig, "cal-residuals", "calibration residual per pose of " + in.rel,
+        "Residual of every pose: the pose's mean minus the fitted model M x + b, per axis (accel in " +
+            ac.unit + ", gyro in " + gc.unit +
+            "), and for static poses the gravity magnitude |M_a^-1 (mean - b_a)| - g. The gyro of a static "
+            "pose constrains only its vertical axis (the other two are not used, not drawn). Source: " +
+            in.rel + " quality.poses.");
   } else {
     c.html.paragraph("No per-pose residuals in " + in.rel +
                          " (written by calibrate from this version on): recalibrate to see them.",
@@ -159,10 +163,10 @@ void classical_poses(ReportContext& c, const JsonInput& in, const json& poses, c
     const json* found = nullptr;
     for (const json& p : poses)
       if (at(p, "label") == k.label) found = &p;
-    rows.push_back({text_cell(k.label), text_cell(std::string(k.label).rfind("rot_", 0) == 0 ? "rotation" : "static"),
-                    text_cell(found ? "yes" : "NOT OBSERVED"),
-                    number_cell(found ? num(at(*found, "segments")) : "-"),
-                    number_cell(found ? num(at(*found, "samples")) : "-")});
+    rows.push_back(
+        {text_cell(k.label), text_cell(std::string(k.label).rfind("rot_", 0) == 0 ? "rotation" : "static"),
+         text_cell(found ? "yes" : "NOT OBSERVED"), number_cell(found ? num(at(*found, "segments")) : "-"),
+         number_cell(found ? num(at(*found, "samples")) : "-")});
     if (!found) missing.push_back(std::string(k.label) + ": " + k.missing);
   }
   c.html.table({"pose", "kind", "observed", "segments [count]", "samples [count]"}, rows,
@@ -215,23 +219,27 @@ void multi_position_poses(ReportContext& c, const JsonInput& in, const json& q) 
   geo.curves.push_back(d);
   fig.panels = {res, geo};
   c.figure(fig, "cal-poses", "multi-position residual and pose geometry of " + in.rel,
-           "Left: each static pose's gravity magnitude residual in ug (absent in files written before this version). Right: the direction of gravity in the "
-               "sensor frame at each pose (the fit's calibrated frame): a well-spread set covers the sphere. "
-               "Source: " +
+           "Left: each static pose's gravity magnitude residual in ug (absent in files written before this "
+           "version). Right: the direction of gravity in the "
+           "sensor frame at each pose (the fit's calibrated frame): a well-spread set covers the sphere. "
+           "Source: " +
                in.rel + " quality.poses.");
   std::vector<std::string> missing;
   const char* dir[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   for (int a = 0; a < 6; ++a)
-    if (covered[a] == 0) missing.push_back(std::string("no pose with ") + dir[a] + " within 30 deg of gravity");
+    if (covered[a] == 0)
+      missing.push_back(std::string("no pose with ") + dir[a] + " within 30 deg of gravity");
   std::vector<std::pair<std::string, std::string>> facts = {
       {"static poses", num(at(q, "poses").size())},
-      {"pose geometry condition", num(at(q, "pose_geometry_condition")) + " (1 = ideal spread; large = directions "
-                                                                         "missing)"}};
+      {"pose geometry condition", num(at(q, "pose_geometry_condition")) +
+                                      " (1 = ideal spread; large = directions "
+                                      "missing)"}};
   c.html.facts(facts);
   if (missing.empty())
     c.html.paragraph("Each of the six axis directions (+-x, +-y, +-z) has a pose within 30 deg of gravity.");
   else {
-    c.html.paragraph("Directions not observed (each of +-x, +-y, +-z should point near gravity once):", "warn");
+    c.html.paragraph("Directions not observed (each of +-x, +-y, +-z should point near gravity once):",
+                     "warn");
     c.html.list(missing);
   }
 }
@@ -250,34 +258,37 @@ void calibration_section(ReportContext& c, const JsonInput& in) {
       {"method", method},
       {"sensor", at(cal, "sensor_id").is_string() ? at(cal, "sensor_id").get<std::string>() : "unknown"},
       {"sample rate", with_unit(number_or_nan(at(cal, "rate_hz")), "Hz")},
-      {"units", "gyro " + sensor_units(cal, "gyro", "rad/s") + ", accel " + sensor_units(cal, "accel", "m/s2")}};
-  if (at(q, "gravity_m_s2").is_number()) facts.push_back({"gravity", with_unit(at(q, "gravity_m_s2"), "m/s^2", 7)});
-  if (at(q, "latitude_deg").is_number()) facts.push_back({"latitude", with_unit(at(q, "latitude_deg"), "deg")});
+      {"units",
+       "gyro " + sensor_units(cal, "gyro", "rad/s") + ", accel " + sensor_units(cal, "accel", "m/s2")}};
+  if (at(q, "gravity_m_s2").is_number())
+    facts.push_back({"gravity", with_unit(at(q, "gravity_m_s2"), "m/s^2", 7)});
+  if (at(q, "latitude_deg").is_number())
+    facts.push_back({"latitude", with_unit(at(q, "latitude_deg"), "deg")});
   for (const char* s : {"gyro", "accel"}) {
     const json& sq = at(q, s);
     const json& rr = at(sq, "residual_rms");
     const Customary& cu = std::string(s) == "gyro" ? gc : ac;
     if (rr.is_array())
-      facts.push_back({std::string(s) + " residual RMS (x, y, z)", with_unit(cu.factor * el(rr, 0), "") + ", " +
-                                                                       num(cu.factor * el(rr, 1)) + ", " +
-                                                                       with_unit(cu.factor * el(rr, 2), cu.unit)});
+      facts.push_back({std::string(s) + " residual RMS (x, y, z)",
+                       with_unit(cu.factor * el(rr, 0), "") + ", " + num(cu.factor * el(rr, 1)) + ", " +
+                           with_unit(cu.factor * el(rr, 2), cu.unit)});
     else if (rr.is_number())
       facts.push_back({std::string(s) + " residual RMS", at(sq, "residual_rms_units").is_string()
-                                                              ? with_unit(rr, at(sq, "residual_rms_units"))
-                                                              : num(rr)});
+                                                             ? with_unit(rr, at(sq, "residual_rms_units"))
+                                                             : num(rr)});
     if (at(sq, "birge_ratio").is_array())
-      facts.push_back({std::string(s) + " Birge ratio (x, y, z)", num(el(at(sq, "birge_ratio"), 0)) + ", " +
-                                                                      num(el(at(sq, "birge_ratio"), 1)) + ", " +
-                                                                      num(el(at(sq, "birge_ratio"), 2)) +
-                                                                      " (dimensionless; ~1 = white noise)"});
+      facts.push_back({std::string(s) + " Birge ratio (x, y, z)",
+                       num(el(at(sq, "birge_ratio"), 0)) + ", " + num(el(at(sq, "birge_ratio"), 1)) + ", " +
+                           num(el(at(sq, "birge_ratio"), 2)) + " (dimensionless; ~1 = white noise)"});
   }
   c.html.facts(facts);
   std::vector<std::vector<Cell>> rows;
   sensor_rows(at(cal, "gyro"), q, true, rows);
   sensor_rows(at(cal, "accel"), q, false, rows);
-  c.html.table({"parameter", "estimate", "1-sigma", "unit"}, rows,
-               "Parameters (Eq. 2.11/2.12: y = M x + b, M = I + S + N) with their 1-sigma (quality.*.sigma: white "
-               "+ correlated noise; n/a where the method gives none)");
+  c.html.table(
+      {"parameter", "estimate", "1-sigma", "unit"}, rows,
+      "Parameters (Eq. 2.11/2.12: y = M x + b, M = I + S + N) with their 1-sigma (quality.*.sigma: white "
+      "+ correlated noise; n/a where the method gives none)");
   const json& poses = at(q, "poses");
   if (poses.is_array() && !poses.empty() && at(poses[0], "label").is_string()) {
     classical_poses(c, in, poses, gc, ac);

@@ -22,8 +22,8 @@ const json& at(const json& j, const std::string& key) {
   return it == j.end() ? null : *it;
 }
 
-constexpr double kAccelBound = 0.049;   // m/s^2, thesis Fig. 5.11(b)
-constexpr double kGyroBound = 0.0034;   // rad/s, thesis Fig. 5.13(b)
+constexpr double kAccelBound = 0.049;  // m/s^2, thesis Fig. 5.11(b)
+constexpr double kGyroBound = 0.0034;  // rad/s, thesis Fig. 5.13(b)
 
 void table_of(ReportContext& c, const JsonInput& ev) {
   const json& tests = at(ev.doc, "tests");
@@ -51,16 +51,18 @@ void table_of(ReportContext& c, const JsonInput& ev) {
     std::vector<std::string> header{"correction"};
     for (const char* s : {"gyro", "accel"}) {
       const std::string u = std::string(s) == "gyro" ? "deg/h" : "ug";
-      for (const char* a : {"x", "y", "z", "all"}) header.push_back(std::string(s) + " " + a + " [" + u + "]");
+      for (const char* a : {"x", "y", "z", "all"})
+        header.push_back(std::string(s) + " " + a + " [" + u + "]");
       header.push_back(std::string(s) + " per sample [" + u + "]");
       if (oracle) header.push_back(std::string(s) + " / oracle [1]");
     }
-    c.html.table(header, out,
-                 (at(test, "file").is_string() ? at(test, "file").get<std::string>() : "?") + ": " +
-                     num(at(test, "samples")) + " samples, " + num(at(test, "windows")) + " windows of " +
-                     with_unit(at(ev.doc, "window_s"), "s") +
-                     "; RMS of the error's window means per axis, RMS per sample (all axes), and the window RMS "
-                     "over the oracle's (1 = as good as knowing the simulator's errors)");
+    c.html.table(
+        header, out,
+        (at(test, "file").is_string() ? at(test, "file").get<std::string>() : "?") + ": " +
+            num(at(test, "samples")) + " samples, " + num(at(test, "windows")) + " windows of " +
+            with_unit(at(ev.doc, "window_s"), "s") +
+            "; RMS of the error's window means per axis, RMS per sample (all axes), and the window RMS "
+            "over the oracle's (1 = as good as knowing the simulator's errors)");
   }
 }
 
@@ -136,15 +138,19 @@ void series_figures(ReportContext& c, const CsvInput& s) {
       }
       const std::string what = gyro ? "gyroscope" : "accelerometer";
       const std::string fig = gyro ? "5.13" : "5.11";
-      c.figure(vs, std::string("eval-") + (gyro ? "gyro" : "accel"), what + " predicted and reference, " + test,
-               "The " + what + " of " + test + ": each correction's output (predicted) and the reference (the "
-               "recording's truth columns), both averaged over the evaluation window, in " + unit +
-               " against time in s (as thesis Fig. " + fig + "(a)). Source: " + s.rel + ".");
+      c.figure(vs, std::string("eval-") + (gyro ? "gyro" : "accel"),
+               what + " predicted and reference, " + test,
+               "The " + what + " of " + test +
+                   ": each correction's output (predicted) and the reference (the "
+                   "recording's truth columns), both averaged over the evaluation window, in " +
+                   unit + " against time in s (as thesis Fig. " + fig + "(a)). Source: " + s.rel + ".");
       c.figure(diff, std::string("eval-") + (gyro ? "gyro" : "accel") + "-err",
                what + " predicted minus reference, " + test,
-               "Predicted minus reference of each correction (window means, " + unit + ") with the thesis's bias "
-               "bounds +-" + num(bound) + " " + unit + (gyro ? " (700 deg/h)" : " (5000 ug)") +
-               " of Fig. " + fig + "(b): a correction that removed the bias stays well inside them, near 0.");
+               "Predicted minus reference of each correction (window means, " + unit +
+                   ") with the thesis's bias "
+                   "bounds +-" +
+                   num(bound) + " " + unit + (gyro ? " (700 deg/h)" : " (5000 ug)") + " of Fig. " + fig +
+                   "(b): a correction that removed the bias stays well inside them, near 0.");
     }
   }
 }

@@ -48,15 +48,17 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
   const json& scale = at(e, "scale");
   const double factor = number_or_nan(at(scale, "factor"));
   if (std::isfinite(factor) && factor != 1.0)
-    c.html.paragraph("Scaled down from the thesis's size by a factor " + num(factor) + " [1]: " + str(scale, "note"),
-                     "warn");
-  c.html.facts({{"thesis", "section " + str(e, "thesis_section", "?") + ", " + str(e, "thesis_reference", "-")},
-                {"description", str(e, "description")},
-                {"scale", num(factor) + " [1] (1 = the thesis's size): " + str(scale, "note")},
-                {"command", str(e, "command")},
-                {"imucal version", str(e, "imucal_version", "?")},
-                {"wall time", with_unit(number_or_nan(at(e, "seconds")), "s")},
-                {"file", in.rel}});
+    c.html.paragraph(
+        "Scaled down from the thesis's size by a factor " + num(factor) + " [1]: " + str(scale, "note"),
+        "warn");
+  c.html.facts(
+      {{"thesis", "section " + str(e, "thesis_section", "?") + ", " + str(e, "thesis_reference", "-")},
+       {"description", str(e, "description")},
+       {"scale", num(factor) + " [1] (1 = the thesis's size): " + str(scale, "note")},
+       {"command", str(e, "command")},
+       {"imucal version", str(e, "imucal_version", "?")},
+       {"wall time", with_unit(number_or_nan(at(e, "seconds")), "s")},
+       {"file", in.rel}});
   if (at(e, "tables").is_array()) {
     for (const json& tab : at(e, "tables")) {
       std::vector<std::string> header;
@@ -88,13 +90,15 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
   if (at(e, "figures").is_array()) {
     for (const json& f : at(e, "figures")) {
       if (str(f, "kind") != "lines") {
-        c.html.paragraph("Figure " + str(f, "id") + ": kind '" + str(f, "kind") + "' is not drawn by this version.",
-                         "note");
+        c.html.paragraph(
+            "Figure " + str(f, "id") + ": kind '" + str(f, "kind") + "' is not drawn by this version.",
+            "note");
         continue;
       }
       const std::string rel = str(f, "csv");
       if (!inside(rel) || !fs::exists(base / rel)) {
-        c.html.paragraph("Figure " + str(f, "id") + ": its data " + rel + " is missing from the run directory.", "warn");
+        c.html.paragraph(
+            "Figure " + str(f, "id") + ": its data " + rel + " is missing from the run directory.", "warn");
         c.notes.push_back(in.rel + ": figure " + str(f, "id") + " has no data file");
         continue;
       }
@@ -120,7 +124,8 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
           labels.push_back(str(y, "label", str(y, "column")));
           p.curves.push_back(cu);
         }
-      p.y_label = labels.size() == 1 ? with_unit_label(labels.front(), y_unit) : with_unit_label("value", y_unit);
+      p.y_label =
+          labels.size() == 1 ? with_unit_label(labels.front(), y_unit) : with_unit_label("value", y_unit);
       if (at(f, "bounds").is_array())
         for (const json& b : at(f, "bounds")) {
           const double v = number_or_nan(at(b, "value"));
@@ -132,8 +137,8 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
       fig.panel_width = 900;
       fig.panel_height = 420;
       c.figure(fig, "exp-" + str(f, "id"), str(f, "title", str(f, "id")),
-               str(f, "title", str(f, "id")) + " (figure " + str(f, "id") + " of experiment " + str(e, "name") +
-                   "; data " + rel + ").");
+               str(f, "title", str(f, "id")) + " (figure " + str(f, "id") + " of experiment " +
+                   str(e, "name") + "; data " + rel + ").");
     }
   }
   if (at(e, "steps").is_array()) {
@@ -146,8 +151,10 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
       if (inside(log)) {
         const std::string dest =
             c.copy_text(base / log, "logs/" + anchor(str(e, "name", "exp"), std::to_string(k)) + ".log");
-        if (!dest.empty()) log_html = "<a href=\"" + escape(dest) + "\">" + escape(log) + "</a>";
-        else log_html = escape(log) + " (missing)";
+        if (!dest.empty())
+          log_html = "<a href=\"" + escape(dest) + "\">" + escape(log) + "</a>";
+        else
+          log_html = escape(log) + " (missing)";
       }
       std::string outs;
       if (at(s, "outputs").is_array())
@@ -157,9 +164,10 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
                       markup_cell("<code>" + escape(str(s, "command")) + "</code>"), markup_cell(log_html),
                       text_cell(outs)});
     }
-    c.html.table({"#", "step", "command (run in the experiment's directory)", "log", "outputs"}, rows,
-                 "Steps: the commands the experiment ran, their logs and what each wrote (rendered below when "
-                 "the report knows the file's format)");
+    c.html.table(
+        {"#", "step", "command (run in the experiment's directory)", "log", "outputs"}, rows,
+        "Steps: the commands the experiment ran, their logs and what each wrote (rendered below when "
+        "the report knows the file's format)");
   }
 }
 
@@ -169,10 +177,12 @@ void experiment_set_section(ReportContext& c, const JsonInput& in) {
   if (at(in.doc, "experiments").is_array())
     for (const json& e : at(in.doc, "experiments")) {
       const std::string dir = str(e, "dir");
-      const std::string rel = (fs::path(in.rel).parent_path() / dir / "experiment.json").lexically_normal().string();
-      rows.push_back({markup_cell("<a href=\"#" + escape(anchor("exp", rel)) + "\">" + escape(str(e, "name")) + "</a>"),
-                      text_cell(str(e, "thesis_section")), text_cell(str(e, "title")),
-                      number_cell(with_unit(number_or_nan(at(e, "seconds")), "s"))});
+      const std::string rel =
+          (fs::path(in.rel).parent_path() / dir / "experiment.json").lexically_normal().string();
+      rows.push_back(
+          {markup_cell("<a href=\"#" + escape(anchor("exp", rel)) + "\">" + escape(str(e, "name")) + "</a>"),
+           text_cell(str(e, "thesis_section")), text_cell(str(e, "title")),
+           number_cell(with_unit(number_or_nan(at(e, "seconds")), "s"))});
     }
   c.html.table({"experiment", "thesis section", "title", "wall time"}, rows);
 }

@@ -30,7 +30,8 @@ std::string curve_data(const Curve& c, const Panel& p, std::size_t* points) {
   const bool bars = c.style == Curve::Style::kErrorBars;
   for (std::size_t i = 0; i < c.x.size() && i < c.y.size(); ++i) {
     bool ok = usable(c.x[i], p.log_x) && usable(c.y[i], p.log_y);
-    if (bars) ok = ok && i < c.lo.size() && i < c.hi.size() && usable(c.lo[i], p.log_y) && usable(c.hi[i], p.log_y);
+    if (bars)
+      ok = ok && i < c.lo.size() && i < c.hi.size() && usable(c.lo[i], p.log_y) && usable(c.hi[i], p.log_y);
     if (!ok) {
       if (!gap && !s.empty()) s += "\n";
       gap = true;
@@ -87,7 +88,8 @@ std::string render_figure(const GnuplotJob& job, const Figure& fig, const std::s
     gp << "reset\nset encoding utf8\nset grid lc rgb '#dddddd'\n"
        << "set key below horizontal font ',9' samplen 2\nset tics nomirror\nset border 3\n"
        << "set title " << gnuplot_quoted(p->title) << " font ',11'\n"
-       << "set xlabel " << gnuplot_quoted(p->x_label) << "\nset ylabel " << gnuplot_quoted(p->y_label) << "\n";
+       << "set xlabel " << gnuplot_quoted(p->x_label) << "\nset ylabel " << gnuplot_quoted(p->y_label)
+       << "\n";
     if (p->log_x) gp << "set logscale x\nset format x '%g'\n";
     if (p->log_y && span(*p) >= 20.0) gp << "set logscale y\nset format y '%g'\n";
     if (!p->x_categories.empty()) {

@@ -13,11 +13,11 @@ namespace imucal::host::report {
 
 struct Curve {
   enum class Style { kLines, kPoints, kLinesPoints, kErrorBars, kDashed };
-  std::string title;             // legend entry
-  std::vector<double> x, y;      // same length
-  std::vector<double> lo, hi;    // kErrorBars: the bar's ends (absolute values)
+  std::string title;           // legend entry
+  std::vector<double> x, y;    // same length
+  std::vector<double> lo, hi;  // kErrorBars: the bar's ends (absolute values)
   Style style = Style::kLines;
-  std::string colour;            // "#rrggbb"; "" = the palette's next
+  std::string colour;  // "#rrggbb"; "" = the palette's next
 };
 
 struct HorizontalLine {
@@ -28,12 +28,12 @@ struct HorizontalLine {
 
 struct Panel {
   std::string title, x_label, y_label;  // labels carry units: "time [s]"
-  bool log_x = false, log_y = false;  // log_y is dropped when the data span less than a factor 20
+  bool log_x = false, log_y = false;    // log_y is dropped when the data span less than a factor 20
   std::vector<Curve> curves;
   std::vector<HorizontalLine> lines;
-  std::vector<std::string> notes;            // printed inside, top left (notes_right: top right)
+  std::vector<std::string> notes;  // printed inside, top left (notes_right: top right)
   bool notes_right = false;
-  std::vector<std::string> x_categories;     // non-empty: x = 0..n-1 named by these (rotated tics)
+  std::vector<std::string> x_categories;  // non-empty: x = 0..n-1 named by these (rotated tics)
 };
 
 struct Figure {

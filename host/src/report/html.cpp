@@ -30,7 +30,8 @@ void Html::heading(int level, const std::string& text, const std::string& id) {
 }
 
 void Html::paragraph(const std::string& text, const std::string& css_class) {
-  body_ += "<p" + (css_class.empty() ? "" : " class=\"" + escape(css_class) + "\"") + ">" + escape(text) + "</p>\n";
+  body_ += "<p" + (css_class.empty() ? "" : " class=\"" + escape(css_class) + "\"") + ">" + escape(text) +
+           "</p>\n";
 }
 
 void Html::code(const std::string& text) { body_ += "<pre><code>" + escape(text) + "</code></pre>\n"; }
@@ -79,7 +80,8 @@ std::string Html::page(const std::string& title) const {
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
       escape(title) +
       "</title>\n<style>\n"
-      "body{font-family:sans-serif;margin:1.5em auto;max-width:1320px;padding:0 1em;color:#222;line-height:1.4}\n"
+      "body{font-family:sans-serif;margin:1.5em auto;max-width:1320px;padding:0 "
+      "1em;color:#222;line-height:1.4}\n"
       "h1{font-size:1.6em;border-bottom:2px solid #345}h2{font-size:1.35em;margin-top:2em;"
       "border-bottom:1px solid #bbb}h3{font-size:1.1em;margin-top:1.4em}\n"
       "table{border-collapse:collapse;margin:.6em 0;font-size:.9em}th,td{border:1px solid #ccc;"
@@ -88,13 +90,15 @@ std::string Html::page(const std::string& title) const {
       "table.facts th{width:14em}caption{text-align:left;font-weight:bold;padding:.3em 0}\n"
       "figure{margin:1em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}"
       "figcaption{font-size:.85em;color:#555;max-width:1100px}\n"
-      "pre{background:#f5f5f5;padding:.5em;overflow-x:auto;font-size:.85em}p.note{color:#555;font-size:.9em}\n"
+      "pre{background:#f5f5f5;padding:.5em;overflow-x:auto;font-size:.85em}p.note{color:#555;font-size:.9em}"
+      "\n"
       "p.warn{background:#fff4e0;border-left:4px solid #e90;padding:.3em .6em}nav ul{columns:2}\n"
       "</style>\n</head>\n<body>\n<h1>" +
       escape(title) + "</h1>\n";
   if (toc_.size() > 1) {
     s += "<nav><ul>\n";
-    for (const auto& [id, text] : toc_) s += "<li><a href=\"#" + escape(id) + "\">" + escape(text) + "</a></li>\n";
+    for (const auto& [id, text] : toc_)
+      s += "<li><a href=\"#" + escape(id) + "\">" + escape(text) + "</a></li>\n";
     s += "</ul></nav>\n";
   }
   return s + body_ + "</body>\n</html>\n";

@@ -87,8 +87,8 @@ void walk(const fs::path& dir, const fs::path& root, const fs::path& exclude, in
 }  // namespace
 
 bool Inputs::empty() const {
-  return calibrations.empty() && allans.empty() && evaluations.empty() && models.empty() && experiments.empty() &&
-         experiment_sets.empty() && training_logs.empty() && series.empty();
+  return calibrations.empty() && allans.empty() && evaluations.empty() && models.empty() &&
+         experiments.empty() && experiment_sets.empty() && training_logs.empty() && series.empty();
 }
 
 Inputs find_inputs(const fs::path& dir, const fs::path& exclude) {

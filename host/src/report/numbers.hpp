@@ -1,6 +1,7 @@
 // Numbers as the report prints them, always beside a unit: whole numbers in full, 1000..1e9 with
-// one decimal, else 4 significant digits (%.4g); "n/a" for a missing or non-finite value; and the conversions to the customary units of the tables and
-// plots (io/units.hpp: 1 deg/h = pi / 648000 rad/s, 1 ug = 9.80665e-6 m/s^2).
+// one decimal, else 4 significant digits (%.4g); "n/a" for a missing or non-finite value; and the conversions
+// to the customary units of the tables and plots (io/units.hpp: 1 deg/h = pi / 648000 rad/s, 1 ug
+// = 9.80665e-6 m/s^2).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -20,9 +20,9 @@ struct ReportContext {
   const Inputs& in;
   Html& html;
   const GnuplotJob& job;
-  std::filesystem::path out;         // the directory being built (index.html, images)
-  std::vector<std::string> images;   // file names written into out
-  std::vector<std::string> notes;    // what could not be drawn, for the summary
+  std::filesystem::path out;        // the directory being built (index.html, images)
+  std::vector<std::string> images;  // file names written into out
+  std::vector<std::string> notes;   // what could not be drawn, for the summary
 
   // Renders `fig` as OUT/<stem>.png and places it on the page; a figure without data becomes a
   // note on the page instead.

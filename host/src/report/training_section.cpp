@@ -69,7 +69,8 @@ void training_section(ReportContext& c, const JsonInput* model, const CsvInput* 
   }
   std::vector<std::pair<std::string, std::string>> facts;
   if (model) facts.push_back({"model", model->rel});
-  facts.push_back({"training log", log ? log->rel : "not found (MODEL.train.csv beside the model, or train --log)"});
+  facts.push_back(
+      {"training log", log ? log->rel : "not found (MODEL.train.csv beside the model, or train --log)"});
   if (tr.is_object()) {
     std::string layers;
     if (at(nn, "layers").is_array())
@@ -81,16 +82,21 @@ void training_section(ReportContext& c, const JsonInput* model, const CsvInput* 
       }
     std::string outs;
     for (const std::string& o : outputs) outs += (outs.empty() ? "" : ", ") + o;
-    facts.push_back({"network", (at(nn, "mode").is_string() ? at(nn, "mode").get<std::string>() + ": " : "") + layers});
+    facts.push_back(
+        {"network", (at(nn, "mode").is_string() ? at(nn, "mode").get<std::string>() + ": " : "") + layers});
     facts.push_back({"outputs", outs});
-    facts.push_back({"optimiser / loss / target", (at(tr, "optimizer").is_string() ? at(tr, "optimizer").get<std::string>() : "?") +
-                                                      " / " + (at(tr, "loss").is_string() ? at(tr, "loss").get<std::string>() : "?") +
-                                                      " / " + (at(tr, "target").is_string() ? at(tr, "target").get<std::string>() : "?")});
-    facts.push_back({"epochs (best kept)", num(at(tr, "epochs")) + " (" + num(at(tr, "best_epoch")) + "), stop: " +
-                                               (at(tr, "stop_reason").is_string() ? at(tr, "stop_reason").get<std::string>() : "?")});
+    facts.push_back({"optimiser / loss / target",
+                     (at(tr, "optimizer").is_string() ? at(tr, "optimizer").get<std::string>() : "?") +
+                         " / " + (at(tr, "loss").is_string() ? at(tr, "loss").get<std::string>() : "?") +
+                         " / " + (at(tr, "target").is_string() ? at(tr, "target").get<std::string>() : "?")});
+    facts.push_back(
+        {"epochs (best kept)",
+         num(at(tr, "epochs")) + " (" + num(at(tr, "best_epoch")) + "), stop: " +
+             (at(tr, "stop_reason").is_string() ? at(tr, "stop_reason").get<std::string>() : "?")});
     const json& s = at(tr, "samples");
-    facts.push_back({"samples train / validation / test", num(at(s, "train")) + " / " + num(at(s, "validation")) + " / " +
-                                                              num(at(s, "test")) + " [samples]"});
+    facts.push_back(
+        {"samples train / validation / test",
+         num(at(s, "train")) + " / " + num(at(s, "validation")) + " / " + num(at(s, "test")) + " [samples]"});
   }
   c.html.facts(facts);
   if (!log) {
@@ -145,7 +151,8 @@ void training_section(ReportContext& c, const JsonInput* model, const CsvInput* 
     p.x_label = "epoch";
     p.y_label = "RMSE [" + unit + "]";
     p.log_y = true;
-    if (at(tr, "best_epoch").is_number()) p.notes.push_back("best epoch " + num(at(tr, "best_epoch")) + " (kept)");
+    if (at(tr, "best_epoch").is_number())
+      p.notes.push_back("best epoch " + num(at(tr, "best_epoch")) + " (kept)");
     fig.panels.push_back(p);
   }
   Panel loss;
@@ -164,21 +171,24 @@ void training_section(ReportContext& c, const JsonInput* model, const CsvInput* 
   fig.panels.push_back(loss);
   if (!per_output && !outputs.empty()) {
     bool mixed = false;
-    for (const std::string& o : outputs) mixed = mixed || unit_of(o, angle).kind != unit_of(outputs.front(), angle).kind;
-    c.html.paragraph(mixed ? "This log has no per-output RMSE columns (written before they existed) and its outputs "
-                             "mix gyro and accel: its train_rmse mixes rad/s and m/s^2, so no RMSE is drawn. Retrain "
-                             "with this imucal for train_rmse_<output> columns."
-                           : "This log has no per-output RMSE columns (written before they existed): the RMSE drawn "
-                             "is the combined one over the outputs, which share one unit.",
-                     "warn");
+    for (const std::string& o : outputs)
+      mixed = mixed || unit_of(o, angle).kind != unit_of(outputs.front(), angle).kind;
+    c.html.paragraph(
+        mixed ? "This log has no per-output RMSE columns (written before they existed) and its outputs "
+                "mix gyro and accel: its train_rmse mixes rad/s and m/s^2, so no RMSE is drawn. Retrain "
+                "with this imucal for train_rmse_<output> columns."
+              : "This log has no per-output RMSE columns (written before they existed): the RMSE drawn "
+                "is the combined one over the outputs, which share one unit.",
+        "warn");
   }
-  c.figure(fig, "train", "training curves of " + rel,
-           "Training (solid) and validation (dashed) RMSE per epoch of each output, converted from the log's SI "
-           "columns (train_rmse_<output>, validation_rmse_<output>: rad/s, m/s^2, rad) to deg/h (x 206264.8), ug "
-           "(/ 9.80665e-6) and deg; the loss in the network's z-scored units (rad for the angle target). Adam's "
-           "training values are the epoch's mini-batch averages with dropout; validation is a full pass without. "
-           "Source: " +
-               log->rel + ".");
+  c.figure(
+      fig, "train", "training curves of " + rel,
+      "Training (solid) and validation (dashed) RMSE per epoch of each output, converted from the log's SI "
+      "columns (train_rmse_<output>, validation_rmse_<output>: rad/s, m/s^2, rad) to deg/h (x 206264.8), ug "
+      "(/ 9.80665e-6) and deg; the loss in the network's z-scored units (rad for the angle target). Adam's "
+      "training values are the epoch's mini-batch averages with dropout; validation is a full pass without. "
+      "Source: " +
+          log->rel + ".");
 }
 
 }  // namespace imucal::host::report

@@ -25,13 +25,13 @@ bool is_report_dir(const fs::path& dir) {
 }
 
 std::string nothing_found(const fs::path& dir, const Inputs& in) {
-  std::string s = dir.string() +
-                  ": nothing imucal report can render: it looks (up to " + std::to_string(kMaxDepth) +
-                  " folders deep) for JSON files whose \"format\" is imucal.calibration (calibrate -o), "
-                  "imucal.allan (allan -o OUT.json), imucal.evaluation (evaluate --json), imucal.model (train -o), "
-                  "imucal.experiment or imucal.experiment-set (experiment -o), training logs (MODEL.train.csv) "
-                  "and evaluate --series CSVs; it found " +
-                  std::to_string(in.files_seen) + " .json/.csv file(s), none of them one of these";
+  std::string s =
+      dir.string() + ": nothing imucal report can render: it looks (up to " + std::to_string(kMaxDepth) +
+      " folders deep) for JSON files whose \"format\" is imucal.calibration (calibrate -o), "
+      "imucal.allan (allan -o OUT.json), imucal.evaluation (evaluate --json), imucal.model (train -o), "
+      "imucal.experiment or imucal.experiment-set (experiment -o), training logs (MODEL.train.csv) "
+      "and evaluate --series CSVs; it found " +
+      std::to_string(in.files_seen) + " .json/.csv file(s), none of them one of these";
   if (!in.skipped.empty()) s += " (skipped: " + in.skipped.front() + ")";
   return s + ": pass the folder those commands wrote into";
 }
@@ -47,9 +47,10 @@ ReportSummary write_report(const fs::path& in_dir, const fs::path& out_arg, cons
     if (!fs::is_directory(out, ec))
       throw InputError(out.string() + ": exists and is not a directory: -o names the report's folder");
     if (!is_report_dir(out))
-      throw InputError(out.string() +
-                       ": exists and is not an imucal report (no index.html written by imucal report): choose a new "
-                       "-o folder, or empty this one");
+      throw InputError(
+          out.string() +
+          ": exists and is not an imucal report (no index.html written by imucal report): choose a new "
+          "-o folder, or empty this one");
   }
   const Inputs in = find_inputs(in_dir, fs::exists(out, ec) ? out : fs::path());
   if (in.empty()) throw InputError(nothing_found(in_dir, in));
@@ -65,11 +66,12 @@ ReportSummary write_report(const fs::path& in_dir, const fs::path& out_arg, cons
     const GnuplotJob job("report");
     Html html;
     ReportContext c(in, html, job, tmp);
-    html.paragraph("Made by imucal report from " + in_dir.string() + " (" + std::to_string(in.files_seen) +
-                       " .json/.csv files looked at). Units: SI in the files; the tables and plots give rates in "
-                       "deg/h (or rad/s where the thesis does), specific force in ug (or m/s^2), scale factors in "
-                       "ppm and non-orthogonality in mrad.",
-                   "note");
+    html.paragraph(
+        "Made by imucal report from " + in_dir.string() + " (" + std::to_string(in.files_seen) +
+            " .json/.csv files looked at). Units: SI in the files; the tables and plots give rates in "
+            "deg/h (or rad/s where the thesis does), specific force in ug (or m/s^2), scale factors in "
+            "ppm and non-orthogonality in mrad.",
+        "note");
     for (const JsonInput& s : in.experiment_sets) experiment_set_section(c, s);
     for (const JsonInput& e : in.experiments) experiment_section(c, e);
     for (const JsonInput& cal : in.calibrations) calibration_section(c, cal);
