@@ -12,7 +12,8 @@ packages=(
   libfast-float-dev                         # the csv reader's number parser (fast_float)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib      # firmware: C, C++ headers
   binutils-arm-none-eabi qemu-system-arm                                     # firmware: tools, QEMU
-  gnuplot-nox                               # Allan deviation plots
+  gnuplot-nox                               # Allan deviation plots, imucal report's figures
+  chromium                                  # report_browser_test: the report opened headless (docs/reports.md)
   clang-format                              # the source_format test (clang-format 14)
   clang libclang-rt-14-dev llvm             # sanitize preset + fuzz/ (docs/fuzzing.md): libFuzzer, ASan/UBSan runtimes, llvm-symbolizer
   git                                       # the source_format test lists the tracked sources

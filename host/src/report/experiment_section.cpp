@@ -1,9 +1,10 @@
 // The experiment section (imucal.experiment v1, /docs/experiments.md and docs/reports.md): its
 // title, thesis section and reference, description, the scale note (a run scaled down from the
 // thesis's size says so first), its tables (units in the column headers), its declared figures
-// (kind "lines": the y columns of figures[].csv against its x column; each bound drawn at +value
-// and -value, the thesis's bias bounds being symmetric), and the steps with their commands and
+// (kind "lines": the y columns of figures[].csv against its x column; a bound listed without its
+// negative is drawn at +-value, the thesis's bias bounds being symmetric), and the steps with their commands and
 // links to their logs (copied beside the page, so the report keeps working when moved).
+#include <algorithm>
 #include <cmath>
 
 #include "report/numbers.hpp"
@@ -126,12 +127,23 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
         }
       p.y_label =
           labels.size() == 1 ? with_unit_label(labels.front(), y_unit) : with_unit_label("value", y_unit);
-      if (at(f, "bounds").is_array())
+      if (at(f, "bounds").is_array()) {
+        std::vector<double> values;
+        for (const json& b : at(f, "bounds")) values.push_back(number_or_nan(at(b, "value")));
         for (const json& b : at(f, "bounds")) {
           const double v = number_or_nan(at(b, "value"));
-          p.lines.push_back({v, str(b, "label") + " +-" + num(v) + " " + str(b, "unit"), "#d62728"});
-          p.lines.push_back({-v, "", "#d62728"});
+          // A bound listed alone is drawn at +-value (the thesis's bias bounds are symmetric); one
+          // listed with its negative is drawn as given, once in the legend.
+          const bool pair = std::find(values.begin(), values.end(), -v) != values.end();
+          if (pair && v < 0) {
+            p.lines.push_back({v, "", "#d62728"});
+            continue;
+          }
+          p.lines.push_back({v, str(b, "label") + (v == 0 ? " " : " +-") + num(std::abs(v)) + " " + str(b, "unit"),
+                             "#d62728"});
+          if (!pair && v != 0) p.lines.push_back({-v, "", "#d62728"});
         }
+      }
       Figure fig;
       fig.panels.push_back(p);
       fig.panel_width = 900;

@@ -90,6 +90,7 @@ std::string Html::page(const std::string& title) const {
       "table.facts th{width:14em}caption{text-align:left;font-weight:bold;padding:.3em 0}\n"
       "figure{margin:1em 0}figure img{max-width:100%;height:auto;border:1px solid #ddd}"
       "figcaption{font-size:.85em;color:#555;max-width:1100px}\n"
+      "td code{white-space:pre-wrap;word-break:break-all;font-size:.85em}\n"
       "pre{background:#f5f5f5;padding:.5em;overflow-x:auto;font-size:.85em}p.note{color:#555;font-size:.9em}"
       "\n"
       "p.warn{background:#fff4e0;border-left:4px solid #e90;padding:.3em .6em}nav ul{columns:2}\n"
