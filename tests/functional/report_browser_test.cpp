@@ -60,8 +60,8 @@ TEST_CASE("the report loads in chromium with every image", "[report][browser]") 
 
   // The screenshot of the page itself.
   const std::string png = dir / "page.png";
-  const std::string shot = chromium(dir) + " --window-size=1280,2000 --screenshot='" + png + "' 'file://" + out +
-                           "/index.html' >/dev/null 2>&1";
+  const std::string shot = chromium(dir) + " --window-size=1280,2000 --screenshot='" + png + "' 'file://" +
+                           out + "/index.html' >/dev/null 2>&1";
   REQUIRE(std::system(shot.c_str()) == 0);
   const std::string bytes = cli::slurp(png);
   CHECK(bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0);

@@ -71,7 +71,8 @@ TEST_CASE("report renders calibration, noise, training and evaluation", "[report
   }
 
   // calibrate's per-pose residuals: their sample-weighted RMS is quality.*.residual_rms.
-  const nlohmann::json cal = nlohmann::json::parse(cli::slurp(run + "/demo/xsens-mti-g-710-default.cal.json"));
+  const nlohmann::json cal =
+      nlohmann::json::parse(cli::slurp(run + "/demo/xsens-mti-g-710-default.cal.json"));
   for (const char* s : {"gyro", "accel"}) {
     for (int i = 0; i < 3; ++i) {
       double num = 0, den = 0;
@@ -122,9 +123,10 @@ TEST_CASE("report renders calibration, noise, training and evaluation", "[report
   // 2 calibrations (residuals), Allan, training, accel and gyro (vs and minus reference).
   CHECK(images == 2 + 1 + 1 + 4);
   // Units in what the page shows.
-  for (const char* s : {"gyro bias x", "deg/h", "ug", "ppm", "mrad", "1-sigma", "Overlapping Allan deviation",
-                        "bias bounds +-0.049 m/s", "+-0.0034 rad/s", "gyro x [deg/h]", "/ oracle [1]", "Pose geometry",
-                        "Every one of the twelve poses was observed", "train_rmse_&lt;output&gt;"}) {
+  for (const char* s :
+       {"gyro bias x", "deg/h", "ug", "ppm", "mrad", "1-sigma", "Overlapping Allan deviation",
+        "bias bounds +-0.049 m/s", "+-0.0034 rad/s", "gyro x [deg/h]", "/ oracle [1]", "Pose geometry",
+        "Every one of the twelve poses was observed", "train_rmse_&lt;output&gt;"}) {
     INFO(s);
     CHECK(html.find(s) != std::string::npos);
   }
@@ -137,8 +139,8 @@ TEST_CASE("report renders calibration, noise, training and evaluation", "[report
   }
 
   // allan --plot still draws through the shared driver.
-  r = cli::run("allan -i '" + (dir / "static.csv") + "' -o '" + (dir / "a2.json") + "' --plot '" + (dir / "a2.png") +
-                   "'",
+  r = cli::run("allan -i '" + (dir / "static.csv") + "' -o '" + (dir / "a2.json") + "' --plot '" +
+                   (dir / "a2.png") + "'",
                dir);
   CHECK(r.status == 0);
   CHECK(is_png(dir / "a2.png"));
@@ -164,7 +166,8 @@ TEST_CASE("report refuses a folder with nothing to render and an -o that is not 
   fs::create_directories(dir / "mine");
   cli::write_text(dir / "mine/keep.txt", "mine");
   fs::create_directories(dir / "in");
-  cli::write_text(dir / "in/cal.json", cli::slurp(IMUCAL_SOURCE_DIR "/models/xsens-mti-g-710-default.cal.json"));
+  cli::write_text(dir / "in/cal.json",
+                  cli::slurp(IMUCAL_SOURCE_DIR "/models/xsens-mti-g-710-default.cal.json"));
   r = cli::run("report -i '" + (dir / "in") + "' -o '" + (dir / "mine") + "'", dir);
   CHECK(r.status == 1);
   CHECK(r.err.find("is not an imucal report") != std::string::npos);

@@ -38,8 +38,8 @@ inline std::string make_run_dir(const cli::TempDir& dir, bool with_allan_and_tra
     run_ok("train -q --config '" + run + "/train.cfg.json' -o '" + run + "/model.json'", dir);
     models += " -m '" + run + "/model.bin' --name hybrid";
   }
-  run_ok("evaluate -i '" + (dir / "test.csv") + "'" + models + " --json '" + run + "/eval.json' --series '" + run +
-             "/series.csv'",
+  run_ok("evaluate -i '" + (dir / "test.csv") + "'" + models + " --json '" + run + "/eval.json' --series '" +
+             run + "/series.csv'",
          dir);
   return run;
 }

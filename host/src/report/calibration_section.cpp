@@ -37,6 +37,7 @@ void sensor_rows(const json& sensor, const json& quality, bool gyro, std::vector
   const bool si = units != "counts";
   const json& sigma = at(at(quality, gyro ? "gyro" : "accel"), "sigma");
   const std::string name = gyro ? "gyro" : "accel";
+  const std::string raw_unit = gyro ? "counts per rad/s" : "counts per m/s^2";  // M of a raw-count fit
   for (std::size_t i = 0; i < 3; ++i) {
     rows.push_back({text_cell(name + " bias " + kAxis[i]),
                     number_cell(num(c.factor * el(at(sensor, "bias"), i))),
@@ -47,7 +48,7 @@ void sensor_rows(const json& sensor, const json& quality, bool gyro, std::vector
     rows.push_back({text_cell(name + (si ? " scale factor error " : " scale ") + kAxis[i]),
                     number_cell(num(si ? 1e6 * (m - 1.0) : m)),
                     number_cell(num((si ? 1e6 : 1.0) * el(at(sigma, "matrix"), i, i))),
-                    text_cell(si ? "ppm" : "counts per SI unit")});
+                    text_cell(si ? "ppm" : raw_unit)});
   }
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t k = 0; k < 3; ++k) {
@@ -55,7 +56,7 @@ void sensor_rows(const json& sensor, const json& quality, bool gyro, std::vector
       rows.push_back({text_cell(name + " non-orthogonality N_" + kAxis[i] + kAxis[k]),
                       number_cell(num((si ? 1e3 : 1.0) * el(at(sensor, "matrix"), i, k))),
                       number_cell(num((si ? 1e3 : 1.0) * el(at(sigma, "matrix"), i, k))),
-                      text_cell(si ? "mrad" : "counts per SI unit")});
+                      text_cell(si ? "mrad" : raw_unit)});
     }
   }
   const json& g = at(sensor, "g_sensitivity");

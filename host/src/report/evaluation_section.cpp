@@ -110,12 +110,13 @@ void series_figures(ReportContext& c, const CsvInput& s) {
         p.x_label = d.x_label = "time [s]";
         p.y_label = std::string(names[i]) + " [" + unit + "]";
         d.y_label = "predicted - reference [" + unit + "]";
-        bool reference_drawn = false;
+        Curve reference;  // drawn last, dashed black, so the rows under it stay visible
         for (const std::string& row : ts.rows) {
           Curve cy, ce, cr;
           cy.title = ce.title = row;
           cr.title = "reference (true)";
           cr.colour = "#000000";
+          cr.style = Curve::Style::kDashed;
           for (const std::vector<double>* v : ts.by_row.at(row)) {
             const double x = (*v)[static_cast<std::size_t>(t_col)];
             const double y = (*v)[static_cast<std::size_t>(y_col)], r = (*v)[static_cast<std::size_t>(r_col)];
@@ -126,11 +127,11 @@ void series_figures(ReportContext& c, const CsvInput& s) {
             cr.x.push_back(x);
             cr.y.push_back(r);
           }
-          if (!reference_drawn) p.curves.push_back(cr);
-          reference_drawn = true;
+          if (reference.x.empty()) reference = cr;
           p.curves.push_back(cy);
           d.curves.push_back(ce);
         }
+        p.curves.push_back(reference);
         d.lines.push_back({bound, "thesis bias bound +-" + num(bound) + " " + unit, "#d62728"});
         d.lines.push_back({-bound, "", "#d62728"});
         vs.panels.push_back(p);

@@ -2,8 +2,8 @@
 // title, thesis section and reference, description, the scale note (a run scaled down from the
 // thesis's size says so first), its tables (units in the column headers), its declared figures
 // (kind "lines": the y columns of figures[].csv against its x column; a bound listed without its
-// negative is drawn at +-value, the thesis's bias bounds being symmetric), and the steps with their commands and
-// links to their logs (copied beside the page, so the report keeps working when moved).
+// negative is drawn at +-value, the thesis's bias bounds being symmetric), and the steps with their commands
+// and links to their logs (copied beside the page, so the report keeps working when moved).
 #include <algorithm>
 #include <cmath>
 
@@ -139,8 +139,9 @@ void experiment_section(ReportContext& c, const JsonInput& in) {
             p.lines.push_back({v, "", "#d62728"});
             continue;
           }
-          p.lines.push_back({v, str(b, "label") + (v == 0 ? " " : " +-") + num(std::abs(v)) + " " + str(b, "unit"),
-                             "#d62728"});
+          p.lines.push_back(
+              {v, str(b, "label") + (v == 0 ? " " : " +-") + num(std::abs(v)) + " " + str(b, "unit"),
+               "#d62728"});
           if (!pair && v != 0) p.lines.push_back({-v, "", "#d62728"});
         }
       }

@@ -12,6 +12,7 @@ namespace imucal::host::report {
 std::string num(double v, int significant) {
   if (!std::isfinite(v)) return "n/a";
   char b[40];
+  if (v == 0.0) v = 0.0;  // no "-0"
   const double a = std::abs(v);
   if (a < 1e15 && v == std::floor(v) && (a >= 1.0 || v == 0.0))
     std::snprintf(b, sizeof b, "%.0f", v);  // counts, epochs: every digit
