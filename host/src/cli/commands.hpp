@@ -22,5 +22,6 @@ void register_convert(CLI::App& app);
 void register_truth(CLI::App& app);
 void register_align(CLI::App& app);
 void register_experiment(CLI::App& app);
+void register_report(CLI::App& app);
 
 }  // namespace imucal::host
