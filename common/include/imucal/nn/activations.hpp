@@ -66,6 +66,7 @@ inline constexpr double kTanhLimitSquared = 60.0625;
 // one multiply-add that leaves its coefficient intact (a Horner step overwrites its accumulator, so
 // on the Cortex-M4F each costs a copy of the coefficient and a VFMA): 3 + 5 + 3 arithmetic
 // instructions for P and Q against 14. Q is monic, so its leading term is the power t^3 itself.
+// T may be a vector of the compiler's vector extension (kernels.hpp lstm_cell_vector).
 template <typename T, typename C>
 IMUCAL_ACT_INLINE T tanh_rational(T x, T t, const C (&c)[8]) noexcept {
   const T t2 = t * t;

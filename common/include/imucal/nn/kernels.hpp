@@ -151,20 +151,21 @@ template <typename V, typename M>
 IMUCAL_NN_INLINE V tanh_lanes(V u, V t) noexcept {
   const auto& k = RationalCoefficients<float>::tanh_c;
   const V r = tanh_rational(u, t, k);
-  const M sign = reinterpret_cast<M>(u) & M{} + std::int32_t(0x80000000u);
+  const M sign = reinterpret_cast<M>(u) & (M{} + std::int32_t(0x80000000u));
   const V lim = reinterpret_cast<V>(sign | (M{} + std::int32_t(0x3f800000)));
   return t >= float(kTanhLimitSquared) ? lim : r;
 }
 }  // namespace detail
 
-// lstm_cell's FastActivations update (below) on 8 units at a time: returns the units done.
+// lstm_cell's FastActivations update (below) on 4 units at a time (16-byte vectors: SSE, NEON;
+// wider ones passed by value would change the ABI without AVX): returns the units done.
 IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float* c,
                                                 std::uint32_t hidden, float* h_out,
                                                 float* c_out) noexcept {
-  using V = detail::PanelVector<8>::type;
-  using M = detail::PanelVector<8>::mask;
+  using V = detail::PanelVector<4>::type;
+  using M = detail::PanelVector<4>::mask;
   std::uint32_t j = 0;
-  for (; j + 8 <= hidden; j += 8) {
+  for (; j + 4 <= hidden; j += 4) {
     const auto at = [&](const float* p) { return *reinterpret_cast<const V*>(p + j); };
     const V ui = 0.5f * at(gates), uf = 0.5f * at(gates + hidden);
     const V g = at(gates + 2 * hidden), uo = 0.5f * at(gates + 3 * hidden), cj0 = at(c);
@@ -184,7 +185,7 @@ IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float*
 // A policy with a tanh_rational (FastActivations) runs every gate through the one tanh rational,
 // sigmoid(z) = (1 + tanh(z/2)) / 2 (activations.hpp), so that its eight coefficients stay in
 // registers for the whole loop, and checks the four gates' range at once (the loop below); with
-// the compiler's vector extension (x86, the host) eight units at a time (lstm_cell_vector above).
+// the compiler's vector extension (x86, the host) four units at a time (lstm_cell_vector above).
 template <typename T, typename Act>
 IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
                                 T* c_out) noexcept {
