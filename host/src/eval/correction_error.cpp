@@ -9,18 +9,6 @@
 namespace imucal::host::eval {
 namespace {
 
-double sample_rate(const Recording& r) {
-  if (r.has("t") && r.rows() > 1) {
-    const std::vector<double>& t = r.col("t");
-    const double span = t.back() - t.front();
-    if (span > 0.0) return static_cast<double>(t.size() - 1) / span;
-  }
-  const std::string fs = r.metadata_or("rate_hz", "");
-  if (!fs.empty()) return std::stod(fs);
-  throw InputError(r.source +
-                   ": no t column and no rate_hz metadata: the window length needs the sample rate");
-}
-
 void finish_sensor(SensorError& s) {
   double m2 = 0, r2 = 0, w2 = 0;
   for (const ChannelError& a : s.axis) {
@@ -32,6 +20,18 @@ void finish_sensor(SensorError& s) {
 }
 
 }  // namespace
+
+double sample_rate(const Recording& r) {
+  if (r.has("t") && r.rows() > 1) {
+    const std::vector<double>& t = r.col("t");
+    const double span = t.back() - t.front();
+    if (span > 0.0) return static_cast<double>(t.size() - 1) / span;
+  }
+  const std::string fs = r.metadata_or("rate_hz", "");
+  if (!fs.empty()) return std::stod(fs);
+  throw InputError(r.source +
+                   ": no t column and no rate_hz metadata: the window length needs the sample rate");
+}
 
 CorrectionError correction_error(const Recording& rec, double window_s) {
   rec.require(sensor_and_truth_columns());

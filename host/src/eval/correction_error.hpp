@@ -47,4 +47,8 @@ using host::kUgPerMPerS2;
 // the recording otherwise, or when window_s is not positive or shorter than one sample.
 CorrectionError correction_error(const Recording& corrected, double window_s);
 
+// Samples per second of r: from its t column (rows - 1 over the span), else metadata rate_hz;
+// InputError when it has neither (the window length needs it).
+double sample_rate(const Recording& r);
+
 }  // namespace imucal::host::eval

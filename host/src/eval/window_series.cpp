@@ -1,6 +1,8 @@
 // Window means of corrected and true samples: see window_series.hpp.
 #include "eval/window_series.hpp"
 
+#include "eval/correction_error.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -9,18 +11,6 @@
 
 namespace imucal::host::eval {
 namespace {
-
-double rate_of(const Recording& r) {
-  if (r.has("t") && r.rows() > 1) {
-    const std::vector<double>& t = r.col("t");
-    const double span = t.back() - t.front();
-    if (span > 0.0) return static_cast<double>(t.size() - 1) / span;
-  }
-  const std::string fs = r.metadata_or("rate_hz", "");
-  if (!fs.empty()) return std::stod(fs);
-  throw InputError(r.source +
-                   ": no t column and no rate_hz metadata: the window length needs the sample rate");
-}
 
 std::string cell(double v) {
   if (!std::isfinite(v)) return "";
@@ -40,7 +30,7 @@ std::string no_commas(std::string s) {
 WindowSeries window_series(const Recording& rec, double window_s) {
   rec.require(sensor_and_truth_columns());
   if (!(window_s > 0.0)) throw InputError(rec.source + ": the averaging window must be > 0 s");
-  const double fs = rate_of(rec);
+  const double fs = sample_rate(rec);
   const long per_window = std::lround(window_s * fs);
   if (per_window < 1) throw InputError(rec.source + ": the averaging window is shorter than one sample");
   const std::vector<double>* y[6];

@@ -14,13 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-const json& at(const json& j, const char* key) {
-  static const json null;
-  if (!j.is_object()) return null;
-  const auto it = j.find(key);
-  return it == j.end() ? null : *it;
-}
-
 double el(const json& v, std::size_t i) { return v.is_array() && i < v.size() ? number_or_nan(v[i]) : NAN; }
 double el(const json& m, std::size_t i, std::size_t k) {
   return m.is_array() && i < m.size() ? el(m[i], k) : NAN;

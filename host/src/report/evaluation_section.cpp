@@ -15,13 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-const json& at(const json& j, const std::string& key) {
-  static const json null;
-  if (!j.is_object()) return null;
-  const auto it = j.find(key);
-  return it == j.end() ? null : *it;
-}
-
 constexpr double kAccelBound = 0.049;  // m/s^2, thesis Fig. 5.11(b)
 constexpr double kGyroBound = 0.0034;  // rad/s, thesis Fig. 5.13(b)
 

@@ -16,13 +16,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-const json& at(const json& j, const std::string& key) {
-  static const json null;
-  if (!j.is_object()) return null;
-  const auto it = j.find(key);
-  return it == j.end() ? null : *it;
-}
-
 std::string str(const json& j, const std::string& key, const std::string& fallback = "") {
   const json& v = at(j, key);
   return v.is_string() ? v.get<std::string>() : fallback;

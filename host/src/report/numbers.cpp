@@ -43,4 +43,11 @@ Customary customary_of(const std::string& u) {
   return {1.0, u};
 }
 
+const nlohmann::json& at(const nlohmann::json& j, const std::string& key) {
+  static const nlohmann::json null;
+  if (!j.is_object()) return null;
+  const auto it = j.find(key);
+  return it == j.end() ? null : *it;
+}
+
 }  // namespace imucal::host::report

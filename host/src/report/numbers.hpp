@@ -13,6 +13,8 @@ std::string num(double v, int significant = 4);
 std::string num(const nlohmann::json& v, int significant = 4);  // null / non-number: "n/a"
 std::string with_unit(double v, const std::string& unit, int significant = 4);
 double number_or_nan(const nlohmann::json& v);
+// j[key] when j is an object holding key, else a null value (never throws).
+const nlohmann::json& at(const nlohmann::json& j, const std::string& key);
 
 // A value held in `units` (rad/s, deg/s, m/s2, m/s^2, g, counts, rad, deg) in the customary unit
 // of its kind: rate -> deg/h, specific force -> ug, angle -> deg; counts stay counts.

@@ -19,13 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-const json& at(const json& j, const std::string& key) {
-  static const json null;
-  if (!j.is_object()) return null;
-  const auto it = j.find(key);
-  return it == j.end() ? null : *it;
-}
-
 struct OutputUnit {
   double factor;
   std::string unit, kind;
