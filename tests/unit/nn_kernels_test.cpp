@@ -166,20 +166,25 @@ void check_dense_panels(std::uint32_t in, std::uint32_t out, Activation act, std
   CHECK(same_bits(y, yp));
 }
 
-template <typename T>
+template <typename T, typename Act = nn::FastActivations>
 void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
   const auto wih = random_vec<T>(rng, 4u * H * I, 0.4), whh = random_vec<T>(rng, 4u * H * H, 0.4);
   const auto bias = random_vec<T>(rng, 4u * H, 0.3);
-  const auto wihp = packed(wih, 4 * H, I), whhp = packed(whh, 4 * H, H);
+  // The panel path's layout: sigmoid-gate rows halved (as pack_network does), then packed.
+  auto wihh = wih, whhh = whh, biash = bias;
+  nn::halve_sigmoid_gate_rows(wihh.data(), H, I);
+  nn::halve_sigmoid_gate_rows(whhh.data(), H, H);
+  nn::halve_sigmoid_gate_rows(biash.data(), H, 1);
+  const auto wihp = packed(wihh, 4 * H, I), whhp = packed(whhh, 4 * H, H);
   std::vector<T> h(H, T(0)), c(H, T(0)), hp(H, T(0)), cp(H, T(0)), h2(H), c2(H), gates(4 * H);
   for (int s = 0; s < 20; ++s) {
     const auto x = random_vec<T>(rng, I, 2.0);
-    nn::lstm_forward<T, nn::FastActivations>(wih.data(), whh.data(), bias.data(), I, H, x.data(), h.data(),
-                                             c.data(), h2.data(), c2.data(), gates.data());
+    nn::lstm_forward<T, Act>(wih.data(), whh.data(), bias.data(), I, H, x.data(), h.data(), c.data(),
+                             h2.data(), c2.data(), gates.data());
     h.swap(h2);
     c.swap(c2);
-    nn::lstm_forward_panels<T, nn::FastActivations>(wihp.data(), whhp.data(), bias.data(), I, H, x.data(),
-                                                    hp.data(), cp.data(), h2.data(), c2.data(), gates.data());
+    nn::lstm_forward_panels<T, Act>(wihp.data(), whhp.data(), biash.data(), I, H, x.data(), hp.data(),
+                                    cp.data(), h2.data(), c2.data(), gates.data());
     hp.swap(h2);
     cp.swap(c2);
   }
@@ -220,6 +225,7 @@ TEST_CASE("panel kernels equal the row-major kernels bit for bit", "[nn][kernels
     for (std::uint32_t H : {1u, 2u, 3u, 5u, 16u, 32u}) {
       check_lstm_panels<double>(I, H, rng);
       check_lstm_panels<float>(I, H, rng);
+      check_lstm_panels<float, nn::ExactActivations>(I, H, rng);  // the halved gates doubled back
     }
   }
 }

@@ -159,16 +159,18 @@ IMUCAL_NN_INLINE V tanh_lanes(V u, V t) noexcept {
 
 // lstm_cell's FastActivations update (below) on 4 units at a time (16-byte vectors: SSE, NEON;
 // wider ones passed by value would change the ABI without AVX): returns the units done.
+template <bool kHalved>
 IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float* c,
                                                 std::uint32_t hidden, float* h_out,
                                                 float* c_out) noexcept {
   using V = detail::PanelVector<4>::type;
   using M = detail::PanelVector<4>::mask;
+  constexpr float kHalf = kHalved ? 1.0f : 0.5f;  // z/2 of the sigmoid gates (see lstm_cell)
   std::uint32_t j = 0;
   for (; j + 4 <= hidden; j += 4) {
     const auto at = [&](const float* p) { return *reinterpret_cast<const V*>(p + j); };
-    const V ui = 0.5f * at(gates), uf = 0.5f * at(gates + hidden);
-    const V g = at(gates + 2 * hidden), uo = 0.5f * at(gates + 3 * hidden), cj0 = at(c);
+    const V ui = kHalf * at(gates), uf = kHalf * at(gates + hidden);
+    const V g = at(gates + 2 * hidden), uo = kHalf * at(gates + 3 * hidden), cj0 = at(c);
     const V ri = detail::tanh_lanes<V, M>(ui, ui * ui), rf = detail::tanh_lanes<V, M>(uf, uf * uf);
     const V rg = detail::tanh_lanes<V, M>(g, g * g), ro = detail::tanh_lanes<V, M>(uo, uo * uo);
     const V cj = 0.5f * ((cj0 + rf * cj0) + (rg + ri * rg));
@@ -186,25 +188,30 @@ IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float*
 // sigmoid(z) = (1 + tanh(z/2)) / 2 (activations.hpp), so that its eight coefficients stay in
 // registers for the whole loop, and checks the four gates' range at once (the loop below); with
 // the compiler's vector extension (x86, the host) four units at a time (lstm_cell_vector above).
-template <typename T, typename Act>
+// kHalved: the i, f and o rows of `gates` hold z/2 already (halve_sigmoid_gate_rows at pack time;
+// the panel path), so the cell reads u = z/2 as it is; the libm policy doubles it back (exact).
+template <typename T, typename Act, bool kHalved = false>
 IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
                                 T* c_out) noexcept {
   const T* zi = gates;
   const T* zf = gates + hidden;
   const T* zg = gates + 2 * hidden;
   const T* zo = gates + 3 * hidden;
+  constexpr T kHalf = kHalved ? T(1) : T(0.5);  // u = kHalf * gates[] = z/2 (sigmoid gates)
   if constexpr (Act::kRationalTanh) {
     using detail::RationalCoefficients;
     using detail::tanh_rational;
     constexpr T kLimit = T(detail::kTanhLimitSquared);
 #if IMUCAL_NN_VECTOR_EXT
     std::uint32_t j0 = 0;
-    if constexpr (std::is_same_v<T, float>) j0 = lstm_cell_vector(gates, c, hidden, h_out, c_out);
+    if constexpr (std::is_same_v<T, float>) {
+      j0 = lstm_cell_vector<kHalved>(gates, c, hidden, h_out, c_out);
+    }
     for (std::uint32_t j = j0; j < hidden; ++j) {
 #else
     for (std::uint32_t j = 0; j < hidden; ++j) {
 #endif
-      const T ui = T(0.5) * zi[j], uf = T(0.5) * zf[j], g = zg[j], uo = T(0.5) * zo[j];
+      const T ui = kHalf * zi[j], uf = kHalf * zf[j], g = zg[j], uo = kHalf * zo[j];
       const T ti = ui * ui, tf = uf * uf, tg = g * g, to = uo * uo;
       T ri, rf, rg, ro;
       // Every t >= 0 and a rounded sum of non-negative terms is >= each of them, so a sum below
@@ -229,10 +236,12 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
       h_out[j] = T(0.5) * (tc + ro * tc);
     }
   } else {
+    constexpr T kUnhalve = kHalved ? T(2) : T(1);  // z back from z/2: exact
     for (std::uint32_t j = 0; j < hidden; ++j) {
-      const T cj = Act::sigmoid(zf[j]) * c[j] + Act::sigmoid(zi[j]) * Act::tanh(zg[j]);
+      const T cj =
+          Act::sigmoid(kUnhalve * zf[j]) * c[j] + Act::sigmoid(kUnhalve * zi[j]) * Act::tanh(zg[j]);
       c_out[j] = cj;
-      h_out[j] = Act::sigmoid(zo[j]) * Act::tanh(cj);
+      h_out[j] = Act::sigmoid(kUnhalve * zo[j]) * Act::tanh(cj);
     }
   }
 }
@@ -590,7 +599,21 @@ inline void dense_forward_panels(const T* w, const T* b, std::uint32_t in, std::
   activate_all<T, Act>(act, y, out);
 }
 
-// lstm_forward on panel-packed W_ih and W_hh (4H rows: blocks of 8, and one of 4 when H is odd).
+// In place, before packing: rows i, f and o (the sigmoid gates: rows [0, 2H) and [3H, 4H)) of a
+// row-major 4H x n LSTM matrix, or of its 4H bias (n = 1), times 1/2. The panel kernels then sum
+// z/2 = W/2 x + W_hh/2 h + b/2 for those gates, which is z/2 bit for bit (a power of two commutes
+// with every rounding; only subnormal weights, below 1.2e-38, lose their last bit), and the cell
+// skips three multiplications per unit (lstm_cell kHalved). Call once per matrix.
+template <typename T>
+inline void halve_sigmoid_gate_rows(T* w, std::uint32_t hidden, std::uint32_t n) noexcept {
+  for (std::uint32_t r = 0; r < 4 * hidden; ++r) {
+    if (r >= 2 * hidden && r < 3 * hidden) continue;  // g: tanh(z_g) takes z itself
+    for (std::uint32_t k = 0; k < n; ++k) w[r * n + k] *= T(0.5);
+  }
+}
+
+// lstm_forward on panel-packed W_ih and W_hh (4H rows: blocks of 8, and one of 4 when H is odd)
+// whose sigmoid-gate rows, and those of the bias, were halved (halve_sigmoid_gate_rows).
 template <typename T, typename Act>
 inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std::uint32_t in,
                                 std::uint32_t hidden, const T* x, const T* h, const T* c, T* h_out,
@@ -605,7 +628,7 @@ inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std
     panel_gemv_block<4>(w_ih + r * in, in, x, bias + r, gates + r);
     panel_gemv_block<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
   }
-  lstm_cell<T, Act>(gates, c, hidden, h_out, c_out);
+  lstm_cell<T, Act, true>(gates, c, hidden, h_out, c_out);
 }
 
 }  // namespace imucal::nn

@@ -164,8 +164,9 @@ inline void fold_lstm_biases(const Plan& p, T* weights) noexcept {
 }
 
 // In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh) from row-major to panels
-// (kernels.hpp), and p.packed = true. Biases stay where they are. Call once, after
-// make_network_params() (and fold_lstm_biases(), which does not care about the layout); a second
+// (kernels.hpp), the LSTM sigmoid-gate rows of W_ih, W_hh and the bias halved
+// (halve_sigmoid_gate_rows, exact), and p.packed = true. Biases stay where they are. Call once,
+// after make_network_params() and fold_lstm_biases() (the halving takes the folded bias); a second
 // call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols of the largest
 // block, runtime_arena.hpp), not overlapping `weights`.
 template <typename T, typename Plan>
@@ -174,6 +175,9 @@ inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
     const auto& L = p.layers[l];
     if (L.type == LayerType::kLstm) {
+      halve_sigmoid_gate_rows(weights + L.w_ih, L.out, L.in);
+      halve_sigmoid_gate_rows(weights + L.w_hh, L.out, L.out);
+      halve_sigmoid_gate_rows(weights + L.bias, L.out, 1);
       pack_panels(weights + L.w_ih, 4 * L.out, L.in, scratch);
       pack_panels(weights + L.w_hh, 4 * L.out, L.out, scratch);
     } else {
