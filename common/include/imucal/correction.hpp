@@ -182,12 +182,17 @@ inline void forward_classical(const ClassicalModel<T>& m, const T gyro_true[3],
 template <typename T, typename Act, typename Plan, typename State>
 inline void correct_network(const Plan& p, const T* weights, State& st, T s[nn::kSampleChannels],
                             bool commit) noexcept {
-  T y[kMaxNnOutputs];
-  nn::network_forward<T, Act>(p, weights, st, s, y);
-  const bool residual = p.mode == NnMode::kResidual;
-  for (std::uint32_t o = 0; o < p.n_outputs; ++o) {
-    T& v = s[p.output_channel[o]];
-    v = residual ? v + y[o] : y[o];
+  const T* v = nn::network_forward<T, Act>(p, weights, st, s);
+  // Steps 4 and 5 in one pass: y = v * output_std + output_mean, then corrected + y or y.
+  if (p.mode == NnMode::kResidual) {
+    for (std::uint32_t o = 0; o < p.n_outputs; ++o) {
+      T& out = s[p.output_channel[o]];
+      out = out + (v[o] * p.output_std[o] + p.output_mean[o]);
+    }
+  } else {
+    for (std::uint32_t o = 0; o < p.n_outputs; ++o) {
+      s[p.output_channel[o]] = v[o] * p.output_std[o] + p.output_mean[o];
+    }
   }
   if (commit) st.commit();
 }
@@ -249,15 +254,17 @@ inline std::uint32_t correct_sample(const ClassicalParams<T>& p, const Temperatu
                                     T gyro_out[3], T accel_out[3]) noexcept {
   using std::isfinite;
   const T nan = std::numeric_limits<T>::quiet_NaN();
-  std::uint32_t flags =
-      correct_sample_classical(p, t, lim, gyro_in, accel_in, temp, gyro_out, accel_out);
-  if (net.mode == NnMode::kNone) return flags;
+  if (net.mode == NnMode::kNone) {
+    return correct_sample_classical(p, t, lim, gyro_in, accel_in, temp, gyro_out, accel_out);
+  }
+  // Step 1 straight into the network's sample (gx gy gz ax ay az temp), copied out at the end.
+  T s[nn::kSampleChannels];
+  std::uint32_t flags = correct_sample_classical(p, t, lim, gyro_in, accel_in, temp, s, s + 3);
+  s[6] = temp;
   const bool gyro_ok = (flags & IMUCAL_SAMPLE_GYRO_NON_FINITE) == 0;
   const bool accel_ok = (flags & IMUCAL_SAMPLE_ACCEL_NON_FINITE) == 0;
   const bool net_temp_bad = net.uses_temp && !isfinite(temp);
   if (net_temp_bad) flags |= IMUCAL_SAMPLE_TEMP_NON_FINITE;
-  T s[nn::kSampleChannels] = {gyro_out[0],  gyro_out[1],  gyro_out[2], accel_out[0],
-                              accel_out[1], accel_out[2], temp};
   if (!gyro_ok || !accel_ok || net_temp_bad) {
     for (std::uint32_t o = 0; o < net.n_outputs; ++o) s[net.output_channel[o]] = nan;
   } else {

@@ -28,8 +28,8 @@
 // block; on the M4F (float, FPv4) the 8- and 4-row blocks are a few lines of inline assembly
 // (GCC does not merge VFP loads into VLDM): one VLDMIA loads 16 weights (two columns of 8 rows or
 // four of 4), one VLDMIA the matching x values, then 16 VFMA: 1.25 instructions per multiply-add,
-// 1.16 for the 8-row block's four-column turn, against 2.4 for the row-major blocks (one VLDR per
-// weight). The LSTM runs W_ih then W_hh of a
+// 1.11 for the 8-row block's eight-column turn (eight x in s24-s31), against 2.4 for the row-major
+// blocks (one VLDR per weight). The LSTM runs W_ih then W_hh of a
 // row block into the same accumulators, starting from the folded bias (no separate bias copy).
 #pragma once
 
@@ -182,6 +182,21 @@ IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float*
 }
 #endif
 
+// a * b + c, rounded once where the target has a fast fused multiply-add (__FP_FAST_FMAF /
+// __FP_FAST_FMA: the M4F's VFMA, x86 with FMA), else rounded twice: what the compiler's
+// contraction makes of the expression inside one basic block, kept where it is not (lstm_cell's
+// products of the two range-check branches' results, which GCC would multiply before the join).
+template <typename T>
+IMUCAL_NN_INLINE T mul_add(T a, T b, T c) noexcept {
+#if defined(__FP_FAST_FMAF)
+  if constexpr (std::is_same_v<T, float>) return __builtin_fmaf(a, b, c);
+#endif
+#if defined(__FP_FAST_FMA)
+  if constexpr (std::is_same_v<T, double>) return __builtin_fma(a, b, c);
+#endif
+  return a * b + c;
+}
+
 // The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
 //   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
 // A policy with a tanh_rational (FastActivations) runs every gate through the one tanh rational,
@@ -230,10 +245,10 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
         ro = fast_tanh(uo);
       }
       // c' = (1 + rf)/2 c + (1 + ri)/2 rg = ((c + rf c) + (rg + ri rg)) / 2, h' = (tc + ro tc) / 2
-      const T cj = T(0.5) * ((c[j] + rf * c[j]) + (rg + ri * rg));
+      const T cj = T(0.5) * (mul_add(rf, c[j], c[j]) + mul_add(ri, rg, rg));
       c_out[j] = cj;
       const T tc = fast_tanh(cj);
-      h_out[j] = T(0.5) * (tc + ro * tc);
+      h_out[j] = T(0.5) * mul_add(ro, tc, tc);
     }
   } else {
     constexpr T kUnhalve = kHalved ? T(2) : T(1);  // z back from z/2: exact
@@ -311,22 +326,23 @@ inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __
 
 #if IMUCAL_NN_PANEL_ASM
 // Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
-// VLDMIA for the weights and x. s0-s27 are clobbered (the compiler saves s16-s27 as the ABI wants).
+// VLDMIA for the weights and x. s0-s31 (8 rows) or s0-s27 (4 rows) are clobbered (the compiler
+// saves s16 and up as the ABI wants).
 template <>
 IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
                                                  const float* __restrict x, const float* y_in,
                                                  float* y_out) noexcept {
-  // Four columns a turn (one VLDMIA of four x, two of 16 weights, 32 VFMA: 37 instructions for 32
-  // multiply-adds), then two and one for the rest of n; the column order of every sum is k = 0, 1,
-  // ...
+  // Eight columns a turn (one VLDMIA of eight x into s24-s31, four of 16 weights, 64 VFMA: 71
+  // instructions for 64 multiply-adds with the loop's two), then four, two and one for the rest of
+  // n; the column order of every sum is k = 0, 1, ...
   std::uint32_t m;
   __asm__ volatile(
       "vldmia %[yi], {s0-s7}\n\t"
-      "lsrs %[m], %[n], #2\n\t"
+      "lsrs %[m], %[n], #3\n\t"
       "beq 2f\n"
       "1:\n\t"
+      "vldmia %[x]!, {s24-s31}\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vldmia %[x]!, {s24-s27}\n\t"
       "vfma.f32 s0, s8, s24\n\t"
       "vfma.f32 s1, s9, s24\n\t"
       "vfma.f32 s2, s10, s24\n\t"
@@ -360,11 +376,83 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "vfma.f32 s5, s21, s27\n\t"
       "vfma.f32 s6, s22, s27\n\t"
       "vfma.f32 s7, s23, s27\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vfma.f32 s0, s8, s28\n\t"
+      "vfma.f32 s1, s9, s28\n\t"
+      "vfma.f32 s2, s10, s28\n\t"
+      "vfma.f32 s3, s11, s28\n\t"
+      "vfma.f32 s4, s12, s28\n\t"
+      "vfma.f32 s5, s13, s28\n\t"
+      "vfma.f32 s6, s14, s28\n\t"
+      "vfma.f32 s7, s15, s28\n\t"
+      "vfma.f32 s0, s16, s29\n\t"
+      "vfma.f32 s1, s17, s29\n\t"
+      "vfma.f32 s2, s18, s29\n\t"
+      "vfma.f32 s3, s19, s29\n\t"
+      "vfma.f32 s4, s20, s29\n\t"
+      "vfma.f32 s5, s21, s29\n\t"
+      "vfma.f32 s6, s22, s29\n\t"
+      "vfma.f32 s7, s23, s29\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vfma.f32 s0, s8, s30\n\t"
+      "vfma.f32 s1, s9, s30\n\t"
+      "vfma.f32 s2, s10, s30\n\t"
+      "vfma.f32 s3, s11, s30\n\t"
+      "vfma.f32 s4, s12, s30\n\t"
+      "vfma.f32 s5, s13, s30\n\t"
+      "vfma.f32 s6, s14, s30\n\t"
+      "vfma.f32 s7, s15, s30\n\t"
+      "vfma.f32 s0, s16, s31\n\t"
+      "vfma.f32 s1, s17, s31\n\t"
+      "vfma.f32 s2, s18, s31\n\t"
+      "vfma.f32 s3, s19, s31\n\t"
+      "vfma.f32 s4, s20, s31\n\t"
+      "vfma.f32 s5, s21, s31\n\t"
+      "vfma.f32 s6, s22, s31\n\t"
+      "vfma.f32 s7, s23, s31\n\t"
       "subs %[m], %[m], #1\n\t"
       "bne 1b\n"
       "2:\n\t"
-      "tst %[n], #2\n\t"
+      "tst %[n], #4\n\t"
       "beq 3f\n\t"
+      "vldmia %[x]!, {s24-s27}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vfma.f32 s0, s8, s24\n\t"
+      "vfma.f32 s1, s9, s24\n\t"
+      "vfma.f32 s2, s10, s24\n\t"
+      "vfma.f32 s3, s11, s24\n\t"
+      "vfma.f32 s4, s12, s24\n\t"
+      "vfma.f32 s5, s13, s24\n\t"
+      "vfma.f32 s6, s14, s24\n\t"
+      "vfma.f32 s7, s15, s24\n\t"
+      "vfma.f32 s0, s16, s25\n\t"
+      "vfma.f32 s1, s17, s25\n\t"
+      "vfma.f32 s2, s18, s25\n\t"
+      "vfma.f32 s3, s19, s25\n\t"
+      "vfma.f32 s4, s20, s25\n\t"
+      "vfma.f32 s5, s21, s25\n\t"
+      "vfma.f32 s6, s22, s25\n\t"
+      "vfma.f32 s7, s23, s25\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      "vfma.f32 s0, s8, s26\n\t"
+      "vfma.f32 s1, s9, s26\n\t"
+      "vfma.f32 s2, s10, s26\n\t"
+      "vfma.f32 s3, s11, s26\n\t"
+      "vfma.f32 s4, s12, s26\n\t"
+      "vfma.f32 s5, s13, s26\n\t"
+      "vfma.f32 s6, s14, s26\n\t"
+      "vfma.f32 s7, s15, s26\n\t"
+      "vfma.f32 s0, s16, s27\n\t"
+      "vfma.f32 s1, s17, s27\n\t"
+      "vfma.f32 s2, s18, s27\n\t"
+      "vfma.f32 s3, s19, s27\n\t"
+      "vfma.f32 s4, s20, s27\n\t"
+      "vfma.f32 s5, s21, s27\n\t"
+      "vfma.f32 s6, s22, s27\n\t"
+      "vfma.f32 s7, s23, s27\n\t"
+      "3:\n\t"
+      "tst %[n], #2\n\t"
+      "beq 4f\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
       "vldmia %[x]!, {s24-s25}\n\t"
       "vfma.f32 s0, s8, s24\n\t"
@@ -383,9 +471,9 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "vfma.f32 s5, s21, s25\n\t"
       "vfma.f32 s6, s22, s25\n\t"
       "vfma.f32 s7, s23, s25\n\t"
-      "3:\n\t"
+      "4:\n\t"
       "tst %[n], #1\n\t"
-      "beq 4f\n\t"
+      "beq 5f\n\t"
       "vldmia %[p]!, {s8-s15}\n\t"
       "vldmia %[x]!, {s24}\n\t"
       "vfma.f32 s0, s8, s24\n\t"
@@ -396,13 +484,13 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "vfma.f32 s5, s13, s24\n\t"
       "vfma.f32 s6, s14, s24\n\t"
       "vfma.f32 s7, s15, s24\n\t"
-      "4:\n\t"
+      "5:\n\t"
       "vstmia %[yo], {s0-s7}"
       : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
       : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
       : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
         "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
-        "s27", "cc", "memory");
+        "s27", "s28", "s29", "s30", "s31", "cc", "memory");
 }
 
 template <>

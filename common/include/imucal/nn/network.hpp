@@ -1,6 +1,6 @@
 // The network of a model (NnSection) prepared for inference, for every scalar type: what load()
 // precomputes (1/std per input, b_ih + b_hh per LSTM layer, the weight offsets of every layer) and
-// the recurrent state, at fixed capacity (capacity.hpp). network_forward() is steps 2-4 of the
+// the recurrent state, at fixed capacity (capacity.hpp). network_forward() is steps 2-3 of the
 // per-sample order, which correction.hpp numbers and strings together with steps 1 and 5:
 //   u_k = (s[input_channel[k]] - input_mean[k]) * (1 / input_std[k])   (1/std at load)
 //   the layers in list order (kernels.hpp); LSTM (h, c) carried between samples
@@ -187,11 +187,13 @@ inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
   p.packed = true;
 }
 
-// Steps 2-4 on a classically corrected sample s (gx gy gz ax ay az temp): y = the de-normalised
-// network outputs. Writes the LSTM layers' next state; the caller commits it (or not).
+// Steps 2-3 on a classically corrected sample s (gx gy gz ax ay az temp): returns the last
+// layer's outputs v (normalised; step 4, y_o = v_o output_std[o] + output_mean[o], is the
+// caller's: correction.hpp correct_network fuses it with step 5). v lives in the state's buffers
+// until the next step. Writes the LSTM layers' next state; the caller commits it (or not).
 template <typename T, typename Act, typename Plan, typename State>
-inline void network_forward(const Plan& p, const T* w, State& st, const T s[kSampleChannels],
-                            T y[kMaxNnOutputs]) noexcept {
+inline const T* network_forward(const Plan& p, const T* w, State& st,
+                                const T s[kSampleChannels]) noexcept {
   const std::uint32_t cur = st.cur & 1u, nxt = cur ^ 1u;
   T* const buf0 = st.buf(0);
   T* const buf1 = st.buf(1);
@@ -224,7 +226,7 @@ inline void network_forward(const Plan& p, const T* w, State& st, const T s[kSam
       x = out;
     }
   }
-  for (std::uint32_t o = 0; o < p.n_outputs; ++o) y[o] = x[o] * p.output_std[o] + p.output_mean[o];
+  return x;
 }
 
 }  // namespace imucal::nn
