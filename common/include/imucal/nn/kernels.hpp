@@ -157,17 +157,17 @@ IMUCAL_NN_INLINE V tanh_lanes(V u, V t) noexcept {
 }
 }  // namespace detail
 
-// lstm_cell's FastActivations update (below) on 4 units at a time (16-byte vectors: SSE, NEON;
-// wider ones passed by value would change the ABI without AVX): returns the units done.
-template <bool kHalved>
+// lstm_cell's FastActivations update (below) on L units at a time from unit j, while L more are
+// left: returns the units done. L = 4 (16-byte vectors: SSE, NEON) everywhere; L = 8 only where
+// the build has AVX, since 32-byte vectors passed between functions without AVX change the ABI.
+template <bool kHalved, std::uint32_t L>
 IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float* c,
-                                                std::uint32_t hidden, float* h_out,
-                                                float* c_out) noexcept {
-  using V = detail::PanelVector<4>::type;
-  using M = detail::PanelVector<4>::mask;
+                                                std::uint32_t hidden, float* h_out, float* c_out,
+                                                std::uint32_t j = 0) noexcept {
+  using V = typename detail::PanelVector<L>::type;
+  using M = typename detail::PanelVector<L>::mask;
   constexpr float kHalf = kHalved ? 1.0f : 0.5f;  // z/2 of the sigmoid gates (see lstm_cell)
-  std::uint32_t j = 0;
-  for (; j + 4 <= hidden; j += 4) {
+  for (; j + L <= hidden; j += L) {
     const auto at = [&](const float* p) { return *reinterpret_cast<const V*>(p + j); };
     const V ui = kHalf * at(gates), uf = kHalf * at(gates + hidden);
     const V g = at(gates + 2 * hidden), uo = kHalf * at(gates + 3 * hidden), cj0 = at(c);
@@ -220,7 +220,10 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
 #if IMUCAL_NN_VECTOR_EXT
     std::uint32_t j0 = 0;
     if constexpr (std::is_same_v<T, float>) {
-      j0 = lstm_cell_vector<kHalved>(gates, c, hidden, h_out, c_out);
+#if defined(__AVX__)
+      j0 = lstm_cell_vector<kHalved, 8>(gates, c, hidden, h_out, c_out);
+#endif
+      j0 = lstm_cell_vector<kHalved, 4>(gates, c, hidden, h_out, c_out, j0);
     }
     for (std::uint32_t j = j0; j < hidden; ++j) {
 #else
@@ -568,6 +571,33 @@ IMUCAL_NN_INLINE void panel_gemv_block<4, float>(const float* __restrict p, std:
   for (std::uint32_t k = 0; k < n; ++k, p += 4) a += *reinterpret_cast<const V*>(p) * x[k];
   *reinterpret_cast<V*>(y_out) = a;
 }
+
+#if defined(__AVX__)
+// Four consecutive 8-row blocks at once (32 rows, block q at p + 8 q n): four independent
+// accumulator chains, so that a column's multiply-adds overlap instead of each waiting for the
+// one before (one chain of n dependent multiply-adds per block is what bounds the block above
+// when one vector holds all 8 rows, as with AVX). Every lane's sum is panel_gemv_block<8>'s, in
+// the same order: the same bits.
+template <std::uint32_t G>
+IMUCAL_NN_INLINE void panel_gemv_block8xg(const float* __restrict p, std::uint32_t n,
+                                          const float* __restrict x, const float* y_in,
+                                          float* y_out) noexcept {
+  using V = detail::PanelVector<8>::type;
+  const V* v = reinterpret_cast<const V*>(p);  // block q's column k: v[q n + k]
+  const V* y = reinterpret_cast<const V*>(y_in);
+  V a[G];
+#pragma GCC unroll 8
+  for (std::uint32_t q = 0; q < G; ++q) a[q] = y[q];
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const float xk = x[k];
+#pragma GCC unroll 8
+    for (std::uint32_t q = 0; q < G; ++q) a[q] += v[q * n + k] * xk;
+  }
+#pragma GCC unroll 8
+  for (std::uint32_t q = 0; q < G; ++q) reinterpret_cast<V*>(y_out)[q] = a[q];
+}
+#endif  // __AVX__: without it the four 32-byte chains spill (6x slower); the 8-row block's two
+        // 16-byte halves are two chains already
 #endif
 
 // The last 1-3 rows of a panel-packed matrix (a B-row block, B < 4), summed like gemv_acc's single
@@ -666,6 +696,11 @@ template <typename T>
 inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T* x, const T* y_in,
                        T* y_out) noexcept {
   std::uint32_t r = 0;
+#if IMUCAL_NN_VECTOR_EXT && defined(__AVX__)
+  if constexpr (std::is_same_v<T, float>) {
+    for (; r + 32 <= rows; r += 32) panel_gemv_block8xg<4>(w + r * n, n, x, y_in + r, y_out + r);
+  }
+#endif
   for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
   if (r + 4 <= rows) {
     panel_gemv_block<4>(w + r * n, n, x, y_in + r, y_out + r);
@@ -708,6 +743,18 @@ inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std
                                 T* c_out, T* gates) noexcept {
   const std::uint32_t rows = 4 * hidden;
   std::uint32_t r = 0;
+#if IMUCAL_NN_VECTOR_EXT && defined(__AVX__)
+  if constexpr (std::is_same_v<T, float>) {
+    for (; r + 64 <= rows; r += 64) {
+      panel_gemv_block8xg<8>(w_ih + r * in, in, x, bias + r, gates + r);
+      panel_gemv_block8xg<8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+    }
+    for (; r + 32 <= rows; r += 32) {
+      panel_gemv_block8xg<4>(w_ih + r * in, in, x, bias + r, gates + r);
+      panel_gemv_block8xg<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+    }
+  }
+#endif
   for (; r + 8 <= rows; r += 8) {
     panel_gemv_block<8>(w_ih + r * in, in, x, bias + r, gates + r);
     panel_gemv_block<8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
