@@ -183,7 +183,19 @@ TEST_CASE("strapdown and heading-steps: classical and oracle heading errors smal
     CHECK(row[std::size_t(column(t, "oracle (true error model)"))].get<double>() < 2.0);  // deg
   }
   CHECK(table(s, "table_5_6").at("rows").size() == 8);
+  // The thesis's 80/20 is train/test: the network is the trained one (the last epoch), never the
+  // initial weights a validation part can keep when its loss never falls below theirs.
+  for (const char* m : {"strapdown/models/thesis-strapdown.json"}) {
+    const json tr = json::parse(cli::slurp(dir / m)).at("training");
+    INFO(m << ": " << tr.dump());
+    CHECK(tr.at("best_epoch") == tr.at("epochs"));
+    CHECK(tr.at("samples").at("validation") == 0);
+    CHECK(tr.at("samples").at("test").get<double>() > 0);
+  }
   const json h = run_experiment("heading-steps", "0.1", dir);
+  const json pass1 = json::parse(cli::slurp(dir / "heading-steps/models/thesis-pass1.json")).at("training");
+  CHECK(pass1.at("best_epoch") == pass1.at("epochs"));
+  CHECK(pass1.at("samples").at("validation") == 0);
   const json& e = table(h, "rate_error");
   const auto& row = e.at("rows")[0];
   CHECK(row[std::size_t(column(e, "imucal best"))].get<double>() <

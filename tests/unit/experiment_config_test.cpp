@@ -1,6 +1,7 @@
 // experiments/thesis configs and the scale variables: every shipped config loads, ${S:x} / ${E:n}
 // / ${N:n} expand as documented (docs/experiments.md), unknown keys and names are refused with the
-// nearest valid one, and window means average runs of constant truth.
+// nearest valid one, window means average runs of constant truth, and the figure kinds (rate,
+// angle, signal) give block means, the integrated error and the columns themselves with units.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -10,6 +11,7 @@
 
 #include "experiment/config.hpp"
 #include "experiment/csv_columns.hpp"
+#include "experiment/figures.hpp"
 #include "experiment/substitute.hpp"
 #include "io/errors.hpp"
 
@@ -90,5 +92,44 @@ TEST_CASE("window means average runs of constant truth and drop the rest") {
   std::string first;
   std::getline(in, first);
   CHECK(first == "# rate_hz=200");
+  fs::remove_all(d);
+}
+
+TEST_CASE("figures: rate and signal block means, angle integral, one unit per signal figure") {
+  const fs::path d = fs::temp_directory_path() / ("imucal-exp-fig-" + std::to_string(::getpid()));
+  fs::create_directories(d / "apply");
+  {
+    std::ofstream f(d / "apply/x.csv");
+    f << "# rate_hz=10\nt,gz,ay,true_gz,true_ay,true_heading\n";
+    for (int i = 0; i < 40; ++i)  // gz = truth + 0.5 rad/s: the error integrates to 0.5 t
+      f << i * 0.1 << "," << (i + 0.5) << "," << 2 * i << "," << i << ",9.8," << 0.1 * i << "\n";
+  }
+  const nlohmann::json specs = nlohmann::json::parse(R"([
+    {"id": "r", "quantity": "rate", "channels": ["gz"], "sources": [{"csv": "apply/x.csv", "label": "net"}], "max_points": 10},
+    {"id": "a", "quantity": "angle", "channels": ["gz"], "sources": [{"csv": "apply/x.csv", "label": "net"}], "max_points": 100},
+    {"id": "s", "quantity": "signal", "channels": ["gz", "true_gz"], "sources": [{"csv": "apply/x.csv", "label": "run"}], "max_points": 10},
+    {"id": "h", "quantity": "signal", "channels": ["true_heading"], "sources": [{"csv": "apply/x.csv", "label": "run"}], "max_points": 10}])");
+  const auto figs = ex::build_figures(specs, d.string(), "test");
+  REQUIRE(figs.size() == 4);
+  const auto r = ex::read_columns((d / "series/r.csv").string(), {"t", "err_1_gz"});
+  REQUIRE(r.at("t").size() == 10);  // blocks of 4 samples
+  for (double e : r.at("err_1_gz")) CHECK(e == Approx(0.5));
+  CHECK(figs[0]["y"][0]["unit"] == "rad/s");
+  const auto a = ex::read_columns((d / "series/a.csv").string(), {"t", "err_1_gz"});
+  REQUIRE(a.at("t").size() == 40);
+  for (std::size_t i = 0; i < 40; ++i) CHECK(a.at("err_1_gz")[i] == Approx(0.5 * a.at("t")[i]).margin(1e-12));
+  CHECK(figs[1]["y"][0]["unit"] == "rad");
+  const auto s = ex::read_columns((d / "series/s.csv").string(), {"t", "sig_1_gz", "sig_1_true_gz"});
+  CHECK(s.at("sig_1_gz")[1] == Approx(6.0));       // mean of 4.5 .. 7.5
+  CHECK(s.at("sig_1_true_gz")[1] == Approx(5.5));  // mean of 4 .. 7
+  CHECK(figs[2]["y"][1]["unit"] == "rad/s");
+  CHECK(figs[2]["y"][1]["label"] == "run, true_gz");
+  CHECK(figs[3]["y"][0]["unit"] == "rad");
+  const auto mixed = nlohmann::json::parse(
+      R"([{"id": "m", "quantity": "signal", "channels": ["gz", "ay"], "sources": [{"csv": "apply/x.csv", "label": "run"}]}])");
+  CHECK_THROWS_WITH(ex::build_figures(mixed, d.string(), "test"), Catch::Contains("one unit per figure"));
+  const auto bad = nlohmann::json::parse(
+      R"([{"id": "b", "quantity": "signal", "channels": ["temp"], "sources": [{"csv": "apply/x.csv", "label": "run"}]}])");
+  CHECK_THROWS_WITH(ex::build_figures(bad, d.string(), "test"), Catch::Contains("true_heading"));
   fs::remove_all(d);
 }

@@ -14,6 +14,19 @@ namespace imucal::host::experiment {
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
+namespace {
+
+// The unit of a column a `signal` figure may plot ("" when it may not).
+std::string signal_unit_of(const std::string& c) {
+  const std::string a = c.rfind("true_", 0) == 0 ? c.substr(5) : c;
+  if (a == "gx" || a == "gy" || a == "gz") return "rad/s";
+  if (a == "ax" || a == "ay" || a == "az") return "m/s^2";
+  if (c == "true_heading") return "rad";
+  return "";
+}
+
+}  // namespace
+
 ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, const std::string& source) {
   JsonReader r(source);
   ojson out = ojson::array();
@@ -26,9 +39,21 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
       r.fail(key + ".id", "must be a word (it names series/ID.csv)");
     const std::string quantity =
         s.contains("quantity") ? r.string(s.at("quantity"), key + ".quantity") : "rate";
-    if (quantity != "rate" && quantity != "angle") r.fail(key + ".quantity", "must be rate or angle");
+    if (quantity != "rate" && quantity != "angle" && quantity != "signal")
+      r.fail(key + ".quantity", "must be rate, angle or signal");
     const auto channels = r.strings(s.at("channels"), key + ".channels");
+    std::string signal_unit;
     for (const auto& c : channels) {
+      if (quantity == "signal") {
+        const std::string u = signal_unit_of(c);
+        if (u.empty())
+          r.fail(key + ".channels", "'" + c + "': expected gx..az, true_gx..true_az or true_heading");
+        if (!signal_unit.empty() && u != signal_unit)
+          r.fail(key + ".channels", "'" + c + "' is in " + u + ", the figure's first channel in " +
+                                        signal_unit + ": one unit per figure");
+        signal_unit = u;
+        continue;
+      }
       const bool gyro = c == "gx" || c == "gy" || c == "gz";
       const bool accel = c == "ax" || c == "ay" || c == "az";
       if (!gyro && !(accel && quantity == "rate"))
@@ -41,7 +66,7 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
     const auto& srcs = s.at("sources");
     if (!srcs.is_array() || srcs.empty()) r.fail(key + ".sources", "must be a non-empty array");
     std::vector<std::vector<double>> ys;
-    std::vector<double> xs;
+    std::vector<double> xs, zeros;
     ojson yaxes = ojson::array();
     std::string header = "t";
     for (std::size_t k = 0; k < srcs.size(); ++k) {
@@ -52,7 +77,7 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
       std::vector<std::string> names = {"t"};
       for (const auto& c : channels) {
         names.push_back(c);
-        names.push_back("true_" + c);
+        if (quantity != "signal") names.push_back("true_" + c);
       }
       const Columns cols = read_columns((fs::path(run_dir) / f).string(), names);
       const auto& t = cols.at("t");
@@ -66,12 +91,14 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
         throw InputError(f + ": " + std::to_string(n) +
                          " samples, the figure's other source has a different length: plot them apart");
       for (const auto& c : channels) {
-        const auto &v = cols.at(c), &vt = cols.at("true_" + c);
+        if (quantity == "signal") zeros.assign(n, 0.0);
+        const auto& v = cols.at(c);
+        const auto& vt = quantity == "signal" ? zeros : cols.at("true_" + c);
         std::vector<double> y;
         double e = 0;
         std::size_t i0 = 0;
         for (std::size_t b = 0; b + block <= n; b += block) {
-          if (quantity == "rate") {
+          if (quantity == "rate" || quantity == "signal") {
             double sum = 0;
             std::size_t m = 0;
             for (std::size_t j = b; j < b + block; ++j)
@@ -89,12 +116,17 @@ ojson build_figures(const nlohmann::json& specs, const std::string& run_dir, con
           }
         }
         ys.push_back(std::move(y));
-        const std::string colname = "err_" + std::to_string(k + 1) + "_" + c;
+        const bool signal = quantity == "signal";
+        const std::string colname = (signal ? "sig_" : "err_") + std::to_string(k + 1) + "_" + c;
         header += "," + colname;
         const bool gyro = c[0] == 'g';
-        const std::string unit = quantity == "angle" ? "rad" : gyro ? "rad/s" : "m/s^2";
-        yaxes.push_back(
-            ojson{{"column", colname}, {"label", label + " - reference, " + c.substr(1)}, {"unit", unit}});
+        const std::string unit = signal                ? signal_unit
+                                 : quantity == "angle" ? "rad"
+                                 : gyro                ? "rad/s"
+                                                       : "m/s^2";
+        yaxes.push_back(ojson{{"column", colname},
+                              {"label", signal ? label + ", " + c : label + " - reference, " + c.substr(1)},
+                              {"unit", unit}});
       }
     }
     std::string csv = header + "\n";
