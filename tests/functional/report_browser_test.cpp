@@ -2,8 +2,8 @@
 // the page of a run directory (report_run_dir.hpp: calibration and evaluation) is loaded from disk
 // (file://, no network), screenshotted, and every <img> checked to have loaded: a copy of the page
 // with a small script that, on the load event, writes "loaded/total" and the failed sources into
-// the body's attributes, read back with --dump-dom. One deliberately missing image in the copy
-// proves the check sees a failure.
+// the body's attributes, read back with --dump-dom in the same browser run as the screenshot. One
+// deliberately missing image in the copy proves the check sees a failure.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -48,9 +48,13 @@ TEST_CASE("the report loads in chromium with every image", "[report][browser]") 
       "document.body.setAttribute('data-broken', bad.join(' ')); });</script></body>";
   html.replace(html.rfind("</body>"), 7, script);
   cli::write_text(out + "/check.html", html);
+  // One browser start for both (about 8 s each here): the DOM after the load event, and a
+  // screenshot of the same page (the report plus the control image).
   const std::string dom = dir / "dom.html";
-  const std::string cmd = chromium(dir) + " --virtual-time-budget=10000 --dump-dom 'file://" + out +
-                          "/check.html' >'" + dom + "' 2>'" + (dir / "chromium.err") + "'";
+  const std::string png = dir / "page.png";
+  const std::string cmd =
+      chromium(dir) + " --window-size=1280,2000 --virtual-time-budget=10000 --dump-dom --screenshot='" + png +
+      "' 'file://" + out + "/check.html' >'" + dom + "' 2>'" + (dir / "chromium.err") + "'";
   REQUIRE(std::system(cmd.c_str()) == 0);
   const std::string body = cli::slurp(dom);
   INFO(cli::slurp(dir / "chromium.err"));
@@ -58,11 +62,7 @@ TEST_CASE("the report loads in chromium with every image", "[report][browser]") 
         std::string::npos);
   CHECK(body.find("data-broken=\"no-such-image.png\"") != std::string::npos);
 
-  // The screenshot of the page itself.
-  const std::string png = dir / "page.png";
-  const std::string shot = chromium(dir) + " --window-size=1280,2000 --screenshot='" + png + "' 'file://" +
-                           out + "/index.html' >/dev/null 2>&1";
-  REQUIRE(std::system(shot.c_str()) == 0);
+  // The screenshot of the page.
   const std::string bytes = cli::slurp(png);
   CHECK(bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0);
   CHECK(bytes.size() > 20000);  // a page with figures, not a blank one
