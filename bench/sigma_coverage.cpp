@@ -23,7 +23,8 @@
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
-//                                    initial period and over the motions)
+//                                    initial period and over the motions, and the static poses'
+//                                    scatter about the initial period's noise mean)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
@@ -164,11 +165,23 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
           ++nmo;
         }
       }
+      // The static-segment scatter: RMS over the static poses after the rest of (their noise mean -
+      // the rest's), what the issue compares the bias 1-sigma with.
+      double ss = 0.0;
+      for (std::size_t q = 1; q < r.poses.size(); ++q) {
+        double sq = 0.0;
+        for (std::size_t k = r.poses[q].begin; k < r.poses[q].end; ++k) {
+          Eigen::Vector3d w(rec.col("true_gx")[k], rec.col("true_gy")[k], rec.col("true_gz")[k]);
+          sq += rec.col(std::string("g") + "xyz"[i])[k] - (mg * w)(i)-spec.gyro.bias(i);
+        }
+        const double d = sq / double(r.poses[q].end - r.poses[q].begin) - si / double(ni);
+        ss += d * d;
+      }
       std::printf(
           "diag seed %llu axis %d err %.3e sigma %.3e prior_sigma(bias of r.gyro) e_init %.3e e_motion "
-          "%.3e\n",
+          "%.3e static-pose scatter %.3e\n",
           (unsigned long long)seed, i, r.gyro.bias(i) - spec.gyro.bias(i), r.gyro.bias_sigma(i),
-          si / double(ni), sm / double(nmo));
+          si / double(ni), sm / double(nmo), std::sqrt(ss / double(r.poses.size() - 1)));
     }
   }
 }

@@ -54,6 +54,7 @@ set(IMUCAL_TEST_LINKS
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json
+  lsq_flicker_kernel_test            imucal::calib
   multi_position_common_offset_test  imucal::calib imucal::sim
   multi_position_direction_dof_test  imucal::calib
   multi_position_gyro_start_test     imucal::calib

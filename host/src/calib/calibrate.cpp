@@ -39,6 +39,8 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
       r.pose = p.index;
       r.walk_kernel = p.walk_kernel;
       r.walk2 = gyro ? p.gyro_walk2(i) : p.accel_walk2(i);
+      for (const auto& w : p.windows) r.windows.push_back({w.file, w.t_start, w.t_end, w.samples});
+      r.flicker_c = gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i);
       rows[i].push_back(r);
     }
   }
@@ -75,7 +77,9 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                 {"matrix_units", "1 (dimensionless)"},
                 {"from",
                  "white + correlated noise (flicker, drift): each pose mean's variance = within-pose sample "
-                 "variance / samples + correlated_excess, propagated; 0 = not estimated"}};
+                 "variance / samples + correlated_excess, propagated; scale and cross-axis terms: the "
+                 "flicker of the pose means' differences from where their segments lie "
+                 "(calib/flicker_kernel.hpp); 0 = not estimated"}};
   j["sigma_white"] = {{"bias", vector3_json(est.bias_sigma_white)},
                       {"bias_units", units},
                       {"matrix", matrix3_json(est.matrix_sigma_white)},

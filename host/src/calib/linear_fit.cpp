@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "calib/flicker_kernel.hpp"
+
 namespace imucal::host::calib {
 namespace {
 
@@ -17,6 +19,55 @@ Eigen::MatrixXd weighted_design(const std::vector<FitRow>& rows, Eigen::VectorXd
     if (y) (*y)(k) = s * rows[k].y;
   }
   return a;
+}
+
+// The flicker's meat V Sigma V^T (linear_fit.hpp) of one output row; false when a row has no
+// windows (then the independent / common excess is used).
+bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat) {
+  struct W {
+    FitWindow w;
+    Eigen::Vector4d v;  // the window's weight in the parameters (before N^-1)
+    double c;
+  };
+  std::vector<W> all;
+  for (const auto& r : rows) {
+    if (r.windows.empty()) return false;
+    double nk = 0.0;
+    for (const auto& w : r.windows) nk += w.samples;
+    if (!(nk > 0.0)) return false;
+    Eigen::Vector4d ak;
+    ak << r.x, 1.0;
+    for (const auto& w : r.windows)
+      all.push_back({w, r.n * ak * (w.samples / nk), std::max(0.0, r.flicker_c)});
+  }
+  meat.setZero();
+  std::map<std::size_t, std::vector<std::size_t>> by_file;
+  for (std::size_t j = 0; j < all.size(); ++j) by_file[all[j].w.file].push_back(j);
+  const double two_ln2 = 2.0 * std::log(2.0);
+  for (const auto& f : by_file) {
+    const std::vector<std::size_t>& idx = f.second;
+    const double c = all[idx.front()].c;
+    if (!(c > 0.0)) continue;
+    const double h = c / two_ln2;
+    const std::size_t n = idx.size();
+    Eigen::MatrixXd k(n, n);
+    Eigen::VectorXd m(n);
+    double total = 0.0;
+    for (std::size_t a = 0; a < n; ++a) total += all[idx[a]].w.samples;
+    for (std::size_t a = 0; a < n; ++a) {
+      m(a) = all[idx[a]].w.samples / total;
+      for (std::size_t b = 0; b < n; ++b) {
+        const FitWindow &wa = all[idx[a]].w, &wb = all[idx[b]].w;
+        k(a, b) = flicker_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end);
+      }
+    }
+    const double kappa = c * m.squaredNorm() / h - m.dot(k * m);
+    Eigen::MatrixXd v(4, n);
+    for (std::size_t a = 0; a < n; ++a) v.col(a) = all[idx[a]].v;
+    const Eigen::MatrixXd sigma = h * (k.array() + kappa).matrix();
+    meat += v * sigma * v.transpose();
+  }
+  return true;
 }
 
 }  // namespace
@@ -59,6 +110,12 @@ SensorEstimate fit_rows(const SensorRows& rows) {
     for (const auto& g : common) meat_common += g.second * g.second.transpose();
     const Eigen::Matrix4d cov_common = ninv * meat_common * ninv;
     Eigen::Matrix4d cov = cov_indep.diagonal().cwiseMax(cov_common.diagonal()).asDiagonal();
+    // The flicker from where the segments lie, when every row gives them (linear_fit.hpp).
+    Eigen::Matrix4d meat_flicker;
+    if (flicker_meat(rows[i], meat_flicker)) {
+      const Eigen::Matrix4d cov_flicker = ninv * (meat_white + meat_flicker) * ninv;
+      for (int j = 0; j < 3; ++j) cov(j, j) = cov_flicker(j, j);  // the bias keeps the larger of the two
+    }
     // The random walk: correlated across every pose of one recording (random_walk_noise.hpp).
     Eigen::Matrix4d meat_walk = Eigen::Matrix4d::Zero();
     bool walk = false;

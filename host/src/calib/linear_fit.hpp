@@ -7,11 +7,23 @@
 // within the pose, c_ki the correlated excess of correlated_noise.hpp), so row i's parameters have
 // covariance (sandwich through the normal equations, weights n_k)
 //   C_i = (A W A^T)^-1 (sum_k n_k^2 v_k a_k a_k^T) (A W A^T)^-1
-// with the excess either independent from pose to pose or common to all poses of one recording
+// The scale and cross-axis terms, when every row gives its segments' windows and the recordings'
+// excess c (flicker_c): the excess is flicker with the generalised covariance of
+// flicker_kernel.hpp, exact for every combination of window means whose weights sum to zero within
+// a recording (the two-point slopes of classical.cpp are such differences); the level of each
+// recording (its sample-weighted mean over its windows), which a term of poses pooled from several
+// recordings also weighs, has the pooled pose's variance c sum_j mbar_j^2 (correlated_noise.hpp):
+//   cov(z_j, z_m) = h (k(j, m) + kappa_f)   (windows j, m of recording f; 0 across recordings)
+//   h = c / (2 ln 2),  kappa_f = c |mbar_f|^2 / h - mbar_f^T K_f mbar_f,  mbar_f,j = n_j / N_f
+//   C_i = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + V Sigma V^T) (A W A^T)^-1,
+//   V_pj = n_k a_k,p n_j / N_k   (window j of pose k: its share of the pose mean)
+// A bias is no such difference: its flicker about the true bias depends on the flicker below the
+// recordings' frequencies, which they do not show. It (and every term when a row has no windows)
+// keeps the excess either independent from pose to pose or common to all poses of one recording
 // (slow flicker, drift: files independent; each pose's share of a file by its samples),
 //   C_i,common = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + sum_f g_f g_f^T) (A W A^T)^-1,
 //   g_f = sum_k n_k share_kf sqrt(c_ki) a_k,
-// and the larger variance of the two per parameter, plus (when the rows carry a random walk K) the walk's
+// the larger variance of the two per parameter; plus (when the rows carry a random walk K) the walk's
 //   (A W A^T)^-1 (sum_k sum_l n_k n_l K^2 G_kl a_k a_l^T) (A W A^T)^-1     (random_walk_noise.hpp)
 // -> matrix_sigma / bias_sigma; with c = 0 (white noise
 // alone) -> matrix_sigma_white / bias_sigma_white. Units: M dimensionless, b and residuals in the sensor's
@@ -26,6 +38,13 @@
 
 namespace imucal::host::calib {
 
+// One segment of a pose (a window of a recording; calib/observations.hpp PoseWindow).
+struct FitWindow {
+  std::size_t file = 0;
+  double t_start = 0.0, t_end = 0.0;  // s
+  double samples = 0.0;
+};
+
 struct FitRow {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();  // true input
   double y = 0.0;                               // pose mean of this output axis
@@ -37,6 +56,10 @@ struct FitRow {
   std::size_t pose = 0;             // the pose's index (into walk_kernel)
   std::vector<double> walk_kernel;  // G(this pose, q) over every pose q, s; empty: no walk
   double walk2 = 0.0;               // K^2 of this output axis, units^2 / s
+  // The flicker from where the pose's segments lie (flicker_kernel.hpp): its windows and the
+  // recordings' excess c of this output axis (units^2); empty: the independent / common excess.
+  std::vector<FitWindow> windows;
+  double flicker_c = 0.0;
 };
 using SensorRows = std::array<std::vector<FitRow>, 3>;  // by output axis
 
