@@ -110,7 +110,8 @@ TEST_CASE("lsq: the bias keeps the larger of the independent and common excess; 
       r.flicker_c = 0.0;
       r.excess = 0.0;
     }
-  const calib::SensorEstimate a = calib::fit_rows(with), b = calib::fit_rows(without), w = calib::fit_rows(white);
+  const calib::SensorEstimate a = calib::fit_rows(with), b = calib::fit_rows(without),
+                              w = calib::fit_rows(white);
   for (int i = 0; i < 3; ++i) {
     CHECK(a.bias_sigma(i) == Approx(b.bias_sigma(i)).epsilon(1e-12));
     CHECK(a.bias(i) == Approx(b.bias(i)).margin(1e-15));
