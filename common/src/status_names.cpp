@@ -1,8 +1,17 @@
 // Names of the status codes of status.h.
 #include "imucal/status.h"
 
+#include <cstring>
+#include <type_traits>
+
+// The switch is on the argument's integer, not the enum: a C caller may pass any int, and in C++
+// reading a value beyond the enumerators' bit range (0..31 here) as imucal_status_t is undefined
+// (UBSan: "load of value 99, which is not a valid value for type 'imucal_status_t'"). Same as
+// enum_value() in target/src/slot_format.hpp.
 extern "C" const char* imucal_status_name(imucal_status_t status) {
-  switch (status) {
+  std::underlying_type_t<imucal_status_t> value;
+  std::memcpy(&value, &status, sizeof value);
+  switch (value) {
     case IMUCAL_OK: return "ok";
     case IMUCAL_ERR_NULL: return "null argument";
     case IMUCAL_ERR_TRUNCATED: return "truncated blob";

@@ -10,6 +10,7 @@
 
 #include "calib/multi_position.hpp"
 #include "io/errors.hpp"
+#include "sim/gaussian_rng.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
 
@@ -109,4 +110,32 @@ TEST_CASE("multi-position requires the initial static time", "[multi_position]")
   const Recording rec = sim::simulate_multi_position(sim::xsens_mti_g710(), 3, {});
   calib::MultiPositionOptions opt;
   CHECK_THROWS_WITH(calib::calibrate_multi_position(rec, opt), Catch::Contains("--init-static"));
+}
+
+TEST_CASE("a seed gives the same simulated poses whatever the compiler", "[multi_position][sim]") {
+  // The first random pose (index 6, after the six cardinal ones) is the up-vector (x, y, z) / |.| of
+  // three normal draws of stream 7 taken in the order z, y, x after the six cardinal poses' yaws.
+  // They were once the arguments of one call, whose order of evaluation C++ leaves open: gcc drew
+  // z first, clang x first, so one seed simulated two different sessions (and multi_position's
+  // round trip above checked another realisation in the clang build).
+  const sim::ImuSpec spec = sim::xsens_mti_g710();
+  sim::MultiPositionScenario sc;
+  sc.poses = 6;
+  sc.noise = false;
+  const Recording rec = sim::simulate_multi_position(spec, 42, sc);
+  sim::GaussianRng rng(42, 7);
+  for (int i = 0; i < 6; ++i) rng.uniform_open();  // the yaws of poses 0..5
+  const double z = rng.normal();
+  const double y = rng.normal();
+  const double x = rng.normal();
+  const Eigen::Vector3d up = Eigen::Vector3d(x, y, z).normalized();
+  const long n0 = std::lround(sc.init_static_s * spec.rate_hz);
+  const long turn = std::lround(sc.turn_s * spec.rate_hz), hold = std::lround(sc.hold_s * spec.rate_hz);
+  const auto k = static_cast<std::size_t>(n0 + 6 * (turn + hold) - 1);  // last sample of pose 6's hold
+  REQUIRE(rec.numeric.at("true_az").size() > k);
+  // At rest the true specific force is g times the body up-vector (m/s^2).
+  const Eigen::Vector3d f(rec.numeric.at("true_ax")[k], rec.numeric.at("true_ay")[k],
+                          rec.numeric.at("true_az")[k]);
+  INFO("true f " << f.transpose() << " m/s2, expected " << (spec.gravity() * up).transpose());
+  CHECK((f - spec.gravity() * up).norm() < 1e-9);
 }

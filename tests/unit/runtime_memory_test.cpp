@@ -267,4 +267,7 @@ TEST_CASE("every status keeps its name", "[status]") {
   }
   CHECK(IMUCAL_ERR_SENSOR_MISMATCH == 18);
   CHECK(IMUCAL_ERR_ARENA == 19);
+  // Values a C caller may pass beyond the enumerators (run under UBSan: no enum load of them).
+  CHECK(std::string(imucal_status_name(static_cast<imucal_status_t>(20))) == "unknown status");
+  CHECK(std::string(imucal_status_name(static_cast<imucal_status_t>(99))) == "unknown status");
 }

@@ -28,7 +28,13 @@ std::vector<Eigen::Quaterniond> orientations(int n, std::uint64_t seed) {
       up_b = Eigen::Vector3d::Zero();
       up_b(i / 2) = i % 2 ? -1.0 : 1.0;
     } else {
-      up_b = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+      // One draw a statement: the order of a call's arguments is unspecified (gcc evaluated the
+      // former Vector3d(rng.normal(), rng.normal(), rng.normal()) right to left, clang left to
+      // right: one seed, two pose sets). z, y, x is gcc's order, so its realisations are unchanged.
+      const double z = rng.normal();
+      const double y = rng.normal();
+      const double x = rng.normal();
+      up_b = Eigen::Vector3d(x, y, z).normalized();
     }
     // q_nb maps body to nav: q_nb * up_b = up_n, then a yaw about Up.
     const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(up_b, up_n);
