@@ -142,3 +142,26 @@ TEST_CASE("deviation names round-trip", "[allan]") {
   for (Deviation d : all_deviations()) CHECK(parse_deviation(name(d)) == d);
   CHECK(!parse_deviation("avar"));
 }
+
+TEST_CASE("compute_at gives compute's values bit for bit at every factor", "[allan]") {
+  // Long enough for the sweep's stretches (32768 terms) and its four-block kernel, with a length
+  // that is not a multiple of 4 or of the block, and factors in any order, repeated, and past the
+  // last one that has terms.
+  const std::vector<double> x = rate_to_phase(white(300007, 1.0, 17), 0.01);
+  const std::vector<std::size_t> ms = {1,     2, 3,     4,      7,      4096,   5000,
+                                       16384, 1, 33333, 100000, 149999, 150003, 400000};
+  for (Deviation d : all_deviations()) {
+    const std::vector<DevPoint> at = compute_at(d, x, 0.01, ms);
+    REQUIRE(at.size() == ms.size());
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const DevPoint one = compute(d, x, 0.01, ms[k]);
+      INFO(name(d) << " m = " << ms[k]);
+      CHECK(at[k].n == one.n);
+      if (one.n == 0) {
+        CHECK(std::isnan(at[k].value));
+      } else {
+        CHECK(at[k].value == one.value);  // the same roundings, not merely close
+      }
+    }
+  }
+}

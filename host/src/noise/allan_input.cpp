@@ -45,6 +45,7 @@ std::vector<double> text_column(const Recording& rec, const std::string& name) {
 }
 
 void transform(std::vector<double>& v, long double offset, long double scale) {
+  if (offset == 0.0L && scale == 1.0L) return;  // (x - 0) * 1 is x exactly: skip the pass
   for (double& x : v) x = static_cast<double>((static_cast<long double>(x) - offset) * scale);
 }
 
@@ -58,6 +59,7 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
   const bool column = opt.format == "column" || opt.format == "npy";  // offset/scale applied in the reader
   readers::ReadOptions ro = opt.read;
   ro.need_sensors = false;
+  ro.make_time = false;  // only the rate is used here: no 8-bytes-a-row t column made from it
   ro.allow_non_finite = false;
   ro.rate_hz = tau0 ? std::optional<double>(1.0 / *tau0) : std::nullopt;
   if (column) {

@@ -54,6 +54,97 @@ DevPoint oadev(const std::vector<double>& x, ld tau, std::size_t m, std::size_t 
   return finish(s, 2.0L * tau * tau * n, n);
 }
 
+// OADEV at many factors in one sweep: x is walked in stretches of kSweep terms and every factor's
+// terms of a stretch are summed before the next stretch, so the stretch of x[i] stays in cache for
+// all factors (before: one full pass over x per factor, three streams from memory each). Within a
+// stretch each factor's terms go through the same 4096-term blocks, the same four partial sums
+// (now the four lanes of one vector: lane j holds s_j of sum_squares) and the same long double
+// block total as sum_squares, so every value is bit for bit compute()'s. Four blocks run side by
+// side (independent sums: the order of the additions in each is unchanged), which keeps four
+// chains of additions in flight instead of one. GCC on x86-64 also builds an AVX2 copy of the two
+// kernels (no FMA: the same roundings) picked at load time for CPUs that have it.
+using v4 = double __attribute__((vector_size(32)));
+constexpr std::size_t kBlock = 4096;
+
+// Unaligned loads of four doubles (the way the x86 intrinsics headers define __m256d_u); no vector
+// is passed or returned by value, so no -Wpsabi ABI question.
+using v4u = double __attribute__((vector_size(32), aligned(8), may_alias));
+#define IMUCAL_LOAD4(p) (*reinterpret_cast<const v4u*>(p))
+
+inline ld block_total(const v4& s) { return (static_cast<ld>(s[0]) + s[1]) + (static_cast<ld>(s[2]) + s[3]); }
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define IMUCAL_OADEV_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define IMUCAL_OADEV_CLONES
+#endif
+
+// Block sums of four full blocks starting at i0, i0 + kBlock, ... (i0 a multiple of 4).
+IMUCAL_OADEV_CLONES
+void oadev_four_blocks(const double* a, const double* b, const double* c, std::size_t i0, ld* t) {
+  v4 s0 = {0.0, 0.0, 0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0;
+  for (std::size_t i = i0; i < i0 + kBlock; i += 4) {
+    const v4 d0 = (IMUCAL_LOAD4(c + i) - 2.0 * IMUCAL_LOAD4(b + i)) + IMUCAL_LOAD4(a + i);
+    const v4 d1 =
+        (IMUCAL_LOAD4(c + i + kBlock) - 2.0 * IMUCAL_LOAD4(b + i + kBlock)) + IMUCAL_LOAD4(a + i + kBlock);
+    const v4 d2 = (IMUCAL_LOAD4(c + i + 2 * kBlock) - 2.0 * IMUCAL_LOAD4(b + i + 2 * kBlock)) +
+                  IMUCAL_LOAD4(a + i + 2 * kBlock);
+    const v4 d3 = (IMUCAL_LOAD4(c + i + 3 * kBlock) - 2.0 * IMUCAL_LOAD4(b + i + 3 * kBlock)) +
+                  IMUCAL_LOAD4(a + i + 3 * kBlock);
+    s0 += d0 * d0;
+    s1 += d1 * d1;
+    s2 += d2 * d2;
+    s3 += d3 * d3;
+  }
+  *t += block_total(s0);
+  *t += block_total(s1);
+  *t += block_total(s2);
+  *t += block_total(s3);
+}
+
+// Block sum of terms [i0, e) (i0 a multiple of 4, e - i0 <= kBlock).
+IMUCAL_OADEV_CLONES
+void oadev_one_block(const double* a, const double* b, const double* c, std::size_t i0, std::size_t e,
+                     ld* t) {
+  v4 s = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = i0;
+  for (; i + 4 <= e; i += 4) {
+    const v4 d = (IMUCAL_LOAD4(c + i) - 2.0 * IMUCAL_LOAD4(b + i)) + IMUCAL_LOAD4(a + i);
+    s += d * d;
+  }
+  for (; i < e; ++i) {
+    const double d = (c[i] - 2.0 * b[i]) + a[i];
+    s[0] += d * d;
+  }
+  *t += block_total(s);
+}
+
+void oadev_sweep(const std::vector<double>& x, double tau0, const std::vector<std::size_t>& ms,
+                 const std::vector<std::size_t>& ns, std::vector<DevPoint>& out) {
+  constexpr std::size_t kSweep = 8 * kBlock;  // 256 KiB of x[i]: stays in L2 while every factor runs
+  std::vector<ld> total(ms.size(), 0.0L);
+  std::size_t n_max = 0;
+  for (std::size_t n : ns) n_max = std::max(n_max, n);
+  const double* p = x.data();
+  for (std::size_t s = 0; s < n_max; s += kSweep) {
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const std::size_t n = ns[k];
+      if (s >= n) continue;
+      const double* b = p + ms[k];
+      const double* c = p + 2 * ms[k];
+      const std::size_t stop = std::min(n, s + kSweep);
+      std::size_t bb = s;
+      for (; bb + 4 * kBlock <= stop; bb += 4 * kBlock) oadev_four_blocks(p, b, c, bb, &total[k]);
+      for (; bb < stop; bb += kBlock) oadev_one_block(p, b, c, bb, std::min(stop, bb + kBlock), &total[k]);
+    }
+  }
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    if (ns[k] == 0) continue;
+    const ld tau = static_cast<ld>(tau0) * static_cast<ld>(ms[k]);
+    out[k] = finish(total[k], 2.0L * tau * tau * ns[k], ns[k]);
+  }
+}
+
 DevPoint adev(const std::vector<double>& x, ld tau, std::size_t m, std::size_t n) {
   const double* p = x.data();
   const ld s = sum_squares(n, [&](std::size_t k) {
@@ -203,6 +294,19 @@ DevPoint compute(Deviation d, const std::vector<double>& x, double tau0, std::si
     case Deviation::totdev: return totdev(x, tau, m, n);
   }
   return {std::numeric_limits<double>::quiet_NaN(), 0};
+}
+
+std::vector<DevPoint> compute_at(Deviation d, const std::vector<double>& x, double tau0,
+                                 const std::vector<std::size_t>& ms) {
+  std::vector<DevPoint> out(ms.size(), DevPoint{std::numeric_limits<double>::quiet_NaN(), 0});
+  if (d != Deviation::oadev) {
+    for (std::size_t k = 0; k < ms.size(); ++k) out[k] = compute(d, x, tau0, ms[k]);
+    return out;
+  }
+  std::vector<std::size_t> ns(ms.size());
+  for (std::size_t k = 0; k < ms.size(); ++k) ns[k] = term_count(d, x.size(), ms[k]);
+  oadev_sweep(x, tau0, ms, ns, out);
+  return out;
 }
 
 }  // namespace imucal::host::noise

@@ -43,4 +43,10 @@ std::size_t term_count(Deviation d, std::size_t n_phase, std::size_t m);
 // The deviation at tau = m * tau0 from phase x (N points). n = 0 and value NaN if no terms.
 DevPoint compute(Deviation d, const std::vector<double>& x, double tau0, std::size_t m);
 
+// compute(d, x, tau0, m) for every m of ms (any order, repeats allowed), bit for bit the same
+// values. OADEV runs all factors in one cache-blocked sweep over x (deviation.cpp), several times
+// faster than one compute() per factor on records larger than the cache; the others call compute().
+std::vector<DevPoint> compute_at(Deviation d, const std::vector<double>& x, double tau0,
+                                 const std::vector<std::size_t>& ms);
+
 }  // namespace imucal::host::noise

@@ -2,6 +2,7 @@
 #include "noise/noise_fit.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "io/errors.hpp"
 #include "noise/deviation.hpp"
@@ -59,10 +60,17 @@ const AllanCurvePoint& NoiseFit::last_used() const {
 }
 
 NoiseFit fit_noise(const std::vector<double>& x, double tau0, const FitRange& range) {
+  return fit_noise_oadev(compute_at(Deviation::oadev, x, tau0, fit_factors(x.size())), x.size(), tau0, range);
+}
+
+NoiseFit fit_noise_oadev(const std::vector<DevPoint>& oadev, std::size_t N, double tau0,
+                         const FitRange& range) {
   std::vector<AllanCurvePoint> pts;
-  const std::size_t N = x.size();
-  for (std::size_t m : fit_factors(N)) {
-    const DevPoint p = compute(Deviation::oadev, x, tau0, m);
+  const std::vector<std::size_t> ms = fit_factors(N);
+  if (oadev.size() != ms.size()) throw std::logic_error("fit_noise_oadev: OADEV not at fit_factors(n_phase)");
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    const std::size_t m = ms[k];
+    const DevPoint p = oadev[k];
     if (p.n == 0 || !(p.value > 0.0)) continue;
     AllanCurvePoint c;
     c.tau = tau0 * static_cast<double>(m);

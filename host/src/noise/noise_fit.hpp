@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "noise/deviation.hpp"
+
 namespace imucal::host::noise {
 
 struct NoiseTerms {
@@ -74,6 +76,11 @@ std::vector<std::size_t> fit_factors(std::size_t n_phase);
 // Fits the five terms to OADEV of phase x (N points, tau0 s) over `range`. Throws InputError
 // when fewer than 5 points are available (record too short, or a constant channel).
 NoiseFit fit_noise(const std::vector<double>& x, double tau0, const FitRange& range = {});
+
+// The same fit from OADEV already computed at fit_factors(n_phase) (oadev[k] at factor k of that
+// list, as compute_at gives it), so a caller that needs OADEV at other factors too sweeps x once.
+NoiseFit fit_noise_oadev(const std::vector<DevPoint>& oadev, std::size_t n_phase, double tau0,
+                         const FitRange& range = {});
 
 // Fits the `used` points. n_phase > 0: each pass weights a point by edf / 2 of the previous pass's
 // dominant noise type (white FM first); n_phase = 0: the points' own weights throughout.

@@ -134,8 +134,10 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
     }
     rec.column_order.push_back(n);
     std::vector<double>& v = rec.numeric[n];
-    v.reserve(rows);
-    huge_pages(v.data(), rows * sizeof(double));
+    // One slot more than the rows: `imucal allan` turns rate into rows + 1 phase points in place
+    // (noise/phase.hpp) without a second 8-bytes-a-row array and a copy.
+    v.reserve(rows + 1);
+    huge_pages(v.data(), (rows + 1) * sizeof(double));
     kept.push_back({i, n, &v, n != kTimeColumn && n != kCounterColumn});
   }
   if (kept.empty()) throw InputError(path + ": every column is skipped ('-')");

@@ -143,7 +143,7 @@ Recording read_recording(const std::string& format, const std::string& path, con
     throw InputError("unknown --format '" + format + "' (expected " + format_names_text() + ")");
   apply_nominal_scale(r, u);
   if (r.has(kTimeColumn) || r.has(kCounterColumn) || opt.rate_hz || opt.need_sensors)
-    settle_time_base(r, opt.rate_hz, opt.warn);
+    settle_time_base(r, opt.rate_hz, opt.warn, opt.make_time);
   return r;
 }
 

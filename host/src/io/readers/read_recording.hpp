@@ -34,6 +34,9 @@ struct ReadOptions {
   long double column_offset = 0.0L, column_scale = 1.0L;  // column: (v - offset) * scale
   bool allow_non_finite = false;  // csv: NaN / inf accepted in the sensor columns (apply, evaluate)
   bool need_sensors = true;       // false: any named columns will do (allan of a `value` column)
+  // false: a file with neither t nor a counter gets no t column made from the rate (only the
+  // rate_hz metadata): for commands that need the sample interval alone (allan).
+  bool make_time = true;
   // Warnings (dropped samples, gaps in t, t and counter disagreeing): one line each, no prefix.
   // Unset: they are dropped (the metadata keeps the counts).
   std::function<void(const std::string&)> warn;

@@ -68,7 +68,7 @@ std::string seconds(double v) {
 }  // namespace
 
 TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
-                                const std::function<void(const std::string&)>& warn) {
+                                const std::function<void(const std::string&)>& warn, bool make_time) {
   TimeBaseReport r;
   if (rate_hz && (!(*rate_hz > 0.0) || !std::isfinite(*rate_hz))) {
     throw InputError(rec.source + ": sample rate must be positive, got " + format_number(*rate_hz));
@@ -101,6 +101,13 @@ TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
     if (!rate) {
       throw InputError(rec.source + ": no 't' column: pass --rate HZ (t = " +
                        (has_counter ? "counter" : "row") + " / rate)");
+    }
+    if (!make_time && !has_counter) {
+      r.time_source = "row";
+      r.period_s = 1.0 / *rate;
+      rec.metadata["rate_hz"] = format_number(*rate);
+      rec.metadata["time_source"] = r.time_source;
+      return r;
     }
     std::vector<double> t(n);
     for (std::size_t i = 0; i < n; ++i) t[i] = (has_counter ? counter[i] - counter[0] : double(i)) / *rate;

@@ -40,8 +40,10 @@ struct TimeBaseReport {
 
 // Completes t (see above), checks it and the counter, records the metadata, and hands one line
 // per finding to `warn` (when set). Throws InputError naming the file and line on a counter that
-// goes back or repeats, or a missing rate.
+// goes back or repeats, or a missing rate. make_time false: a recording with neither t nor a
+// counter gets no t column (8 bytes a row that a command needing only the rate would not read),
+// only its rate_hz and time_source = row metadata.
 TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
-                                const std::function<void(const std::string&)>& warn);
+                                const std::function<void(const std::string&)>& warn, bool make_time = true);
 
 }  // namespace imucal::host::readers
