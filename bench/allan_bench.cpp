@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "noise/deviation.hpp"
+#include "noise/noise_fit.hpp"
 #include "noise/phase.hpp"
 #include "noise/tau_grid.hpp"
 
@@ -81,5 +82,19 @@ int main(int argc, char** argv) {
     }
     std::printf("  %-6s %2zu octave taus on 1 axis: %.2f s CPU\n", name(d), k, cpu_seconds() - c1);
   }
+  // What `imucal allan` runs per axis: OADEV at the octave taus and the fit's ~10 per decade in one
+  // cache-blocked sweep (compute_at), beside the same factors one compute() each.
+  std::vector<std::size_t> ms = averaging_factors(TauSpec{}, Deviation::oadev, x.size(), tau0);
+  for (std::size_t m : fit_factors(x.size())) ms.push_back(m);
+  const double c2 = cpu_seconds();
+  for (const DevPoint& p : compute_at(Deviation::oadev, x, tau0, ms)) checksum += p.value;
+  const double sweep = cpu_seconds() - c2;
+  const double c3 = cpu_seconds();
+  for (std::size_t m : ms) checksum += compute(Deviation::oadev, x, tau0, m).value;
+  const double single = cpu_seconds() - c3;
+  std::printf(
+      "OADEV at %zu factors (octave + fit) on 1 axis: one sweep %.2f s CPU, one pass per factor %.2f s "
+      "CPU (%.1fx)   [checksum %.6g]\n",
+      ms.size(), sweep, single, single / sweep, checksum);
   return 0;
 }

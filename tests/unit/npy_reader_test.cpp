@@ -213,4 +213,14 @@ TEST_CASE("npy: refusals name the file and what to do") {
   refused("nan.npy", npy_file(hdr6, nan), "row 1, column 'ay': value is nan");
   const auto p = write(d, "nan_ok.npy", npy_file(hdr6, nan));
   CHECK(std::isnan(read_npy(p, {}, 0.0L, 1.0L, true).col("ay")[0]));
+  // Two bad values: the first in row order is named (an inf in row 2's first column loses to
+  // the nan of row 1's fifth), as the row-by-row check met them before the float64 fast path.
+  std::string two = nan;
+  const double inf = HUGE_VAL;
+  std::memcpy(&two[8 * 6], &inf, 8);
+  refused("two.npy", npy_file(hdr6, two), "row 1, column 'ay': value is nan");
+  std::string late = six;
+  std::memcpy(&late[8 * 6], &inf, 8);
+  std::memcpy(&late[8 * 10], &q, 8);
+  refused("late.npy", npy_file(hdr6, late), "row 2, column 'gx': value is inf");
 }

@@ -177,10 +177,36 @@ Recording read_npy(const std::string& path, const std::vector<std::string>& name
   } else {
     const std::size_t per = std::max<std::size_t>(1, block_bytes / row_bytes);
     std::vector<unsigned char> buf(per * row_bytes);
+    const NpyScalar& t0 = h.fields[0].type;
+    const bool plain_f8 = !h.structured && t0.kind == 'f' && t0.bytes == 8 && !t0.byte_swap && !transform;
     for (std::size_t r0 = 0; r0 < rows; r0 += per) {
       const std::size_t n = std::min(per, rows - r0);
       if (std::fread(buf.data(), row_bytes, n, f.get()) != n)
         throw InputError(path + ": read error in the data");
+      if (plain_f8) {
+        // numpy.save's common case (float64 in this machine's byte order, no offset or scale):
+        // each number is copied as it is, then checked finite as store() does; the first bad one
+        // in row order (then column order, as store() meets them) is refused with store()'s message.
+        std::size_t bad_row = n;
+        const Column* bad = nullptr;
+        for (const Column& c : kept) {
+          const unsigned char* src = buf.data() + c.field * 8;
+          std::vector<double>& out = *c.out;
+          const std::size_t at = out.size();
+          out.resize(at + n);
+          double* dst = out.data() + at;
+          for (std::size_t r = 0; r < n; ++r) std::memcpy(dst + r, src + r * row_bytes, 8);
+          if (allow_non_finite && c.transformed) continue;
+          for (std::size_t r = 0; r < std::min(n, bad_row + 1); ++r) {
+            if (!std::isfinite(dst[r])) {
+              if (r < bad_row) bad_row = r, bad = &c;
+              break;
+            }
+          }
+        }
+        if (bad != nullptr) store(*bad, (*bad->out)[bad->out->size() - n + bad_row], r0 + bad_row);
+        continue;
+      }
       for (std::size_t r = 0; r < n; ++r) {
         const unsigned char* row = buf.data() + r * row_bytes;
         for (const Column& c : kept) {
