@@ -328,6 +328,17 @@ inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __
 }
 
 #if IMUCAL_NN_PANEL_ASM
+// One column of an 8-row block: s0-s7 += (s8-s15 or s16-s23) * x, x the register named by the
+// string argument ("s24" ...): eight VFMA, as text for the assembly below.
+// clang-format off
+#define IMUCAL_M4F_VFMA8(w0, w1, w2, w3, w4, w5, w6, w7, x) \
+  "vfma.f32 s0, " w0 ", " x "\n\t" "vfma.f32 s1, " w1 ", " x "\n\t" \
+  "vfma.f32 s2, " w2 ", " x "\n\t" "vfma.f32 s3, " w3 ", " x "\n\t" \
+  "vfma.f32 s4, " w4 ", " x "\n\t" "vfma.f32 s5, " w5 ", " x "\n\t" \
+  "vfma.f32 s6, " w6 ", " x "\n\t" "vfma.f32 s7, " w7 ", " x "\n\t"
+#define IMUCAL_M4F_VFMA8_LO(x) IMUCAL_M4F_VFMA8("s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", x)
+#define IMUCAL_M4F_VFMA8_HI(x) IMUCAL_M4F_VFMA8("s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", x)
+// clang-format on
 // Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
 // VLDMIA for the weights and x. s0-s31 (8 rows) or s0-s27 (4 rows) are clobbered (the compiler
 // saves s16 and up as the ABI wants).
@@ -346,73 +357,17 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "1:\n\t"
       "vldmia %[x]!, {s24-s31}\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s24\n\t"
-      "vfma.f32 s1, s9, s24\n\t"
-      "vfma.f32 s2, s10, s24\n\t"
-      "vfma.f32 s3, s11, s24\n\t"
-      "vfma.f32 s4, s12, s24\n\t"
-      "vfma.f32 s5, s13, s24\n\t"
-      "vfma.f32 s6, s14, s24\n\t"
-      "vfma.f32 s7, s15, s24\n\t"
-      "vfma.f32 s0, s16, s25\n\t"
-      "vfma.f32 s1, s17, s25\n\t"
-      "vfma.f32 s2, s18, s25\n\t"
-      "vfma.f32 s3, s19, s25\n\t"
-      "vfma.f32 s4, s20, s25\n\t"
-      "vfma.f32 s5, s21, s25\n\t"
-      "vfma.f32 s6, s22, s25\n\t"
-      "vfma.f32 s7, s23, s25\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s26\n\t"
-      "vfma.f32 s1, s9, s26\n\t"
-      "vfma.f32 s2, s10, s26\n\t"
-      "vfma.f32 s3, s11, s26\n\t"
-      "vfma.f32 s4, s12, s26\n\t"
-      "vfma.f32 s5, s13, s26\n\t"
-      "vfma.f32 s6, s14, s26\n\t"
-      "vfma.f32 s7, s15, s26\n\t"
-      "vfma.f32 s0, s16, s27\n\t"
-      "vfma.f32 s1, s17, s27\n\t"
-      "vfma.f32 s2, s18, s27\n\t"
-      "vfma.f32 s3, s19, s27\n\t"
-      "vfma.f32 s4, s20, s27\n\t"
-      "vfma.f32 s5, s21, s27\n\t"
-      "vfma.f32 s6, s22, s27\n\t"
-      "vfma.f32 s7, s23, s27\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s28\n\t"
-      "vfma.f32 s1, s9, s28\n\t"
-      "vfma.f32 s2, s10, s28\n\t"
-      "vfma.f32 s3, s11, s28\n\t"
-      "vfma.f32 s4, s12, s28\n\t"
-      "vfma.f32 s5, s13, s28\n\t"
-      "vfma.f32 s6, s14, s28\n\t"
-      "vfma.f32 s7, s15, s28\n\t"
-      "vfma.f32 s0, s16, s29\n\t"
-      "vfma.f32 s1, s17, s29\n\t"
-      "vfma.f32 s2, s18, s29\n\t"
-      "vfma.f32 s3, s19, s29\n\t"
-      "vfma.f32 s4, s20, s29\n\t"
-      "vfma.f32 s5, s21, s29\n\t"
-      "vfma.f32 s6, s22, s29\n\t"
-      "vfma.f32 s7, s23, s29\n\t"
+      IMUCAL_M4F_VFMA8_LO("s28")
+      IMUCAL_M4F_VFMA8_HI("s29")
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s30\n\t"
-      "vfma.f32 s1, s9, s30\n\t"
-      "vfma.f32 s2, s10, s30\n\t"
-      "vfma.f32 s3, s11, s30\n\t"
-      "vfma.f32 s4, s12, s30\n\t"
-      "vfma.f32 s5, s13, s30\n\t"
-      "vfma.f32 s6, s14, s30\n\t"
-      "vfma.f32 s7, s15, s30\n\t"
-      "vfma.f32 s0, s16, s31\n\t"
-      "vfma.f32 s1, s17, s31\n\t"
-      "vfma.f32 s2, s18, s31\n\t"
-      "vfma.f32 s3, s19, s31\n\t"
-      "vfma.f32 s4, s20, s31\n\t"
-      "vfma.f32 s5, s21, s31\n\t"
-      "vfma.f32 s6, s22, s31\n\t"
-      "vfma.f32 s7, s23, s31\n\t"
+      IMUCAL_M4F_VFMA8_LO("s30")
+      IMUCAL_M4F_VFMA8_HI("s31")
       "subs %[m], %[m], #1\n\t"
       "bne 1b\n"
       "2:\n\t"
@@ -420,73 +375,24 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "beq 3f\n\t"
       "vldmia %[x]!, {s24-s27}\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s24\n\t"
-      "vfma.f32 s1, s9, s24\n\t"
-      "vfma.f32 s2, s10, s24\n\t"
-      "vfma.f32 s3, s11, s24\n\t"
-      "vfma.f32 s4, s12, s24\n\t"
-      "vfma.f32 s5, s13, s24\n\t"
-      "vfma.f32 s6, s14, s24\n\t"
-      "vfma.f32 s7, s15, s24\n\t"
-      "vfma.f32 s0, s16, s25\n\t"
-      "vfma.f32 s1, s17, s25\n\t"
-      "vfma.f32 s2, s18, s25\n\t"
-      "vfma.f32 s3, s19, s25\n\t"
-      "vfma.f32 s4, s20, s25\n\t"
-      "vfma.f32 s5, s21, s25\n\t"
-      "vfma.f32 s6, s22, s25\n\t"
-      "vfma.f32 s7, s23, s25\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
       "vldmia %[p]!, {s8-s23}\n\t"
-      "vfma.f32 s0, s8, s26\n\t"
-      "vfma.f32 s1, s9, s26\n\t"
-      "vfma.f32 s2, s10, s26\n\t"
-      "vfma.f32 s3, s11, s26\n\t"
-      "vfma.f32 s4, s12, s26\n\t"
-      "vfma.f32 s5, s13, s26\n\t"
-      "vfma.f32 s6, s14, s26\n\t"
-      "vfma.f32 s7, s15, s26\n\t"
-      "vfma.f32 s0, s16, s27\n\t"
-      "vfma.f32 s1, s17, s27\n\t"
-      "vfma.f32 s2, s18, s27\n\t"
-      "vfma.f32 s3, s19, s27\n\t"
-      "vfma.f32 s4, s20, s27\n\t"
-      "vfma.f32 s5, s21, s27\n\t"
-      "vfma.f32 s6, s22, s27\n\t"
-      "vfma.f32 s7, s23, s27\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
       "3:\n\t"
       "tst %[n], #2\n\t"
       "beq 4f\n\t"
       "vldmia %[p]!, {s8-s23}\n\t"
       "vldmia %[x]!, {s24-s25}\n\t"
-      "vfma.f32 s0, s8, s24\n\t"
-      "vfma.f32 s1, s9, s24\n\t"
-      "vfma.f32 s2, s10, s24\n\t"
-      "vfma.f32 s3, s11, s24\n\t"
-      "vfma.f32 s4, s12, s24\n\t"
-      "vfma.f32 s5, s13, s24\n\t"
-      "vfma.f32 s6, s14, s24\n\t"
-      "vfma.f32 s7, s15, s24\n\t"
-      "vfma.f32 s0, s16, s25\n\t"
-      "vfma.f32 s1, s17, s25\n\t"
-      "vfma.f32 s2, s18, s25\n\t"
-      "vfma.f32 s3, s19, s25\n\t"
-      "vfma.f32 s4, s20, s25\n\t"
-      "vfma.f32 s5, s21, s25\n\t"
-      "vfma.f32 s6, s22, s25\n\t"
-      "vfma.f32 s7, s23, s25\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
       "4:\n\t"
       "tst %[n], #1\n\t"
       "beq 5f\n\t"
       "vldmia %[p]!, {s8-s15}\n\t"
       "vldmia %[x]!, {s24}\n\t"
-      "vfma.f32 s0, s8, s24\n\t"
-      "vfma.f32 s1, s9, s24\n\t"
-      "vfma.f32 s2, s10, s24\n\t"
-      "vfma.f32 s3, s11, s24\n\t"
-      "vfma.f32 s4, s12, s24\n\t"
-      "vfma.f32 s5, s13, s24\n\t"
-      "vfma.f32 s6, s14, s24\n\t"
-      "vfma.f32 s7, s15, s24\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
       "5:\n\t"
       "vstmia %[yo], {s0-s7}"
       : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
@@ -495,6 +401,10 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
         "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
         "s27", "s28", "s29", "s30", "s31", "cc", "memory");
 }
+
+#undef IMUCAL_M4F_VFMA8_HI
+#undef IMUCAL_M4F_VFMA8_LO
+#undef IMUCAL_M4F_VFMA8
 
 template <>
 inline void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
