@@ -463,36 +463,18 @@ inline void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t 
 // holds the B accumulators, and each column is one vector multiply-add, lane j computing exactly
 // the scalar a[j] += p[j] * x[k] of the template above (same order; fused where the scalar code
 // is).
-template <>
-IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
-                                                 const float* __restrict x, const float* y_in,
-                                                 float* y_out) noexcept {
-  using V = detail::PanelVector<8>::type;
-  V a = *reinterpret_cast<const V*>(y_in);
-  for (std::uint32_t k = 0; k < n; ++k, p += 8) a += *reinterpret_cast<const V*>(p) * x[k];
-  *reinterpret_cast<V*>(y_out) = a;
-}
-template <>
-IMUCAL_NN_INLINE void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
-                                                 const float* __restrict x, const float* y_in,
-                                                 float* y_out) noexcept {
-  using V = detail::PanelVector<4>::type;
-  V a = *reinterpret_cast<const V*>(y_in);
-  for (std::uint32_t k = 0; k < n; ++k, p += 4) a += *reinterpret_cast<const V*>(p) * x[k];
-  *reinterpret_cast<V*>(y_out) = a;
-}
-
-#if defined(__AVX__)
-// Four consecutive 8-row blocks at once (32 rows, block q at p + 8 q n): four independent
-// accumulator chains, so that a column's multiply-adds overlap instead of each waiting for the
-// one before (one chain of n dependent multiply-adds per block is what bounds the block above
-// when one vector holds all 8 rows, as with AVX). Every lane's sum is panel_gemv_block<8>'s, in
-// the same order: the same bits.
-template <std::uint32_t G>
-IMUCAL_NN_INLINE void panel_gemv_block8xg(const float* __restrict p, std::uint32_t n,
-                                          const float* __restrict x, const float* y_in,
-                                          float* y_out) noexcept {
-  using V = detail::PanelVector<8>::type;
+// G consecutive B-row blocks (block q at p + B q n), one vector of B accumulators each: G = 1 is
+// panel_gemv_block<B> below. G > 1 (AVX builds only, for 8 rows: lstm_forward_panels and
+// panel_gemv) gives G independent accumulator chains, so that a column's multiply-adds overlap
+// instead of each waiting for the one before: one chain of n dependent multiply-adds per block is
+// what bounds a block when one vector holds all 8 rows, as with AVX. Without AVX four 32-byte
+// chains spill (6x slower), and the 8-row block's two 16-byte halves are two chains already.
+// Every lane's sum is the same operations in the same order whatever G: the same bits.
+template <std::uint32_t B, std::uint32_t G>
+IMUCAL_NN_INLINE void panel_gemv_blocks(const float* __restrict p, std::uint32_t n,
+                                        const float* __restrict x, const float* y_in,
+                                        float* y_out) noexcept {
+  using V = typename detail::PanelVector<B>::type;
   const V* v = reinterpret_cast<const V*>(p);  // block q's column k: v[q n + k]
   const V* y = reinterpret_cast<const V*>(y_in);
   V a[G];
@@ -506,8 +488,18 @@ IMUCAL_NN_INLINE void panel_gemv_block8xg(const float* __restrict p, std::uint32
 #pragma GCC unroll 8
   for (std::uint32_t q = 0; q < G; ++q) reinterpret_cast<V*>(y_out)[q] = a[q];
 }
-#endif  // __AVX__: without it the four 32-byte chains spill (6x slower); the 8-row block's two
-        // 16-byte halves are two chains already
+template <>
+IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
+                                                 const float* __restrict x, const float* y_in,
+                                                 float* y_out) noexcept {
+  panel_gemv_blocks<8, 1>(p, n, x, y_in, y_out);
+}
+template <>
+IMUCAL_NN_INLINE void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
+                                                 const float* __restrict x, const float* y_in,
+                                                 float* y_out) noexcept {
+  panel_gemv_blocks<4, 1>(p, n, x, y_in, y_out);
+}
 #endif
 
 // The last 1-3 rows of a panel-packed matrix (a B-row block, B < 4), summed like gemv_acc's single
@@ -608,7 +600,7 @@ inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T*
   std::uint32_t r = 0;
 #if IMUCAL_NN_VECTOR_EXT && defined(__AVX__)
   if constexpr (std::is_same_v<T, float>) {
-    for (; r + 32 <= rows; r += 32) panel_gemv_block8xg<4>(w + r * n, n, x, y_in + r, y_out + r);
+    for (; r + 32 <= rows; r += 32) panel_gemv_blocks<8, 4>(w + r * n, n, x, y_in + r, y_out + r);
   }
 #endif
   for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
@@ -656,12 +648,12 @@ inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std
 #if IMUCAL_NN_VECTOR_EXT && defined(__AVX__)
   if constexpr (std::is_same_v<T, float>) {
     for (; r + 64 <= rows; r += 64) {
-      panel_gemv_block8xg<8>(w_ih + r * in, in, x, bias + r, gates + r);
-      panel_gemv_block8xg<8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+      panel_gemv_blocks<8, 8>(w_ih + r * in, in, x, bias + r, gates + r);
+      panel_gemv_blocks<8, 8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
     }
     for (; r + 32 <= rows; r += 32) {
-      panel_gemv_block8xg<4>(w_ih + r * in, in, x, bias + r, gates + r);
-      panel_gemv_block8xg<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
+      panel_gemv_blocks<8, 4>(w_ih + r * in, in, x, bias + r, gates + r);
+      panel_gemv_blocks<8, 4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
     }
   }
 #endif
