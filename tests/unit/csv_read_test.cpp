@@ -87,6 +87,11 @@ TEST_CASE("csv reader: messages name the line and the column; the field count fi
                     Contains(p + ":3: expected 3 fields as in the header, got 2"));
   CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,1,2,3\n"),
                     Contains(p + ":2: expected 3 fields as in the header, got 4"));
+  // A cuyo recording read as csv: the message says which format it looks like.
+  CHECK_THROWS_WITH(
+      read_text(d, "Fs,100\nLogging Type,1\nax,ay,az,gx,gy,gz\n1,2,3,4,5,6\n"),
+      Contains(p + ":3: expected 2 fields as in the header, got 6 (the file opens with 'Fs,...' "
+                   "rows, as a cuyo recording does: read it with --format cuyo)"));
   // A bad value on a row of the wrong width: the width is what is reported.
   CHECK_THROWS_WITH(read_text(d, "t,gx,gy\n0,x\n"),
                     Contains(p + ":2: expected 3 fields as in the header, got 2"));

@@ -228,8 +228,13 @@ class RowParser {
   void check_field_count() const {
     const std::size_t n = fields();
     if (n != c_.header.size() && n != c_.n_fields) {
+      // A cuyo (ImuCalibration) file opens with `Fs,HZ` key rows, which read as a 2-field header.
+      const bool cuyo = c_.header.size() == 2 && c_.header[0] == "Fs";
       throw InputError(where(path_, lineno_) + "expected " + std::to_string(c_.header.size()) +
-                       " fields as in the header, got " + std::to_string(n));
+                       " fields as in the header, got " + std::to_string(n) +
+                       (cuyo ? " (the file opens with 'Fs,...' rows, as a cuyo recording does: read it "
+                               "with --format cuyo)"
+                             : ""));
     }
   }
   [[noreturn]] void fail(const std::string& what) const {
