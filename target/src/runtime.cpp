@@ -93,8 +93,8 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
       L.w_hh = d.weight_offset + 4 * d.out * d.in;
       L.bias = L.w_hh + 4 * d.out * d.out;
     }
-    net->off[l] = hc;
-    if (d.type == LayerType::kLstm) hc += 4 * d.out;
+    L.state = hc;
+    if (d.type == LayerType::kLstm) hc += 2 * (d.in + d.out) + 2 * d.out;  // arena_layout's
   }
   net->mode = nn.mode;
   net->n_inputs = static_cast<std::uint8_t>(nn.n_inputs);

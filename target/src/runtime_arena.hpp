@@ -6,9 +6,10 @@
 //     outputs            channel (u8) x n_out, mean x n_out, std x n_out
 //     layers             ArenaLayer x n_layers
 //     weights            n_weights floats: the blob's, LSTM biases folded, matrices in panels
-//     state              per LSTM layer (h, c) double-buffered: 4 H floats; gates 4 max(H);
-//                        two ping-pong buffers of max(n_in, dense outs) floats each. load() uses
-//                        the same bytes first as pack_panels' scratch (panel_rows(rows) x cols
+//     state              per LSTM layer (h with its input slot before it, c) double-buffered:
+//                        2 (I + H) + 2 H floats; gates 4 max(H); two ping-pong buffers of
+//                        max(n_in unless layer 0 is an LSTM, dense outs) floats each. load() uses
+//                        the same bytes first as the packing's scratch (panel_rows(rows) x cols
 //                        floats of the largest matrix block), so the region is the larger of both.
 // Every block starts at a multiple of kArenaAlign. arena_layout() is the one computation of these
 // offsets; Runtime::required_bytes() returns its total, load() carves the arena with it.
@@ -30,6 +31,7 @@ struct ArenaLayer {
   Activation activation;
   std::uint16_t in, out;
   std::uint32_t w_ih, w_hh, bias;  // offsets into the weights (LayerPlan)
+  std::uint32_t state;             // LSTM: offset of its state in the state floats (ArenaNetwork)
 };
 
 // The network of a loaded blob: a Plan and a State for nn::network_forward (network.hpp).
@@ -46,19 +48,21 @@ struct ArenaNetwork {
   const float* output_std;
   const ArenaLayer* layers;
   const float* weights;
-  // State: layer l's h[b] at hc + off[l] + b H, c[b] at hc + off[l] + (2 + b) H.
+  // State of LSTM layer l (I = its in, H its out), from hc + layers[l].state: [x slot, h[0]],
+  // [x slot, h[1]] (I + H floats each: network.hpp's input slot before h), c[0], c[1] (H each).
   std::uint32_t cur;
   std::uint32_t hc_floats;
   float* hc;
   float* gates_;
   float* buf_[2];
-  std::uint32_t off[kMaxNnLayers];
 
   float* h(std::uint32_t b, std::uint32_t l, std::uint32_t H) noexcept {
-    return hc + off[l] + b * H;
+    const ArenaLayer& L = layers[l];
+    return hc + L.state + L.in + b * (L.in + H);
   }
   float* c(std::uint32_t b, std::uint32_t l, std::uint32_t H) noexcept {
-    return hc + off[l] + (2u + b) * H;
+    const ArenaLayer& L = layers[l];
+    return hc + L.state + 2u * (L.in + H) + b * H;
   }
   float* gates() noexcept { return gates_; }
   float* buf(std::uint32_t i) noexcept { return buf_[i]; }
@@ -122,13 +126,15 @@ inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
   at += align_up(sizeof(ArenaLayer) * nn.n_layers);
   a.weights = at;
   at += align_up(4u * nn.n_weights);
-  std::uint32_t max_h = 0, max_buf = n_in, scratch = 0;
+  // u goes to the first layer's input slot when it is an LSTM (network_forward), else to buf 0.
+  std::uint32_t max_h = 0, max_buf = nn.layers[0].type == LayerType::kLstm ? 0u : n_in;
+  std::uint32_t scratch = 0;
   for (std::uint32_t l = 0; l < nn.n_layers; ++l) {
     const NnLayerDesc& d = nn.layers[l];
     const std::uint32_t in = d.in, out = d.out;
     std::uint32_t s = 0;
     if (d.type == LayerType::kLstm) {
-      a.hc_floats += 4u * out;
+      a.hc_floats += 2u * (in + out) + 2u * out;  // ArenaNetwork: ([x, h] and c) x 2
       max_h = out > max_h ? out : max_h;
       s = nn::panel_rows(4u * out) * (in > out ? in : out);
     } else {

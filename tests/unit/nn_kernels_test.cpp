@@ -5,6 +5,7 @@
 // equal bit for bit.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -175,19 +176,26 @@ void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
   nn::halve_sigmoid_gate_rows(wihh.data(), H, I);
   nn::halve_sigmoid_gate_rows(whhh.data(), H, H);
   nn::halve_sigmoid_gate_rows(biash.data(), H, 1);
-  const auto wihp = packed(wihh, 4 * H, I), whhp = packed(whhh, 4 * H, H);
-  std::vector<T> h(H, T(0)), c(H, T(0)), hp(H, T(0)), cp(H, T(0)), h2(H), c2(H), gates(4 * H);
+  // [W_ih | W_hh] packed as one matrix, as pack_network does: W_hh right after W_ih.
+  std::vector<T> wp(wihh);
+  wp.insert(wp.end(), whhh.begin(), whhh.end());
+  std::vector<T> scratch(nn::kPanelScratch);
+  nn::pack_lstm_panels(wp.data(), 4 * H, I, H, scratch.data());
+  std::vector<T> h(H, T(0)), c(H, T(0)), cp(H, T(0)), h2(H), c2(H), gates(4 * H);
+  std::vector<T> xh(I + H, T(0));  // [x; h] of the panel path
   for (int s = 0; s < 20; ++s) {
     const auto x = random_vec<T>(rng, I, 2.0);
     nn::lstm_forward<T, Act>(wih.data(), whh.data(), bias.data(), I, H, x.data(), h.data(), c.data(),
                              h2.data(), c2.data(), gates.data());
     h.swap(h2);
     c.swap(c2);
-    nn::lstm_forward_panels<T, Act>(wihp.data(), whhp.data(), biash.data(), I, H, x.data(), hp.data(),
-                                    cp.data(), h2.data(), c2.data(), gates.data());
-    hp.swap(h2);
+    std::copy(x.begin(), x.end(), xh.begin());
+    nn::lstm_forward_panels<T, Act>(wp.data(), biash.data(), I, H, xh.data(), cp.data(), h2.data(), c2.data(),
+                                    gates.data());
+    std::copy(h2.begin(), h2.end(), xh.begin() + I);
     cp.swap(c2);
   }
+  const std::vector<T> hp(xh.begin() + I, xh.end());
   INFO("lstm " << I << " -> " << H);
   CHECK(same_bits(h, hp));
   CHECK(same_bits(c, cp));
@@ -209,6 +217,31 @@ TEST_CASE("pack_panels: blocks of 8, 4, then the rest, each column-major in plac
   CHECK(nn::panel_rows(13) == 8);
   CHECK(nn::panel_rows(7) == 4);
   CHECK(nn::panel_rows(3) == 3);
+}
+
+TEST_CASE("pack_lstm_panels: [W_ih | W_hh] in blocks of 8, then 4, each column-major in place",
+          "[nn][kernels]") {
+  // H = 3: 12 rows (a block of 8, one of 4); W_ih 12 x 2 then W_hh 12 x 3 as one array.
+  const std::uint32_t rows = 12, I = 2, H = 3, n = I + H;
+  std::vector<float> w(rows * n);
+  auto ih = [](std::uint32_t r, std::uint32_t k) { return static_cast<float>(100 + 10 * r + k); };
+  auto hh = [](std::uint32_t r, std::uint32_t k) { return static_cast<float>(1000 + 10 * r + k); };
+  for (std::uint32_t r = 0; r < rows; ++r) {
+    for (std::uint32_t k = 0; k < I; ++k) w[r * I + k] = ih(r, k);
+    for (std::uint32_t k = 0; k < H; ++k) w[rows * I + r * H + k] = hh(r, k);
+  }
+  std::vector<float> scratch(nn::kPanelScratch);
+  nn::pack_lstm_panels(w.data(), rows, I, H, scratch.data());
+  for (std::uint32_t r0 : {0u, 8u}) {
+    const std::uint32_t b = r0 == 0 ? 8 : 4;
+    for (std::uint32_t j = 0; j < b; ++j) {
+      for (std::uint32_t k = 0; k < n; ++k) {
+        const float want = k < I ? ih(r0 + j, k) : hh(r0 + j, k - I);
+        INFO("row " << r0 + j << " column " << k);
+        CHECK(w[r0 * n + k * b + j] == want);
+      }
+    }
+  }
 }
 
 TEST_CASE("panel kernels equal the row-major kernels bit for bit", "[nn][kernels]") {

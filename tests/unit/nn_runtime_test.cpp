@@ -1,7 +1,8 @@
 // The target runtime with a network: reset() restores the initial state, a non-finite sample
 // (gyro, accel, or temp when the network reads it) is skipped and leaves the LSTM state untouched,
 // a saturated sample does not advance it, blobs above the compiled capacity are refused at load,
-// and the C API runs networks like the C++ API.
+// the C API runs networks like the C++ API, and deeper networks (an LSTM after an LSTM or after a
+// dense layer: the input copied into the slot before h) give the row-major kernels' bits.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "imucal/byte_io.hpp"
 #include "imucal/imucal_runtime.h"
 #include "imucal/runtime.hpp"
+#include "prepared_network.hpp"
 #include "test_runtime.hpp"
 
 using namespace imucal;
@@ -214,5 +216,64 @@ TEST_CASE("the C API runs a network exactly like the C++ API", "[nn][runtime]") 
     REQUIRE(rt->correct(s, o) == fc);
     REQUIRE(std::memcmp(g, o.gyro, sizeof g) == 0);
     REQUIRE(std::memcmp(a, o.accel, sizeof a) == 0);
+  }
+}
+
+namespace {
+
+// gx..az -> the given layers -> gx gy gz (residual), weights from a sine.
+Model layered_model(std::initializer_list<NnLayerDesc> layers) {
+  Model m = fixtures::network_model();
+  NnSection& nn = m.nn;
+  nn.n_layers = 0;
+  std::uint32_t used = 0;
+  for (NnLayerDesc d : layers) {
+    d.weight_offset = used;
+    nn.layers[nn.n_layers++] = d;
+    used += static_cast<std::uint32_t>(layer_weight_count(d.type, d.in, d.out));
+  }
+  nn.n_weights = used;
+  for (std::uint32_t i = 0; i < used; ++i)
+    nn.weights[i] = 0.4f * std::sin(0.37f * static_cast<float>(i) + 0.2f);
+  for (std::uint32_t o = 0; o < 3; ++o) nn.output_std[o] = 0.5f;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("deeper networks: the runtime gives the row-major kernels' results bit for bit", "[nn][runtime]") {
+  using L = LayerType;
+  const Activation none = Activation::kNone, tanh = Activation::kTanh;
+  const Model models[] = {
+      layered_model({{L::kLstm, 6, 5, none, 0}, {L::kLstm, 5, 9, none, 0}, {L::kDense, 9, 3, none, 0}}),
+      layered_model({{L::kDense, 6, 7, tanh, 0}, {L::kLstm, 7, 4, none, 0}, {L::kDense, 4, 3, none, 0}}),
+      layered_model({{L::kLstm, 6, 3, none, 0},
+                     {L::kDense, 3, 8, tanh, 0},
+                     {L::kLstm, 8, 2, none, 0},
+                     {L::kDense, 2, 3, none, 0}}),
+  };
+  int which = 0;
+  for (const Model& m : models) {
+    const auto blob = fixtures::encode(m);
+    auto rt = load(m);
+    imucal::testing::PreparedFloat row_major(blob, false), packed(blob);
+    REQUIRE(row_major.status == IMUCAL_OK);
+    REQUIRE(packed.status == IMUCAL_OK);
+    REQUIRE(!row_major.net.packed);
+    int differ = 0;
+    CorrectedSample first{}, last{};
+    for (int n = 0; n < 40; ++n) {
+      CorrectedSample a{}, b{}, c{};
+      rt->correct(sample(n), a);
+      row_major.step<nn::TargetActivations>(sample(n), b);
+      packed.step<nn::TargetActivations>(sample(n), c);
+      differ += !same(a, b) || !same(a, c);
+      if (n == 0) first = a;
+      last = a;
+    }
+    INFO("model " << which++);
+    CHECK(differ == 0);
+    CHECK(std::isfinite(last.gyro[0]));
+    CHECK(last.gyro[0] != first.gyro[0]);  // the state and the input moved the output
   }
 }

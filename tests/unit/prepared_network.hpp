@@ -23,7 +23,8 @@ struct PreparedFloat {
   std::unique_ptr<nn::NetworkState<float>> st = std::make_unique<nn::NetworkState<float>>();
   imucal_status_t status = IMUCAL_ERR_NOT_LOADED;
 
-  explicit PreparedFloat(const std::vector<std::uint8_t>& blob) {
+  // pack = false keeps the blob's row-major weights (the row-major kernels, as the host runs them).
+  explicit PreparedFloat(const std::vector<std::uint8_t>& blob, bool pack = true) {
     status = blob_parse(blob.data(), blob.size(), *m);
     if (status != IMUCAL_OK) return;
     if (!make_correction_params(m->accel.matrix, m->accel.bias, m->gyro.matrix, m->gyro.bias,
@@ -37,7 +38,7 @@ struct PreparedFloat {
     status = nn::make_network_params(m->nn, net);
     if (status != IMUCAL_OK) return;
     nn::fold_lstm_biases(net, m->nn.weights);
-    nn::pack_network(net, m->nn.weights, st->load_scratch());
+    if (pack) nn::pack_network(net, m->nn.weights, st->load_scratch());
     st->reset();
   }
 

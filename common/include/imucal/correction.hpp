@@ -203,14 +203,23 @@ struct SampleLimits {
   T accel_range = T(0);
 };
 
+// isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]) in one comparison: x * 0 is +-0 for every
+// finite x and NaN for +-inf and NaN, so the sum is (+-)0 exactly when all three are finite
+// (IEEE 754 arithmetic: the build never uses -ffast-math / -ffinite-math-only, under which the
+// compiler could fold x * 0). On the Cortex-M4F 6 instructions for the three, against 15.
+template <typename T>
+inline bool all_finite3(const T v[3]) noexcept {
+  const T zero = T(0);
+  return (v[0] * zero + v[1] * zero) + v[2] * zero == zero;
+}
+
 // One sensor's input flags: non_finite when a component is NaN/inf, else saturated when range > 0
 // and some |component| >= range, else 0.
 template <typename T>
 inline std::uint32_t input_flags(const T v[3], T range, std::uint32_t non_finite,
                                  std::uint32_t saturated) noexcept {
   using std::fabs;
-  using std::isfinite;
-  if (!(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]))) return non_finite;
+  if (!all_finite3(v)) return non_finite;
   if (range > T(0) && (fabs(v[0]) >= range || fabs(v[1]) >= range || fabs(v[2]) >= range)) {
     return saturated;
   }

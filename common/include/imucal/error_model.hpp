@@ -18,7 +18,8 @@
 
 namespace imucal {
 
-// y = M x
+// y = M x (rolled: unrolled, the M4F's reference model saves 20 instructions a sample, but the
+// classical-only firmware's text grows 244 B, past its 4 KiB goal)
 template <typename T>
 inline void mat3_mul_vec(const T m[9], const T x[3], T y[3]) noexcept {
   for (int r = 0; r < 3; ++r) {

@@ -59,10 +59,10 @@ struct CorrectedSample {
 inline constexpr std::size_t kArenaAlign = alignof(void*) > 4 ? alignof(void*) : 4;
 
 // Arena bytes that suffice for every blob within the compiled capacities (capacity.hpp): the
-// weights, 22 floats per unit of width (four LSTM layers' double-buffered state, the gates, two
-// buffers) and 1 KiB for the temperature terms and the plan. tests/unit/runtime_memory_test.cpp
-// holds arena_layout() to it.
-inline constexpr std::size_t kMaxArenaBytes = 1024 + 4 * kMaxNnWeights + 4 * 22 * kMaxNnWidth;
+// weights, 30 floats per unit of width (four LSTM layers' double-buffered state of 6 each: h with
+// its input slot before it, and c; the gates, 4; two buffers, 2) and 1 KiB for the temperature
+// terms and the plan. tests/unit/runtime_memory_test.cpp holds arena_layout() to it.
+inline constexpr std::size_t kMaxArenaBytes = 1024 + 4 * kMaxNnWeights + 4 * 30 * kMaxNnWidth;
 
 namespace detail {
 struct ArenaNetwork;

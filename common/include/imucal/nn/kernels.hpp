@@ -16,8 +16,9 @@
 //     network.hpp pack_network): the rows of every matrix are cut into blocks of 8, then 4, then
 //     one block of the last 1-3 rows; each block of B rows x n columns is stored column-major
 //     ("k-major"), p[k * B + j] = W[r0 + j][k], at the offset r0 * n its rows had, so a block's
-//     weights are read front to back, B consecutive floats per column. panel_gemv_block,
-//     dense_forward_panels, lstm_forward_panels.
+//     weights are read front to back, B consecutive floats per column. An LSTM layer's two
+//     matrices are packed as the one matrix [W_ih | W_hh] (pack_lstm_panels), multiplied by
+//     [x; h]. panel_gemv_block, dense_forward_panels, lstm_forward_panels.
 // Both accumulate every row from its bias, one multiply-add per weight, in the same order: rows in
 // blocks of 8 or 4 in column order k = 0, 1, ...; the last 1-3 rows in four partial sums (k mod 4)
 // added pairwise. The same sums bit for bit wherever the compiler fuses, or does not fuse, both the
@@ -29,8 +30,8 @@
 // (GCC does not merge VFP loads into VLDM): one VLDMIA loads 16 weights (two columns of 8 rows or
 // four of 4), one VLDMIA the matching x values, then 16 VFMA: 1.25 instructions per multiply-add,
 // 1.11 for the 8-row block's eight-column turn (eight x in s24-s31), against 2.4 for the row-major
-// blocks (one VLDR per weight). The LSTM runs W_ih then W_hh of a
-// row block into the same accumulators, starting from the folded bias (no separate bias copy).
+// blocks (one VLDR per weight). The LSTM runs a row block of [W_ih | W_hh] over [x; h] in one pass
+// (x's columns then h's), starting from the folded bias (no separate bias copy).
 #pragma once
 
 #include <cstdint>
@@ -637,34 +638,56 @@ inline void halve_sigmoid_gate_rows(T* w, std::uint32_t hidden, std::uint32_t n)
   }
 }
 
-// lstm_forward on panel-packed W_ih and W_hh (4H rows: blocks of 8, and one of 4 when H is odd)
-// whose sigmoid-gate rows, and those of the bias, were halved (halve_sigmoid_gate_rows).
+// In place: an LSTM layer's W_ih (rows x n1, row-major) and, right after it, its W_hh (rows x n2,
+// row-major) become the panels of the one matrix [W_ih | W_hh] (rows x (n1 + n2)): block r at
+// r (n1 + n2), its n1 columns of W_ih first, then the n2 of W_hh, each B floats (pack_panels'
+// layout with n = n1 + n2). lstm_forward_panels multiplies it by [x; h] held contiguous: one block
+// pass over both matrices, in the order the row-major kernels sum (x's columns, then h's). Block by
+// block: W_hh's b rows to scratch, the rest of W_ih b n2 floats to the right (into the space they
+// leave), both blocks' columns into place; O(rows^2 n1 / 16) moves in all. scratch:
+// panel_rows(rows) x max(n1, n2) elements, not overlapping w. Call once per layer.
+template <typename T>
+inline void pack_lstm_panels(T* w, std::uint32_t rows, std::uint32_t n1, std::uint32_t n2,
+                             T* scratch) noexcept {
+  const std::uint32_t n = n1 + n2;
+  for (std::uint32_t r = 0; r < rows;) {
+    const std::uint32_t b = panel_rows(rows - r);
+    // Here: blocks before r done; W_ih rows r.. from w + r n, W_hh rows r.. right after them.
+    T* const blk = w + r * n;
+    const T* const hh = w + rows * n1 + r * n2;
+    for (std::uint32_t i = 0; i < b * n2; ++i) scratch[i] = hh[i];
+    T* const src = blk + b * n1;
+    T* const dst = src + b * n2;
+    for (std::uint32_t i = (rows - r - b) * n1; i-- > 0;)
+      dst[i] = src[i];  // overlap: from the back
+    for (std::uint32_t j = 0; j < b; ++j) {
+      for (std::uint32_t k = 0; k < n2; ++k) src[k * b + j] = scratch[j * n2 + k];
+    }
+    for (std::uint32_t i = 0; i < b * n1; ++i) scratch[i] = blk[i];
+    for (std::uint32_t j = 0; j < b; ++j) {
+      for (std::uint32_t k = 0; k < n1; ++k) blk[k * b + j] = scratch[j * n1 + k];
+    }
+    r += b;
+  }
+}
+
+// lstm_forward on the panels of [W_ih | W_hh] (pack_lstm_panels; 4H rows: blocks of 8, and one of 4
+// when H is odd) whose sigmoid-gate rows, and those of the bias, were halved
+// (halve_sigmoid_gate_rows). xh: x (in floats) then h (hidden floats), contiguous; h_out and c_out
+// must not overlap xh or c.
 template <typename T, typename Act>
-inline void lstm_forward_panels(const T* w_ih, const T* w_hh, const T* bias, std::uint32_t in,
-                                std::uint32_t hidden, const T* x, const T* h, const T* c, T* h_out,
-                                T* c_out, T* gates) noexcept {
-  const std::uint32_t rows = 4 * hidden;
+inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std::uint32_t hidden,
+                                const T* xh, const T* c, T* h_out, T* c_out, T* gates) noexcept {
+  const std::uint32_t rows = 4 * hidden, n = in + hidden;
   std::uint32_t r = 0;
 #if IMUCAL_NN_VECTOR_EXT && defined(__AVX__)
   if constexpr (std::is_same_v<T, float>) {
-    for (; r + 64 <= rows; r += 64) {
-      panel_gemv_blocks<8, 8>(w_ih + r * in, in, x, bias + r, gates + r);
-      panel_gemv_blocks<8, 8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
-    }
-    for (; r + 32 <= rows; r += 32) {
-      panel_gemv_blocks<8, 4>(w_ih + r * in, in, x, bias + r, gates + r);
-      panel_gemv_blocks<8, 4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
-    }
+    for (; r + 64 <= rows; r += 64) panel_gemv_blocks<8, 8>(w + r * n, n, xh, bias + r, gates + r);
+    for (; r + 32 <= rows; r += 32) panel_gemv_blocks<8, 4>(w + r * n, n, xh, bias + r, gates + r);
   }
 #endif
-  for (; r + 8 <= rows; r += 8) {
-    panel_gemv_block<8>(w_ih + r * in, in, x, bias + r, gates + r);
-    panel_gemv_block<8>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
-  }
-  if (r < rows) {  // rows is a multiple of 4
-    panel_gemv_block<4>(w_ih + r * in, in, x, bias + r, gates + r);
-    panel_gemv_block<4>(w_hh + r * hidden, hidden, h, gates + r, gates + r);
-  }
+  for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
+  if (r < rows) panel_gemv_block<4>(w + r * n, n, xh, bias + r, gates + r);  // rows: 4 H
   lstm_cell<T, Act, true>(gates, c, hidden, h_out, c_out);
 }
 

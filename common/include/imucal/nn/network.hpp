@@ -16,6 +16,9 @@
 // State: every LSTM layer's (h, c) is double-buffered. A step reads buffer `cur` and writes the
 // other; commit() makes the new one current. A sample that must not change the state is simply
 // not committed, so nothing is ever copied. reset() zeroes both buffers (PyTorch's default h0, c0).
+// Right before each h(b, l) a State keeps the layer's input slot (in floats): the packed LSTM
+// kernel reads [x; h] as one vector (kernels.hpp pack_lstm_panels), so network_forward writes the
+// layer's input there (the first layer's normalised u directly; a later layer's by a copy).
 #pragma once
 
 #include <cstdint>
@@ -60,7 +63,10 @@ struct NetworkParams {
 
 template <typename T>
 struct NetworkState {
-  T h_[2][kMaxNnLayers][kMaxNnWidth];
+  // Each h_[b][l]: the input slot (kInSlot floats, the input at its end), then h.
+  static constexpr std::uint32_t kInSlot =
+      static_cast<std::uint32_t>(kMaxNnWidth > kMaxNnInputs ? kMaxNnWidth : kMaxNnInputs);
+  T h_[2][kMaxNnLayers][kInSlot + kMaxNnWidth];
   T c_[2][kMaxNnLayers][kMaxNnWidth];
   std::uint32_t cur;
   // Scratch of one step (not state): the 4H gate pre-activations and two dense ping-pong buffers.
@@ -70,22 +76,21 @@ struct NetworkState {
   void reset() noexcept {
     for (std::uint32_t b = 0; b < 2; ++b) {
       for (std::uint32_t l = 0; l < kMaxNnLayers; ++l) {
-        for (std::uint32_t j = 0; j < kMaxNnWidth; ++j) {
-          h_[b][l][j] = T(0);
-          c_[b][l][j] = T(0);
-        }
+        for (std::uint32_t j = 0; j < kInSlot + kMaxNnWidth; ++j) h_[b][l][j] = T(0);
+        for (std::uint32_t j = 0; j < kMaxNnWidth; ++j) c_[b][l][j] = T(0);
       }
     }
     cur = 0;
   }
   void commit() noexcept { cur ^= 1u; }
-  T* h(std::uint32_t b, std::uint32_t l, std::uint32_t) noexcept { return h_[b][l]; }
+  T* h(std::uint32_t b, std::uint32_t l, std::uint32_t) noexcept { return h_[b][l] + kInSlot; }
   T* c(std::uint32_t b, std::uint32_t l, std::uint32_t) noexcept { return c_[b][l]; }
   T* gates() noexcept { return gates_; }
   T* buf(std::uint32_t i) noexcept { return buf_[i]; }
   // The h buffers as pack_network's scratch at load time (kPanelScratch elements); reset() after.
   T* load_scratch() noexcept { return &h_[0][0][0]; }
-  static_assert(2 * kMaxNnLayers * kMaxNnWidth >= kPanelScratch, "h must hold a panel block");
+  static_assert(2 * kMaxNnLayers * (kInSlot + kMaxNnWidth) >= kPanelScratch,
+                "h must hold a panel block");
 };
 
 // Checks `nn` against the compiled capacity and its own consistency (blob_parse() already does for
@@ -163,12 +168,12 @@ inline void fold_lstm_biases(const Plan& p, T* weights) noexcept {
   }
 }
 
-// In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh) from row-major to panels
-// (kernels.hpp), the LSTM sigmoid-gate rows of W_ih, W_hh and the bias halved
-// (halve_sigmoid_gate_rows, exact), and p.packed = true. Biases stay where they are. Call once,
-// after make_network_params() and fold_lstm_biases() (the halving takes the folded bias); a second
-// call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols of the largest
-// block, runtime_arena.hpp), not overlapping `weights`.
+// In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh, as the one [W_ih | W_hh])
+// from row-major to panels (kernels.hpp), the LSTM sigmoid-gate rows of W_ih, W_hh and the bias
+// halved (halve_sigmoid_gate_rows, exact), and p.packed = true. Biases stay where they are. Call
+// once, after make_network_params() and fold_lstm_biases() (the halving takes the folded bias); a
+// second call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols of the
+// largest block, runtime_arena.hpp), not overlapping `weights`.
 template <typename T, typename Plan>
 inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
   if (p.packed) return;
@@ -178,8 +183,7 @@ inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
       halve_sigmoid_gate_rows(weights + L.w_ih, L.out, L.in);
       halve_sigmoid_gate_rows(weights + L.w_hh, L.out, L.out);
       halve_sigmoid_gate_rows(weights + L.bias, L.out, 1);
-      pack_panels(weights + L.w_ih, 4 * L.out, L.in, scratch);
-      pack_panels(weights + L.w_hh, 4 * L.out, L.out, scratch);
+      pack_lstm_panels(weights + L.w_ih, 4 * L.out, L.in, L.out, scratch);  // W_hh follows W_ih
     } else {
       pack_panels(weights + L.w_ih, L.out, L.in, scratch);
     }
@@ -197,7 +201,9 @@ inline const T* network_forward(const Plan& p, const T* w, State& st,
   const std::uint32_t cur = st.cur & 1u, nxt = cur ^ 1u;
   T* const buf0 = st.buf(0);
   T* const buf1 = st.buf(1);
-  T* u = buf0;
+  // u straight into the first layer's input slot when that layer is a packed LSTM.
+  const auto& L0 = p.layers[0];
+  T* u = p.packed && L0.type == LayerType::kLstm ? st.h(cur, 0, L0.out) - L0.in : buf0;
   for (std::uint32_t k = 0; k < p.n_inputs; ++k) {
     u[k] = (s[p.input_channel[k]] - p.input_mean[k]) * p.input_inv_std[k];
   }
@@ -207,9 +213,12 @@ inline const T* network_forward(const Plan& p, const T* w, State& st,
     if (L.type == LayerType::kLstm) {
       T* const h_nxt = st.h(nxt, l, L.out);
       if (p.packed) {
-        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
-                                    st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt,
-                                    st.c(nxt, l, L.out), st.gates());
+        T* const xh = st.h(cur, l, L.out) - L.in;  // [x; h]: x into the slot before h
+        if (x != xh) {
+          for (std::uint32_t k = 0; k < L.in; ++k) xh[k] = x[k];
+        }
+        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, st.c(cur, l, L.out),
+                                    h_nxt, st.c(nxt, l, L.out), st.gates());
       } else {
         lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
                              st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt, st.c(nxt, l, L.out),
