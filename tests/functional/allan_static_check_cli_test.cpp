@@ -89,7 +89,11 @@ TEST_CASE("allan: a constant channel gets no fit, the other axes do", "[allan][s
   std::string text = "t,gx,gy,gz\n";
   char line[128];
   for (int i = 0; i < 30000; ++i) {
-    std::snprintf(line, sizeof line, "%.2f,%.9g,0.0012,%.9g\n", i * 0.01, g(rng), g(rng));
+    // One draw a statement (the order of a call's arguments is unspecified): gz first, then gx,
+    // the order gcc gave the former snprintf(..., g(rng), g(rng)), so every build writes this file.
+    const double gz = g(rng);
+    const double gx = g(rng);
+    std::snprintf(line, sizeof line, "%.2f,%.9g,0.0012,%.9g\n", i * 0.01, gx, gz);
     text += line;
   }
   cli::write_text(dir() / "const.csv", text);

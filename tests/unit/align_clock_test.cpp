@@ -64,7 +64,12 @@ TEST_CASE("Kabsch recovers a known rotation from rate vectors", "[align]") {
   std::mt19937_64 g(5);
   std::normal_distribution<double> n(0, 1);
   for (int i = 0; i < 200; ++i) {
-    v.emplace_back(n(g), n(g), n(g));
+    // One draw a statement (the order of a call's arguments is unspecified): z, y, x, the order
+    // gcc gave the former emplace_back(n(g), n(g), n(g)), so every build draws the same vectors.
+    const double z = n(g);
+    const double y = n(g);
+    const double x = n(g);
+    v.emplace_back(x, y, z);
     w.push_back(R * v.back() + Eigen::Vector3d(0.1, -0.2, 0.05));
   }
   REQUIRE((align::kabsch_rotation(v, w) - R).norm() < 1e-12);

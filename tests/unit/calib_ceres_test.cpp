@@ -19,6 +19,15 @@ using namespace imucal::host::calib;
 
 namespace {
 
+// A vector of three draws, one a statement, z first, then y, then x.
+template <class Dist, class Rng>
+Eigen::Vector3d draw_zyx(Dist& d, Rng& rng) {
+  const double z = d(rng);
+  const double y = d(rng);
+  const double x = d(rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
 // One pose: sqrt(n) * ((I + E) x + b - y), 3 residuals, p = [E(9), b(3)].
 struct PoseResidual {
   Eigen::Vector3d x, y;
@@ -41,8 +50,12 @@ TEST_CASE("autodiff Jacobian of the error model matches central differences", "[
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    PoseResidual pr{Eigen::Vector3d(u(rng), u(rng), u(rng)) * 9.8, Eigen::Vector3d(u(rng), u(rng), u(rng)),
-                    1.0 + 10.0 * (u(rng) + 1.0)};
+    // One draw a statement (the order of a call's arguments is unspecified): z, y, x of each
+    // vector, the order gcc gave the former Vector3d(u(rng), u(rng), u(rng)), so every build
+    // draws the same poses.
+    const Eigen::Vector3d f = draw_zyx(u, rng) * 9.8;
+    const Eigen::Vector3d w = draw_zyx(u, rng);
+    PoseResidual pr{f, w, 1.0 + 10.0 * (u(rng) + 1.0)};
     PoseCost cost(new PoseResidual(pr));
     std::array<double, imucal::kSensorParams> p;
     for (auto& v : p) v = 0.01 * u(rng);

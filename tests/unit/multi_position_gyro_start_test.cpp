@@ -22,6 +22,17 @@ using calib::Motion;
 
 namespace {
 
+// A vector of three draws, one a statement (the order of a call's arguments is unspecified), z
+// first, then y, then x: the order gcc gave the former Vector3d(n(rng), n(rng), n(rng)), so every
+// build simulates the same motions.
+template <class Dist, class Rng>
+Eigen::Vector3d draw_zyx(Dist& d, Rng& rng) {
+  const double z = d(rng);
+  const double y = d(rng);
+  const double x = d(rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
 // The full scan as the fit did it before the bounds (every candidate, strict <).
 Eigen::Matrix3d full_scan(const std::vector<Motion>& motions, const Eigen::Vector3d& b0) {
   Eigen::Matrix3d best_c = Eigen::Matrix3d::Identity();
@@ -43,15 +54,16 @@ std::vector<Motion> simulated_motions(const Eigen::Matrix3d& c_true, const Eigen
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Eigen::Matrix3d c_inv = c_true.inverse();
   std::vector<Motion> out;
-  Eigen::Vector3d g = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+  Eigen::Vector3d g = draw_zyx(n, rng).normalized();
   for (int i = 0; i < 8; ++i) {
     Motion m;
-    const Eigen::Vector3d axis = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+    const Eigen::Vector3d axis = draw_zyx(n, rng).normalized();
     const int steps = 20 + int(40 * u(rng));
-    const double rate = (0.5 + 2.0 * u(rng)) * (u(rng) < 0.5 ? -1 : 1);  // rad/s
+    const double speed = 0.5 + 2.0 * u(rng);  // rad/s; drawn before the sign, as gcc did
+    const double rate = speed * (u(rng) < 0.5 ? -1 : 1);
     Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
     for (int k = 0; k <= steps; ++k) {
-      m.y.push_back(c_inv * (rate * axis) + b0 + 0.5 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+      m.y.push_back(c_inv * (rate * axis) + b0 + 0.5 * draw_zyx(n, rng));
       if (k < steps) {
         const double dt = 0.01 * (1.0 + 0.02 * n(rng));
         m.dt.push_back(dt);
@@ -97,8 +109,8 @@ TEST_CASE("gyro start scan: the same candidate as the full scan on motions that 
     std::normal_distribution<double> n(0.0, 1.0);
     std::vector<Motion> motions = simulated_motions(Eigen::Matrix3d::Identity() * 1e-3, b0, seed);
     for (auto& m : motions) {
-      for (auto& y : m.y) y = b0 + 300.0 * Eigen::Vector3d(n(rng), n(rng), n(rng));
-      m.u_end = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+      for (auto& y : m.y) y = b0 + 300.0 * draw_zyx(n, rng);
+      m.u_end = draw_zyx(n, rng).normalized();
     }
     const Eigen::Matrix3d fast = calib::gyro_scale_and_sign_start(motions, b0);
     const Eigen::Matrix3d full = full_scan(motions, b0);
