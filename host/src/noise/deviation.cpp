@@ -67,8 +67,11 @@ using v4 = double __attribute__((vector_size(32)));
 constexpr std::size_t kBlock = 4096;
 
 // Unaligned loads of four doubles (the way the x86 intrinsics headers define __m256d_u); no vector
-// is passed or returned by value, so no -Wpsabi ABI question.
-using v4u = double __attribute__((vector_size(32), aligned(8), may_alias));
+// is passed or returned by value, so no -Wpsabi ABI question. A typedef, not `using`: clang ignores
+// aligned() in an alias declaration (alignof 32, so a load at x.data() + m was misaligned: UB, and
+// an aligned move that faults), gcc honours both.
+typedef double v4u __attribute__((vector_size(32), aligned(8), may_alias));
+static_assert(alignof(v4u) == alignof(double), "v4u must load from any double's address");
 #define IMUCAL_LOAD4(p) (*reinterpret_cast<const v4u*>(p))
 
 inline ld block_total(const v4& s) { return (static_cast<ld>(s[0]) + s[1]) + (static_cast<ld>(s[2]) + s[3]); }
