@@ -167,7 +167,16 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
       }
       // The static-segment scatter: RMS over the static poses after the rest of (their noise mean -
       // the rest's), what the issue compares the bias 1-sigma with.
-      double ss = 0.0;
+      double ss = 0.0, leak = 0.0;
+      for (std::size_t q = 1; q < r.poses.size(); ++q) {
+        double lq = 0.0;
+        for (std::size_t k = r.poses[q].begin; k < r.poses[q].end; ++k) {
+          Eigen::Vector3d w(rec.col("true_gx")[k], rec.col("true_gy")[k], rec.col("true_gz")[k]);
+          lq += (mg * w)(i);
+        }
+        lq /= double(r.poses[q].end - r.poses[q].begin);
+        leak += lq * lq;
+      }
       for (std::size_t q = 1; q < r.poses.size(); ++q) {
         double sq = 0.0;
         for (std::size_t k = r.poses[q].begin; k < r.poses[q].end; ++k) {
@@ -182,6 +191,14 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
           "%.3e static-pose scatter %.3e\n",
           (unsigned long long)seed, i, r.gyro.bias(i) - spec.gyro.bias(i), r.gyro.bias_sigma(i),
           si / double(ni), sm / double(nmo), std::sqrt(ss / double(r.poses.size() - 1)));
+      // The flicker level the prior takes (session_flicker.hpp) against the simulator's Allan floor
+      // (0.664 B)^2, its session factor F_s, and the true rate's RMS pose mean (motion leaking in).
+      const double floor2 = std::pow(0.664 * spec.gyro.bias_instability, 2);
+      std::printf(
+          "diag seed %llu axis %d flicker c %.3e = %.2f x (0.664 B)^2, F_s %.3f, %zu differences, "
+          "pose true-rate RMS %.3e\n",
+          (unsigned long long)seed, i, r.gyro_flicker.c(i), r.gyro_flicker.c(i) / floor2,
+          r.gyro_flicker.f_session, r.gyro_flicker.differences, std::sqrt(leak / double(r.poses.size() - 1)));
     }
   }
 }

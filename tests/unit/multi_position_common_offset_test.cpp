@@ -30,7 +30,7 @@ TEST_CASE("multi-position gyro: a common slow offset moves b_g one to one", "[si
   init.gyro_var *= 1e10;  // a prior too weak to matter
   const std::vector<Motion> motions = calib::motions_between_poses(rec, mp.poses);
   const Eigen::Vector3d c(4e-10, 9e-10, 1.6e-9);  // (rad/s)^2
-  const auto with = calib::fit_gyro("synthetic", init, motions, c);
+  const auto with = calib::fit_gyro("synthetic", init, motions, c, c);
   const auto without = calib::fit_gyro("synthetic", init, motions, Eigen::Vector3d::Zero());
   CHECK(with.common_offset_added);
   for (int i = 0; i < 3; ++i) {

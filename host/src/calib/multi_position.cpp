@@ -1,7 +1,6 @@
 #include "calib/multi_position.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <utility>
 
 #include "calib/block_excess.hpp"
@@ -11,6 +10,7 @@
 #include "calib/multi_position_motions.hpp"
 #include "calib/multi_position_quality.hpp"
 #include "calib/multi_position_threshold.hpp"
+#include "calib/session_flicker.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 
@@ -44,23 +44,11 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.accel = accel.estimate;
   res.accel_residual_rms = accel.residual_rms;
 
-  Eigen::Vector3d init_excess;
-  for (int i = 0; i < 3; ++i) {
-    init_excess(i) = std::max(0.0, block_excess(rec.col(kGyroColumns[std::size_t(i)]), init.begin, init.end));
-  }
-  const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), init_excess);
+  res.gyro_flicker = session_flicker(rec, res.poses);
+  const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses),
+                                   res.gyro_flicker.prior, res.gyro_flicker.c);
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
-  const double rest_s = init.t_end - init.t_start;
-  if (rest_s < kMinRestForBiasSigmaS) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "initial rest %.3g s is shorter than %.0f s: the gyro bias 1-sigma covers flicker (bias "
-                  "instability) only up to about a quarter of the rest and is too small when the bias "
-                  "wanders slower; record an initial rest of >= %.0f s (--init-static)",
-                  rest_s, kMinRestForBiasSigmaS, kMinRestForBiasSigmaS);
-    res.rest_warning = buf;
-  }
 
   Calibration& cal = res.calibration;
   cal.accel.matrix = res.accel.matrix;

@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "calib/linear_fit.hpp"
+#include "calib/session_flicker.hpp"
 #include "calib/static_detector.hpp"
 #include "io/recording.hpp"
 #include "model/calibration.hpp"
@@ -66,24 +67,9 @@ struct MultiPositionResult {
   double gyro_residual_rms = 0.0;   // rad (unit-vector difference), over the motions
   double geometry_condition = 0.0;
   Eigen::Vector3d accel_common_excess = Eigen::Vector3d::Zero();  // (m/s^2)^2, added to b_a's variance
-  std::string warning;  // ill-conditioned geometry: the orientations to add (empty: none)
-  // The initial rest shorter than kMinRestForBiasSigmaS: what the gyro bias 1-sigma then misses
-  // and what to record (empty: not shorter). See kMinRestForBiasSigmaS.
-  std::string rest_warning;
+  SessionFlicker gyro_flicker;  // the gyro's flicker over the session (its bias prior, session_flicker.hpp)
+  std::string warning;          // ill-conditioned geometry: the orientations to add (empty: none)
 };
-
-// The initial rest (s) below which the gyro bias 1-sigma is known to be too small. b_g is set by
-// the prior from the initial static period (multi_position_gyro.hpp), whose sigma_0^2 = var / n + c
-// has the flicker excess c of blocks a quarter of the rest long (block_excess.hpp): flicker wander
-// slower than that is not in it, and a MEMS gyro's bias instability reaches its Allan floor at
-// tens to hundreds of seconds. Measured with the full noise model (bench/sigma_coverage, 60 seeds,
-// n = 180): on the mpu6050 class the bias error falls within 1 / 2 sigma 41 % / 69 % of the time
-// with a 30 s rest and 51 % / 84 % with 120 s; a longer rest narrows the gap but does not close it
-// (c rests on 3 block differences, a heavy tail of small sigmas, and the simulator's flicker reaches
-// 100 s). A rest shorter than this gets MultiPositionResult::rest_warning (console and CAL.json
-// notes) instead of a silent sigma; at any length the sigma covers white noise and flicker up to
-// about a quarter of the rest (docs/calibration.md, "What each sigma covers").
-inline constexpr double kMinRestForBiasSigmaS = 100.0;
 
 // Throws InputError naming the file (missing init static, too few or ill-placed poses with the
 // orientations to add, no rotation about an axis).

@@ -110,7 +110,7 @@ std::string axis_advice(const Eigen::Vector3d& turned) {
 }  // namespace
 
 GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
-                    const Eigen::Vector3d& prior_excess) {
+                    const Eigen::Vector3d& prior_excess, const Eigen::Vector3d& common_excess) {
   GyroResult res;
   res.prior = bias_prior_from(initial, prior_excess);
   const Eigen::Vector3d& b0 = res.prior.mean;
@@ -171,9 +171,9 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
       for (int i = 0; i < 81; ++i) full(i / 9, i % 9) = cc[i] * gyro_s2;
       Eigen::Vector3d bvar;
       for (int i = 0; i < 3; ++i) bvar(i) = cb[4 * i] * gyro_s2;
-      if (!prior_excess.isZero(0.0)) {
+      if (!common_excess.isZero(0.0)) {
         const Eigen::Matrix<double, 12, 12> add =
-            common_offset_covariance(gpb, motion_ids, prior_id, gp, prior_excess);
+            common_offset_covariance(gpb, motion_ids, prior_id, gp, common_excess);
         full += add.topLeftCorner<9, 9>();
         bvar += add.diagonal().tail<3>();
         res.common_offset_added = true;

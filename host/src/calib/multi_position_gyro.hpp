@@ -2,8 +2,9 @@
 //   w = C_g (y - b_g), C_g full (9 parameters), in the accel frame (the poses' gravity_dir).
 //   minimise sum_p |u_p+1 - R_p^T u_p|^2 over the motions (multi_position_motions.hpp)
 //            + |(b_g - gbar_0) / sigma_0|^2,
-// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c) its
-// standard error (c the correlated excess of correlated_noise.hpp, flicker; at least
+// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c F_s) its
+// standard error about the session's mean bias (c the flicker's Allan level, F_s the flicker kernel's
+// factor of the rest against the whole session: session_flicker.hpp; at least
 // 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
 // Start: C_g = s D, D = diag of signs, s = 10^e for e in -9..3 step 0.05, the pair with the least
 // motion_cost. Two passes: the first (unit weights) gives the direction residual's variance
@@ -12,7 +13,7 @@
 // in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
 // covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
 // plus a slow bias offset common to all motions (flicker over the session, variance c = the
-// initial period's excess, invisible in the direction residuals' scatter and moving b_g like a
+// flicker's Allan level, invisible in the direction residuals' scatter and moving b_g like a
 // shift of every motion's rates): cov += K diag(c) K^T, K = H^-1 J_m^T J_m,b (the fit's response
 // to that shift; H = J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g
 // columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
@@ -51,8 +52,11 @@ struct GyroResult {
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no
 // covariance, a non-finite M), with the axes to turn about.
-// prior_excess: the initial pose mean's variance beyond white noise (correlated_noise.hpp), per axis.
+// prior_excess: the initial pose mean's variance beyond white noise about the session's mean bias
+// (session_flicker.hpp: c F_s), per axis; common_excess: the variance c of the slow offset common
+// to every motion (the flicker's Allan level), per axis.
 GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
-                    const Eigen::Vector3d& prior_excess = Eigen::Vector3d::Zero());
+                    const Eigen::Vector3d& prior_excess = Eigen::Vector3d::Zero(),
+                    const Eigen::Vector3d& common_excess = Eigen::Vector3d::Zero());
 
 }  // namespace imucal::host::calib

@@ -78,8 +78,13 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"sigma", vector3_json(gyro.prior.sigma)},
         {"sigma_white", vector3_json(gyro.prior.sigma_white)},
         {"from",
-         "initial static period: sigma = sqrt(var / n + correlated excess) (flicker up to the "
-         "period's length only: record >= 100 s), sigma_white = sqrt(var / n)"}}},
+         "initial static period, about the session's mean bias: sigma = sqrt(var / n + c F_s), c the "
+         "flicker's Allan level (flicker_c: the rest's blocks and consecutive poses' middles), F_s the "
+         "flicker kernel's factor of the rest against the session (flicker_session_factor); the "
+         "bias's wander about a longer-run mean is not in it; sigma_white = sqrt(var / n)"},
+        {"flicker_c", vector3_json(res.gyro_flicker.c)},
+        {"flicker_c_units", "(" + cal.gyro.units + ")^2"},
+        {"flicker_session_factor", res.gyro_flicker.f_session}}},
       {"direction_sigma", gyro.direction_sigma},
       {"sigma",
        {{"bias", vector3_json(res.gyro.bias_sigma)},
@@ -89,13 +94,12 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"from",
          "ceres::Covariance with each direction residual divided by its 1-sigma "
          "(direction_sigma = sqrt(SSR / (2N - 12)), pass 1) and the prior by sigma_0, + a slow offset common "
-         "to every motion (variance = the prior's correlated excess) through the fit's response "
+         "to every motion (variance = flicker_c) through the fit's response "
          "K c K^T, propagated to M = C^-1"}}}};
   json notes = json::array();
   notes.push_back("the Earth's rate is not modelled (integration intervals are short)");
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);
   if (!res.warning.empty()) notes.push_back(res.warning);
-  if (!res.rest_warning.empty()) notes.push_back(res.rest_warning);
   q["warning"] = res.warning.empty() ? json(nullptr) : json(res.warning);
   q["notes"] = notes;
   return q;

@@ -1,0 +1,112 @@
+#include "calib/session_flicker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "calib/flicker_kernel.hpp"
+#include "io/channels.hpp"
+
+namespace imucal::host::calib {
+namespace {
+
+struct WindowMean {
+  double mean = 0.0, white = 0.0;  // the window's mean and its white variance d^2 / n
+  double t_start = 0.0, t_end = 0.0;
+};
+
+// Mean and d^2 / n of x[begin, end) (d^2 = sum (x_k+1 - x_k)^2 / (2 (n - 1))), times from t.
+WindowMean window_mean(const std::vector<double>& x, const std::vector<double>& t, std::size_t begin,
+                       std::size_t end, double d2) {
+  WindowMean w;
+  double s = 0.0;
+  for (std::size_t k = begin; k < end; ++k) s += x[k];
+  const double n = double(end - begin);
+  w.mean = s / n;
+  w.white = d2 / n;
+  w.t_start = t[begin];
+  w.t_end = t[end - 1];
+  return w;
+}
+
+double one_sample_allan(const std::vector<double>& x, std::size_t begin, std::size_t end) {
+  if (end < begin + 2) return 0.0;
+  double d2 = 0.0;
+  for (std::size_t k = begin; k + 1 < end; ++k) d2 += (x[k + 1] - x[k]) * (x[k + 1] - x[k]);
+  return d2 / (2.0 * double(end - begin - 1));
+}
+
+double pair_factor(const WindowMean& a, const WindowMean& b) {
+  const double kaa = flicker_window_kernel(a.t_start, a.t_end, a.t_start, a.t_end);
+  const double kbb = flicker_window_kernel(b.t_start, b.t_end, b.t_start, b.t_end);
+  const double kab = flicker_window_kernel(a.t_start, a.t_end, b.t_start, b.t_end);
+  return (kaa - 2.0 * kab + kbb) / (2.0 * std::log(2.0));
+}
+
+}  // namespace
+
+double session_flicker_factor(double t0, double t1, double t_end) {
+  if (!(t1 > t0) || !(t_end > t1)) return 0.0;
+  const double krr = flicker_window_kernel(t0, t1, t0, t1);
+  const double kss = flicker_window_kernel(t0, t_end, t0, t_end);
+  const double krs = flicker_window_kernel(t0, t1, t0, t_end);
+  return std::max(0.0, (krr - 2.0 * krs + kss) / (2.0 * std::log(2.0)));
+}
+
+SessionFlicker session_flicker(const Recording& rec, const std::vector<StaticPose>& poses) {
+  SessionFlicker out;
+  if (poses.empty() || poses.front().samples() < 40) return out;
+  const auto& t = rec.col("t");
+  const StaticPose& rest = poses.front();
+  out.f_session = session_flicker_factor(t[rest.begin], t[rest.end - 1], t[poses.back().end - 1]);
+  for (int i = 0; i < 3; ++i) {
+    const auto& x = rec.col(kGyroColumns[std::size_t(i)]);
+    struct Piece {
+      double d2, white, f;
+    };
+    std::vector<Piece> pieces;
+    auto add = [&](const WindowMean& a, const WindowMean& b) {
+      const double d = a.mean - b.mean;
+      pieces.push_back({d * d, a.white + b.white, pair_factor(a, b)});
+    };
+    // The rest's 4 blocks (block_excess.hpp's cut): alone, c is that function's A - d^2 / b.
+    const double d2_rest = one_sample_allan(x, rest.begin, rest.end);
+    const std::size_t b = rest.samples() / 4;
+    WindowMean block[4];
+    for (std::size_t j = 0; j < 4; ++j) {
+      block[j] = window_mean(x, t, rest.begin + j * b, rest.begin + (j + 1) * b, d2_rest);
+    }
+    for (int j = 0; j < 3; ++j) add(block[j], block[j + 1]);
+    double c_rest = 0.0;
+    for (const auto& p : pieces) c_rest += (p.d2 - p.white) / (3.0 * p.f);
+    // Consecutive poses after the rest, the middle half of each (a pose's ends hold the slow start
+    // and end of the turns, which the static detector's threshold lets in).
+    for (std::size_t p = 1; p + 1 < poses.size(); ++p) {
+      const StaticPose& a = poses[p];
+      const StaticPose& q = poses[p + 1];
+      if (a.samples() < 8 || q.samples() < 8) continue;
+      const std::size_t a0 = a.begin + a.samples() / 4, a1 = a.end - a.samples() / 4;
+      const std::size_t q0 = q.begin + q.samples() / 4, q1 = q.end - q.samples() / 4;
+      add(window_mean(x, t, a0, a1, one_sample_allan(x, a0, a1)),
+          window_mean(x, t, q0, q1, one_sample_allan(x, q0, q1)));
+    }
+    // Weighted least squares, var((m_j - m_l)^2) = 2 v^2, v = w_j + w_l + c F: a few fixed-point steps
+    // from the rest's own estimate (pieces dominated by white noise weigh little).
+    double c = std::max(0.0, c_rest);
+    for (int iter = 0; iter < 5; ++iter) {
+      double num = 0.0, den = 0.0;
+      for (const auto& p : pieces) {
+        const double v = p.white + c * p.f;
+        if (!(v > 0.0) || !(p.f > 0.0)) continue;
+        num += (p.d2 - p.white) * p.f / (v * v);
+        den += p.f * p.f / (v * v);
+      }
+      c = den > 0.0 ? std::max(0.0, num / den) : 0.0;
+    }
+    out.c(i) = c;
+    out.differences = pieces.size();
+  }
+  out.prior = out.c * out.f_session;
+  return out;
+}
+
+}  // namespace imucal::host::calib
