@@ -58,6 +58,7 @@ set(IMUCAL_TEST_LINKS
   multi_position_common_offset_test  imucal::calib imucal::sim
   multi_position_direction_dof_test  imucal::calib
   multi_position_gyro_start_test     imucal::calib
+  multi_position_rest_warning_test   imucal::calib imucal::sim
   multi_position_session_flicker_test imucal::calib imucal::sim
   multi_position_test                imucal::calib imucal::sim
   nn_activation_test                 imucal::runtime

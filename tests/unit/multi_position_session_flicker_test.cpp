@@ -1,18 +1,19 @@
 // The multi-position gyro bias prior's flicker over the session (calib/session_flicker.hpp):
-// - F_s by hand: a rest that is the first half of the session leaves gbar_0 - bbar_session =
-//   (m_1 - m_2) / 2, two adjacent equal windows (var 2 c, the Allan variance's definition), so
-//   F_s = 2 / 4 = 0.5; a rest that is the whole session leaves nothing (0);
-// - the pooled Allan level c on the simulator's flicker (mpu6050 class, B = 20 deg/h, 0.1-100 s
-//   band, whose Allan floor is (0.664 B)^2): its mean over 10 sessions x 3 axes within 20 % of the
-//   floor (the rest's 4 blocks alone give a chi-squared of 3 dof: relative 1-sigma 0.8 per axis;
-//   pooled with the poses, measured 0.36 per axis over 60 sessions, mean 0.97);
+// - F_s by hand: a rest [0, T] before the rest of the session [T, 2T] leaves gbar_0 - bbar_after =
+//   m_1 - m_2, two adjacent equal windows: var 2 c (the Allan variance's definition), F_s = 2; no
+//   session after the rest leaves nothing (0); a longer session takes more of the slow wander;
+// - the Allan level c on the simulator's flicker (mpu6050 class, B = 20 deg/h, 0.1-100 s band,
+//   whose Allan floor is (0.664 B)^2): its mean over 10 sessions x 3 axes within 30 % of the floor
+//   (relative 1-sigma ~0.7 per axis from a 30 s rest: mean of 30 within +-0.13);
 // - CAL.json's prior is the formula: sigma^2 = sigma_white^2 + flicker_c F_s;
 // - a small Monte Carlo of what the issue asks: the gyro bias errors against the simulator's
-//   truth over the same 30 axis-sessions, mean z^2 near 1 (the rest's excess alone, F = 1 and 3
-//   dof, gave a sigma ~1.7x small: 41 % within 1 sigma over 60 seeds, bench/sigma_coverage).
+//   truth over the same 30 axis-sessions, median |z| near 0.674 (the rest's excess alone, F = 1 on
+//   3 dof, gave a sigma ~1.7x small: median |z| 1.14, 41 % within 1 sigma over 60 seeds).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "calib/multi_position.hpp"
 #include "calib/session_flicker.hpp"
@@ -22,12 +23,12 @@
 using namespace imucal::host;
 
 TEST_CASE("session flicker factor: hand-computed cases", "[sigma][multi_position]") {
-  CHECK(calib::session_flicker_factor(0.0, 30.0, 60.0) == Approx(0.5).epsilon(1e-12));
-  CHECK(calib::session_flicker_factor(10.0, 40.0, 70.0) == Approx(0.5).epsilon(1e-12));  // shift-free
+  CHECK(calib::session_flicker_factor(0.0, 30.0, 60.0) == Approx(2.0).epsilon(1e-12));
+  CHECK(calib::session_flicker_factor(10.0, 40.0, 70.0) == Approx(2.0).epsilon(1e-12));  // shift-free
   CHECK(calib::session_flicker_factor(0.0, 30.0, 30.0) == 0.0);
   // Longer sessions take more of the slow wander: F_s grows with the session (log-like for 1/f).
   const double f225 = calib::session_flicker_factor(0.0, 30.0, 225.0);
-  CHECK(f225 > 1.5);
+  CHECK(f225 > 2.0);
   CHECK(calib::session_flicker_factor(0.0, 30.0, 1000.0) > f225);
 }
 
@@ -35,7 +36,8 @@ TEST_CASE("session flicker: c on the simulator's flicker, the prior's formula, b
           "[sigma][coverage][multi_position]") {
   const sim::ImuSpec spec = sim::imu_preset("mpu6050-class");
   const double floor2 = std::pow(0.664 * spec.gyro.bias_instability, 2);
-  double c_ratio = 0.0, z2 = 0.0;
+  double c_ratio = 0.0;
+  std::vector<double> absz;
   int n = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const sim::MultiPositionScenario sc;
@@ -54,15 +56,16 @@ TEST_CASE("session flicker: c on the simulator's flicker, the prior's formula, b
       CHECK(s * s == Approx(sw * sw + c * fs).epsilon(1e-9));
       c_ratio += c / floor2;
       const double z = (r.gyro.bias(i) - spec.gyro.bias(i)) / r.gyro.bias_sigma(i);
-      z2 += z * z;
+      absz.push_back(std::abs(z));
       ++n;
     }
   }
   c_ratio /= n;
-  z2 /= n;
-  INFO("mean c / (0.664 B)^2 = " << c_ratio << ", mean z^2 = " << z2 << " over " << n);
-  CHECK(c_ratio > 0.8);
-  CHECK(c_ratio < 1.2);
-  CHECK(z2 > 0.5);
-  CHECK(z2 < 2.0);
+  std::sort(absz.begin(), absz.end());
+  const double median = 0.5 * (absz[absz.size() / 2 - 1] + absz[absz.size() / 2]);
+  INFO("mean c / (0.664 B)^2 = " << c_ratio << ", median |z| = " << median << " over " << n);
+  CHECK(c_ratio > 0.7);
+  CHECK(c_ratio < 1.3);
+  CHECK(median > 0.45);
+  CHECK(median < 0.95);
 }

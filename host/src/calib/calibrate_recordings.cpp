@@ -151,6 +151,7 @@ CalibrateOutcome run_multi_position(const CalibrateRequest& req, const std::vect
           r.gyro_residual_rms, c.gyro.matrix(0, 0), c.gyro.matrix(1, 1), c.gyro.matrix(2, 2), c.gyro.bias(0),
           c.gyro.bias(1), c.gyro.bias(2), c.gyro.units.c_str());
   if (!r.warning.empty()) appendf(s, "  warning: %s\n", r.warning.c_str());
+  if (!r.rest_warning.empty()) appendf(s, "  warning: %s\n", r.rest_warning.c_str());
   appendf(s, "  -> %s\n", req.output.c_str());
   return out;
 }

@@ -1,6 +1,7 @@
 #include "calib/multi_position.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <utility>
 
 #include "calib/block_excess.hpp"
@@ -49,6 +50,17 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
                                    res.gyro_flicker.prior, res.gyro_flicker.c);
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
+  const double rest_s = init.t_end - init.t_start;
+  if (rest_s < kMinRestForBiasSigmaS) {
+    char buf[360];
+    std::snprintf(buf, sizeof buf,
+                  "initial rest %.3g s is shorter than %.0f s: the flicker (bias instability) level in the "
+                  "gyro bias 1-sigma rests on few degrees of freedom and the bias error falls outside "
+                  "2 sigma more often than 5 %% of the time (about 13 %% at 30 s); record an initial rest of "
+                  ">= %.0f s (--init-static)",
+                  rest_s, kMinRestForBiasSigmaS, kMinRestForBiasSigmaS);
+    res.rest_warning = buf;
+  }
 
   Calibration& cal = res.calibration;
   cal.accel.matrix = res.accel.matrix;

@@ -69,7 +69,19 @@ struct MultiPositionResult {
   Eigen::Vector3d accel_common_excess = Eigen::Vector3d::Zero();  // (m/s^2)^2, added to b_a's variance
   SessionFlicker gyro_flicker;  // the gyro's flicker over the session (its bias prior, session_flicker.hpp)
   std::string warning;          // ill-conditioned geometry: the orientations to add (empty: none)
+  // The initial rest shorter than kMinRestForBiasSigmaS: what the gyro bias 1-sigma then misses
+  // and what to record (empty: not shorter). See kMinRestForBiasSigmaS.
+  std::string rest_warning;
 };
+
+// The initial rest (s) below which the gyro bias 1-sigma's tails are known to be too short. b_g is
+// set by the prior from the initial static period (multi_position_gyro.hpp), sigma_0^2 = var / n +
+// c F_s (session_flicker.hpp): F_s carries the flicker over the session, but c, the flicker's Allan
+// level, comes from the rest's own blocks, a few degrees of freedom at 30 s (a heavy tail of small
+// sigmas). Measured with the full noise model (bench/sigma_coverage, 60 seeds, n = 180, mpu6050
+// class): 58.3 % / 87.2 % within 1 / 2 sigma at a 30 s rest, 73.9 % / 97.8 % at 120 s. A rest
+// shorter than this gets MultiPositionResult::rest_warning (console and CAL.json notes).
+inline constexpr double kMinRestForBiasSigmaS = 100.0;
 
 // Throws InputError naming the file (missing init static, too few or ill-placed poses with the
 // orientations to add, no rotation about an axis).

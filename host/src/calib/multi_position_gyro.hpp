@@ -3,14 +3,13 @@
 //   minimise sum_p |u_p+1 - R_p^T u_p|^2 over the motions (multi_position_motions.hpp)
 //            + |(b_g - gbar_0) / sigma_0|^2,
 // the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c F_s) its
-// standard error about the session's mean bias (c the flicker's Allan level, F_s the flicker kernel's
-// factor of the rest against the whole session: session_flicker.hpp; at least
-// 1e-9 (|gbar_0| + 1e-6)), so b_g is fitted and bounded.
-// Start: C_g = s D, D = diag of signs, s = 10^e for e in -9..3 step 0.05, the pair with the least
-// motion_cost. Two passes: the first (unit weights) gives the direction residual's variance
-// s^2 = SSR / (2 N - 12) (2 dof per motion: the difference of two unit vectors lies in the tangent
-// plane; 12 parameters), the second divides each direction residual by s; then every residual is
-// in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
+// standard error about the mean bias over the rest of the session (c the flicker's Allan level, F_s the
+// flicker kernel's factor of the rest against the rest of the session: session_flicker.hpp; at least 1e-9
+// (|gbar_0| + 1e-6)), so b_g is fitted and bounded. Start: C_g = s D, D = diag of signs, s = 10^e for e in
+// -9..3 step 0.05, the pair with the least motion_cost. Two passes: the first (unit weights) gives the
+// direction residual's variance s^2 = SSR / (2 N - 12) (2 dof per motion: the difference of two unit vectors
+// lies in the tangent plane; 12 parameters), the second divides each direction residual by s; then every
+// residual is in units of its own 1-sigma and ceres::Covariance is the 1-sigma as is (scaling the whole
 // covariance by s^2 instead, as before, shrank the prior's part: a bias sigma ~100x too small),
 // plus a slow bias offset common to all motions (flicker over the session, variance c = the
 // flicker's Allan level, invisible in the direction residuals' scatter and moving b_g like a
@@ -52,9 +51,9 @@ struct GyroResult {
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no
 // covariance, a non-finite M), with the axes to turn about.
-// prior_excess: the initial pose mean's variance beyond white noise about the session's mean bias
-// (session_flicker.hpp: c F_s), per axis; common_excess: the variance c of the slow offset common
-// to every motion (the flicker's Allan level), per axis.
+// prior_excess: the initial pose mean's variance beyond white noise about the mean bias over the
+// rest of the session (session_flicker.hpp: c F_s), per axis; common_excess: the variance c of the slow
+// offset common to every motion (the flicker's Allan level), per axis.
 GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
                     const Eigen::Vector3d& prior_excess = Eigen::Vector3d::Zero(),
                     const Eigen::Vector3d& common_excess = Eigen::Vector3d::Zero());

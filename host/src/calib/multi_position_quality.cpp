@@ -78,10 +78,10 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"sigma", vector3_json(gyro.prior.sigma)},
         {"sigma_white", vector3_json(gyro.prior.sigma_white)},
         {"from",
-         "initial static period, about the session's mean bias: sigma = sqrt(var / n + c F_s), c the "
-         "flicker's Allan level (flicker_c: the rest's blocks and consecutive poses' middles), F_s the "
-         "flicker kernel's factor of the rest against the session (flicker_session_factor); the "
-         "bias's wander about a longer-run mean is not in it; sigma_white = sqrt(var / n)"},
+         "initial static period, about the mean bias over the rest of the session: sigma = sqrt(var / n + "
+         "c F_s), c the flicker's Allan level (flicker_c, from the rest's blocks), F_s the flicker "
+         "kernel's factor of the rest against the rest of the session (flicker_session_factor); "
+         "sigma_white = sqrt(var / n)"},
         {"flicker_c", vector3_json(res.gyro_flicker.c)},
         {"flicker_c_units", "(" + cal.gyro.units + ")^2"},
         {"flicker_session_factor", res.gyro_flicker.f_session}}},
@@ -100,6 +100,7 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
   notes.push_back("the Earth's rate is not modelled (integration intervals are short)");
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);
   if (!res.warning.empty()) notes.push_back(res.warning);
+  if (!res.rest_warning.empty()) notes.push_back(res.rest_warning);
   q["warning"] = res.warning.empty() ? json(nullptr) : json(res.warning);
   q["notes"] = notes;
   return q;

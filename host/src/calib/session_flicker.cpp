@@ -47,8 +47,8 @@ double pair_factor(const WindowMean& a, const WindowMean& b) {
 double session_flicker_factor(double t0, double t1, double t_end) {
   if (!(t1 > t0) || !(t_end > t1)) return 0.0;
   const double krr = flicker_window_kernel(t0, t1, t0, t1);
-  const double kss = flicker_window_kernel(t0, t_end, t0, t_end);
-  const double krs = flicker_window_kernel(t0, t1, t0, t_end);
+  const double kss = flicker_window_kernel(t1, t_end, t1, t_end);
+  const double krs = flicker_window_kernel(t0, t1, t1, t_end);
   return std::max(0.0, (krr - 2.0 * krs + kss) / (2.0 * std::log(2.0)));
 }
 
@@ -68,29 +68,24 @@ SessionFlicker session_flicker(const Recording& rec, const std::vector<StaticPos
       const double d = a.mean - b.mean;
       pieces.push_back({d * d, a.white + b.white, pair_factor(a, b)});
     };
-    // The rest's 4 blocks (block_excess.hpp's cut): alone, c is that function's A - d^2 / b.
+    // The rest cut into 4, 8 and 16 equal blocks (4: block_excess.hpp's cut, alone c is that
+    // function's A - d^2 / b), every adjacent pair one piece.
     const double d2_rest = one_sample_allan(x, rest.begin, rest.end);
-    const std::size_t b = rest.samples() / 4;
-    WindowMean block[4];
-    for (std::size_t j = 0; j < 4; ++j) {
-      block[j] = window_mean(x, t, rest.begin + j * b, rest.begin + (j + 1) * b, d2_rest);
-    }
-    for (int j = 0; j < 3; ++j) add(block[j], block[j + 1]);
     double c_rest = 0.0;
-    for (const auto& p : pieces) c_rest += (p.d2 - p.white) / (3.0 * p.f);
-    // Consecutive poses after the rest, the middle half of each (a pose's ends hold the slow start
-    // and end of the turns, which the static detector's threshold lets in).
-    for (std::size_t p = 1; p + 1 < poses.size(); ++p) {
-      const StaticPose& a = poses[p];
-      const StaticPose& q = poses[p + 1];
-      if (a.samples() < 8 || q.samples() < 8) continue;
-      const std::size_t a0 = a.begin + a.samples() / 4, a1 = a.end - a.samples() / 4;
-      const std::size_t q0 = q.begin + q.samples() / 4, q1 = q.end - q.samples() / 4;
-      add(window_mean(x, t, a0, a1, one_sample_allan(x, a0, a1)),
-          window_mean(x, t, q0, q1, one_sample_allan(x, q0, q1)));
+    for (std::size_t nb : {std::size_t(4), std::size_t(8), std::size_t(16)}) {
+      const std::size_t b = rest.samples() / nb;
+      if (b < 10) break;
+      std::vector<WindowMean> block;
+      for (std::size_t j = 0; j < nb; ++j) {
+        block.push_back(window_mean(x, t, rest.begin + j * b, rest.begin + (j + 1) * b, d2_rest));
+      }
+      for (std::size_t j = 0; j + 1 < nb; ++j) add(block[j], block[j + 1]);
+      if (nb == 4) {
+        for (const auto& p : pieces) c_rest += (p.d2 - p.white) / (3.0 * p.f);
+      }
     }
     // Weighted least squares, var((m_j - m_l)^2) = 2 v^2, v = w_j + w_l + c F: a few fixed-point steps
-    // from the rest's own estimate (pieces dominated by white noise weigh little).
+    // from the 4-block estimate (pieces dominated by white noise weigh little).
     double c = std::max(0.0, c_rest);
     for (int iter = 0; iter < 5; ++iter) {
       double num = 0.0, den = 0.0;

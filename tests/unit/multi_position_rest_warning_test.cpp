@@ -1,0 +1,49 @@
+// The multi-position gyro bias 1-sigma's flicker level c comes from the initial rest's own blocks
+// (calib/session_flicker.hpp), a few degrees of freedom at a short rest (calib/multi_position.hpp,
+// kMinRestForBiasSigmaS; bench/sigma_coverage with the full noise model on the mpu6050 class, 60
+// seeds: 58 % / 87 % within 1 / 2 sigma at a 30 s rest, 74 % / 98 % at 120 s). A rest shorter than
+// 100 s is not silent: the result carries the warning, CAL.json's notes have it, and a 120 s rest
+// has none.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "calib/multi_position.hpp"
+#include "sim/imu_spec.hpp"
+#include "sim/multi_position_scenario.hpp"
+
+using namespace imucal::host;
+
+namespace {
+
+calib::MultiPositionResult session(double rest_s) {
+  const sim::ImuSpec spec = sim::imu_preset("mpu6050-class");
+  sim::MultiPositionScenario sc;
+  sc.init_static_s = rest_s;
+  sc.poses = 14;
+  const Recording rec = sim::simulate_multi_position(spec, 5, sc);
+  calib::MultiPositionOptions opt;
+  opt.gravity = spec.gravity();
+  opt.detect.init_static_s = sc.init_static_s - 1.0;
+  return calib::calibrate_multi_position(rec, opt);
+}
+
+bool notes_have(const calib::MultiPositionResult& r, const std::string& text) {
+  for (const auto& n : r.calibration.quality.at("notes"))
+    if (n.get<std::string>().find(text) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("multi-position warns when the initial rest is too short for the gyro bias sigma",
+          "[sigma][coverage][multi_position]") {
+  const auto short_rest = session(30.0);
+  INFO(short_rest.rest_warning);
+  REQUIRE_FALSE(short_rest.rest_warning.empty());
+  REQUIRE(short_rest.rest_warning.find("record an initial rest of >= 100 s") != std::string::npos);
+  REQUIRE(notes_have(short_rest, "initial rest"));
+  const auto long_rest = session(120.0);
+  REQUIRE(long_rest.rest_warning.empty());
+  REQUIRE_FALSE(notes_have(long_rest, "initial rest"));
+}
