@@ -26,7 +26,8 @@
 //                                    initial period and over the motions, and the static poses'
 //                                    scatter about the initial period's noise mean; the pooled flicker
 //                                    level c against the simulator's floor, F_s, and the error about
-//                                    the session's mean bias, the prior's reference)
+//                                    the mean bias over the session after the rest, the prior's
+//                                    reference)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
@@ -155,7 +156,7 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
       for (std::size_t k = 0; k < n; ++k) {
         Eigen::Vector3d w(rec.col("true_gx")[k], rec.col("true_gy")[k], rec.col("true_gz")[k]);
         const double e = rec.col(std::string("g") + "xyz"[i])[k] - (mg * w)(i)-spec.gyro.bias(i);
-        if (k >= p0.begin && k < r.poses.back().end) {  // the session, the prior's reference
+        if (k >= p0.end && k < r.poses.back().end) {  // the session after the rest, the prior's reference
           ss_mean += e;
           ++nss;
         }
@@ -202,7 +203,7 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
       const double floor2 = std::pow(0.664 * spec.gyro.bias_instability, 2);
       std::printf(
           "diag seed %llu axis %d flicker c %.3e = %.2f x (0.664 B)^2, F_s %.3f, %zu differences, "
-          "pose true-rate RMS %.3e, err about the session's mean bias %.3e\n",
+          "pose true-rate RMS %.3e, err about the mean bias after the rest %.3e\n",
           (unsigned long long)seed, i, r.gyro_flicker.c(i), r.gyro_flicker.c(i) / floor2,
           r.gyro_flicker.f_session, r.gyro_flicker.differences, std::sqrt(leak / double(r.poses.size() - 1)),
           r.gyro.bias(i) - spec.gyro.bias(i) - ss_mean / double(std::max<std::size_t>(1, nss)));
