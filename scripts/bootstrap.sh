@@ -2,8 +2,18 @@
 # Set-up in one step on Debian 12: installs the Debian packages imucal needs (as root, only the
 # missing ones), then configures and builds into build/ (the command lands in build/bin/imucal).
 # Safe to run again: it only rebuilds what changed.
+#   --peers  also installs the measuring peers of the speed benchmarks (python3-torch, python3-numpy:
+#            bench/train_peer.py, docs/training.md "Training speed"); nothing builds or tests with them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+peers=0
+for arg in "$@"; do
+  case "$arg" in
+    --peers) peers=1 ;;
+    *) echo "bootstrap: unknown option '$arg' (the only option is --peers)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   build-essential cmake pkg-config          # compiler, make, CMake 3.25
@@ -18,6 +28,9 @@ packages=(
   clang libclang-rt-14-dev llvm             # sanitize preset + fuzz/ (docs/fuzzing.md): libFuzzer, ASan/UBSan runtimes, llvm-symbolizer
   git                                       # the source_format test lists the tracked sources
 )
+if ((peers)); then
+  packages+=(python3-torch python3-numpy)   # measuring peers only: PyTorch 1.13 for bench/train_peer.py
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -210,9 +210,11 @@ Batch make_batch(const std::vector<Series>& series, const std::vector<Window>& w
       const Index src = w.start + t, col = t * b.B + j;
       b.x.col(col) = (s.x.col(src) - z.in_mean).cwiseProduct(inv_in);
       b.base.col(col) = s.base.col(src);
-      VectorXd y = s.target.col(src);
-      if (cfg.mode == NnMode::kResidual) y -= s.base.col(src);
-      b.target.col(col) = (y - z.out_mean).cwiseProduct(inv_out);
+      if (cfg.mode == NnMode::kResidual) {
+        b.target.col(col) = (s.target.col(src) - s.base.col(src) - z.out_mean).cwiseProduct(inv_out);
+      } else {
+        b.target.col(col) = (s.target.col(src) - z.out_mean).cwiseProduct(inv_out);
+      }
       if (s.theta.size() > 0) b.theta(col) = s.theta(src);
       b.dt(col) = t > 0 ? s.dt(src) : 0.0;
       b.mask(col) = t >= cfg.warmup ? s.mask(src) : 0.0;

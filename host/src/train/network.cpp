@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "train/vector_activations.hpp"
+
 namespace imucal::host::train {
 
 using Eigen::MatrixXd;
@@ -124,45 +126,45 @@ void Network::lstm_forward(std::size_t l, Cache& c, int T, int B) const {
   c.gates.noalias() = Wih * c.in;  // input part of z for every step at once
   c.gates.colwise() += bias;
   c.cell.resize(H, n);
+  c.cell_tanh.resize(H, n);
   c.out.resize(H, n);
-  MatrixXd zh(4 * H, B);
   const bool has0 = h0_.size() > l && h0_[l].cols() == B;
+  // Step t on all B windows at once: z_t += W_hh h_{t-1} (one H x B product), the gates and the
+  // cell as (H x B) blocks; block rows 0..H-1 = i, H.. = f, 2H.. = g, 3H.. = o.
   for (int t = 0; t < T; ++t) {
-    auto z = c.gates.middleCols(static_cast<Eigen::Index>(t) * B, B);
+    const Eigen::Index c0 = static_cast<Eigen::Index>(t) * B;
+    auto z = c.gates.middleCols(c0, B);
     if (t > 0) {
-      zh.noalias() = Whh * c.out.middleCols(static_cast<Eigen::Index>(t - 1) * B, B);
-      z += zh;
+      z.noalias() += Whh * c.out.middleCols(c0 - B, B);
     } else if (has0) {
-      zh.noalias() = Whh * h0_[l];
-      z += zh;
+      z.noalias() += Whh * h0_[l];
     }
-    for (Eigen::Index b = 0; b < B; ++b) {
-      for (int k = 0; k < H; ++k) {
-        const double i = 1.0 / (1.0 + std::exp(-z(k, b)));
-        const double f = 1.0 / (1.0 + std::exp(-z(H + k, b)));
-        const double g = std::tanh(z(2 * H + k, b));
-        const double o = 1.0 / (1.0 + std::exp(-z(3 * H + k, b)));
-        z(k, b) = i;
-        z(H + k, b) = f;
-        z(2 * H + k, b) = g;
-        z(3 * H + k, b) = o;
-        const Eigen::Index col = static_cast<Eigen::Index>(t) * B + b;
-        const double c_prev = t > 0 ? c.cell(k, col - B) : (has0 ? c0_[l](k, b) : 0.0);
-        const double cc = f * c_prev + i * g;
-        c.cell(k, col) = cc;
-        c.out(k, col) = o * std::tanh(cc);
-      }
+    sigmoid_in_place(z.topRows(2 * H));
+    tanh_in_place(z.middleRows(2 * H, H));
+    sigmoid_in_place(z.bottomRows(H));
+    const auto i = z.topRows(H).array(), f = z.middleRows(H, H).array(), g = z.middleRows(2 * H, H).array();
+    auto cell = c.cell.middleCols(c0, B).array();
+    if (t > 0) {
+      cell = f * c.cell.middleCols(c0 - B, B).array() + i * g;
+    } else if (has0) {
+      cell = f * c0_[l].array() + i * g;
+    } else {
+      cell = i * g;
     }
+    tanh_into(c.cell.middleCols(c0, B), c.cell_tanh.middleCols(c0, B));
+    c.out.middleCols(c0, B).array() = z.bottomRows(H).array() * c.cell_tanh.middleCols(c0, B).array();
   }
 }
 
 void Network::backward(const MatrixXd& dy_in, VectorXd& grad) {
   if (grad.size() != params.size()) grad = VectorXd::Zero(params.size());
-  MatrixXd dy = dy_in, dx;
+  MatrixXd& dy = dy_;
+  MatrixXd& dx = dx_;
+  dy = dy_in;
   for (std::size_t li = layers_.size(); li-- > 0;) {
     const LayerSpec& s = layers_[li];
-    const Cache& c = cache_[li];
-    if (c.drop.size() > 0) dy = dy.cwiseProduct(c.drop);
+    Cache& c = cache_[li];
+    if (c.drop.size() > 0) dy.array() *= c.drop.array();
     if (s.type == LayerType::kDense) {
       double* w = params.data() + offsets_[li];
       double* g = grad.data() + offsets_[li];
@@ -184,7 +186,7 @@ void Network::backward(const MatrixXd& dy_in, VectorXd& grad) {
   }
 }
 
-void Network::lstm_backward(std::size_t l, const Cache& c, const MatrixXd& dh_out, MatrixXd& dx,
+void Network::lstm_backward(std::size_t l, Cache& c, const MatrixXd& dh_out, MatrixXd& dx,
                             VectorXd& grad) const {
   const LayerSpec& s = layers_[l];
   const int H = s.out, I = s.in, T = T_, B = B_;
@@ -197,35 +199,37 @@ void Network::lstm_backward(std::size_t l, const Cache& c, const MatrixXd& dh_ou
   MapV gbih(g + 4 * H * (I + H), 4 * H);
   MapV gbhh(g + 4 * H * (I + H) + 4 * H, 4 * H);
   const Eigen::Index n = static_cast<Eigen::Index>(T) * B;
-  MatrixXd dz(4 * H, n);
-  MatrixXd dh_next = MatrixXd::Zero(H, B), dc_next = MatrixXd::Zero(H, B);
+  MatrixXd& dz = c.dz;
+  dz.resize(4 * H, n);
+  MatrixXd dh_next = MatrixXd::Zero(H, B);
+  Eigen::ArrayXXd dc_next = Eigen::ArrayXXd::Zero(H, B), dh(H, B), dc(H, B);
   const bool has0 = h0_.size() > l && h0_[l].cols() == B;
+  // Step t on all B windows at once, (H x B) blocks; dh_{t-1} = W_hh^T dz_t is one product per step.
   for (int t = T; t-- > 0;) {
     const Eigen::Index c0 = static_cast<Eigen::Index>(t) * B;
-    for (Eigen::Index b = 0; b < B; ++b) {
-      const Eigen::Index col = c0 + b;
-      for (int k = 0; k < H; ++k) {
-        const double i = c.gates(k, col), f = c.gates(H + k, col), gg = c.gates(2 * H + k, col),
-                     o = c.gates(3 * H + k, col);
-        const double cc = c.cell(k, col);
-        const double c_prev = t > 0 ? c.cell(k, col - B) : (has0 ? c0_[l](k, b) : 0.0);
-        const double tc = std::tanh(cc);
-        const double dh = dh_out(k, col) + dh_next(k, b);
-        const double dc = dh * o * (1.0 - tc * tc) + dc_next(k, b);
-        dz(k, col) = dc * gg * i * (1.0 - i);
-        dz(H + k, col) = dc * c_prev * f * (1.0 - f);
-        dz(2 * H + k, col) = dc * i * (1.0 - gg * gg);
-        dz(3 * H + k, col) = dh * tc * o * (1.0 - o);
-        dc_next(k, b) = dc * f;
-      }
-    }
+    const auto gates = c.gates.middleCols(c0, B);
+    const auto i = gates.topRows(H).array(), f = gates.middleRows(H, H).array(),
+               gg = gates.middleRows(2 * H, H).array(), o = gates.bottomRows(H).array();
+    const auto tc = c.cell_tanh.middleCols(c0, B).array();
+    dh = dh_out.middleCols(c0, B).array() + dh_next.array();
+    dc = dh * o * (1.0 - tc * tc) + dc_next;
+    auto dzt = dz.middleCols(c0, B);
+    dzt.topRows(H).array() = dc * gg * i * (1.0 - i);
     if (t > 0) {
-      dh_next.noalias() = Whh.transpose() * dz.middleCols(c0, B);
-      gWhh.noalias() += dz.middleCols(c0, B) * c.out.middleCols(c0 - B, B).transpose();
+      dzt.middleRows(H, H).array() = dc * c.cell.middleCols(c0 - B, B).array() * f * (1.0 - f);
     } else if (has0) {
-      gWhh.noalias() += dz.middleCols(0, B) * h0_[l].transpose();
+      dzt.middleRows(H, H).array() = dc * c0_[l].array() * f * (1.0 - f);
+    } else {
+      dzt.middleRows(H, H).setZero();  // c_0 = 0
     }
+    dzt.middleRows(2 * H, H).array() = dc * i * (1.0 - gg * gg);
+    dzt.bottomRows(H).array() = dh * tc * o * (1.0 - o);
+    dc_next = dc * f;
+    if (t > 0) dh_next.noalias() = Whh.transpose() * dzt;
   }
+  // dL/dW_hh = sum_t dz_t h_{t-1}^T over every step at once (h_{-1} = h0 when carried, else 0).
+  if (T > 1) gWhh.noalias() += dz.rightCols(n - B) * c.out.leftCols(n - B).transpose();
+  if (has0) gWhh.noalias() += dz.leftCols(B) * h0_[l].transpose();
   gWih.noalias() += dz * c.in.transpose();
   const VectorXd db = dz.rowwise().sum();
   gbih += db;

@@ -70,21 +70,24 @@ class Network {
 
  private:
   struct Cache {
-    Eigen::MatrixXd in;       // the layer's input (after the previous layer's dropout)
-    Eigen::MatrixXd out;      // output before dropout
-    Eigen::MatrixXd gates;    // lstm: activated gates i f g o (4H x T*B)
-    Eigen::MatrixXd cell;     // lstm: c_t (H x T*B)
-    Eigen::MatrixXd drop;     // dropout mask x 1/(1-p), empty when off
-    Eigen::MatrixXd dropped;  // out with dropout applied (next layer's input)
+    Eigen::MatrixXd in;         // the layer's input (after the previous layer's dropout)
+    Eigen::MatrixXd out;        // output before dropout
+    Eigen::MatrixXd gates;      // lstm: activated gates i f g o (4H x T*B)
+    Eigen::MatrixXd cell;       // lstm: c_t (H x T*B)
+    Eigen::MatrixXd cell_tanh;  // lstm: tanh(c_t) (H x T*B)
+    Eigen::MatrixXd dz;         // lstm, backward: dL/dz (4H x T*B), kept to reuse its memory
+    Eigen::MatrixXd drop;       // dropout mask x 1/(1-p), empty when off
+    Eigen::MatrixXd dropped;    // out with dropout applied (next layer's input)
   };
   void lstm_forward(std::size_t l, Cache& c, int T, int B) const;
-  void lstm_backward(std::size_t l, const Cache& c, const Eigen::MatrixXd& dh, Eigen::MatrixXd& dx,
+  void lstm_backward(std::size_t l, Cache& c, const Eigen::MatrixXd& dh, Eigen::MatrixXd& dx,
                      Eigen::VectorXd& grad) const;
 
   std::vector<LayerSpec> layers_;
   std::vector<std::size_t> offsets_;
   std::vector<Cache> cache_;
   std::vector<Eigen::MatrixXd> h0_, c0_;
+  Eigen::MatrixXd dy_, dx_;  // backward()'s buffers, kept to reuse their memory
   int T_ = 0, B_ = 0;
 };
 
