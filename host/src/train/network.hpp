@@ -7,6 +7,9 @@
 //     z = W_ih x_t + W_hh h_{t-1} + b_ih + b_hh        (4H rows, gate order i, f, g, o)
 //     i = sig(z_i), f = sig(z_f), g = tanh(z_g), o = sig(z_o)
 //     c_t = f c_{t-1} + i g,  h_t = o tanh(c_t),       h_0 = c_0 = 0 at every window start
+// An LSTM step runs on all B windows at once: one (4H x H)(H x B) product, the gates and the cell as
+// (H x B) blocks with the vectorised activations of vector_activations.hpp (absolute error <= 4e-16
+// against std::tanh); BPTT's dL/dW_hh is one product over all steps after the backward walk.
 // Dropout (training only, inverted: kept units scaled by 1/(1-p)) on a layer's output.
 // Parameters are one flat vector in the blob's order (blob_layout.hpp): per layer, dense W then b;
 // lstm W_ih, W_hh, b_ih, b_hh; all row-major. Unitless (the network sees z-scored values).
