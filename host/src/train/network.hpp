@@ -7,6 +7,9 @@
 //     z = W_ih x_t + W_hh h_{t-1} + b_ih + b_hh        (4H rows, gate order i, f, g, o)
 //     i = sig(z_i), f = sig(z_f), g = tanh(z_g), o = sig(z_o)
 //     c_t = f c_{t-1} + i g,  h_t = o tanh(c_t),       h_0 = c_0 = 0 at every window start
+// An LSTM step runs on all B windows at once: one (4H x H)(H x B) product, the gates and the cell as
+// (H x B) blocks with the vectorised activations of vector_activations.hpp (absolute error <= 4e-16
+// against std::tanh); BPTT's dL/dW_hh is one product over all steps after the backward walk.
 // Dropout (training only, inverted: kept units scaled by 1/(1-p)) on a layer's output.
 // Parameters are one flat vector in the blob's order (blob_layout.hpp): per layer, dense W then b;
 // lstm W_ih, W_hh, b_ih, b_hh; all row-major. Unitless (the network sees z-scored values).
@@ -70,21 +73,24 @@ class Network {
 
  private:
   struct Cache {
-    Eigen::MatrixXd in;       // the layer's input (after the previous layer's dropout)
-    Eigen::MatrixXd out;      // output before dropout
-    Eigen::MatrixXd gates;    // lstm: activated gates i f g o (4H x T*B)
-    Eigen::MatrixXd cell;     // lstm: c_t (H x T*B)
-    Eigen::MatrixXd drop;     // dropout mask x 1/(1-p), empty when off
-    Eigen::MatrixXd dropped;  // out with dropout applied (next layer's input)
+    Eigen::MatrixXd in;         // the layer's input (after the previous layer's dropout)
+    Eigen::MatrixXd out;        // output before dropout
+    Eigen::MatrixXd gates;      // lstm: activated gates i f g o (4H x T*B)
+    Eigen::MatrixXd cell;       // lstm: c_t (H x T*B)
+    Eigen::MatrixXd cell_tanh;  // lstm: tanh(c_t) (H x T*B)
+    Eigen::MatrixXd dz;         // lstm, backward: dL/dz (4H x T*B), kept to reuse its memory
+    Eigen::MatrixXd drop;       // dropout mask x 1/(1-p), empty when off
+    Eigen::MatrixXd dropped;    // out with dropout applied (next layer's input)
   };
   void lstm_forward(std::size_t l, Cache& c, int T, int B) const;
-  void lstm_backward(std::size_t l, const Cache& c, const Eigen::MatrixXd& dh, Eigen::MatrixXd& dx,
+  void lstm_backward(std::size_t l, Cache& c, const Eigen::MatrixXd& dh, Eigen::MatrixXd& dx,
                      Eigen::VectorXd& grad) const;
 
   std::vector<LayerSpec> layers_;
   std::vector<std::size_t> offsets_;
   std::vector<Cache> cache_;
   std::vector<Eigen::MatrixXd> h0_, c0_;
+  Eigen::MatrixXd dy_, dx_;  // backward()'s buffers, kept to reuse their memory
   int T_ = 0, B_ = 0;
 };
 
