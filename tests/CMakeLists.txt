@@ -57,6 +57,7 @@ set(IMUCAL_TEST_LINKS
   lsq_flicker_kernel_test            imucal::calib
   multi_position_common_offset_test  imucal::calib imucal::sim
   multi_position_direction_dof_test  imucal::calib
+  multi_position_direction_jacobian_test imucal::calib
   multi_position_gyro_start_test     imucal::calib
   multi_position_rest_warning_test   imucal::calib imucal::sim
   multi_position_test                imucal::calib imucal::sim

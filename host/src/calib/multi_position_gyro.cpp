@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "calib/inverse_sigma.hpp"
+#include "calib/multi_position_direction_jacobian.hpp"
 #include "calib/multi_position_gyro_start.hpp"
 #include "calib/multi_position_solver.hpp"
 #include "io/errors.hpp"
@@ -15,20 +16,30 @@
 namespace imucal::host::calib {
 namespace {
 
-// (u_end - R^T u_start) / s with R the integrated gyro rotation over one motion, s its 1-sigma.
-struct GravityDirectionResidual {
-  Motion motion;
-  double inv_sigma = 1.0;
-  template <typename T>
-  bool operator()(const T* c, const T* bias, T* r) const {
-    gravity_direction_residual(motion, c, bias, r);
-    for (int i = 0; i < 3; ++i) r[i] *= T(inv_sigma);
+// (u_end - R^T u_start) / s with R the integrated gyro rotation over one motion, s its 1-sigma;
+// the Jacobian written out (multi_position_direction_jacobian.hpp; it was automatic differentiation,
+// ~8x the time, the same to rounding: multi_position_direction_jacobian_test).
+class GravityDirectionResidual final : public ceres::SizedCostFunction<3, 9, 3> {
+ public:
+  GravityDirectionResidual(const Motion& m, double inv_sigma) : motion_(m), inv_sigma_(inv_sigma) {}
+  bool Evaluate(double const* const* p, double* r, double** jac) const override {
+    double* jc = jac != nullptr ? jac[0] : nullptr;
+    double* jb = jac != nullptr ? jac[1] : nullptr;
+    gravity_direction_residual_and_jacobian(motion_, p[0], p[1], r, jc, jb);
+    for (int i = 0; i < 3; ++i) r[i] *= inv_sigma_;
+    if (jc != nullptr)
+      for (int i = 0; i < 27; ++i) jc[i] *= inv_sigma_;
+    if (jb != nullptr)
+      for (int i = 0; i < 9; ++i) jb[i] *= inv_sigma_;
     return true;
   }
   static ceres::CostFunction* Create(const Motion& m, double inv_sigma) {
-    return new ceres::AutoDiffCostFunction<GravityDirectionResidual, 3, 9, 3>(
-        new GravityDirectionResidual{m, inv_sigma});
+    return new GravityDirectionResidual(m, inv_sigma);
   }
+
+ private:
+  const Motion& motion_;
+  double inv_sigma_;
 };
 
 // (b_g - gbar_0) / sigma_0.
