@@ -5,7 +5,8 @@
 // gravity_direction_residual<double> bit for bit. Motions: random axes and rates (0.05-12 rad/s,
 // so steps of 1e-4..0.12 rad straddle the 0.1 rad series switch), a still stretch (bias only) and
 // one zero-rate step, jittered dt at 100 Hz; raw counts (C_g ~ 2e-4 rad/s per count, b ~ 3e4) and
-// SI (C_g ~ I, b ~ 1e-2 rad/s).
+// SI (C_g ~ I, b ~ 1e-2 rad/s). And the step quaternion's series (below 0.1 rad) against
+// ceres::AngleAxisToQuaternion (sincos) to 5e-16 per component.
 #include <ceres/jet.h>
 
 #include <Eigen/Geometry>
@@ -138,4 +139,23 @@ TEST_CASE("multi-position direction Jacobian: raw counts", "[multi_position][jac
 
 TEST_CASE("multi-position direction Jacobian: SI units", "[multi_position][jacobian]") {
   for (unsigned seed = 11; seed <= 13; ++seed) check_case(make_case(1.0, 1e-2, seed));
+}
+
+TEST_CASE("multi-position step quaternion: the series below 0.1 rad is sincos to rounding",
+          "[multi_position][jacobian]") {
+  // theta from 0 and 1e-10 rad to just below the switch (0.1 rad), random axes.
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double theta = i == 0 ? 0.0 : i == 1 ? 0.0999999999 : 0.1 * std::pow(10.0, -9.0 * u(rng));
+    const Eigen::Vector3d a = theta * Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
+    double dq[4], ref[4];
+    calib::step_quaternion(a.data(), dq);
+    ceres::AngleAxisToQuaternion(a.data(), ref);
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(dq[k] - ref[k]));
+  }
+  INFO("worst component difference " << worst);
+  REQUIRE(worst < 5e-16);
 }

@@ -10,8 +10,8 @@
 // and dr = -R^T [u_start]x psi. With M_k = h_k R_<k J_l(a_k), G = sum_k M_k, S_i = sum_k M_k e_i v_k^T:
 //   dr / dC_g,ij = -R^T [u_start]x (S_i)_:,j,   dr / db_g = 2 R^T [u_start]x G C_g.
 // Units: C_g rad/s per gyro unit, b_g in the gyro's units, r dimensionless ("rad"); jac_c per
-// (rad/s per unit), jac_b per gyro unit. One pass over the samples, no trig beyond the residual's
-// except for steps of more than 0.1 rad.
+// (rad/s per unit), jac_b per gyro unit. One pass over the samples; below 0.1 rad per step no sqrt,
+// trig or division (the step quaternion and alpha, beta from series).
 #pragma once
 
 #include "calib/multi_position_motions.hpp"

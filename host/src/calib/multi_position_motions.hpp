@@ -3,6 +3,7 @@
 // (multi_position_gyro.hpp) does with them. With w = C_g (y - b_g) (C_g row-major 3 x 3, b_g in
 // the recording's units, w in rad/s), per sample step dt_k = t_k+1 - t_k (s, timestamps honoured):
 //   rate (w_k + w_k+1) / 2,   q <- q (x) exp(w dt / 2)   (unit quaternion, from q = 1)
+// (the step's quaternion from its series below 0.1 rad, step_quaternion; sincos above)
 // gives R_p (body at p+1 to body at p); the residual is u_end - R_p^T u_start (dimensionless,
 // "rad"), u the unit calibrated gravity direction of the pose (StaticPose::gravity_dir).
 #pragma once
@@ -27,6 +28,34 @@ struct Motion {
 // One motion between each pair of consecutive poses (their gravity_dir set).
 std::vector<Motion> motions_between_poses(const Recording& rec, const std::vector<StaticPose>& poses);
 
+// dq = [cos(theta / 2), a sin(theta / 2) / theta], theta = |a| (rad): the rotation by the angle-axis
+// a as a unit quaternion. Below theta = 0.1 rad (every step of a motion at 100 Hz under 10 rad/s)
+// from the series in x = theta^2 / 4 (to x^5: truncation < 3e-20, no sqrt, sincos or division),
+// else ceres::AngleAxisToQuaternion; T is double or a ceres::Jet.
+template <typename T>
+inline void step_quaternion(const T* a, T* dq) {
+  const T t2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  if (t2 < T(1e-2)) {
+    const T x = T(0.25) * t2;
+    dq[0] = T(1.0) -
+            x * T(1.0 / 2.0) *
+                (T(1.0) - x * T(1.0 / 12.0) *
+                              (T(1.0) - x * T(1.0 / 30.0) *
+                                            (T(1.0) - x * T(1.0 / 56.0) * (T(1.0) - x * T(1.0 / 90.0)))));
+    const T k =
+        T(0.5) -
+        x * T(0.5 / 6.0) *
+            (T(1.0) -
+             x * T(1.0 / 20.0) *
+                 (T(1.0) - x * T(1.0 / 42.0) * (T(1.0) - x * T(1.0 / 72.0) * (T(1.0) - x * T(1.0 / 110.0)))));
+    dq[1] = a[0] * k;
+    dq[2] = a[1] * k;
+    dq[3] = a[2] * k;
+  } else {
+    ceres::AngleAxisToQuaternion(a, dq);
+  }
+}
+
 // r = u_end - R^T u_start for one motion, R integrated from the gyro with C_g = c (row-major 9)
 // and b_g = bias; T is double or a ceres::Jet.
 template <typename T>
@@ -44,7 +73,7 @@ void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r
     const T h = T(0.5 * m.dt[k]);
     const T aa[3] = {(w[0] + w_prev[0]) * h, (w[1] + w_prev[1]) * h, (w[2] + w_prev[2]) * h};
     T dq[4], qn[4];
-    ceres::AngleAxisToQuaternion(aa, dq);
+    step_quaternion(aa, dq);
     ceres::QuaternionProduct(q, dq, qn);
     for (int i = 0; i < 4; ++i) q[i] = qn[i];
     for (int i = 0; i < 3; ++i) w_prev[i] = w[i];
