@@ -126,7 +126,12 @@ Recording read_imutk(const std::string& acc_path, const std::string& gyro_path, 
       throw InputError(gyr.here() + "column 't' (1): expected the accelerometer's timestamp " +
                        format_number(va[0]) + " (" + acc.here() + "), got " + format_number(vg[0]));
     }
-    b.add(va[0], vg + 1, va + 1, acc.line_number(), acc.here());
+    // "FILE:LINE: " built only when add() refuses the row (for every row it was ~5 % of the command).
+    try {
+      b.add(va[0], vg + 1, va + 1, acc.line_number(), std::string());
+    } catch (const InputError& e) {
+      throw InputError(acc.here() + e.what());
+    }
   }
   Recording r = b.finish(units.gyro.value_or(GyroUnit::kCounts), units.accel.value_or(AccelUnit::kCounts));
   r.metadata["format"] = "imutk";
