@@ -1,6 +1,7 @@
 // Multi-position calibration without external equipment (Tedaldi, Pretto, Menegatti, ICRA 2014;
-// the imu_tk method), fitted with Ceres (Levenberg-Marquardt, autodiff through
-// imucal::sensor_inverse of common/include/imucal/error_model.hpp).
+// the imu_tk method), fitted with Ceres (Levenberg-Marquardt; the accel by autodiff through
+// imucal::sensor_inverse of common/include/imucal/error_model.hpp, the gyro with its Jacobian
+// written out: multi_position_direction_jacobian.hpp).
 //   accel  f = C_a (y - b_a), C_a upper triangular (= imu_tk's T K: the gauge that fixes the
 //          frame: body z along the accel z axis, y in the accel y-z plane). Over the static poses
 //          (static_detector.hpp) minimise sum_p (g - |C_a (ybar_p - b_a)|)^2, 9 parameters, m/s^2.

@@ -17,7 +17,8 @@
 // to that shift; H = J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g
 // columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
 // gyro units, C_g rad/s per unit, residuals dimensionless ("rad").
-// The start-value scan itself: multi_position_gyro_start.hpp (exact, best-first).
+// The start-value scan itself: multi_position_gyro_start.hpp (exact, best-first); the direction
+// residual's Jacobian: multi_position_direction_jacobian.hpp (written out, one pass per motion).
 #pragma once
 
 #include <Eigen/Core>
