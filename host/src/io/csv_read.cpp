@@ -28,6 +28,7 @@
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "io/huge_pages.hpp"
+#include "io/plain_decimal.hpp"
 #include "io/readers/text_lines.hpp"
 #include "io/recording.hpp"
 
@@ -80,11 +81,15 @@ Parsed parse_double(std::string_view s, double& v) {
 }
 
 // The file as lines, read block by block; a line longer than a block grows the buffer. A regular
-// file shorter than a block gets a buffer of its size (+1 byte to see the end), not 4 MiB.
+// file shorter than a block gets a buffer of its size (+1 byte to see the end), not 4 MiB. The
+// buffered bytes are followed by kPad zero bytes, so parse_plain_decimal may read past them.
 class LineSource {
  public:
+  static constexpr std::size_t kPad = 16;
   LineSource(std::FILE* f, std::size_t file_bytes)
-      : f_(f), buf_(file_bytes > 0 ? std::min(kBlockBytes, file_bytes + 1) : kBlockBytes) {}
+      : f_(f),
+        cap_(file_bytes > 0 ? std::min(kBlockBytes, file_bytes + 1) : kBlockBytes),
+        buf_(cap_ + kPad, '\0') {}
   // The next line without its '\n'; false at the end of the file.
   bool next(std::string_view& line) {
     for (;;) {
@@ -103,6 +108,14 @@ class LineSource {
       fill();
     }
   }
+  // The buffered whole lines: [cursor(), whole_lines_end()) ends just after a '\n' (empty when no
+  // '\n' is buffered); advance(p) consumes up to p, a line start within it.
+  const char* cursor() const { return buf_.data() + begin_; }
+  const char* whole_lines_end() const {
+    const void* nl = memrchr(buf_.data() + begin_, '\n', end_ - begin_);
+    return nl != nullptr ? static_cast<const char*>(nl) + 1 : cursor();
+  }
+  void advance(const char* p) { begin_ = static_cast<std::size_t>(p - buf_.data()); }
   // Bytes and line ends buffered after the current position (for the row estimate).
   std::size_t buffered() const { return end_ - begin_; }
   std::size_t buffered_lines() const {
@@ -115,13 +128,18 @@ class LineSource {
     std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
     end_ -= begin_;
     begin_ = 0;
-    if (end_ == buf_.size()) buf_.resize(buf_.size() * 2);
-    const std::size_t n = std::fread(buf_.data() + end_, 1, buf_.size() - end_, f_);
+    if (end_ == cap_) {
+      cap_ *= 2;
+      buf_.resize(cap_ + kPad);
+    }
+    const std::size_t n = std::fread(buf_.data() + end_, 1, cap_ - end_, f_);
     end_ += n;
+    std::memset(buf_.data() + end_, 0, kPad);
     if (n == 0) eof_ = true;
   }
 
   std::FILE* f_;
+  std::size_t cap_;
   std::vector<char> buf_;
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
@@ -174,7 +192,51 @@ Columns read_header(std::string_view t, const std::string& path, std::size_t lin
 class RowParser {
  public:
   RowParser(const std::string& path, const CsvReadOptions& opt, const Columns& c)
-      : path_(path), opt_(opt), c_(c) {}
+      : path_(path), opt_(opt), c_(c), vals_(c.header.size()) {
+    plain_ok_ = std::all_of(c.num.begin(), c.num.end(), [](const auto* col) { return col != nullptr; });
+  }
+
+  // Whether plain_rows is worth trying: every column numeric, and it has not just failed on many
+  // lines in a row (a file whose rows all take the general path).
+  bool plain_ok() const { return plain_ok_; }
+
+  // The fast path: whole rows in place from p (a line start) up to `stop` (just after a '\n'),
+  // while each is the plain form -- every field a plain decimal (io/plain_decimal.hpp) followed
+  // directly by ',' or, after the last field, "\n" or "\r\n"; finite; t increasing -- which the
+  // general path would take with the same values. Returns the start of the first line it does not
+  // take (the general path then reads it and says what is wrong, if anything).
+  const char* plain_rows(const char* p, const char* stop, std::size_t& lineno, RowLines& lines) {
+    const std::size_t nh = c_.header.size();
+    double* const v = vals_.data();
+    const char* const start = p;
+    while (p < stop) {
+      const char* q = p;
+      for (std::size_t i = 0; i < nh; ++i) {
+        q = parse_plain_decimal(q, v[i]);
+        if (q == nullptr || std::isinf(v[i])) return missed(start, p);
+        if (i + 1 < nh) {
+          if (*q != ',') return missed(start, p);
+          ++q;
+        } else if (*q == '\n') {
+          ++q;
+        } else if (*q == '\r' && q[1] == '\n') {
+          q += 2;
+        } else {
+          return missed(start, p);
+        }
+      }
+      if (c_.t_index != SIZE_MAX) {
+        const double t = v[c_.t_index];
+        if (opt_.require_increasing_time && !(t > last_t_)) return missed(start, p);
+        last_t_ = t;
+      }
+      for (std::size_t i = 0; i < nh; ++i) c_.num[i]->push_back(v[i]);
+      lines.push_back(++lineno);
+      p = q;
+    }
+    misses_ = 0;
+    return p;
+  }
 
   // One data row (the line untrimmed, not blank, not a comment).
   void parse(std::string_view line, std::size_t lineno) {
@@ -263,9 +325,19 @@ class RowParser {
     return v;
   }
 
+  // Where plain_rows stopped; after many calls in a row that took no row, it is not tried again.
+  const char* missed(const char* start, const char* p) {
+    misses_ = p == start ? misses_ + 1 : 0;
+    if (misses_ > 32) plain_ok_ = false;
+    return p;
+  }
+
   const std::string& path_;
   const CsvReadOptions& opt_;
   const Columns& c_;
+  std::vector<double> vals_;
+  bool plain_ok_ = false;
+  int misses_ = 0;
   std::string_view line_;
   std::size_t lineno_ = 0;
   double last_t_ = -INFINITY;
@@ -297,8 +369,13 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
   Columns cols;
   std::unique_ptr<RowParser> rows;
   std::string_view line;
-  std::size_t lineno = 0, consumed = 0;
-  while (src.next(line)) {
+  std::size_t lineno = 0, consumed = 0;  // consumed: bytes up to the header, for reserve_rows
+  for (;;) {
+    if (rows && rows->plain_ok()) {
+      const char* const stop = src.whole_lines_end();
+      if (src.cursor() < stop) src.advance(rows->plain_rows(src.cursor(), stop, lineno, rec.line));
+    }
+    if (!src.next(line)) break;
     ++lineno;
     consumed += line.size() + 1;
     if (lineno == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 byte-order mark

@@ -303,9 +303,17 @@ std::vector<DevPoint> compute_at(Deviation d, const std::vector<double>& x, doub
     for (std::size_t k = 0; k < ms.size(); ++k) out[k] = compute(d, x, tau0, ms[k]);
     return out;
   }
-  std::vector<std::size_t> ns(ms.size());
-  for (std::size_t k = 0; k < ms.size(); ++k) ns[k] = term_count(d, x.size(), ms[k]);
-  oadev_sweep(x, tau0, ms, ns, out);
+  // Each distinct factor once (the octave and fit grids share 1, 2, 4, 8, 16, 32), in ascending order.
+  std::vector<std::size_t> distinct = ms;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::vector<std::size_t> ns(distinct.size());
+  for (std::size_t k = 0; k < distinct.size(); ++k) ns[k] = term_count(d, x.size(), distinct[k]);
+  std::vector<DevPoint> values(distinct.size(), DevPoint{std::numeric_limits<double>::quiet_NaN(), 0});
+  oadev_sweep(x, tau0, distinct, ns, values);
+  for (std::size_t k = 0; k < ms.size(); ++k)
+    out[k] = values[static_cast<std::size_t>(std::lower_bound(distinct.begin(), distinct.end(), ms[k]) -
+                                             distinct.begin())];
   return out;
 }
 
