@@ -136,3 +136,63 @@ TEST_CASE("csv reader: BOM, CRLF, comments, metadata, long lines, no final newli
   CHECK(r.line.runs() == 2);
   CHECK(r.line_of(3) == 0);  // beyond the rows
 }
+
+TEST_CASE(
+    "csv reader: plain rows (fast path) and other rows mixed across blocks keep values, lines, messages",
+    "[readers][csv]") {
+  cli::TempDir d;
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> kind(0, 39);
+  std::normal_distribution<double> g(0.0, 1.0);
+  // ~9 MB: the rows cross two 4 MiB block ends; one row in 40 is not plain (blanks, '+', CRLF,
+  // a comment or a blank line between rows, an exponent, a value beyond 19 digits).
+  std::string text = "# rate_hz=200\nt,gx,gy\n";
+  std::vector<double> want;
+  std::vector<std::size_t> lines;
+  std::size_t line = 2;
+  for (int r = 0; r < 300000; ++r) {
+    const double v = 0.01 * g(rng);
+    std::string a = imucal::host::format_number(v), b = imucal::host::format_number(9.81 + v);
+    std::string t = imucal::host::format_number(r / 200.0);
+    std::string row = t + "," + a + "," + b + "\n";
+    switch (kind(rng)) {
+      case 0: row = t + ", " + a + "," + b + "\n"; break;
+      case 1: row = t + "," + (a[0] == '-' ? a : "+" + a) + "," + b + "\r\n"; break;
+      case 2: row = "# c\n" + row, ++line; break;
+      case 3: row = "\n" + row, ++line; break;
+      case 4: row = t + "," + a + "," + b + "\r\n"; break;
+      case 5: row = t + "," + a + "," + b + "000000000000000000000\n"; break;
+      default: break;
+    }
+    text += row;
+    double av = 0.0, bv = 0.0;
+    std::from_chars(a.data(), a.data() + a.size(), av);
+    std::from_chars(b.data(), b.data() + b.size(), bv);
+    want.push_back(av);
+    want.push_back(bv);
+    lines.push_back(++line);
+  }
+  const Recording rec = read_text(d, text);
+  REQUIRE(rec.rows() == 300000);
+  std::size_t mismatches = 0;
+  for (std::size_t r = 0; r < rec.rows(); ++r) {
+    mismatches += !same_bits(rec.col("gx")[r], want[2 * r]);
+    mismatches += rec.col("gy")[r] != want[2 * r + 1];  // the 0-padded spelling reads the same value
+    mismatches += rec.line_of(r) != lines[r];
+    mismatches += rec.col("t")[r] != r / 200.0;
+  }
+  CHECK(mismatches == 0);
+  // A defect after many plain rows is reported at its own line, as the general path words it.
+  const std::string p = d / "in.csv";
+  std::string bad = "t,gx\n";
+  for (int r = 0; r < 250000; ++r) bad += std::to_string(r) + ",0.5\n";
+  CHECK_THROWS_WITH(read_text(d, bad + "250000,0.5x\n"),
+                    Contains(p + ":250002: column 'gx': expected a number, got '0.5x'"));
+  CHECK_THROWS_WITH(
+      read_text(d, bad + "249999,1\n"),
+      Contains(p + ":250002: column 't': time goes backwards or repeats (249999 after 249999)"));
+  CHECK_THROWS_WITH(read_text(d, bad + "250000,1e400\n"),
+                    Contains(p + ":250002: column 'gx': 1e400 is beyond the range of a double"));
+  CHECK_THROWS_WITH(read_text(d, bad + "250000,1,2\n"),
+                    Contains(p + ":250002: expected 2 fields as in the header, got 3"));
+}

@@ -1,7 +1,7 @@
 // The csv reader's fast number path (io/plain_decimal.hpp): wherever it takes a text, the double
 // and the end are bit for bit fast_float::from_chars' (the reader's general path; std::from_chars
-// gives the same doubles, but reports underflow and overflow as errors) -- shortest digits and %.12g / %.17g of random
-// doubles of every exponent, random digit strings of 1-22 digits with exponents, the halfway and
+// gives the same doubles, but reports underflow and overflow as errors) -- shortest digits and %.12g / %.17g
+// of random doubles of every exponent, random digit strings of 1-22 digits with exponents, the halfway and
 // edge cases of double rounding -- and it leaves to the general path what is not its form.
 #include <catch2/catch.hpp>
 
@@ -79,12 +79,33 @@ TEST_CASE("plain decimal: random digit strings, fixed and exponent forms", "[rea
 }
 
 TEST_CASE("plain decimal: rounding edges and the forms left to the general path", "[readers][csv]") {
-  for (const char* s :
-       {"0", "-0", "0.0", "-0.000", "9007199254740992", "9007199254740993", "9007199254740995", "1e22", "1e23",
-        "2.2250738585072011e-308", "2.2250738585072014e-308", "4.9406564584124654e-324", "2.4703282292062327e-324",
-        "2.4703282292062328e-324", "1.7976931348623157e308", "1.7976931348623158e308", "0.1", "0.3",
-        "123456789012345678", "18446744073709551615", "1e-400", "-1e-400", "1.", "1.e5", "12345678.87654321",
-        "0.00000000000000000000000000000000000001", "3.4e-05"}) {
+  for (const char* s : {"0",
+                        "-0",
+                        "0.0",
+                        "-0.000",
+                        "9007199254740992",
+                        "9007199254740993",
+                        "9007199254740995",
+                        "1e22",
+                        "1e23",
+                        "2.2250738585072011e-308",
+                        "2.2250738585072014e-308",
+                        "4.9406564584124654e-324",
+                        "2.4703282292062327e-324",
+                        "2.4703282292062328e-324",
+                        "1.7976931348623157e308",
+                        "1.7976931348623158e308",
+                        "0.1",
+                        "0.3",
+                        "123456789012345678",
+                        "18446744073709551615",
+                        "1e-400",
+                        "-1e-400",
+                        "1.",
+                        "1.e5",
+                        "12345678.87654321",
+                        "0.00000000000000000000000000000000000001",
+                        "3.4e-05"}) {
     check(s);
     check(s, '\r');
   }
@@ -109,7 +130,8 @@ TEST_CASE("plain decimal: rounding edges and the forms left to the general path"
     }
   }
   // The forms that must be refused outright.
-  for (const char* s : {"", "-", ".5", "+1", "nan", "inf", "1e", "1e+", "1e123456", " 1", "18446744073709551616"}) {
+  for (const char* s :
+       {"", "-", ".5", "+1", "nan", "inf", "1e", "1e+", "1e123456", " 1", "18446744073709551616"}) {
     std::string buf = std::string(s) + std::string(16, '\0');
     double w = 0.0;
     INFO("text '" << s << "'");

@@ -3,8 +3,11 @@
 // parsed in place by fast_float (correctly rounded, the same double as std::from_chars), the
 // numeric columns are reserved from the file size and the first block's mean line length (so a
 // column does not grow by doubling: peak memory stays near the data), and the source line of each
-// row is kept as runs (io/row_lines.hpp). Every defect is still an InputError naming the file,
-// the line, the column and the text found.
+// row is kept as runs (io/row_lines.hpp). Rows of plain decimals (every field "[-]D+[.D*][e..]",
+// no blanks, in a file of numeric columns) are parsed straight from the block into the columns
+// (io/plain_decimal.hpp; RowParser::plain_rows), with no line split first; any other line, and
+// the first line the fast path does not take, goes through the general per-line path. Every
+// defect is still an InputError naming the file, the line, the column and the text found.
 //
 // Syntax (docs/interfaces.md 2.1): `#` comment lines ("# key=value" -> metadata), blank lines
 // skipped, one header row, then one row per line with as many comma-separated fields as the
