@@ -477,23 +477,56 @@ IMUCAL_NN_INLINE void panel_gemv_blocks(const float* __restrict p, std::uint32_t
                                         float* y_out) noexcept {
   using V = typename detail::PanelVector<B>::type;
   const V* v = reinterpret_cast<const V*>(p);  // block q's column k: v[q n + k]
-  const V* y = reinterpret_cast<const V*>(y_in);
+  const std::size_t nn = n;                    // size_t: no 32-bit wrap to keep per column
   V a[G];
 #pragma GCC unroll 8
-  for (std::uint32_t q = 0; q < G; ++q) a[q] = y[q];
-  for (std::uint32_t k = 0; k < n; ++k) {
+  for (std::uint32_t q = 0; q < G; ++q) a[q] = reinterpret_cast<const V*>(y_in)[q];
+  for (std::size_t k = 0; k < nn; ++k) {
     const float xk = x[k];
 #pragma GCC unroll 8
-    for (std::uint32_t q = 0; q < G; ++q) a[q] += v[q * n + k] * xk;
+    for (std::size_t q = 0; q < G; ++q) a[q] += v[q * nn + k] * xk;
   }
 #pragma GCC unroll 8
   for (std::uint32_t q = 0; q < G; ++q) reinterpret_cast<V*>(y_out)[q] = a[q];
+}
+// G consecutive 8-row blocks (block q at p + 8 q n) as 2 G chains of four lanes, rows 0-3 and 4-7
+// of each block: the 8-row block where a vector holds four floats (builds without AVX; with G = 2
+// in lstm_forward_panels, four independent chains that overlap). Per lane the same operations as
+// the template above, in the same order.
+template <std::uint32_t G>
+IMUCAL_NN_INLINE void panel_gemv_halves(const float* __restrict p, std::uint32_t n,
+                                        const float* __restrict x, const float* y_in,
+                                        float* y_out) noexcept {
+  using V = typename detail::PanelVector<4>::type;
+  const V* v[G];
+  V a[2 * G];
+#pragma GCC unroll 8
+  for (std::uint32_t q = 0; q < G; ++q) {
+    v[q] = reinterpret_cast<const V*>(p + 8 * q * n);
+    a[2 * q] = reinterpret_cast<const V*>(y_in)[2 * q];
+    a[2 * q + 1] = reinterpret_cast<const V*>(y_in)[2 * q + 1];
+  }
+  for (const float* const end = x + n; x != end; ++x) {
+    const float xk = *x;
+#pragma GCC unroll 8
+    for (std::uint32_t q = 0; q < G; ++q) {
+      a[2 * q] += v[q][0] * xk;
+      a[2 * q + 1] += v[q][1] * xk;
+      v[q] += 2;
+    }
+  }
+#pragma GCC unroll 8
+  for (std::uint32_t q = 0; q < 2 * G; ++q) reinterpret_cast<V*>(y_out)[q] = a[q];
 }
 template <>
 IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
                                                  const float* __restrict x, const float* y_in,
                                                  float* y_out) noexcept {
+#if defined(__AVX__)
   panel_gemv_blocks<8, 1>(p, n, x, y_in, y_out);
+#else
+  panel_gemv_halves<1>(p, n, x, y_in, y_out);
+#endif
 }
 template <>
 IMUCAL_NN_INLINE void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
@@ -684,6 +717,11 @@ inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std
   if constexpr (std::is_same_v<T, float>) {
     for (; r + 64 <= rows; r += 64) panel_gemv_blocks<8, 8>(w + r * n, n, xh, bias + r, gates + r);
     for (; r + 32 <= rows; r += 32) panel_gemv_blocks<8, 4>(w + r * n, n, xh, bias + r, gates + r);
+  }
+#endif
+#if IMUCAL_NN_VECTOR_EXT && !defined(__AVX__)
+  if constexpr (std::is_same_v<T, float>) {
+    for (; r + 16 <= rows; r += 16) panel_gemv_halves<2>(w + r * n, n, xh, bias + r, gates + r);
   }
 #endif
   for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
