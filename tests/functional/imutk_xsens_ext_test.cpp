@@ -30,8 +30,10 @@ const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
 // of the method has to change these on purpose. The fast start-value scan gives the full scan's
 // result byte for byte (commit d945f6a's, checked with cmp); the gyro values moved once, on purpose,
 // with the direction residual's degrees of freedom SSR/(2N - 12) (was SSR/(3N - 9)): gyro 1-sigma
-// about 1.3x, the estimates by the prior's new weight. M row-major (counts per m/s^2, per rad/s), b counts,
-// 1-sigma the same units.
+// about 1.3x, the estimates by the prior's new weight; and again with the bias prior's flicker over
+// the session (calib/session_flicker.hpp: sigma_0^2 = var/n + c F_s, the prior's weight): gyro M
+// moved by <= 0.054 counts per rad/s (<= 0.01 of its 1-sigma), b by <= 0.054 counts. M row-major (counts per
+// m/s^2, per rad/s), b counts, 1-sigma the same units.
 struct Golden {
   double accel_m[9], accel_b[3], accel_m_sigma[9], accel_b_sigma[3];
   double gyro_m[9], gyro_b[3], gyro_m_sigma[9], gyro_b_sigma[3];
@@ -44,14 +46,14 @@ const Golden kBefore = {
     {0.02606448769542089, 0.050693823131161934, 0.19117483487801862, 0.0, 0.013824142675254794,
      0.048777320827829936, 0.0, 0.0, 0.015796972165096984},
     {0.24274644863284836, 0.22111021449119742, 0.1484953968348459},
-    {4778.467005299282, -28.096150972679876, -6.508511908841481, -45.084815928284264, 4765.232533313081,
-     255.73446917989912, -121.282372205914, 12.596201566078076, 4774.175473745648},
-    {32776.925324460266, 32459.661183995122, 32511.983939122594},
-    {3.929962548228974, 5.782477621298554, 6.9374446423924745, 5.957333694275257, 3.8066634993618487,
-     8.252430850034303, 6.4715643596916195, 6.095211457118431, 5.564824296428362},
-    {0.36337115896294714, 1.1380259935855976, 0.7325988711059429},
+    {4778.484121392642, -28.061989492120034, -6.535144646785319, -45.138973238538945, 4765.208851881363,
+     255.7221211208832, -121.30880099817287, 12.564178593011365, 4774.143464952983},
+    {32776.92515349057, 32459.607211162565, 32511.935047731502},
+    {3.92122177633046, 5.7632536523595785, 6.935591633458806, 5.929854732648021, 3.803319166281382,
+     8.251563121585518, 6.4561316264122315, 6.089674309758556, 5.55854069204731},
+    {0.36335764250871866, 1.262857270539375, 0.5446702594617534},
     0.0009780072099460075,
-    0.00512083374834698};
+    0.0051210739311629205};
 
 // |a - b| <= 1e-9 max(|a|, |b|), or both 0.
 bool same_to_1e9(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }

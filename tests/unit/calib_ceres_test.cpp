@@ -12,6 +12,7 @@
 #include "calib/calibrate.hpp"
 #include "calib/linear_fit.hpp"
 #include "calib_synth.hpp"
+#include "draw_zyx.hpp"
 #include "fitter_params.hpp"
 
 using namespace imucal::host;
@@ -19,14 +20,7 @@ using namespace imucal::host::calib;
 
 namespace {
 
-// A vector of three draws, one a statement, z first, then y, then x.
-template <class Dist, class Rng>
-Eigen::Vector3d draw_zyx(Dist& d, Rng& rng) {
-  const double z = d(rng);
-  const double y = d(rng);
-  const double x = d(rng);
-  return Eigen::Vector3d(x, y, z);
-}
+using imucal::testing::draw_zyx;  // draw_zyx.hpp: one draw a statement
 
 // One pose: sqrt(n) * ((I + E) x + b - y), 3 residuals, p = [E(9), b(3)].
 struct PoseResidual {

@@ -11,6 +11,7 @@
 
 #include "calib/multi_position_gyro_start.hpp"
 #include "calib/multi_position_motions.hpp"
+#include "draw_zyx.hpp"
 
 // multi_position_motions.hpp brings ceres/rotation.h and with it glog's CHECK (abort, not counted):
 // Catch's CHECK instead.
@@ -22,16 +23,7 @@ using calib::Motion;
 
 namespace {
 
-// A vector of three draws, one a statement (the order of a call's arguments is unspecified), z
-// first, then y, then x: the order gcc gave the former Vector3d(n(rng), n(rng), n(rng)), so every
-// build simulates the same motions.
-template <class Dist, class Rng>
-Eigen::Vector3d draw_zyx(Dist& d, Rng& rng) {
-  const double z = d(rng);
-  const double y = d(rng);
-  const double x = d(rng);
-  return Eigen::Vector3d(x, y, z);
-}
+using imucal::testing::draw_zyx;  // draw_zyx.hpp: one draw a statement
 
 // The full scan as the fit did it before the bounds (every candidate, strict <).
 Eigen::Matrix3d full_scan(const std::vector<Motion>& motions, const Eigen::Vector3d& b0) {
