@@ -94,7 +94,7 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
       L.bias = L.w_hh + 4 * d.out * d.out;
     }
     L.state = hc;
-    if (d.type == LayerType::kLstm) hc += 2 * (d.in + d.out) + 2 * d.out;  // arena_layout's
+    if (d.type == LayerType::kLstm) hc += detail::lstm_state_floats(d.in, d.out);
   }
   net->mode = nn.mode;
   net->n_inputs = static_cast<std::uint8_t>(nn.n_inputs);

@@ -93,6 +93,11 @@ constexpr std::uint32_t align_up(std::size_t n) noexcept {
   return static_cast<std::uint32_t>((n + (kArenaAlign - 1)) & ~(kArenaAlign - 1));
 }
 
+// Floats of one LSTM layer's state (ArenaNetwork::h, c): [x slot, h] and c, each double-buffered.
+constexpr std::uint32_t lstm_state_floats(std::uint32_t in, std::uint32_t out) noexcept {
+  return 2u * (in + out) + 2u * out;
+}
+
 // The layout for a blob that blob_parse_spec() accepted (spec.nn within the compiled capacity,
 // so every offset fits 32 bits: kMaxArenaBytes).
 inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
@@ -134,7 +139,7 @@ inline ArenaLayout arena_layout(const ModelSpec& spec) noexcept {
     const std::uint32_t in = d.in, out = d.out;
     std::uint32_t s = 0;
     if (d.type == LayerType::kLstm) {
-      a.hc_floats += 2u * (in + out) + 2u * out;  // ArenaNetwork: ([x, h] and c) x 2
+      a.hc_floats += lstm_state_floats(in, out);
       max_h = out > max_h ? out : max_h;
       s = nn::panel_rows(4u * out) * (in > out ? in : out);
     } else {
