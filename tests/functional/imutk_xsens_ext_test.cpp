@@ -32,8 +32,13 @@ const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
 // with the direction residual's degrees of freedom SSR/(2N - 12) (was SSR/(3N - 9)): gyro 1-sigma
 // about 1.3x, the estimates by the prior's new weight; and again with the bias prior's flicker over
 // the session (calib/session_flicker.hpp: sigma_0^2 = var/n + c F_s, the prior's weight): gyro M
-// moved by <= 0.054 counts per rad/s (<= 0.01 of its 1-sigma), b by <= 0.054 counts. M row-major (counts per
-// m/s^2, per rad/s), b counts, 1-sigma the same units.
+// moved by <= 0.054 counts per rad/s (<= 0.01 of its 1-sigma), b by <= 0.054 counts; and again with
+// the prior paying for the scatter of its flicker level c (session_flicker.hpp: + F_s^2 var(c) /
+// (W + (c + sigma_c) F_s); here c is 0 on x, sigma_c 0.43 counts^2): the prior's sigma 0.37-1.5 ->
+// 1.06-1.86 counts, b's 1-sigma 1.1-2.5x, b moved by <= 1.34 counts (1.5 of its new 1-sigma), M by
+// <= 0.66 counts per rad/s (<= 0.11 of its 1-sigma, which grew <= 0.7 %), the direction residual
+// rms 0.00512 -> 0.00494 rad. M row-major (counts per m/s^2, per rad/s), b counts, 1-sigma the same
+// units.
 struct Golden {
   double accel_m[9], accel_b[3], accel_m_sigma[9], accel_b_sigma[3];
   double gyro_m[9], gyro_b[3], gyro_m_sigma[9], gyro_b_sigma[3];
@@ -46,14 +51,14 @@ const Golden kBefore = {
     {0.02606448769542089, 0.050693823131161934, 0.19117483487801862, 0.0, 0.013824142675254794,
      0.048777320827829936, 0.0, 0.0, 0.015796972165096984},
     {0.24274644863284836, 0.22111021449119742, 0.1484953968348459},
-    {4778.484121392642, -28.061989492120034, -6.535144646785319, -45.138973238538945, 4765.208851881363,
-     255.7221211208832, -121.30880099817287, 12.564178593011365, 4774.143464952983},
-    {32776.92515349057, 32459.607211162565, 32511.935047731502},
-    {3.92122177633046, 5.7632536523595785, 6.935591633458806, 5.929854732648021, 3.803319166281382,
-     8.251563121585518, 6.4561316264122315, 6.089674309758556, 5.55854069204731},
-    {0.36335764250871866, 1.262857270539375, 0.5446702594617534},
+    {4778.696491032078, -27.764663943405115, -6.4742732716180456, -44.901585200583995, 4765.118065578407,
+     256.0147669771676, -120.64679856763776, 11.908023431832927, 4773.67511127803},
+    {32775.58322160714, 32459.44724184729, 32512.118499516804},
+    {3.937477532583306, 5.796211538725377, 6.940780356473828, 5.972398782129551, 3.8106834508973497,
+     8.253458886564896, 6.486011594368899, 6.112676205377638, 5.57667010648174},
+    {0.9012401892996282, 1.4223616566273427, 1.0294200096259203},
     0.0009780072099460075,
-    0.0051210739311629205};
+    0.004938751918167852};
 
 // |a - b| <= 1e-9 max(|a|, |b|), or both 0.
 bool same_to_1e9(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }

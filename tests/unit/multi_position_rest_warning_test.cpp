@@ -1,9 +1,8 @@
 // The multi-position gyro bias 1-sigma's flicker level c comes from the initial rest's own blocks
 // (calib/session_flicker.hpp), a few degrees of freedom at a short rest (calib/multi_position.hpp,
-// kMinRestForBiasSigmaS; bench/sigma_coverage with the full noise model on the mpu6050 class, 60
-// seeds: 58 % / 87 % within 1 / 2 sigma at a 30 s rest, 74 % / 98 % at 120 s). A rest shorter than
-// 100 s is not silent: the result carries the warning, CAL.json's notes have it, and a 120 s rest
-// has none.
+// kMinRestForBiasSigmaS: ~4.5 at 30 s, ~9 at 120 s on the simulated mpu6050 class; the 1-sigma is
+// widened for c's scatter). A rest shorter than 100 s is not silent: the result carries the
+// warning with the degrees of freedom, CAL.json's notes have it, and a 120 s rest has none.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -42,6 +41,7 @@ TEST_CASE("multi-position warns when the initial rest is too short for the gyro 
   INFO(short_rest.rest_warning);
   REQUIRE_FALSE(short_rest.rest_warning.empty());
   REQUIRE(short_rest.rest_warning.find("record an initial rest of >= 100 s") != std::string::npos);
+  REQUIRE(short_rest.rest_warning.find("degrees of freedom") != std::string::npos);
   REQUIRE(notes_have(short_rest, "initial rest"));
   const auto long_rest = session(120.0);
   REQUIRE(long_rest.rest_warning.empty());

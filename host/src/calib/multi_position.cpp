@@ -52,13 +52,15 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.gyro_residual_rms = gyro.residual_rms;
   const double rest_s = init.t_end - init.t_start;
   if (rest_s < kMinRestForBiasSigmaS) {
-    char buf[360];
+    char buf[480];
     std::snprintf(buf, sizeof buf,
                   "initial rest %.3g s is shorter than %.0f s: the flicker (bias instability) level in the "
-                  "gyro bias 1-sigma rests on few degrees of freedom and the bias error falls outside "
-                  "2 sigma more often than 5 %% of the time (about 13 %% at 30 s); record an initial rest of "
-                  ">= %.0f s (--init-static)",
-                  rest_s, kMinRestForBiasSigmaS, kMinRestForBiasSigmaS);
+                  "gyro bias 1-sigma rests on %.2g degrees of freedom (the fewest of the axes, "
+                  "quality.gyro.bias_prior.flicker_c_dof; 0 where it is not resolved from the white noise; "
+                  "~9 at 120 s on a simulated MPU-6050), so the "
+                  "1-sigma is widened for that level's own scatter and the bias is less certain than a "
+                  "longer rest makes it; record an initial rest of >= %.0f s (--init-static)",
+                  rest_s, kMinRestForBiasSigmaS, res.gyro_flicker.c_dof.minCoeff(), kMinRestForBiasSigmaS);
     res.rest_warning = buf;
   }
 

@@ -75,13 +75,17 @@ struct MultiPositionResult {
   std::string rest_warning;
 };
 
-// The initial rest (s) below which the gyro bias 1-sigma's tails are known to be too short. b_g is
-// set by the prior from the initial static period (multi_position_gyro.hpp), sigma_0^2 = var / n +
-// c F_s (session_flicker.hpp): F_s carries the flicker over the session, but c, the flicker's Allan
-// level, comes from the rest's own blocks, a few degrees of freedom at 30 s (a heavy tail of small
-// sigmas). Measured with the full noise model (bench/sigma_coverage, 60 seeds, n = 180, mpu6050
-// class): 58.3 % / 87.2 % within 1 / 2 sigma at a 30 s rest, 73.9 % / 97.8 % at 120 s. A rest
-// shorter than this gets MultiPositionResult::rest_warning (console and CAL.json notes).
+// The initial rest (s) below which the gyro bias 1-sigma rests on few degrees of freedom. b_g is
+// set by the prior from the initial static period (multi_position_gyro.hpp), sigma_0^2 = W + c F_s
+// + F_s^2 var(c) / (W + (c + sigma_c) F_s) (session_flicker.hpp): F_s carries the flicker over the
+// session, c,
+// the flicker's Allan level, comes from the rest's own blocks, ~4.5 degrees of freedom at 30 s on
+// the simulated mpu6050 class (~9 at 120 s), and the last term pays for c's scatter. Measured with
+// the full noise model (bench/sigma_coverage, 60 seeds, n = 180, mpu6050 class), within 1 / 2
+// sigma: 67.2 % / 93.3 % at a 30 s rest (58.3 / 87.2 without the last term), 77.8 / 100 at 120 s
+// (the simulator's flicker stops at 100 s, where the 1/f kernel of F_s goes on: 62.8 / 90.0 with
+// --flicker-tau-max 1000). A rest shorter than this gets MultiPositionResult::rest_warning (console
+// and CAL.json notes).
 inline constexpr double kMinRestForBiasSigmaS = 100.0;
 
 // Throws InputError naming the file (missing init static, too few or ill-placed poses with the

@@ -2,9 +2,10 @@
 //   w = C_g (y - b_g), C_g full (9 parameters), in the accel frame (the poses' gravity_dir).
 //   minimise sum_p |u_p+1 - R_p^T u_p|^2 over the motions (multi_position_motions.hpp)
 //            + |(b_g - gbar_0) / sigma_0|^2,
-// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c F_s) its
-// standard error about the mean bias over the rest of the session (c the flicker's Allan level, F_s the
-// flicker kernel's factor of the rest against the rest of the session: session_flicker.hpp; at least 1e-9
+// the prior from the initial static pose: gbar_0 its gyro mean, sigma_0 = sqrt(var / n + c F_s + the
+// term for c's own scatter) its standard error about the mean bias over the rest of the session (c the
+// flicker's Allan level, F_s the flicker kernel's factor of the rest against the rest of the session:
+// session_flicker.hpp; at least 1e-9
 // (|gbar_0| + 1e-6)), so b_g is fitted and bounded. Start: C_g = s D, D = diag of signs, s = 10^e for e in
 // -9..3 step 0.05, the pair with the least motion_cost. Two passes: the first (unit weights) gives the
 // direction residual's variance s^2 = SSR / (2 N - 12) (2 dof per motion: the difference of two unit vectors

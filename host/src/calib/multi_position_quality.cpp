@@ -78,11 +78,16 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"sigma", vector3_json(gyro.prior.sigma)},
         {"sigma_white", vector3_json(gyro.prior.sigma_white)},
         {"from",
-         "initial static period, about the mean bias over the rest of the session: sigma = sqrt(var / n + "
-         "c F_s), c the flicker's Allan level (flicker_c, from the rest's blocks), F_s the flicker "
-         "kernel's factor of the rest against the rest of the session (flicker_session_factor); "
-         "sigma_white = sqrt(var / n)"},
+         "initial static period, about the mean bias over the rest of the session: sigma = sqrt(W + "
+         "c F_s + F_s^2 flicker_c_sigma^2 / (W + (c + flicker_c_sigma) F_s)), W = var / n, c the flicker's "
+         "Allan level "
+         "(flicker_c, from the rest's blocks; flicker_c_sigma its 1-sigma, flicker_c_dof = 2 c^2 / "
+         "flicker_c_sigma^2 its degrees of freedom: the last term is what c's scatter adds), F_s the "
+         "flicker kernel's factor of the rest against the rest of the session (flicker_session_factor); "
+         "sigma_white = sqrt(W)"},
         {"flicker_c", vector3_json(res.gyro_flicker.c)},
+        {"flicker_c_sigma", vector3_json(res.gyro_flicker.c_sigma)},
+        {"flicker_c_dof", vector3_json(res.gyro_flicker.c_dof)},
         {"flicker_c_units", "(" + cal.gyro.units + ")^2"},
         {"flicker_session_factor", res.gyro_flicker.f_session}}},
       {"direction_sigma", gyro.direction_sigma},

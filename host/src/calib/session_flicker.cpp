@@ -12,6 +12,13 @@ namespace {
 struct WindowMean {
   double mean = 0.0, white = 0.0;  // the window's mean and its white variance d^2 / n
   double t_start = 0.0, t_end = 0.0;
+  std::size_t begin = 0, end = 0;  // its samples [begin, end)
+};
+
+// One adjacent block pair: d = mean of a minus mean of b.
+struct Piece {
+  double d2, white, f;  // d^2, its white part w_a + w_b, its flicker factor F_ab
+  WindowMean a, b;
 };
 
 // Mean and d^2 / n of x[begin, end) (d^2 = sum (x_k+1 - x_k)^2 / (2 (n - 1))), times from t.
@@ -25,6 +32,8 @@ WindowMean window_mean(const std::vector<double>& x, const std::vector<double>& 
   w.white = d2 / n;
   w.t_start = t[begin];
   w.t_end = t[end - 1];
+  w.begin = begin;
+  w.end = end;
   return w;
 }
 
@@ -40,6 +49,22 @@ double pair_factor(const WindowMean& a, const WindowMean& b) {
   const double kbb = flicker_window_kernel(b.t_start, b.t_end, b.t_start, b.t_end);
   const double kab = flicker_window_kernel(a.t_start, a.t_end, b.t_start, b.t_end);
   return (kaa - 2.0 * kab + kbb) / (2.0 * std::log(2.0));
+}
+
+// cov(mean_x, mean_y) of the model, up to the flicker's additive constant (which cancels in the
+// differences it is used for): white d2 |x n y| / (n_x n_y) + h k(x, y), h = c / (2 ln 2).
+double mean_cov(const WindowMean& x, const WindowMean& y, double d2, double h) {
+  const std::size_t lo = std::max(x.begin, y.begin), hi = std::min(x.end, y.end);
+  const double overlap = hi > lo ? double(hi - lo) : 0.0;
+  const double white = d2 * overlap / (double(x.end - x.begin) * double(y.end - y.begin));
+  return white + h * flicker_window_kernel(x.t_start, x.t_end, y.t_start, y.t_end);
+}
+
+// cov(d_p, d_q) of two pieces' differences under the model (white d2 per sample, flicker c).
+double piece_cov(const Piece& p, const Piece& q, double d2, double c) {
+  const double h = c / (2.0 * std::log(2.0));
+  return mean_cov(p.a, q.a, d2, h) - mean_cov(p.a, q.b, d2, h) - mean_cov(p.b, q.a, d2, h) +
+         mean_cov(p.b, q.b, d2, h);
 }
 
 }  // namespace
@@ -60,13 +85,10 @@ SessionFlicker session_flicker(const Recording& rec, const std::vector<StaticPos
   out.f_session = session_flicker_factor(t[rest.begin], t[rest.end - 1], t[poses.back().end - 1]);
   for (int i = 0; i < 3; ++i) {
     const auto& x = rec.col(kGyroColumns[std::size_t(i)]);
-    struct Piece {
-      double d2, white, f;
-    };
     std::vector<Piece> pieces;
     auto add = [&](const WindowMean& a, const WindowMean& b) {
       const double d = a.mean - b.mean;
-      pieces.push_back({d * d, a.white + b.white, pair_factor(a, b)});
+      pieces.push_back({d * d, a.white + b.white, pair_factor(a, b), a, b});
     };
     // The rest cut into 4, 8 and 16 equal blocks (4: block_excess.hpp's cut, alone c is that
     // function's A - d^2 / b), every adjacent pair one piece.
@@ -97,10 +119,43 @@ SessionFlicker session_flicker(const Recording& rec, const std::vector<StaticPos
       }
       c = den > 0.0 ? std::max(0.0, num / den) : 0.0;
     }
+    // var(c) of the last step's weights u_p = F_p / v_p^2 / den, the pieces correlated (nested
+    // scales, shared blocks): var(sum u_p d_p^2) = sum_p sum_q u_p u_q 2 cov(d_p, d_q)^2 (Gaussian d),
+    // the covariances those of the model at the estimate (plug-in).
+    double den = 0.0;
+    std::vector<double> u(pieces.size(), 0.0);
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const double v = pieces[p].white + c * pieces[p].f;
+      if (!(v > 0.0) || !(pieces[p].f > 0.0)) continue;
+      u[p] = pieces[p].f / (v * v);
+      den += pieces[p].f * u[p];
+    }
+    double var_c = 0.0;
+    if (den > 0.0) {
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        if (u[p] == 0.0) continue;
+        for (std::size_t q = 0; q < pieces.size(); ++q) {
+          if (u[q] == 0.0) continue;
+          const double s = piece_cov(pieces[p], pieces[q], d2_rest, c);
+          var_c += u[p] * u[q] * 2.0 * s * s;
+        }
+      }
+      var_c /= den * den;
+    }
+    // The prior's excess: c F_s, plus what c's own scatter adds to the error's expected z^2
+    // (second order: E[sigma^2 / sigma_hat^2] = 1 + F_s^2 var(c) / sigma^4, sigma^2 = W + c F_s,
+    // W = var / n the white part), sigma^4 taken at c + sigma_c: sigma_0^2 = W + c F_s +
+    // F_s^2 var(c) / (W + (c + sigma_c) F_s), which stays below sigma_c F_s where c is not resolved.
+    const double white = rest.gyro_var(i) / double(rest.samples());
+    const double c_sigma = std::sqrt(std::max(0.0, var_c));
+    const double s2 = white + (c + c_sigma) * out.f_session;
+    const double fv = out.f_session * out.f_session * var_c;
+    out.prior(i) = c * out.f_session + (s2 > 0.0 ? fv / s2 : 0.0);
     out.c(i) = c;
+    out.c_sigma(i) = c_sigma;
+    out.c_dof(i) = var_c > 0.0 ? 2.0 * c * c / var_c : 0.0;
     out.differences = pieces.size();
   }
-  out.prior = out.c * out.f_session;
   return out;
 }
 
