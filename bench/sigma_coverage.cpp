@@ -288,7 +288,11 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
       const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0);
       const noise::SlopeReadings r = noise::slope_readings(fit);
       const std::string p = preset + " | allan reading | " + (sensor == 0 ? "gyro " : "accel ");
-      add_interval(p + "N (white)", r.white, ss.white_density, ss, rate, 0);
+      // N of the output: a rate rounded to its LSB carries the rounding as white rate noise
+      // (lsb^2 / 12 per sample, N_q^2 = lsb^2 tau0 / 12), the white level a filter of this output
+      // sees and the -1/2 line measures (IEEE 952's Q, slope -1, is an angle output's rounding).
+      const double n_out = std::sqrt(ss.white_density * ss.white_density + lsb * lsb * tau0 / 12.0);
+      add_interval(p + "N (white, rounding incl.)", r.white, n_out, ss, rate, 0);
       add_interval(p + "B (bias instability)", r.bias_instability, ss.bias_instability, ss, rate, 1);
       add_interval(p + "K (rate random walk)", r.random_walk, ss.rate_random_walk, ss, rate, 2);
     }
