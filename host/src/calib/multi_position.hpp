@@ -78,9 +78,8 @@ struct MultiPositionResult {
 // The initial rest (s) below which the gyro bias 1-sigma rests on few degrees of freedom. b_g is
 // set by the prior from the initial static period (multi_position_gyro.hpp), sigma_0^2 = W + c F_s
 // + F_s^2 var(c) / (W + (c + sigma_c) F_s) (session_flicker.hpp): F_s carries the flicker over the
-// session, c,
-// the flicker's Allan level, comes from the rest's own blocks, ~4.5 degrees of freedom at 30 s on
-// the simulated mpu6050 class (~9 at 120 s), and the last term pays for c's scatter. Measured with
+// session, c, the flicker's Allan level, comes from the rest's own blocks, ~4.5 degrees of freedom
+// at 30 s on the simulated mpu6050 class (~9 at 120 s), and the last term pays for c's scatter. Measured with
 // the full noise model (bench/sigma_coverage, 60 seeds, n = 180, mpu6050 class), within 1 / 2
 // sigma: 67.2 % / 93.3 % at a 30 s rest (58.3 / 87.2 without the last term), 77.8 / 100 at 120 s
 // (the simulator's flicker stops at 100 s, where the 1/f kernel of F_s goes on: 62.8 / 90.0 with

@@ -14,7 +14,7 @@
 // by weighted least squares, var((m_j - m_l)^2) = 2 (w_j + w_l + c F_jl)^2, a few fixed-point
 // steps from the 4-block estimate (block_excess.hpp), clipped at 0. The poses are not used: a
 // hand-held pose's wander (imu_tk's Xsens recording: c 20-500x the rest's) and the Earth's rate
-// would pass for flicker. A short rest leaves c few degrees of freedom (~4 at 30 s on the simulated
+// would pass for flicker. A short rest leaves c few degrees of freedom (~4.5 at 30 s on the simulated
 // mpu6050: a heavy tail of small sigmas; multi_position.hpp, kMinRestForBiasSigmaS). That tail is
 // paid for in the prior: var(c) from the model (the pieces' covariances at the estimate: nested
 // blocks and shared block means correlate them) gives E[sigma^2 / sigma_hat^2] ~ 1 + F_s^2 var(c) /
