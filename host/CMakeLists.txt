@@ -27,6 +27,7 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(FastFloat 3.9 REQUIRED)  # libfast-float-dev: the csv reader's number parser
+find_package(Threads REQUIRED)  # io/worker_threads: the OADEV sweep and the csv reader on several cores
 
 # imucal_host_module(NAME [DEPS target ...]): imucal_<NAME> (alias imucal::<NAME>) from
 # src/<NAME>/**/*.cpp; the include root is src/, so a module's headers are "<NAME>/file.hpp".
@@ -40,7 +41,8 @@ function(imucal_host_module name)
   target_link_libraries(imucal_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_json FastFloat::fast_float)
+imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_json FastFloat::fast_float
+                      Threads::Threads)
 imucal_host_module(model DEPS imucal::io imucal::runtime)
 imucal_host_module(sim DEPS imucal::io imucal::model)
 imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)

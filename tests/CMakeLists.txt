@@ -37,6 +37,7 @@ set(IMUCAL_TEST_LINKS
   capacity_check_test                imucal::model
   cheap_sensor_calibration_test      imucal::calib imucal::sim
   csv_read_test                      imucal::io
+  csv_read_two_threads_test          imucal::io
   cuyo_mpu6050_ext_test              imucal::calib
   cuyo_nominal_scale_ext_test        imucal::calib nlohmann_json::nlohmann_json
   demo_test                          imucal::demo

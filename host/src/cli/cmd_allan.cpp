@@ -31,6 +31,8 @@ void register_allan(CLI::App& app) {
       "so is a moving record (--allow-motion). Beside the fit: the IEEE 952 slope readings (N on the\n"
       "-1/2 line at 1 s, B = flat minimum / 0.664, K on the +1/2 line at 3 s) with 68.3 % chi-squared\n"
       "intervals (Howe's edf); taus inside the sensor's filter band are left out (--filter-hz).\n"
+      "Runs on every core (a csv from 32 MiB is read on two); IMUCAL_THREADS=N sets the count, 1 for\n"
+      "one thread: the results are the same bit for bit.\n"
       "Example: imucal allan --format column -i PHASE.DAT --data-type angle --tau0 1 --taus all\n"
       "         --deviation mdev -o out.json");
   cmd->add_option("-i,--input", args->input, "recording to analyse (not with --format imutk)");

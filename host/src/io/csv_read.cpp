@@ -7,7 +7,10 @@
 // no blanks, in a file of numeric columns) are parsed straight from the block into the columns
 // (io/plain_decimal.hpp; RowParser::plain_rows), with no line split first; any other line, and
 // the first line the fast path does not take, goes through the general per-line path. Every
-// defect is still an InputError naming the file, the line, the column and the text found.
+// defect is still an InputError naming the file, the line, the column and the text found. A file
+// of 32 MiB or more is read on two threads where IMUCAL_THREADS (or the cores) allows: a worker
+// parses from a line start near the middle with the same fast path (io/csv_second_half.hpp), and
+// the result -- every value, line and message -- is the one a single thread gives.
 //
 // Syntax (docs/interfaces.md 2.1): `#` comment lines ("# key=value" -> metadata), blank lines
 // skipped, one header row, then one row per line with as many comma-separated fields as the
@@ -20,27 +23,34 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <set>
 #include <string_view>
+#include <thread>
 
 #include "io/channels.hpp"
+#include "io/csv_row_parser.hpp"
+#include "io/csv_second_half.hpp"
 #include "io/errors.hpp"
 #include "io/huge_pages.hpp"
-#include "io/plain_decimal.hpp"
 #include "io/readers/text_lines.hpp"
 #include "io/recording.hpp"
+#include "io/worker_threads.hpp"
 
 namespace imucal::host {
 namespace {
 
-constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
+using csv_detail::blank;
+using csv_detail::Columns;
+using csv_detail::RowParser;
 
-bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
 
 using readers::trim_view;  // blanks, tabs and CR off both ends
 
@@ -63,24 +73,6 @@ void parse_metadata(std::string_view comment, std::map<std::string, std::string>
   const std::string_view key = trim_view(body.substr(0, eq));
   if (key.find(' ') != std::string_view::npos) return;
   meta[std::string(key)] = std::string(trim_view(body.substr(eq + 1)));
-}
-
-enum class Parsed { kNumber, kNotANumber, kOutOfRange };
-
-// One trimmed field as a double: fast_float's general format over the whole field.
-Parsed parse_double(std::string_view s, double& v) {
-  if (s.empty()) return Parsed::kNotANumber;
-  const char* b = s.data();
-  const char* e = b + s.size();
-  if (*b == '+') ++b;
-  const auto r = fast_float::from_chars(b, e, v);
-  if (r.ec != std::errc() || r.ptr != e) return Parsed::kNotANumber;
-  // fast_float rounds an overflow to +-inf; only a spelled-out inf may be infinite.
-  if (std::isinf(v)) {
-    const char c = *b == '-' ? (b + 1 < e ? b[1] : '\0') : *b;
-    if (c != 'i' && c != 'I') return Parsed::kOutOfRange;
-  }
-  return Parsed::kNumber;
 }
 
 // The file as lines, read block by block; a line longer than a block grows the buffer. A regular
@@ -125,6 +117,27 @@ class LineSource {
     return static_cast<std::size_t>(std::count(buf_.data() + begin_, buf_.data() + end_, '\n'));
   }
   bool error() const { return std::ferror(f_) != 0; }
+  // Reads no further than file offset `limit` (the end of the file's first half); next() then
+  // ends there.
+  // Bytes already buffered past it are dropped (limit must be after the cursor).
+  void set_limit(std::uint64_t limit) {
+    limit_ = limit;
+    if (read_ > limit) {
+      end_ -= static_cast<std::size_t>(read_ - limit);
+      read_ = limit;
+      std::memset(buf_.data() + end_, 0, kPad);
+    }
+  }
+  // The file offset of the cursor.
+  std::uint64_t offset() const { return read_ - (end_ - begin_); }
+  // Drops what is buffered and reads on from file offset `at`, up to the end of the file.
+  void restart_at(std::uint64_t at) {
+    begin_ = end_ = 0;
+    eof_ = false;
+    limit_ = UINT64_MAX;
+    read_ = at;
+    if (std::fseek(f_, static_cast<long>(at), SEEK_SET) != 0) eof_ = true;
+  }
 
  private:
   void fill() {
@@ -135,8 +148,11 @@ class LineSource {
       cap_ *= 2;
       buf_.resize(cap_ + kPad);
     }
-    const std::size_t n = std::fread(buf_.data() + end_, 1, cap_ - end_, f_);
+    const std::size_t want =
+        static_cast<std::size_t>(std::min<std::uint64_t>(cap_ - end_, limit_ - std::min(limit_, read_)));
+    const std::size_t n = want > 0 ? std::fread(buf_.data() + end_, 1, want, f_) : 0;
     end_ += n;
+    read_ += n;
     std::memset(buf_.data() + end_, 0, kPad);
     if (n == 0) eof_ = true;
   }
@@ -145,6 +161,7 @@ class LineSource {
   std::size_t cap_;
   std::vector<char> buf_;
   std::size_t begin_ = 0, end_ = 0;
+  std::uint64_t read_ = 0, limit_ = UINT64_MAX;
   bool eof_ = false;
 };
 
@@ -158,15 +175,6 @@ std::size_t regular_file_bytes(std::FILE* f) {
   if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) return 0;
   return static_cast<std::size_t>(st.st_size);
 }
-
-// The columns of the header row, and where each field of a row goes.
-struct Columns {
-  std::vector<std::string> header;
-  std::size_t n_fields = 0;  // the header's fields, trailing empty names included
-  std::vector<std::vector<double>*> num;
-  std::vector<std::vector<std::string>*> txt;
-  std::size_t t_index = SIZE_MAX;
-};
 
 Columns read_header(std::string_view t, const std::string& path, std::size_t lineno, Recording& rec) {
   Columns c;
@@ -192,165 +200,12 @@ Columns read_header(std::string_view t, const std::string& path, std::size_t lin
   return c;
 }
 
-class RowParser {
- public:
-  RowParser(const std::string& path, const CsvReadOptions& opt, const Columns& c)
-      : path_(path), opt_(opt), c_(c), vals_(c.header.size()) {
-    plain_ok_ = std::all_of(c.num.begin(), c.num.end(), [](const auto* col) { return col != nullptr; });
-  }
-
-  // Whether plain_rows is worth trying: every column numeric, and it has not just failed on many
-  // lines in a row (a file whose rows all take the general path).
-  bool plain_ok() const { return plain_ok_; }
-
-  // The fast path: whole rows in place from p (a line start) up to `stop` (just after a '\n'),
-  // while each is the plain form -- every field a plain decimal (io/plain_decimal.hpp) followed
-  // directly by ',' or, after the last field, "\n" or "\r\n"; finite; t increasing -- which the
-  // general path would take with the same values. Returns the start of the first line it does not
-  // take (the general path then reads it and says what is wrong, if anything).
-  const char* plain_rows(const char* p, const char* stop, std::size_t& lineno, RowLines& lines) {
-    const std::size_t nh = c_.header.size();
-    double* const v = vals_.data();
-    const char* const start = p;
-    while (p < stop) {
-      const char* q = p;
-      for (std::size_t i = 0; i < nh; ++i) {
-        q = parse_plain_decimal(q, v[i]);
-        if (q == nullptr || std::isinf(v[i])) return missed(start, p);
-        if (i + 1 < nh) {
-          if (*q != ',') return missed(start, p);
-          ++q;
-        } else if (*q == '\n') {
-          ++q;
-        } else if (*q == '\r' && q[1] == '\n') {
-          q += 2;
-        } else {
-          return missed(start, p);
-        }
-      }
-      if (c_.t_index != SIZE_MAX) {
-        const double t = v[c_.t_index];
-        if (opt_.require_increasing_time && !(t > last_t_)) return missed(start, p);
-        last_t_ = t;
-      }
-      for (std::size_t i = 0; i < nh; ++i) c_.num[i]->push_back(v[i]);
-      lines.push_back(++lineno);
-      p = q;
-    }
-    misses_ = 0;
-    return p;
-  }
-
-  // One data row (the line untrimmed, not blank, not a comment).
-  void parse(std::string_view line, std::size_t lineno) {
-    lineno_ = lineno;
-    line_ = line;
-    const char* p = line.data();
-    const char* const end = p + line.size();
-    const std::size_t nh = c_.header.size();
-    for (std::size_t i = 0; i < nh; ++i) {
-      const char* next = c_.num[i] != nullptr ? fast_number(p, end, i) : nullptr;
-      if (next == nullptr) next = slow_field(p, end, i);
-      if (next == end && i + 1 < nh) check_field_count();   // too few fields: throws
-      if (next != end && i + 1 == nh) check_field_count();  // more fields than the header names
-      p = next == end ? end : next + 1;
-    }
-  }
-
- private:
-  // The common case in place: blanks, a finite number (or nan), blanks, then ',' or the end of
-  // the line. Returns where the field ends (its ',' or `end`), nullptr for anything else (the
-  // slow path judges it and says why). Leaves out t, whose order it checks.
-  const char* fast_number(const char* p, const char* end, std::size_t i) {
-    if (i == c_.t_index) return nullptr;
-    while (p < end && (*p == ' ' || *p == '\t')) ++p;
-    if (p < end && *p == '+') ++p;
-    double v;
-    const auto r = fast_float::from_chars(p, end, v);
-    if (r.ec != std::errc() || std::isinf(v) || (std::isnan(v) && !opt_.allow_non_finite)) return nullptr;
-    const char* z = r.ptr;
-    while (z < end && blank(*z)) ++z;
-    if (z != end && *z != ',') return nullptr;
-    c_.num[i]->push_back(v);
-    return z;
-  }
-  // Any field: cut at its comma, trimmed, judged with every message.
-  const char* slow_field(const char* p, const char* end, std::size_t i) {
-    const char* comma = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
-    if (comma == nullptr) comma = end;
-    const std::string_view cell = trim_view(std::string_view(p, static_cast<std::size_t>(comma - p)));
-    if (c_.num[i] != nullptr)
-      c_.num[i]->push_back(number(cell, i));
-    else
-      c_.txt[i]->emplace_back(cell);
-    return comma;
-  }
-
-  std::size_t fields() const {
-    return 1 + static_cast<std::size_t>(std::count(line_.begin(), line_.end(), ','));
-  }
-  // The count is checked before any value (as a row of the wrong width is reported first).
-  void check_field_count() const {
-    const std::size_t n = fields();
-    if (n != c_.header.size() && n != c_.n_fields) {
-      // A cuyo (ImuCalibration) file opens with `Fs,HZ` key rows, which read as a 2-field header.
-      const bool cuyo = c_.header.size() == 2 && c_.header[0] == "Fs";
-      throw InputError(where(path_, lineno_) + "expected " + std::to_string(c_.header.size()) +
-                       " fields as in the header, got " + std::to_string(n) +
-                       (cuyo ? " (the file opens with 'Fs,...' rows, as a cuyo recording does: read it "
-                               "with --format cuyo)"
-                             : ""));
-    }
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    check_field_count();
-    throw InputError(where(path_, lineno_) + what);
-  }
-
-  double number(std::string_view cell, std::size_t i) {
-    double v = 0.0;
-    const Parsed r = parse_double(cell, v);
-    const std::string& name = c_.header[i];
-    if (r == Parsed::kNotANumber)
-      fail("column '" + name + "': expected a number, got '" + std::string(cell) + "'");
-    if (r == Parsed::kOutOfRange)
-      fail("column '" + name + "': " + std::string(cell) + " is beyond the range of a double");
-    if (!std::isfinite(v) && !opt_.allow_non_finite)
-      fail("column '" + name + "': value is " + std::string(cell) + " (not finite)");
-    if (i == c_.t_index) {
-      if (!std::isfinite(v)) fail("column 't': time is not finite");
-      if (opt_.require_increasing_time && !(v > last_t_)) {
-        fail("column 't': time goes backwards or repeats (" + std::string(cell) + " after " +
-             format_number(last_t_) + ")");
-      }
-      last_t_ = v;
-    }
-    return v;
-  }
-
-  // Where plain_rows stopped; after many calls in a row that took no row, it is not tried again.
-  const char* missed(const char* start, const char* p) {
-    misses_ = p == start ? misses_ + 1 : 0;
-    if (misses_ > 32) plain_ok_ = false;
-    return p;
-  }
-
-  const std::string& path_;
-  const CsvReadOptions& opt_;
-  const Columns& c_;
-  std::vector<double> vals_;
-  bool plain_ok_ = false;
-  int misses_ = 0;
-  std::string_view line_;
-  std::size_t lineno_ = 0;
-  double last_t_ = -INFINITY;
-};
-
 // Room for the rows still to come: the file's remaining bytes over the mean line length of what
 // is buffered, plus 2 %, so no column grows by doubling (a short estimate only means one growth).
-void reserve_rows(const LineSource& src, std::size_t file_bytes, std::size_t consumed, Columns& c) {
+// Returns that mean (bytes a row), 0 when there is nothing to estimate from.
+double reserve_rows(const LineSource& src, std::size_t file_bytes, std::size_t consumed, Columns& c) {
   const std::size_t lines = src.buffered_lines();
-  if (file_bytes == 0 || lines == 0 || consumed >= file_bytes) return;
+  if (file_bytes == 0 || lines == 0 || consumed >= file_bytes) return 0.0;
   const double mean = static_cast<double>(src.buffered()) / static_cast<double>(lines);
   const auto rows = static_cast<std::size_t>(static_cast<double>(file_bytes - consumed) / mean * 1.02) + 16;
   for (auto* col : c.num) {
@@ -358,6 +213,78 @@ void reserve_rows(const LineSource& src, std::size_t file_bytes, std::size_t con
     col->reserve(rows);
     huge_pages(col->data(), rows * sizeof(double));
   }
+  return mean;
+}
+
+// The file's second half on a worker thread: started after the header, joined (or cancelled) on
+// every way out of read_csv.
+class SecondHalfWorker {
+ public:
+  ~SecondHalfWorker() {
+    cancel_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  bool running() const { return thread_.joinable(); }
+  std::uint64_t split() const { return split_; }
+  void start(int fd, std::uint64_t split, std::uint64_t file_bytes, const Columns& cols,
+             const std::string& path, const CsvReadOptions& opt, std::size_t rows_hint) {
+    split_ = split;
+    thread_ = std::thread([=, &cols, &path, &opt] {
+      try {
+        csv_detail::parse_second_half(fd, split, file_bytes, cols, path, opt, rows_hint, cancel_, half_);
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+    });
+  }
+  csv_detail::SecondHalf& finish() {
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+    return half_;
+  }
+
+ private:
+  std::thread thread_;
+  std::atomic<bool> cancel_{false};
+  std::exception_ptr error_;
+  std::uint64_t split_ = 0;
+  csv_detail::SecondHalf half_;
+};
+
+// After the header: whether to hand the file's second half to a worker, and from which line.
+void maybe_split(std::FILE* f, std::size_t file_bytes, std::size_t consumed, double bytes_per_row,
+                 const Columns& cols, const RowParser& rows, const std::string& path,
+                 const CsvReadOptions& opt, LineSource& src, SecondHalfWorker& worker) {
+  if (file_bytes < opt.split_min_bytes || bytes_per_row <= 0.0 || !rows.plain_ok() || worker_threads() < 2)
+    return;
+  const std::uint64_t split =
+      csv_detail::line_start_after(fileno(f), consumed + (file_bytes - consumed) / 2, file_bytes);
+  if (split <= src.offset()) return;  // none found
+  const auto hint =
+      static_cast<std::size_t>(static_cast<double>(file_bytes - split) / bytes_per_row * 1.02) + 16;
+  src.set_limit(split);
+  worker.start(fileno(f), split, file_bytes, cols, path, opt, hint);
+}
+
+// At the end of the first half: the worker's rows follow the calling thread's when the first of
+// them may follow (t still increasing); reading goes on from the first line the worker did not
+// take (or from the split, the worker's rows dropped, when they may not follow).
+void join_second_half(SecondHalfWorker& worker, const Columns& cols, const CsvReadOptions& opt,
+                      RowParser& rows, Recording& rec, std::size_t& lineno, LineSource& src) {
+  csv_detail::SecondHalf& half = worker.finish();
+  const bool t_checked = cols.t_index != SIZE_MAX;
+  const bool follows =
+      half.rows > 0 && (!t_checked || !opt.require_increasing_time || half.first_t > rows.last_t());
+  if (!follows) {
+    half = csv_detail::SecondHalf{};
+    src.restart_at(worker.split());
+    return;
+  }
+  csv_detail::append_second_half(half, cols);
+  rec.line.push_run(lineno + 1, half.rows);
+  lineno += half.rows;
+  if (t_checked) rows.set_last_t(half.last_t);
+  src.restart_at(half.stop);
 }
 
 }  // namespace
@@ -371,6 +298,7 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
   LineSource src(file.get(), file_bytes);
   Columns cols;
   std::unique_ptr<RowParser> rows;
+  SecondHalfWorker worker;  // declared after what it reads, so it is joined before they go
   std::string_view line;
   std::size_t lineno = 0, consumed = 0;  // consumed: bytes up to the header, for reserve_rows
   for (;;) {
@@ -378,7 +306,12 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
       const char* const stop = src.whole_lines_end();
       if (src.cursor() < stop) src.advance(rows->plain_rows(src.cursor(), stop, lineno, rec.line));
     }
-    if (!src.next(line)) break;
+    if (!src.next(line)) {
+      if (!worker.running()) break;
+      if (src.error()) break;
+      join_second_half(worker, cols, opt, *rows, rec, lineno, src);
+      continue;
+    }
     ++lineno;
     consumed += line.size() + 1;
     if (lineno == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 byte-order mark
@@ -392,7 +325,8 @@ Recording read_csv(const std::string& path, const CsvReadOptions& opt) {
     if (!rows) {
       cols = read_header(trim_view(line), path, lineno, rec);
       rows = std::make_unique<RowParser>(path, opt, cols);
-      reserve_rows(src, file_bytes, consumed, cols);
+      const double bytes_per_row = reserve_rows(src, file_bytes, consumed, cols);
+      maybe_split(file.get(), file_bytes, consumed, bytes_per_row, cols, *rows, path, opt, src, worker);
       continue;
     }
     rows->parse(line, lineno);

@@ -48,6 +48,9 @@ bool is_numeric_column(const std::string& name);
 struct CsvReadOptions {
   bool allow_non_finite = false;  // NaN / inf accepted in numeric columns (e.g. for `apply`)
   bool require_increasing_time = true;
+  // Files from this size are read on two threads when IMUCAL_THREADS (or the cores) allows
+  // (io/csv_second_half.hpp); the result is the same either way. Tests set it small.
+  std::size_t split_min_bytes = std::size_t{32} << 20;
 };
 
 // Reads the csv format; throws InputError("FILE:LINE: ...") on any defect (io/csv_read.cpp: the

@@ -17,6 +17,13 @@ class RowLines {
     last_ = line;
     ++n_;
   }
+  // Rows on lines first_line, first_line + 1, ..., first_line + count - 1 (count may be 0).
+  void push_run(std::size_t first_line, std::size_t count) {
+    if (count == 0) return;
+    push_back(first_line);
+    last_ = first_line + count - 1;
+    n_ += count - 1;
+  }
   std::size_t size() const noexcept { return n_; }
   bool empty() const noexcept { return n_ == 0; }
   // The line of `row` (< size()).

@@ -7,6 +7,7 @@
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 #include "io/recording.hpp"
+#include "io/worker_threads.hpp"
 #include "noise/allan_analysis.hpp"
 #include "noise/allan_plot.hpp"
 #include "noise/allan_report.hpp"
@@ -63,13 +64,24 @@ std::string few_levels(const std::vector<double>& v, bool& constant) {
 
 // Every axis of the input through analyze_axis; the input's values are consumed.
 void analyze_axes(const AllanPipelineOptions& a, AllanInput& input, const AllanOptions& opt, AllanRun& run) {
-  for (auto& [axis, values] : input.axes) {
+  // Each axis' level count and rate-to-phase pass are independent of the others': on the worker
+  // threads (io/worker_threads.hpp). The phase overwrites the axis' values: no second copy.
+  const std::size_t n_axes = input.axes.size();
+  std::vector<std::string> level_notes(n_axes);
+  std::vector<char> constants(n_axes, 0);
+  run_on_workers(n_axes, [&](std::size_t k) {
+    if (a.data_type == "angle") return;
     bool constant = false;
-    const std::string levels = a.data_type == "angle" ? std::string() : few_levels(values, constant);
+    level_notes[k] = few_levels(input.axes[k].second, constant);
+    constants[k] = constant;
+    rate_to_phase_in_place(input.axes[k].second, input.tau0);
+  });
+  for (std::size_t k = 0; k < n_axes; ++k) {
+    const std::string& axis = input.axes[k].first;
+    const bool constant = constants[k] != 0;
+    const std::string& levels = level_notes[k];
     if (!levels.empty() && !constant && opt.fit) run.warnings.push_back(axis + ": " + levels);
-    // The phase overwrites the axis' values: no second copy of the data is held.
-    std::vector<double> phase = std::move(values);
-    if (a.data_type != "angle") rate_to_phase_in_place(phase, input.tau0);
+    std::vector<double> phase = std::move(input.axes[k].second);
     if (phase.size() < 3) throw InputError(a.input + ": axis '" + axis + "' has too few samples");
     try {
       AllanOptions o = opt;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "io/worker_threads.hpp"
+
 namespace imucal::host::noise {
 namespace {
 
@@ -62,7 +64,11 @@ DevPoint oadev(const std::vector<double>& x, ld tau, std::size_t m, std::size_t 
 // block total as sum_squares, so every value is bit for bit compute()'s. Four blocks run side by
 // side (independent sums: the order of the additions in each is unchanged), which keeps four
 // chains of additions in flight instead of one. GCC on x86-64 also builds an AVX2 copy of the two
-// kernels (no FMA: the same roundings) picked at load time for CPUs that have it.
+// kernels (no FMA: the same roundings) picked at load time for CPUs that have it. compute_at runs
+// the factors on the worker threads, every T-th on one (io/worker_threads.hpp): a factor's sums do
+// not depend on which others share its sweep. (Tried: parts of 1024 terms of four blocks, in L1,
+// each factor's lanes carried between parts: the same time as these 256 KiB stretches, measured
+// in one run with bench/allan_bench.)
 using v4 = double __attribute__((vector_size(32)));
 constexpr std::size_t kBlock = 4096;
 
@@ -313,7 +319,26 @@ std::vector<DevPoint> compute_at(Deviation d, const std::vector<double>& x, doub
   std::vector<std::size_t> ns(distinct.size());
   for (std::size_t k = 0; k < distinct.size(); ++k) ns[k] = term_count(d, x.size(), distinct[k]);
   std::vector<DevPoint> values(distinct.size(), DevPoint{std::numeric_limits<double>::quiet_NaN(), 0});
-  oadev_sweep(x, tau0, distinct, ns, values);
+  // On several threads, each sweeps x for every T-th factor (the factors ascend, so the shares cost
+  // about the same); a factor's sum is the same whatever else its sweep carries, so the values
+  // are those of one sweep bit for bit. Short work stays on this thread (a thread costs ~50 us).
+  std::size_t terms = 0;
+  for (std::size_t n : ns) terms += n;
+  const std::size_t shares = terms < (std::size_t{1} << 22) ? 1 : std::min(worker_threads(), distinct.size());
+  if (shares <= 1) {
+    oadev_sweep(x, tau0, distinct, ns, values);
+  } else {
+    run_on_workers(shares, [&](std::size_t t) {
+      std::vector<std::size_t> ms_t, ns_t;
+      for (std::size_t k = t; k < distinct.size(); k += shares) {
+        ms_t.push_back(distinct[k]);
+        ns_t.push_back(ns[k]);
+      }
+      std::vector<DevPoint> v_t(ms_t.size());
+      oadev_sweep(x, tau0, ms_t, ns_t, v_t);
+      for (std::size_t j = 0; j < ms_t.size(); ++j) values[t + j * shares] = v_t[j];
+    });
+  }
   for (std::size_t k = 0; k < ms.size(); ++k)
     out[k] = values[static_cast<std::size_t>(std::lower_bound(distinct.begin(), distinct.end(), ms[k]) -
                                              distinct.begin())];
