@@ -41,7 +41,8 @@ Outcome read_with(const std::string& path, const char* threads, CsvReadOptions o
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 // Reads `text` on one thread and on two and checks that the outcomes agree; returns the outcome.
@@ -57,7 +58,8 @@ Outcome check_same(const cli::TempDir& d, const std::string& text, CsvReadOption
   for (const auto& [name, col] : one.rec.numeric) CHECK(same_bits(two.rec.numeric.at(name), col));
   CHECK(two.rec.text == one.rec.text);
   std::size_t line_mismatches = 0;
-  for (std::size_t r = 0; r < one.rec.rows(); ++r) line_mismatches += two.rec.line_of(r) != one.rec.line_of(r);
+  for (std::size_t r = 0; r < one.rec.rows(); ++r)
+    line_mismatches += two.rec.line_of(r) != one.rec.line_of(r);
   CHECK(line_mismatches == 0);
   return two;
 }
@@ -67,7 +69,8 @@ std::string rows_text(int n, int from = 0, const std::string& eol = "\n") {
   std::normal_distribution<double> g(0.0, 1.0);
   std::string s;
   for (int r = from; r < from + n; ++r)
-    s += format_number(r / 200.0) + "," + format_number(0.01 * g(rng)) + "," + format_number(9.81 + g(rng)) + eol;
+    s += format_number(r / 200.0) + "," + format_number(0.01 * g(rng)) + "," + format_number(9.81 + g(rng)) +
+         eol;
   return s;
 }
 
@@ -78,7 +81,8 @@ TEST_CASE("worker threads: IMUCAL_THREADS is read and checked", "[readers][csv][
   CHECK(imucal::host::worker_threads() == 3);
   for (const char* bad : {"0", "-2", "abc", "2x", "65"}) {
     setenv("IMUCAL_THREADS", bad, 1);
-    CHECK_THROWS_WITH(imucal::host::worker_threads(), Catch::Contains("IMUCAL_THREADS: expected a whole number"));
+    CHECK_THROWS_WITH(imucal::host::worker_threads(),
+                      Catch::Contains("IMUCAL_THREADS: expected a whole number"));
   }
   unsetenv("IMUCAL_THREADS");
   CHECK(imucal::host::worker_threads() >= 1);
@@ -87,8 +91,10 @@ TEST_CASE("worker threads: IMUCAL_THREADS is read and checked", "[readers][csv][
   std::vector<int> ran(7, 0);
   imucal::host::run_on_workers(7, [&](std::size_t t) { ++ran[t]; });
   CHECK(ran == std::vector<int>(7, 1));
-  CHECK_THROWS_WITH(imucal::host::run_on_workers(
-                        4, [](std::size_t t) { if (t == 3) throw imucal::host::InputError("task 3"); }),
+  CHECK_THROWS_WITH(imucal::host::run_on_workers(4,
+                                                 [](std::size_t t) {
+                                                   if (t == 3) throw imucal::host::InputError("task 3");
+                                                 }),
                     "task 3");
   unsetenv("IMUCAL_THREADS");
 }
@@ -101,8 +107,8 @@ TEST_CASE("csv reader on two threads: the same recording as on one", "[readers][
     CHECK(check_same(d, head + rows_text(5000, 0, "\r\n")).rec.rows() == 5000);
   }
   SECTION("comments, metadata and blank lines in the second half") {
-    const Outcome o = check_same(d, head + rows_text(3000) + "# late=1\n\n" + rows_text(10, 3000) + "  \n" +
-                                        rows_text(2000, 3010));
+    const Outcome o = check_same(
+        d, head + rows_text(3000) + "# late=1\n\n" + rows_text(10, 3000) + "  \n" + rows_text(2000, 3010));
     CHECK(o.rec.metadata.at("late") == "1");
     CHECK(o.rec.rows() == 5010);
   }
@@ -126,7 +132,8 @@ TEST_CASE("csv reader on two threads: the same recording as on one", "[readers][
     for (int at = 1900; at < 2100; ++at) {
       const std::string text = head + rows_text(at) + rows_text(4000 - at, at - 1);
       const Outcome o = check_same(d, text);
-      CHECK_THAT(o.error, Catch::Contains(":" + std::to_string(at + 3) + ": column 't': time goes backwards"));
+      CHECK_THAT(o.error,
+                 Catch::Contains(":" + std::to_string(at + 3) + ": column 't': time goes backwards"));
       CsvReadOptions any_t;
       any_t.require_increasing_time = false;
       CHECK(check_same(d, text, any_t).rec.rows() == 4000);
@@ -138,6 +145,7 @@ TEST_CASE("csv reader on two threads: the same recording as on one", "[readers][
     CHECK(check_same(d, text).rec.rows() == 3000);
   }
   SECTION("~20 MB: the worker's rows cross its 4 MiB blocks") {
-    CHECK(check_same(d, head + rows_text(400000) + "# mid=2\n" + rows_text(200000, 400000)).rec.rows() == 600000);
+    CHECK(check_same(d, head + rows_text(400000) + "# mid=2\n" + rows_text(200000, 400000)).rec.rows() ==
+          600000);
   }
 }

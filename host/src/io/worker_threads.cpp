@@ -16,8 +16,8 @@ std::size_t worker_threads() {
     char* end = nullptr;
     const long v = std::strtol(e, &end, 10);
     if (*end != '\0' || v < 1 || v > 64)
-      throw InputError(std::string("IMUCAL_THREADS: expected a whole number of threads from 1 to 64, got '") + e +
-                       "'");
+      throw InputError(std::string("IMUCAL_THREADS: expected a whole number of threads from 1 to 64, got '") +
+                       e + "'");
     return static_cast<std::size_t>(v);
   }
   const unsigned cores = std::thread::hardware_concurrency();

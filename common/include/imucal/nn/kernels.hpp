@@ -118,6 +118,19 @@ inline void gemv_acc(const T* __restrict w, std::uint32_t n, std::uint32_t rows,
 // Shared by the row-major and the panel paths below. Forced inline: as calls they cost the M4F
 // reference model 7 instructions per sample (GCC 12 -O2 does not inline the second user).
 #define IMUCAL_NN_INLINE inline __attribute__((always_inline))
+// On x86 network_forward takes every kernel inline, and its LSTM and dense layers of the widths
+// models use most (8, 16, 32) run kernels with the width as a compile-time constant
+// (lstm_forward_panels_width, dense_forward_panels_width): -march=native, LSTM 6->16 + dense
+// 16->3, 0.93-0.98x RTNeural's time against 1.04-1.06x before in the same runs (one scratch
+// program, alternated rounds, issue #14). The microcontroller builds, whose code size and
+// instruction counts have budgets, keep one copy of each kernel and GCC's own inlining.
+#if IMUCAL_NN_VECTOR_EXT && (defined(__x86_64__) || defined(__i386__))
+#define IMUCAL_NN_WIDTH_KERNELS 1
+#define IMUCAL_NN_FLATTEN __attribute__((flatten))
+#else
+#define IMUCAL_NN_WIDTH_KERNELS 0
+#define IMUCAL_NN_FLATTEN
+#endif
 
 // y[r] = act(y[r]) for r < out, the switch hoisted out of the loop.
 template <typename T, typename Act>
@@ -728,5 +741,23 @@ inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std
   if (r < rows) panel_gemv_block<4>(w + r * n, n, xh, bias + r, gates + r);  // rows: 4 H
   lstm_cell<T, Act, true>(gates, c, hidden, h_out, c_out);
 }
+
+#if IMUCAL_NN_WIDTH_KERNELS
+// lstm_forward_panels with the width as a compile-time constant (the 4H gate rows' block loop and
+// the cell's vector loop then unrolled): the same operations in the same order, so the same bits.
+template <typename T, typename Act, std::uint32_t H>
+IMUCAL_NN_FLATTEN void lstm_forward_panels_width(const T* w, const T* bias, std::uint32_t in,
+                                                 const T* xh, const T* c, T* h_out, T* c_out,
+                                                 T* gates) noexcept {
+  lstm_forward_panels<T, Act>(w, bias, in, H, xh, c, h_out, c_out, gates);
+}
+// dense_forward_panels with the input width as a compile-time constant (the column loops
+// unrolled); the same bits.
+template <typename T, typename Act, std::uint32_t In>
+IMUCAL_NN_FLATTEN void dense_forward_panels_width(const T* w, const T* b, std::uint32_t out,
+                                                  Activation act, const T* x, T* y) noexcept {
+  dense_forward_panels<T, Act>(w, b, In, out, act, x, y);
+}
+#endif
 
 }  // namespace imucal::nn

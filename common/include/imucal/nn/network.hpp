@@ -196,8 +196,8 @@ inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
 // caller's: correction.hpp correct_network fuses it with step 5). v lives in the state's buffers
 // until the next step. Writes the LSTM layers' next state; the caller commits it (or not).
 template <typename T, typename Act, typename Plan, typename State>
-inline const T* network_forward(const Plan& p, const T* w, State& st,
-                                const T s[kSampleChannels]) noexcept {
+IMUCAL_NN_FLATTEN inline const T* network_forward(const Plan& p, const T* w, State& st,
+                                                  const T s[kSampleChannels]) noexcept {
   const std::uint32_t cur = st.cur & 1u, nxt = cur ^ 1u;
   T* const buf0 = st.buf(0);
   T* const buf1 = st.buf(1);
@@ -217,8 +217,30 @@ inline const T* network_forward(const Plan& p, const T* w, State& st,
         if (x != xh) {
           for (std::uint32_t k = 0; k < L.in; ++k) xh[k] = x[k];
         }
-        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, st.c(cur, l, L.out),
-                                    h_nxt, st.c(nxt, l, L.out), st.gates());
+        const T* const c_cur = st.c(cur, l, L.out);
+        T* const c_nxt = st.c(nxt, l, L.out);
+#if IMUCAL_NN_WIDTH_KERNELS
+        switch (L.out) {
+          case 8:
+            lstm_forward_panels_width<T, Act, 8>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
+                                                 c_nxt, st.gates());
+            break;
+          case 16:
+            lstm_forward_panels_width<T, Act, 16>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
+                                                  c_nxt, st.gates());
+            break;
+          case 32:
+            lstm_forward_panels_width<T, Act, 32>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
+                                                  c_nxt, st.gates());
+            break;
+          default:
+            lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, c_cur, h_nxt,
+                                        c_nxt, st.gates());
+        }
+#else
+        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, c_cur, h_nxt, c_nxt,
+                                    st.gates());
+#endif
       } else {
         lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
                              st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt, st.c(nxt, l, L.out),
@@ -228,7 +250,26 @@ inline const T* network_forward(const Plan& p, const T* w, State& st,
     } else {
       T* out = x == buf0 ? buf1 : buf0;
       if (p.packed) {
+#if IMUCAL_NN_WIDTH_KERNELS
+        switch (L.in) {
+          case 8:
+            dense_forward_panels_width<T, Act, 8>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
+                                                  out);
+            break;
+          case 16:
+            dense_forward_panels_width<T, Act, 16>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
+                                                   out);
+            break;
+          case 32:
+            dense_forward_panels_width<T, Act, 32>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
+                                                   out);
+            break;
+          default:
+            dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
+        }
+#else
         dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
+#endif
       } else {
         dense_forward<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
       }
