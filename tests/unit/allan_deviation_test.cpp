@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -161,6 +162,30 @@ TEST_CASE("compute_at gives compute's values bit for bit at every factor", "[all
         CHECK(std::isnan(at[k].value));
       } else {
         CHECK(at[k].value == one.value);  // the same roundings, not merely close
+      }
+    }
+  }
+}
+
+TEST_CASE("compute_at on several threads gives compute's values bit for bit", "[allan][threads]") {
+  // Enough terms (> 2^22 over the factors) for compute_at to share the factors between threads;
+  // 2 and 3 threads (every 2nd / 3rd factor on one), and 1, against one compute() per factor.
+  const std::vector<double> x = rate_to_phase(white(1000003, 1.0, 23), 0.01);
+  const std::vector<std::size_t> ms = {1, 2, 3, 4, 7, 4096, 5000, 16384, 1, 33333, 100000, 249999, 500001};
+  std::vector<DevPoint> want;
+  for (std::size_t m : ms) want.push_back(compute(Deviation::oadev, x, 0.01, m));
+  for (const char* threads : {"1", "2", "3"}) {
+    setenv("IMUCAL_THREADS", threads, 1);
+    const std::vector<DevPoint> at = compute_at(Deviation::oadev, x, 0.01, ms);
+    unsetenv("IMUCAL_THREADS");
+    REQUIRE(at.size() == ms.size());
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      INFO("IMUCAL_THREADS=" << threads << " m = " << ms[k]);
+      CHECK(at[k].n == want[k].n);
+      if (want[k].n == 0) {
+        CHECK(std::isnan(at[k].value));
+      } else {
+        CHECK(at[k].value == want[k].value);
       }
     }
   }
