@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_hints.hpp"
 #include "imucal/blob_layout.hpp"
+#include "io/worker_threads.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   const int usage = imucal::host::check_usage(app, argc, argv);  // help CMD, misspelt commands and flags
   if (usage >= 0) return usage;
   try {
+    imucal::host::worker_threads();  // a bad IMUCAL_THREADS is refused before any work, by name
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
