@@ -148,15 +148,16 @@ TEST_CASE("numeric flags are refused before any data is read, naming the flag", 
   }
   CHECK_FALSE(cli::exists(d / "x.bin"));
   // The thread count from the environment, judged before anything is read or written.
+  const std::string export_args = "export -i '" + d / "c.json" + "' -o '" + d / "t.bin" + "'";
   for (const char* bad : {"0", "abc", "-1", "100"}) {
-    const cli::Result r =
-        cli::run("export -i '" + d / "c.json" + "' -o x.bin", d, std::string("IMUCAL_THREADS=") + bad);
+    const cli::Result r = cli::run(export_args, d, std::string("IMUCAL_THREADS=") + bad);
     INFO(bad);
     CHECK(r.status == 1);
     CHECK(has(r.err, "IMUCAL_THREADS: expected a whole number of threads from 1 to 64, got '"));
-    CHECK_FALSE(cli::exists(d / "x.bin"));
+    CHECK_FALSE(cli::exists(d / "t.bin"));
   }
-  CHECK(cli::run("export -i '" + d / "c.json" + "' -o x.bin", d, "IMUCAL_THREADS=1").status == 0);
+  CHECK(cli::run(export_args, d, "IMUCAL_THREADS=1").status == 0);
+  CHECK(cli::exists(d / "t.bin"));
 }
 
 TEST_CASE("the command line: unknown command and flag get the nearest, help, --version, - for stdio",
