@@ -48,9 +48,9 @@ namespace {
 
 using csv_detail::blank;
 using csv_detail::Columns;
+using csv_detail::kBlockBytes;
+using csv_detail::kPadBytes;
 using csv_detail::RowParser;
-
-constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
 
 using readers::trim_view;  // blanks, tabs and CR off both ends
 
@@ -77,14 +77,13 @@ void parse_metadata(std::string_view comment, std::map<std::string, std::string>
 
 // The file as lines, read block by block; a line longer than a block grows the buffer. A regular
 // file shorter than a block gets a buffer of its size (+1 byte to see the end), not 4 MiB. The
-// buffered bytes are followed by kPad zero bytes, so parse_plain_decimal may read past them.
+// buffered bytes are followed by kPadBytes zero bytes, so parse_plain_decimal may read past them.
 class LineSource {
  public:
-  static constexpr std::size_t kPad = 16;
   LineSource(std::FILE* f, std::size_t file_bytes)
       : f_(f),
         cap_(file_bytes > 0 ? std::min(kBlockBytes, file_bytes + 1) : kBlockBytes),
-        buf_(cap_ + kPad, '\0') {}
+        buf_(cap_ + kPadBytes, '\0') {}
   // The next line without its '\n'; false at the end of the file.
   bool next(std::string_view& line) {
     for (;;) {
@@ -125,7 +124,7 @@ class LineSource {
     if (read_ > limit) {
       end_ -= static_cast<std::size_t>(read_ - limit);
       read_ = limit;
-      std::memset(buf_.data() + end_, 0, kPad);
+      std::memset(buf_.data() + end_, 0, kPadBytes);
     }
   }
   // The file offset of the cursor.
@@ -136,7 +135,7 @@ class LineSource {
     eof_ = false;
     limit_ = UINT64_MAX;
     read_ = at;
-    if (std::fseek(f_, static_cast<long>(at), SEEK_SET) != 0) eof_ = true;
+    if (fseeko(f_, static_cast<off_t>(at), SEEK_SET) != 0) eof_ = true;
   }
 
  private:
@@ -146,14 +145,14 @@ class LineSource {
     begin_ = 0;
     if (end_ == cap_) {
       cap_ *= 2;
-      buf_.resize(cap_ + kPad);
+      buf_.resize(cap_ + kPadBytes);
     }
     const std::size_t want =
         static_cast<std::size_t>(std::min<std::uint64_t>(cap_ - end_, limit_ - std::min(limit_, read_)));
     const std::size_t n = want > 0 ? std::fread(buf_.data() + end_, 1, want, f_) : 0;
     end_ += n;
     read_ += n;
-    std::memset(buf_.data() + end_, 0, kPad);
+    std::memset(buf_.data() + end_, 0, kPadBytes);
     if (n == 0) eof_ = true;
   }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -21,6 +22,11 @@
 namespace imucal::host::csv_detail {
 
 using readers::trim_view;  // blanks, tabs and CR off both ends
+
+// Both readers' block of the file, and the zero bytes kept after a buffer's bytes (parse_plain_decimal
+// reads up to 8 bytes past a number's last character).
+inline constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
+inline constexpr std::size_t kPadBytes = 16;
 
 inline bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 

@@ -12,9 +12,6 @@
 namespace imucal::host::csv_detail {
 namespace {
 
-constexpr std::size_t kBlockBytes = std::size_t{4} << 20;
-constexpr std::size_t kPad = 16;  // zero bytes after the buffered ones (parse_plain_decimal reads ahead)
-
 // pread until `n` bytes or the end; the bytes read, or -1 on an error.
 long long read_at(int fd, char* dst, std::size_t n, std::uint64_t at) {
   std::size_t got = 0;
@@ -69,7 +66,7 @@ void parse_second_half(int fd, std::uint64_t begin, std::uint64_t file_bytes, co
   RowParser parser(path, opt, mine);
   RowLines lines;  // the rows' lines are numbered by the caller, who knows where the file's first half ends
   std::size_t lineno = 0;
-  std::vector<char> buf(kBlockBytes + kPad, '\0');
+  std::vector<char> buf(kBlockBytes + kPadBytes, '\0');
   std::uint64_t at = begin;  // file offset of buf[0]
   std::size_t have = 0;
   while (!cancel.load(std::memory_order_relaxed)) {
@@ -78,7 +75,7 @@ void parse_second_half(int fd, std::uint64_t begin, std::uint64_t file_bytes, co
     const long long n = read_at(fd, buf.data() + have, want, at + have);
     if (n < 0) break;  // the calling thread reads from `at` and reports the error
     have += static_cast<std::size_t>(n);
-    std::memset(buf.data() + have, 0, kPad);
+    std::memset(buf.data() + have, 0, kPadBytes);
     const void* nl = memrchr(buf.data(), '\n', have);
     // No whole line buffered: the end of the file without a '\n', or a line longer than a block.
     if (nl == nullptr) break;

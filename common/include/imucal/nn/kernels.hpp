@@ -120,7 +120,7 @@ inline void gemv_acc(const T* __restrict w, std::uint32_t n, std::uint32_t rows,
 #define IMUCAL_NN_INLINE inline __attribute__((always_inline))
 // On x86 network_forward takes every kernel inline, and its LSTM and dense layers of the widths
 // models use most (8, 16, 32) run kernels with the width as a compile-time constant
-// (lstm_forward_panels_width, dense_forward_panels_width): -march=native, LSTM 6->16 + dense
+// (with_width): -march=native, LSTM 6->16 + dense
 // 16->3, 0.93-0.98x RTNeural's time against 1.04-1.06x before in the same runs (one scratch
 // program, alternated rounds, issue #14). The microcontroller builds, whose code size and
 // instruction counts have budgets, keep one copy of each kernel and GCC's own inlining.
@@ -742,22 +742,25 @@ inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std
   lstm_cell<T, Act, true>(gates, c, hidden, h_out, c_out);
 }
 
+// f(width) with the width as a compile-time constant (std::integral_constant, which converts to
+// std::uint32_t) for the widths models use most, 8, 16 and 32, where IMUCAL_NN_WIDTH_KERNELS, so a
+// kernel inlined into f has its row-block and vector loops unrolled; else (and for other widths)
+// f(n) at run time. The kernels run the same operations in the same order either way: the same
+// bits.
+// The lambdas given to with_width are forced inline too (as calls the M4F paid 2 instructions a
+// sample and 8 bytes of stack for their captures).
+#define IMUCAL_NN_LAMBDA_INLINE __attribute__((always_inline))
+template <typename F>
+IMUCAL_NN_INLINE void with_width(std::uint32_t n, F&& f) noexcept {
 #if IMUCAL_NN_WIDTH_KERNELS
-// lstm_forward_panels with the width as a compile-time constant (the 4H gate rows' block loop and
-// the cell's vector loop then unrolled): the same operations in the same order, so the same bits.
-template <typename T, typename Act, std::uint32_t H>
-IMUCAL_NN_FLATTEN void lstm_forward_panels_width(const T* w, const T* bias, std::uint32_t in,
-                                                 const T* xh, const T* c, T* h_out, T* c_out,
-                                                 T* gates) noexcept {
-  lstm_forward_panels<T, Act>(w, bias, in, H, xh, c, h_out, c_out, gates);
-}
-// dense_forward_panels with the input width as a compile-time constant (the column loops
-// unrolled); the same bits.
-template <typename T, typename Act, std::uint32_t In>
-IMUCAL_NN_FLATTEN void dense_forward_panels_width(const T* w, const T* b, std::uint32_t out,
-                                                  Activation act, const T* x, T* y) noexcept {
-  dense_forward_panels<T, Act>(w, b, In, out, act, x, y);
-}
+  switch (n) {
+    case 8: return f(std::integral_constant<std::uint32_t, 8>{});
+    case 16: return f(std::integral_constant<std::uint32_t, 16>{});
+    case 32: return f(std::integral_constant<std::uint32_t, 32>{});
+    default: break;
+  }
 #endif
+  f(n);
+}
 
 }  // namespace imucal::nn

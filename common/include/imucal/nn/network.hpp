@@ -219,28 +219,10 @@ IMUCAL_NN_FLATTEN inline const T* network_forward(const Plan& p, const T* w, Sta
         }
         const T* const c_cur = st.c(cur, l, L.out);
         T* const c_nxt = st.c(nxt, l, L.out);
-#if IMUCAL_NN_WIDTH_KERNELS
-        switch (L.out) {
-          case 8:
-            lstm_forward_panels_width<T, Act, 8>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
-                                                 c_nxt, st.gates());
-            break;
-          case 16:
-            lstm_forward_panels_width<T, Act, 16>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
-                                                  c_nxt, st.gates());
-            break;
-          case 32:
-            lstm_forward_panels_width<T, Act, 32>(w + L.w_ih, w + L.bias, L.in, xh, c_cur, h_nxt,
-                                                  c_nxt, st.gates());
-            break;
-          default:
-            lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, c_cur, h_nxt,
-                                        c_nxt, st.gates());
-        }
-#else
-        lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, xh, c_cur, h_nxt, c_nxt,
-                                    st.gates());
-#endif
+        with_width(L.out, [&](auto hidden) IMUCAL_NN_LAMBDA_INLINE {
+          lstm_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, hidden, xh, c_cur, h_nxt, c_nxt,
+                                      st.gates());
+        });
       } else {
         lstm_forward<T, Act>(w + L.w_ih, w + L.w_hh, w + L.bias, L.in, L.out, x,
                              st.h(cur, l, L.out), st.c(cur, l, L.out), h_nxt, st.c(nxt, l, L.out),
@@ -250,26 +232,9 @@ IMUCAL_NN_FLATTEN inline const T* network_forward(const Plan& p, const T* w, Sta
     } else {
       T* out = x == buf0 ? buf1 : buf0;
       if (p.packed) {
-#if IMUCAL_NN_WIDTH_KERNELS
-        switch (L.in) {
-          case 8:
-            dense_forward_panels_width<T, Act, 8>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
-                                                  out);
-            break;
-          case 16:
-            dense_forward_panels_width<T, Act, 16>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
-                                                   out);
-            break;
-          case 32:
-            dense_forward_panels_width<T, Act, 32>(w + L.w_ih, w + L.bias, L.out, L.activation, x,
-                                                   out);
-            break;
-          default:
-            dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
-        }
-#else
-        dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
-#endif
+        with_width(L.in, [&](auto in) IMUCAL_NN_LAMBDA_INLINE {
+          dense_forward_panels<T, Act>(w + L.w_ih, w + L.bias, in, L.out, L.activation, x, out);
+        });
       } else {
         dense_forward<T, Act>(w + L.w_ih, w + L.bias, L.in, L.out, L.activation, x, out);
       }
