@@ -95,6 +95,7 @@ set(IMUCAL_TEST_LINKS
   sim_spec_test                      imucal::sim
   simulate_cli_test                  imucal::sim
   simulate_stream_test               imucal::sim
+  slope_readings_test                imucal::noise imucal::sim
   slot_boot_test                     imucal::runtime
   slot_power_cut_test                imucal::runtime
   static_detector_test               imucal::calib imucal::sim

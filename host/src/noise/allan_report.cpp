@@ -76,6 +76,9 @@ nlohmann::ordered_json reading_json(const SlopeReading& r, NoiseTerm term, Senso
   j["tau"] = r.tau;
   j["edf"] = r.edf;
   j["slope"] = r.slope;
+  // null where no edf is known (json has no infinity)
+  j["slope_sigma"] =
+      std::isfinite(r.slope_sigma) ? nlohmann::ordered_json(r.slope_sigma) : nlohmann::ordered_json();
   j["on_slope"] = r.on_slope;
   // What lo / hi are the 68.3 % interval of: the term where the curve has the line's slope, else
   // only the measured deviation at tau, scaled (an upper bound of the term, not its interval).

@@ -13,7 +13,9 @@
 //         "noise_fit_failed": {"<axis>": message},           (axes whose fit could not be made)
 //         "slope_readings": {"<axis>": {"white"|"bias_instability"|"random_walk": {"value", "lo",
 //                            "hi", "unit", "customary", "customary_lo", "customary_hi",
-//                            "customary_unit", "tau", "edf", "slope", "on_slope", "interval_of":
+//                            "customary_unit", "tau", "edf", "slope", "slope_sigma" (1-sigma of
+//                            the local slope from the points' edf; null: unknown), "on_slope"
+//                            (slope within the line's tolerance and resolved to it), "interval_of":
 //                            "term" (on_slope) | "deviation" (lo / hi bound the deviation at tau
 //                            only: the reading is an upper bound of the term), "line"}}},
 //         "static_check": {"static", "checked", "findings", "motion_allowed"}}

@@ -26,8 +26,16 @@ void term_line(std::ostringstream& o, const char* label, double fit, const std::
   if (r) {
     o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " ["
       << num(r->lo * f) << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau)
-      << " s (edf " << num(r->edf)
-      << (r->on_slope ? "" : ", slope not reached: a bound; the interval is the deviation's") << ")";
+      << " s (edf " << num(r->edf);
+    if (!r->on_slope) {
+      o << ", slope " << num(r->slope);
+      if (r->slope_resolved)
+        o << ": not the line's";
+      else
+        o << " +- " << num(r->slope_sigma) << ": too few clusters to resolve it";
+      o << "; a bound, the interval is the deviation's";
+    }
+    o << ")";
   }
   o << "\n";
 }

@@ -2,6 +2,7 @@
 #include "noise/slope_readings.hpp"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "noise/edf.hpp"
@@ -12,21 +13,45 @@ namespace {
 constexpr double kFloorFactor = 0.66428;  // sqrt(2 ln2 / pi)
 constexpr double kNearOptimum = 0.02;     // 2 % in variance
 
-// Least-squares slope of ln sigma on ln tau over the points within a factor 2 of p[i].
-double local_slope(const std::vector<AllanCurvePoint>& p, std::size_t i) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int n = 0;
-  for (const auto& q : p) {
-    if (q.tau < p[i].tau / 2.0 || q.tau > p[i].tau * 2.0) continue;
-    const double x = std::log(q.tau), y = 0.5 * std::log(q.avar);
-    sx += x;
-    sy += y;
-    sxx += x * x;
-    sxy += x * y;
-    ++n;
+// Least-squares slope of ln sigma on ln tau over the points within a factor 2 of p[i], and its
+// 1-sigma: var(slope) = sum (x_j - xbar)^2 var(y_j) / (sum (x_j - xbar)^2)^2 with
+// var(ln sigma_j) = 1 / (2 edf_j) (chi-squared, edf_j degrees of freedom), the points taken as
+// independent. Neighbouring overlapped points are positively correlated, which makes a contrast
+// such as the slope scatter less: the figure errs on the wide side.
+struct LocalSlope {
+  double slope = 0.0;
+  double sigma = 0.0;  // +inf when a point carries no edf or fewer than 2 points span the window
+};
+
+LocalSlope local_slope(const std::vector<AllanCurvePoint>& p, std::size_t i) {
+  std::vector<const AllanCurvePoint*> w;
+  for (const auto& q : p)
+    if (q.tau >= p[i].tau / 2.0 && q.tau <= p[i].tau * 2.0) w.push_back(&q);
+  LocalSlope out;
+  out.sigma = std::numeric_limits<double>::infinity();
+  if (w.size() < 2) return out;
+  double xbar = 0.0, ybar = 0.0;
+  for (const auto* q : w) {
+    xbar += std::log(q->tau);
+    ybar += 0.5 * std::log(q->avar);
   }
-  const double d = n * sxx - sx * sx;
-  return n >= 2 && d > 0.0 ? (n * sxy - sx * sy) / d : 0.0;
+  xbar /= static_cast<double>(w.size());
+  ybar /= static_cast<double>(w.size());
+  double sxx = 0.0, sxy = 0.0, svar = 0.0;
+  bool all_edf = true;
+  for (const auto* q : w) {
+    const double dx = std::log(q->tau) - xbar;
+    sxx += dx * dx;
+    sxy += dx * (0.5 * std::log(q->avar) - ybar);
+    if (q->edf > 0.0)
+      svar += dx * dx / (2.0 * q->edf);
+    else
+      all_edf = false;
+  }
+  if (!(sxx > 0.0)) return out;
+  out.slope = sxy / sxx;
+  if (all_edf) out.sigma = std::sqrt(svar) / sxx;
+  return out;
 }
 
 SlopeReading reading(const std::vector<AllanCurvePoint>& p, std::size_t i, double scale, std::size_t n_phase,
@@ -43,8 +68,15 @@ SlopeReading reading(const std::vector<AllanCurvePoint>& p, std::size_t i, doubl
   r.value = sigma * scale;
   r.lo = ci.lo * scale;
   r.hi = ci.hi * scale;
-  r.slope = local_slope(p, i);
-  r.on_slope = std::fabs(r.slope - want_slope) <= tolerance;
+  const LocalSlope ls = local_slope(p, i);
+  r.slope = ls.slope;
+  r.slope_sigma = ls.sigma;
+  // On the line: the slope is within the tolerance of the line's AND the points resolve it to
+  // that tolerance. A slope from few clusters (the long-tau end of a record) lands within
+  // 0.15 of +1/2 by chance and would claim a K it does not show (simulated Xsens accelerometer,
+  // 1 h: 16 of 180 readings did, 0 % of their intervals held K).
+  r.slope_resolved = r.slope_sigma <= tolerance;
+  r.on_slope = std::fabs(r.slope - want_slope) <= tolerance && r.slope_resolved;
   return r;
 }
 

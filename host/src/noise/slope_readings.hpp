@@ -13,7 +13,9 @@
 // Every term of the model only adds variance, so each reading is an upper bound of its term; it
 // is close to the term where the curve really has that slope. `on_slope` says whether it does:
 // the local log-log slope at the reading's tau (least squares over the points within a factor 2)
-// is within 0.1 of -1/2 (N), 0 (B) or +1/2 (K, 0.15). Otherwise the reading is only a bound (for
+// is within 0.1 of -1/2 (N), 0 (B) or +1/2 (K, 0.15), and the slope's own 1-sigma (from the
+// points' edf) is within that tolerance too: a slope the few clusters of a long tau cannot resolve
+// does not make a reading the term. Otherwise the reading is only a bound (for
 // B: the curve still falls at the longest tau; for K: no +1/2 rise, the line through the longest
 // tau point bounds K).
 // Confidence interval at 68.3 %: chi-squared with the point's edf (edf.hpp) for the noise type
@@ -35,10 +37,12 @@ struct SlopeReading {
   double value = 0.0;  // the term, SI (see above)
   double lo = 0.0;     // 68.3 % interval
   double hi = 0.0;
-  double tau = 0.0;       // s, the point it was read at
-  double edf = 0.0;       // of that point
-  double slope = 0.0;     // local d ln sigma / d ln tau there
-  bool on_slope = false;  // the curve has the line's slope there (else: an upper bound only)
+  double tau = 0.0;             // s, the point it was read at
+  double edf = 0.0;             // of that point
+  double slope = 0.0;           // local d ln sigma / d ln tau there
+  double slope_sigma = 0.0;     // its 1-sigma from the points' edf (+inf: not known)
+  bool slope_resolved = false;  // slope_sigma is within the line's tolerance
+  bool on_slope = false;        // the curve has the line's slope there (else: an upper bound only)
 };
 
 struct SlopeReadings {
