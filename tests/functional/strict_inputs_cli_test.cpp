@@ -118,25 +118,29 @@ TEST_CASE("numeric flags are refused before any data is read, naming the flag", 
   struct Case {
     std::string args, flag;
   };
+  // Outputs inside the test's folder (cli::run does not change the working directory).
+  const auto out = [&d](const char* name) { return "'" + d / name + "'"; };
   const Case cases[] = {
-      {"export -i '" + d / "c.json" + "' -o x.bin --rate 0", "--rate"},
-      {"export -i '" + d / "c.json" + "' -o x.bin --rate nan", "--rate"},
-      {"export -i '" + d / "c.json" + "' -o x.bin --rate -5", "--rate"},
-      {"export -i '" + d / "c.json" + "' -o x.bin --gyro-range -1", "--gyro-range"},
-      {"export -i '" + d / "c.json" + "' -o x.bin --accel-range inf", "--accel-range"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --gravity -9.8", "--gravity"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --latitude 91", "--latitude"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --rate nan", "--rate"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --rate-ref 0", "--rate-ref"},
-      {"calibrate --method ferraris -i " + missing + " -o c2.json --rotation-deg 0", "--rotation-deg"},
-      {"calibrate --method lsq -i " + missing + " -o c2.json --accel-counts-per-g nan",
+      {"export -i '" + d / "c.json" + "' -o " + out("x.bin") + " --rate 0", "--rate"},
+      {"export -i '" + d / "c.json" + "' -o " + out("x.bin") + " --rate nan", "--rate"},
+      {"export -i '" + d / "c.json" + "' -o " + out("x.bin") + " --rate -5", "--rate"},
+      {"export -i '" + d / "c.json" + "' -o " + out("x.bin") + " --gyro-range -1", "--gyro-range"},
+      {"export -i '" + d / "c.json" + "' -o " + out("x.bin") + " --accel-range inf", "--accel-range"},
+      {"calibrate --method lsq -i " + missing + " -o " + out("c2.json") + " --gravity -9.8", "--gravity"},
+      {"calibrate --method lsq -i " + missing + " -o " + out("c2.json") + " --latitude 91", "--latitude"},
+      {"calibrate --method lsq -i " + missing + " -o " + out("c2.json") + " --rate nan", "--rate"},
+      {"calibrate --method lsq -i " + missing + " -o " + out("c2.json") + " --rate-ref 0", "--rate-ref"},
+      {"calibrate --method ferraris -i " + missing + " -o " + out("c2.json") + " --rotation-deg 0",
+       "--rotation-deg"},
+      {"calibrate --method lsq -i " + missing + " -o " + out("c2.json") + " --accel-counts-per-g nan",
        "--accel-counts-per-g"},
-      {"apply -m '" + d / "c.json" + "' -i " + missing + " -o o.csv --rate -1", "--rate"},
+      {"apply -m '" + d / "c.json" + "' -i " + missing + " -o " + out("o.csv") + " --rate -1", "--rate"},
       {"evaluate -i " + missing + " --window nan", "--window"},
-      {"simulate --scenario static --duration nan -o s.csv", "--duration"},
-      {"simulate --scenario dynamic --motion-amplitude nan -o s.csv", "--motion-amplitude"},
-      {"simulate --scenario six-position --duration-scale -1 -o s.csv", "--duration-scale"},
-      {"truth -i " + missing + " --protocol '" + d / "c.json" + "' -o t.csv --guard nan", "--guard"},
+      {"simulate --scenario static --duration nan -o " + out("s.csv"), "--duration"},
+      {"simulate --scenario dynamic --motion-amplitude nan -o " + out("s.csv"), "--motion-amplitude"},
+      {"simulate --scenario six-position --duration-scale -1 -o " + out("s.csv"), "--duration-scale"},
+      {"truth -i " + missing + " --protocol '" + d / "c.json" + "' -o " + out("t.csv") + " --guard nan",
+       "--guard"},
       {"demo --duration-scale 0 --out-dir '" + d / "demo" + "'", "--duration-scale"},
   };
   for (const Case& c : cases) {
@@ -146,7 +150,9 @@ TEST_CASE("numeric flags are refused before any data is read, naming the flag", 
     CHECK(has(r.err, c.flag + ": must be a finite number"));
     CHECK_FALSE(has(r.err, "bad.csv"));
   }
-  CHECK_FALSE(cli::exists(d / "x.bin"));
+  // Nothing was written: every output above names a file in the test's folder.
+  for (const char* f : {"x.bin", "c2.json", "o.csv", "s.csv", "t.csv", "demo"})
+    CHECK_FALSE(cli::exists(d / f));
   // The thread count from the environment, judged before anything is read or written.
   const std::string export_args = "export -i '" + d / "c.json" + "' -o '" + d / "t.bin" + "'";
   for (const char* bad : {"0", "abc", "-1", "100"}) {

@@ -73,15 +73,16 @@ TEST_CASE("slope readings: the local slope's 1-sigma matches its scatter", "[all
       const noise::SlopeReading& s = **rd;
       REQUIRE(std::isfinite(s.slope_sigma));
       REQUIRE(s.slope_sigma > 0.0);
-      const double z = (s.slope - exact_window_slope(fit, s.tau, n_white * n_white, k_walk * k_walk)) / s.slope_sigma;
+      const double z =
+          (s.slope - exact_window_slope(fit, s.tau, n_white * n_white, k_walk * k_walk)) / s.slope_sigma;
       sum_z2 += z * z;
       ++count;
     }
     resolved_k += r.random_walk->slope_resolved;
   }
   const double rms = std::sqrt(sum_z2 / count);
-  std::printf("slope z over %d readings (N and K, 40 records): rms %.3f; K slope resolved in %d of 40\n", count,
-              rms, resolved_k);
+  std::printf("slope z over %d readings (N and K, 40 records): rms %.3f; K slope resolved in %d of 40\n",
+              count, rms, resolved_k);
   CHECK(rms > 0.6);
   CHECK(rms < 1.3);
   // The random walk dominates over the two decades from ~3 s to the record's end: the +1/2 line
@@ -103,7 +104,8 @@ TEST_CASE("slope readings: a +1/2 slope the few clusters cannot resolve claims n
         v = an.next();
         if (lsb > 0.0) v = lsb * std::round(v / lsb);
       }
-      const noise::SlopeReadings r = noise::slope_readings(noise::fit_noise(noise::rate_to_phase(y, tau0), tau0));
+      const noise::SlopeReadings r =
+          noise::slope_readings(noise::fit_noise(noise::rate_to_phase(y, tau0), tau0));
       REQUIRE(r.random_walk.has_value());
       const noise::SlopeReading& k = *r.random_walk;
       INFO("seed " << seed << " axis " << axis << ": K reading at tau " << k.tau << " s, edf " << k.edf
