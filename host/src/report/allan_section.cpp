@@ -17,6 +17,16 @@ namespace {
 
 using nlohmann::json;
 
+// "yes" / "no (a bound)" with the local slope and its 1-sigma (slope_readings.hpp).
+std::string slope_verdict(const json& r) {
+  std::string v = at(r, "on_slope") == true ? "yes" : "no (a bound)";
+  if (at(r, "slope").is_number()) {
+    v += ": slope " + num(at(r, "slope"), 2);
+    if (at(r, "slope_sigma").is_number()) v += " +- " + num(at(r, "slope_sigma"), 2);
+  }
+  return v;
+}
+
 std::vector<double> numbers(const json& a) {
   std::vector<double> v;
   if (a.is_array())
@@ -161,7 +171,7 @@ void allan_section(ReportContext& c, const JsonInput& in) {
         slope_rows.push_back({text_cell(axis), text_cell(k), number_cell(num(at(r, "customary"))),
                               number_cell(num(at(r, "customary_lo")) + " .. " + num(at(r, "customary_hi"))),
                               text_cell(cu_unit), number_cell(with_unit(at(r, "tau"), "s")),
-                              text_cell(at(r, "on_slope") == true ? "yes" : "no (a bound)"),
+                              text_cell(slope_verdict(r)),
                               text_cell(at(r, "line").is_string() ? at(r, "line").get<std::string>() : "")});
         p.notes.push_back(std::string(k == std::string("white")         ? "N"
                                       : k == std::string("random_walk") ? "K"
@@ -202,7 +212,8 @@ void allan_section(ReportContext& c, const JsonInput& in) {
                  "Fitted noise terms (weighted non-negative least squares on the Allan variance; 0 = pinned "
                  "at zero by the fit)");
   if (!slope_rows.empty())
-    c.html.table({"axis", "reading", "value", "68.3 % interval", "unit", "at tau", "on its slope", "line"},
+    c.html.table({"axis", "reading", "value", "68.3 % interval", "unit", "at tau",
+                  "on its slope (local slope +- 1-sigma)", "line"},
                  slope_rows, "IEEE 952 slope readings");
   if (!fit_rows.empty())
     c.html.table({"axis", "points [count]", "fitted tau range", "RMS relative residual [1]", "pinned at 0",
