@@ -57,6 +57,7 @@ set(IMUCAL_TEST_LINKS
   input_formats_cli_test             nlohmann_json::nlohmann_json
   lsq_flicker_kernel_test            imucal::calib
   multi_position_common_offset_test  imucal::calib imucal::sim
+  multi_position_correlated_residuals_test imucal::calib imucal::sim
   multi_position_direction_dof_test  imucal::calib
   multi_position_direction_jacobian_test imucal::calib
   multi_position_gyro_start_test     imucal::calib

@@ -37,8 +37,13 @@ const std::string kDir = std::string(IMUCAL_EXT_DATA) + "/imutk-xsens/";
 // (W + (c + sigma_c) F_s); here c is 0 on x, sigma_c 0.43 counts^2): the prior's sigma 0.37-1.5 ->
 // 1.06-1.86 counts, b's 1-sigma 1.1-2.5x, b moved by <= 1.34 counts (1.5 of its new 1-sigma), M by
 // <= 0.66 counts per rad/s (<= 0.11 of its 1-sigma, which grew <= 0.7 %), the direction residual
-// rms 0.00512 -> 0.00494 rad. M row-major (counts per m/s^2, per rad/s), b counts, 1-sigma the same
-// units.
+// rms 0.00512 -> 0.00494 rad; and again with the motions taking the turns' leaked ends and C_g's
+// covariance the sandwich with the correlated residuals (multi_position_motions.hpp,
+// multi_position_gyro.hpp): M moved by <= 0.50 counts per rad/s (<= 0.08 of its 1-sigma; the
+// diagonal <= 0.07), b by <= 0.08 counts, M's 1-sigma grew <= 2.2 % (white_share 0.984: the accel
+// noise in the directions is 1.6 % of this hand-held recording's residual variance), the direction
+// residual rms 0.00494 -> 0.00497 rad. M row-major (counts per m/s^2, per rad/s), b counts, 1-sigma
+// the same units.
 struct Golden {
   double accel_m[9], accel_b[3], accel_m_sigma[9], accel_b_sigma[3];
   double gyro_m[9], gyro_b[3], gyro_m_sigma[9], gyro_b_sigma[3];
@@ -51,14 +56,14 @@ const Golden kBefore = {
     {0.02606448769542089, 0.050693823131161934, 0.19117483487801862, 0.0, 0.013824142675254794,
      0.048777320827829936, 0.0, 0.0, 0.015796972165096984},
     {0.24274644863284836, 0.22111021449119742, 0.1484953968348459},
-    {4778.696491032078, -27.764663943405115, -6.4742732716180456, -44.901585200583995, 4765.118065578407,
-     256.0147669771676, -120.64679856763776, 11.908023431832927, 4773.67511127803},
-    {32775.58322160714, 32459.44724184729, 32512.118499516804},
-    {3.937477532583306, 5.796211538725377, 6.940780356473828, 5.972398782129551, 3.8106834508973497,
-     8.253458886564896, 6.486011594368899, 6.112676205377638, 5.57667010648174},
-    {0.9012401892996282, 1.4223616566273427, 1.0294200096259203},
+    {4778.6590038386275, -28.00716095991296, -6.1396851918940705, -44.4556601672018, 4765.176127031815,
+     256.1576441373719, -121.15459730465106, 11.901102777627436, 4773.740447777198},
+    {32775.57943235645, 32459.53024549074, 32512.039705526324},
+    {3.943911358644388, 5.803719555518949, 6.967798908109126, 6.01736395623687, 3.895301673096764,
+     8.289680152183275, 6.5064411390057915, 6.124573772646649, 5.5905660391766325},
+    {0.8967063530735012, 1.425579194390053, 1.0256164632324476},
     0.0009780072099460075,
-    0.004938751918167852};
+    0.004968543695533153};
 
 // |a - b| <= 1e-9 max(|a|, |b|), or both 0.
 bool same_to_1e9(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); }

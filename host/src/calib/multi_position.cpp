@@ -7,6 +7,7 @@
 #include "calib/block_excess.hpp"
 
 #include "calib/multi_position_accel.hpp"
+#include "calib/multi_position_direction_noise.hpp"
 #include "calib/multi_position_gyro.hpp"
 #include "calib/multi_position_motions.hpp"
 #include "calib/multi_position_quality.hpp"
@@ -46,10 +47,22 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.accel_residual_rms = accel.residual_rms;
 
   res.gyro_flicker = session_flicker(rec, res.poses);
-  const GyroResult gyro = fit_gyro(rec.source, init, motions_between_poses(rec, res.poses),
-                                   res.gyro_flicker.prior, res.gyro_flicker.c);
+  std::vector<Motion> motions = motions_between_poses(rec, res.poses);
+  AccelFit at = choice.fit;  // the accel fit on these poses, for the directions' sensitivity
+  const std::vector<Eigen::MatrixXd> du = fit_accel(res.poses, opt.gravity, at)
+                                              ? direction_sensitivity(res.poses, at)
+                                              : std::vector<Eigen::MatrixXd>{};
+  if (du.size() == res.poses.size()) {
+    for (std::size_t i = 0; i < motions.size(); ++i) {
+      motions[i].du_start = du[i];
+      motions[i].du_end = du[i + 1];
+    }
+  }
+  const GyroResult gyro = fit_gyro(rec.source, init, motions, res.gyro_flicker.prior, res.gyro_flicker.c);
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
+  res.gyro_correlated_residuals = gyro.correlated_residuals;
+  res.gyro_white_share = gyro.white_share;
   const double rest_s = init.t_end - init.t_start;
   if (rest_s < kMinRestForBiasSigmaS) {
     char buf[480];

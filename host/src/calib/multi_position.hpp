@@ -66,6 +66,9 @@ struct MultiPositionResult {
   SensorEstimate accel, gyro;       // M, b and 1-sigma
   double accel_residual_rms = 0.0;  // m/s^2, over the poses
   double gyro_residual_rms = 0.0;   // rad (unit-vector difference), over the motions
+  // C_g's covariance with the residuals' correlations (multi_position_gyro.hpp) and its w
+  bool gyro_correlated_residuals = false;
+  double gyro_white_share = 1.0;
   double geometry_condition = 0.0;
   Eigen::Vector3d accel_common_excess = Eigen::Vector3d::Zero();  // (m/s^2)^2, added to b_a's variance
   SessionFlicker gyro_flicker;  // the gyro's flicker over the session (its bias prior, session_flicker.hpp)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "calib/flicker_offsets.hpp"
 #include "calib/inverse_sigma.hpp"
 #include "calib/multi_position_direction_jacobian.hpp"
 #include "calib/multi_position_gyro_start.hpp"
@@ -105,6 +106,84 @@ Eigen::Matrix<double, 12, 12> common_offset_covariance(ceres::Problem& pb,
   return out;
 }
 
+// The standardised Jacobian J of the motions' and the prior's residuals at the fit (rows: 3 per
+// motion, then the prior's 3; columns: C_g row-major, b_g); empty when it cannot be evaluated.
+Eigen::MatrixXd standardised_jacobian(ceres::Problem& pb,
+                                      const std::vector<ceres::ResidualBlockId>& motion_ids,
+                                      ceres::ResidualBlockId prior_id, GyroParams& gp) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks = {gp.c.data(), gp.bias};
+  eo.residual_blocks = motion_ids;
+  eo.residual_blocks.push_back(prior_id);
+  ceres::CRSMatrix crs;
+  if (!pb.Evaluate(eo, nullptr, nullptr, nullptr, &crs)) return {};
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int k = crs.rows[std::size_t(r)]; k < crs.rows[std::size_t(r) + 1]; ++k)
+      j(r, crs.cols[std::size_t(k)]) = crs.values[std::size_t(k)];
+  return j.cols() == 12 ? j : Eigen::MatrixXd();
+}
+
+// R_p^T of a motion at the fit (the body at the motion's end against its start): the residual's
+// prediction R^T u applied to the unit vectors.
+Eigen::Matrix3d motion_rotation_transposed(const Motion& m, const GyroParams& gp) {
+  Motion unit = m;
+  unit.u_end.setZero();
+  Eigen::Matrix3d rt;
+  for (int k = 0; k < 3; ++k) {
+    unit.u_start = Eigen::Vector3d::Unit(k);
+    double r[3];
+    gravity_direction_residual(unit, gp.c.data(), gp.bias, r);
+    rt.col(k) = -Eigen::Vector3d(r[0], r[1], r[2]);
+  }
+  return rt;
+}
+
+// C_g's covariance with the residuals' correlations in it (see multi_position_gyro.hpp):
+//   cov = H^-1 (w J_m^T J_m + J_0^T J_0 + J_m^T S J_m) H^-1,  H = J^T J,
+// S = S_dir + S_flk the standardised residual covariance the poses' directions (the accel noise,
+// multi_position_direction_noise.hpp) and the flicker's motion-to-motion bias offsets
+// (flicker_offsets.hpp) give, and w = max(0, 1 - tr((I - J_m H^-1 J_m^T) S) / (2 N - 12)) the
+// share of the residuals' variance left to the independent (gyro white) part. false when the
+// motions carry no direction sensitivities or a matrix is not finite.
+bool matrix_covariance(ceres::Problem& pb, const std::vector<ceres::ResidualBlockId>& motion_ids,
+                       ceres::ResidualBlockId prior_id, GyroParams& gp, const std::vector<Motion>& motions,
+                       const StaticPose& rest, const Eigen::Vector3d& c, double inv_s,
+                       Eigen::Matrix<double, 9, 9>& out, double& white_share) {
+  const auto nm = static_cast<Eigen::Index>(motions.size());
+  if (nm == 0 || motions.front().du_start.size() == 0 || 2 * nm <= 12) return false;
+  const Eigen::MatrixXd j = standardised_jacobian(pb, motion_ids, prior_id, gp);
+  if (j.rows() != 3 * nm + 3) return false;
+  const Eigen::MatrixXd jm = j.topRows(3 * nm), j0 = j.bottomRows(3);
+  const Eigen::Matrix<double, 12, 12> hi = (j.transpose() * j).inverse();
+  // Directions: r_p moves by (D_p+1 - R_p^T D_p) z.
+  Eigen::MatrixXd dr(3 * nm, motions.front().du_start.cols());
+  for (Eigen::Index p = 0; p < nm; ++p) {
+    const Motion& m = motions[std::size_t(p)];
+    if (m.du_start.cols() != dr.cols() || m.du_end.cols() != dr.cols()) return false;
+    dr.middleRows(3 * p, 3) = inv_s * (m.du_end - motion_rotation_transposed(m, gp) * m.du_start);
+  }
+  Eigen::MatrixXd s = dr * dr.transpose();
+  // Flicker: r_p moves by J_p,b (mean bias over motion p - mean over the rest).
+  std::vector<double> a, b;
+  for (const Motion& m : motions) {
+    a.push_back(m.t_start);
+    b.push_back(m.t_end);
+  }
+  const Eigen::MatrixXd g = flicker_offset_factors(a, b, rest.t_start, rest.t_end);
+  const Eigen::Vector3d h = c.cwiseMax(0.0) / (2.0 * std::log(2.0));
+  for (Eigen::Index p = 0; p < nm; ++p)
+    for (Eigen::Index q = 0; q < nm; ++q)
+      s.block(3 * p, 3 * q, 3, 3) +=
+          jm.block(3 * p, 9, 3, 3) * (h * g(p, q)).asDiagonal() * jm.block(3 * q, 9, 3, 3).transpose();
+  const Eigen::MatrixXd resid = Eigen::MatrixXd::Identity(3 * nm, 3 * nm) - jm * hi * jm.transpose();
+  white_share = std::max(0.0, 1.0 - (resid * s).trace() / static_cast<double>(2 * nm - 12));
+  const Eigen::Matrix<double, 12, 12> meat =
+      white_share * (jm.transpose() * jm) + j0.transpose() * j0 + jm.transpose() * s * jm;
+  out = (hi * meat * hi).topLeftCorner<9, 9>();
+  return out.allFinite();
+}
+
 std::string axis_advice(const Eigen::Vector3d& turned) {
   std::string s;
   const double top = turned.maxCoeff();
@@ -188,6 +267,14 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
         full += add.topLeftCorner<9, 9>();
         bvar += add.diagonal().tail<3>();
         res.common_offset_added = true;
+      }
+      // C_g: the residuals' correlations (shared poses, the accel fit, the flicker) in place of
+      // H^-1 plus the common offset, where the motions carry the directions' sensitivities.
+      Eigen::Matrix<double, 9, 9> correlated;
+      if (matrix_covariance(gpb, motion_ids, prior_id, gp, motions, initial, common_excess, inv_s, correlated,
+                            res.white_share)) {
+        full = correlated;
+        res.correlated_residuals = true;
       }
       res.estimate.matrix_sigma = inverse_sigma(cgm, full);
       for (int i = 0; i < 3; ++i) res.estimate.bias_sigma(i) = std::sqrt(std::max(0.0, bvar(i)));

@@ -16,7 +16,16 @@
 // flicker's Allan level, invisible in the direction residuals' scatter and moving b_g like a
 // shift of every motion's rates): cov += K diag(c) K^T, K = H^-1 J_m^T J_m,b (the fit's response
 // to that shift; H = J^T J of the standardised residuals, J_m the motions' rows, J_m,b their b_g
-// columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). Units: b_g the recording's
+// columns); propagated to M_g = C_g^-1 (inverse_sigma.hpp). C_g's own covariance, where the
+// motions carry their directions' sensitivities (multi_position_direction_noise.hpp), is instead
+// the sandwich H^-1 (w J_m^T J_m + J_0^T J_0 + J_m^T S J_m) H^-1 (J_0 the prior's rows): S the
+// standardised residuals' covariance from the accel noise in the directions (consecutive motions
+// share a pose, all share the accel fit) and from the flicker's bias offset of each motion
+// against the initial rest (flicker_offsets.hpp; its common part is the offset above), w the
+// residual variance they leave to independent noise (1 - tr((I - P) S) / (2 N - 12), P the hat
+// matrix of J_m). H^-1 alone took all of s^2 as independent per motion: on the simulated
+// MPU-6050 its misalignment 1-sigma was ~1.25x too small once the motions no longer missed the
+// turns' leaked ends (docs/calibration.md). b_g's 1-sigma is unchanged. Units: b_g the recording's
 // gyro units, C_g rad/s per unit, residuals dimensionless ("rad").
 // The start-value scan itself: multi_position_gyro_start.hpp (exact, best-first); the direction
 // residual's Jacobian: multi_position_direction_jacobian.hpp (written out, one pass per motion).
@@ -48,7 +57,9 @@ struct GyroResult {
   double direction_sigma = 0.0;  // s, the 1-sigma of one direction residual component (pass 1)
   Eigen::Vector3d turned = Eigen::Vector3d::Zero();  // turned_about_axes at the fit, rad
   std::string turn_advice;                           // the axes turned too little about (empty: none)
-  bool common_offset_added = false;  // the sigmas include the session's common slow offset (see above)
+  bool common_offset_added = false;   // the sigmas include the session's common slow offset (see above)
+  bool correlated_residuals = false;  // C_g's covariance is the sandwich with the residuals' correlations
+  double white_share = 1.0;           // w of that sandwich: the residuals' variance left independent
 };
 
 // Throws InputError naming `source` when the gyro is not observable (fewer than 4 motions, no

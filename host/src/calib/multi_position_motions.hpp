@@ -1,5 +1,13 @@
 // The motions of the multi-position calibration (multi_position.hpp): the raw gyro samples from
-// the last sample of static pose p to the first of pose p+1, and what the gyro fit
+// the last sample of static pose p to the first of pose p+1, extended into either pose where the
+// turn's slow start or end leaked into it (the static detector's threshold is a multiple of the
+// noise, so the first and last few hundredths of a radian per second of a turn pass for rest):
+// walking out of the pose's quiet middle half in windows of kLeakWindow samples, the first window
+// whose gyro mean leaves the middle half's mean by more than kLeakSigmas x its standard error on
+// any axis (sd / sqrt(kLeakWindow), sd the middle half's per-sample standard deviation) starts
+// (ends) the motion; none: the pose's edge, as before. Never into the initial rest (its samples
+// are the bias prior's). On the simulated MPU-6050 this took the direction residual's 1-sigma
+// from ~8e-3 to ~5e-4 rad (docs/calibration.md), and what the gyro fit
 // (multi_position_gyro.hpp) does with them. With w = C_g (y - b_g) (C_g row-major 3 x 3, b_g in
 // the recording's units, w in rad/s), per sample step dt_k = t_k+1 - t_k (s, timestamps honoured):
 //   rate (w_k + w_k+1) / 2,   q <- q (x) exp(w dt / 2)   (unit quaternion, from q = 1)
@@ -20,10 +28,17 @@
 namespace imucal::host::calib {
 
 struct Motion {
-  std::vector<Eigen::Vector3d> y;  // raw gyro, samples a..b
-  std::vector<double> dt;          // y.size() - 1 steps, s
-  Eigen::Vector3d u_start, u_end;  // unit gravity at the poses before and after
+  std::vector<Eigen::Vector3d> y;     // raw gyro, samples a..b
+  std::vector<double> dt;             // y.size() - 1 steps, s
+  Eigen::Vector3d u_start, u_end;     // unit gravity at the poses before and after
+  double t_start = 0.0, t_end = 0.0;  // s, the times of the first and the last sample
+  // d u_start / d z and d u_end / d z, z the accel pose means in units of their white 1-sigma
+  // (multi_position_direction_noise.hpp): 3 x 3P each; empty when not known.
+  Eigen::MatrixXd du_start, du_end;
 };
+
+constexpr std::size_t kLeakWindow = 10;  // samples a window of the leak search
+constexpr double kLeakSigmas = 4.0;      // a window's mean this many standard errors off: the turn
 
 // One motion between each pair of consecutive poses (their gravity_dir set).
 std::vector<Motion> motions_between_poses(const Recording& rec, const std::vector<StaticPose>& poses);

@@ -97,10 +97,19 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
         {"matrix", matrix3_json(res.gyro.matrix_sigma)},
         {"matrix_units", gu},
         {"from",
-         "ceres::Covariance with each direction residual divided by its 1-sigma "
-         "(direction_sigma = sqrt(SSR / (2N - 12)), pass 1) and the prior by sigma_0, + a slow offset common "
-         "to every motion (variance = flicker_c) through the fit's response "
-         "K c K^T, propagated to M = C^-1"}}}};
+         gyro.correlated_residuals
+             ? "bias: ceres::Covariance with each direction residual divided by its 1-sigma "
+               "(direction_sigma = sqrt(SSR / (2N - 12)), pass 1) and the prior by sigma_0, + a slow offset "
+               "common to every motion (variance = flicker_c) through the fit's response K c K^T; matrix: "
+               "the sandwich H^-1 (w J^T J + prior + J^T S J) H^-1 with S the direction residuals' "
+               "covariance from the accel pose means' white noise (shared poses, the accel fit) and from "
+               "each motion's flicker bias offset against the initial rest, w = white_share, propagated "
+               "to M = C^-1"
+             : "ceres::Covariance with each direction residual divided by its 1-sigma "
+               "(direction_sigma = sqrt(SSR / (2N - 12)), pass 1) and the prior by sigma_0, + a slow offset "
+               "common to every motion (variance = flicker_c) through the fit's response "
+               "K c K^T, propagated to M = C^-1"},
+        {"white_share", gyro.white_share}}}};
   json notes = json::array();
   notes.push_back("the Earth's rate is not modelled (integration intervals are short)");
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);
