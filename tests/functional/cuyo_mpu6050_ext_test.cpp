@@ -2,8 +2,6 @@
 // raw counts at 100 Hz, 36.5 s initial static (from the file's metadata rows), 10 poses. The
 // multi-position fit runs and reports; the nominal sensitivities are 16384 counts/g = 1670.7
 // counts per m/s^2 and 131 counts/(deg/s) = 7505.7 counts per rad/s (datasheet typical, +-3 %).
-#include <catch2/catch.hpp>
-
 #include "cli_run.hpp"
 #include "model/calibration.hpp"
 
@@ -11,6 +9,11 @@
 
 #include "calib/multi_position.hpp"
 #include "io/readers/read_recording.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

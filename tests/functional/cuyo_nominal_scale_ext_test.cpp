@@ -4,14 +4,17 @@
 // M_counts / k, b_SI = b_counts / k, the same poses), the calibration says rad/s and m/s2, and the
 // static log's white noise through `allan` lands at the datasheet's order (0.005 deg/s/sqrt(Hz) =
 // 0.3 deg/sqrt(h), 400 ug/sqrt(Hz)).
-#include <catch2/catch.hpp>
-
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "calib/multi_position.hpp"
 #include "cli_run.hpp"
 #include "io/readers/read_recording.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

@@ -2,8 +2,6 @@
 // its fitter form (imucal::sensor_forward_params of fitter_params.hpp, templated for ceres::Jet):
 // (a) the autodiff Jacobian matches central finite differences, (b) a Levenberg-Marquardt solve of
 // the weighted residuals sqrt(n_k) (M x_k + b - y_k) lands on the linear solution of calib::fit_rows.
-#include <catch2/catch.hpp>
-
 #include <ceres/ceres.h>
 
 #include <array>
@@ -14,6 +12,11 @@
 #include "calib_synth.hpp"
 #include "draw_zyx.hpp"
 #include "fitter_params.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 using namespace imucal::host::calib;

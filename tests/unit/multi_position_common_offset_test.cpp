@@ -2,8 +2,6 @@
 // answer is known: with a prior too weak to matter, an offset of variance c common to every motion
 // moves b_g one to one, so b_g's variance gains exactly c; and the response the term assumes holds:
 // every motion sample shifted by d moves the fitted b_g by d. (No Monte Carlo: one simulated session.)
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
 #include <cmath>
 #include <vector>
@@ -13,6 +11,11 @@
 #include "calib/multi_position_motions.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 using calib::Motion;

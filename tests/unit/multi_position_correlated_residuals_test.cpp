@@ -75,7 +75,7 @@ TEST_CASE("multi-position motions take the turns' leaked ends, not the rest or a
     const calib::StaticPose& a = poses[i];
     const calib::StaticPose& b = poses[i + 1];
     const std::size_t na = a.end - a.begin, nb = b.end - b.begin;
-    CHECK(motions[i].t_start >= t[a.end - na / 4]);   // outside the quiet middle half
+    CHECK(motions[i].t_start >= t[a.end - na / 4]);  // outside the quiet middle half
     CHECK(motions[i].t_start <= t[a.end - 1]);
     CHECK(motions[i].t_end <= t[b.begin + nb / 4 - 1]);
     CHECK(motions[i].t_end >= t[b.begin]);

@@ -3,13 +3,16 @@
 // kMinRestForBiasSigmaS: ~4.5 at 30 s, ~9 at 120 s on the simulated mpu6050 class; the 1-sigma is
 // widened for c's scatter). A rest shorter than 100 s is not silent: the result carries the
 // warning with the degrees of freedom, CAL.json's notes have it, and a 120 s rest has none.
-#include <catch2/catch.hpp>
-
 #include <string>
 
 #include "calib/multi_position.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

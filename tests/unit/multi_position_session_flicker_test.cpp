@@ -11,8 +11,6 @@
 // - a small Monte Carlo of what the issue asks: the gyro bias errors against the simulator's
 //   truth over the same 30 axis-sessions, median |z| near 0.674 (the rest's excess alone, F = 1 on
 //   3 dof, gave a sigma ~1.7x small: median |z| 1.14, 41 % within 1 sigma over 60 seeds).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -21,6 +19,11 @@
 #include "calib/session_flicker.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

@@ -4,8 +4,6 @@
 // full extra turn in each motion; with 40 plain quarter-to-half turns the gyro scale scatters ~150 ppm). The
 // fit's accel frame is fixed by an upper-triangular M_a^-1, so the truth is compared in that frame:
 // M_a,true^-1 = Q U (QR), ours ~ U^-1, M_g ~ M_g,true Q.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
 
 #include "calib/multi_position.hpp"
@@ -13,6 +11,11 @@
 #include "sim/gaussian_rng.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

@@ -10,8 +10,6 @@
 //   3. multi-position gyro bias over 6 seeds: median |z| within 0.2..1.8 (was ~2000 when the
 //      prior term was scaled by the direction residual's variance).
 // The direction residual's degrees of freedom: multi_position_direction_dof_test.cpp.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -24,6 +22,11 @@
 #include "sim/multi_position_scenario.hpp"
 #include "sim/noise.hpp"
 #include "sim/simulate.hpp"
+
+// The calib headers bring Ceres and with it glog, whose CHECK (an abort, not a counted
+// assertion) would replace Catch's.
+#undef CHECK
+#include <catch2/catch.hpp>
 
 using namespace imucal::host;
 

@@ -7,7 +7,8 @@
 
 namespace imucal::host::calib {
 
-std::vector<Eigen::MatrixXd> direction_sensitivity(const std::vector<StaticPose>& poses, const AccelFit& fit) {
+std::vector<Eigen::MatrixXd> direction_sensitivity(const std::vector<StaticPose>& poses,
+                                                   const AccelFit& fit) {
   const auto np = static_cast<Eigen::Index>(poses.size());
   const Eigen::Matrix3d c = fit.c();
   const Eigen::Vector3d b = fit.b();
