@@ -48,10 +48,7 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
 
   res.gyro_flicker = session_flicker(rec, res.poses);
   std::vector<Motion> motions = motions_between_poses(rec, res.poses);
-  AccelFit at = choice.fit;  // the accel fit on these poses, for the directions' sensitivity
-  const std::vector<Eigen::MatrixXd> du = fit_accel(res.poses, opt.gravity, at)
-                                              ? direction_sensitivity(res.poses, at)
-                                              : std::vector<Eigen::MatrixXd>{};
+  const std::vector<Eigen::MatrixXd> du = direction_sensitivity(res.poses, accel.fit);
   if (du.size() == res.poses.size()) {
     for (std::size_t i = 0; i < motions.size(); ++i) {
       motions[i].du_start = du[i];

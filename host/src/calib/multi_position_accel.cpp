@@ -117,6 +117,7 @@ AccelResult fit_accel_with_sigma(const std::vector<StaticPose>& poses, double g,
   res.residual_rms = std::sqrt(accel_ssr / double(np));
   const double accel_s2 = np > 9 ? accel_ssr / double(np - 9) : 0.0;
   res.dirs = gravity_dirs(poses, af);
+  res.fit = af;
   const Eigen::Matrix3d ca = af.c();
   res.estimate.matrix = ca.inverse();
   res.estimate.bias = af.b();

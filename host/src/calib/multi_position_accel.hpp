@@ -40,6 +40,7 @@ std::vector<Eigen::Vector3d> gravity_dirs(const std::vector<StaticPose>& poses, 
 
 struct AccelResult {
   SensorEstimate estimate;            // M_a = C_a^-1, b_a and their 1-sigma
+  AccelFit fit;                       // the converged fit itself (C_a, b_a)
   double residual_rms = 0.0;          // sqrt(SSR / P), m/s^2
   std::size_t iterations = 0;         // Levenberg-Marquardt iterations of the final fit
   std::vector<Eigen::Vector3d> dirs;  // gravity_dirs of the poses at the final fit

@@ -124,19 +124,14 @@ Eigen::MatrixXd standardised_jacobian(ceres::Problem& pb,
   return j.cols() == 12 ? j : Eigen::MatrixXd();
 }
 
-// R_p^T of a motion at the fit (the body at the motion's end against its start): the residual's
-// prediction R^T u applied to the unit vectors.
+// R_p^T of a motion at the fit (the body at the motion's start seen from its end: r's R^T).
 Eigen::Matrix3d motion_rotation_transposed(const Motion& m, const GyroParams& gp) {
-  Motion unit = m;
-  unit.u_end.setZero();
-  Eigen::Matrix3d rt;
-  for (int k = 0; k < 3; ++k) {
-    unit.u_start = Eigen::Vector3d::Unit(k);
-    double r[3];
-    gravity_direction_residual(unit, gp.c.data(), gp.bias, r);
-    rt.col(k) = -Eigen::Vector3d(r[0], r[1], r[2]);
-  }
-  return rt;
+  double q[4];
+  integrate_motion(m, gp.c.data(), gp.bias, q);
+  const double qc[4] = {q[0], -q[1], -q[2], -q[3]};
+  double rt[9];
+  ceres::QuaternionToRotation(qc, rt);  // row-major, q normalised
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rt);
 }
 
 // C_g's covariance with the residuals' correlations in it (see multi_position_gyro.hpp):

@@ -71,11 +71,14 @@ inline void step_quaternion(const T* a, T* dq) {
   }
 }
 
-// r = u_end - R^T u_start for one motion, R integrated from the gyro with C_g = c (row-major 9)
-// and b_g = bias; T is double or a ceres::Jet.
+// q of one motion (the body at its end against its start, from q = 1), integrated from the gyro
+// with C_g = c (row-major 9) and b_g = bias as above; T is double or a ceres::Jet.
 template <typename T>
-void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r) {
-  T q[4] = {T(1), T(0), T(0), T(0)};
+void integrate_motion(const Motion& m, const T* c, const T* bias, T* q) {
+  q[0] = T(1);
+  q[1] = T(0);
+  q[2] = T(0);
+  q[3] = T(0);
   T w_prev[3];
   {
     const T y0[3] = {T(m.y[0](0)), T(m.y[0](1)), T(m.y[0](2))};
@@ -93,6 +96,14 @@ void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r
     for (int i = 0; i < 4; ++i) q[i] = qn[i];
     for (int i = 0; i < 3; ++i) w_prev[i] = w[i];
   }
+}
+
+// r = u_end - R^T u_start for one motion, R integrated from the gyro with C_g = c (row-major 9)
+// and b_g = bias; T is double or a ceres::Jet.
+template <typename T>
+void gravity_direction_residual(const Motion& m, const T* c, const T* bias, T* r) {
+  T q[4];
+  integrate_motion(m, c, bias, q);
   const T qc[4] = {q[0], -q[1], -q[2], -q[3]};
   const T us[3] = {T(m.u_start(0)), T(m.u_start(1)), T(m.u_start(2))};
   T pred[3];
