@@ -130,14 +130,12 @@ TEST_CASE("the gravity directions' sensitivity to the accel pose means matches c
 TEST_CASE("the gyro sandwich is H^-1 when no residuals are correlated", "[multi_position][sigma]") {
   const Session s = session(9);
   const auto& poses = s.mp.poses;
-  std::vector<Motion> plain = calib::motions_between_poses(s.rec, poses);
-  std::vector<Motion> uncorrelated = plain;
-  for (auto& m : uncorrelated) {
-    m.du_start = Eigen::MatrixXd::Zero(3, Eigen::Index(3 * poses.size()));
-    m.du_end = m.du_start;
-  }
-  const auto h = calib::fit_gyro("sim", poses.front(), plain);
-  const auto sandwich = calib::fit_gyro("sim", poses.front(), uncorrelated);
+  const std::vector<Motion> motions = calib::motions_between_poses(s.rec, poses);
+  const std::vector<Eigen::MatrixXd> no_noise(poses.size(),
+                                              Eigen::MatrixXd::Zero(3, Eigen::Index(3 * poses.size())));
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  const auto h = calib::fit_gyro("sim", poses.front(), motions);
+  const auto sandwich = calib::fit_gyro("sim", poses.front(), motions, zero, zero, no_noise);
   CHECK_FALSE(h.correlated_residuals);
   CHECK(sandwich.correlated_residuals);
   CHECK(sandwich.white_share == Approx(1.0));

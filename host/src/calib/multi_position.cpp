@@ -47,15 +47,9 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.accel_residual_rms = accel.residual_rms;
 
   res.gyro_flicker = session_flicker(rec, res.poses);
-  std::vector<Motion> motions = motions_between_poses(rec, res.poses);
-  const std::vector<Eigen::MatrixXd> du = direction_sensitivity(res.poses, accel.fit);
-  if (du.size() == res.poses.size()) {
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      motions[i].du_start = du[i];
-      motions[i].du_end = du[i + 1];
-    }
-  }
-  const GyroResult gyro = fit_gyro(rec.source, init, motions, res.gyro_flicker.prior, res.gyro_flicker.c);
+  const GyroResult gyro =
+      fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), res.gyro_flicker.prior,
+               res.gyro_flicker.c, direction_sensitivity(res.poses, accel.fit));
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
   res.gyro_correlated_residuals = gyro.correlated_residuals;

@@ -74,38 +74,6 @@ GyroBiasPrior bias_prior_from(const StaticPose& p0, const Eigen::Vector3d& exces
   return prior;
 }
 
-// A slow bias offset d common to every motion (flicker, drift over the session: var c per axis,
-// not in the direction residuals' scatter) moves the fit like a shift of the motion residuals' b_g:
-//   d theta / d d = H^-1 J_m^T J_m,b,  H = J^T J (all residuals, standardised),
-// so cov(theta) gains K diag(c) K^T, K = H^-1 J_m^T J_m,b (12 x 3, theta = [C_g row-major, b_g]).
-Eigen::Matrix<double, 12, 12> common_offset_covariance(ceres::Problem& pb,
-                                                       const std::vector<ceres::ResidualBlockId>& motion_ids,
-                                                       ceres::ResidualBlockId prior_id, GyroParams& gp,
-                                                       const Eigen::Vector3d& c) {
-  Eigen::Matrix<double, 12, 12> out = Eigen::Matrix<double, 12, 12>::Zero();
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks = {gp.c.data(), gp.bias};
-  eo.residual_blocks = motion_ids;
-  eo.residual_blocks.push_back(prior_id);
-  ceres::CRSMatrix crs;
-  if (!pb.Evaluate(eo, nullptr, nullptr, nullptr, &crs)) return out;
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-  for (int r = 0; r < crs.num_rows; ++r) {
-    for (int k = crs.rows[std::size_t(r)]; k < crs.rows[std::size_t(r) + 1]; ++k) {
-      j(r, crs.cols[std::size_t(k)]) = crs.values[std::size_t(k)];
-    }
-  }
-  if (j.cols() != 12) return out;
-  const Eigen::Index nm = Eigen::Index(3 * motion_ids.size());
-  const Eigen::MatrixXd jm = j.topRows(nm);
-  const Eigen::Matrix<double, 12, 12> h = j.transpose() * j;
-  const Eigen::Matrix<double, 12, 3> rhs = jm.transpose() * jm.rightCols(3);
-  const Eigen::Matrix<double, 12, 3> k = h.ldlt().solve(rhs);
-  if (!k.allFinite()) return out;
-  out = k * c.cwiseMax(0.0).asDiagonal() * k.transpose();
-  return out;
-}
-
 // The standardised Jacobian J of the motions' and the prior's residuals at the fit (rows: 3 per
 // motion, then the prior's 3; columns: C_g row-major, b_g); empty when it cannot be evaluated.
 Eigen::MatrixXd standardised_jacobian(ceres::Problem& pb,
@@ -124,6 +92,27 @@ Eigen::MatrixXd standardised_jacobian(ceres::Problem& pb,
   return j.cols() == 12 ? j : Eigen::MatrixXd();
 }
 
+// A slow bias offset d common to every motion (flicker, drift over the session: var c per axis,
+// not in the direction residuals' scatter) moves the fit like a shift of the motion residuals' b_g:
+//   d theta / d d = H^-1 J_m^T J_m,b,  H = J^T J (all residuals, standardised),
+// so cov(theta) gains K diag(c) K^T, K = H^-1 J_m^T J_m,b (12 x 3, theta = [C_g row-major, b_g]).
+Eigen::Matrix<double, 12, 12> common_offset_covariance(ceres::Problem& pb,
+                                                       const std::vector<ceres::ResidualBlockId>& motion_ids,
+                                                       ceres::ResidualBlockId prior_id, GyroParams& gp,
+                                                       const Eigen::Vector3d& c) {
+  Eigen::Matrix<double, 12, 12> out = Eigen::Matrix<double, 12, 12>::Zero();
+  const Eigen::MatrixXd j = standardised_jacobian(pb, motion_ids, prior_id, gp);
+  if (j.cols() != 12) return out;
+  const Eigen::Index nm = Eigen::Index(3 * motion_ids.size());
+  const Eigen::MatrixXd jm = j.topRows(nm);
+  const Eigen::Matrix<double, 12, 12> h = j.transpose() * j;
+  const Eigen::Matrix<double, 12, 3> rhs = jm.transpose() * jm.rightCols(3);
+  const Eigen::Matrix<double, 12, 3> k = h.ldlt().solve(rhs);
+  if (!k.allFinite()) return out;
+  out = k * c.cwiseMax(0.0).asDiagonal() * k.transpose();
+  return out;
+}
+
 // R_p^T of a motion at the fit (the body at the motion's start seen from its end: r's R^T).
 Eigen::Matrix3d motion_rotation_transposed(const Motion& m, const GyroParams& gp) {
   double q[4];
@@ -139,24 +128,25 @@ Eigen::Matrix3d motion_rotation_transposed(const Motion& m, const GyroParams& gp
 // S = S_dir + S_flk the standardised residual covariance the poses' directions (the accel noise,
 // multi_position_direction_noise.hpp) and the flicker's motion-to-motion bias offsets
 // (flicker_offsets.hpp) give, and w = max(0, 1 - tr((I - J_m H^-1 J_m^T) S) / (2 N - 12)) the
-// share of the residuals' variance left to the independent (gyro white) part. false when the
-// motions carry no direction sensitivities or a matrix is not finite.
+// share of the residuals' variance left to the independent (gyro white) part. du: D_p per pose
+// (motion p runs from pose p to p + 1). false without them or when a matrix is not finite.
 bool matrix_covariance(ceres::Problem& pb, const std::vector<ceres::ResidualBlockId>& motion_ids,
                        ceres::ResidualBlockId prior_id, GyroParams& gp, const std::vector<Motion>& motions,
-                       const StaticPose& rest, const Eigen::Vector3d& c, double inv_s,
-                       Eigen::Matrix<double, 9, 9>& out, double& white_share) {
+                       const std::vector<Eigen::MatrixXd>& du, const StaticPose& rest,
+                       const Eigen::Vector3d& c, double inv_s, Eigen::Matrix<double, 9, 9>& out,
+                       double& white_share) {
   const auto nm = static_cast<Eigen::Index>(motions.size());
-  if (nm == 0 || motions.front().du_start.size() == 0 || 2 * nm <= 12) return false;
+  if (nm == 0 || du.size() != motions.size() + 1 || 2 * nm <= 12) return false;
   const Eigen::MatrixXd j = standardised_jacobian(pb, motion_ids, prior_id, gp);
   if (j.rows() != 3 * nm + 3) return false;
   const Eigen::MatrixXd jm = j.topRows(3 * nm), j0 = j.bottomRows(3);
   const Eigen::Matrix<double, 12, 12> hi = (j.transpose() * j).inverse();
   // Directions: r_p moves by (D_p+1 - R_p^T D_p) z.
-  Eigen::MatrixXd dr(3 * nm, motions.front().du_start.cols());
+  Eigen::MatrixXd dr(3 * nm, du.front().cols());
   for (Eigen::Index p = 0; p < nm; ++p) {
-    const Motion& m = motions[std::size_t(p)];
-    if (m.du_start.cols() != dr.cols() || m.du_end.cols() != dr.cols()) return false;
-    dr.middleRows(3 * p, 3) = inv_s * (m.du_end - motion_rotation_transposed(m, gp) * m.du_start);
+    const std::size_t i = static_cast<std::size_t>(p);
+    if (du[i].rows() != 3 || du[i].cols() != dr.cols() || du[i + 1].cols() != dr.cols()) return false;
+    dr.middleRows(3 * p, 3) = inv_s * (du[i + 1] - motion_rotation_transposed(motions[i], gp) * du[i]);
   }
   Eigen::MatrixXd s = dr * dr.transpose();
   // Flicker: r_p moves by J_p,b (mean bias over motion p - mean over the rest).
@@ -195,7 +185,8 @@ std::string axis_advice(const Eigen::Vector3d& turned) {
 }  // namespace
 
 GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
-                    const Eigen::Vector3d& prior_excess, const Eigen::Vector3d& common_excess) {
+                    const Eigen::Vector3d& prior_excess, const Eigen::Vector3d& common_excess,
+                    const std::vector<Eigen::MatrixXd>& direction_sensitivity) {
   GyroResult res;
   res.prior = bias_prior_from(initial, prior_excess);
   const Eigen::Vector3d& b0 = res.prior.mean;
@@ -264,10 +255,10 @@ GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const 
         res.common_offset_added = true;
       }
       // C_g: the residuals' correlations (shared poses, the accel fit, the flicker) in place of
-      // H^-1 plus the common offset, where the motions carry the directions' sensitivities.
+      // H^-1 plus the common offset, where the directions' sensitivities are given.
       Eigen::Matrix<double, 9, 9> correlated;
-      if (matrix_covariance(gpb, motion_ids, prior_id, gp, motions, initial, common_excess, inv_s, correlated,
-                            res.white_share)) {
+      if (matrix_covariance(gpb, motion_ids, prior_id, gp, motions, direction_sensitivity, initial,
+                            common_excess, inv_s, correlated, res.white_share)) {
         full = correlated;
         res.correlated_residuals = true;
       }

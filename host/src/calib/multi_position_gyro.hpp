@@ -67,8 +67,11 @@ struct GyroResult {
 // prior_excess: the initial pose mean's variance beyond white noise about the mean bias over the
 // rest of the session (session_flicker.hpp: c F_s), per axis; common_excess: the variance c of the slow
 // offset common to every motion (the flicker's Allan level), per axis.
+// direction_sensitivity: D_p of every pose (multi_position_direction_noise.hpp; motion p runs
+// from pose p to p + 1); empty: C_g's covariance is H^-1 plus the common offset.
 GyroResult fit_gyro(const std::string& source, const StaticPose& initial, const std::vector<Motion>& motions,
                     const Eigen::Vector3d& prior_excess = Eigen::Vector3d::Zero(),
-                    const Eigen::Vector3d& common_excess = Eigen::Vector3d::Zero());
+                    const Eigen::Vector3d& common_excess = Eigen::Vector3d::Zero(),
+                    const std::vector<Eigen::MatrixXd>& direction_sensitivity = {});
 
 }  // namespace imucal::host::calib

@@ -41,6 +41,7 @@ bool turning(const QuietHalf& q, const At& gyro_at, std::size_t from) {
 // The first sample of the motion leaving pose p (its last sample when nothing leaked).
 template <class At>
 std::size_t motion_start(const StaticPose& p, const At& gyro_at) {
+  if (p.end - p.begin < 4 * kLeakWindow) return p.end - 1;  // too short to tell a leak from rest
   const QuietHalf q = quiet_half(p, gyro_at);
   for (std::size_t k = q.hi; k + kLeakWindow <= p.end; k += kLeakWindow)
     if (turning(q, gyro_at, k)) return k;
@@ -50,6 +51,7 @@ std::size_t motion_start(const StaticPose& p, const At& gyro_at) {
 // The last sample of the motion arriving in pose p (its first sample when nothing leaked).
 template <class At>
 std::size_t motion_end(const StaticPose& p, const At& gyro_at) {
+  if (p.end - p.begin < 4 * kLeakWindow) return p.begin;
   const QuietHalf q = quiet_half(p, gyro_at);
   for (std::size_t k = q.lo; k >= p.begin + kLeakWindow; k -= kLeakWindow)
     if (turning(q, gyro_at, k - kLeakWindow)) return k - 1;

@@ -32,9 +32,6 @@ struct Motion {
   std::vector<double> dt;             // y.size() - 1 steps, s
   Eigen::Vector3d u_start, u_end;     // unit gravity at the poses before and after
   double t_start = 0.0, t_end = 0.0;  // s, the times of the first and the last sample
-  // d u_start / d z and d u_end / d z, z the accel pose means in units of their white 1-sigma
-  // (multi_position_direction_noise.hpp): 3 x 3P each; empty when not known.
-  Eigen::MatrixXd du_start, du_end;
 };
 
 constexpr std::size_t kLeakWindow = 10;  // samples a window of the leak search

@@ -20,7 +20,7 @@ constexpr double kNearOptimum = 0.02;     // 2 % in variance
 // such as the slope scatter less: the figure errs on the wide side.
 struct LocalSlope {
   double slope = 0.0;
-  double sigma = 0.0;  // +inf when a point carries no edf or fewer than 2 points span the window
+  double sigma = 0.0;  // +inf when a point carries neither edf nor weight, or < 2 points span the window
 };
 
 LocalSlope local_slope(const std::vector<AllanCurvePoint>& p, std::size_t i) {
@@ -43,8 +43,10 @@ LocalSlope local_slope(const std::vector<AllanCurvePoint>& p, std::size_t i) {
     const double dx = std::log(q->tau) - xbar;
     sxx += dx * dx;
     sxy += dx * (0.5 * std::log(q->avar) - ybar);
-    if (q->edf > 0.0)
-      svar += dx * dx / (2.0 * q->edf);
+    // The point's edf, else its fit weight (1 / var of the relative error = edf / 2), as reading() takes.
+    const double edf = q->edf > 0.0 ? q->edf : 2.0 * q->weight;
+    if (edf > 0.0)
+      svar += dx * dx / (2.0 * edf);
     else
       all_edf = false;
   }
