@@ -78,7 +78,7 @@ struct FloatPath {
                            m->gyro_g_sensitivity, cal);
     nn::make_network_params(m->nn, net);
     nn::fold_lstm_biases(net, m->nn.weights);
-    nn::pack_network(net, m->nn.weights, state->load_scratch());  // as Runtime::load
+    nn::pack_network(net, m->nn.weights, state->load_scratch(), net.output_std);  // as Runtime::load
     state->reset();
   }
   void operator()(const ImuSample& s) {

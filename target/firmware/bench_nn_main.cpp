@@ -95,7 +95,7 @@ __attribute__((noinline)) const float* prepare_policy_paths(const unsigned char*
   g_lim.accel_range = m.accel.range;
   if (imucal::nn::make_network_params(m.nn, g_net) != IMUCAL_OK) return nullptr;
   imucal::nn::fold_lstm_biases(g_net, m.nn.weights);
-  imucal::nn::pack_network(g_net, m.nn.weights, g_state.load_scratch());
+  imucal::nn::pack_network(g_net, m.nn.weights, g_state.load_scratch(), g_net.output_std);
   return m.nn.weights;
 }
 

@@ -65,9 +65,10 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
   auto* out_mean = reinterpret_cast<float*>(arena + a.output_mean);
   auto* out_std = reinterpret_cast<float*>(arena + a.output_std);
   auto* layers = reinterpret_cast<detail::ArenaLayer*>(arena + a.layers);
-  bool uses_temp = false;
+  bool uses_temp = false, in_order = true;
   for (std::uint32_t k = 0; k < nn.n_inputs; ++k) {
     in_ch[k] = static_cast<std::uint8_t>(arr.input_channel[k]);
+    in_order = in_order && in_ch[k] == in_ch[0] + k;
     uses_temp = uses_temp || arr.input_channel[k] == Channel::kTemp;
     in_mean[k] = arr.input_mean[k];
     in_inv[k] = static_cast<float>(1.0 / static_cast<double>(arr.input_std[k]));  // as the host
@@ -101,6 +102,7 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
   net->n_outputs = static_cast<std::uint8_t>(nn.n_outputs);
   net->n_layers = static_cast<std::uint8_t>(nn.n_layers);
   net->uses_temp = uses_temp;
+  net->inputs_in_order = in_order;
   net->packed = false;
   net->input_channel = in_ch;
   net->input_mean = in_mean;
@@ -111,7 +113,7 @@ __attribute__((noinline)) detail::ArenaNetwork* load_network(const std::uint8_t*
   net->layers = layers;
   net->weights = w;
   nn::fold_lstm_biases(*net, w);
-  nn::pack_network(*net, w, region);  // region: pack scratch now, the state after
+  nn::pack_network(*net, w, region, out_std);  // region: pack scratch now, the state after
   net->hc = region;
   net->hc_floats = static_cast<std::uint32_t>(a.hc_floats);
   net->gates_ = region + a.hc_floats;

@@ -40,6 +40,7 @@ struct ArenaNetwork {
   std::uint8_t n_inputs, n_outputs, n_layers;
   bool uses_temp;
   bool packed;
+  bool inputs_in_order;  // input_channel[k] = input_channel[0] + k for every k (network.hpp)
   const std::uint8_t* input_channel;
   const float* input_mean;
   const float* input_inv_std;

@@ -167,7 +167,9 @@ void check_dense_panels(std::uint32_t in, std::uint32_t out, Activation act, std
   CHECK(same_bits(y, yp));
 }
 
-template <typename T, typename Act = nn::FastActivations>
+// kInterleaved: the gate rows unit-interleaved as well (interleave_gate_rows; the M4F's layout,
+// pack_network where kInterleavedGates), so that x86 runs the layout the firmware does.
+template <typename T, typename Act = nn::FastActivations, bool kInterleaved = false>
 void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
   const auto wih = random_vec<T>(rng, 4u * H * I, 0.4), whh = random_vec<T>(rng, 4u * H * H, 0.4);
   const auto bias = random_vec<T>(rng, 4u * H, 0.3);
@@ -176,10 +178,16 @@ void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
   nn::halve_sigmoid_gate_rows(wihh.data(), H, I);
   nn::halve_sigmoid_gate_rows(whhh.data(), H, H);
   nn::halve_sigmoid_gate_rows(biash.data(), H, 1);
+  nn::halve_all(whhh.data(), 4u * H * H);  // W_hh reads the panel path's 2 h
+  std::vector<T> scratch(nn::kPanelScratch);
+  if (kInterleaved) {
+    nn::interleave_gate_rows(wihh.data(), H, I, scratch.data());
+    nn::interleave_gate_rows(whhh.data(), H, H, scratch.data());
+    nn::interleave_gate_rows(biash.data(), H, 1u, scratch.data());
+  }
   // [W_ih | W_hh] packed as one matrix, as pack_network does: W_hh right after W_ih.
   std::vector<T> wp(wihh);
   wp.insert(wp.end(), whhh.begin(), whhh.end());
-  std::vector<T> scratch(nn::kPanelScratch);
   nn::pack_lstm_panels(wp.data(), 4 * H, I, H, scratch.data());
   std::vector<T> h(H, T(0)), c(H, T(0)), cp(H, T(0)), h2(H), c2(H), gates(4 * H);
   std::vector<T> xh(I + H, T(0));  // [x; h] of the panel path
@@ -190,13 +198,14 @@ void check_lstm_panels(std::uint32_t I, std::uint32_t H, std::mt19937& rng) {
     h.swap(h2);
     c.swap(c2);
     std::copy(x.begin(), x.end(), xh.begin());
-    nn::lstm_forward_panels<T, Act>(wp.data(), biash.data(), I, H, xh.data(), cp.data(), h2.data(), c2.data(),
-                                    gates.data());
+    nn::lstm_forward_panels<T, Act, kInterleaved>(wp.data(), biash.data(), I, H, xh.data(), cp.data(),
+                                                  h2.data(), c2.data(), gates.data());
     std::copy(h2.begin(), h2.end(), xh.begin() + I);
     cp.swap(c2);
   }
-  const std::vector<T> hp(xh.begin() + I, xh.end());
-  INFO("lstm " << I << " -> " << H);
+  std::vector<T> hp(xh.begin() + I, xh.end());  // 2 h
+  for (T& v : hp) v *= T(0.5);
+  INFO("lstm " << I << " -> " << H << (kInterleaved ? ", gate rows interleaved" : ""));
   CHECK(same_bits(h, hp));
   CHECK(same_bits(c, cp));
 }
@@ -244,6 +253,24 @@ TEST_CASE("pack_lstm_panels: [W_ih | W_hh] in blocks of 8, then 4, each column-m
   }
 }
 
+TEST_CASE("interleave_gate_rows: row 4 j + q takes gate q's row j", "[nn][kernels]") {
+  for (std::uint32_t H : {1u, 2u, 3u, 5u, 16u, 60u}) {
+    const std::uint32_t n = 3;
+    std::vector<float> w(4 * H * n);
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = static_cast<float>(i);  // w[r][k] = 3 r + k
+    std::vector<float> scratch(n);
+    nn::interleave_gate_rows(w.data(), H, n, scratch.data());
+    for (std::uint32_t j = 0; j < H; ++j) {
+      for (std::uint32_t q = 0; q < 4; ++q) {
+        for (std::uint32_t k = 0; k < n; ++k) {
+          INFO("H " << H << " unit " << j << " gate " << q << " column " << k);
+          CHECK(w[(4 * j + q) * n + k] == static_cast<float>(3 * (q * H + j) + k));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("panel kernels equal the row-major kernels bit for bit", "[nn][kernels]") {
   std::mt19937 rng(13);
   for (Activation act : {Activation::kNone, Activation::kTanh, Activation::kSigmoid, Activation::kRelu}) {
@@ -259,6 +286,9 @@ TEST_CASE("panel kernels equal the row-major kernels bit for bit", "[nn][kernels
       check_lstm_panels<double>(I, H, rng);
       check_lstm_panels<float>(I, H, rng);
       check_lstm_panels<float, nn::ExactActivations>(I, H, rng);  // the halved gates doubled back
+      check_lstm_panels<double, nn::FastActivations, true>(I, H, rng);
+      check_lstm_panels<float, nn::FastActivations, true>(I, H, rng);
+      check_lstm_panels<float, nn::ExactActivations, true>(I, H, rng);
     }
   }
 }

@@ -38,7 +38,7 @@ struct PreparedFloat {
     status = nn::make_network_params(m->nn, net);
     if (status != IMUCAL_OK) return;
     nn::fold_lstm_biases(net, m->nn.weights);
-    if (pack) nn::pack_network(net, m->nn.weights, st->load_scratch());
+    if (pack) nn::pack_network(net, m->nn.weights, st->load_scratch(), net.output_std);
     st->reset();
   }
 

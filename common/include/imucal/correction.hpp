@@ -212,6 +212,24 @@ inline bool all_finite3(const T v[3]) noexcept {
   const T zero = T(0);
   return (v[0] * zero + v[1] * zero) + v[2] * zero == zero;
 }
+#if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_ARCH_7EM__)
+// The Cortex-M4F (float): the same sum as GCC compiles the template (fma(v0, 0, v1 0) + v2 0,
+// fused), with the three components loaded by one VLDMIA: 4 instructions a sensor instead of 6.
+template <>
+inline bool all_finite3<float>(const float v[3]) noexcept {
+  const float zero = 0.0f;
+  float sum;
+  __asm__(
+      "vldmia %[v], {s13-s15}\n\t"
+      "vmul.f32 %[s], s14, %[z]\n\t"
+      "vfma.f32 %[s], s13, %[z]\n\t"
+      "vfma.f32 %[s], s15, %[z]"
+      : [s] "=&t"(sum)
+      : [v] "r"(v), [z] "t"(zero), "m"(*reinterpret_cast<const float(*)[3]>(v))
+      : "s13", "s14", "s15");
+  return sum == zero;
+}
+#endif
 
 // One sensor's input flags: non_finite when a component is NaN/inf, else saturated when range > 0
 // and some |component| >= range, else 0.

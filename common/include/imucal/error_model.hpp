@@ -18,8 +18,8 @@
 
 namespace imucal {
 
-// y = M x (rolled: unrolled, the M4F's reference model saves 20 instructions a sample, but the
-// classical-only firmware's text grows 244 B, past its 4 KiB goal)
+// y = M x (rolled: unrolled, the classical-only firmware's text grows 244 B, past its 4 KiB goal;
+// on the M4F the usual case, sensor_inverse<float> without G below, is written out in assembly)
 template <typename T>
 inline void mat3_mul_vec(const T m[9], const T x[3], T y[3]) noexcept {
   for (int r = 0; r < 3; ++r) {
@@ -89,5 +89,46 @@ inline void sensor_inverse(const T m_inv[9], const T b[3], const T y[3], T x[3],
   }
   mat3_mul_vec(m_inv, d, x);
 }
+
+#if defined(__arm__) && defined(__ARM_FP) && (__ARM_FP & 4) && defined(__ARM_ARCH_7EM__)
+// The Cortex-M4F (float, FPv4), without G: the template above as GCC compiles it, operation for
+// operation (d = y - b; x_r = fma(m_r2, d_2, fma(m_r0, d_0, m_r1 d_1)), GCC's contraction of
+// m_r0 d_0 + m_r1 d_1 + m_r2 d_2: the same bits), with y, b and M^-1 loaded and x stored by
+// VLDMIA / VSTMIA (GCC does not merge VFP loads) and the three rows side by side: 16
+// instructions instead of ~40. s0-s14 only (caller-saved: nothing to push).
+template <>
+inline void sensor_inverse<float>(const float m_inv[9], const float b[3], const float y[3],
+                                  float x[3], const float* g_sens, const float* f) noexcept {
+  if (g_sens != nullptr && f != nullptr) {
+    float d[3] = {y[0] - b[0], y[1] - b[1], y[2] - b[2]};
+    float gf[3];
+    mat3_mul_vec(g_sens, f, gf);
+    for (int i = 0; i < 3; ++i) d[i] -= gf[i];
+    mat3_mul_vec(m_inv, d, x);
+    return;
+  }
+  __asm__ volatile(
+      "vldmia %[y], {s9-s11}\n\t"
+      "vldmia %[b], {s12-s14}\n\t"
+      "vsub.f32 s9, s9, s12\n\t"
+      "vsub.f32 s10, s10, s13\n\t"
+      "vsub.f32 s11, s11, s14\n\t"
+      "vldmia %[m], {s0-s8}\n\t"
+      "vmul.f32 s12, s1, s10\n\t"
+      "vmul.f32 s13, s4, s10\n\t"
+      "vmul.f32 s14, s7, s10\n\t"
+      "vfma.f32 s12, s0, s9\n\t"
+      "vfma.f32 s13, s3, s9\n\t"
+      "vfma.f32 s14, s6, s9\n\t"
+      "vfma.f32 s12, s2, s11\n\t"
+      "vfma.f32 s13, s5, s11\n\t"
+      "vfma.f32 s14, s8, s11\n\t"
+      "vstmia %[x], {s12-s14}"
+      :
+      : [m] "r"(m_inv), [b] "r"(b), [y] "r"(y), [x] "r"(x)
+      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
+        "s14", "memory");
+}
+#endif
 
 }  // namespace imucal

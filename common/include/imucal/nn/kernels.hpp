@@ -190,7 +190,11 @@ IMUCAL_NN_INLINE std::uint32_t lstm_cell_vector(const float* gates, const float*
     const V cj = 0.5f * ((cj0 + rf * cj0) + (rg + ri * rg));
     *reinterpret_cast<V*>(c_out + j) = cj;
     const V tc = detail::tanh_lanes<V, M>(cj, cj * cj);
-    *reinterpret_cast<V*>(h_out + j) = 0.5f * (tc + ro * tc);
+    if constexpr (kHalved) {
+      *reinterpret_cast<V*>(h_out + j) = tc + ro * tc;  // 2 h (see lstm_cell)
+    } else {
+      *reinterpret_cast<V*>(h_out + j) = 0.5f * (tc + ro * tc);
+    }
   }
   return j;
 }
@@ -211,29 +215,68 @@ IMUCAL_NN_INLINE T mul_add(T a, T b, T c) noexcept {
   return a * b + c;
 }
 
+namespace detail {
+// a, b, c, d = p[0..3]; returns p + 4: one unit's four gate sums in the interleaved layout
+// (lstm_cell).
+template <typename T>
+IMUCAL_NN_INLINE const T* load_gates(const T* p, T& a, T& b, T& c, T& d) noexcept {
+  a = p[0];
+  b = p[1];
+  c = p[2];
+  d = p[3];
+  return p + 4;
+}
+#if IMUCAL_NN_PANEL_ASM
+// On the M4F one VLDMIA (GCC does not merge VFP loads): three instructions a unit fewer.
+IMUCAL_NN_INLINE const float* load_gates(const float* p, float& a, float& b, float& c,
+                                         float& d) noexcept {
+  register float r0 __asm__("s16");
+  register float r1 __asm__("s17");
+  register float r2 __asm__("s18");
+  register float r3 __asm__("s19");
+  __asm__("vldmia %[p]!, {s16-s19}"
+          : "=t"(r0), "=t"(r1), "=t"(r2), "=t"(r3), [p] "+l"(p)
+          :
+          : "memory");
+  a = r0;
+  b = r1;
+  c = r2;
+  d = r3;
+  return p;
+}
+#endif
+}  // namespace detail
+
 // The LSTM cell update from the 4H gate pre-activations z (rows i, f, g, o):
 //   c' = sigmoid(z_f) c + sigmoid(z_i) tanh(z_g),   h' = sigmoid(z_o) tanh(c')
 // A policy with a tanh_rational (FastActivations) runs every gate through the one tanh rational,
 // sigmoid(z) = (1 + tanh(z/2)) / 2 (activations.hpp), so that its eight coefficients stay in
 // registers for the whole loop, and checks the four gates' range at once (the loop below); with
 // the compiler's vector extension (x86, the host) four units at a time (lstm_cell_vector above).
-// kHalved: the i, f and o rows of `gates` hold z/2 already (halve_sigmoid_gate_rows at pack time;
-// the panel path), so the cell reads u = z/2 as it is; the libm policy doubles it back (exact).
-template <typename T, typename Act, bool kHalved = false>
+// kHalved (the panel path): the i, f and o rows of `gates` hold z/2 already
+// (halve_sigmoid_gate_rows at pack time), so the cell reads u = z/2 as it is (the libm policy
+// doubles it back, exact), and h_out gets 2 h' = tc + ro tc without the last halving (pack_network
+// halves the weights that read h instead, and the output scale of a network that ends in an LSTM:
+// the same bits). kInterleaved: `gates` holds unit j's four sums at 4 j .. 4 j + 3
+// (interleave_gate_rows), else gate q's H sums from q H on.
+template <typename T, typename Act, bool kHalved = false, bool kInterleaved = false>
 IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden, T* h_out,
                                 T* c_out) noexcept {
+  constexpr std::uint32_t kStride = kInterleaved ? 4u : 1u;  // from unit j to unit j + 1
+  const std::uint32_t gate = kInterleaved ? 1u : hidden;     // from gate q to gate q + 1
   const T* zi = gates;
-  const T* zf = gates + hidden;
-  const T* zg = gates + 2 * hidden;
-  const T* zo = gates + 3 * hidden;
+  const T* zf = gates + gate;
+  const T* zg = gates + 2 * gate;
+  const T* zo = gates + 3 * gate;
   constexpr T kHalf = kHalved ? T(1) : T(0.5);  // u = kHalf * gates[] = z/2 (sigmoid gates)
   if constexpr (Act::kRationalTanh) {
+    const T* unit = gates;  // kInterleaved: unit j's four sums
     using detail::RationalCoefficients;
     using detail::tanh_rational;
     constexpr T kLimit = T(detail::kTanhLimitSquared);
 #if IMUCAL_NN_VECTOR_EXT
     std::uint32_t j0 = 0;
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (std::is_same_v<T, float> && !kInterleaved) {
 #if defined(__AVX__)
       j0 = lstm_cell_vector<kHalved, 8>(gates, c, hidden, h_out, c_out);
 #endif
@@ -243,7 +286,18 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
 #else
     for (std::uint32_t j = 0; j < hidden; ++j) {
 #endif
-      const T ui = kHalf * zi[j], uf = kHalf * zf[j], g = zg[j], uo = kHalf * zo[j];
+      T ui, uf, g, uo;
+      if constexpr (kInterleaved) {
+        unit = detail::load_gates(unit, ui, uf, g, uo);
+        ui *= kHalf;
+        uf *= kHalf;
+        uo *= kHalf;
+      } else {
+        ui = kHalf * zi[j];
+        uf = kHalf * zf[j];
+        g = zg[j];
+        uo = kHalf * zo[j];
+      }
       const T ti = ui * ui, tf = uf * uf, tg = g * g, to = uo * uo;
       T ri, rf, rg, ro;
       // Every t >= 0 and a rounded sum of non-negative terms is >= each of them, so a sum below
@@ -265,15 +319,20 @@ IMUCAL_NN_INLINE void lstm_cell(const T* gates, const T* c, std::uint32_t hidden
       const T cj = T(0.5) * (mul_add(rf, c[j], c[j]) + mul_add(ri, rg, rg));
       c_out[j] = cj;
       const T tc = fast_tanh(cj);
-      h_out[j] = T(0.5) * mul_add(ro, tc, tc);
+      if constexpr (kHalved) {
+        h_out[j] = mul_add(ro, tc, tc);  // 2 h'
+      } else {
+        h_out[j] = T(0.5) * mul_add(ro, tc, tc);
+      }
     }
   } else {
-    constexpr T kUnhalve = kHalved ? T(2) : T(1);  // z back from z/2: exact
+    constexpr T kUnhalve = kHalved ? T(2) : T(1);  // z back from z/2, and 2 h': exact
     for (std::uint32_t j = 0; j < hidden; ++j) {
-      const T cj =
-          Act::sigmoid(kUnhalve * zf[j]) * c[j] + Act::sigmoid(kUnhalve * zi[j]) * Act::tanh(zg[j]);
+      const std::uint32_t at = kStride * j;
+      const T cj = Act::sigmoid(kUnhalve * zf[at]) * c[j] +
+                   Act::sigmoid(kUnhalve * zi[at]) * Act::tanh(zg[at]);
       c_out[j] = cj;
-      h_out[j] = Act::sigmoid(kUnhalve * zo[j]) * Act::tanh(cj);
+      h_out[j] = kUnhalve * (Act::sigmoid(kUnhalve * zo[at]) * Act::tanh(cj));
     }
   }
 }
@@ -411,6 +470,123 @@ IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std:
       "vstmia %[yo], {s0-s7}"
       : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
       : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
+      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
+        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
+        "s27", "s28", "s29", "s30", "s31", "cc", "memory");
+}
+
+// `blocks` consecutive 8-row blocks (block q's panel at p + 8 q n, its sums y_in + 8 q -> y_out +
+// 8 q): panel_gemv_block<8, float> on each, the same VLDMIA / VFMA sequence column by column (the
+// same bits), with the block loop inside the assembly (weights, y_in and y_out run on through
+// VLDMIA / VSTMIA write-back: 7 instructions a block for it instead of 12) and the last n mod 8
+// columns one straight piece per count, picked once a block by a TBH on n mod 8 (two instructions
+// instead of the 4-2-1 tests' six, and one VLDMIA of their x). One copy (noinline): the LSTM and
+// the dense layers call it. blocks >= 1.
+__attribute__((noinline)) inline void panel_gemv_blocks8(const float* __restrict p, std::uint32_t n,
+                                                         const float* __restrict x,
+                                                         const float* y_in, float* y_out,
+                                                         std::uint32_t blocks) noexcept {
+  const std::uint32_t turns = n >> 3, rest = n & 7u;
+  const float* xk;
+  std::uint32_t m;
+  __asm__ volatile(
+      "0:\n\t"
+      "vldmia %[yi]!, {s0-s7}\n\t"
+      "mov %[xk], %[x]\n\t"
+      "movs %[m], %[turns]\n\t"
+      "beq 2f\n"
+      "1:\n\t"
+      "vldmia %[xk]!, {s24-s31}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s28")
+      IMUCAL_M4F_VFMA8_HI("s29")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s30")
+      IMUCAL_M4F_VFMA8_HI("s31")
+      "subs %[m], %[m], #1\n\t"
+      "bne 1b\n"
+      "2:\n\t"
+      "tbh [pc, %[rest], lsl #1]\n"
+      "3:\n\t"
+      ".hword (9f - 3b) / 2, (11f - 3b) / 2, (12f - 3b) / 2, (13f - 3b) / 2\n\t"
+      ".hword (14f - 3b) / 2, (15f - 3b) / 2, (16f - 3b) / 2, (17f - 3b) / 2\n"
+      "11:\n\t"
+      "vldmia %[xk], {s24}\n\t"
+      "vldmia %[p]!, {s8-s15}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      "b 9f\n"
+      "12:\n\t"
+      "vldmia %[xk], {s24-s25}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "b 9f\n"
+      "13:\n\t"
+      "vldmia %[xk], {s24-s26}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s15}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      "b 9f\n"
+      "14:\n\t"
+      "vldmia %[xk], {s24-s27}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
+      "b 9f\n"
+      "15:\n\t"
+      "vldmia %[xk], {s24-s28}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
+      "vldmia %[p]!, {s8-s15}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s28")
+      "b 9f\n"
+      "16:\n\t"
+      "vldmia %[xk], {s24-s29}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s28")
+      IMUCAL_M4F_VFMA8_HI("s29")
+      "b 9f\n"
+      "17:\n\t"
+      "vldmia %[xk], {s24-s30}\n\t"
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_VFMA8_HI("s25")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_VFMA8_HI("s27")
+      "vldmia %[p]!, {s8-s23}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s28")
+      IMUCAL_M4F_VFMA8_HI("s29")
+      "vldmia %[p]!, {s8-s15}\n\t"
+      IMUCAL_M4F_VFMA8_LO("s30")
+      "9:\n\t"
+      "vstmia %[yo]!, {s0-s7}\n\t"
+      "subs %[nb], %[nb], #1\n\t"
+      "bne 0b"
+      : [p] "+r"(p), [yi] "+r"(y_in), [yo] "+r"(y_out), [nb] "+r"(blocks), [xk] "=&r"(xk),
+        [m] "=&r"(m)
+      : [x] "r"(x), [turns] "r"(turns), [rest] "r"(rest)
       : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
         "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
         "s27", "s28", "s29", "s30", "s31", "cc", "memory");
@@ -650,7 +826,16 @@ inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T*
     for (; r + 32 <= rows; r += 32) panel_gemv_blocks<8, 4>(w + r * n, n, x, y_in + r, y_out + r);
   }
 #endif
+#if IMUCAL_NN_PANEL_ASM
+  if constexpr (std::is_same_v<T, float>) {
+    if (rows >= 8) panel_gemv_blocks8(w, n, x, y_in, y_out, rows / 8);
+    r = rows & ~7u;
+  } else {
+    for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
+  }
+#else
   for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
+#endif
   if (r + 4 <= rows) {
     panel_gemv_block<4>(w + r * n, n, x, y_in + r, y_out + r);
     r += 4;
@@ -681,6 +866,46 @@ inline void halve_sigmoid_gate_rows(T* w, std::uint32_t hidden, std::uint32_t n)
   for (std::uint32_t r = 0; r < 4 * hidden; ++r) {
     if (r >= 2 * hidden && r < 3 * hidden) continue;  // g: tanh(z_g) takes z itself
     for (std::uint32_t k = 0; k < n; ++k) w[r * n + k] *= T(0.5);
+  }
+}
+
+// In place: w[i] times 1/2 for i < count, exact (but for subnormal weights, below 1.2e-38, which
+// lose their last bit): in the panel path the weights that read an LSTM's h, which holds 2 h
+// there (lstm_cell kHalved): its own W_hh and the next layer's input weights (pack_network).
+template <typename T>
+inline void halve_all(T* w, std::uint32_t count) noexcept {
+  for (std::uint32_t i = 0; i < count; ++i) w[i] *= T(0.5);
+}
+
+// The order of an LSTM layer's gate rows in the panel path: unit-interleaved (i, f, g, o of unit 0,
+// then of unit 1, ...: interleave_gate_rows) where kInterleavedGates, the M4F, whose cell then
+// loads a unit's four sums with one VLDMIA; else the blob's gate blocks i, f, g, o of H rows each,
+// whose consecutive units the cell's vectors take (x86). A permutation of rows: every sum is
+// the same bit for bit.
+inline constexpr bool kInterleavedGates = IMUCAL_NN_PANEL_ASM != 0;
+
+// In place: the rows of a row-major 4H x n LSTM matrix (or of its bias, n = 1), gate blocks i, f,
+// g, o of H rows each, become unit-interleaved: row 4 j + q takes row q H + j. Each cycle of the
+// permutation is moved once, from its smallest row, through one row of scratch (n elements, not
+// overlapping w). Call once per matrix, after halve_sigmoid_gate_rows, before packing.
+template <typename T>
+inline void interleave_gate_rows(T* w, std::uint32_t hidden, std::uint32_t n, T* scratch) noexcept {
+  const std::uint32_t rows = 4 * hidden;
+  const auto src = [hidden](std::uint32_t d) { return (d % 4) * hidden + d / 4; };
+  const auto copy_row = [n](const T* from, T* to) {
+    for (std::uint32_t k = 0; k < n; ++k) to[k] = from[k];
+  };
+  for (std::uint32_t s = 0; s < rows; ++s) {
+    std::uint32_t d = src(s);
+    while (d > s) d = src(d);
+    if (d != s) continue;  // a smaller row leads this cycle: moved already
+    copy_row(w + s * n, scratch);
+    std::uint32_t cur = s;
+    for (std::uint32_t next = src(cur); next != s; next = src(cur)) {
+      copy_row(w + next * n, w + cur * n);
+      cur = next;
+    }
+    copy_row(scratch, w + cur * n);
   }
 }
 
@@ -721,7 +946,7 @@ inline void pack_lstm_panels(T* w, std::uint32_t rows, std::uint32_t n1, std::ui
 // when H is odd) whose sigmoid-gate rows, and those of the bias, were halved
 // (halve_sigmoid_gate_rows). xh: x (in floats) then h (hidden floats), contiguous; h_out and c_out
 // must not overlap xh or c.
-template <typename T, typename Act>
+template <typename T, typename Act, bool kInterleaved = kInterleavedGates>
 inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std::uint32_t hidden,
                                 const T* xh, const T* c, T* h_out, T* c_out, T* gates) noexcept {
   const std::uint32_t rows = 4 * hidden, n = in + hidden;
@@ -737,9 +962,18 @@ inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std
     for (; r + 16 <= rows; r += 16) panel_gemv_halves<2>(w + r * n, n, xh, bias + r, gates + r);
   }
 #endif
+#if IMUCAL_NN_PANEL_ASM
+  if constexpr (std::is_same_v<T, float>) {
+    if (rows >= 8) panel_gemv_blocks8(w, n, xh, bias, gates, rows / 8);
+    r = rows & ~7u;
+  } else {
+    for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
+  }
+#else
   for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
+#endif
   if (r < rows) panel_gemv_block<4>(w + r * n, n, xh, bias + r, gates + r);  // rows: 4 H
-  lstm_cell<T, Act, true>(gates, c, hidden, h_out, c_out);
+  lstm_cell<T, Act, true, kInterleaved>(gates, c, hidden, h_out, c_out);
 }
 
 // f(width) with the width as a compile-time constant (std::integral_constant, which converts to

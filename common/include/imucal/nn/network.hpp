@@ -7,7 +7,7 @@
 //   y_o = v_o * output_std[o] + output_mean[o]
 //
 // network_forward() is written against members, not types: a Plan has mode, n_inputs, n_outputs,
-// n_layers, uses_temp, packed, input_channel[k], input_mean[k], input_inv_std[k],
+// n_layers, uses_temp, packed, inputs_in_order, input_channel[k], input_mean[k], input_inv_std[k],
 // output_channel[o], output_mean[o], output_std[o] and layers[l] (LayerPlan); a State has cur,
 // h(b, l, H), c(b, l, H), gates() and buf(i). NetworkParams / NetworkState below are the
 // fixed-capacity forms (host, benches); the target runtime's are sized by the blob and live in its
@@ -50,6 +50,7 @@ struct NetworkParams {
   std::uint32_t n_inputs = 0, n_outputs = 0, n_layers = 0;
   bool uses_temp = false;
   std::uint32_t input_channel[kMaxNnInputs] = {};
+  bool inputs_in_order = true;  // input_channel[k] = input_channel[0] + k for every k
   T input_mean[kMaxNnInputs] = {};
   T input_inv_std[kMaxNnInputs] = {};
   std::uint32_t output_channel[kMaxNnOutputs] = {};
@@ -112,6 +113,7 @@ inline imucal_status_t make_network_params(const NnSection& nn, NetworkParams<T>
     const auto ch = static_cast<std::uint32_t>(nn.input_channel[k]);
     if (ch >= kSampleChannels || !(nn.input_std[k] > 0.0f)) return IMUCAL_ERR_BAD_VALUE;
     p.input_channel[k] = ch;
+    p.inputs_in_order = p.inputs_in_order && ch == p.input_channel[0] + k;
     p.uses_temp = p.uses_temp || nn.input_channel[k] == Channel::kTemp;
     p.input_mean[k] = static_cast<T>(nn.input_mean[k]);
     p.input_inv_std[k] = static_cast<T>(1.0 / static_cast<double>(nn.input_std[k]));
@@ -169,25 +171,39 @@ inline void fold_lstm_biases(const Plan& p, T* weights) noexcept {
 }
 
 // In place: every layer's weight matrices (dense W; LSTM W_ih and W_hh, as the one [W_ih | W_hh])
-// from row-major to panels (kernels.hpp), the LSTM sigmoid-gate rows of W_ih, W_hh and the bias
-// halved (halve_sigmoid_gate_rows, exact), and p.packed = true. Biases stay where they are. Call
-// once, after make_network_params() and fold_lstm_biases() (the halving takes the folded bias); a
-// second call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols of the
-// largest block, runtime_arena.hpp), not overlapping `weights`.
+// from row-major to panels (kernels.hpp), and p.packed = true. On the way, all exact (powers of two
+// and permutations): the LSTM sigmoid-gate rows of W_ih, W_hh and the bias halved
+// (halve_sigmoid_gate_rows); where kInterleavedGates the gate rows unit-interleaved
+// (interleave_gate_rows); and, since the panel path's LSTM holds 2 h (lstm_cell kHalved), every
+// weight that reads an LSTM's h halved (its W_hh, the next layer's input weights: halve_all) and,
+// when the last layer is an LSTM, output_std (n_outputs floats) too. Biases stay where they are.
+// Call once, after make_network_params() and fold_lstm_biases() (the halving takes the folded
+// bias); a second call does nothing. scratch: kPanelScratch elements (or panel_rows(rows) x cols
+// of the largest block, runtime_arena.hpp), not overlapping `weights`.
 template <typename T, typename Plan>
-inline void pack_network(Plan& p, T* weights, T* scratch) noexcept {
+inline void pack_network(Plan& p, T* weights, T* scratch, T* output_std) noexcept {
   if (p.packed) return;
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
     const auto& L = p.layers[l];
+    const bool reads_h = l > 0 && p.layers[l - 1].type == LayerType::kLstm;
+    if (reads_h) halve_all(weights + L.w_ih, (L.type == LayerType::kLstm ? 4u : 1u) * L.out * L.in);
     if (L.type == LayerType::kLstm) {
       halve_sigmoid_gate_rows(weights + L.w_ih, L.out, L.in);
       halve_sigmoid_gate_rows(weights + L.w_hh, L.out, L.out);
       halve_sigmoid_gate_rows(weights + L.bias, L.out, 1);
+      halve_all(weights + L.w_hh, 4u * L.out * L.out);
+      if constexpr (kInterleavedGates) {
+        interleave_gate_rows(weights + L.w_ih, L.out, L.in, scratch);
+        interleave_gate_rows(weights + L.w_hh, L.out, L.out, scratch);
+        interleave_gate_rows(weights + L.bias, L.out, 1u, scratch);
+      }
       pack_lstm_panels(weights + L.w_ih, 4 * L.out, L.in, L.out, scratch);  // W_hh follows W_ih
     } else {
       pack_panels(weights + L.w_ih, L.out, L.in, scratch);
     }
   }
+  if (p.n_layers > 0 && p.layers[p.n_layers - 1].type == LayerType::kLstm)
+    halve_all(output_std, p.n_outputs);
   p.packed = true;
 }
 
@@ -204,8 +220,14 @@ IMUCAL_NN_FLATTEN inline const T* network_forward(const Plan& p, const T* w, Sta
   // u straight into the first layer's input slot when that layer is a packed LSTM.
   const auto& L0 = p.layers[0];
   T* u = p.packed && L0.type == LayerType::kLstm ? st.h(cur, 0, L0.out) - L0.in : buf0;
-  for (std::uint32_t k = 0; k < p.n_inputs; ++k) {
-    u[k] = (s[p.input_channel[k]] - p.input_mean[k]) * p.input_inv_std[k];
+  if (p.inputs_in_order) {  // the usual case: no index per input
+    const T* const sk = s + p.input_channel[0];
+    for (std::uint32_t k = 0; k < p.n_inputs; ++k)
+      u[k] = (sk[k] - p.input_mean[k]) * p.input_inv_std[k];
+  } else {
+    for (std::uint32_t k = 0; k < p.n_inputs; ++k) {
+      u[k] = (s[p.input_channel[k]] - p.input_mean[k]) * p.input_inv_std[k];
+    }
   }
   const T* x = u;
   for (std::uint32_t l = 0; l < p.n_layers; ++l) {
