@@ -2,6 +2,7 @@
 add_library(imucal_common STATIC
   src/blob_parse.cpp
   src/blob_write.cpp
+  src/m4f_panel_gemv8.cpp
   src/mat3_inverse.cpp
   src/status_names.cpp)
 target_include_directories(imucal_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -412,190 +412,37 @@ inline void panel_gemv_block(const T* __restrict p, std::uint32_t n, const T* __
 #define IMUCAL_M4F_VFMA8_LO(x) IMUCAL_M4F_VFMA8("s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15", x)
 #define IMUCAL_M4F_VFMA8_HI(x) IMUCAL_M4F_VFMA8("s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", x)
 // clang-format on
-// Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<8/4, float> (VFMA, column order), with
-// VLDMIA for the weights and x. s0-s31 (8 rows) or s0-s27 (4 rows) are clobbered (the compiler
-// saves s16 and up as the ABI wants).
-template <>
-IMUCAL_NN_INLINE void panel_gemv_block<8, float>(const float* __restrict p, std::uint32_t n,
-                                                 const float* __restrict x, const float* y_in,
-                                                 float* y_out) noexcept {
-  // Eight columns a turn (one VLDMIA of eight x into s24-s31, four of 16 weights, 64 VFMA: 71
-  // instructions for 64 multiply-adds with the loop's two), then four, two and one for the rest of
-  // n; the column order of every sum is k = 0, 1, ...
-  std::uint32_t m;
-  __asm__ volatile(
-      "vldmia %[yi], {s0-s7}\n\t"
-      "lsrs %[m], %[n], #3\n\t"
-      "beq 2f\n"
-      "1:\n\t"
-      "vldmia %[x]!, {s24-s31}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s30")
-      IMUCAL_M4F_VFMA8_HI("s31")
-      "subs %[m], %[m], #1\n\t"
-      "bne 1b\n"
-      "2:\n\t"
-      "tst %[n], #4\n\t"
-      "beq 3f\n\t"
-      "vldmia %[x]!, {s24-s27}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "3:\n\t"
-      "tst %[n], #2\n\t"
-      "beq 4f\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      "vldmia %[x]!, {s24-s25}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "4:\n\t"
-      "tst %[n], #1\n\t"
-      "beq 5f\n\t"
-      "vldmia %[p]!, {s8-s15}\n\t"
-      "vldmia %[x]!, {s24}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      "5:\n\t"
-      "vstmia %[yo], {s0-s7}"
-      : [p] "+r"(p), [x] "+r"(x), [m] "=&r"(m)
-      : [n] "r"(n), [yi] "r"(y_in), [yo] "r"(y_out)
-      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
-        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
-        "s27", "s28", "s29", "s30", "s31", "cc", "memory");
-}
-
 // `blocks` consecutive 8-row blocks (block q's panel at p + 8 q n, its sums y_in + 8 q -> y_out +
-// 8 q): panel_gemv_block<8, float> on each, the same VLDMIA / VFMA sequence column by column (the
-// same bits), with the block loop inside the assembly (weights, y_in and y_out run on through
-// VLDMIA / VSTMIA write-back: 7 instructions a block for it instead of 12) and the last n mod 8
-// columns one straight piece per count, picked once a block by a TBH on n mod 8 (two instructions
-// instead of the 4-2-1 tests' six, and one VLDMIA of their x). One copy (noinline): the LSTM and
-// the dense layers call it. blocks >= 1.
-__attribute__((noinline)) inline void panel_gemv_blocks8(const float* __restrict p, std::uint32_t n,
-                                                         const float* __restrict x,
-                                                         const float* y_in, float* y_out,
-                                                         std::uint32_t blocks) noexcept {
-  const std::uint32_t turns = n >> 3, rest = n & 7u;
-  const float* xk;
-  std::uint32_t m;
-  __asm__ volatile(
-      "0:\n\t"
-      "vldmia %[yi]!, {s0-s7}\n\t"
-      "mov %[xk], %[x]\n\t"
-      "movs %[m], %[turns]\n\t"
-      "beq 2f\n"
-      "1:\n\t"
-      "vldmia %[xk]!, {s24-s31}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s30")
-      IMUCAL_M4F_VFMA8_HI("s31")
-      "subs %[m], %[m], #1\n\t"
-      "bne 1b\n"
-      "2:\n\t"
-      "tbh [pc, %[rest], lsl #1]\n"
-      "3:\n\t"
-      ".hword (9f - 3b) / 2, (11f - 3b) / 2, (12f - 3b) / 2, (13f - 3b) / 2\n\t"
-      ".hword (14f - 3b) / 2, (15f - 3b) / 2, (16f - 3b) / 2, (17f - 3b) / 2\n"
-      "11:\n\t"
-      "vldmia %[xk], {s24}\n\t"
-      "vldmia %[p]!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      "b 9f\n"
-      "12:\n\t"
-      "vldmia %[xk], {s24-s25}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "b 9f\n"
-      "13:\n\t"
-      "vldmia %[xk], {s24-s26}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      "b 9f\n"
-      "14:\n\t"
-      "vldmia %[xk], {s24-s27}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "b 9f\n"
-      "15:\n\t"
-      "vldmia %[xk], {s24-s28}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia %[p]!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      "b 9f\n"
-      "16:\n\t"
-      "vldmia %[xk], {s24-s29}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "b 9f\n"
-      "17:\n\t"
-      "vldmia %[xk], {s24-s30}\n\t"
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia %[p]!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "vldmia %[p]!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s30")
-      "9:\n\t"
-      "vstmia %[yo]!, {s0-s7}\n\t"
-      "subs %[nb], %[nb], #1\n\t"
-      "bne 0b"
-      : [p] "+r"(p), [yi] "+r"(y_in), [yo] "+r"(y_out), [nb] "+r"(blocks), [xk] "=&r"(xk),
-        [m] "=&r"(m)
-      : [x] "r"(x), [turns] "r"(turns), [rest] "r"(rest)
-      : "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13",
-        "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22", "s23", "s24", "s25", "s26",
-        "s27", "s28", "s29", "s30", "s31", "cc", "memory");
+// 8 q): the template panel_gemv_block<8> on each, as VLDMIA / VFMA column by column (the same
+// bits), with the block loop inside the assembly (weights, y_in and y_out run on through VLDMIA /
+// VSTMIA write-back: 7 instructions a block for it instead of 12) and the last n mod 8 columns one
+// straight piece per count, picked once a block by a TBH on n mod 8 (two instructions instead of
+// 4-2-1 tests' six, and one VLDMIA of their x). One copy, the routine imucal_m4f_panel_gemv8
+// (common/src/m4f_panel_gemv8.cpp, its own calling convention: it saves nothing; this statement
+// tells the compiler what it uses). blocks >= 1.
+IMUCAL_NN_INLINE void panel_gemv_blocks8(const float* __restrict p, std::uint32_t n,
+                                         const float* __restrict x, const float* y_in, float* y_out,
+                                         std::uint32_t blocks) noexcept {
+  register const float* r0 __asm__("r0") = p;
+  register const float* r1 __asm__("r1") = x;
+  register const float* r2 __asm__("r2") = y_in;
+  register float* r3 __asm__("r3") = y_out;
+  register std::uint32_t r4 __asm__("r4") = blocks;
+  register std::uint32_t r5 __asm__("r5") = n >> 3;
+  register std::uint32_t r6 __asm__("r6") = n & 7u;
+  register std::uint32_t r8 __asm__("r8");
+  register std::uint32_t r12 __asm__("ip");
+  __asm__ volatile("bl imucal_m4f_panel_gemv8"
+                   : "+r"(r0), "+r"(r2), "+r"(r3), "+r"(r4), "=r"(r8), "=r"(r12)
+                   : "r"(r1), "r"(r5), "r"(r6)
+                   : "lr", "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8", "s9", "s10", "s11",
+                     "s12", "s13", "s14", "s15", "s16", "s17", "s18", "s19", "s20", "s21", "s22",
+                     "s23", "s24", "s25", "s26", "s27", "s28", "s29", "s30", "s31", "cc", "memory");
 }
 
-#undef IMUCAL_M4F_VFMA8_HI
-#undef IMUCAL_M4F_VFMA8_LO
-#undef IMUCAL_M4F_VFMA8
-
+// Cortex-M4F (FPv4-SP): the same sums as panel_gemv_block<4, float> (VFMA, column order), with
+// VLDMIA for the weights and x. s0-s27 are clobbered (the compiler saves s16 and up as the ABI
+// wants).
 template <>
 inline void panel_gemv_block<4, float>(const float* __restrict p, std::uint32_t n,
                                        const float* __restrict x, const float* y_in,
