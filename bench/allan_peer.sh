@@ -6,6 +6,8 @@
 #   bench/allan_peer.sh ROUNDS DIR csv|npy BEFORE_IMUCAL AFTER_IMUCAL ALLANTOOLS_DIR
 # DIR holds rate.csv (header gx,gy,gz) and rate.npy (float64, N x 3), 200 Hz. ALLANTOOLS_DIR is a
 # checkout of aewallin/allantools (outside the repo); python3 is Debian's, with numpy.
+# IMUCAL_ARGS (environment, optional) is appended to both imucal commands, e.g. "--no-fit" for
+# AllanTools' own work (the octave OADEV only, no noise fit and its ~60 extra factors).
 set -eu
 R=$1 D=$2 IN=$3 BEFORE=$4 AFTER=$5 AT=$6
 T=$(mktemp -d)
@@ -26,9 +28,9 @@ for r in $(seq 1 "$R"); do
         B=$BEFORE
         [ "$who" = after ] && B=$AFTER
         if [ "$IN" = csv ]; then
-          cmd="$B allan -i $D/rate.csv --rate 200 --taus octave -o $T/out.$who.json"
+          cmd="$B allan -i $D/rate.csv --rate 200 --taus octave -o $T/out.$who.json ${IMUCAL_ARGS:-}"
         else
-          cmd="$B allan --format npy -i $D/rate.npy --column-names gx,gy,gz --rate 200 --taus octave -o $T/out.$who.json"
+          cmd="$B allan --format npy -i $D/rate.npy --column-names gx,gy,gz --rate 200 --taus octave -o $T/out.$who.json ${IMUCAL_ARGS:-}"
         fi
         ;;
       allantools) cmd="/usr/bin/python3 $T/at_job.py $D/rate.$IN" ;;

@@ -2,7 +2,8 @@
 // (calib/session_flicker.hpp), a few degrees of freedom at a short rest (calib/multi_position.hpp,
 // kMinRestForBiasSigmaS: ~4.5 at 30 s, ~9 at 120 s on the simulated mpu6050 class; the 1-sigma is
 // widened for c's scatter). A rest shorter than 100 s is not silent: the result carries the
-// warning with the degrees of freedom, CAL.json's notes have it, and a 120 s rest has none.
+// warning with the degrees of freedom, CAL.json's notes have it, and a 120 s rest has none. Nor is
+// a session with too few motions for the gyro fit's 12 parameters (kMinGyroResidualDof).
 #include <string>
 
 #include "calib/multi_position.hpp"
@@ -18,11 +19,11 @@ using namespace imucal::host;
 
 namespace {
 
-calib::MultiPositionResult session(double rest_s) {
+calib::MultiPositionResult session(double rest_s, int poses = 14) {
   const sim::ImuSpec spec = sim::imu_preset("mpu6050-class");
   sim::MultiPositionScenario sc;
   sc.init_static_s = rest_s;
-  sc.poses = 14;
+  sc.poses = poses;
   const Recording rec = sim::simulate_multi_position(spec, 5, sc);
   calib::MultiPositionOptions opt;
   opt.gravity = spec.gravity();
@@ -49,4 +50,17 @@ TEST_CASE("multi-position warns when the initial rest is too short for the gyro 
   const auto long_rest = session(120.0);
   REQUIRE(long_rest.rest_warning.empty());
   REQUIRE_FALSE(notes_have(long_rest, "initial rest"));
+}
+
+TEST_CASE("multi-position warns when too few motions leave the gyro fit few degrees of freedom",
+          "[sigma][multi_position]") {
+  const auto few = session(120.0, 9);
+  INFO(few.dof_warning);
+  REQUIRE_FALSE(few.dof_warning.empty());
+  CHECK(few.dof_warning.find("degrees of freedom in the gyro fit's direction residual") != std::string::npos);
+  CHECK(few.dof_warning.find("record 12 or more poses") != std::string::npos);
+  CHECK(notes_have(few, "motions leave"));
+  const auto enough = session(120.0, 14);
+  CHECK(enough.dof_warning.empty());
+  CHECK_FALSE(notes_have(enough, "motions leave"));
 }

@@ -152,6 +152,7 @@ CalibrateOutcome run_multi_position(const CalibrateRequest& req, const std::vect
           c.gyro.bias(1), c.gyro.bias(2), c.gyro.units.c_str());
   if (!r.warning.empty()) appendf(s, "  warning: %s\n", r.warning.c_str());
   if (!r.rest_warning.empty()) appendf(s, "  warning: %s\n", r.rest_warning.c_str());
+  if (!r.dof_warning.empty()) appendf(s, "  warning: %s\n", r.dof_warning.c_str());
   appendf(s, "  -> %s\n", req.output.c_str());
   return out;
 }

@@ -47,9 +47,9 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.accel_residual_rms = accel.residual_rms;
 
   res.gyro_flicker = session_flicker(rec, res.poses);
-  const GyroResult gyro =
-      fit_gyro(rec.source, init, motions_between_poses(rec, res.poses), res.gyro_flicker.prior,
-               res.gyro_flicker.c, direction_sensitivity(res.poses, accel.fit));
+  const std::vector<Motion> motions = motions_between_poses(rec, res.poses);
+  const GyroResult gyro = fit_gyro(rec.source, init, motions, res.gyro_flicker.prior, res.gyro_flicker.c,
+                                   direction_sensitivity(res.poses, accel.fit));
   res.gyro = gyro.estimate;
   res.gyro_residual_rms = gyro.residual_rms;
   res.gyro_correlated_residuals = gyro.correlated_residuals;
@@ -66,6 +66,19 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
                   "longer rest makes it; record an initial rest of >= %.0f s (--init-static)",
                   rest_s, kMinRestForBiasSigmaS, res.gyro_flicker.c_dof.minCoeff(), kMinRestForBiasSigmaS);
     res.rest_warning = buf;
+  }
+
+  const int dof = 2 * static_cast<int>(motions.size()) - 12;
+  if (dof < kMinGyroResidualDof) {
+    char buf[480];
+    std::snprintf(buf, sizeof buf,
+                  "%zu motions leave %d degrees of freedom in the gyro fit's direction residual (12 "
+                  "parameters, 2 per motion; %d or more wanted): the split of that residual into white "
+                  "and correlated noise (white_share %.2f), and so the gyro 1-sigmas, rest on a handful "
+                  "of numbers; record %d or more poses",
+                  motions.size(), dof, kMinGyroResidualDof, res.gyro_white_share,
+                  (kMinGyroResidualDof + 12) / 2 + 1);
+    res.dof_warning = buf;
   }
 
   Calibration& cal = res.calibration;

@@ -76,7 +76,18 @@ struct MultiPositionResult {
   // The initial rest shorter than kMinRestForBiasSigmaS: what the gyro bias 1-sigma then misses
   // and what to record (empty: not shorter). See kMinRestForBiasSigmaS.
   std::string rest_warning;
+  // Fewer than kMinGyroResidualDof degrees of freedom (2 motions - 12) in the gyro fit's
+  // direction residual: what the gyro 1-sigmas then rest on and what to record (empty: enough).
+  std::string dof_warning;
 };
+
+// The gyro fit's 12 parameters (C_g, b_g) against two direction components per motion: with fewer
+// than this many residual degrees of freedom (fewer than 11 motions, 12 poses) the residual's
+// split into white and correlated noise (white_share) and so the gyro 1-sigmas rest on a handful
+// of numbers: on the real cuyo MPU-6050 session (9 motions, 6 degrees of freedom) they moved 0.6x-2.7x
+// between the plain and the correlated covariance. MultiPositionResult::dof_warning (console and
+// CAL.json notes).
+inline constexpr int kMinGyroResidualDof = 10;
 
 // The initial rest (s) below which the gyro bias 1-sigma rests on few degrees of freedom. b_g is
 // set by the prior from the initial static period (multi_position_gyro.hpp), sigma_0^2 = W + c F_s

@@ -115,6 +115,7 @@ json multi_position_quality(const MultiPositionOptions& opt, const StaticNoise& 
   if (!gyro.turn_advice.empty()) notes.push_back("weak gyro excitation: " + gyro.turn_advice);
   if (!res.warning.empty()) notes.push_back(res.warning);
   if (!res.rest_warning.empty()) notes.push_back(res.rest_warning);
+  if (!res.dof_warning.empty()) notes.push_back(res.dof_warning);
   q["warning"] = res.warning.empty() ? json(nullptr) : json(res.warning);
   q["notes"] = notes;
   return q;
