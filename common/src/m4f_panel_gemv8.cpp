@@ -11,6 +11,10 @@
 #include "imucal/nn/kernels.hpp"
 
 #if IMUCAL_NN_PANEL_ASM
+// Two columns (16 weights, one VLDMIA; x in the two registers named) and one column (8 weights).
+#define IMUCAL_M4F_PAIR(xa, xb) \
+  "vldmia r0!, {s8-s23}\n\t" IMUCAL_M4F_VFMA8_LO(xa) IMUCAL_M4F_VFMA8_HI(xb)
+#define IMUCAL_M4F_SINGLE(xa) "vldmia r0!, {s8-s15}\n\t" IMUCAL_M4F_VFMA8_LO(xa)
 // clang-format off
 __asm__(
       ".syntax unified\n\t"
@@ -28,18 +32,10 @@ __asm__(
       "beq 2f\n"
       "1:\n\t"
       "vldmia r8!, {s24-s31}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s30")
-      IMUCAL_M4F_VFMA8_HI("s31")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_PAIR("s26", "s27")
+      IMUCAL_M4F_PAIR("s28", "s29")
+      IMUCAL_M4F_PAIR("s30", "s31")
       "subs ip, ip, #1\n\t"
       "bne 1b\n"
       "2:\n\t"
@@ -49,68 +45,40 @@ __asm__(
       ".hword (14f - 3b) / 2, (15f - 3b) / 2, (16f - 3b) / 2, (17f - 3b) / 2\n"
       "11:\n\t"
       "vldmia r8, {s24}\n\t"
-      "vldmia r0!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
+      IMUCAL_M4F_SINGLE("s24")
       "b 9f\n"
       "12:\n\t"
       "vldmia r8, {s24-s25}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
+      IMUCAL_M4F_PAIR("s24", "s25")
       "b 9f\n"
       "13:\n\t"
       "vldmia r8, {s24-s26}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_SINGLE("s26")
       "b 9f\n"
       "14:\n\t"
       "vldmia r8, {s24-s27}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_PAIR("s26", "s27")
       "b 9f\n"
       "15:\n\t"
       "vldmia r8, {s24-s28}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia r0!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_PAIR("s26", "s27")
+      IMUCAL_M4F_SINGLE("s28")
       "b 9f\n"
       "16:\n\t"
       "vldmia r8, {s24-s29}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_PAIR("s26", "s27")
+      IMUCAL_M4F_PAIR("s28", "s29")
       "b 9f\n"
       "17:\n\t"
       "vldmia r8, {s24-s30}\n\t"
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s24")
-      IMUCAL_M4F_VFMA8_HI("s25")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s26")
-      IMUCAL_M4F_VFMA8_HI("s27")
-      "vldmia r0!, {s8-s23}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s28")
-      IMUCAL_M4F_VFMA8_HI("s29")
-      "vldmia r0!, {s8-s15}\n\t"
-      IMUCAL_M4F_VFMA8_LO("s30")
+      IMUCAL_M4F_PAIR("s24", "s25")
+      IMUCAL_M4F_PAIR("s26", "s27")
+      IMUCAL_M4F_PAIR("s28", "s29")
+      IMUCAL_M4F_SINGLE("s30")
       "9:\n\t"
       "vstmia r3!, {s0-s7}\n\t"
       "subs r4, r4, #1\n\t"

@@ -663,6 +663,22 @@ inline void panel_gemv_tail<3, float>(const float* __restrict p, std::uint32_t n
 }
 #endif
 
+// The 8-row blocks of a panel-packed matrix from row r on (r a multiple of 8): the M4F's one
+// routine for them all (float), else panel_gemv_block<8> each. Returns the first row after them.
+template <typename T>
+IMUCAL_NN_INLINE std::uint32_t panel_gemv_rows8(const T* w, std::uint32_t n, const T* x,
+                                                const T* y_in, T* y_out, std::uint32_t rows,
+                                                std::uint32_t r) noexcept {
+#if IMUCAL_NN_PANEL_ASM
+  if constexpr (std::is_same_v<T, float>) {
+    if (r + 8 <= rows) panel_gemv_blocks8(w + r * n, n, x, y_in + r, y_out + r, (rows - r) / 8);
+    return r + (rows - r) / 8 * 8;
+  }
+#endif
+  for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
+  return r;
+}
+
 // y_out = y_in + W x over a whole panel-packed rows x n matrix (y_in may be y_out).
 template <typename T>
 inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T* x, const T* y_in,
@@ -673,16 +689,7 @@ inline void panel_gemv(const T* w, std::uint32_t n, std::uint32_t rows, const T*
     for (; r + 32 <= rows; r += 32) panel_gemv_blocks<8, 4>(w + r * n, n, x, y_in + r, y_out + r);
   }
 #endif
-#if IMUCAL_NN_PANEL_ASM
-  if constexpr (std::is_same_v<T, float>) {
-    if (rows >= 8) panel_gemv_blocks8(w, n, x, y_in, y_out, rows / 8);
-    r = rows & ~7u;
-  } else {
-    for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
-  }
-#else
-  for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, x, y_in + r, y_out + r);
-#endif
+  r = panel_gemv_rows8(w, n, x, y_in, y_out, rows, r);
   if (r + 4 <= rows) {
     panel_gemv_block<4>(w + r * n, n, x, y_in + r, y_out + r);
     r += 4;
@@ -809,16 +816,7 @@ inline void lstm_forward_panels(const T* w, const T* bias, std::uint32_t in, std
     for (; r + 16 <= rows; r += 16) panel_gemv_halves<2>(w + r * n, n, xh, bias + r, gates + r);
   }
 #endif
-#if IMUCAL_NN_PANEL_ASM
-  if constexpr (std::is_same_v<T, float>) {
-    if (rows >= 8) panel_gemv_blocks8(w, n, xh, bias, gates, rows / 8);
-    r = rows & ~7u;
-  } else {
-    for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
-  }
-#else
-  for (; r + 8 <= rows; r += 8) panel_gemv_block<8>(w + r * n, n, xh, bias + r, gates + r);
-#endif
+  r = panel_gemv_rows8(w, n, xh, bias, gates, rows, r);
   if (r < rows) panel_gemv_block<4>(w + r * n, n, xh, bias + r, gates + r);  // rows: 4 H
   lstm_cell<T, Act, true, kInterleaved>(gates, c, hidden, h_out, c_out);
 }
