@@ -251,6 +251,8 @@ TEST_CASE("deeper networks: the runtime gives the row-major kernels' results bit
                      {L::kDense, 3, 8, tanh, 0},
                      {L::kLstm, 8, 2, none, 0},
                      {L::kDense, 2, 3, none, 0}}),
+      // Ending in an LSTM: the panel path's 2 h comes back as h through output_std (pack_network).
+      layered_model({{L::kDense, 6, 7, tanh, 0}, {L::kLstm, 7, 3, none, 0}}),
   };
   int which = 0;
   for (const Model& m : models) {
