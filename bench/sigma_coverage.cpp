@@ -21,6 +21,8 @@
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
+//                       [--band-model]  (lsq given where the flicker band ends:
+//                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions, and the static poses'
@@ -63,10 +65,11 @@ struct Group {
 
 std::map<std::string, Group> g_groups;  // key "preset | method | sensor group"
 std::vector<std::string> g_order;
-bool g_by_axis = false;    // --by-axis: one group per output axis (diagnostics)
-bool g_walk_model = true;  // --no-walk-model: calibrate without the rate random walk K
-bool g_mp_diag = false;    // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
-double g_init_s = 0.0;     // --init-s S: the multi-position initial static period, s (0: its default)
+bool g_by_axis = false;     // --by-axis: one group per output axis (diagnostics)
+bool g_walk_model = true;   // --no-walk-model: calibrate without the rate random walk K
+bool g_band_model = false;  // --band-model: lsq given where the preset's flicker band ends
+bool g_mp_diag = false;     // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+double g_init_s = 0.0;      // --init-s S: the multi-position initial static period, s (0: its default)
 
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
@@ -116,6 +119,10 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
   if (g_walk_model) {  // the preset's K, as a long static run's Allan fit gives it (--rate-random-walk)
     co.gyro_rate_random_walk = Eigen::Vector3d::Constant(spec.gyro.rate_random_walk);
     co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
+  }
+  if (g_band_model) {  // the band's end as the continuum's (calib/flicker_band_kernel.hpp)
+    co.gyro_flicker_tau_max_s = sim::FlickerNoise::continuum_band_end(spec.gyro.flicker);
+    co.accel_flicker_tau_max_s = sim::FlickerNoise::continuum_band_end(spec.accel.flicker);
   }
   for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
     co.method = m;
@@ -338,6 +345,8 @@ int main(int argc, char** argv) {
       rig_only = mp_only = true;  // neither rig nor multi-position
     } else if (s == "--no-walk-model") {
       g_walk_model = false;
+    } else if (s == "--band-model") {
+      g_band_model = true;
     } else if (s == "--flicker-tau-max" && a + 1 < argc) {
       flicker_tau_max = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {

@@ -48,6 +48,7 @@ set(IMUCAL_TEST_LINKS
   experiment_config_test             imucal::experiment
   export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
   ferraris_test                      imucal::calib
+  flicker_band_kernel_test           imucal::calib imucal::sim
   flicker_kernel_test                imucal::calib imucal::sim
   fuzz_regressions_test              imucal::model imucal::train
   hold_fit_test                      imucal::calib imucal::sim

@@ -102,3 +102,35 @@ TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (n
     CHECK(cal.quality["gravity_source"] == "metadata");
   }
 }
+
+TEST_CASE("imucal calibrate --gyro-flicker-tau-max: lsq's sigmas from the band, refused elsewhere",
+          "[cli][calibrate]") {
+  const cli::TempDir tmp;
+  const std::string d = tmp.path().string() + "/";
+  REQUIRE(
+      cli::run("simulate --preset mpu6050-class --scenario six-position --seed 3 -o " + d + "six.csv", tmp)
+          .status == 0);
+  REQUIRE(
+      cli::run("simulate --preset mpu6050-class --scenario rate-test --seed 1003 -o " + d + "rate.csv", tmp)
+          .status == 0);
+  const std::string in = " -i " + d + "six.csv -i " + d + "rate.csv";
+  REQUIRE(cli::run("calibrate --method lsq" + in + " -o " + d + "plain.json", tmp).status == 0);
+  REQUIRE(cli::run("calibrate --method lsq" + in + " --gyro-flicker-tau-max 168 -o " + d + "band.json", tmp)
+              .status == 0);
+  const Calibration plain = read_calibration(d + "plain.json"), band = read_calibration(d + "band.json");
+  CHECK(band.gyro.bias == plain.gyro.bias);  // the estimates are the same; only the sigmas move
+  CHECK(band.gyro.matrix == plain.gyro.matrix);
+  const auto& sb = band.quality["gyro"]["sigma"];
+  const auto& sp = plain.quality["gyro"]["sigma"];
+  CHECK(sb["flicker_tau_max_s"] == 168.0);
+  CHECK_FALSE(sp.contains("flicker_tau_max_s"));
+  CHECK_FALSE(band.quality["accel"]["sigma"].contains("flicker_tau_max_s"));
+  for (int i = 0; i < 3; ++i) CHECK(sb["bias"][i].get<double>() != Approx(sp["bias"][i].get<double>()));
+  CHECK(band.quality["accel"]["sigma"]["bias"] == plain.quality["accel"]["sigma"]["bias"]);
+
+  const Result r = cli::run(
+      "calibrate --method six-position" + in + " --gyro-flicker-tau-max 168 -o " + d + "six.json", tmp);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.err, Catch::Contains("--gyro-flicker-tau-max") && Catch::Contains("--method lsq"));
+  CHECK_FALSE(fs::exists(d + "six.json"));
+}

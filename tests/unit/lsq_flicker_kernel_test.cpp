@@ -7,11 +7,16 @@
 //      poses, here the rate test's interleaved reversals (cw 45 s, ccw 90, cw 90, ccw 90, cw 45).
 //   2. The bias keeps the larger of the independent and the common excess (the rows without
 //      windows give the same bias 1-sigma); c = 0 leaves white noise alone.
+//   3. With the band's end (flicker_tau_max, calib/flicker_band_kernel.hpp) the bias of this
+//      balanced design is the sample-weighted mean of every window: its variance is then
+//      var / N + h sum_j sum_l m_j m_l k_band(j, l), m_j = n_j / N, h = c / (2 ln 2); with c's
+//      1-sigma s given, + U^2 s^2 / (W + (c + s) U) (W the white part, U the flicker per unit c).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <vector>
 
+#include "calib/flicker_band_kernel.hpp"
 #include "calib/flicker_kernel.hpp"
 #include "calib/linear_fit.hpp"
 
@@ -122,4 +127,46 @@ TEST_CASE("lsq: the bias keeps the larger of the independent and common excess; 
   }
   // The interleaved column is narrower than counting the two poses' excesses as independent.
   CHECK(a.matrix_sigma(0, 0) < b.matrix_sigma(0, 0));
+}
+
+TEST_CASE("lsq: with the flicker band's end the bias 1-sigma is the banded mean's", "[sigma][coverage]") {
+  const std::vector<PoseSpec> poses = design();
+  constexpr double kTauMax = 300.0;  // s
+  calib::SensorRows rows = rows_of(poses), unbounded = rows;
+  for (auto& axis : rows)
+    for (auto& r : axis) r.flicker_tau_max = kTauMax;
+  const calib::SensorEstimate est = calib::fit_rows(rows), old = calib::fit_rows(unbounded);
+  // Every window of the design with its share of all samples.
+  std::vector<std::pair<double, double>> all;
+  double total = 0.0;
+  for (const auto& p : poses)
+    for (const auto& w : p.windows) {
+      all.push_back(w);
+      total += w.second - w.first;
+    }
+  double flicker = 0.0;
+  for (const auto& a : all)
+    for (const auto& b : all)
+      flicker += (a.second - a.first) / total * (b.second - b.first) / total *
+                 calib::flicker_band_window_kernel(a.first, a.second, b.first, b.second, kTauMax);
+  const double expect = std::sqrt(kVar / (total * kRate) + kC / (2.0 * std::log(2.0)) * flicker);
+  for (int i = 0; i < 3; ++i) {
+    INFO("output " << i);
+    CHECK(est.bias(i) == Approx(old.bias(i)).margin(1e-15));  // the estimate is the same
+    CHECK(est.bias_sigma(i) == Approx(expect).epsilon(1e-9));
+    CHECK(est.bias_sigma(i) != Approx(old.bias_sigma(i)).epsilon(1e-3));
+    CHECK(est.bias_sigma_white(i) == Approx(old.bias_sigma_white(i)).epsilon(1e-12));
+  }
+  // Differences of poses 100 s apart, against a band ending at 300 s: narrower than 1/f to zero.
+  CHECK(est.matrix_sigma(0, 1) < old.matrix_sigma(0, 1));
+  CHECK(est.matrix_sigma(0, 1) > est.matrix_sigma_white(0, 1));
+  // c known to +-50 %: the bias pays for it.
+  const double sc = 0.5 * kC;
+  for (auto& axis : rows)
+    for (auto& r : axis) r.flicker_c_sigma = sc;
+  const calib::SensorEstimate unsure = calib::fit_rows(rows);
+  const double w = kVar / (total * kRate), u = flicker / (2.0 * std::log(2.0));
+  const double expect_unsure = std::sqrt(w + kC * u + u * u * sc * sc / (w + (kC + sc) * u));
+  for (int i = 0; i < 3; ++i) CHECK(unsure.bias_sigma(i) == Approx(expect_unsure).epsilon(1e-9));
+  CHECK(unsure.bias_sigma(0) > 1.05 * est.bias_sigma(0));
 }

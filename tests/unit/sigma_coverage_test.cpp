@@ -4,8 +4,9 @@
 //   1. the pose-mean variance s^2 / n + excess (block_excess.hpp) against the scatter of 120 s means
 //      of the simulator's noise (white + flicker + random walk) over 300 segments: ratio within
 //      0.8..1.25 (the Monte Carlo variance has ~8 % 1-sigma), while s^2 / n alone gives ~0.4;
-//   2. six-position and lsq on the mpu6050-class preset (flicker 20 deg/h, 8x its white mean over a
-//      hold) over 6 seeds: the median |error| / sigma of the gyro bias and scale within 0.3..1.5
+//   2. six-position and lsq (also given the flicker band's end: the simulator's, as the continuum's,
+//      calib/flicker_band_kernel.hpp) on the mpu6050-class preset (flicker 20 deg/h, 8x its white
+//      mean over a hold) over 6 seeds: the median |error| / sigma of the gyro bias and scale within 0.3..1.5
 //      (Gaussian: 0.674; the sample median of 18 has a 1-sigma of ~0.2);
 //   3. multi-position gyro bias over 6 seeds: median |z| within 0.2..1.8 (was ~2000 when the
 //      prior term was scaled by the direction residual's variance).
@@ -76,7 +77,7 @@ TEST_CASE("six-position and lsq gyro sigmas cover their errors on a flicker-domi
           "[sigma][coverage]") {
   const sim::ImuSpec spec = sim::mpu6050_class();
   const Calibration truth = spec.truth();
-  std::vector<double> sp_bias, sp_scale, lsq_bias, lsq_scale;
+  std::vector<double> sp_bias, sp_scale, lsq_bias, lsq_scale, band_bias, band_scale;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     const std::vector<Recording> recs{sim::simulate(spec, "six-position", seed),
                                       sim::simulate(spec, "rate-test", seed + 1000)};
@@ -87,7 +88,11 @@ TEST_CASE("six-position and lsq gyro sigmas cover their errors on a flicker-domi
     const auto sp = calib::calibrate_detailed(recs, co);
     co.method = calib::Method::kLsq;
     const auto lsq = calib::calibrate_detailed(recs, co);
+    co.gyro_flicker_tau_max_s = sim::FlickerNoise::continuum_band_end(spec.gyro.flicker);
+    const auto band = calib::calibrate_detailed(recs, co);
     for (int i = 0; i < 3; ++i) {
+      band_bias.push_back((band.gyro.bias(i) - truth.gyro.bias(i)) / band.gyro.bias_sigma(i));
+      band_scale.push_back((band.gyro.matrix(i, i) - truth.gyro.matrix(i, i)) / band.gyro.matrix_sigma(i, i));
       sp_bias.push_back((sp.gyro.bias(i) - truth.gyro.bias(i)) / sp.gyro.bias_sigma(i));
       sp_scale.push_back((sp.gyro.matrix(i, i) - truth.gyro.matrix(i, i)) / sp.gyro.matrix_sigma(i, i));
       lsq_bias.push_back((lsq.gyro.bias(i) - truth.gyro.bias(i)) / lsq.gyro.bias_sigma(i));
@@ -95,7 +100,7 @@ TEST_CASE("six-position and lsq gyro sigmas cover their errors on a flicker-domi
       CHECK(sp.gyro.bias_sigma_white(i) < sp.gyro.bias_sigma(i));
     }
   }
-  for (const auto* z : {&sp_bias, &sp_scale, &lsq_bias, &lsq_scale}) {
+  for (const auto* z : {&sp_bias, &sp_scale, &lsq_bias, &lsq_scale, &band_bias, &band_scale}) {
     INFO("median |z| " << median_abs(*z));
     CHECK(median_abs(*z) > 0.3);
     CHECK(median_abs(*z) < 1.5);

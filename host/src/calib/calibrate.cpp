@@ -8,6 +8,7 @@
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
+#include "calib/flicker_band_kernel.hpp"
 #include "calib/random_walk_noise.hpp"
 #include "io/errors.hpp"
 
@@ -23,7 +24,12 @@ std::string file_list(const std::vector<Recording>& recs) {
 }
 
 // Rows of the linear model for one sensor (linear_fit.hpp) from the poses.
-SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
+// flicker_tau_max_s > 0: the band's end (flicker_band_kernel.hpp); the excess c, measured at the
+// blocks' length block_s, is then lifted to the band's floor (c / its Allan ratio at block_s).
+SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s) {
+  const double lift = flicker_tau_max_s > 0.0 && block_s > 0.0
+                          ? 1.0 / flicker_band_allan_ratio(block_s, flicker_tau_max_s)
+                          : 1.0;
   SensorRows rows;
   for (const auto& p : poses) {
     if (!gyro && !p.accel_usable) continue;
@@ -40,7 +46,12 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro) {
       r.walk_kernel = p.walk_kernel;
       r.walk2 = gyro ? p.gyro_walk2(i) : p.accel_walk2(i);
       for (const auto& w : p.windows) r.windows.push_back({w.file, w.t_start, w.t_end, w.samples});
-      r.flicker_c = gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i);
+      r.flicker_c = (gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i)) * lift;
+      r.flicker_tau_max = flicker_tau_max_s;
+      // c's own error counts for the gyro only: its terms rest mostly on the turns, which c (from
+      // the static segments) does not see, so c's error is independent of theirs; every accel pose
+      // is a static segment c was measured on, and a slow excursion there raises c with the error.
+      if (gyro) r.flicker_c_sigma = p.gyro_flicker_c_sigma(i) * lift;
       rows[i].push_back(r);
     }
   }
@@ -60,7 +71,8 @@ SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, b
 }
 
 json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::string& units,
-                    double excess_tau_s, const Eigen::Vector3d& excess, const Eigen::Vector3d& walk) {
+                    double excess_tau_s, const Eigen::Vector3d& excess, const Eigen::Vector3d& excess_sigma,
+                    const Eigen::Vector3d& walk, double flicker_tau_max_s) {
   json j;
   j["residual_rms"] = vector3_json(q.residual_rms);
   j["residual_rms_units"] = units;
@@ -80,6 +92,15 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                  "variance / samples + correlated_excess, propagated; scale and cross-axis terms: the "
                  "flicker of the pose means' differences from where their segments lie "
                  "(calib/flicker_kernel.hpp); 0 = not estimated"}};
+  if (flicker_tau_max_s > 0.0) {
+    j["sigma"]["from"] =
+        "white + flicker with its band ending at flicker_tau_max_s (given: --gyro-flicker-tau-max / "
+        "--accel-flicker-tau-max): every term, the bias included, from where the poses' segments lie "
+        "(calib/flicker_band_kernel.hpp), the pose means' excess as that flicker, its level lifted from "
+        "the blocks' length to the band's floor; the gyro's also pays for the level's own error "
+        "(correlated_excess.variance_sigma; calib/linear_fit.hpp); 0 = not estimated";
+    j["sigma"]["flicker_tau_max_s"] = flicker_tau_max_s;
+  }
   j["sigma_white"] = {{"bias", vector3_json(est.bias_sigma_white)},
                       {"bias_units", units},
                       {"matrix", matrix3_json(est.matrix_sigma_white)},
@@ -88,11 +109,13 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                        "white noise only: within-pose sample variance / samples, propagated (too small "
                        "when the noise has flicker or drift); 0 = not estimated"}};
   j["correlated_excess"] = {{"variance", vector3_json(excess)},
+                            {"variance_sigma", vector3_json(excess_sigma)},
                             {"variance_units", "(" + units + ")^2"},
                             {"block_s", excess_tau_s},
                             {"from",
                              "static segments in 4 blocks: Allan variance of the block means minus its white "
-                             "part (calib/correlated_noise.hpp), added to every pose mean's variance"}};
+                             "part (calib/correlated_noise.hpp), added to every pose mean's variance; "
+                             "variance_sigma: its standard error over the segments (0: fewer than 2)"}};
   if (!walk.isZero(0.0)) {
     j["rate_random_walk"] = {{"k", vector3_json(walk)},
                              {"k_units", units + "/sqrt(s)"},
@@ -197,8 +220,10 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     add_random_walk(res.poses, res.segments, t0, opt.gyro_rate_random_walk, opt.accel_rate_random_walk);
   }
 
-  const SensorRows grows = sensor_rows(res.poses, true);
-  const SensorRows arows = sensor_rows(res.poses, false);
+  const bool lsq = opt.method == Method::kLsq;
+  const double block_s = res.correlated.block_s;
+  const SensorRows grows = sensor_rows(res.poses, true, lsq ? opt.gyro_flicker_tau_max_s : 0.0, block_s);
+  const SensorRows arows = sensor_rows(res.poses, false, lsq ? opt.accel_flicker_tau_max_s : 0.0, block_s);
   std::vector<std::string> notes;
   if (opt.method == Method::kLsq) {
     res.accel = lsq_fit(arows, res.poses, false, files);
@@ -209,6 +234,11 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     res.gyro = c.gyro;
     res.accel = c.accel;
     notes = c.notes;
+    if (opt.gyro_flicker_tau_max_s > 0.0 || opt.accel_flicker_tau_max_s > 0.0) {
+      notes.push_back(
+          "the flicker band's end (--gyro-flicker-tau-max / --accel-flicker-tau-max) is used by lsq "
+          "only: not in these sigmas");
+    }
   }
   for (const SensorEstimate* est : {&res.gyro, &res.accel}) {
     if (!est->matrix.allFinite() || !est->bias.allFinite()) {
@@ -263,9 +293,11 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   }
   q["poses"] = poses;
   q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s,
-                             res.correlated.gyro, opt.gyro_rate_random_walk);
+                             res.correlated.gyro, res.correlated.gyro_sigma, opt.gyro_rate_random_walk,
+                             lsq ? opt.gyro_flicker_tau_max_s : 0.0);
   q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units, res.correlated.block_s,
-                              res.correlated.accel, opt.accel_rate_random_walk);
+                              res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
+                              lsq ? opt.accel_flicker_tau_max_s : 0.0);
   q["notes"] = notes;
   cal.quality = q;
   return res;

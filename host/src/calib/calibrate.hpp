@@ -40,6 +40,11 @@ struct CalibrateOptions {
   // only (random_walk_noise.hpp): rad/s/sqrt(s) and m/s^2/sqrt(s); 0 = not modelled.
   Eigen::Vector3d gyro_rate_random_walk = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_rate_random_walk = Eigen::Vector3d::Zero();
+  // lsq sigmas: where the flicker's band ends, s (flicker_band_kernel.hpp; a long static run's Allan
+  // deviation is 0.81 of its flat floor there); 0 = unbounded (the bias then takes the larger of the
+  // independent and the common excess, linear_fit.hpp).
+  double gyro_flicker_tau_max_s = 0.0;
+  double accel_flicker_tau_max_s = 0.0;
 };
 
 struct CalibrationResult {

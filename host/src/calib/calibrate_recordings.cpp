@@ -190,6 +190,8 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
   if (!req.segments.empty()) opt.segments = parse_segment_source(req.segments);
   opt.gyro_rate_random_walk = Eigen::Vector3d::Constant(req.gyro_rate_random_walk);
   opt.accel_rate_random_walk = Eigen::Vector3d::Constant(req.accel_rate_random_walk);
+  opt.gyro_flicker_tau_max_s = req.gyro_flicker_tau_max_s;
+  opt.accel_flicker_tau_max_s = req.accel_flicker_tau_max_s;
   const CalibrationResult res = calibrate_detailed(recs, opt);
   CalibrateOutcome out{res.calibration, {}};
   const auto& g = res.gyro_quality.residual_rms;
@@ -265,6 +267,11 @@ CalibrateOutcome run_holds(const CalibrateRequest& req) {
 CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   if (req.format != "imutk" && req.inputs.empty()) {
     throw InputError("calibrate: needs -i FILE (--format " + req.format + ")");
+  }
+  if ((req.gyro_flicker_tau_max_s > 0.0 || req.accel_flicker_tau_max_s > 0.0) && req.method != "lsq") {
+    throw InputError(
+        "calibrate: --gyro-flicker-tau-max / --accel-flicker-tau-max need --method lsq (the other "
+        "methods' sigmas do not use the flicker band's end)");
   }
   if (req.method == "holds") return run_holds(req);
   if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");

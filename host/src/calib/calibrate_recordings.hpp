@@ -44,6 +44,8 @@ struct CalibrateRequest {
   // six-position / rate-test / lsq sigmas: the bias's rate random walk K, every axis (a long static
   // run's Allan K, imucal allan), the recordings' units / sqrt(s); 0 = not modelled.
   double gyro_rate_random_walk = 0.0, accel_rate_random_walk = 0.0;
+  // lsq sigmas: where the flicker's band ends, s (calibrate.hpp); 0 = unbounded.
+  double gyro_flicker_tau_max_s = 0.0, accel_flicker_tau_max_s = 0.0;
 };
 
 struct CalibrateOutcome {

@@ -9,13 +9,18 @@ namespace imucal::host::calib {
 CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::vector<Segment>& segs) {
   CorrelatedNoise c;
   Eigen::Vector3d gs = Eigen::Vector3d::Zero(), as = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gss = Eigen::Vector3d::Zero(), ass = Eigen::Vector3d::Zero();  // sums of squares
   double tau = 0.0;
   for (const auto& s : segs) {
     if (s.label.motion != Motion::kStatic || s.samples() < 40 || s.file >= recs.size()) continue;
     const Recording& r = recs[s.file];
     for (int i = 0; i < 3; ++i) {
-      gs(i) += block_excess(r.col(kGyroColumns[std::size_t(i)]), s.begin, s.end);
-      as(i) += block_excess(r.col(kAccelColumns[std::size_t(i)]), s.begin, s.end);
+      const double g = block_excess(r.col(kGyroColumns[std::size_t(i)]), s.begin, s.end);
+      const double a = block_excess(r.col(kAccelColumns[std::size_t(i)]), s.begin, s.end);
+      gs(i) += g;
+      as(i) += a;
+      gss(i) += g * g;
+      ass(i) += a * a;
     }
     tau += (s.t_end - s.t_start) / 4.0;
     ++c.segments;
@@ -25,6 +30,14 @@ CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::
   c.gyro = (gs / k).cwiseMax(0.0);
   c.accel = (as / k).cwiseMax(0.0);
   c.block_s = tau / k;
+  if (c.segments >= 2) {
+    const auto standard_error = [k](const Eigen::Vector3d& sum, const Eigen::Vector3d& sum2) {
+      const Eigen::Vector3d mean = sum / k;
+      return ((sum2 / k - mean.cwiseProduct(mean)).cwiseMax(0.0) / (k - 1.0)).cwiseSqrt().eval();
+    };
+    c.gyro_sigma = standard_error(gs, gss);
+    c.accel_sigma = standard_error(as, ass);
+  }
   return c;
 }
 
@@ -59,6 +72,8 @@ void add_correlated_noise(std::vector<Pose>& poses, const std::vector<Segment>& 
     }
     p.gyro_flicker_c = c.gyro;
     p.accel_flicker_c = c.accel;
+    p.gyro_flicker_c_sigma = c.gyro_sigma;
+    p.accel_flicker_c_sigma = c.accel_sigma;
   }
 }
 

@@ -13,6 +13,9 @@
 // T = 120 s against a floor of 0.44 B^2), so c is added to every pose mean's variance as is. A
 // pose pooled from several segments (far apart in time, their excesses independent) gets
 //   c_pose = c sum_j n_j^2 / (sum_j n_j)^2.
+// c's 1-sigma (sigma_c, for lsq with the flicker band's end, linear_fit.hpp): the standard error of
+// the mean over the k segments, sqrt(sum_s (e_s - ebar)^2 / (k (k - 1))), e_s a segment's excess
+// (0 for k < 2).
 // Units: (rad/s)^2 for the gyro, (m/s^2)^2 for the accel (or counts^2).
 #pragma once
 
@@ -28,10 +31,12 @@
 namespace imucal::host::calib {
 
 struct CorrelatedNoise {
-  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // c per axis, (rad/s)^2
-  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // (m/s^2)^2
-  std::size_t segments = 0;                         // static segments it was estimated from
-  double block_s = 0.0;                             // mean block length tau, s
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();         // c per axis, (rad/s)^2
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();        // (m/s^2)^2
+  Eigen::Vector3d gyro_sigma = Eigen::Vector3d::Zero();   // sigma_c per axis, (rad/s)^2
+  Eigen::Vector3d accel_sigma = Eigen::Vector3d::Zero();  // (m/s^2)^2
+  std::size_t segments = 0;                               // static segments it was estimated from
+  double block_s = 0.0;                                   // mean block length tau, s
 };
 
 // Segments of fewer than 40 samples are skipped; none left: all zero.

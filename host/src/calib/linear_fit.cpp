@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "calib/flicker_band_kernel.hpp"
 #include "calib/flicker_kernel.hpp"
 
 namespace imucal::host::calib {
@@ -22,14 +23,18 @@ Eigen::MatrixXd weighted_design(const std::vector<FitRow>& rows, Eigen::VectorXd
 }
 
 // The flicker's meat V Sigma V^T (linear_fit.hpp) of one output row; false when a row has no
-// windows (then the independent / common excess is used).
-bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat) {
+// windows (then the independent / common excess is used). *banded: every row gives the band's end;
+// the meat is then the one per unit c (c = 1; the caller scales it and adds c's own error).
+bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat, bool* banded) {
   struct W {
     FitWindow w;
     Eigen::Vector4d v;  // the window's weight in the parameters (before N^-1)
     double c;
   };
   std::vector<W> all;
+  const double tau_max = rows.empty() ? 0.0 : rows.front().flicker_tau_max;
+  *banded = tau_max > 0.0;
+  for (const auto& r : rows) *banded = *banded && r.flicker_tau_max == tau_max;
   for (const auto& r : rows) {
     if (r.windows.empty()) return false;
     double nk = 0.0;
@@ -46,7 +51,7 @@ bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat) {
   const double two_ln2 = 2.0 * std::log(2.0);
   for (const auto& f : by_file) {
     const std::vector<std::size_t>& idx = f.second;
-    const double c = all[idx.front()].c;
+    const double c = *banded ? 1.0 : all[idx.front()].c;
     if (!(c > 0.0)) continue;
     const double h = c / two_ln2;
     const std::size_t n = idx.size();
@@ -58,10 +63,11 @@ bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat) {
       m(a) = all[idx[a]].w.samples / total;
       for (std::size_t b = 0; b < n; ++b) {
         const FitWindow &wa = all[idx[a]].w, &wb = all[idx[b]].w;
-        k(a, b) = flicker_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end);
+        k(a, b) = *banded ? flicker_band_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end, tau_max)
+                          : flicker_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end);
       }
     }
-    const double kappa = c * m.squaredNorm() / h - m.dot(k * m);
+    const double kappa = *banded ? 0.0 : c * m.squaredNorm() / h - m.dot(k * m);
     Eigen::MatrixXd v(4, n);
     for (std::size_t a = 0; a < n; ++a) v.col(a) = all[idx[a]].v;
     const Eigen::MatrixXd sigma = h * (k.array() + kappa).matrix();
@@ -112,13 +118,15 @@ SensorEstimate fit_rows(const SensorRows& rows) {
     Eigen::Matrix4d cov = cov_indep.diagonal().cwiseMax(cov_common.diagonal()).asDiagonal();
     // The flicker from where the segments lie, when every row gives them (linear_fit.hpp).
     Eigen::Matrix4d meat_flicker;
-    if (flicker_meat(rows[i], meat_flicker)) {
+    bool banded = false;
+    const bool windows = flicker_meat(rows[i], meat_flicker, &banded);
+    if (windows && !banded) {
       const Eigen::Matrix4d cov_flicker = ninv * (meat_white + meat_flicker) * ninv;
-      for (int j = 0; j < 3; ++j) cov(j, j) = cov_flicker(j, j);  // the bias keeps the larger of the two
+      // Without the band's end the bias keeps the larger of the two (linear_fit.hpp).
+      for (int j = 0; j < 3; ++j) cov(j, j) = cov_flicker(j, j);
     }
     // The random walk: correlated across every pose of one recording (random_walk_noise.hpp).
     Eigen::Matrix4d meat_walk = Eigen::Matrix4d::Zero();
-    bool walk = false;
     for (std::size_t k = 0; k < rows[i].size(); ++k) {
       const FitRow& rk = rows[i][k];
       if (!(rk.walk2 > 0.0)) continue;
@@ -131,10 +139,23 @@ SensorEstimate fit_rows(const SensorRows& rows) {
         al << rl.x, 1.0;
         meat_walk +=
             rk.n * rl.n * std::sqrt(rk.walk2 * rl.walk2) * rk.walk_kernel[rl.pose] * ak * al.transpose();
-        walk = true;
       }
     }
-    if (walk) cov += Eigen::Matrix4d((ninv * meat_walk * ninv).diagonal().asDiagonal());
+    const Eigen::Vector4d walk = (ninv * meat_walk * ninv).diagonal();
+    cov += Eigen::Matrix4d(walk.asDiagonal());
+    if (windows && banded) {
+      // Every term from the band: W + c U, U the flicker per unit c, + c's own error to second
+      // order, U^2 var(c) / (W + (c + sigma_c) U) (session_flicker.hpp's form; W = white + walk).
+      const Eigen::Matrix4d unit = ninv * meat_flicker * ninv;
+      const double c = std::max(0.0, rows[i].front().flicker_c);
+      const double sc = std::max(0.0, rows[i].front().flicker_c_sigma);
+      for (int j = 0; j < 4; ++j) {
+        const double u = std::max(0.0, unit(j, j)), w = cov_white(j, j) + walk(j);
+        double v = w + c * u;
+        if (sc > 0.0 && u > 0.0) v += u * u * sc * sc / (w + (c + sc) * u);
+        cov(j, j) = v;
+      }
+    }
     for (int j = 0; j < 3; ++j) {
       est.matrix_sigma(i, j) = std::sqrt(std::max(0.0, cov(j, j)));
       est.matrix_sigma_white(i, j) = std::sqrt(std::max(0.0, cov_white(j, j)));

@@ -17,8 +17,19 @@
 //   h = c / (2 ln 2),  kappa_f = c |mbar_f|^2 / h - mbar_f^T K_f mbar_f,  mbar_f,j = n_j / N_f
 //   C_i = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + V Sigma V^T) (A W A^T)^-1,
 //   V_pj = n_k a_k,p n_j / N_k   (window j of pose k: its share of the pose mean)
-// A bias is no such difference: its flicker about the true bias depends on the flicker below the
-// recordings' frequencies, which they do not show. It (and every term when a row has no windows)
+// When the rows give where the flicker's band ends (flicker_tau_max > 0, calibrate's
+// --gyro-flicker-tau-max: flicker_band_kernel.hpp) the window means' covariance is a proper one,
+//   cov(z_j, z_m) = h k_band(j, m)   (within a recording; 0 across), no level convention,
+// and it gives every term its variance, the bias included (a bias is a combination whose weights sum
+// to 1: the flicker below the recordings' frequencies, which the band's end bounds). c is an
+// estimate (flicker_c_sigma its 1-sigma, from the static segments' scatter); its error is paid for
+// as in session_flicker.hpp: per term, U the flicker's variance per unit c and W the rest (white +
+// walk),   var = W + c U + U^2 sigma_c^2 / (W + (c + sigma_c) U)
+// (calibrate.cpp gives sigma_c for the gyro only: its terms rest on turns that c's static segments do
+// not see; the accel's poses are those segments, whose excursions move c and the error together).
+// Without the band's end a bias is no such difference: its flicker about the true bias depends on the
+// flicker below the recordings' frequencies, which they do not show. It (and every term when a row
+// has no windows)
 // keeps the excess either independent from pose to pose or common to all poses of one recording
 // (slow flicker, drift: files independent; each pose's share of a file by its samples),
 //   C_i,common = (A W A^T)^-1 (sum_k n_k sigma_ki^2 a_k a_k^T + sum_f g_f g_f^T) (A W A^T)^-1,
@@ -60,6 +71,8 @@ struct FitRow {
   // recordings' excess c of this output axis (units^2); empty: the independent / common excess.
   std::vector<FitWindow> windows;
   double flicker_c = 0.0;
+  double flicker_tau_max = 0.0;  // s: where the flicker's band ends (flicker_band_kernel.hpp); 0: unbounded
+  double flicker_c_sigma = 0.0;  // 1-sigma of flicker_c (units^2; used with flicker_tau_max only)
 };
 using SensorRows = std::array<std::vector<FitRow>, 3>;  // by output axis
 

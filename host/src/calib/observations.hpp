@@ -53,8 +53,10 @@ struct Pose {
   // Its segments and the recordings' excess c (correlated_noise.hpp), for the flicker in a
   // difference of two pose means (flicker_kernel.hpp); empty / 0 until the excess is added.
   std::vector<PoseWindow> windows;
-  Eigen::Vector3d gyro_flicker_c = Eigen::Vector3d::Zero();   // (rad/s)^2
-  Eigen::Vector3d accel_flicker_c = Eigen::Vector3d::Zero();  // (m/s^2)^2
+  Eigen::Vector3d gyro_flicker_c = Eigen::Vector3d::Zero();         // (rad/s)^2
+  Eigen::Vector3d accel_flicker_c = Eigen::Vector3d::Zero();        // (m/s^2)^2
+  Eigen::Vector3d gyro_flicker_c_sigma = Eigen::Vector3d::Zero();   // c's 1-sigma, (rad/s)^2
+  Eigen::Vector3d accel_flicker_c_sigma = Eigen::Vector3d::Zero();  // (m/s^2)^2
   // The bias's rate random walk (random_walk_noise.hpp; empty / 0 unless CalibrateOptions gives K):
   // cov(mean_this, mean_q) = K^2 walk_kernel[q.index] per axis.
   std::size_t index = 0;                                  // position in the pose vector

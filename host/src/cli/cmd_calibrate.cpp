@@ -105,6 +105,15 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("--accel-rate-random-walk", args->req.accel_rate_random_walk,
                   "the same for the accelerometer, m/s^2/sqrt(s) or counts/sqrt(s)")
       ->check(checks::non_negative());
+  cmd->add_option("--gyro-flicker-tau-max", args->req.gyro_flicker_tau_max_s,
+                  "lsq sigmas: where the gyro's flicker (bias instability) band ends, s: its longest\n"
+                  "correlation time, where a long static run's Allan deviation, rate random walk aside,\n"
+                  "has fallen to 0.81 of its flat floor; then the bias sigma covers the flicker too.\n"
+                  "Default 0: unbounded, the bias sigma takes a safe-side rule (can be ~1.5x wide)")
+      ->check(checks::non_negative());
+  cmd->add_option("--accel-flicker-tau-max", args->req.accel_flicker_tau_max_s,
+                  "the same for the accelerometer, s")
+      ->check(checks::non_negative());
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")

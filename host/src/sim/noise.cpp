@@ -14,6 +14,16 @@ std::vector<double> FlickerNoise::correlation_times(const FlickerBand& band) {
   return taus;
 }
 
+double FlickerNoise::continuum_band_end(const FlickerBand& band) {
+  const std::vector<double> taus = correlation_times(band);
+  if (taus.empty()) return 0.0;
+  const double r = std::pow(10.0, 1.0 / band.poles_per_decade);
+  // sum_i tau_i ln r over the poles (a geometric series; exact for the finite list).
+  double sum = 0.0;
+  for (double tau : taus) sum += tau;
+  return sum * std::log(r);
+}
+
 FlickerNoise::FlickerNoise(double b, const FlickerBand& band, double rate_hz, GaussianRng rng) : rng_(rng) {
   if (!(b > 0.0)) return;
   const double sigma =
