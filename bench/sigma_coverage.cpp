@@ -23,6 +23,7 @@
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
 //                       [--band-model]  (lsq given where the flicker band ends:
 //                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
+//                       [--band-end S]  (the same with S given instead: a wrong end)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions, and the static poses'
@@ -68,6 +69,7 @@ std::vector<std::string> g_order;
 bool g_by_axis = false;     // --by-axis: one group per output axis (diagnostics)
 bool g_walk_model = true;   // --no-walk-model: calibrate without the rate random walk K
 bool g_band_model = false;  // --band-model: lsq given where the preset's flicker band ends
+double g_band_end = 0.0;    // --band-end S: give lsq S instead (s; sensitivity to a wrong end)
 bool g_mp_diag = false;     // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
 double g_init_s = 0.0;      // --init-s S: the multi-position initial static period, s (0: its default)
 
@@ -121,8 +123,10 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
   }
   if (g_band_model) {  // the band's end as the continuum's (calib/flicker_band_kernel.hpp)
-    co.gyro_flicker_tau_max_s = sim::FlickerNoise::continuum_band_end(spec.gyro.flicker);
-    co.accel_flicker_tau_max_s = sim::FlickerNoise::continuum_band_end(spec.accel.flicker);
+    co.gyro_flicker_tau_max_s =
+        g_band_end > 0.0 ? g_band_end : sim::FlickerNoise::continuum_band_end(spec.gyro.flicker);
+    co.accel_flicker_tau_max_s =
+        g_band_end > 0.0 ? g_band_end : sim::FlickerNoise::continuum_band_end(spec.accel.flicker);
   }
   for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
     co.method = m;
@@ -347,6 +351,9 @@ int main(int argc, char** argv) {
       g_walk_model = false;
     } else if (s == "--band-model") {
       g_band_model = true;
+    } else if (s == "--band-end" && a + 1 < argc) {
+      g_band_model = true;
+      g_band_end = std::atof(argv[++a]);
     } else if (s == "--flicker-tau-max" && a + 1 < argc) {
       flicker_tau_max = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {

@@ -46,7 +46,8 @@ TEST_CASE("flicker band kernel: the closed form is the double integral of E1", "
     double a, b, c, d;
   };
   // Disjoint, adjacent, nested and long against tau.
-  for (const Case& k : {Case{0, 10, 30, 50}, Case{0, 20, 20, 40}, Case{200, 260, 0, 30}, Case{0, 400, 100, 700}}) {
+  for (const Case& k :
+       {Case{0, 10, 30, 50}, Case{0, 20, 20, 40}, Case{200, 260, 0, 30}, Case{0, 400, 100, 700}}) {
     INFO(k.a << ".." << k.b << " and " << k.c << ".." << k.d);
     const double closed = calib::flicker_band_window_kernel(k.a, k.b, k.c, k.d, tau);
     CHECK(closed == Approx(e1_integral(k.a, k.b, k.c, k.d, tau, 1500)).epsilon(2e-3));
@@ -93,9 +94,10 @@ TEST_CASE("flicker band kernel: the simulator's pole sum has the continuum's win
   double predicted_mean = 0.0;
   for (const auto& x : win)
     for (const auto& y : win)
-      predicted_mean += h * calib::flicker_band_window_kernel(x.first, x.second, y.first, y.second, tau_max) / 144.0;
-  const double predicted_one =
-      h * calib::flicker_band_window_kernel(win[3].first, win[3].second, win[3].first, win[3].second, tau_max);
+      predicted_mean +=
+          h * calib::flicker_band_window_kernel(x.first, x.second, y.first, y.second, tau_max) / 144.0;
+  const double predicted_one = h * calib::flicker_band_window_kernel(win[3].first, win[3].second,
+                                                                     win[3].first, win[3].second, tau_max);
   const int records = 600;
   double mean2 = 0.0, one2 = 0.0;
   for (int r = 0; r < records; ++r) {

@@ -48,10 +48,7 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker
       for (const auto& w : p.windows) r.windows.push_back({w.file, w.t_start, w.t_end, w.samples});
       r.flicker_c = (gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i)) * lift;
       r.flicker_tau_max = flicker_tau_max_s;
-      // c's own error counts for the gyro only: its terms rest mostly on the turns, which c (from
-      // the static segments) does not see, so c's error is independent of theirs; every accel pose
-      // is a static segment c was measured on, and a slow excursion there raises c with the error.
-      if (gyro) r.flicker_c_sigma = p.gyro_flicker_c_sigma(i) * lift;
+      r.flicker_c_sigma = (gyro ? p.gyro_flicker_c_sigma(i) : p.accel_flicker_c_sigma(i)) * lift;
       rows[i].push_back(r);
     }
   }
@@ -97,7 +94,7 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
         "white + flicker with its band ending at flicker_tau_max_s (given: --gyro-flicker-tau-max / "
         "--accel-flicker-tau-max): every term, the bias included, from where the poses' segments lie "
         "(calib/flicker_band_kernel.hpp), the pose means' excess as that flicker, its level lifted from "
-        "the blocks' length to the band's floor; the gyro's also pays for the level's own error "
+        "the blocks' length to the band's floor, and the level's own error paid for "
         "(correlated_excess.variance_sigma; calib/linear_fit.hpp); 0 = not estimated";
     j["sigma"]["flicker_tau_max_s"] = flicker_tau_max_s;
   }

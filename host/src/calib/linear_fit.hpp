@@ -24,9 +24,7 @@
 // to 1: the flicker below the recordings' frequencies, which the band's end bounds). c is an
 // estimate (flicker_c_sigma its 1-sigma, from the static segments' scatter); its error is paid for
 // as in session_flicker.hpp: per term, U the flicker's variance per unit c and W the rest (white +
-// walk),   var = W + c U + U^2 sigma_c^2 / (W + (c + sigma_c) U)
-// (calibrate.cpp gives sigma_c for the gyro only: its terms rest on turns that c's static segments do
-// not see; the accel's poses are those segments, whose excursions move c and the error together).
+// walk),   var = W + c U + U^2 sigma_c^2 / (W + (c + sigma_c) U).
 // Without the band's end a bias is no such difference: its flicker about the true bias depends on the
 // flicker below the recordings' frequencies, which they do not show. It (and every term when a row
 // has no windows)

@@ -109,6 +109,7 @@ void register_calibrate(CLI::App& app) {
                   "lsq sigmas: where the gyro's flicker (bias instability) band ends, s: its longest\n"
                   "correlation time, where a long static run's Allan deviation, rate random walk aside,\n"
                   "has fallen to 0.81 of its flat floor; then the bias sigma covers the flicker too.\n"
+                  "Too short a value makes the sigmas too small: when unsure, give the longer one.\n"
                   "Default 0: unbounded, the bias sigma takes a safe-side rule (can be ~1.5x wide)")
       ->check(checks::non_negative());
   cmd->add_option("--accel-flicker-tau-max", args->req.accel_flicker_tau_max_s,
