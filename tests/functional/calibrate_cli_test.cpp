@@ -103,8 +103,9 @@ TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (n
   }
 }
 
-TEST_CASE("imucal calibrate --gyro-flicker-tau-max: lsq's sigmas from the band, refused elsewhere",
-          "[cli][calibrate]") {
+TEST_CASE(
+    "imucal calibrate --gyro-flicker-tau-max: lsq's sigmas from the band; refused elsewhere, or too short",
+    "[cli][calibrate]") {
   const cli::TempDir tmp;
   const std::string d = tmp.path().string() + "/";
   REQUIRE(
@@ -128,9 +129,14 @@ TEST_CASE("imucal calibrate --gyro-flicker-tau-max: lsq's sigmas from the band, 
   for (int i = 0; i < 3; ++i) CHECK(sb["bias"][i].get<double>() != Approx(sp["bias"][i].get<double>()));
   CHECK(band.quality["accel"]["sigma"]["bias"] == plain.quality["accel"]["sigma"]["bias"]);
 
-  const Result r = cli::run(
+  Result r = cli::run(
       "calibrate --method six-position" + in + " --gyro-flicker-tau-max 168 -o " + d + "six.json", tmp);
   CHECK(r.status != 0);
   CHECK_THAT(r.err, Catch::Contains("--gyro-flicker-tau-max") && Catch::Contains("--method lsq"));
   CHECK_FALSE(fs::exists(d + "six.json"));
+  // A band ending inside the blocks the level is measured on (22.5 s here) is refused.
+  r = cli::run("calibrate --method lsq" + in + " --accel-flicker-tau-max 5 -o " + d + "short.json", tmp);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.err, Catch::Contains("--accel-flicker-tau-max 5 s is shorter than the blocks (22.5 s)"));
+  CHECK_FALSE(fs::exists(d + "short.json"));
 }

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
@@ -219,6 +221,21 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
 
   const bool lsq = opt.method == Method::kLsq;
   const double block_s = res.correlated.block_s;
+  for (const auto& [flag, tau] :
+       {std::pair<const char*, double>{"--gyro-flicker-tau-max", opt.gyro_flicker_tau_max_s},
+        {"--accel-flicker-tau-max", opt.accel_flicker_tau_max_s}}) {
+    // A band that ends inside the blocks c is measured on leaves c mostly white noise there: the
+    // model cannot hold, and a too-short end gives sigmas too small.
+    if (lsq && tau > 0.0 && tau < block_s) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    ": %s %.4g s is shorter than the blocks (%.3g s) the flicker level is measured on; give "
+                    "where a long static run's Allan deviation has fallen to 0.81 of its floor (when "
+                    "unsure, the longer value)",
+                    flag, tau, block_s);
+      throw InputError(files + msg);
+    }
+  }
   const SensorRows grows = sensor_rows(res.poses, true, lsq ? opt.gyro_flicker_tau_max_s : 0.0, block_s);
   const SensorRows arows = sensor_rows(res.poses, false, lsq ? opt.accel_flicker_tau_max_s : 0.0, block_s);
   std::vector<std::string> notes;
