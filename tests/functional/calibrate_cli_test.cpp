@@ -139,4 +139,14 @@ TEST_CASE(
   CHECK(r.status != 0);
   CHECK_THAT(r.err, Catch::Contains("--accel-flicker-tau-max 5 s is shorter than the blocks (22.5 s)"));
   CHECK_FALSE(fs::exists(d + "short.json"));
+  // So is one beyond 30 years (the kernel would overflow to white noise alone).
+  r = cli::run("calibrate --method lsq" + in + " --gyro-flicker-tau-max 1e160 -o " + d + "long.json", tmp);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.err, Catch::Contains("--gyro-flicker-tau-max 1e+160 s is beyond 1e+09 s"));
+  CHECK_FALSE(fs::exists(d + "long.json"));
+  REQUIRE(cli::run("calibrate --method lsq" + in + " --gyro-flicker-tau-max 1e9 -o " + d + "far.json", tmp)
+              .status == 0);
+  const Calibration far = read_calibration(d + "far.json");
+  for (int i = 0; i < 3; ++i)  // a band that far out is wider than the 168 s one, never white alone
+    CHECK(far.quality["gyro"]["sigma"]["bias"][i].get<double>() > sb["bias"][i].get<double>());
 }

@@ -17,6 +17,10 @@
 namespace imucal::host::calib {
 namespace {
 
+// The longest flicker band's end accepted, s: 30 years (the band kernel's tau_max^2 overflows near
+// 1e154 s, which would leave white noise alone in the sigmas).
+constexpr double kMaxFlickerTauMaxS = 1e9;
+
 using nlohmann::json;
 
 std::string file_list(const std::vector<Recording>& recs) {
@@ -221,11 +225,25 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
 
   const bool lsq = opt.method == Method::kLsq;
   const double block_s = res.correlated.block_s;
+  const std::size_t c_segments = res.correlated.segments;
   for (const auto& [flag, tau] :
        {std::pair<const char*, double>{"--gyro-flicker-tau-max", opt.gyro_flicker_tau_max_s},
         {"--accel-flicker-tau-max", opt.accel_flicker_tau_max_s}}) {
     // A band that ends inside the blocks c is measured on leaves c mostly white noise there: the
     // model cannot hold, and a too-short end gives sigmas too small.
+    if (lsq && tau > kMaxFlickerTauMaxS) {
+      char msg[240];
+      std::snprintf(msg, sizeof msg,
+                    ": %s %.4g s is beyond %.0e s (30 years); give where the flicker band ends, or leave "
+                    "it out (0) for the rule that does not use it",
+                    flag, tau, kMaxFlickerTauMaxS);
+      throw InputError(files + msg);
+    }
+    if (lsq && tau > 0.0 && c_segments < 2) {
+      throw InputError(files + ": " + flag +
+                       " needs 2 or more static segments of 40 samples or more (the flicker level's own "
+                       "error comes from their scatter)");
+    }
     if (lsq && tau > 0.0 && tau < block_s) {
       char msg[320];
       std::snprintf(msg, sizeof msg,

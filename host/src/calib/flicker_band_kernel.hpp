@@ -21,7 +21,8 @@
 namespace imucal::host::calib {
 
 // k of two windows [a, b], [c, d] (s, a < b, c < d) for h = 1 and a band ending at tau_max (s, > 0);
-// NaN for an empty window or tau_max <= 0.
+// NaN for an empty window or tau_max <= 0, and for tau_max above ~1e154 s (tau_max^2 overflows:
+// calibrate refuses more than 1e9 s).
 double flicker_band_window_kernel(double a, double b, double c, double d, double tau_max);
 
 // The band's Allan variance at tau over its floor 2 ln 2 h: (k(0, tau, 0, tau) - k(0, tau, tau, 2 tau))

@@ -110,7 +110,8 @@ void register_calibrate(CLI::App& app) {
                   "correlation time, where a long static run's Allan deviation, rate random walk aside,\n"
                   "has fallen to 0.81 of its flat floor; then the bias sigma covers the flicker too.\n"
                   "Too short a value makes the sigmas too small: when unsure, give the longer one.\n"
-                  "Default 0: unbounded, the bias sigma takes a safe-side rule (can be ~1.5x wide)")
+                  "Default 0: unbounded, the bias sigma takes a rule that does not know the band: 1.5x\n"
+                  "wide for a band ending near 100 s, too narrow for one near 1,000 s (docs/calibration.md)")
       ->check(checks::non_negative());
   cmd->add_option("--accel-flicker-tau-max", args->req.accel_flicker_tau_max_s,
                   "the same for the accelerometer, s")
