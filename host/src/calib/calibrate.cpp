@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <utility>
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
@@ -150,6 +149,36 @@ void add_pose_residuals(json& pose, const Pose& p, const SensorEstimate& gyro, c
   }
 }
 
+// Refuses a flicker band's end (s; 0 = none) the band kernel cannot stand on: beyond
+// kMaxFlickerTauMaxS, with fewer than 2 static segments (c's own error comes from their scatter),
+// or shorter than the blocks c is measured on (c would be mostly white noise there and the sigmas
+// too small). flag names it in the message.
+void check_flicker_band(const std::string& files, const char* flag, double tau, double block_s,
+                        std::size_t segments) {
+  if (!(tau > 0.0)) return;
+  char msg[320];
+  if (tau > kMaxFlickerTauMaxS) {
+    std::snprintf(msg, sizeof msg,
+                  ": %s %.4g s is beyond %.0e s (30 years); give where the flicker band ends, or leave it "
+                  "out (0) for the rule that does not use it",
+                  flag, tau, kMaxFlickerTauMaxS);
+  } else if (segments < 2) {
+    std::snprintf(msg, sizeof msg,
+                  ": %s needs 2 or more static segments of 40 samples or more (the flicker level's own "
+                  "error comes from their scatter)",
+                  flag);
+  } else if (tau < block_s) {
+    std::snprintf(msg, sizeof msg,
+                  ": %s %.4g s is shorter than the blocks (%.3g s) the flicker level is measured on; give "
+                  "where a long static run's Allan deviation has fallen to 0.81 of its floor (when unsure, "
+                  "the longer value)",
+                  flag, tau, block_s);
+  } else {
+    return;
+  }
+  throw InputError(files + msg);
+}
+
 double sample_rate(const Recording& r) {
   const auto& t = r.col("t");
   if (t.size() < 2 || !(t.back() > t.front())) return 0.0;
@@ -223,39 +252,15 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     add_random_walk(res.poses, res.segments, t0, opt.gyro_rate_random_walk, opt.accel_rate_random_walk);
   }
 
+  // The flicker band's end: lsq only (calibrate_recordings refuses it for the other methods).
   const bool lsq = opt.method == Method::kLsq;
+  const double gyro_band = lsq ? opt.gyro_flicker_tau_max_s : 0.0;
+  const double accel_band = lsq ? opt.accel_flicker_tau_max_s : 0.0;
   const double block_s = res.correlated.block_s;
-  const std::size_t c_segments = res.correlated.segments;
-  for (const auto& [flag, tau] :
-       {std::pair<const char*, double>{"--gyro-flicker-tau-max", opt.gyro_flicker_tau_max_s},
-        {"--accel-flicker-tau-max", opt.accel_flicker_tau_max_s}}) {
-    // A band that ends inside the blocks c is measured on leaves c mostly white noise there: the
-    // model cannot hold, and a too-short end gives sigmas too small.
-    if (lsq && tau > kMaxFlickerTauMaxS) {
-      char msg[240];
-      std::snprintf(msg, sizeof msg,
-                    ": %s %.4g s is beyond %.0e s (30 years); give where the flicker band ends, or leave "
-                    "it out (0) for the rule that does not use it",
-                    flag, tau, kMaxFlickerTauMaxS);
-      throw InputError(files + msg);
-    }
-    if (lsq && tau > 0.0 && c_segments < 2) {
-      throw InputError(files + ": " + flag +
-                       " needs 2 or more static segments of 40 samples or more (the flicker level's own "
-                       "error comes from their scatter)");
-    }
-    if (lsq && tau > 0.0 && tau < block_s) {
-      char msg[320];
-      std::snprintf(msg, sizeof msg,
-                    ": %s %.4g s is shorter than the blocks (%.3g s) the flicker level is measured on; give "
-                    "where a long static run's Allan deviation has fallen to 0.81 of its floor (when "
-                    "unsure, the longer value)",
-                    flag, tau, block_s);
-      throw InputError(files + msg);
-    }
-  }
-  const SensorRows grows = sensor_rows(res.poses, true, lsq ? opt.gyro_flicker_tau_max_s : 0.0, block_s);
-  const SensorRows arows = sensor_rows(res.poses, false, lsq ? opt.accel_flicker_tau_max_s : 0.0, block_s);
+  check_flicker_band(files, "--gyro-flicker-tau-max", gyro_band, block_s, res.correlated.segments);
+  check_flicker_band(files, "--accel-flicker-tau-max", accel_band, block_s, res.correlated.segments);
+  const SensorRows grows = sensor_rows(res.poses, true, gyro_band, block_s);
+  const SensorRows arows = sensor_rows(res.poses, false, accel_band, block_s);
   std::vector<std::string> notes;
   if (opt.method == Method::kLsq) {
     res.accel = lsq_fit(arows, res.poses, false, files);
@@ -266,11 +271,6 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     res.gyro = c.gyro;
     res.accel = c.accel;
     notes = c.notes;
-    if (opt.gyro_flicker_tau_max_s > 0.0 || opt.accel_flicker_tau_max_s > 0.0) {
-      notes.push_back(
-          "the flicker band's end (--gyro-flicker-tau-max / --accel-flicker-tau-max) is used by lsq "
-          "only: not in these sigmas");
-    }
   }
   for (const SensorEstimate* est : {&res.gyro, &res.accel}) {
     if (!est->matrix.allFinite() || !est->bias.allFinite()) {
@@ -324,12 +324,12 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     poses.push_back(pose);
   }
   q["poses"] = poses;
-  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s,
-                             res.correlated.gyro, res.correlated.gyro_sigma, opt.gyro_rate_random_walk,
-                             lsq ? opt.gyro_flicker_tau_max_s : 0.0);
+  q["gyro"] =
+      sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s, res.correlated.gyro,
+                     res.correlated.gyro_sigma, opt.gyro_rate_random_walk, gyro_band);
   q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units, res.correlated.block_s,
                               res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
-                              lsq ? opt.accel_flicker_tau_max_s : 0.0);
+                              accel_band);
   q["notes"] = notes;
   cal.quality = q;
   return res;

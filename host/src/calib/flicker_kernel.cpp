@@ -51,4 +51,9 @@ double flicker_difference_factor(const Pose& p1, const Pose& p2) {
   return sum / (2.0 * std::log(2.0));
 }
 
+double flicker_excess_with_level_error(double w, double c, double c_sigma, double f) {
+  const double s2 = w + (c + c_sigma) * f;
+  return c * f + (s2 > 0.0 ? f * f * c_sigma * c_sigma / s2 : 0.0);
+}
+
 }  // namespace imucal::host::calib

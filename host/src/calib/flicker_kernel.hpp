@@ -28,4 +28,14 @@ double flicker_window_kernel(double a, double b, double c, double d);
 // (independent flicker: the caller adds the two excesses).
 double flicker_difference_factor(const Pose& p1, const Pose& p2);
 
+// The flicker's share of an estimate's variance when its level c is itself an estimate (1-sigma
+// c_sigma): c F plus what c's scatter adds to the error's expected z^2 to second order
+// (E[sigma^2 / sigma_hat^2] = 1 + F^2 var(c) / sigma^4, sigma^2 = W + c F), sigma^4 taken one
+// c_sigma up so the term stays below c_sigma F where c is not resolved:
+//   c F + F^2 c_sigma^2 / (W + (c + c_sigma) F)
+// W the rest of the variance (white, walk), F the estimate's flicker per unit c (both >= 0); units:
+// those of W. Used by the multi-position gyro bias prior (session_flicker.hpp) and lsq with the
+// band's end (linear_fit.hpp).
+double flicker_excess_with_level_error(double w, double c, double c_sigma, double f);
+
 }  // namespace imucal::host::calib

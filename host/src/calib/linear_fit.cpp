@@ -144,16 +144,14 @@ SensorEstimate fit_rows(const SensorRows& rows) {
     const Eigen::Vector4d walk = (ninv * meat_walk * ninv).diagonal();
     cov += Eigen::Matrix4d(walk.asDiagonal());
     if (windows && banded) {
-      // Every term from the band: W + c U, U the flicker per unit c, + c's own error to second
-      // order, U^2 var(c) / (W + (c + sigma_c) U) (session_flicker.hpp's form; W = white + walk).
+      // Every term from the band: W + the flicker with c's own error (flicker_kernel.hpp), per
+      // unit c U; W = white + walk.
       const Eigen::Matrix4d unit = ninv * meat_flicker * ninv;
       const double c = std::max(0.0, rows[i].front().flicker_c);
       const double sc = std::max(0.0, rows[i].front().flicker_c_sigma);
       for (int j = 0; j < 4; ++j) {
-        const double u = std::max(0.0, unit(j, j)), w = cov_white(j, j) + walk(j);
-        double v = w + c * u;
-        if (sc > 0.0 && u > 0.0) v += u * u * sc * sc / (w + (c + sc) * u);
-        cov(j, j) = v;
+        const double w = cov_white(j, j) + walk(j);
+        cov(j, j) = w + flicker_excess_with_level_error(w, c, sc, std::max(0.0, unit(j, j)));
       }
     }
     for (int j = 0; j < 3; ++j) {

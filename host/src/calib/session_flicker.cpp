@@ -142,15 +142,10 @@ SessionFlicker session_flicker(const Recording& rec, const std::vector<StaticPos
       }
       var_c /= den * den;
     }
-    // The prior's excess: c F_s, plus what c's own scatter adds to the error's expected z^2
-    // (second order: E[sigma^2 / sigma_hat^2] = 1 + F_s^2 var(c) / sigma^4, sigma^2 = W + c F_s,
-    // W = var / n the white part), sigma^4 taken at c + sigma_c: sigma_0^2 = W + c F_s +
-    // F_s^2 var(c) / (W + (c + sigma_c) F_s), which stays below sigma_c F_s where c is not resolved.
+    // The prior's excess: c F_s plus c's own scatter (flicker_kernel.hpp), W = var / n the white part.
     const double white = rest.gyro_var(i) / double(rest.samples());
     const double c_sigma = std::sqrt(std::max(0.0, var_c));
-    const double s2 = white + (c + c_sigma) * out.f_session;
-    const double fv = out.f_session * out.f_session * var_c;
-    out.prior(i) = c * out.f_session + (s2 > 0.0 ? fv / s2 : 0.0);
+    out.prior(i) = flicker_excess_with_level_error(white, c, c_sigma, out.f_session);
     out.c(i) = c;
     out.c_sigma(i) = c_sigma;
     out.c_dof(i) = var_c > 0.0 ? 2.0 * c * c / var_c : 0.0;
