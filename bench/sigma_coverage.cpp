@@ -38,6 +38,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -122,7 +123,7 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     co.gyro_rate_random_walk = Eigen::Vector3d::Constant(spec.gyro.rate_random_walk);
     co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
   }
-  if (g_band_model) {  // the band's end as the continuum's (calib/flicker_band_kernel.hpp)
+  if (g_band_model) {  // the band's end as the continuum's (noise/flicker_band_kernel.hpp)
     co.gyro_flicker_tau_max_s =
         g_band_end > 0.0 ? g_band_end : sim::FlickerNoise::continuum_band_end(spec.gyro.flicker);
     co.accel_flicker_tau_max_s =
@@ -255,6 +256,53 @@ double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
 }
 std::map<std::string, IntervalGroup> g_intervals;
 std::vector<std::string> g_interval_order;
+bool g_allan_band_end = true;  // --allan-no-band-end: the plain five-term fit
+
+// Where the fit puts the flicker's band end (noise_fit.hpp) against the simulator's continuum end
+// (FlickerNoise::continuum_band_end): how often one is taken, its ratio to the truth, how often the
+// truth lies at or below the reported upper end, and the fitted B and K over the spec's.
+struct BandGroup {
+  std::size_t n = 0, taken = 0, truth_below_upper = 0;
+  std::size_t within[3] = {0, 0, 0};  // of the taken: the truth's profile deviance within 2, 4, 8
+  std::vector<double> ratio, b_ratio, k_ratio, evidence;
+};
+std::map<std::string, BandGroup> g_bands;
+std::vector<std::string> g_band_order;
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void add_band(const std::string& key, const noise::NoiseFit& fit, const sim::SensorSpec& ss) {
+  if (!g_bands.count(key)) g_band_order.push_back(key);
+  BandGroup& g = g_bands[key];
+  ++g.n;
+  g.evidence.push_back(fit.band_evidence);
+  const double truth =
+      ss.bias_instability > 0.0 ? sim::FlickerNoise::continuum_band_end(ss.noise().band) : 0.0;
+  if (fit.terms.flicker_band_end > 0.0) {
+    ++g.taken;
+    if (truth > 0.0) g.ratio.push_back(fit.terms.flicker_band_end / truth);
+    g.truth_below_upper += truth > 0.0 && truth <= fit.flicker_band_end_upper;
+    // The profile at the truth (log-interpolated; beyond the grid: the last point's).
+    const auto& grid = fit.band_grid;
+    const auto& dev = fit.band_deviance;
+    double at = dev.empty() ? 0.0 : truth >= grid.back() ? dev.back() : dev.front();
+    for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+      if (truth >= grid[i] && truth < grid[i + 1]) {
+        const double w = std::log(truth / grid[i]) / std::log(grid[i + 1] / grid[i]);
+        at = dev[i] + w * (dev[i + 1] - dev[i]);
+      }
+    }
+    const double thr[3] = {2.0, 4.0, 8.0};
+    for (int k = 0; k < 3; ++k) g.within[k] += at <= thr[k];
+  }
+  if (ss.bias_instability > 0.0) g.b_ratio.push_back(fit.terms.bias_instability / ss.bias_instability);
+  if (ss.rate_random_walk > 0.0) g.k_ratio.push_back(fit.terms.random_walk / ss.rate_random_walk);
+}
 
 // truth: the term; dev_scaled: the true deviation at the reading's tau times the reading's scale
 // (sqrt(tau) for N, 1 / 0.664 for B, sqrt(3 / tau) for K), what the interval is the interval of.
@@ -296,9 +344,12 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         v = an.next();
         if (lsb > 0.0) v = lsb * std::round(v / lsb);
       }
-      const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0);
+      noise::FitRange range;
+      range.band_end = g_allan_band_end;
+      const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0, range);
       const noise::SlopeReadings r = noise::slope_readings(fit);
       const std::string p = preset + " | allan reading | " + (sensor == 0 ? "gyro " : "accel ");
+      add_band(preset + (sensor == 0 ? " | gyro" : " | accel"), fit, ss);
       // N of the output: a rate rounded to its LSB carries the rounding as white rate noise
       // (lsb^2 / 12 per sample, N_q^2 = lsb^2 tau0 / 12), the white level a filter of this output
       // sees and the -1/2 line measures (IEEE 952's Q, slope -1, is an angle output's rounding).
@@ -347,6 +398,8 @@ int main(int argc, char** argv) {
     } else if (s == "--allan-only" && a + 1 < argc) {
       allan_hours = std::atof(argv[++a]);
       rig_only = mp_only = true;  // neither rig nor multi-position
+    } else if (s == "--allan-no-band-end") {
+      g_allan_band_end = false;
     } else if (s == "--no-walk-model") {
       g_walk_model = false;
     } else if (s == "--band-model") {
@@ -446,6 +499,27 @@ int main(int argc, char** argv) {
                   p2, 100.0 * double(g.on_slope) / double(g.n), g.sum_ratio / double(g.n),
                   100.0 * double(g.dev_in1) / double(g.n), 100.0 * double(g.dev_in2) / double(g.n),
                   100.0 * double(g.slope_in1) / ns, 100.0 * double(g.slope_in2) / ns, ok ? "ok" : "OUT");
+    }
+  }
+  if (!g_band_order.empty()) {
+    std::printf(
+        "\nflicker band end of the fit (noise_fit.hpp) against the simulator's continuum end; B, K: the\n"
+        "fit's terms over the spec's (medians); truth<=upper: of the records with a band end taken\n");
+    std::printf("%-40s %5s %8s %10s %12s %9s %9s %12s %12s\n", "preset | sensor", "n", "taken%", "end/true",
+                "truth<=upp%", "B/spec", "K/spec", "med evidence", "p90 evidence");
+    std::printf("(then: %% of the taken whose truth lies within 2 / 4 / 8 of the best deviance)\n");
+    for (const auto& key : g_band_order) {
+      const BandGroup& g = g_bands[key];
+      std::vector<double> ev = g.evidence;
+      std::sort(ev.begin(), ev.end());
+      std::printf("%-40s %5zu %8.1f %10.3f %12.1f %9.3f %9.3f %12.2f %12.2f\n", key.c_str(), g.n,
+                  100.0 * double(g.taken) / double(g.n), median_of(g.ratio),
+                  100.0 * double(g.truth_below_upper) / double(std::max<std::size_t>(g.taken, 1)),
+                  median_of(g.b_ratio), median_of(g.k_ratio), median_of(g.evidence),
+                  ev.empty() ? 0.0 : ev[ev.size() * 9 / 10]);
+      const double nt = double(std::max<std::size_t>(g.taken, 1));
+      std::printf("%-40s %5s %8.1f %8.1f %8.1f\n", "", "", 100.0 * double(g.within[0]) / nt,
+                  100.0 * double(g.within[1]) / nt, 100.0 * double(g.within[2]) / nt);
     }
   }
   return 0;

@@ -7,7 +7,7 @@
 #                                                                                 fast_float
 #   model       the calibration and model JSON files, blob files                  io, runtime
 #   sim         the simulated IMU (Table 5.1), scenarios                          io, model
-#   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, Ceres
+#   calib       six-position, rate test, least squares, multi-position, Ferraris  io, model, noise, Ceres
 #   noise       Allan deviations and the noise fit                                io
 #   protocol    test protocols (JSON), matched to a recording, truth columns      io, model, calib
 #   train       the network trainer                                               io, model, sim, calib
@@ -45,7 +45,7 @@ imucal_host_module(io DEPS imucal::common Eigen3::Eigen nlohmann_json::nlohmann_
                       Threads::Threads)
 imucal_host_module(model DEPS imucal::io imucal::runtime)
 imucal_host_module(sim DEPS imucal::io imucal::model)
-imucal_host_module(calib DEPS imucal::io imucal::model Ceres::ceres)
+imucal_host_module(calib DEPS imucal::io imucal::model imucal::noise Ceres::ceres)
 imucal_host_module(noise DEPS imucal::io)
 imucal_host_module(protocol DEPS imucal::io imucal::model imucal::calib)
 imucal_host_module(train DEPS imucal::io imucal::model imucal::sim imucal::calib)

@@ -15,6 +15,7 @@ set(IMUCAL_TEST_LINKS
   align_clock_test                   imucal::align imucal::sim
   align_train_evaluate_test          imucal::align imucal::sim nlohmann_json::nlohmann_json
   align_twistnsync_ext_test          nlohmann_json::nlohmann_json
+  allan_band_end_cli_test            nlohmann_json::nlohmann_json
   allan_cli_ext_test                 imucal::sim
   allan_column_reader_test           imucal::io
   allan_confidence_ext_test          imucal::noise
@@ -57,6 +58,7 @@ set(IMUCAL_TEST_LINKS
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json
   lsq_flicker_kernel_test            imucal::calib
+  model_edf_test                     imucal::noise imucal::sim
   multi_position_common_offset_test  imucal::calib imucal::sim
   multi_position_correlated_residuals_test imucal::calib imucal::sim
   multi_position_direction_dof_test  imucal::calib

@@ -1,4 +1,4 @@
-// The band-limited flicker's window kernel (calib/flicker_band_kernel.hpp):
+// The band-limited flicker's window kernel (noise/flicker_band_kernel.hpp):
 //   1. the closed form against a direct double integral of E1(|t - s| / tau_max) (a product grid
 //      whose t and s nodes are offset by a quarter cell, so the integrable log singularity at t = s
 //      is never sampled);
@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "calib/flicker_band_kernel.hpp"
 #include "calib/flicker_kernel.hpp"
+#include "noise/flicker_band_kernel.hpp"
 #include "sim/noise.hpp"
 
 using namespace imucal::host;
@@ -49,15 +49,15 @@ TEST_CASE("flicker band kernel: the closed form is the double integral of E1", "
   for (const Case& k :
        {Case{0, 10, 30, 50}, Case{0, 20, 20, 40}, Case{200, 260, 0, 30}, Case{0, 400, 100, 700}}) {
     INFO(k.a << ".." << k.b << " and " << k.c << ".." << k.d);
-    const double closed = calib::flicker_band_window_kernel(k.a, k.b, k.c, k.d, tau);
+    const double closed = noise::flicker_band_window_kernel(k.a, k.b, k.c, k.d, tau);
     CHECK(closed == Approx(e1_integral(k.a, k.b, k.c, k.d, tau, 1500)).epsilon(2e-3));
-    CHECK(closed == Approx(calib::flicker_band_window_kernel(k.c, k.d, k.a, k.b, tau)).epsilon(1e-12));
+    CHECK(closed == Approx(noise::flicker_band_window_kernel(k.c, k.d, k.a, k.b, tau)).epsilon(1e-12));
   }
   // Overlapping windows (the log singularity is integrable; the offset grid never hits it).
-  CHECK(calib::flicker_band_window_kernel(0, 20, 10, 30, tau) ==
+  CHECK(noise::flicker_band_window_kernel(0, 20, 10, 30, tau) ==
         Approx(e1_integral(0, 20, 10, 30, tau, 3000)).epsilon(3e-3));
-  CHECK(std::isnan(calib::flicker_band_window_kernel(0, 0, 1, 2, tau)));
-  CHECK(std::isnan(calib::flicker_band_window_kernel(0, 1, 1, 2, 0.0)));
+  CHECK(std::isnan(noise::flicker_band_window_kernel(0, 0, 1, 2, tau)));
+  CHECK(std::isnan(noise::flicker_band_window_kernel(0, 1, 1, 2, 0.0)));
 }
 
 TEST_CASE("flicker band kernel: far inside the band it is the 1/f kernel plus ln tau_max - gamma",
@@ -66,7 +66,7 @@ TEST_CASE("flicker band kernel: far inside the band it is the 1/f kernel plus ln
   // The O(|t - s| / tau_max) remainder is < 1e-6 here; short windows also test g's series.
   const double tau = 1e8;
   for (const auto& w : std::vector<std::pair<double, double>>{{0, 10}, {30, 70}, {5, 12}}) {
-    const double band = calib::flicker_band_window_kernel(0, 10, w.first, w.second, tau);
+    const double band = noise::flicker_band_window_kernel(0, 10, w.first, w.second, tau);
     const double log = calib::flicker_window_kernel(0, 10, w.first, w.second);
     CHECK(band - log == Approx(std::log(tau) - gamma).margin(2e-6));
   }
@@ -74,13 +74,13 @@ TEST_CASE("flicker band kernel: far inside the band it is the 1/f kernel plus ln
 
 TEST_CASE("flicker band kernel: its Allan variance is the floor inside the band and falls beyond",
           "[sigma][flicker]") {
-  CHECK(calib::flicker_band_allan_ratio(0.01, 100.0) == Approx(1.0).margin(1e-3));
-  CHECK(calib::flicker_band_allan_ratio(10.0, 100.0) == Approx(0.954).margin(2e-3));
-  CHECK(calib::flicker_band_allan_ratio(100.0, 100.0) == Approx(0.655).margin(2e-3));
-  CHECK(calib::flicker_band_allan_ratio(500.0, 100.0) < 0.25);
+  CHECK(noise::flicker_band_allan_ratio(0.01, 100.0) == Approx(1.0).margin(1e-3));
+  CHECK(noise::flicker_band_allan_ratio(10.0, 100.0) == Approx(0.954).margin(2e-3));
+  CHECK(noise::flicker_band_allan_ratio(100.0, 100.0) == Approx(0.655).margin(2e-3));
+  CHECK(noise::flicker_band_allan_ratio(500.0, 100.0) < 0.25);
   // Scale-free: the ratio depends on tau / tau_max only.
-  CHECK(calib::flicker_band_allan_ratio(3.0, 30.0) ==
-        Approx(calib::flicker_band_allan_ratio(10.0, 100.0)).epsilon(1e-9));
+  CHECK(noise::flicker_band_allan_ratio(3.0, 30.0) ==
+        Approx(noise::flicker_band_allan_ratio(10.0, 100.0)).epsilon(1e-9));
 }
 
 TEST_CASE("flicker band kernel: the simulator's pole sum has the continuum's window variances",
@@ -95,8 +95,8 @@ TEST_CASE("flicker band kernel: the simulator's pole sum has the continuum's win
   for (const auto& x : win)
     for (const auto& y : win)
       predicted_mean +=
-          h * calib::flicker_band_window_kernel(x.first, x.second, y.first, y.second, tau_max) / 144.0;
-  const double predicted_one = h * calib::flicker_band_window_kernel(win[3].first, win[3].second,
+          h * noise::flicker_band_window_kernel(x.first, x.second, y.first, y.second, tau_max) / 144.0;
+  const double predicted_one = h * noise::flicker_band_window_kernel(win[3].first, win[3].second,
                                                                      win[3].first, win[3].second, tau_max);
   const int records = 600;
   double mean2 = 0.0, one2 = 0.0;

@@ -7,7 +7,7 @@
 //      poses, here the rate test's interleaved reversals (cw 45 s, ccw 90, cw 90, ccw 90, cw 45).
 //   2. The bias keeps the larger of the independent and the common excess (the rows without
 //      windows give the same bias 1-sigma); c = 0 leaves white noise alone.
-//   3. With the band's end (flicker_tau_max, calib/flicker_band_kernel.hpp) the bias of this
+//   3. With the band's end (flicker_tau_max, noise/flicker_band_kernel.hpp) the bias of this
 //      balanced design is the sample-weighted mean of every window: its variance is then
 //      var / N + h sum_j sum_l m_j m_l k_band(j, l), m_j = n_j / N, h = c / (2 ln 2); with c's
 //      1-sigma s given, + U^2 s^2 / (W + (c + s) U) (W the white part, U the flicker per unit c).
@@ -16,9 +16,9 @@
 #include <cmath>
 #include <vector>
 
-#include "calib/flicker_band_kernel.hpp"
 #include "calib/flicker_kernel.hpp"
 #include "calib/linear_fit.hpp"
+#include "noise/flicker_band_kernel.hpp"
 
 using namespace imucal::host;
 
@@ -148,7 +148,7 @@ TEST_CASE("lsq: with the flicker band's end the bias 1-sigma is the banded mean'
   for (const auto& a : all)
     for (const auto& b : all)
       flicker += (a.second - a.first) / total * (b.second - b.first) / total *
-                 calib::flicker_band_window_kernel(a.first, a.second, b.first, b.second, kTauMax);
+                 noise::flicker_band_window_kernel(a.first, a.second, b.first, b.second, kTauMax);
   const double expect = std::sqrt(kVar / (total * kRate) + kC / (2.0 * std::log(2.0)) * flicker);
   for (int i = 0; i < 3; ++i) {
     INFO("output " << i);

@@ -35,7 +35,8 @@ TEST_CASE("chi-squared CDF and quantile", "[allan][edf]") {
 TEST_CASE("Howe's edf: closed-form values", "[allan][edf]") {
   // White FM, N = 1001, m = 128: (3000/256 - 2*999/1001) * 4 m^2 / (4 m^2 + 5) = 9.7222
   CHECK(oadev_edf(1001, 128, 0) == Approx(9.7222).epsilon(1e-4));
-  CHECK(oadev_edf(1001, 1, -1) == 1.0);  // 2(N-2)/(2.3N-4.9) = 0.87, floored at 1
+  CHECK(oadev_edf(1001, 1, -1) ==
+        Approx(2.0 * 999.0 * 999.0 / (2.3 * 1001.0 - 4.9)).epsilon(1e-12));  // 868.8
   CHECK(oadev_edf(1001, 10, -1) == Approx(5.0 * 1001.0 * 1001.0 / (40.0 * 1031.0)).epsilon(1e-12));
   CHECK(oadev_edf(1001, 100, 2) == Approx(1002.0 * 801.0 / (2.0 * 901.0)).epsilon(1e-12));
   CHECK(oadev_edf(1001, 400, -2) >= 1.0);

@@ -91,6 +91,30 @@ TEST_CASE("the fit recovers all five terms from an exact model curve", "[noise_f
   CHECK(f.terms.random_walk == Approx(t.random_walk).epsilon(1e-6));
   CHECK(f.terms.ramp == Approx(t.ramp).epsilon(1e-6));
   CHECK(f.rms_rel_residual < 1e-8);
+  CHECK(f.terms.flicker_band_end == 0.0);  // 1/f to the longest tau: no band end taken
+  CHECK(f.band_searched);
+}
+
+TEST_CASE("the fit finds where the flicker's band ends on an exact curve", "[noise_fit]") {
+  NoiseTerms t;
+  t.white = 3e-4;
+  t.bias_instability = 5e-5;
+  t.random_walk = 1e-7;
+  for (double end : {100.0, 300.0}) {  // 216x and 72x shorter than the record
+    t.flicker_band_end = end;
+    const NoiseFit f = fit_noise_points(model_points(t, 4320001, 0.005));  // 6 h at 200 Hz
+    INFO("end " << end << ": fitted " << f.terms.flicker_band_end << " (upper " << f.flicker_band_end_upper
+                << ", evidence " << f.band_evidence << "), B " << f.terms.bias_instability << ", K "
+                << f.terms.random_walk);
+    CHECK(f.terms.flicker_band_end == Approx(end).epsilon(0.03));
+    CHECK(f.flicker_band_end_upper > end);
+    CHECK(f.terms.bias_instability == Approx(t.bias_instability).epsilon(0.01));
+    CHECK(f.terms.white == Approx(t.white).epsilon(1e-3));
+    CHECK(f.terms.random_walk == Approx(t.random_walk).epsilon(0.1));
+    // The plain five terms cannot follow the fall below the floor.
+    std::vector<AllanCurvePoint> pts = model_points(t, 4320001, 0.005);
+    CHECK(fit_noise_points(pts, 0, false).rms_rel_residual > 10.0 * f.rms_rel_residual);
+  }
 }
 
 TEST_CASE("terms absent from the curve come out exactly zero", "[noise_fit]") {
@@ -122,6 +146,8 @@ TEST_CASE("the fit recovers N, B and K from a synthetic 6 h record", "[noise_fit
     CHECK(f.terms.bias_instability == Approx(B).epsilon(0.05));
     CHECK(f.terms.random_walk == Approx(K).epsilon(0.5));  // few clusters at tau > 1000 s
     CHECK(f.rms_rel_residual < 0.2);
+    INFO("band evidence " << f.band_evidence);
+    CHECK(f.terms.flicker_band_end == 0.0);  // the poles reach 10^5 s: no end within 6 h
   }
 }
 

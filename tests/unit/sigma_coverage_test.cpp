@@ -5,7 +5,7 @@
 //      of the simulator's noise (white + flicker + random walk) over 300 segments: ratio within
 //      0.8..1.25 (the Monte Carlo variance has ~8 % 1-sigma), while s^2 / n alone gives ~0.4;
 //   2. six-position and lsq (also given the flicker band's end: the simulator's, as the continuum's,
-//      calib/flicker_band_kernel.hpp) on the mpu6050-class preset (flicker 20 deg/h, 8x its white
+//      noise/flicker_band_kernel.hpp) on the mpu6050-class preset (flicker 20 deg/h, 8x its white
 //      mean over a hold) over 6 seeds: the median |error| / sigma of the gyro bias and scale within 0.3..1.5
 //      (Gaussian: 0.674; the sample median of 18 has a 1-sigma of ~0.2);
 //   3. multi-position gyro bias over 6 seeds: median |z| within 0.2..1.8 (was ~2000 when the

@@ -9,9 +9,9 @@
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
-#include "calib/flicker_band_kernel.hpp"
 #include "calib/random_walk_noise.hpp"
 #include "io/errors.hpp"
+#include "noise/flicker_band_kernel.hpp"
 
 namespace imucal::host::calib {
 namespace {
@@ -33,7 +33,7 @@ std::string file_list(const std::vector<Recording>& recs) {
 // blocks' length block_s, is then lifted to the band's floor (c / its Allan ratio at block_s).
 SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s) {
   const double lift = flicker_tau_max_s > 0.0 && block_s > 0.0
-                          ? 1.0 / flicker_band_allan_ratio(block_s, flicker_tau_max_s)
+                          ? 1.0 / noise::flicker_band_allan_ratio(block_s, flicker_tau_max_s)
                           : 1.0;
   SensorRows rows;
   for (const auto& p : poses) {
@@ -98,7 +98,7 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
     j["sigma"]["from"] =
         "white + flicker with its band ending at flicker_tau_max_s (given: --gyro-flicker-tau-max / "
         "--accel-flicker-tau-max): every term, the bias included, from where the poses' segments lie "
-        "(calib/flicker_band_kernel.hpp), the pose means' excess as that flicker, its level lifted from "
+        "(noise/flicker_band_kernel.hpp), the pose means' excess as that flicker, its level lifted from "
         "the blocks' length to the band's floor, and the level's own error paid for "
         "(correlated_excess.variance_sigma; calib/linear_fit.hpp); 0 = not estimated";
     j["sigma"]["flicker_tau_max_s"] = flicker_tau_max_s;

@@ -5,8 +5,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "calib/flicker_band_kernel.hpp"
 #include "calib/flicker_kernel.hpp"
+#include "noise/flicker_band_kernel.hpp"
 
 namespace imucal::host::calib {
 namespace {
@@ -63,8 +63,9 @@ bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat, bool* 
       m(a) = all[idx[a]].w.samples / total;
       for (std::size_t b = 0; b < n; ++b) {
         const FitWindow &wa = all[idx[a]].w, &wb = all[idx[b]].w;
-        k(a, b) = *banded ? flicker_band_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end, tau_max)
-                          : flicker_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end);
+        k(a, b) = *banded
+                      ? noise::flicker_band_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end, tau_max)
+                      : flicker_window_kernel(wa.t_start, wa.t_end, wb.t_start, wb.t_end);
       }
     }
     const double kappa = *banded ? 0.0 : c * m.squaredNorm() / h - m.dot(k * m);

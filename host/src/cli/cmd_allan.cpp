@@ -30,9 +30,14 @@ void register_allan(CLI::App& app) {
       "Gaps are refused (a step of t outside 0.5..1.5 x the mean, or dropped samples in a counter);\n"
       "so is a moving record (--allow-motion). Beside the fit: the IEEE 952 slope readings (N on the\n"
       "-1/2 line at 1 s, B = flat minimum / 0.664, K on the +1/2 line at 3 s) with 68.3 % chi-squared\n"
-      "intervals (Howe's edf): the term's interval only where the curve has the line's slope,\n"
+      "intervals (the fitted model's exact edf): the term's interval only where the curve has the line's "
+      "slope,\n"
       "resolved by its clusters (else the reading is a bound, printed \"<=\"); taus inside the\n"
-      "sensor's filter band are left out (--filter-hz).\n"
+      "sensor's filter band are left out (--filter-hz). The fit also looks for where the flicker's\n"
+      "band ends (the curve falls again below the bias-instability floor): reported as\n"
+      "noise_fit.<axis>.flicker_band, with the longest end the curve allows, the value for\n"
+      "calibrate --method lsq --gyro-flicker-tau-max / --accel-flicker-tau-max; it takes a record\n"
+      "some 50x longer than the end (--no-band-end: the plain five terms).\n"
       "Runs on every core (a csv from 32 MiB is read on two); IMUCAL_THREADS=N sets the count, 1 for\n"
       "one thread: the results are the same bit for bit.\n"
       "Example: imucal allan --format column -i PHASE.DAT --data-type angle --tau0 1 --taus all\n"
@@ -86,6 +91,8 @@ void register_allan(CLI::App& app) {
   cmd->add_flag("--allow-motion", args->allow_motion,
                 "analyse a recording that is not static (several labels, rotation labels, gyro 1 s means\n"
                 "moving > 2 deg/s or accel > 0.3 m/s^2), with a warning; refused without it");
+  cmd->add_flag("--no-band-end", args->no_band_end,
+                "fit the plain five terms, the flicker 1/f to every tau (no search for where its band ends)");
   cmd->add_option("--filter-hz", args->filter_hz,
                   "the sensor's low-pass (anti-aliasing / digital filter) bandwidth, Hz: taus below 10 / F\n"
                   "are left out of the fit (default: detected from short taus below the white-noise line)")

@@ -155,6 +155,7 @@ AllanOutput run_allan(const AllanPipelineOptions& a) {
   opt.fit = !a.no_fit;
   opt.fit_range.filter_hz = a.filter_hz;
   opt.fit_range.tau_min_s = a.fit_tau_min;
+  opt.fit_range.band_end = !a.no_band_end;
   opt.deviations = requested_deviations(a.deviations, opt.deviations);
   if ((!a.kalibr.empty()) && a.no_fit) throw InputError("--kalibr needs the noise fit (drop --no-fit)");
   AllanInputOptions in = a.in;

@@ -27,6 +27,7 @@ struct AllanPipelineOptions {
   std::string taus = "octave";          // octave | decade | all | a comma list of taus in s
   std::vector<std::string> deviations;  // oadev adev mdev hdev ohdev tdev totdev (empty: oadev)
   bool no_fit = false;
+  bool no_band_end = false;                      // --no-band-end: the plain five-term fit
   bool allow_motion = false;                     // --allow-motion
   double filter_hz = 0.0;                        // --filter-hz, Hz (0: not given)
   double fit_tau_min = -1.0;                     // --fit-tau-min, s (< 0: not given)

@@ -60,26 +60,40 @@ void write_allan_plot(const std::string& png_path, const AllanRun& run) {
     plot << "plot " << quoted(data.string()) << " using 1:2 with points pt 7 ps 0.6 lc rgb '#1f77b4' title "
          << quoted(name(s.deviation));
     if (ax.fit && s.deviation != Deviation::tdev && tmax > 0.0) {
+      // The fit and each term, sampled on 120 log-spaced taus (the B term of a band that ends has no
+      // closed form for gnuplot): columns tau, total, Q, N, B, K, R (deviations).
       const NoiseTerms& t = ax.fit->terms;
-      const double c[5] = {3 * t.quantization * t.quantization, t.white * t.white,
-                           2 * std::log(2.0) / M_PI * t.bias_instability * t.bias_instability,
-                           t.random_walk * t.random_walk / 3, t.ramp * t.ramp / 2};
-      const char* label[5] = {"Q (quantisation)", "N (white)", "B (bias instab., floor 0.664 B)",
-                              "K (random walk)", "R (ramp)"};
-      const char* power[5] = {"x**-2", "x**-1", "1", "x", "x**2"};
-      const char* colour[5] = {"#9467bd", "#2ca02c", "#ff7f0e", "#d62728", "#8c564b"};
-      std::ostringstream total;
-      total << "sqrt(0";
-      for (int k = 0; k < 5; ++k) {
-        total << "+" << format_number(c[k]) << "*" << power[k];
+      NoiseTerms only[5];
+      only[0].quantization = t.quantization;
+      only[1].white = t.white;
+      only[2].bias_instability = t.bias_instability;
+      only[2].flicker_band_end = t.flicker_band_end;
+      only[3].random_walk = t.random_walk;
+      only[4].ramp = t.ramp;
+      const fs::path model = job.path("model" + std::to_string(a) + ".dat");
+      std::ofstream md(model);
+      const double lo = tmin / 1.5, hi = tmax * 1.5;
+      for (int i = 0; i <= 120; ++i) {
+        const double tau = lo * std::pow(hi / lo, i / 120.0);
+        md << format_number(tau) << ' ' << format_number(std::sqrt(model_avar(t, tau)));
+        for (const NoiseTerms& o : only) md << ' ' << format_number(std::sqrt(model_avar(o, tau)));
+        md << '\n';
       }
-      total << ")";
-      gp << "set xrange [" << format_number(tmin / 1.5) << ":" << format_number(tmax * 1.5) << "]\n"
+      md.close();
+      const bool term_on[5] = {t.quantization > 0.0, t.white > 0.0, t.bias_instability > 0.0,
+                               t.random_walk > 0.0, t.ramp > 0.0};
+      const std::string b_label = t.flicker_band_end > 0.0
+                                      ? "B (bias instab., floor 0.664 B; band ends at " +
+                                            format_number(std::round(t.flicker_band_end)) + " s)"
+                                      : std::string("B (bias instab., floor 0.664 B)");
+      const std::string label[5] = {"Q (quantisation)", "N (white)", b_label, "K (random walk)", "R (ramp)"};
+      const char* colour[5] = {"#9467bd", "#2ca02c", "#ff7f0e", "#d62728", "#8c564b"};
+      gp << "set xrange [" << format_number(lo) << ":" << format_number(hi) << "]\n"
          << "set yrange [*:*]\n";
-      plot << ", " << total.str() << " with lines lw 2 lc rgb '#000000' title 'fit'";
+      plot << ", " << quoted(model.string()) << " using 1:2 with lines lw 2 lc rgb '#000000' title 'fit'";
       for (int k = 0; k < 5; ++k) {
-        if (c[k] <= 0.0) continue;
-        plot << ", sqrt(" << format_number(c[k]) << "*" << power[k] << ") with lines dt 2 lw 1.5 lc rgb '"
+        if (!term_on[k]) continue;
+        plot << ", " << quoted(model.string()) << " using 1:" << k + 3 << " with lines dt 2 lw 1.5 lc rgb '"
              << colour[k] << "' title " << quoted(label[k]);
       }
       // Keep the dashed asymptotes from stretching the y range: clamp it to the data.

@@ -39,11 +39,24 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
                               {"rms_rel_residual", f.rms_rel_residual},
                               {"fitted_to", "oadev"}};
   j["weights"] = "edf/2: Howe's OADEV edf (NIST SP 1065 Table 5) for the model's dominant noise type";
+  j["curve_edf"] = "exact OADEV edf of the fitted model (its mixture of types, a flicker band end included)";
   j["tau_cut"] = f.tau_cut;
   j["cut"] = f.cut_reason.empty() ? "none" : f.cut_reason;
   j["cut_note"] = f.cut_note;
   j["points_excluded"] = f.points.size() - f.used_points();
   j["pinned_at_zero"] = strings(pinned_terms(f.terms));
+  // Where the flicker's band ends (the B term's Allan variance falls to 0.655 of its floor at
+  // end_s): null when the curve shows none; end_upper_s the longest end it still allows (null:
+  // beyond 10x the longest tau), the value to give calibrate's --gyro/--accel-flicker-tau-max.
+  const bool banded = f.terms.flicker_band_end > 0.0;
+  j["flicker_band"] = {
+      {"end_s", banded ? nlohmann::ordered_json(f.terms.flicker_band_end) : nlohmann::ordered_json()},
+      {"end_upper_s", banded ? number_or_null(f.flicker_band_end_upper) : nlohmann::ordered_json()},
+      {"searched", f.band_searched},
+      {"evidence", f.band_evidence},
+      {"evidence_needed", kFlickerBandEvidence},
+      {"note", banded ? "B is the flicker's floor before its band ends (the curve never reaches it)"
+                      : "no band end seen: B is 1/f to the longest tau"}};
   j["warnings"] = strings(fit_warnings(a));
   nlohmann::ordered_json c;
   for (const char* k : {"tau", "oadev", "oadev_lo", "oadev_hi", "edf", "alpha", "used"})

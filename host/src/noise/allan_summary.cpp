@@ -1,6 +1,7 @@
 // Console summary of an Allan run; see allan_summary.hpp.
 #include "noise/allan_summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -63,6 +64,21 @@ std::string allan_summary(const AllanRun& run) {
     term_line(o, "N", f.terms.white, a.readings.white, NoiseTerm::white, kind, "-1/2 line at 1 s");
     term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability,
               kind, "flat minimum / 0.664");
+    if (f.terms.flicker_band_end > 0.0) {
+      const bool bounded = std::isfinite(f.flicker_band_end_upper);
+      o << "    flicker band ends near " << num(f.terms.flicker_band_end)
+        << " s (the longest end the curve allows: "
+        << (bounded ? num(f.flicker_band_end_upper) + " s" : std::string("beyond 10x the longest tau"))
+        << "; B is the floor before it)";
+      if (bounded && kind != SensorKind::generic) {
+        o << "; for calibrate --method lsq: --" << (kind == SensorKind::gyro ? "gyro" : "accel")
+          << "-flicker-tau-max " << num(f.flicker_band_end_upper);
+      }
+      o << "\n";
+    } else if (f.band_searched) {
+      o << "    flicker band end: none seen up to tau " << num(f.last_used().tau)
+        << " s (a longer record shows where it ends)\n";
+    }
     term_line(o, "K", f.terms.random_walk, a.readings.random_walk, NoiseTerm::random_walk, kind,
               "+1/2 line at 3 s");
     const TermUnits q = term_units(NoiseTerm::quantization, kind), r = term_units(NoiseTerm::ramp, kind);

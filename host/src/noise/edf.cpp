@@ -20,7 +20,8 @@ double oadev_edf(std::size_t n_phase, std::size_t m_factor, int alpha) {
       break;
     }
     case -1:
-      edf = m_factor == 1 ? 2.0 * (N - 2.0) / (2.3 * N - 4.9) : 5.0 * N * N / (4.0 * m * (N + 3.0 * m));
+      edf = m_factor == 1 ? 2.0 * (N - 2.0) * (N - 2.0) / (2.3 * N - 4.9)
+                          : 5.0 * N * N / (4.0 * m * (N + 3.0 * m));
       break;
     case -2:
       edf = (N - 2.0) / m * ((N - 1.0) * (N - 1.0) - 3.0 * m * (N - 1.0) + 4.0 * m * m) /
@@ -34,9 +35,12 @@ double oadev_edf(std::size_t n_phase, std::size_t m_factor, int alpha) {
 }
 
 int dominant_alpha(const NoiseTerms& t, double tau) {
+  NoiseTerms flicker;
+  flicker.bias_instability = t.bias_instability;
+  flicker.flicker_band_end = t.flicker_band_end;
   const double c[5] = {3.0 * t.quantization * t.quantization / (tau * tau), t.white * t.white / tau,
-                       model_avar(NoiseTerms{0.0, 0.0, t.bias_instability, 0.0, 0.0}, tau),
-                       t.random_walk * t.random_walk * tau / 3.0, t.ramp * t.ramp * tau * tau / 2.0};
+                       model_avar(flicker, tau), t.random_walk * t.random_walk * tau / 3.0,
+                       t.ramp * t.ramp * tau * tau / 2.0};
   static constexpr int kAlpha[5] = {2, 0, -1, -2, -2};
   const auto at = std::max_element(c, c + 5) - c;
   return c[at] > 0.0 ? kAlpha[at] : 0;

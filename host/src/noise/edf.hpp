@@ -5,7 +5,7 @@
 //   alpha  2 white PM   (quantisation Q): edf = (N+1)(N-2m) / (2(N-m))
 //   alpha  1 flicker PM:                  edf = exp(sqrt(ln((N-1)/(2m)) ln((2m+1)(N-1)/4)))
 //   alpha  0 white FM   (white N):        edf = (3(N-1)/(2m) - 2(N-2)/N) 4m^2 / (4m^2 + 5)
-//   alpha -1 flicker FM (bias inst. B):   edf = 2(N-2) / (2.3N - 4.9) for m = 1,
+//   alpha -1 flicker FM (bias inst. B):   edf = 2(N-2)^2 / (2.3N - 4.9) for m = 1,
 //                                               5N^2 / (4m(N+3m)) otherwise
 //   alpha -2 random-walk FM (K, and the ramp R): edf = (N-2)/m ((N-1)^2 - 3m(N-1) + 4m^2) / (N-3)^2
 // An Allan variance estimate s^2 with edf nu has nu s^2 / sigma^2 ~ chi^2(nu), so its relative

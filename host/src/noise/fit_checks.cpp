@@ -63,7 +63,8 @@ std::vector<std::string> fit_warnings(const AxisResult& a) {
                 with_unit(a.readings.white->lo, NoiseTerm::white, kind) + ", " +
                 with_unit(a.readings.white->hi, NoiseTerm::white, kind) + "]");
   }
-  if (a.readings.bias_instability && f.terms.bias_instability > 0.0 &&
+  // With a band end the fitted B is the floor the curve never reaches: above the minimum's reading.
+  if (a.readings.bias_instability && f.terms.bias_instability > 0.0 && !(f.terms.flicker_band_end > 0.0) &&
       disagrees(f.terms.bias_instability, *a.readings.bias_instability)) {
     const SlopeReading& r = *a.readings.bias_instability;
     w.push_back("fitted B " + with_unit(f.terms.bias_instability, NoiseTerm::bias_instability, kind) +

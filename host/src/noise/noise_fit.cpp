@@ -1,13 +1,17 @@
 // Weighted NNLS fit of the IEEE Std 952 five-term model; see noise_fit.hpp.
 #include "noise/noise_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "io/errors.hpp"
 #include "noise/deviation.hpp"
 #include "noise/edf.hpp"
 #include "noise/filter_region.hpp"
+#include "noise/flicker_band_kernel.hpp"
+#include "noise/model_edf.hpp"
 #include "noise/nnls.hpp"
 #include "noise/tau_grid.hpp"
 
@@ -25,9 +29,10 @@ void basis(double tau, double* row) {
 }  // namespace
 
 double model_avar(const NoiseTerms& t, double tau) {
+  const double band = t.flicker_band_end > 0.0 ? flicker_band_allan_ratio(tau, t.flicker_band_end) : 1.0;
   return 3.0 * t.quantization * t.quantization / (tau * tau) + t.white * t.white / tau +
-         kBiasFactor * t.bias_instability * t.bias_instability + t.random_walk * t.random_walk * tau / 3.0 +
-         t.ramp * t.ramp * tau * tau / 2.0;
+         kBiasFactor * t.bias_instability * t.bias_instability * band +
+         t.random_walk * t.random_walk * tau / 3.0 + t.ramp * t.ramp * tau * tau / 2.0;
 }
 
 std::vector<std::size_t> fit_factors(std::size_t n_phase) {
@@ -89,37 +94,40 @@ NoiseFit fit_noise_oadev(const std::vector<DevPoint>& oadev, std::size_t N, doub
   }
   const FitCut cut = fit_cut(pts, range);
   for (auto& p : pts) p.used = p.tau >= cut.tau_cut;
-  NoiseFit fit = fit_noise_points(std::move(pts), N);
+  NoiseFit fit = fit_noise_points(std::move(pts), N, range.band_end);
   fit.tau_cut = cut.tau_cut;
   fit.cut_reason = cut.reason;
   fit.cut_note = cut.note;
   return fit;
 }
 
-NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase) {
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all[i].used) idx.push_back(i);
-  if (idx.size() < 5) {
-    throw InputError("noise fit: only " + std::to_string(idx.size()) +
-                     " Allan points with terms, too few for a five-term fit (--no-fit skips it)");
-  }
+namespace {
+
+// The four passes of noise_fit.hpp at one band end (0: the flicker unbounded) over the points idx.
+NoiseFit fit_at_band(std::vector<AllanCurvePoint> all, const std::vector<std::size_t>& idx,
+                     std::size_t n_phase, double band_end) {
   const auto rows = static_cast<Eigen::Index>(idx.size());
   // Pass 1 normalises each residual by the observed variance; passes 2-4 by the previous fit's
   // model variance, which removes the pull towards low observations that 1/observed^2 weights
   // give (the estimates are chi-square distributed, skewed low at large tau). With n_phase, each
   // pass after the first re-chooses every point's edf for the previous model's dominant term.
-  std::vector<double> denom(idx.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) denom[i] = all[idx[i]].avar;
+  std::vector<double> denom(idx.size()), ratio(idx.size(), 1.0);
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    denom[i] = all[idx[i]].avar;
+    if (band_end > 0.0) ratio[i] = flicker_band_allan_ratio(all[idx[i]].tau, band_end);
+  }
   NoiseFit fit;
+  fit.terms.flicker_band_end = band_end;
   for (int pass = 0; pass < 4; ++pass) {
     Eigen::MatrixXd A(rows, 5);
     Eigen::VectorXd b(rows);
     for (Eigen::Index i = 0; i < rows; ++i) {
-      const AllanCurvePoint& p = all[idx[static_cast<std::size_t>(i)]];
+      const auto u = static_cast<std::size_t>(i);
+      const AllanCurvePoint& p = all[idx[u]];
       double row[5];
       basis(p.tau, row);
-      const double s = std::sqrt(p.weight) / denom[static_cast<std::size_t>(i)];
+      row[2] = ratio[u];
+      const double s = std::sqrt(p.weight) / denom[u];
       for (int j = 0; j < 5; ++j) A(i, j) = row[j] * s;
       b(i) = p.avar * s;
     }
@@ -143,6 +151,101 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase)
   }
   fit.points = std::move(all);
   fit.n_phase = n_phase;
+  return fit;
+}
+
+// Chi-square negative log-likelihood of the used points under the fit's model, each observation
+// s^2 with nu_i degrees of freedom (fixed across the models compared): sum nu/2 (s^2 / m + ln m).
+double deviance(const NoiseFit& f, const std::vector<std::size_t>& idx, const std::vector<double>& nu) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    const AllanCurvePoint& p = f.points[idx[i]];
+    const double mv = model_avar(f.terms, p.tau);
+    if (!(mv > 0.0)) return std::numeric_limits<double>::infinity();
+    d += nu[i] / 2.0 * (p.avar / mv + std::log(mv));
+  }
+  return d;
+}
+
+}  // namespace
+
+NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase, bool band_search) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].used) idx.push_back(i);
+  if (idx.size() < 5) {
+    throw InputError("noise fit: only " + std::to_string(idx.size()) +
+                     " Allan points with terms, too few for a five-term fit (--no-fit skips it)");
+  }
+  NoiseFit fit = fit_at_band(all, idx, n_phase, 0.0);
+  // Where the flicker's band ends: the band end on a grid of 10 per decade from 4x the shortest
+  // fitted tau (or where white noise meets the floor, below) to 10x the longest (beyond, the band's Allan
+  // ratio is > 0.95 at every tau seen), the chi-square deviance of each fit against the unbounded fit's edf,
+  // refined by a parabola in ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence.
+  if (band_search && fit.terms.bias_instability > 0.0) {
+    std::vector<double> nu(idx.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) nu[i] = 2.0 * fit.points[idx[i]].weight;
+    const double d0 = deviance(fit, idx, nu);
+    // An end is only seen where the flicker shows: not below a third of the tau where white noise
+    // falls to the floor (N^2 / tau = 0.4413 B^2; the band's Allan variance is 0.87 of the floor at a
+    // third of its end); below it a short end is a bump that fits the wiggles of the many-cluster
+    // points (simulated Xsens gyro, 1 h: ends of 7-15 s with twice the B).
+    const double white_meets_floor = fit.terms.white * fit.terms.white /
+                                     (kBiasFactor * fit.terms.bias_instability * fit.terms.bias_instability);
+    const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor / 3.0),
+                 hi = 10.0 * all[idx.back()].tau;
+    std::vector<double> grid, dev;
+    for (double t = lo; t <= hi; t *= std::pow(10.0, 0.1)) {
+      grid.push_back(t);
+      dev.push_back(deviance(fit_at_band(all, idx, n_phase, t), idx, nu));
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < grid.size(); ++i)
+      if (dev[i] < dev[best]) best = i;
+    if (!grid.empty() && d0 - dev[best] > kFlickerBandEvidence) {
+      double tau_best = grid[best];
+      if (best > 0 && best + 1 < grid.size()) {
+        const double a = dev[best - 1], b = dev[best], c = dev[best + 1];
+        const double curv = a - 2.0 * b + c;
+        if (curv > 0.0) tau_best *= std::pow(10.0, 0.1 * 0.5 * (a - c) / curv);
+      }
+      NoiseFit banded = fit_at_band(all, idx, n_phase, tau_best);
+      double d_best = deviance(banded, idx, nu);
+      if (d_best > dev[best]) {
+        banded = fit_at_band(all, idx, n_phase, grid[best]);
+        d_best = dev[best];
+      }
+      banded.band_evidence = d0 - d_best;
+      // The longest band end the curve still allows: the deviance within kFlickerBandProfile of the best.
+      banded.flicker_band_end_upper = std::numeric_limits<double>::infinity();
+      for (std::size_t i = best + 1; i < grid.size(); ++i) {
+        if (dev[i] - d_best > kFlickerBandProfile) {
+          banded.flicker_band_end_upper = grid[i];
+          break;
+        }
+      }
+      if (banded.terms.bias_instability > 0.0) fit = std::move(banded);
+    } else {
+      fit.band_evidence = d0 - (grid.empty() ? d0 : dev[best]);
+    }
+    fit.band_searched = true;
+    fit.band_grid = grid;
+    fit.band_deviance = dev;
+    if (!dev.empty()) {
+      const double d_min = *std::min_element(dev.begin(), dev.end());
+      for (double& d : fit.band_deviance) d -= d_min;
+    }
+  }
+  // The points' edf as reported and read (slope_readings.hpp): exact for the fitted model
+  // (model_edf.hpp), which follows a band that ends and a mixture of types; the fit's weights above
+  // are Howe's for the dominant type.
+  if (n_phase > 0) {
+    const PhaseCovariance pc = phase_covariance(fit.terms);
+    for (AllanCurvePoint& p : fit.points) {
+      const double e = oadev_edf_exact(pc, n_phase, p.m, p.tau / static_cast<double>(p.m));
+      if (std::isfinite(e)) p.edf = e;
+    }
+  }
   double sw = 0.0, swr = 0.0;
   for (const auto& p : fit.points) {
     if (!p.used) continue;

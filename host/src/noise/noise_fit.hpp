@@ -16,6 +16,13 @@
 // against the previous pass's model (3 more passes, iteratively reweighted, the edf re-chosen
 // from each model), which avoids the low bias of dividing by the skewed chi-square observations.
 // Terms that the data does not support come out exactly 0 ("pinned" at the bound).
+// Where the flicker's band ends (FitRange::band_end): the B term becomes (2 ln2 / pi) B^2
+// flicker_band_allan_ratio(tau, tau_max) (flicker_band_kernel.hpp) for tau_max on a grid of 10 per
+// decade from max(4 x the shortest fitted tau, N^2 / (0.4413 B^2), where white noise meets the
+// floor) to 10 x the longest, each a full fit scored by the chi-square deviance
+// sum edf_i / 2 (s_i^2 / m_i + ln m_i) (edf of the fit without an end), refined by a parabola in
+// ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence. After the fit
+// every point carries the exact edf of the fitted model (model_edf.hpp).
 // Taus inside the sensor's filter bandwidth (filter_region.hpp: --filter-hz, --fit-tau-min, or
 // detected from the short-tau points below the white-noise line) are kept in `points` but not
 // fitted (used = false): a low-pass filter lowers the deviation there, which no term can model.
@@ -35,6 +42,11 @@ struct NoiseTerms {
   double bias_instability = 0.0;  // B, u
   double random_walk = 0.0;       // K, u/s/sqrt(Hz)
   double ramp = 0.0;              // R, u/s
+  // s: where the flicker's band ends (noise/flicker_band_kernel.hpp: a continuum of Gauss-Markov
+  // processes up to this correlation time; its Allan variance is 0.655 of the floor at tau_max);
+  // the B term is (2 ln2 / pi) B^2 flicker_band_allan_ratio(tau, tau_max). 0: no end seen, 1/f at
+  // every tau.
+  double flicker_band_end = 0.0;
 };
 
 struct AllanCurvePoint {
@@ -52,7 +64,15 @@ struct FitRange {
   double filter_hz = 0.0;   // the sensor's low-pass bandwidth, Hz (0: unknown)
   double tau_min_s = -1.0;  // explicit lower tau bound, s (< 0: none given; 0: fit every tau)
   bool detect = true;       // detect the filter region when neither is given
+  bool band_end = true;     // look for where the flicker's band ends (false: the plain five terms)
 };
+
+// The deviance drop (chi-square, noise_fit.cpp) a band end must give over none to be taken, and the
+// rise that bounds it from above. Overlapping points are correlated, so a drop is larger than an
+// independent-points chi-square: on the simulator's 1/f flicker with no end inside 1 h and 4 h
+// records, 90 % of the drops were below 5-13 (bench/sigma_coverage --allan-only).
+constexpr double kFlickerBandEvidence = 15.0;
+constexpr double kFlickerBandProfile = 8.0;
 
 struct NoiseFit {
   NoiseTerms terms;
@@ -62,6 +82,12 @@ struct NoiseFit {
   double tau_cut = 0.0;                 // s: points below were not fitted (0: none left out)
   std::string cut_reason;               // "" | "--filter-hz" | "--fit-tau-min" | "detected"
   std::string cut_note;                 // what was detected, or why a cut was not applied ("")
+  bool band_searched = false;           // a band end was looked for (band_end, B > 0)
+  std::vector<double> band_grid, band_deviance;  // the searched ends (s) and each one's deviance minus
+                                                 // the smallest (empty: not searched)
+  double band_evidence = 0.0;           // deviance drop of the best band end over none (0: not searched)
+  double flicker_band_end_upper = 0.0;  // s: the longest band end within kFlickerBandProfile of the
+                                        // best deviance (inf: none within the grid; 0: no band end taken)
   std::size_t used_points() const;
   const AllanCurvePoint& first_used() const;
   const AllanCurvePoint& last_used() const;
@@ -83,7 +109,9 @@ NoiseFit fit_noise_oadev(const std::vector<DevPoint>& oadev, std::size_t n_phase
                          const FitRange& range = {});
 
 // Fits the `used` points. n_phase > 0: each pass weights a point by edf / 2 of the previous pass's
-// dominant noise type (white FM first); n_phase = 0: the points' own weights throughout.
-NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points, std::size_t n_phase = 0);
+// dominant noise type (white FM first), and the fitted points then carry the model's exact edf
+// (model_edf.hpp); n_phase = 0: the points' own weights throughout. band_search: also the band end.
+NoiseFit fit_noise_points(std::vector<AllanCurvePoint> points, std::size_t n_phase = 0,
+                          bool band_search = true);
 
 }  // namespace imucal::host::noise

@@ -31,7 +31,7 @@ class FlickerNoise {
   double next();
   std::size_t poles() const { return phi_.size(); }
   static std::vector<double> correlation_times(const FlickerBand& band);
-  // tau_max of the continuum of calib/flicker_band_kernel.hpp with the same zero-frequency level
+  // tau_max of the continuum of noise/flicker_band_kernel.hpp with the same zero-frequency level
   // (sum 2 sigma_i^2 tau_i = 2 h tau_max, sigma_i^2 = h ln r): ln(r) sum tau_i, about
   // tau_top ln(r) r / (r - 1) (tau_top the longest pole, r the pole ratio: 1.68 tau_top at 2 per
   // decade); s.

@@ -18,16 +18,20 @@
 // Units: s for the times; k dimensionless (multiply by h, the sensor's units^2).
 #pragma once
 
-namespace imucal::host::calib {
+namespace imucal::host::noise {
 
 // k of two windows [a, b], [c, d] (s, a < b, c < d) for h = 1 and a band ending at tau_max (s, > 0);
 // NaN for an empty window or tau_max <= 0, and for tau_max above ~1e154 s (tau_max^2 overflows:
 // calibrate refuses more than 1e9 s).
 double flicker_band_window_kernel(double a, double b, double c, double d, double tau_max);
 
+// G(x) = tau_max^2 g(|x| / tau_max) above (s^2): the phase's structure, Var(int_0^x y dt) = 2 h G(x) for
+// a rate y with this covariance; NaN for tau_max <= 0 (noise/model_edf.hpp takes the phase from it).
+double flicker_band_double_integral(double x, double tau_max);
+
 // The band's Allan variance at tau over its floor 2 ln 2 h: (k(0, tau, 0, tau) - k(0, tau, tau, 2 tau))
 // / (2 ln 2); -> 1 for tau << tau_max, 0.655 at tau = tau_max. An excess c measured at block length tau
 // (correlated_noise.hpp) is the floor times this. NaN for tau <= 0 or tau_max <= 0.
 double flicker_band_allan_ratio(double tau, double tau_max);
 
-}  // namespace imucal::host::calib
+}  // namespace imucal::host::noise

@@ -1,9 +1,9 @@
-#include "calib/flicker_band_kernel.hpp"
+#include "noise/flicker_band_kernel.hpp"
 
 #include <cmath>
 #include <limits>
 
-namespace imucal::host::calib {
+namespace imucal::host::noise {
 namespace {
 
 // g(u) of flicker_band_kernel.hpp; E1(u) = -Ei(-u) (std::expint is Ei). Below u = 0.5 the second
@@ -28,6 +28,11 @@ double g(double u) {
 
 }  // namespace
 
+double flicker_band_double_integral(double x, double tau_max) {
+  if (!(tau_max > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return tau_max * tau_max * g(x / tau_max);
+}
+
 double flicker_band_window_kernel(double a, double b, double c, double d, double tau_max) {
   const double t1 = b - a, t2 = d - c;
   if (!(t1 > 0.0) || !(t2 > 0.0) || !(tau_max > 0.0)) return std::numeric_limits<double>::quiet_NaN();
@@ -41,4 +46,4 @@ double flicker_band_allan_ratio(double tau, double tau_max) {
          (2.0 * std::log(2.0));
 }
 
-}  // namespace imucal::host::calib
+}  // namespace imucal::host::noise
