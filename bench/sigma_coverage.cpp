@@ -24,6 +24,9 @@
 //                       [--band-model]  (lsq given where the flicker band ends:
 //                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
 //                       [--band-end S]  (the same with S given instead: a wrong end)
+//                       [--band-from-allan H]  (the same with the end a user gets: the allan fit's
+//                                        flicker_band.end_upper_s of an H-hour static record, the
+//                                        largest of the three axes; none where an axis bounds none)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions, and the static poses'
@@ -71,6 +74,8 @@ bool g_by_axis = false;     // --by-axis: one group per output axis (diagnostics
 bool g_walk_model = true;   // --no-walk-model: calibrate without the rate random walk K
 bool g_band_model = false;  // --band-model: lsq given where the preset's flicker band ends
 double g_band_end = 0.0;    // --band-end S: give lsq S instead (s; sensitivity to a wrong end)
+double g_band_from_allan_h = 0.0;  // --band-from-allan H: lsq given the allan fit's upper end of an H-hour record
+std::size_t g_band_from_allan_runs[2] = {0, 0}, g_band_from_allan_given[2] = {0, 0};  // gyro, accel
 bool g_mp_diag = false;     // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
 double g_init_s = 0.0;      // --init-s S: the multi-position initial static period, s (0: its default)
 
@@ -122,6 +127,30 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
   if (g_walk_model) {  // the preset's K, as a long static run's Allan fit gives it (--rate-random-walk)
     co.gyro_rate_random_walk = Eigen::Vector3d::Constant(spec.gyro.rate_random_walk);
     co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
+  }
+  if (g_band_from_allan_h > 0.0) {
+    // As a user would: a long static record per sensor, `imucal allan`'s upper end (the largest of
+    // the three axes) to --gyro-/--accel-flicker-tau-max; none when an axis bounds no end.
+    for (int sensor = 0; sensor < 2; ++sensor) {
+      const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
+      const double rate = spec.rate_hz, lsb = ss.lsb();
+      std::vector<double> x(std::size_t(g_band_from_allan_h * 3600.0 * rate));
+      double upper = 0.0;
+      for (int axis = 0; axis < 3 && upper >= 0.0; ++axis) {
+        sim::AxisNoise an(ss.noise(), rate, seed, std::uint64_t(900 + 100 * sensor + 10 * axis));
+        for (auto& v : x) {
+          v = an.next();
+          if (lsb > 0.0) v = lsb * std::round(v / lsb);
+        }
+        const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(x, 1.0 / rate), 1.0 / rate);
+        upper = f.terms.flicker_band_end > 0.0 && std::isfinite(f.flicker_band_end_upper)
+                    ? std::max(upper, f.flicker_band_end_upper)
+                    : -1.0;
+      }
+      ++g_band_from_allan_runs[sensor];
+      if (upper > 0.0) ++g_band_from_allan_given[sensor];
+      (sensor == 0 ? co.gyro_flicker_tau_max_s : co.accel_flicker_tau_max_s) = std::max(upper, 0.0);
+    }
   }
   if (g_band_model) {  // the band's end as the continuum's (noise/flicker_band_kernel.hpp)
     co.gyro_flicker_tau_max_s =
@@ -264,7 +293,7 @@ bool g_allan_band_end = true;  // --allan-no-band-end: the plain five-term fit
 struct BandGroup {
   std::size_t n = 0, taken = 0, truth_below_upper = 0;
   std::size_t within[3] = {0, 0, 0};  // of the taken: the truth's profile deviance within 2, 4, 8
-  std::vector<double> ratio, b_ratio, k_ratio, evidence;
+  std::vector<double> ratio, upper_ratio, b_ratio, k_ratio, evidence;
 };
 std::map<std::string, BandGroup> g_bands;
 std::vector<std::string> g_band_order;
@@ -286,6 +315,7 @@ void add_band(const std::string& key, const noise::NoiseFit& fit, const sim::Sen
   if (fit.terms.flicker_band_end > 0.0) {
     ++g.taken;
     if (truth > 0.0) g.ratio.push_back(fit.terms.flicker_band_end / truth);
+    if (truth > 0.0) g.upper_ratio.push_back(fit.flicker_band_end_upper / truth);  // inf: unbounded
     g.truth_below_upper += truth > 0.0 && truth <= fit.flicker_band_end_upper;
     // The profile at the truth (log-interpolated; beyond the grid: the last point's).
     const auto& grid = fit.band_grid;
@@ -407,6 +437,8 @@ int main(int argc, char** argv) {
     } else if (s == "--band-end" && a + 1 < argc) {
       g_band_model = true;
       g_band_end = std::atof(argv[++a]);
+    } else if (s == "--band-from-allan" && a + 1 < argc) {
+      g_band_from_allan_h = std::atof(argv[++a]);
     } else if (s == "--flicker-tau-max" && a + 1 < argc) {
       flicker_tau_max = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {
@@ -466,6 +498,11 @@ int main(int argc, char** argv) {
   std::printf("1-sigma coverage over %d seeds (n = seeds x axes; Gaussian: 68.3 %% / 95.4 %% / 0.674;\n",
               seeds);
   std::printf("issue #12 band: 58-78 %% within 1 sigma, >= 90 %% within 2 sigma)\n");
+  if (g_band_from_allan_h > 0.0) {
+    std::printf("lsq's band ends from the allan fit of %.3g h records: given for %zu of %zu gyros, %zu of %zu accels\n",
+                g_band_from_allan_h, g_band_from_allan_given[0], g_band_from_allan_runs[0], g_band_from_allan_given[1],
+                g_band_from_allan_runs[1]);
+  }
   std::printf("%-62s %5s %8s %8s %9s %s\n", "preset | method | sensor parameter", "n", "<=1sig%", "<=2sig%",
               "med|z|", "");
   for (const auto& key : g_order) {
@@ -505,15 +542,15 @@ int main(int argc, char** argv) {
     std::printf(
         "\nflicker band end of the fit (noise_fit.hpp) against the simulator's continuum end; B, K: the\n"
         "fit's terms over the spec's (medians); truth<=upper: of the records with a band end taken\n");
-    std::printf("%-40s %5s %8s %10s %12s %9s %9s %12s %12s\n", "preset | sensor", "n", "taken%", "end/true",
-                "truth<=upp%", "B/spec", "K/spec", "med evidence", "p90 evidence");
+    std::printf("%-40s %5s %8s %10s %10s %12s %9s %9s %12s %12s\n", "preset | sensor", "n", "taken%", "end/true",
+                "upper/true", "truth<=upp%", "B/spec", "K/spec", "med evidence", "p90 evidence");
     std::printf("(then: %% of the taken whose truth lies within 2 / 4 / 8 of the best deviance)\n");
     for (const auto& key : g_band_order) {
       const BandGroup& g = g_bands[key];
       std::vector<double> ev = g.evidence;
       std::sort(ev.begin(), ev.end());
-      std::printf("%-40s %5zu %8.1f %10.3f %12.1f %9.3f %9.3f %12.2f %12.2f\n", key.c_str(), g.n,
-                  100.0 * double(g.taken) / double(g.n), median_of(g.ratio),
+      std::printf("%-40s %5zu %8.1f %10.3f %10.3f %12.1f %9.3f %9.3f %12.2f %12.2f\n", key.c_str(), g.n,
+                  100.0 * double(g.taken) / double(g.n), median_of(g.ratio), median_of(g.upper_ratio),
                   100.0 * double(g.truth_below_upper) / double(std::max<std::size_t>(g.taken, 1)),
                   median_of(g.b_ratio), median_of(g.k_ratio), median_of(g.evidence),
                   ev.empty() ? 0.0 : ev[ev.size() * 9 / 10]);

@@ -97,7 +97,7 @@ TEST_CASE("the fit recovers all five terms from an exact model curve", "[noise_f
 
 TEST_CASE("the fit finds where the flicker's band ends on an exact curve", "[noise_fit]") {
   NoiseTerms t;
-  t.white = 3e-4;
+  t.white = 1e-4;  // meets the floor at 9 s: the search starts there
   t.bias_instability = 5e-5;
   t.random_walk = 1e-7;
   for (double end : {100.0, 300.0}) {  // 216x and 72x shorter than the record
@@ -106,11 +106,11 @@ TEST_CASE("the fit finds where the flicker's band ends on an exact curve", "[noi
     INFO("end " << end << ": fitted " << f.terms.flicker_band_end << " (upper " << f.flicker_band_end_upper
                 << ", evidence " << f.band_evidence << "), B " << f.terms.bias_instability << ", K "
                 << f.terms.random_walk);
-    CHECK(f.terms.flicker_band_end == Approx(end).epsilon(0.03));
+    CHECK(f.terms.flicker_band_end == Approx(end).epsilon(0.005));
     CHECK(f.flicker_band_end_upper > end);
-    CHECK(f.terms.bias_instability == Approx(t.bias_instability).epsilon(0.01));
+    CHECK(f.terms.bias_instability == Approx(t.bias_instability).epsilon(2e-3));
     CHECK(f.terms.white == Approx(t.white).epsilon(1e-3));
-    CHECK(f.terms.random_walk == Approx(t.random_walk).epsilon(0.1));
+    CHECK(f.terms.random_walk == Approx(t.random_walk).epsilon(0.05));
     // The plain five terms cannot follow the fall below the floor.
     std::vector<AllanCurvePoint> pts = model_points(t, 4320001, 0.005);
     CHECK(fit_noise_points(pts, 0, false).rms_rel_residual > 10.0 * f.rms_rel_residual);

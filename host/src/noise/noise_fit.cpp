@@ -181,19 +181,19 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
   // Where the flicker's band ends: the band end on a grid of 10 per decade from 4x the shortest
   // fitted tau (or where white noise meets the floor, below) to 10x the longest (beyond, the band's Allan
   // ratio is > 0.95 at every tau seen), the chi-square deviance of each fit against the unbounded fit's edf,
-  // refined by a parabola in ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence.
+  // refined by a golden-section search in ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence.
   if (band_search && fit.terms.bias_instability > 0.0) {
     std::vector<double> nu(idx.size());
     for (std::size_t i = 0; i < idx.size(); ++i) nu[i] = 2.0 * fit.points[idx[i]].weight;
     const double d0 = deviance(fit, idx, nu);
-    // An end is only seen where the flicker shows: not below a third of the tau where white noise
-    // falls to the floor (N^2 / tau = 0.4413 B^2; the band's Allan variance is 0.87 of the floor at a
-    // third of its end); below it a short end is a bump that fits the wiggles of the many-cluster
-    // points (simulated Xsens gyro, 1 h: ends of 7-15 s with twice the B).
-    const double white_meets_floor = fit.terms.white * fit.terms.white /
-                                     (kBiasFactor * fit.terms.bias_instability * fit.terms.bias_instability);
-    const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor / 3.0),
-                 hi = 10.0 * all[idx.back()].tau;
+    // An end is only looked for where the flicker shows: not below the tau where white noise
+    // falls to the floor (N^2 / tau = 0.4413 B^2). Below it a short end with a larger B is a bump
+    // that follows the wiggles of the many-cluster points: on the simulated Xsens gyro (1 h) ends
+    // of 7-15 s with twice the B were taken; from a third of that tau, ends 0.2 of the truth in
+    // 10 % of the records.
+    const double white_meets_floor =
+        fit.terms.white * fit.terms.white / (kBiasFactor * fit.terms.bias_instability * fit.terms.bias_instability);
+    const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor), hi = 10.0 * all[idx.back()].tau;
     std::vector<double> grid, dev;
     for (double t = lo; t <= hi; t *= std::pow(10.0, 0.1)) {
       grid.push_back(t);
@@ -203,14 +203,21 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
     for (std::size_t i = 1; i < grid.size(); ++i)
       if (dev[i] < dev[best]) best = i;
     if (!grid.empty() && d0 - dev[best] > kFlickerBandEvidence) {
-      double tau_best = grid[best];
-      if (best > 0 && best + 1 < grid.size()) {
-        const double a = dev[best - 1], b = dev[best], c = dev[best + 1];
-        const double curv = a - 2.0 * b + c;
-        if (curv > 0.0) tau_best *= std::pow(10.0, 0.1 * 0.5 * (a - c) / curv);
+      // Golden-section search in ln tau_max between the best grid point's neighbours.
+      const auto score = [&](double ln_t) { return deviance(fit_at_band(all, idx, n_phase, std::exp(ln_t)), idx, nu); };
+      double a = std::log(grid[best > 0 ? best - 1 : best]), b = std::log(grid[best + 1 < grid.size() ? best + 1 : best]);
+      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+      double x1 = b - phi * (b - a), x2 = a + phi * (b - a), f1 = score(x1), f2 = score(x2);
+      for (int it = 0; it < 24 && b - a > 1e-4; ++it) {
+        if (f1 < f2) {
+          b = x2, x2 = x1, f2 = f1, x1 = b - phi * (b - a), f1 = score(x1);
+        } else {
+          a = x1, x1 = x2, f1 = f2, x2 = a + phi * (b - a), f2 = score(x2);
+        }
       }
+      const double tau_best = f1 < f2 ? std::exp(x1) : std::exp(x2);
       NoiseFit banded = fit_at_band(all, idx, n_phase, tau_best);
-      double d_best = deviance(banded, idx, nu);
+      double d_best = std::min(f1, f2);
       if (d_best > dev[best]) {
         banded = fit_at_band(all, idx, n_phase, grid[best]);
         d_best = dev[best];

@@ -20,7 +20,7 @@
 // flicker_band_allan_ratio(tau, tau_max) (flicker_band_kernel.hpp) for tau_max on a grid of 10 per
 // decade from max(4 x the shortest fitted tau, N^2 / (0.4413 B^2), where white noise meets the
 // floor) to 10 x the longest, each a full fit scored by the chi-square deviance
-// sum edf_i / 2 (s_i^2 / m_i + ln m_i) (edf of the fit without an end), refined by a parabola in
+// sum edf_i / 2 (s_i^2 / m_i + ln m_i) (edf of the fit without an end), refined by a golden-section search in
 // ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence. After the fit
 // every point carries the exact edf of the fitted model (model_edf.hpp).
 // Taus inside the sensor's filter bandwidth (filter_region.hpp: --filter-hz, --fit-tau-min, or

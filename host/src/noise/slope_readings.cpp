@@ -61,10 +61,10 @@ SlopeReading reading(const std::vector<AllanCurvePoint>& p, std::size_t i, doubl
   SlopeReading r;
   const double sigma = std::sqrt(p[i].avar);
   r.tau = p[i].tau;
-  // The estimate's scatter is that of the noise present at tau: the edf of the fitted model's
-  // dominant type there (the point's own edf, as the fit weighted it); the line's type (alpha)
-  // only when the point carries none. A flicker FM or random-walk FM edf where white FM dominates
-  // gave intervals ~1.2x too wide (the simulator: 77-83 % held the exact deviation).
+  // The estimate's scatter is that of the noise present at tau: the point's own edf, exact for the
+  // fitted model (model_edf.hpp); the line's type (alpha) only when the point carries none. A
+  // flicker FM or random-walk FM edf where white FM dominates gave intervals ~1.2x too wide (the
+  // simulator: 77-83 % held the exact deviation).
   r.edf = p[i].edf > 0.0 ? p[i].edf : n_phase > 0 ? oadev_edf(n_phase, p[i].m, alpha) : 2.0 * p[i].weight;
   const Interval ci = deviation_interval(sigma, r.edf);
   r.value = sigma * scale;

@@ -18,10 +18,11 @@
 // does not make a reading the term. Otherwise the reading is only a bound (for
 // B: the curve still falls at the longest tau; for K: no +1/2 rise, the line through the longest
 // tau point bounds K).
-// Confidence interval at 68.3 %: chi-squared with the point's edf (edf.hpp) for the noise type
-// that dominates the fitted model at that tau (the point's own edf; the line's type - white FM for
-// N, flicker FM for B, random-walk FM for K - only when the point carries none), scaled like the
-// reading. Where the curve is not on the line's slope the interval is the deviation's, not the
+// Confidence interval at 68.3 %: chi-squared with the point's edf, the exact edf of the fitted
+// model at that tau (model_edf.hpp; the line's type - white FM for N, flicker FM for B,
+// random-walk FM for K, edf.hpp - only when the point carries none), scaled like the reading.
+// With a flicker band that ends (noise_fit.hpp) the minimum lies past the end and the B reading is
+// below B: it bounds the flicker's Allan level there, not B. Where the curve is not on the line's slope the interval is the deviation's, not the
 // term's (allan_report.hpp: interval_of).
 // Only the fitted points (`used`: outside the filter region) are read.
 #pragma once
