@@ -74,10 +74,11 @@ bool g_by_axis = false;     // --by-axis: one group per output axis (diagnostics
 bool g_walk_model = true;   // --no-walk-model: calibrate without the rate random walk K
 bool g_band_model = false;  // --band-model: lsq given where the preset's flicker band ends
 double g_band_end = 0.0;    // --band-end S: give lsq S instead (s; sensitivity to a wrong end)
-double g_band_from_allan_h = 0.0;  // --band-from-allan H: lsq given the allan fit's upper end of an H-hour record
+double g_band_from_allan_h =
+    0.0;  // --band-from-allan H: lsq given the allan fit's upper end of an H-hour record
 std::size_t g_band_from_allan_runs[2] = {0, 0}, g_band_from_allan_given[2] = {0, 0};  // gyro, accel
-bool g_mp_diag = false;     // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
-double g_init_s = 0.0;      // --init-s S: the multi-position initial static period, s (0: its default)
+bool g_mp_diag = false;  // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+double g_init_s = 0.0;   // --init-s S: the multi-position initial static period, s (0: its default)
 
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
@@ -499,9 +500,11 @@ int main(int argc, char** argv) {
               seeds);
   std::printf("issue #12 band: 58-78 %% within 1 sigma, >= 90 %% within 2 sigma)\n");
   if (g_band_from_allan_h > 0.0) {
-    std::printf("lsq's band ends from the allan fit of %.3g h records: given for %zu of %zu gyros, %zu of %zu accels\n",
-                g_band_from_allan_h, g_band_from_allan_given[0], g_band_from_allan_runs[0], g_band_from_allan_given[1],
-                g_band_from_allan_runs[1]);
+    std::printf(
+        "lsq's band ends from the allan fit of %.3g h records: given for %zu of %zu gyros, %zu of %zu "
+        "accels\n",
+        g_band_from_allan_h, g_band_from_allan_given[0], g_band_from_allan_runs[0],
+        g_band_from_allan_given[1], g_band_from_allan_runs[1]);
   }
   std::printf("%-62s %5s %8s %8s %9s %s\n", "preset | method | sensor parameter", "n", "<=1sig%", "<=2sig%",
               "med|z|", "");
@@ -542,8 +545,8 @@ int main(int argc, char** argv) {
     std::printf(
         "\nflicker band end of the fit (noise_fit.hpp) against the simulator's continuum end; B, K: the\n"
         "fit's terms over the spec's (medians); truth<=upper: of the records with a band end taken\n");
-    std::printf("%-40s %5s %8s %10s %10s %12s %9s %9s %12s %12s\n", "preset | sensor", "n", "taken%", "end/true",
-                "upper/true", "truth<=upp%", "B/spec", "K/spec", "med evidence", "p90 evidence");
+    std::printf("%-40s %5s %8s %10s %10s %12s %9s %9s %12s %12s\n", "preset | sensor", "n", "taken%",
+                "end/true", "upper/true", "truth<=upp%", "B/spec", "K/spec", "med evidence", "p90 evidence");
     std::printf("(then: %% of the taken whose truth lies within 2 / 4 / 8 of the best deviance)\n");
     for (const auto& key : g_band_order) {
       const BandGroup& g = g_bands[key];

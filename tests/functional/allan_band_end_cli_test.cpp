@@ -1,10 +1,10 @@
 // `imucal allan` finds where a flicker band ends: a 4 h, 10 Hz gyro record of white noise and a
 // flicker band of Gauss-Markov poles from 0.1 to 31.6 s (2 per decade, as the simulator's; the
 // continuum's end ln(10^0.5) sum tau_i = 53 s, noise/flicker_band_kernel.hpp) gets
-// `noise_fit.gx.flicker_band` with the end within a factor 2 of 53 s, an upper end at or above it, B within 15 % of the
-// truth, and a console line naming the calibrate flag; `--no-band-end` gives the plain five terms
-// (end null, not searched), which leave a larger residual; a record whose band reaches past it (poles to 10^5 s)
-// gets no end.
+// `noise_fit.gx.flicker_band` with the end within a factor 2 of 53 s, an upper end at or above it, B within
+// 15 % of the truth, and a console line naming the calibrate flag; `--no-band-end` gives the plain five terms
+// (end null, not searched), which leave a larger residual; a record whose band reaches past it (poles to 10^5
+// s) gets no end.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>

@@ -127,7 +127,8 @@ TEST_CASE("a flicker band that ends: the exact edf matches the scatter of OADEV"
     const double exact = noise::oadev_edf_exact(c, samples + 1, ms[i], tau0);
     const double howe_flicker = noise::oadev_edf(samples + 1, ms[i], -1);
     INFO("m " << ms[i] << ": observed edf " << observed << ", exact " << exact << ", Howe flicker FM "
-              << howe_flicker << "; mean " << mean << " vs model " << noise::phase_covariance_avar(c, ms[i], tau0));
+              << howe_flicker << "; mean " << mean << " vs model "
+              << noise::phase_covariance_avar(c, ms[i], tau0));
     CHECK(mean == Approx(noise::phase_covariance_avar(c, ms[i], tau0)).epsilon(0.05));
     CHECK(exact == Approx(observed).epsilon(0.15));
   }

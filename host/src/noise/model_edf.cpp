@@ -16,7 +16,8 @@ constexpr double kLagReach = 64.0;      // lags summed up to kLagReach m
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr double kNode[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-constexpr double kWeight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+constexpr double kWeight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                               0.1012285362903763};
 
 }  // namespace
 
@@ -30,7 +31,8 @@ PhaseCovariance phase_covariance(const NoiseTerms& t) {
   c.continuous = [n2, k2, h, band](double lag) {
     const double a = std::abs(lag);
     double v = -n2 * a / 2.0 + k2 * a * a * a / 12.0;
-    if (h > 0.0 && a > 0.0) v += band > 0.0 ? -h * flicker_band_double_integral(a, band) : h * a * a * std::log(a) / 2.0;
+    if (h > 0.0 && a > 0.0)
+      v += band > 0.0 ? -h * flicker_band_double_integral(a, band) : h * a * a * std::log(a) / 2.0;
     return v;
   };
   return c;

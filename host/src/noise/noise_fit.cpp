@@ -181,7 +181,8 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
   // Where the flicker's band ends: the band end on a grid of 10 per decade from 4x the shortest
   // fitted tau (or where white noise meets the floor, below) to 10x the longest (beyond, the band's Allan
   // ratio is > 0.95 at every tau seen), the chi-square deviance of each fit against the unbounded fit's edf,
-  // refined by a golden-section search in ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence.
+  // refined by a golden-section search in ln tau_max; taken when it lowers the deviance by more than
+  // kFlickerBandEvidence.
   if (band_search && fit.terms.bias_instability > 0.0) {
     std::vector<double> nu(idx.size());
     for (std::size_t i = 0; i < idx.size(); ++i) nu[i] = 2.0 * fit.points[idx[i]].weight;
@@ -191,9 +192,10 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
     // that follows the wiggles of the many-cluster points: on the simulated Xsens gyro (1 h) ends
     // of 7-15 s with twice the B were taken; from a third of that tau, ends 0.2 of the truth in
     // 10 % of the records.
-    const double white_meets_floor =
-        fit.terms.white * fit.terms.white / (kBiasFactor * fit.terms.bias_instability * fit.terms.bias_instability);
-    const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor), hi = 10.0 * all[idx.back()].tau;
+    const double white_meets_floor = fit.terms.white * fit.terms.white /
+                                     (kBiasFactor * fit.terms.bias_instability * fit.terms.bias_instability);
+    const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor),
+                 hi = 10.0 * all[idx.back()].tau;
     std::vector<double> grid, dev;
     for (double t = lo; t <= hi; t *= std::pow(10.0, 0.1)) {
       grid.push_back(t);
@@ -204,8 +206,11 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
       if (dev[i] < dev[best]) best = i;
     if (!grid.empty() && d0 - dev[best] > kFlickerBandEvidence) {
       // Golden-section search in ln tau_max between the best grid point's neighbours.
-      const auto score = [&](double ln_t) { return deviance(fit_at_band(all, idx, n_phase, std::exp(ln_t)), idx, nu); };
-      double a = std::log(grid[best > 0 ? best - 1 : best]), b = std::log(grid[best + 1 < grid.size() ? best + 1 : best]);
+      const auto score = [&](double ln_t) {
+        return deviance(fit_at_band(all, idx, n_phase, std::exp(ln_t)), idx, nu);
+      };
+      double a = std::log(grid[best > 0 ? best - 1 : best]),
+             b = std::log(grid[best + 1 < grid.size() ? best + 1 : best]);
       const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
       double x1 = b - phi * (b - a), x2 = a + phi * (b - a), f1 = score(x1), f2 = score(x2);
       for (int it = 0; it < 24 && b - a > 1e-4; ++it) {

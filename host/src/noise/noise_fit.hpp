@@ -70,7 +70,9 @@ struct FitRange {
 // The deviance drop (chi-square, noise_fit.cpp) a band end must give over none to be taken, and the
 // rise that bounds it from above. Overlapping points are correlated, so a drop is larger than an
 // independent-points chi-square: on the simulator's 1/f flicker with no end inside 1 h and 4 h
-// records, 90 % of the drops were below 5-13 (bench/sigma_coverage --allan-only).
+// records, 90 % of the drops were below 4-11 and 0-8 % exceeded 15; with the band ending at 168 s,
+// 4 h records took an end in 42-98 % and the upper end (+8) held the truth in all of them
+// (bench/sigma_coverage --allan-only, docs/allan.md).
 constexpr double kFlickerBandEvidence = 15.0;
 constexpr double kFlickerBandProfile = 8.0;
 

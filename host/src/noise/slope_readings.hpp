@@ -22,9 +22,9 @@
 // model at that tau (model_edf.hpp; the line's type - white FM for N, flicker FM for B,
 // random-walk FM for K, edf.hpp - only when the point carries none), scaled like the reading.
 // With a flicker band that ends (noise_fit.hpp) the minimum lies past the end and the B reading is
-// below B: it bounds the flicker's Allan level there, not B. Where the curve is not on the line's slope the interval is the deviation's, not the
-// term's (allan_report.hpp: interval_of).
-// Only the fitted points (`used`: outside the filter region) are read.
+// below B: it bounds the flicker's Allan level there, not B. Where the curve is not on the line's slope the
+// interval is the deviation's, not the term's (allan_report.hpp: interval_of). Only the fitted points
+// (`used`: outside the filter region) are read.
 #pragma once
 
 #include <optional>
