@@ -129,14 +129,16 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     co.gyro_rate_random_walk = Eigen::Vector3d::Constant(spec.gyro.rate_random_walk);
     co.accel_rate_random_walk = Eigen::Vector3d::Constant(spec.accel.rate_random_walk);
   }
+  // --band-from-allan: as a user would, a long static record per sensor and `imucal allan`'s
+  // band end (the largest of the three axes) to --gyro-/--accel-flicker-tau-max; none when an axis
+  // shows no end. Two variants, each its own rows: the upper end (end_upper_s) and the end (end_s).
+  double allan_end[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // [variant: upper, end][sensor]
   if (g_band_from_allan_h > 0.0) {
-    // As a user would: a long static record per sensor, `imucal allan`'s upper end (the largest of
-    // the three axes) to --gyro-/--accel-flicker-tau-max; none when an axis bounds no end.
     for (int sensor = 0; sensor < 2; ++sensor) {
       const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
       const double rate = spec.rate_hz, lsb = ss.lsb();
       std::vector<double> x(std::size_t(g_band_from_allan_h * 3600.0 * rate));
-      double upper = 0.0;
+      double upper = 0.0, end = 0.0;
       for (int axis = 0; axis < 3 && upper >= 0.0; ++axis) {
         sim::AxisNoise an(ss.noise(), rate, seed, std::uint64_t(900 + 100 * sensor + 10 * axis));
         for (auto& v : x) {
@@ -144,13 +146,14 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
           if (lsb > 0.0) v = lsb * std::round(v / lsb);
         }
         const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(x, 1.0 / rate), 1.0 / rate);
-        upper = f.terms.flicker_band_end > 0.0 && std::isfinite(f.flicker_band_end_upper)
-                    ? std::max(upper, f.flicker_band_end_upper)
-                    : -1.0;
+        const bool taken = f.terms.flicker_band_end > 0.0 && std::isfinite(f.flicker_band_end_upper);
+        upper = taken ? std::max(upper, f.flicker_band_end_upper) : -1.0;
+        end = taken ? std::max(end, f.terms.flicker_band_end) : -1.0;
       }
       ++g_band_from_allan_runs[sensor];
       if (upper > 0.0) ++g_band_from_allan_given[sensor];
-      (sensor == 0 ? co.gyro_flicker_tau_max_s : co.accel_flicker_tau_max_s) = std::max(upper, 0.0);
+      allan_end[0][sensor] = std::max(upper, 0.0);
+      allan_end[1][sensor] = std::max(end, 0.0);
     }
   }
   if (g_band_model) {  // the band's end as the continuum's (noise/flicker_band_kernel.hpp)
@@ -159,17 +162,26 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     co.accel_flicker_tau_max_s =
         g_band_end > 0.0 ? g_band_end : sim::FlickerNoise::continuum_band_end(spec.accel.flicker);
   }
-  for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
-    co.method = m;
-    const calib::CalibrationResult r = calib::calibrate_detailed(recs, co);
-    const std::string p = preset + " | " + calib::method_name(m);
-    collect(p + " | gyro", r.gyro, truth.gyro.matrix, truth.gyro.bias);
-    collect(p + " | accel", r.accel, truth.accel.matrix, truth.accel.bias);
-    if (white) {
-      collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white,
-              truth.gyro.matrix, truth.gyro.bias);
-      collect(p + " (white) | accel", r.accel, r.accel.matrix_sigma_white, r.accel.bias_sigma_white,
-              truth.accel.matrix, truth.accel.bias);
+  for (int variant = 0; variant < (g_band_from_allan_h > 0.0 ? 2 : 1); ++variant) {
+    if (g_band_from_allan_h > 0.0) {
+      co.gyro_flicker_tau_max_s = allan_end[variant][0];
+      co.accel_flicker_tau_max_s = allan_end[variant][1];
+    }
+    const std::string tag =
+        g_band_from_allan_h > 0.0 ? (variant == 0 ? " (allan end_upper_s)" : " (allan end_s)") : "";
+    for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
+      if (g_band_from_allan_h > 0.0 && m != calib::Method::kLsq) continue;  // the band is lsq's only
+      co.method = m;
+      const calib::CalibrationResult r = calib::calibrate_detailed(recs, co);
+      const std::string p = preset + tag + " | " + calib::method_name(m);
+      collect(p + " | gyro", r.gyro, truth.gyro.matrix, truth.gyro.bias);
+      collect(p + " | accel", r.accel, truth.accel.matrix, truth.accel.bias);
+      if (white) {
+        collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white,
+                truth.gyro.matrix, truth.gyro.bias);
+        collect(p + " (white) | accel", r.accel, r.accel.matrix_sigma_white, r.accel.bias_sigma_white,
+                truth.accel.matrix, truth.accel.bias);
+      }
     }
   }
 }

@@ -170,7 +170,7 @@ void check_flicker_band(const std::string& files, const char* flag, double tau, 
   } else if (tau < block_s) {
     std::snprintf(msg, sizeof msg,
                   ": %s %.4g s is shorter than the blocks (%.3g s) the flicker level is measured on; give "
-                  "imucal allan's flicker_band.end_upper_s of a long static run, where its Allan deviation "
+                  "imucal allan's flicker_band.end_s of a long static run, where its Allan deviation "
                   "has fallen to 0.81 of its floor (when unsure, the longer value)",
                   flag, tau, block_s);
   } else {

@@ -110,7 +110,7 @@ void register_calibrate(CLI::App& app) {
                   "correlation time, where a long static run's Allan deviation, rate random walk aside,\n"
                   "has fallen to 0.81 of its flat floor; then the bias sigma covers the flicker too.\n"
                   "imucal allan on a static record 50-100x longer finds it: give its\n"
-                  "noise_fit.<axis>.flicker_band.end_upper_s, the largest of the three axes.\n"
+                  "noise_fit.<axis>.flicker_band.end_s, the largest of the three axes.\n"
                   "Too short a value makes the sigmas too small: when unsure, give the longer one.\n"
                   "Default 0: unbounded, the bias sigma takes a rule that does not know the band: 1.5x\n"
                   "wide for a band ending near 100 s, too narrow for one near 1,000 s (docs/calibration.md)")

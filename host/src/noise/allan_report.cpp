@@ -46,8 +46,9 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
   j["points_excluded"] = f.points.size() - f.used_points();
   j["pinned_at_zero"] = strings(pinned_terms(f.terms));
   // Where the flicker's band ends (the B term's Allan variance falls to 0.655 of its floor at
-  // end_s): null when the curve shows none; end_upper_s the longest end it still allows (null:
-  // beyond 10x the longest tau), the value to give calibrate's --gyro/--accel-flicker-tau-max.
+  // end_s): null when the curve shows none; end_upper_s the longest end it still allows (an end is
+  // taken only when one exists within 10x the longest tau). calibrate's --gyro/--accel-flicker-tau-max takes
+  // the largest end_s of a sensor's axes (docs/allan.md: end_upper_s makes its sigmas wide).
   const bool banded = f.terms.flicker_band_end > 0.0;
   j["flicker_band"] = {
       {"end_s", banded ? nlohmann::ordered_json(f.terms.flicker_band_end) : nlohmann::ordered_json()},

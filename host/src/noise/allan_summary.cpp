@@ -1,7 +1,6 @@
 // Console summary of an Allan run; see allan_summary.hpp.
 #include "noise/allan_summary.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -65,14 +64,13 @@ std::string allan_summary(const AllanRun& run) {
     term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability,
               kind, "flat minimum / 0.664");
     if (f.terms.flicker_band_end > 0.0) {
-      const bool bounded = std::isfinite(f.flicker_band_end_upper);
       o << "    flicker band ends near " << num(f.terms.flicker_band_end)
-        << " s (the longest end the curve allows: "
-        << (bounded ? num(f.flicker_band_end_upper) + " s" : std::string("beyond 10x the longest tau"))
-        << "; B is the floor before it)";
-      if (bounded && kind != SensorKind::generic) {
+        << " s (the longest end the curve allows: " << num(f.flicker_band_end_upper)
+        << " s; B is the floor before it)";
+      if (kind != SensorKind::generic) {
         o << "; for calibrate --method lsq: --" << (kind == SensorKind::gyro ? "gyro" : "accel")
-          << "-flicker-tau-max " << num(f.flicker_band_end_upper);
+          << "-flicker-tau-max the largest of the axes' ends (this one " << num(f.terms.flicker_band_end)
+          << ")";
       }
       o << "\n";
     } else if (f.band_searched) {

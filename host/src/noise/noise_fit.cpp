@@ -236,7 +236,13 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
           break;
         }
       }
-      if (banded.terms.bias_instability > 0.0) fit = std::move(banded);
+      // An end the record does not bound from above is not taken (calibrate would take it as the
+      // end, and a longer band makes its sigmas too small).
+      if (banded.terms.bias_instability > 0.0 && std::isfinite(banded.flicker_band_end_upper)) {
+        fit = std::move(banded);
+      } else {
+        fit.band_evidence = banded.band_evidence;
+      }
     } else {
       fit.band_evidence = d0 - (grid.empty() ? d0 : dev[best]);
     }

@@ -21,7 +21,8 @@
 // decade from max(4 x the shortest fitted tau, N^2 / (0.4413 B^2), where white noise meets the
 // floor) to 10 x the longest, each a full fit scored by the chi-square deviance
 // sum edf_i / 2 (s_i^2 / m_i + ln m_i) (edf of the fit without an end), refined by a golden-section search in
-// ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence. After the fit
+// ln tau_max; taken when it lowers the deviance by more than kFlickerBandEvidence and the deviance
+// rises by kFlickerBandProfile again within the grid (an upper end exists). After the fit
 // every point carries the exact edf of the fitted model (model_edf.hpp).
 // Taus inside the sensor's filter bandwidth (filter_region.hpp: --filter-hz, --fit-tau-min, or
 // detected from the short-tau points below the white-noise line) are kept in `points` but not
@@ -89,7 +90,7 @@ struct NoiseFit {
                                                  // the smallest (empty: not searched)
   double band_evidence = 0.0;           // deviance drop of the best band end over none (0: not searched)
   double flicker_band_end_upper = 0.0;  // s: the longest band end within kFlickerBandProfile of the
-                                        // best deviance (inf: none within the grid; 0: no band end taken)
+                                        // best deviance (0: no band end taken)
   std::size_t used_points() const;
   const AllanCurvePoint& first_used() const;
   const AllanCurvePoint& last_used() const;
