@@ -57,7 +57,9 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
       {"evidence", f.band_evidence},
       {"evidence_needed", kFlickerBandEvidence},
       {"note", banded ? "B is the flicker's floor before its band ends (the curve never reaches it)"
-                      : "no band end seen: B is 1/f to the longest tau"}};
+               : f.terms.bias_instability == 0.0 ? "B pinned at 0: no flicker to end"
+               : f.band_searched                 ? "no band end seen: B is 1/f to the longest tau"
+                                 : "not looked for: white noise meets the floor beyond 10x the longest tau"}};
   j["warnings"] = strings(fit_warnings(a));
   nlohmann::ordered_json c;
   for (const char* k : {"tau", "oadev", "oadev_lo", "oadev_hi", "edf", "alpha", "used"})

@@ -17,9 +17,12 @@
 //      flicker_band_allan_ratio(tau, tau_max)
 //   K  rate random walk:  C(t) = K^2 |t|^3 / 12             -> K^2 tau / 3
 // The sum runs over lags up to 64 m (only the flicker's R reaches beyond 2m, falling as m^4 / k^2: a
-// relative 1e-6 of the sum is left out): exactly for m <= 64; for larger m by 8-point Gauss-Legendre
-// on each [j m, (j + 1) m] (R is smooth between its kinks at multiples of m; Euler-Maclaurin end
-// correction), the white-phase spikes at k = 0, m, 2m added exactly.
+// relative 1e-6 of S2 is left out; S1, which only a ramp uses, loses a 1 / k^2 tail: the edf 0.3 %
+// low where a ramp equals the flicker at 30 s of a 1 h record, 2.9 % where it dominates at m = 10 of
+// N = 2001): exactly for m <= 64; for larger m by 8-point Gauss-Legendre on each [j m, (j + 1) m] (R
+// is smooth between its kinks at multiples of m; Euler-Maclaurin end correction without the kinks'
+// derivative jumps, 3e-4 for white rate noise at m = 65), the white-phase spikes at k = 0, m, 2m
+// added exactly. Checked against the O(M^2) double sum (N = 2001, m = 1-600, 12 mixtures: 3e-4).
 // For pure white rate noise it gives 3 M / (2 m) for m << N, Howe's leading term (tests).
 #pragma once
 

@@ -246,7 +246,7 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
     } else {
       fit.band_evidence = d0 - (grid.empty() ? d0 : dev[best]);
     }
-    fit.band_searched = true;
+    fit.band_searched = !grid.empty();  // empty: white noise meets the floor beyond the grid
     fit.band_grid = grid;
     fit.band_deviance = dev;
     if (!dev.empty()) {
