@@ -117,6 +117,18 @@ void qr_positive(const Eigen::Matrix3d& c, Eigen::Matrix3d& q, Eigen::Matrix3d& 
   }
 }
 
+// One axis of a static record: the sensor's noise (white + flicker + random walk) at `rate` Hz,
+// rounded to its LSB, into x (its length); stream selects the noise streams.
+void static_axis(const sim::SensorSpec& ss, double rate, std::uint64_t seed, std::uint64_t stream,
+                 std::vector<double>& x) {
+  const double lsb = ss.lsb();
+  sim::AxisNoise an(ss.noise(), rate, seed, stream);
+  for (auto& v : x) {
+    v = an.next();
+    if (lsb > 0.0) v = lsb * std::round(v / lsb);
+  }
+}
+
 void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
   std::vector<Recording> recs;
   recs.push_back(sim::simulate(spec, "six-position", seed));
@@ -136,15 +148,11 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
   if (g_band_from_allan_h > 0.0) {
     for (int sensor = 0; sensor < 2; ++sensor) {
       const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
-      const double rate = spec.rate_hz, lsb = ss.lsb();
+      const double rate = spec.rate_hz;
       std::vector<double> x(std::size_t(g_band_from_allan_h * 3600.0 * rate));
       double upper = 0.0, end = 0.0;
       for (int axis = 0; axis < 3 && upper >= 0.0; ++axis) {
-        sim::AxisNoise an(ss.noise(), rate, seed, std::uint64_t(900 + 100 * sensor + 10 * axis));
-        for (auto& v : x) {
-          v = an.next();
-          if (lsb > 0.0) v = lsb * std::round(v / lsb);
-        }
+        static_axis(ss, rate, seed, std::uint64_t(900 + 100 * sensor + 10 * axis), x);
         const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(x, 1.0 / rate), 1.0 / rate);
         const bool taken = f.terms.flicker_band_end > 0.0 && std::isfinite(f.flicker_band_end_upper);
         upper = taken ? std::max(upper, f.flicker_band_end_upper) : -1.0;
@@ -382,11 +390,7 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
     const double lsb = ss.lsb();
     for (int axis = 0; axis < 3; ++axis) {
-      sim::AxisNoise an(ss.noise(), rate, seed, std::uint64_t(500 + 100 * sensor + 10 * axis));
-      for (auto& v : x) {
-        v = an.next();
-        if (lsb > 0.0) v = lsb * std::round(v / lsb);
-      }
+      static_axis(ss, rate, seed, std::uint64_t(500 + 100 * sensor + 10 * axis), x);
       noise::FitRange range;
       range.band_end = g_allan_band_end;
       const noise::NoiseFit fit = noise::fit_noise(noise::rate_to_phase(x, tau0), tau0, range);
