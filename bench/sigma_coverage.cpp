@@ -13,21 +13,24 @@
 //                                    M_g,true Q
 //   noise terms (--allan H)          the IEEE 952 readings' 68.3 % intervals (noise/slope_readings.hpp)
 //                                    on H-hour static records of the preset's noise, per axis
-// Ferraris reports no 1-sigma (calib/ferraris.hpp) and the five-term fit's terms carry none
-// (noise_fit.hpp; the readings beside them do), so neither has a row.
+//                                    and the fit's terms against their 1-sigma (noise/term_sigma.hpp:
+//                                    the sandwich over the correlated points)
+// Ferraris reports no 1-sigma (calib/ferraris.hpp), so it has no row.
 // Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
 //                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
+//                       [--flicker-tau-min S]  (its shortest, default 0.1 s: no flicker above 1.6 Hz)
 //                       [--band-model]  (lsq given where the flicker band ends:
 //                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
 //                       [--band-end S]  (the same with S given instead: a wrong end)
 //                       [--band-from-allan H]  (the same with the end a user gets: the allan fit's
 //                                        flicker_band.end_upper_s of an H-hour static record, the
 //                                        largest of the three axes; none where an axis bounds none)
-//                       diagnostics: [--by-axis] (a group per output axis)  [--mp-diag] (per seed the
+//                       diagnostics: [--by-axis] (a group per output axis)  [--err-diag] (errors' mean and sd
+//                                    beside the median sigma)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions, and the static poses'
 //                                    scatter about the initial period's noise mean; the pooled flicker
@@ -55,6 +58,7 @@
 #include "noise/noise_fit.hpp"
 #include "noise/phase.hpp"
 #include "noise/slope_readings.hpp"
+#include "noise/term_sigma.hpp"
 #include "sim/imu_spec.hpp"
 #include "sim/multi_position_scenario.hpp"
 #include "sim/noise.hpp"
@@ -65,7 +69,7 @@ using namespace imucal::host;
 namespace {
 
 struct Group {
-  std::vector<double> z;
+  std::vector<double> z, err, sigma;
 };
 
 std::map<std::string, Group> g_groups;  // key "preset | method | sensor group"
@@ -77,14 +81,17 @@ double g_band_end = 0.0;    // --band-end S: give lsq S instead (s; sensitivity 
 double g_band_from_allan_h =
     0.0;  // --band-from-allan H: lsq given the allan fit's upper end of an H-hour record
 std::size_t g_band_from_allan_runs[2] = {0, 0}, g_band_from_allan_given[2] = {0, 0};  // gyro, accel
-bool g_mp_diag = false;  // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
-double g_init_s = 0.0;   // --init-s S: the multi-position initial static period, s (0: its default)
+bool g_err_diag = false;  // --err-diag: per group the errors' mean and sd beside the median sigma
+bool g_mp_diag = false;   // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+double g_init_s = 0.0;    // --init-s S: the multi-position initial static period, s (0: its default)
 
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
   if (g_by_axis) key += std::string(" ") + "xyz"[axis];
   if (!g_groups.count(key)) g_order.push_back(key);
   g_groups[key].z.push_back(err / sigma);
+  g_groups[key].err.push_back(err);
+  g_groups[key].sigma.push_back(sigma);
 }
 
 // Every estimated entry of one sensor: bias, diagonal (scale), off-diagonal (misalignment).
@@ -404,6 +411,20 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
       add_interval(p + "N (white, rounding incl.)", r.white, n_out, ss, rate, 0);
       add_interval(p + "B (bias instability)", r.bias_instability, ss.bias_instability, ss, rate, 1);
       add_interval(p + "K (rate random walk)", r.random_walk, ss.rate_random_walk, ss, rate, 2);
+      // The fit's own terms and their 1-sigma (noise/term_sigma.hpp): z = (fit - truth) / sigma for a
+      // fitted term; a pinned term's group holds truth / bound (within "1 sigma": truth <= its bound).
+      if (const auto sg = noise::noise_term_sigmas(fit)) {
+        const std::string f = preset + " | allan fit | " + (sensor == 0 ? "gyro " : "accel ");
+        const auto term = [&](const char* name, double est, const noise::TermSigma& ts, double truth) {
+          if (est > 0.0)
+            add(f + name, est - truth, ts.sigma, axis);
+          else if (ts.bound > 0.0)
+            add(f + name + " (pinned: truth / bound)", truth, ts.bound, axis);
+        };
+        term("N", fit.terms.white, sg->white, n_out);
+        term("B", fit.terms.bias_instability, sg->bias_instability, ss.bias_instability);
+        term("K", fit.terms.random_walk, sg->random_walk, ss.rate_random_walk);
+      }
     }
   }
 }
@@ -431,6 +452,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> off;  // --off TERM: white | flicker | walk | quantisation (diagnostics)
   double flicker_tau_max =
       0.0;  // --flicker-tau-max S: the flicker's longest correlation time, s (0: preset's)
+  double flicker_tau_min = 0.0;  // --flicker-tau-min S: its shortest, s (0: preset's)
   int positional = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
@@ -458,8 +480,12 @@ int main(int argc, char** argv) {
       g_band_from_allan_h = std::atof(argv[++a]);
     } else if (s == "--flicker-tau-max" && a + 1 < argc) {
       flicker_tau_max = std::atof(argv[++a]);
+    } else if (s == "--flicker-tau-min" && a + 1 < argc) {
+      flicker_tau_min = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {
       g_init_s = std::atof(argv[++a]);
+    } else if (s == "--err-diag") {
+      g_err_diag = true;
     } else if (s == "--mp-diag") {
       g_mp_diag = true;
     } else if (s == "--by-axis") {
@@ -484,6 +510,7 @@ int main(int argc, char** argv) {
     for (const auto& preset : presets) {
       sim::ImuSpec spec = sim::imu_preset(preset);
       if (flicker_tau_max > 0.0) spec.gyro.flicker.tau_max_s = spec.accel.flicker.tau_max_s = flicker_tau_max;
+      if (flicker_tau_min > 0.0) spec.gyro.flicker.tau_min_s = spec.accel.flicker.tau_min_s = flicker_tau_min;
       for (const auto& term : off) {
         for (sim::SensorSpec* ss : {&spec.gyro, &spec.accel}) {
           if (term == "white") {
@@ -530,6 +557,21 @@ int main(int argc, char** argv) {
     const bool ok = p1 >= 58.0 && p1 <= 78.0 && p2 >= 90.0;
     std::printf("%-62s %5zu %8.1f %8.1f %9.3f %s\n", key.c_str(), z.size(), p1, p2, median_abs(z),
                 ok ? "ok" : "OUT");
+  }
+  if (g_err_diag) {
+    std::printf("\n%-62s %12s %12s %12s %12s\n", "errors: preset | method | sensor parameter", "mean err",
+                "sd err", "med sigma", "sd/med sig");
+    for (const auto& key : g_order) {
+      const Group& g = g_groups[key];
+      double m = 0.0, v = 0.0;
+      for (double e : g.err) m += e / double(g.err.size());
+      for (double e : g.err) v += (e - m) * (e - m) / double(std::max<std::size_t>(g.err.size() - 1, 1));
+      std::vector<double> sg = g.sigma;
+      std::sort(sg.begin(), sg.end());
+      const double med = sg[sg.size() / 2];
+      std::printf("%-62s %12.4g %12.4g %12.4g %12.3f\n", key.c_str(), m, std::sqrt(v), med,
+                  std::sqrt(v) / med);
+    }
   }
   if (!g_interval_order.empty()) {
     std::printf(

@@ -27,6 +27,7 @@ set(IMUCAL_TEST_LINKS
   allan_stable32_ext_test            nlohmann_json::nlohmann_json
   allan_static_check_cli_test        nlohmann_json::nlohmann_json
   allan_tau_grid_test                imucal::noise
+  avar_covariance_test               imucal::noise imucal::sim
   blob_format_freeze_test            imucal::runtime
   blob_test                          imucal::runtime
   calib_ceres_test                   imucal::calib
@@ -107,6 +108,7 @@ set(IMUCAL_TEST_LINKS
   strict_pairing_cli_test            imucal::eval
   temperature_fit_test               imucal::calib imucal::sim
   temperature_terms_test             imucal::model
+  term_sigma_test                    imucal::noise imucal::sim
   train_cli_test                     imucal::model
   train_data_test                    imucal::train
   train_export_parity_test           imucal::reference imucal::train

@@ -46,6 +46,7 @@ AxisResult analyze_axis(const std::string& axis, const std::vector<double>& phas
                   ? fit_noise_oadev(fit_oadev, phase.size(), opt.tau0, opt.fit_range)
                   : fit_noise(phase, opt.tau0, opt.fit_range);
       r.readings = slope_readings(*r.fit);
+      r.sigmas = noise_term_sigmas(*r.fit);
     } catch (const InputError& e) {
       r.fit_error = e.what();
     }

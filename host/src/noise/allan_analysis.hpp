@@ -13,6 +13,7 @@
 #include "noise/noise_fit.hpp"
 #include "noise/slope_readings.hpp"
 #include "noise/tau_grid.hpp"
+#include "noise/term_sigma.hpp"
 
 namespace imucal::host::noise {
 
@@ -35,7 +36,8 @@ struct AxisResult {
   std::vector<std::size_t> factors;  // averaging factors m, ascending
   std::vector<DeviationSeries> series;
   std::optional<NoiseFit> fit;
-  std::string fit_error;  // why there is no fit (opt.fit true), else ""
+  std::optional<NoiseTermSigmas> sigmas;  // the fitted terms' 1-sigma (term_sigma.hpp), with the fit
+  std::string fit_error;                  // why there is no fit (opt.fit true), else ""
   SlopeReadings readings;
 };
 

@@ -33,11 +33,14 @@ nlohmann::ordered_json strings(const std::vector<std::string>& v) {
 
 nlohmann::ordered_json fit_json(const AxisResult& a) {
   const NoiseFit& f = *a.fit;
-  nlohmann::ordered_json j = {{"points", f.used_points()},
-                              {"tau_min", f.first_used().tau},
-                              {"tau_max", f.last_used().tau},
-                              {"rms_rel_residual", f.rms_rel_residual},
-                              {"fitted_to", "oadev"}};
+  nlohmann::ordered_json j = {
+      {"points", f.used_points()},
+      {"tau_min", f.first_used().tau},
+      {"tau_max", f.last_used().tau},
+      {"rms_rel_residual", f.rms_rel_residual},
+      {"chi2", a.sigmas ? number_or_null(a.sigmas->chi2) : nlohmann::ordered_json()},
+      {"chi2_dof", a.sigmas ? nlohmann::ordered_json(a.sigmas->dof) : nlohmann::ordered_json()},
+      {"fitted_to", "oadev"}};
   j["weights"] = "edf/2: Howe's OADEV edf (NIST SP 1065 Table 5) for the model's dominant noise type";
   j["curve_edf"] = "exact OADEV edf of the fitted model (its mixture of types, a flicker band end included)";
   j["tau_cut"] = f.tau_cut;
@@ -56,6 +59,9 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
       {"searched", f.band_searched},
       {"evidence", f.band_evidence},
       {"evidence_needed", kFlickerBandEvidence},
+      {"end_sigma_factor", banded && a.sigmas && a.sigmas->band_end_factor > 0.0
+                               ? number_or_null(a.sigmas->band_end_factor)
+                               : nlohmann::ordered_json()},
       {"note", banded ? "B is the flicker's floor before its band ends (the curve never reaches it)"
                : f.terms.bias_instability == 0.0 ? "B pinned at 0: no flicker to end"
                : f.band_searched                 ? "no band end seen: B is 1/f to the longest tau"
@@ -118,6 +124,40 @@ nlohmann::ordered_json readings_json(const SlopeReadings& r, SensorKind kind) {
   return j;
 }
 
+// Each term's 1-sigma beside its value (term_sigma.hpp): "sigma" (SI) and "customary_sigma" for a
+// fitted term, "bound_1sigma" for a pinned one; null where the linearised fit is singular.
+void add_sigmas(nlohmann::ordered_json& noise, const std::optional<NoiseTermSigmas>& s, SensorKind kind) {
+  const std::pair<const char*, NoiseTerm> terms[] = {{"quantization", NoiseTerm::quantization},
+                                                     {"white", NoiseTerm::white},
+                                                     {"bias_instability", NoiseTerm::bias_instability},
+                                                     {"random_walk", NoiseTerm::random_walk},
+                                                     {"ramp", NoiseTerm::ramp}};
+  for (const auto& [key, term] : terms) {
+    nlohmann::ordered_json& j = noise[key];
+    if (!s) {
+      j["sigma"] = nullptr;
+      continue;
+    }
+    const TermSigma& ts = term == NoiseTerm::quantization       ? s->quantization
+                          : term == NoiseTerm::white            ? s->white
+                          : term == NoiseTerm::bias_instability ? s->bias_instability
+                          : term == NoiseTerm::random_walk      ? s->random_walk
+                                                                : s->ramp;
+    const double f = term_units(term, kind).customary_factor;
+    if (ts.bound > 0.0 || ts.sigma == 0.0) {
+      j["sigma"] = nullptr;
+      j["bound_1sigma"] = number_or_null(ts.bound);
+      if (kind != SensorKind::generic) j["customary_bound_1sigma"] = number_or_null(ts.bound * f);
+    } else {
+      j["sigma"] = number_or_null(ts.sigma);
+      if (kind != SensorKind::generic) j["customary_sigma"] = number_or_null(ts.sigma * f);
+    }
+  }
+  noise["sigma_of"] =
+      "the fit: 1-sigma by the sandwich over the Allan points' covariance under the fitted model (their "
+      "correlation included), delta method; a pinned term's bound is its 1-sigma with it freed";
+}
+
 }  // namespace
 
 nlohmann::ordered_json allan_json(const AllanRun& run) {
@@ -153,6 +193,7 @@ nlohmann::ordered_json allan_json(const AllanRun& run) {
     j["axes"][a.axis] = ax;
     if (a.fit) {
       j["noise"][a.axis] = noise_json(a.fit->terms, kind, 1.0 / run.tau0);
+      add_sigmas(j["noise"][a.axis], a.sigmas, kind);
       j["noise_fit"][a.axis] = fit_json(a);
       j["slope_readings"][a.axis] = readings_json(a.readings, kind);
     } else if (!a.fit_error.empty()) {

@@ -17,12 +17,19 @@ std::string num(double v) {
   return b;
 }
 
-void term_line(std::ostringstream& o, const char* label, double fit, const std::optional<SlopeReading>& r,
-               NoiseTerm term, SensorKind kind, const char* line) {
+// " +- sigma" of a fitted term, or a pinned term's 1-sigma bound (term_sigma.hpp).
+std::string sigma_text(double fit, const TermSigma* s, double f) {
+  if (s == nullptr) return "";
+  if (fit > 0.0) return s->sigma > 0.0 ? " +- " + num(s->sigma * f) : "";
+  return s->bound > 0.0 ? "; 1-sigma bound " + num(s->bound * f) : "";
+}
+
+void term_line(std::ostringstream& o, const char* label, double fit, const TermSigma* sigma,
+               const std::optional<SlopeReading>& r, NoiseTerm term, SensorKind kind, const char* line) {
   const TermUnits u = term_units(term, kind);
   const double f = u.customary_factor;
-  o << "    " << label << " fit " << num(fit * f) << " " << u.customary
-    << (fit == 0.0 ? " (pinned at 0)" : "");
+  o << "    " << label << " fit " << num(fit * f) << (fit > 0.0 ? sigma_text(fit, sigma, f) : "") << " "
+    << u.customary << (fit == 0.0 ? " (pinned at 0" + sigma_text(fit, sigma, f) + ")" : "");
   if (r) {
     o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " ["
       << num(r->lo * f) << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau)
@@ -59,13 +66,20 @@ std::string allan_summary(const AllanRun& run) {
     o << a.axis << ": fit over tau " << num(f.first_used().tau) << " .. " << num(f.last_used().tau) << " s ("
       << f.used_points() << " points, edf-weighted";
     if (f.tau_cut > 0.0) o << "; taus below " << num(f.tau_cut) << " s left out: " << f.cut_reason;
-    o << "), rms relative residual " << num(100.0 * f.rms_rel_residual) << " %\n";
-    term_line(o, "N", f.terms.white, a.readings.white, NoiseTerm::white, kind, "-1/2 line at 1 s");
-    term_line(o, "B", f.terms.bias_instability, a.readings.bias_instability, NoiseTerm::bias_instability,
-              kind, "flat minimum / 0.664");
+    o << "), rms relative residual " << num(100.0 * f.rms_rel_residual) << " %";
+    if (a.sigmas && a.sigmas->dof > 0)
+      o << ", chi2/dof " << num(a.sigmas->chi2 / static_cast<double>(a.sigmas->dof))
+        << " (correlated points)";
+    o << "\n";
+    const NoiseTermSigmas* s = a.sigmas ? &*a.sigmas : nullptr;
+    term_line(o, "N", f.terms.white, s ? &s->white : nullptr, a.readings.white, NoiseTerm::white, kind,
+              "-1/2 line at 1 s");
+    term_line(o, "B", f.terms.bias_instability, s ? &s->bias_instability : nullptr,
+              a.readings.bias_instability, NoiseTerm::bias_instability, kind, "flat minimum / 0.664");
     if (f.terms.flicker_band_end > 0.0) {
-      o << "    flicker band ends near " << num(f.terms.flicker_band_end)
-        << " s (the longest end the curve allows: " << num(f.flicker_band_end_upper)
+      o << "    flicker band ends near " << num(f.terms.flicker_band_end) << " s"
+        << (s && s->band_end_factor > 0.0 ? " (x/ " + num(s->band_end_factor) + " at 1 sigma)" : "")
+        << " (the longest end the curve allows: " << num(f.flicker_band_end_upper)
         << " s; B is the floor before it)";
       if (kind != SensorKind::generic) {
         o << "; for calibrate --method lsq: --" << (kind == SensorKind::gyro ? "gyro" : "accel")
@@ -77,11 +91,14 @@ std::string allan_summary(const AllanRun& run) {
       o << "    flicker band end: none seen up to tau " << num(f.last_used().tau)
         << " s (a longer record shows where it ends)\n";
     }
-    term_line(o, "K", f.terms.random_walk, a.readings.random_walk, NoiseTerm::random_walk, kind,
-              "+1/2 line at 3 s");
+    term_line(o, "K", f.terms.random_walk, s ? &s->random_walk : nullptr, a.readings.random_walk,
+              NoiseTerm::random_walk, kind, "+1/2 line at 3 s");
     const TermUnits q = term_units(NoiseTerm::quantization, kind), r = term_units(NoiseTerm::ramp, kind);
-    o << "    Q fit " << num(f.terms.quantization * q.customary_factor) << " " << q.customary << ", R fit "
-      << num(f.terms.ramp * r.customary_factor) << " " << r.customary << "\n";
+    o << "    Q fit " << num(f.terms.quantization * q.customary_factor)
+      << sigma_text(f.terms.quantization, s ? &s->quantization : nullptr, q.customary_factor) << " "
+      << q.customary << ", R fit " << num(f.terms.ramp * r.customary_factor)
+      << sigma_text(f.terms.ramp, s ? &s->ramp : nullptr, r.customary_factor) << " " << r.customary << "\n";
+    if (s == nullptr) o << "    (no 1-sigma for the terms: the linearised fit is singular)\n";
   }
   return o.str();
 }

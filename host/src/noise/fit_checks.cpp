@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "noise/chi_squared.hpp"
 #include "noise/noise_units.hpp"
 
 namespace imucal::host::noise {
@@ -42,6 +43,21 @@ std::vector<std::string> fit_warnings(const AxisResult& a) {
     w.push_back("rms relative residual " + std::string(pct) +
                 " % (above 25 %): the five-term model does not describe this curve (motion, a step, a "
                 "periodic disturbance, a filter?); do not use the terms, read the IEEE 952 slope readings");
+  }
+  // The residuals against their covariance under the fitted model (term_sigma.hpp): beyond the noise.
+  if (a.sigmas && a.sigmas->dof > 0) {
+    const double dof = static_cast<double>(a.sigmas->dof), p = 1.0 - chi2_cdf(a.sigmas->chi2, dof);
+    if (p < kMisfitP) {
+      char text[96];
+      if (p > 1e-15)
+        std::snprintf(text, sizeof text, "chi2 %.4g for %zu degrees of freedom (p = %.2g)", a.sigmas->chi2,
+                      a.sigmas->dof, p);
+      else
+        std::snprintf(text, sizeof text, "chi2 %.4g for %zu degrees of freedom (p < 1e-15)", a.sigmas->chi2,
+                      a.sigmas->dof);
+      w.push_back("the five-term model misses this curve by more than its noise: " + std::string(text) +
+                  ", the points' correlation included; the terms' sigmas cover the noise, not the misfit");
+    }
   }
   if (f.terms.white == 0.0) {
     w.push_back("white noise N pinned at 0: no -1/2 slope region was fitted" +

@@ -197,10 +197,14 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
     const double lo = std::max(4.0 * all[idx.front()].tau, white_meets_floor),
                  hi = 10.0 * all[idx.back()].tau;
     std::vector<double> grid, dev;
+    std::vector<double> b_at;
     for (double t = lo; t <= hi; t *= std::pow(10.0, 0.1)) {
       grid.push_back(t);
-      dev.push_back(deviance(fit_at_band(all, idx, n_phase, t), idx, nu));
+      const NoiseFit f = fit_at_band(all, idx, n_phase, t);
+      dev.push_back(deviance(f, idx, nu));
+      b_at.push_back(f.terms.bias_instability);
     }
+    const double b_unbanded = fit.terms.bias_instability;
     std::size_t best = 0;
     for (std::size_t i = 1; i < grid.size(); ++i)
       if (dev[i] < dev[best]) best = i;
@@ -249,9 +253,12 @@ NoiseFit fit_noise_points(std::vector<AllanCurvePoint> all, std::size_t n_phase,
     fit.band_searched = !grid.empty();  // empty: white noise meets the floor beyond the grid
     fit.band_grid = grid;
     fit.band_deviance = dev;
+    fit.band_b = b_at;
+    fit.unbanded_b = b_unbanded;
     if (!dev.empty()) {
       const double d_min = *std::min_element(dev.begin(), dev.end());
       for (double& d : fit.band_deviance) d -= d_min;
+      fit.unbanded_deviance = d0 - d_min;
     }
   }
   // The points' edf as reported and read (slope_readings.hpp): exact for the fitted model

@@ -88,6 +88,9 @@ struct NoiseFit {
   bool band_searched = false;           // a band end was looked for (band_end, B > 0)
   std::vector<double> band_grid, band_deviance;  // the searched ends (s) and each one's deviance minus
                                                  // the smallest (empty: not searched)
+  std::vector<double> band_b;                    // B of the fit at each searched end (u)
+  double unbanded_b = 0.0;                       // B of the fit with no end (u; set when searched)
+  double unbanded_deviance = 0.0;                // its deviance minus the grid's smallest
   double band_evidence = 0.0;           // deviance drop of the best band end over none (0: not searched)
   double flicker_band_end_upper = 0.0;  // s: the longest band end within kFlickerBandProfile of the
                                         // best deviance (0: no band end taken)

@@ -1,0 +1,78 @@
+// The fitted noise terms' 1-sigma (noise/term_sigma.hpp) against the scatter of the fit over
+// simulated records whose noise is the model itself (white + 1/f flicker over the whole record +
+// rate random walk): the sigma is the spread, and the residuals' chi2 per degree of freedom is ~1.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "noise/noise_fit.hpp"
+#include "noise/phase.hpp"
+#include "noise/term_sigma.hpp"
+#include "sim/noise.hpp"
+
+using namespace imucal::host;
+
+namespace {
+
+struct Spread {
+  std::vector<double> est, sigma;
+  double sd() const {
+    double m = 0.0, v = 0.0;
+    for (double e : est) m += e / static_cast<double>(est.size());
+    for (double e : est) v += (e - m) * (e - m);
+    return std::sqrt(v / static_cast<double>(est.size() - 1));
+  }
+  double mean() const {
+    double m = 0.0;
+    for (double e : est) m += e / static_cast<double>(est.size());
+    return m;
+  }
+  double median_sigma() const {
+    std::vector<double> s = sigma;
+    std::sort(s.begin(), s.end());
+    return s[s.size() / 2];
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the noise terms' sigma is the scatter of the fit over records", "[allan][sigma]") {
+  // 20 Hz, 1 h: white 1e-3 u/sqrt(Hz), B 2e-4 u over poles from one sample to 10^5 s (1/f across
+  // every tau the record shows), K 2e-6 u/sqrt(s); the fit's band search finds no end.
+  const double rate = 20.0, tau0 = 1.0 / rate;
+  sim::AxisNoiseParams p;
+  p.white_density = 1e-3;
+  p.bias_instability = 2e-4;
+  p.band = sim::FlickerBand{tau0, 1e5, 2.0};
+  p.rate_random_walk = 2e-6;
+  const std::size_t samples = 72000, reps = 40;
+  Spread n, b;
+  double chi2_dof = 0.0;
+  std::size_t fitted = 0;
+  std::vector<double> y(samples);
+  for (std::size_t r = 0; r < reps; ++r) {
+    sim::AxisNoise an(p, rate, 11, 1000 + 10 * r);
+    for (double& v : y) v = an.next();
+    const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(y, tau0), tau0);
+    const auto s = noise::noise_term_sigmas(f);
+    REQUIRE(s);
+    if (f.terms.white > 0.0 && f.terms.bias_instability > 0.0) {
+      n.est.push_back(f.terms.white);
+      n.sigma.push_back(s->white.sigma);
+      b.est.push_back(f.terms.bias_instability);
+      b.sigma.push_back(s->bias_instability.sigma_fit);
+      ++fitted;
+    }
+    chi2_dof += s->chi2 / static_cast<double>(s->dof) / static_cast<double>(reps);
+  }
+  REQUIRE(fitted >= reps - 2);
+  INFO("N: mean " << n.mean() << ", sd " << n.sd() << ", median sigma " << n.median_sigma() << "; B: mean "
+                  << b.mean() << ", sd " << b.sd() << ", median sigma " << b.median_sigma() << "; mean chi2/dof "
+                  << chi2_dof);
+  // 40 records know an sd to ~11 %
+  CHECK(n.sd() / n.median_sigma() == Approx(1.0).margin(0.35));
+  CHECK(b.sd() / b.median_sigma() == Approx(1.0).margin(0.35));
+  CHECK(chi2_dof == Approx(1.0).margin(0.25));
+}
