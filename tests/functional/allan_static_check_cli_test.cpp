@@ -1,7 +1,7 @@
 // `imucal allan` on input that must not give a plausible wrong answer: a dynamic and a rate-table
 // run from `imucal simulate` are refused (exit 1, one line naming what moved and --allow-motion);
 // with --allow-motion they run and warn that the fit does not hold (the residual) and that N or B
-// is pinned; a constant channel gets no fit while the other axes do; the Kalibr yaml never
+// is pinned; a constant channel gets no fit while the other axes do (and are plotted); the Kalibr yaml never
 // writes a random walk of 0 and says so; a filtered simulator run has its filter band detected.
 // Before these checks the dynamic run gave white noise 0 and a fit residual of 10^3-10^5 % with exit 0.
 #include <catch2/catch.hpp>
@@ -98,10 +98,12 @@ TEST_CASE("allan: a constant channel gets no fit, the other axes do", "[allan][s
   }
   cli::write_text(dir() / "const.csv", text);
   const cli::Result r = cli::run("allan -i " + q(dir() / "const.csv") + " -o " + q(dir() / "const.json") +
-                                     " --kalibr " + q(dir() / "c.yaml"),
+                                     " --kalibr " + q(dir() / "c.yaml") + " --plot " + q(dir() / "c.png"),
                                  dir());
   INFO(r.err);
   REQUIRE(r.status == 0);
+  // The plot too: the constant channel's panel says so, the other axes are drawn.
+  CHECK(cli::slurp(dir() / "c.png").substr(1, 3) == "PNG");
   CHECK_THAT(r.err, Catch::Contains("gy: no noise fit (the other axes are fitted): a constant channel"));
   const nlohmann::json j = nlohmann::json::parse(cli::slurp(dir() / "const.json"));
   CHECK(j["noise_fit_failed"].contains("gy"));

@@ -80,8 +80,8 @@ TEST_CASE("the covariance of two Allan variances is the sum over every pair of d
                              Pair{100, 100}, Pair{2, 300}, Pair{250, 300}}) {
         const double got = noise::avar_covariance(t, n, pr.m1, pr.m2, tau0);
         const double want = direct(t, n, pr.m1, pr.m2, tau0);
-        INFO("mixture " << which << " band " << band << " m " << pr.m1 << ", " << pr.m2 << ": " << got << " vs "
-                        << want);
+        INFO("mixture " << which << " band " << band << " m " << pr.m1 << ", " << pr.m2 << ": " << got
+                        << " vs " << want);
         CHECK(got == Approx(want).epsilon(2e-3));
       }
     }
@@ -122,7 +122,9 @@ TEST_CASE("it matches the scatter of OADEV over simulated records", "[allan][edf
     const std::vector<double> x = noise::rate_to_phase(y, tau0);
     const std::vector<noise::DevPoint> d =
         noise::compute_at(noise::Deviation::oadev, x, tau0, std::vector<std::size_t>(ms, ms + 3));
-    for (int i = 0; i < 3; ++i) a[static_cast<std::size_t>(i)].push_back(d[static_cast<std::size_t>(i)].value * d[static_cast<std::size_t>(i)].value);
+    for (int i = 0; i < 3; ++i)
+      a[static_cast<std::size_t>(i)].push_back(d[static_cast<std::size_t>(i)].value *
+                                               d[static_cast<std::size_t>(i)].value);
   }
   const auto mean = [](const std::vector<double>& v) {
     double s = 0.0;
@@ -143,8 +145,8 @@ TEST_CASE("it matches the scatter of OADEV over simulated records", "[allan][edf
       const double model_corr = model / std::sqrt(noise::avar_covariance(t, n + 1, ms[i], ms[i], tau0) *
                                                   noise::avar_covariance(t, n + 1, ms[j], ms[j], tau0));
       const double seen_corr = cov(u, v) / std::sqrt(cov(u, u) * cov(v, v));
-      INFO("m " << ms[i] << ", " << ms[j] << ": covariance " << cov(u, v) << " vs " << model << ", correlation "
-                << seen_corr << " vs " << model_corr);
+      INFO("m " << ms[i] << ", " << ms[j] << ": covariance " << cov(u, v) << " vs " << model
+                << ", correlation " << seen_corr << " vs " << model_corr);
       // 400 records: a variance is known to ~7 %, a correlation to ~0.05 (a small covariance only
       // by its correlation)
       if (model_corr > 0.3) CHECK(cov(u, v) == Approx(model).epsilon(0.2));

@@ -69,8 +69,8 @@ TEST_CASE("the noise terms' sigma is the scatter of the fit over records", "[all
   }
   REQUIRE(fitted >= reps - 2);
   INFO("N: mean " << n.mean() << ", sd " << n.sd() << ", median sigma " << n.median_sigma() << "; B: mean "
-                  << b.mean() << ", sd " << b.sd() << ", median sigma " << b.median_sigma() << "; mean chi2/dof "
-                  << chi2_dof);
+                  << b.mean() << ", sd " << b.sd() << ", median sigma " << b.median_sigma()
+                  << "; mean chi2/dof " << chi2_dof);
   // 40 records know an sd to ~11 %
   CHECK(n.sd() / n.median_sigma() == Approx(1.0).margin(0.35));
   CHECK(b.sd() / b.median_sigma() == Approx(1.0).margin(0.35));

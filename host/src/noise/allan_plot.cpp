@@ -56,6 +56,15 @@ void write_allan_plot(const std::string& png_path, const AllanRun& run) {
     gp << "set title " << quoted(ax.axis + ": " + name(s.deviation)) << "\n"
        << "set ylabel " << quoted(std::string(name(s.deviation)) + " [" + unit_of(ax.axis, s.deviation) + "]")
        << "\n";
+    if (tmax == 0.0) {
+      // A constant channel (every deviation 0) has nothing on log axes: an empty panel that says so,
+      // and the other axes are plotted (gnuplot stops at a data file with no valid points).
+      gp << "unset logscale xy\nunset xtics\nunset ytics\nset xrange [0:1]\nset yrange [0:1]\n"
+         << "set label 1 " << quoted("no deviation above 0 (a constant channel)")
+         << " at graph 0.5,0.5 center\n"
+         << "plot 2 notitle\nunset label 1\nset logscale xy\nset xtics\nset ytics\n";
+      continue;
+    }
     std::ostringstream plot;
     plot << "plot " << quoted(data.string()) << " using 1:2 with points pt 7 ps 0.6 lc rgb '#1f77b4' title "
          << quoted(name(s.deviation));

@@ -13,8 +13,8 @@ namespace imucal::host::noise {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr long kExactZone = 16;   // lags summed one by one on each side of a breakpoint
-constexpr double kReach = 16.0;   // flicker summed to kReach max(m1, m2) past the kinks' span
+constexpr long kExactZone = 16;  // lags summed one by one on each side of a breakpoint
+constexpr double kReach = 16.0;  // flicker summed to kReach max(m1, m2) past the kinks' span
 constexpr double kNode[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
 constexpr double kWeight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                0.1012285362903763};
@@ -108,7 +108,8 @@ double avar_covariance(const NoiseTerms& t, std::size_t n_phase, std::size_t m1_
   const auto f_of = [&](long k, double r) { return count(k) * (2.0 * r * r + 4.0 * d1 * d2 * r); };
   const auto f_real = [&](double k) {
     // count(k) continued linearly between its kinks (the pieces never straddle one)
-    const double c = std::max(0.0, std::min(static_cast<double>(M1), static_cast<double>(M2) - k) - std::max(0.0, -k));
+    const double c =
+        std::max(0.0, std::min(static_cast<double>(M1), static_cast<double>(M2) - k) - std::max(0.0, -k));
     const double r = r12(k);
     return c * (2.0 * r * r + 4.0 * d1 * d2 * r);
   };

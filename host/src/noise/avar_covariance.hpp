@@ -2,8 +2,10 @@
 // model (the fitted terms of noise_fit.hpp, a flicker band that ends included): what the fit's
 // 1-sigma needs (term_sigma.hpp), since points 10 per decade apart share most of their data.
 // Phase x (u*s) with generalised covariance C(t) (model_edf.hpp), tau_j = m_j tau0,
-// z_j(n) = x_{n+2m_j} - 2 x_{n+m_j} + x_n (n = 0 .. M_j - 1, M_j = N - 2 m_j), A_j = sum z_j^2 / (2 tau_j^2 M_j):
-//   R_12(k) = Cov(z_1(n), z_2(n + k)) = sum_{a in {0, m1, 2m1}} sum_{b in {0, m2, 2m2}} c_a c_b C((k + b - a) tau0),
+// z_j(n) = x_{n+2m_j} - 2 x_{n+m_j} + x_n (n = 0 .. M_j - 1, M_j = N - 2 m_j), A_j = sum z_j^2 / (2 tau_j^2
+// M_j):
+//   R_12(k) = Cov(z_1(n), z_2(n + k)) = sum_{a in {0, m1, 2m1}} sum_{b in {0, m2, 2m2}} c_a c_b C((k + b - a)
+//   tau0),
 //             c = (1, -2, 1) on (0, m, 2m)
 //   Cov(A_1, A_2) = sum_k n(k) (2 R_12(k)^2 + 4 d_1 d_2 R_12(k)) / (4 tau_1^2 tau_2^2 M_1 M_2)
 //   n(k) = #{(n, p): p - n = k} = min(M_1, M_2 - k) - max(0, -k),   d_j = R tau_j^2 (the ramp's mean of z_j)

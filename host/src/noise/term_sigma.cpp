@@ -89,7 +89,8 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
   if (cov.size() == 0) return std::nullopt;
   const auto sigma_c = [&](int col) {
     for (std::size_t k = 0; k < free.size(); ++k)
-      if (free[k] == col) return std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))));
+      if (free[k] == col)
+        return std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k))));
     // Pinned: its coefficient's sigma with it freed beside the others.
     std::vector<int> with = free;
     with.push_back(col);
