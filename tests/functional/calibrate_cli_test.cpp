@@ -150,3 +150,79 @@ TEST_CASE(
   for (int i = 0; i < 3; ++i)  // a band that far out is wider than the 168 s one, never white alone
     CHECK(far.quality["gyro"]["sigma"]["bias"][i].get<double>() > sb["bias"][i].get<double>());
 }
+
+namespace {
+
+// An imucal allan result of the shape `imucal allan -o` writes, reduced to what --noise-from reads:
+// gyro K on gy only, band ends 150 / 210 / 180 s; accel K 0 (pinned), ay without an end.
+std::string allan_json(const char* gyro_unit) {
+  std::string j = R"({"format": "imucal.allan", "version": 1, "axes": {)";
+  const char* axes[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
+  for (int a = 0; a < 6; ++a)
+    j += std::string(a ? ", " : "") + "\"" + axes[a] + "\": {\"unit\": \"" + (a < 3 ? gyro_unit : "m/s^2") +
+         "\"}";
+  j += R"(}, "noise": {)";
+  const double k[6] = {0.0, 3e-5, 0.0, 0.0, 0.0, 0.0};
+  for (int a = 0; a < 6; ++a)
+    j += std::string(a ? ", " : "") + "\"" + axes[a] +
+         "\": {\"random_walk\": {\"value\": " + std::to_string(k[a]) + "}}";
+  j += R"(}, "noise_fit": {)";
+  const char* end[6] = {"150", "210", "180", "400", "null", "300"};
+  for (int a = 0; a < 6; ++a)
+    j += std::string(a ? ", " : "") + "\"" + axes[a] + "\": {\"flicker_band\": {\"end_s\": " + end[a] + "}}";
+  return j + "}}";
+}
+
+}  // namespace
+
+TEST_CASE("imucal calibrate --noise-from takes imucal allan's K and band ends, as the flags would",
+          "[cli][calibrate]") {
+  const cli::TempDir tmp;
+  const std::string d = tmp.path().string() + "/";
+  REQUIRE(
+      cli::run("simulate --preset mpu6050-class --scenario six-position --seed 4 --duration-scale 0.3 -o " +
+                   d + "six.csv",
+               tmp)
+          .status == 0);
+  REQUIRE(
+      cli::run("simulate --preset mpu6050-class --scenario rate-test --seed 1004 --duration-scale 0.3 -o " +
+                   d + "rate.csv",
+               tmp)
+          .status == 0);
+  std::ofstream(d + "allan.json") << allan_json("rad/s");
+  const std::string in = " -i " + d + "six.csv -i " + d + "rate.csv";
+  const Result r =
+      cli::run("calibrate --method lsq" + in + " --noise-from " + d + "allan.json -o " + d + "n.json", tmp);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out,
+             Catch::Contains("gyro gx gy gz: K 3e-05 rad/s/sqrt(s), flicker band end 210 s (the largest)"));
+  CHECK_THAT(r.out,
+             Catch::Contains("accel ax ay az: K 0 (pinned: not modelled), flicker band end none (ay shows "
+                             "none: the default rule)"));
+  REQUIRE(cli::run("calibrate --method lsq" + in +
+                       " --gyro-rate-random-walk 3e-5 --gyro-flicker-tau-max 210 -o " + d + "f.json",
+                   tmp)
+              .status == 0);
+  const Calibration n = read_calibration(d + "n.json"), f = read_calibration(d + "f.json");
+  CHECK(n.quality["gyro"]["sigma"] == f.quality["gyro"]["sigma"]);
+  CHECK(n.quality["accel"]["sigma"] == f.quality["accel"]["sigma"]);
+  CHECK(n.quality["gyro"]["sigma"]["flicker_tau_max_s"] == 210.0);
+
+  // Refused: beside the flags, with a method whose sigmas do not take them, a file not in SI.
+  Result bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d +
+                            "allan.json --gyro-flicker-tau-max 100 -o " + d + "x.json",
+                        tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("give either the file or the flags"));
+  bad = cli::run("calibrate --method multi-position -i " + d + "six.csv --noise-from " + d +
+                     "allan.json -o " + d + "x.json",
+                 tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("--noise-from applies to --method six-position, rate-test and lsq"));
+  std::ofstream(d + "deg.json") << allan_json("deg/s");
+  bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d + "deg.json -o " + d + "x.json", tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("axes.gx.unit is \"deg/s\", expected \"rad/s\""));
+  CHECK_FALSE(fs::exists(d + "x.json"));
+}

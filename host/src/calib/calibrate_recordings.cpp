@@ -9,6 +9,7 @@
 #include "calib/ferraris.hpp"
 #include "calib/hold_fit.hpp"
 #include "calib/multi_position.hpp"
+#include "calib/noise_from_allan.hpp"
 #include "calib/temperature_fit.hpp"
 #include "io/corrected_mark.hpp"
 #include "io/errors.hpp"
@@ -262,6 +263,38 @@ CalibrateOutcome run_holds(const CalibrateRequest& req) {
   return out;
 }
 
+// --noise-from: the request with K and the band ends of the allan JSON, and the console line.
+CalibrateRequest with_allan_noise(const CalibrateRequest& req, const Recording& first, std::string& note) {
+  const std::string& path = req.noise_from;
+  if (req.gyro_rate_random_walk > 0.0 || req.accel_rate_random_walk > 0.0 ||
+      req.gyro_flicker_tau_max_s > 0.0 || req.accel_flicker_tau_max_s > 0.0) {
+    throw InputError(
+        "calibrate: --noise-from " + path +
+        " sets --gyro-/--accel-rate-random-walk and --gyro-/--accel-flicker-tau-max: give either the file or "
+        "the flags");
+  }
+  const std::string gu = first.metadata_or("gyro_units", "rad/s"),
+                    au = first.metadata_or("accel_units", "m/s2");
+  if (gu != "rad/s" || au != "m/s2") {
+    throw InputError("calibrate: --noise-from " + path + " holds SI terms (rad/s, m/s^2), but " +
+                     first.source + " is held in " + gu + " / " + au +
+                     ": give --gyro-counts-per-deg-s / --accel-counts-per-g to read counts as SI");
+  }
+  const AllanNoise n = read_allan_noise(path);
+  CalibrateRequest r = req;
+  const bool lsq = req.method == "lsq";
+  r.gyro_rate_random_walk = n.gyro.random_walk;
+  r.accel_rate_random_walk = n.accel.random_walk;
+  if (lsq) {
+    r.gyro_flicker_tau_max_s = n.gyro.band_end_s;
+    r.accel_flicker_tau_max_s = n.accel.band_end_s;
+  }
+  note = "  noise from " + path + (lsq ? "" : " (the band ends are for lsq only: not used)") + ": gyro " +
+         (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +
+         (n.accel.present ? n.accel.note : "no fitted axis (not modelled)") + "\n";
+  return r;
+}
+
 }  // namespace
 
 CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
@@ -273,15 +306,24 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
         "calibrate: --gyro-flicker-tau-max / --accel-flicker-tau-max need --method lsq (the other "
         "methods' sigmas do not use the flicker band's end)");
   }
+  if (!req.noise_from.empty() && req.method != "six-position" && req.method != "rate-test" &&
+      req.method != "lsq") {
+    throw InputError(
+        "calibrate: --noise-from applies to --method six-position, rate-test and lsq (their sigmas "
+        "take the rate random walk; lsq also the flicker band's end)");
+  }
   if (req.method == "holds") return run_holds(req);
   if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");
   if (req.temp_degree != 0 && req.method != "lsq")
     throw InputError("calibrate: --temp-degree needs --method lsq or holds");
   const std::vector<Recording> recs = read_inputs(req);
-  CalibrateOutcome out = req.method == "multi-position" ? run_multi_position(req, recs)
-                         : req.method == "ferraris"     ? run_ferraris(req, recs)
-                                                        : run_classical(req, recs);
-  carry_ranges(req, recs.front(), out);
+  std::string noise_note;
+  const CalibrateRequest r = req.noise_from.empty() ? req : with_allan_noise(req, recs.front(), noise_note);
+  CalibrateOutcome out = r.method == "multi-position" ? run_multi_position(r, recs)
+                         : r.method == "ferraris"     ? run_ferraris(r, recs)
+                                                      : run_classical(r, recs);
+  out.summary += noise_note;
+  carry_ranges(r, recs.front(), out);
   return out;
 }
 

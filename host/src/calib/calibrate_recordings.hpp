@@ -46,6 +46,9 @@ struct CalibrateRequest {
   double gyro_rate_random_walk = 0.0, accel_rate_random_walk = 0.0;
   // lsq sigmas: where the flicker's band ends, s (calibrate.hpp); 0 = unbounded.
   double gyro_flicker_tau_max_s = 0.0, accel_flicker_tau_max_s = 0.0;
+  // six-position / rate-test / lsq: the four above from an imucal allan JSON (noise_from_allan.hpp;
+  // "": none); refused beside any of them, with other methods, or with recordings not in SI.
+  std::string noise_from;
 };
 
 struct CalibrateOutcome {

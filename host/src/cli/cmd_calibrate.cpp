@@ -118,6 +118,11 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("--accel-flicker-tau-max", args->req.accel_flicker_tau_max_s,
                   "the same for the accelerometer, s")
       ->check(checks::non_negative());
+  cmd->add_option("--noise-from", args->req.noise_from,
+                  "six-position, rate-test, lsq sigmas: take the four above from an imucal allan JSON of a\n"
+                  "long static run of this sensor (SI): per sensor the largest fitted K, and (lsq) the\n"
+                  "largest flicker_band.end_s when every axis shows one (else the default rule);\n"
+                  "the recordings must be in SI; refused beside the four flags");
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")

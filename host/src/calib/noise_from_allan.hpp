@@ -1,0 +1,32 @@
+// `calibrate --noise-from ALLAN.json`: the classical sigmas' noise inputs from an `imucal allan`
+// run on a long static record of the same sensor (docs/allan.md), instead of copying them into
+// --gyro-rate-random-walk, --gyro-flicker-tau-max and their accelerometer twins by hand.
+// Per sensor (gx gy gz: gyro, ax ay az: accelerometer), over its axes with a fit:
+//   K       the largest fitted noise.<axis>.random_walk.value (a pinned K counts 0: not modelled),
+//           rad/s/sqrt(s) | m/s^2/sqrt(s)
+//   tau_max the largest noise_fit.<axis>.flicker_band.end_s, s, when every fitted axis shows an end;
+//           none (the default rule) when one of them does not (docs/calibration.md, session 14: 60
+//           seeds of this rule put the lsq gyro bias in the band)
+// The file must be an imucal.allan JSON in SI (its axes' `unit` rad/s and m/s^2); the recordings
+// must then be held in SI too (calibrate_recordings.cpp checks).
+#pragma once
+
+#include <string>
+
+namespace imucal::host::calib {
+
+struct AllanSensorNoise {
+  bool present = false;     // the file has a fitted axis of this sensor
+  double random_walk = 0.0;  // K, SI units / sqrt(s)
+  double band_end_s = 0.0;   // 0: none
+  std::string note;          // what was taken, for the console ("gx gy gz: K ..., end ...")
+};
+
+struct AllanNoise {
+  AllanSensorNoise gyro, accel;
+};
+
+// Throws InputError naming the file and the key on anything but an imucal.allan JSON with SI units.
+AllanNoise read_allan_noise(const std::string& path);
+
+}  // namespace imucal::host::calib
