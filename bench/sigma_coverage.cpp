@@ -26,9 +26,10 @@
 //                       [--band-model]  (lsq given where the flicker band ends:
 //                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
 //                       [--band-end S]  (the same with S given instead: a wrong end)
-//                       [--band-from-allan H]  (the same with the end a user gets: the allan fit's
-//                                        flicker_band.end_upper_s of an H-hour static record, the
-//                                        largest of the three axes; none where an axis bounds none)
+//                       [--band-from-allan H]  (the same with the end a user gets from the allan fit
+//                                        of an H-hour static record, the largest of the three axes,
+//                                        none where an axis shows none: rows for end_upper_s, end_s,
+//                                        and end_s with the fit's flicker floors, --noise-from's)
 //                       diagnostics: [--by-axis] (a group per output axis)  [--err-diag] (errors' mean and sd
 //                                    beside the median sigma)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
@@ -150,8 +151,13 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
   }
   // --band-from-allan: as a user would, a long static record per sensor and `imucal allan`'s
   // band end (the largest of the three axes) to --gyro-/--accel-flicker-tau-max; none when an axis
-  // shows no end. Two variants, each its own rows: the upper end (end_upper_s) and the end (end_s).
-  double allan_end[2][2] = {{0.0, 0.0}, {0.0, 0.0}};  // [variant: upper, end][sensor]
+  // shows no end. Three variants, each its own rows: the upper end (end_upper_s), the end (end_s),
+  // and the end with each axis' flicker floor (2 ln2 / pi) B^2 and its 1-sigma from the fit's B
+  // (noise/term_sigma.hpp), as calibrate --noise-from takes them.
+  double allan_end[3][2] = {
+      {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};  // [variant: upper, end, end + floor][sensor]
+  Eigen::Vector3d floor[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()},
+                  floor_sigma[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   if (g_band_from_allan_h > 0.0) {
     for (int sensor = 0; sensor < 2; ++sensor) {
       const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
@@ -164,11 +170,17 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         const bool taken = f.terms.flicker_band_end > 0.0 && std::isfinite(f.flicker_band_end_upper);
         upper = taken ? std::max(upper, f.flicker_band_end_upper) : -1.0;
         end = taken ? std::max(end, f.terms.flicker_band_end) : -1.0;
+        const auto sg = taken ? noise::noise_term_sigmas(f) : std::nullopt;
+        if (sg && f.terms.bias_instability > 0.0) {
+          const double k = 2.0 * std::log(2.0) / 3.14159265358979323846, b = f.terms.bias_instability;
+          floor[sensor](axis) = k * b * b;
+          floor_sigma[sensor](axis) = 2.0 * k * b * sg->bias_instability.sigma;
+        }
       }
       ++g_band_from_allan_runs[sensor];
       if (upper > 0.0) ++g_band_from_allan_given[sensor];
       allan_end[0][sensor] = std::max(upper, 0.0);
-      allan_end[1][sensor] = std::max(end, 0.0);
+      allan_end[1][sensor] = allan_end[2][sensor] = std::max(end, 0.0);
     }
   }
   if (g_band_model) {  // the band's end as the continuum's (noise/flicker_band_kernel.hpp)
@@ -177,13 +189,20 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
     co.accel_flicker_tau_max_s =
         g_band_end > 0.0 ? g_band_end : sim::FlickerNoise::continuum_band_end(spec.accel.flicker);
   }
-  for (int variant = 0; variant < (g_band_from_allan_h > 0.0 ? 2 : 1); ++variant) {
+  for (int variant = 0; variant < (g_band_from_allan_h > 0.0 ? 3 : 1); ++variant) {
     if (g_band_from_allan_h > 0.0) {
       co.gyro_flicker_tau_max_s = allan_end[variant][0];
       co.accel_flicker_tau_max_s = allan_end[variant][1];
+      const bool with_floor = variant == 2;
+      co.gyro_flicker_floor = with_floor ? floor[0] : Eigen::Vector3d::Zero();
+      co.gyro_flicker_floor_sigma = with_floor ? floor_sigma[0] : Eigen::Vector3d::Zero();
+      co.accel_flicker_floor = with_floor ? floor[1] : Eigen::Vector3d::Zero();
+      co.accel_flicker_floor_sigma = with_floor ? floor_sigma[1] : Eigen::Vector3d::Zero();
     }
-    const std::string tag =
-        g_band_from_allan_h > 0.0 ? (variant == 0 ? " (allan end_upper_s)" : " (allan end_s)") : "";
+    const std::string tag = g_band_from_allan_h > 0.0 ? (variant == 0   ? " (allan end_upper_s)"
+                                                         : variant == 1 ? " (allan end_s)"
+                                                                        : " (allan end_s + floor)")
+                                                      : "";
     for (calib::Method m : {calib::Method::kSixPosition, calib::Method::kRateTest, calib::Method::kLsq}) {
       if (g_band_from_allan_h > 0.0 && m != calib::Method::kLsq) continue;  // the band is lsq's only
       co.method = m;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -154,7 +155,8 @@ TEST_CASE(
 namespace {
 
 // An imucal allan result of the shape `imucal allan -o` writes, reduced to what --noise-from reads:
-// gyro K on gy only, band ends 150 / 210 / 180 s; accel K 0 (pinned), ay without an end.
+// gyro K on gy only, band ends 150 / 210 / 180 s, B 5e-5 +- 1e-5 rad/s; accel K 0 (pinned), ay
+// without an end, B 1e-3 m/s^2 without a sigma.
 std::string allan_json(const char* gyro_unit) {
   std::string j = R"({"format": "imucal.allan", "version": 1, "axes": {)";
   const char* axes[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
@@ -165,7 +167,8 @@ std::string allan_json(const char* gyro_unit) {
   const double k[6] = {0.0, 3e-5, 0.0, 0.0, 0.0, 0.0};
   for (int a = 0; a < 6; ++a)
     j += std::string(a ? ", " : "") + "\"" + axes[a] +
-         "\": {\"random_walk\": {\"value\": " + std::to_string(k[a]) + "}}";
+         "\": {\"random_walk\": {\"value\": " + std::to_string(k[a]) + "}, \"bias_instability\": " +
+         (a < 3 ? "{\"value\": 5e-5, \"sigma\": 1e-5}" : "{\"value\": 1e-3, \"sigma\": null}") + "}";
   j += R"(}, "noise_fit": {)";
   const char* end[6] = {"150", "210", "180", "400", "null", "300"};
   for (int a = 0; a < 6; ++a)
@@ -175,7 +178,7 @@ std::string allan_json(const char* gyro_unit) {
 
 }  // namespace
 
-TEST_CASE("imucal calibrate --noise-from takes imucal allan's K and band ends, as the flags would",
+TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and flicker floors",
           "[cli][calibrate]") {
   const cli::TempDir tmp;
   const std::string d = tmp.path().string() + "/";
@@ -196,7 +199,8 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K and band ends, a
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out,
-             Catch::Contains("gyro gx gy gz: K 3e-05 rad/s/sqrt(s), flicker band end 210 s (the largest)"));
+             Catch::Contains("gyro gx gy gz: K 3e-05 rad/s/sqrt(s), flicker band end 210 s (the largest), "
+                             "flicker floor from B on 3 of the axes (lsq)"));
   CHECK_THAT(r.out,
              Catch::Contains("accel ax ay az: K 0 (pinned: not modelled), flicker band end none (ay shows "
                              "none: the default rule)"));
@@ -205,9 +209,17 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K and band ends, a
                    tmp)
               .status == 0);
   const Calibration n = read_calibration(d + "n.json"), f = read_calibration(d + "f.json");
-  CHECK(n.quality["gyro"]["sigma"] == f.quality["gyro"]["sigma"]);
+  // The accelerometer (no end on ay) as the flags give it; the gyro's level from B, not the segments.
   CHECK(n.quality["accel"]["sigma"] == f.quality["accel"]["sigma"]);
-  CHECK(n.quality["gyro"]["sigma"]["flicker_tau_max_s"] == 210.0);
+  const auto& ng = n.quality["gyro"]["sigma"];
+  CHECK(ng["flicker_tau_max_s"] == 210.0);
+  CHECK_FALSE(f.quality["gyro"]["sigma"].contains("flicker_floor"));
+  const double k = 2.0 * std::log(2.0) / 3.14159265358979323846;
+  for (int i = 0; i < 3; ++i) {
+    CHECK(ng["flicker_floor"][i].get<double>() == Approx(k * 5e-5 * 5e-5));
+    CHECK(ng["flicker_floor_sigma"][i].get<double>() == Approx(2.0 * k * 5e-5 * 1e-5));
+    CHECK(ng["bias"][i].get<double>() != Approx(f.quality["gyro"]["sigma"]["bias"][i].get<double>()));
+  }
 
   // Refused: beside the flags, with a method whose sigmas do not take them, a file not in SI.
   Result bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d +

@@ -31,7 +31,9 @@ std::string file_list(const std::vector<Recording>& recs) {
 // Rows of the linear model for one sensor (linear_fit.hpp) from the poses.
 // flicker_tau_max_s > 0: the band's end (flicker_band_kernel.hpp); the excess c, measured at the
 // blocks' length block_s, is then lifted to the band's floor (c / its Allan ratio at block_s).
-SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s) {
+// floor(i) > 0 (with the band's end): that axis' floor and its 1-sigma instead (CalibrateOptions).
+SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s,
+                       const Eigen::Vector3d& floor, const Eigen::Vector3d& floor_sigma) {
   const double lift = flicker_tau_max_s > 0.0 && block_s > 0.0
                           ? 1.0 / noise::flicker_band_allan_ratio(block_s, flicker_tau_max_s)
                           : 1.0;
@@ -54,6 +56,10 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker
       r.flicker_c = (gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i)) * lift;
       r.flicker_tau_max = flicker_tau_max_s;
       r.flicker_c_sigma = (gyro ? p.gyro_flicker_c_sigma(i) : p.accel_flicker_c_sigma(i)) * lift;
+      if (flicker_tau_max_s > 0.0 && floor(i) > 0.0) {
+        r.flicker_c = floor(i);
+        r.flicker_c_sigma = floor_sigma(i);
+      }
       rows[i].push_back(r);
     }
   }
@@ -74,7 +80,8 @@ SensorEstimate lsq_fit(const SensorRows& rows, const std::vector<Pose>& poses, b
 
 json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::string& units,
                     double excess_tau_s, const Eigen::Vector3d& excess, const Eigen::Vector3d& excess_sigma,
-                    const Eigen::Vector3d& walk, double flicker_tau_max_s) {
+                    const Eigen::Vector3d& walk, double flicker_tau_max_s, const Eigen::Vector3d& floor,
+                    const Eigen::Vector3d& floor_sigma) {
   json j;
   j["residual_rms"] = vector3_json(q.residual_rms);
   j["residual_rms_units"] = units;
@@ -102,6 +109,13 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
         "the blocks' length to the band's floor, and the level's own error paid for "
         "(correlated_excess.variance_sigma; calib/linear_fit.hpp); 0 = not estimated";
     j["sigma"]["flicker_tau_max_s"] = flicker_tau_max_s;
+    if (floor.maxCoeff() > 0.0) {
+      j["sigma"]["flicker_floor"] = vector3_json(floor);
+      j["sigma"]["flicker_floor_sigma"] = vector3_json(floor_sigma);
+      j["sigma"]["flicker_floor_from"] =
+          "a long static run's B (--noise-from: (2 ln2 / pi) B^2 and its 1-sigma, units^2), on the axes > 0; "
+          "the others from the static segments";
+    }
   }
   j["sigma_white"] = {{"bias", vector3_json(est.bias_sigma_white)},
                       {"bias_units", units},
@@ -259,8 +273,10 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   const double block_s = res.correlated.block_s;
   check_flicker_band(files, "--gyro-flicker-tau-max", gyro_band, block_s, res.correlated.segments);
   check_flicker_band(files, "--accel-flicker-tau-max", accel_band, block_s, res.correlated.segments);
-  const SensorRows grows = sensor_rows(res.poses, true, gyro_band, block_s);
-  const SensorRows arows = sensor_rows(res.poses, false, accel_band, block_s);
+  const SensorRows grows =
+      sensor_rows(res.poses, true, gyro_band, block_s, opt.gyro_flicker_floor, opt.gyro_flicker_floor_sigma);
+  const SensorRows arows = sensor_rows(res.poses, false, accel_band, block_s, opt.accel_flicker_floor,
+                                       opt.accel_flicker_floor_sigma);
   std::vector<std::string> notes;
   if (opt.method == Method::kLsq) {
     res.accel = lsq_fit(arows, res.poses, false, files);
@@ -324,12 +340,12 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     poses.push_back(pose);
   }
   q["poses"] = poses;
-  q["gyro"] =
-      sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s, res.correlated.gyro,
-                     res.correlated.gyro_sigma, opt.gyro_rate_random_walk, gyro_band);
+  q["gyro"] = sensor_quality(res.gyro, res.gyro_quality, cal.gyro.units, res.correlated.block_s,
+                             res.correlated.gyro, res.correlated.gyro_sigma, opt.gyro_rate_random_walk,
+                             gyro_band, opt.gyro_flicker_floor, opt.gyro_flicker_floor_sigma);
   q["accel"] = sensor_quality(res.accel, res.accel_quality, cal.accel.units, res.correlated.block_s,
                               res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
-                              accel_band);
+                              accel_band, opt.accel_flicker_floor, opt.accel_flicker_floor_sigma);
   q["notes"] = notes;
   cal.quality = q;
   return res;

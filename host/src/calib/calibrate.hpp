@@ -45,6 +45,14 @@ struct CalibrateOptions {
   // independent and the common excess, linear_fit.hpp).
   double gyro_flicker_tau_max_s = 0.0;
   double accel_flicker_tau_max_s = 0.0;
+  // lsq sigmas with the band's end: the flicker's floor c = (2 ln2 / pi) B^2 per axis and its 1-sigma
+  // from a long static run (imucal allan's B, --noise-from), units^2, instead of the level the
+  // static segments give (a few blocks: c's own error, at ~1 degree of freedom, then dominates the
+  // sigma); 0 = measure it from the segments.
+  Eigen::Vector3d gyro_flicker_floor = Eigen::Vector3d::Zero(),
+                  gyro_flicker_floor_sigma = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_flicker_floor = Eigen::Vector3d::Zero(),
+                  accel_flicker_floor_sigma = Eigen::Vector3d::Zero();
 };
 
 struct CalibrationResult {

@@ -193,6 +193,10 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
   opt.accel_rate_random_walk = Eigen::Vector3d::Constant(req.accel_rate_random_walk);
   opt.gyro_flicker_tau_max_s = req.gyro_flicker_tau_max_s;
   opt.accel_flicker_tau_max_s = req.accel_flicker_tau_max_s;
+  opt.gyro_flicker_floor = req.gyro_flicker_floor;
+  opt.gyro_flicker_floor_sigma = req.gyro_flicker_floor_sigma;
+  opt.accel_flicker_floor = req.accel_flicker_floor;
+  opt.accel_flicker_floor_sigma = req.accel_flicker_floor_sigma;
   const CalibrationResult res = calibrate_detailed(recs, opt);
   CalibrateOutcome out{res.calibration, {}};
   const auto& g = res.gyro_quality.residual_rms;
@@ -288,6 +292,13 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const Recording& 
   if (lsq) {
     r.gyro_flicker_tau_max_s = n.gyro.band_end_s;
     r.accel_flicker_tau_max_s = n.accel.band_end_s;
+    for (int i = 0; i < 3; ++i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      r.gyro_flicker_floor(i) = n.gyro.band_end_s > 0.0 ? n.gyro.floor[u] : 0.0;
+      r.gyro_flicker_floor_sigma(i) = n.gyro.band_end_s > 0.0 ? n.gyro.floor_sigma[u] : 0.0;
+      r.accel_flicker_floor(i) = n.accel.band_end_s > 0.0 ? n.accel.floor[u] : 0.0;
+      r.accel_flicker_floor_sigma(i) = n.accel.band_end_s > 0.0 ? n.accel.floor_sigma[u] : 0.0;
+    }
   }
   note = "  noise from " + path + (lsq ? "" : " (the band ends are for lsq only: not used)") + ": gyro " +
          (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +

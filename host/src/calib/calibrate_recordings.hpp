@@ -49,6 +49,12 @@ struct CalibrateRequest {
   // six-position / rate-test / lsq: the four above from an imucal allan JSON (noise_from_allan.hpp;
   // "": none); refused beside any of them, with other methods, or with recordings not in SI.
   std::string noise_from;
+  // lsq with the band's end: the flicker floor per axis and its 1-sigma (calibrate.hpp), units^2;
+  // set by --noise-from (0: measured from the static segments).
+  Eigen::Vector3d gyro_flicker_floor = Eigen::Vector3d::Zero(),
+                  gyro_flicker_floor_sigma = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_flicker_floor = Eigen::Vector3d::Zero(),
+                  accel_flicker_floor_sigma = Eigen::Vector3d::Zero();
 };
 
 struct CalibrateOutcome {

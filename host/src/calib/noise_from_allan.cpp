@@ -14,6 +14,8 @@ namespace {
 
 using nlohmann::json;
 
+constexpr double kBiasFactor = 2.0 * 0.69314718055994530942 / 3.14159265358979323846;  // 2 ln2 / pi
+
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.4g", v);
@@ -34,6 +36,7 @@ AllanSensorNoise sensor(const json& j, const std::string& path, const char* axes
   AllanSensorNoise s;
   std::string fitted, without_end;
   double end = 0.0;
+  int floors = 0;
   for (int a = 0; a < 3; ++a) {
     const std::string axis = axes[a];
     if (!j.contains("noise") || !j["noise"].contains(axis)) continue;
@@ -48,6 +51,14 @@ AllanSensorNoise sensor(const json& j, const std::string& path, const char* axes
     fitted += (fitted.empty() ? "" : " ") + axis;
     s.random_walk = std::max(s.random_walk, number_at(j["noise"][axis].value("random_walk", json()), "value",
                                                       where + ".random_walk"));
+    const json bi = j["noise"][axis].value("bias_instability", json());
+    const double b = number_at(bi, "value", where + ".bias_instability");
+    if (b > 0.0 && bi.contains("sigma") && bi["sigma"].is_number()) {
+      const double sb = number_at(bi, "sigma", where + ".bias_instability");
+      s.floor[static_cast<std::size_t>(a)] = kBiasFactor * b * b;
+      s.floor_sigma[static_cast<std::size_t>(a)] = 2.0 * kBiasFactor * b * sb;
+      ++floors;
+    }
     const json band = j.contains("noise_fit") && j["noise_fit"].contains(axis)
                           ? j["noise_fit"][axis].value("flicker_band", json())
                           : json();
@@ -59,11 +70,16 @@ AllanSensorNoise sensor(const json& j, const std::string& path, const char* axes
   }
   if (!s.present) return s;
   s.band_end_s = without_end.empty() ? end : 0.0;
-  s.note = fitted + ": K " + (s.random_walk > 0.0 ? num(s.random_walk) + " " + k_unit : "0 (pinned: not modelled)") +
+  if (!(s.band_end_s > 0.0)) s.floor = s.floor_sigma = {};
+  s.note = fitted + ": K " +
+           (s.random_walk > 0.0 ? num(s.random_walk) + " " + k_unit : "0 (pinned: not modelled)") +
            ", flicker band end " +
-           (s.band_end_s > 0.0 ? num(s.band_end_s) + " s (the largest)"
-                               : "none (" + without_end + (without_end.find(' ') == std::string::npos ? " shows" : " show") +
-                                     " none: the default rule)");
+           (s.band_end_s > 0.0
+                ? num(s.band_end_s) + " s (the largest)"
+                : "none (" + without_end + (without_end.find(' ') == std::string::npos ? " shows" : " show") +
+                      " none: the default rule)") +
+           (s.band_end_s > 0.0 ? ", flicker floor from B on " + std::to_string(floors) + " of the axes (lsq)"
+                               : "");
   return s;
 }
 
@@ -77,7 +93,8 @@ AllanNoise read_allan_noise(const std::string& path) {
     throw InputError(path + ": not JSON (" + std::string(e.what()) + ")");
   }
   if (!j.is_object() || j.value("format", "") != "imucal.allan") {
-    throw InputError(path + ": not an imucal allan result (format \"imucal.allan\"; write one with imucal allan -o)");
+    throw InputError(
+        path + ": not an imucal allan result (format \"imucal.allan\"; write one with imucal allan -o)");
   }
   const char* gyro[3] = {"gx", "gy", "gz"};
   const char* accel[3] = {"ax", "ay", "az"};
@@ -85,8 +102,9 @@ AllanNoise read_allan_noise(const std::string& path) {
   n.gyro = sensor(j, path, gyro, "rad/s", "rad/s/sqrt(s)");
   n.accel = sensor(j, path, accel, "m/s^2", "m/s^2/sqrt(s)");
   if (!n.gyro.present && !n.accel.present) {
-    throw InputError(path + ": no fitted gx gy gz ax ay az axis (was imucal allan run with --no-fit, or on "
-                            "other columns?)");
+    throw InputError(path +
+                     ": no fitted gx gy gz ax ay az axis (was imucal allan run with --no-fit, or on "
+                     "other columns?)");
   }
   return n;
 }

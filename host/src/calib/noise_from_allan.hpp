@@ -7,19 +7,25 @@
 //   tau_max the largest noise_fit.<axis>.flicker_band.end_s, s, when every fitted axis shows an end;
 //           none (the default rule) when one of them does not (docs/calibration.md, session 14: 60
 //           seeds of this rule put the lsq gyro bias in the band)
+//   floor   per axis (2 ln2 / pi) B^2 from noise.<axis>.bias_instability.value, and its 1-sigma
+//           2 (2 ln2 / pi) B sigma_B from .sigma (term_sigma.hpp), units^2: lsq's flicker level with
+//           the band's end, instead of the few static segments' (0: an axis with B pinned, no
+//           sigma, or no fit; its level is then measured as before)
 // The file must be an imucal.allan JSON in SI (its axes' `unit` rad/s and m/s^2); the recordings
 // must then be held in SI too (calibrate_recordings.cpp checks).
 #pragma once
 
+#include <array>
 #include <string>
 
 namespace imucal::host::calib {
 
 struct AllanSensorNoise {
-  bool present = false;     // the file has a fitted axis of this sensor
-  double random_walk = 0.0;  // K, SI units / sqrt(s)
-  double band_end_s = 0.0;   // 0: none
-  std::string note;          // what was taken, for the console ("gx gy gz: K ..., end ...")
+  bool present = false;                          // the file has a fitted axis of this sensor
+  double random_walk = 0.0;                      // K, SI units / sqrt(s)
+  double band_end_s = 0.0;                       // 0: none
+  std::array<double, 3> floor{}, floor_sigma{};  // per axis x y z, SI units^2 (0: none)
+  std::string note;  // what was taken, for the console ("gx gy gz: K ..., end ...")
 };
 
 struct AllanNoise {
