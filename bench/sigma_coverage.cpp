@@ -172,7 +172,7 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         end = taken ? std::max(end, f.terms.flicker_band_end) : -1.0;
         const auto sg = taken ? noise::noise_term_sigmas(f) : std::nullopt;
         if (sg && f.terms.bias_instability > 0.0) {
-          const double k = 2.0 * std::log(2.0) / 3.14159265358979323846, b = f.terms.bias_instability;
+          const double k = noise::kBiasInstabilityFactor, b = f.terms.bias_instability;
           floor[sensor](axis) = k * b * b;
           floor_sigma[sensor](axis) = 2.0 * k * b * sg->bias_instability.sigma;
         }

@@ -8,13 +8,14 @@
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "noise/noise_fit.hpp"
 
 namespace imucal::host::calib {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kBiasFactor = 2.0 * 0.69314718055994530942 / 3.14159265358979323846;  // 2 ln2 / pi
+constexpr double kBiasFactor = noise::kBiasInstabilityFactor;  // 2 ln2 / pi
 
 std::string num(double v) {
   char b[32];

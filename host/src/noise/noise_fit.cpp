@@ -17,7 +17,7 @@
 
 namespace imucal::host::noise {
 namespace {
-constexpr double kBiasFactor = 2.0 * 0.69314718055994530942 / 3.14159265358979323846;  // 2ln2/pi
+constexpr double kBiasFactor = kBiasInstabilityFactor;
 
 void basis(double tau, double* row) {
   row[0] = 1.0 / (tau * tau);

@@ -37,6 +37,10 @@
 
 namespace imucal::host::noise {
 
+// 2 ln2 / pi: the B term's Allan variance is kBiasInstabilityFactor B^2 (its floor; the deviation's
+// is sqrt of it, 0.664 B).
+constexpr double kBiasInstabilityFactor = 2.0 * 0.69314718055994530942 / 3.14159265358979323846;
+
 struct NoiseTerms {
   double quantization = 0.0;      // Q, u*s
   double white = 0.0;             // N, u/sqrt(Hz)

@@ -12,7 +12,7 @@
 namespace imucal::host::noise {
 namespace {
 
-constexpr double kBiasFactor = 2.0 * 0.69314718055994530942 / 3.14159265358979323846;  // 2ln2/pi
+constexpr double kBiasFactor = kBiasInstabilityFactor;
 constexpr int kBandColumn = 5;  // theta = ln tau_max, after the five coefficients
 
 // The sandwich covariance of the parameters `cols` (columns of J); empty when singular.
