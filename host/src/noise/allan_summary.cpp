@@ -82,7 +82,8 @@ std::string allan_summary(const AllanRun& run) {
         << " (the longest end the curve allows: " << num(f.flicker_band_end_upper)
         << " s; B is the floor before it)";
       if (kind != SensorKind::generic) {
-        o << "; for calibrate --method lsq: --" << (kind == SensorKind::gyro ? "gyro" : "accel")
+        o << "; for calibrate --method lsq: --noise-from this JSON, or --"
+          << (kind == SensorKind::gyro ? "gyro" : "accel")
           << "-flicker-tau-max the largest of the axes' ends (this one " << num(f.terms.flicker_band_end)
           << ")";
       }
