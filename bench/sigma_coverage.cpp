@@ -435,10 +435,10 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
       if (const auto sg = noise::noise_term_sigmas(fit)) {
         const std::string f = preset + " | allan fit | " + (sensor == 0 ? "gyro " : "accel ");
         const auto term = [&](const char* name, double est, const noise::TermSigma& ts, double truth) {
-          if (est > 0.0)
+          if (est > 0.0 && ts.sigma > 0.0)
             add(f + name, est - truth, ts.sigma, axis);
           else if (ts.bound > 0.0)
-            add(f + name + " (pinned: truth / bound)", truth, ts.bound, axis);
+            add(f + name + " (pinned or within 1 sigma of 0: truth / bound)", truth, ts.bound, axis);
         };
         term("N", fit.terms.white, sg->white, n_out);
         term("B", fit.terms.bias_instability, sg->bias_instability, ss.bias_instability);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "noise/chi_squared.hpp"
 #include "noise/noise_fit.hpp"
 #include "noise/phase.hpp"
 #include "noise/term_sigma.hpp"
@@ -75,4 +76,27 @@ TEST_CASE("the noise terms' sigma is the scatter of the fit over records", "[all
   CHECK(n.sd() / n.median_sigma() == Approx(1.0).margin(0.35));
   CHECK(b.sd() / b.median_sigma() == Approx(1.0).margin(0.35));
   CHECK(chi2_dof == Approx(1.0).margin(0.25));
+}
+
+TEST_CASE("a rate ramp does not make the chi2 cry misfit", "[allan][sigma]") {
+  // White noise plus an exact ramp (100 Hz, 1000 s): the long-tau points are nearly deterministic,
+  // so the fit's Howe weights are far from their covariance; the chi2 of the generalised least
+  // squares residuals still has its degrees of freedom (the fit's own residuals gave chi2/dof up to
+  // 10^3 on these records).
+  const double rate = 100.0, tau0 = 1.0 / rate;
+  for (double ramp : {3e-5, 1e-4, 3e-4}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      sim::AxisNoiseParams p;
+      p.white_density = 1e-3;
+      sim::AxisNoise an(p, rate, seed, 7);
+      std::vector<double> y(100000);
+      for (std::size_t k = 0; k < y.size(); ++k) y[k] = an.next() + ramp * static_cast<double>(k) * tau0;
+      const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(y, tau0), tau0);
+      const auto s = noise::noise_term_sigmas(f);
+      REQUIRE(s);
+      const double dof = static_cast<double>(s->dof);
+      INFO("ramp " << ramp << " seed " << seed << ": chi2 " << s->chi2 << " for " << s->dof << " dof");
+      CHECK(1.0 - noise::chi2_cdf(s->chi2, dof) > 1e-3);
+    }
+  }
 }

@@ -39,7 +39,14 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
       {"tau_max", f.last_used().tau},
       {"rms_rel_residual", f.rms_rel_residual},
       {"chi2", a.sigmas ? number_or_null(a.sigmas->chi2) : nlohmann::ordered_json()},
-      {"chi2_dof", a.sigmas ? nlohmann::ordered_json(a.sigmas->dof) : nlohmann::ordered_json()},
+      {"dof", a.sigmas ? nlohmann::ordered_json(a.sigmas->dof) : nlohmann::ordered_json()},
+      {"sigma_of",
+       "noise.<axis>.<term>.sigma: the sandwich over the Allan points' covariance under "
+       "the fitted model (their correlation included), delta method; B's adds half the "
+       "spread of B over the band ends the curve allows (sigma_fit, sigma_band); a term "
+       "pinned at 0 or within 1 sigma of it has bound_1sigma instead (one-sided); chi2 "
+       "of the generalised least squares residuals against that covariance, dof degrees "
+       "of freedom"},
       {"fitted_to", "oadev"}};
   j["weights"] = "edf/2: Howe's OADEV edf (NIST SP 1065 Table 5) for the model's dominant noise type";
   j["curve_edf"] = "exact OADEV edf of the fitted model (its mixture of types, a flicker band end included)";
@@ -144,18 +151,21 @@ void add_sigmas(nlohmann::ordered_json& noise, const std::optional<NoiseTermSigm
                           : term == NoiseTerm::random_walk      ? s->random_walk
                                                                 : s->ramp;
     const double f = term_units(term, kind).customary_factor;
-    if (ts.bound > 0.0 || ts.sigma == 0.0) {
-      j["sigma"] = nullptr;
-      j["bound_1sigma"] = number_or_null(ts.bound);
-      if (kind != SensorKind::generic) j["customary_bound_1sigma"] = number_or_null(ts.bound * f);
-    } else {
+    if (ts.sigma > 0.0) {
       j["sigma"] = number_or_null(ts.sigma);
       if (kind != SensorKind::generic) j["customary_sigma"] = number_or_null(ts.sigma * f);
+      if (term == NoiseTerm::bias_instability) {
+        j["sigma_fit"] = number_or_null(ts.sigma_fit);
+        j["sigma_band"] = number_or_null(ts.sigma_band);
+      }
+    } else {
+      j["sigma"] = nullptr;
+      j["bound_1sigma"] = ts.bound > 0.0 ? number_or_null(ts.bound) : nlohmann::ordered_json();
+      if (kind != SensorKind::generic)
+        j["customary_bound_1sigma"] =
+            ts.bound > 0.0 ? number_or_null(ts.bound * f) : nlohmann::ordered_json();
     }
   }
-  noise["sigma_of"] =
-      "the fit: 1-sigma by the sandwich over the Allan points' covariance under the fitted model (their "
-      "correlation included), delta method; a pinned term's bound is its 1-sigma with it freed";
 }
 
 }  // namespace

@@ -17,19 +17,22 @@ std::string num(double v) {
   return b;
 }
 
-// " +- sigma" of a fitted term, or a pinned term's 1-sigma bound (term_sigma.hpp).
-std::string sigma_text(double fit, const TermSigma* s, double f) {
-  if (s == nullptr) return "";
-  if (fit > 0.0) return s->sigma > 0.0 ? " +- " + num(s->sigma * f) : "";
-  return s->bound > 0.0 ? "; 1-sigma bound " + num(s->bound * f) : "";
+// A term's value with its 1-sigma (term_sigma.hpp) in customary units f and unit u:
+//   "v +- s u" | "v u (within 1 sigma of 0; 1-sigma bound b)" | "0 u (pinned at 0; 1-sigma bound b)".
+std::string value_text(double fit, const TermSigma* s, double f, const char* unit) {
+  std::string t = num(fit * f);
+  if (s && fit > 0.0 && s->sigma > 0.0) return t + " +- " + num(s->sigma * f) + " " + unit;
+  t += std::string(" ") + unit;
+  const std::string bound = s && s->bound > 0.0 ? "; 1-sigma bound " + num(s->bound * f) : "";
+  if (fit == 0.0) return t + " (pinned at 0" + bound + ")";
+  return bound.empty() ? t : t + " (within 1 sigma of 0" + bound + ")";
 }
 
 void term_line(std::ostringstream& o, const char* label, double fit, const TermSigma* sigma,
                const std::optional<SlopeReading>& r, NoiseTerm term, SensorKind kind, const char* line) {
   const TermUnits u = term_units(term, kind);
   const double f = u.customary_factor;
-  o << "    " << label << " fit " << num(fit * f) << (fit > 0.0 ? sigma_text(fit, sigma, f) : "") << " "
-    << u.customary << (fit == 0.0 ? " (pinned at 0" + sigma_text(fit, sigma, f) + ")" : "");
+  o << "    " << label << " fit " << value_text(fit, sigma, f, u.customary);
   if (r) {
     o << "; IEEE 952 " << line << ": " << (r->on_slope ? "" : "<= ") << num(r->value * f) << " ["
       << num(r->lo * f) << ", " << num(r->hi * f) << "] " << u.customary << " at tau " << num(r->tau)
@@ -78,8 +81,11 @@ std::string allan_summary(const AllanRun& run) {
               a.readings.bias_instability, NoiseTerm::bias_instability, kind, "flat minimum / 0.664");
     if (f.terms.flicker_band_end > 0.0) {
       o << "    flicker band ends near " << num(f.terms.flicker_band_end) << " s"
-        << (s && s->band_end_factor > 0.0 ? " (x/ " + num(s->band_end_factor) + " at 1 sigma)" : "")
-        << " (the longest end the curve allows: " << num(f.flicker_band_end_upper)
+        << (s && s->band_end_factor > 0.0
+                ? " (1-sigma " + num(f.terms.flicker_band_end / s->band_end_factor) + " .. " +
+                      num(f.terms.flicker_band_end * s->band_end_factor) + " s;"
+                : " (")
+        << " the longest end the curve allows: " << num(f.flicker_band_end_upper)
         << " s; B is the floor before it)";
       if (kind != SensorKind::generic) {
         o << "; for calibrate --method lsq: --noise-from this JSON, or --"
@@ -95,11 +101,13 @@ std::string allan_summary(const AllanRun& run) {
     term_line(o, "K", f.terms.random_walk, s ? &s->random_walk : nullptr, a.readings.random_walk,
               NoiseTerm::random_walk, kind, "+1/2 line at 3 s");
     const TermUnits q = term_units(NoiseTerm::quantization, kind), r = term_units(NoiseTerm::ramp, kind);
-    o << "    Q fit " << num(f.terms.quantization * q.customary_factor)
-      << sigma_text(f.terms.quantization, s ? &s->quantization : nullptr, q.customary_factor) << " "
-      << q.customary << ", R fit " << num(f.terms.ramp * r.customary_factor)
-      << sigma_text(f.terms.ramp, s ? &s->ramp : nullptr, r.customary_factor) << " " << r.customary << "\n";
-    if (s == nullptr) o << "    (no 1-sigma for the terms: the linearised fit is singular)\n";
+    o << "    Q fit "
+      << value_text(f.terms.quantization, s ? &s->quantization : nullptr, q.customary_factor, q.customary)
+      << ", R fit " << value_text(f.terms.ramp, s ? &s->ramp : nullptr, r.customary_factor, r.customary)
+      << "\n";
+    if (s == nullptr)
+      o << "    (no 1-sigma for the terms: the linearised fit is singular, or the model has no variance at a "
+           "tau)\n";
   }
   return o.str();
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "io/worker_threads.hpp"
 #include "noise/avar_covariance.hpp"
 #include "noise/flicker_band_kernel.hpp"
 
@@ -23,7 +24,9 @@ Eigen::MatrixXd sandwich(const Eigen::MatrixXd& J, const Eigen::VectorXd& W, con
   Eigen::VectorXd scale(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const Eigen::VectorXd col = J.col(cols[static_cast<std::size_t>(j)]);
-    scale(j) = col.norm() > 0.0 ? 1.0 / col.norm() : 1.0;  // unit columns: tau^-2 .. tau^2 differ by 10^20
+    // unit weighted columns (H with a unit diagonal): tau^-2 .. tau^2 differ by 10^20
+    const double norm = (W.cwiseSqrt().asDiagonal() * col).norm();
+    scale(j) = norm > 0.0 ? 1.0 / norm : 1.0;
     Js.col(j) = col * scale(j);
   }
   const Eigen::MatrixXd WJ = W.asDiagonal() * Js;
@@ -73,12 +76,17 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
     const double mv = model_avar(t, tau);
     if (!(mv > 0.0) || !(p.weight > 0.0)) return std::nullopt;
     W(i) = p.weight / (mv * mv);
-    const double tau0 = tau / static_cast<double>(p.m);
-    for (Eigen::Index j = 0; j <= i; ++j) {
-      const AllanCurvePoint& q = *used[static_cast<std::size_t>(j)];
-      S(i, j) = S(j, i) = avar_covariance(t, fit.n_phase, p.m, q.m, tau0);
-    }
   }
+  // S row by row on the worker threads (io/worker_threads.hpp): each entry on its own, so the
+  // result does not depend on the count.
+  const double tau0 = used.front()->tau / static_cast<double>(used.front()->m);
+  run_on_workers(used.size(), [&](std::size_t row) {
+    const auto i = static_cast<Eigen::Index>(row);
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      S(i, j) = S(j, i) =
+          avar_covariance(t, fit.n_phase, used[row]->m, used[static_cast<std::size_t>(j)]->m, tau0);
+    }
+  });
   if (!S.allFinite()) return std::nullopt;
   std::vector<int> free;
   for (int j = 0; j < 5; ++j)
@@ -111,10 +119,10 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
   const double value[5] = {t.quantization, t.white, t.bias_instability, t.random_walk, t.ramp};
   for (int j = 0; j < 5; ++j) {
     const double sc = sigma_c(j);
-    if (c[j] > 0.0)
+    if (c[j] > sc)
       out[j]->sigma = out[j]->sigma_fit = sc / (2.0 * per[j] * value[j]);
-    else
-      out[j]->bound = std::sqrt(sc / per[j]);
+    else  // pinned, or within 1 sigma of 0: the delta method's +- would exceed the term
+      out[j]->bound = std::sqrt((c[j] + sc) / per[j]);
   }
   if (banded) s.band_end_factor = std::exp(sigma_c(kBandColumn));
   if (t.bias_instability > 0.0 && fit.band_searched) {
@@ -139,7 +147,20 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
   const Eigen::VectorXd d = S.diagonal().cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd C = d.asDiagonal() * S * d.asDiagonal();
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
-  const Eigen::VectorXd rs = d.asDiagonal() * r;
+  // The residuals of the generalised least squares step from the fit (r - J dp, dp minimising
+  // r^T S^-1 r over the free columns): the fit's own weights are not S's, and where they differ much
+  // (a ramp makes the long-tau points nearly deterministic) its residuals would not be chi-square
+  // with dof degrees of freedom.
+  Eigen::VectorXd rs = d.asDiagonal() * r;
+  Eigen::MatrixXd Js(rows, static_cast<Eigen::Index>(free.size()));
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    Js.col(static_cast<Eigen::Index>(k)) = d.asDiagonal() * J.col(free[k]);
+    const double n = Js.col(static_cast<Eigen::Index>(k)).norm();
+    if (n > 0.0) Js.col(static_cast<Eigen::Index>(k)) /= n;
+  }
+  const Eigen::MatrixXd CiJ = ldlt.solve(Js);
+  const Eigen::FullPivLU<Eigen::MatrixXd> g(Js.transpose() * CiJ);
+  if (g.rank() == Js.cols()) rs -= Js * g.solve(CiJ.transpose() * rs);
   s.chi2 = rs.dot(ldlt.solve(rs));
   s.dof = used.size() > free.size() ? used.size() - free.size() : 0;
   return s;

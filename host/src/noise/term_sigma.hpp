@@ -17,10 +17,16 @@
 // of B over the fit with no end and the searched ends (noise_fit.hpp) whose deviance is within
 // kFlickerBandProfile of the best (the allowance that bounds the end from above); B's sigma adds
 // it in quadrature.
-// A term pinned at 0 has no sigma; its `bound` is the term whose coefficient is 1 sigma_c of the
-// fit with it freed (one-sided: ~84 % of such terms lie below it).
-// chi2 = r^T S^-1 r of the residuals r_i = s_i^2 - m_i: ~ chi-square with `dof` degrees of freedom
-// when the model holds (fit_checks.hpp warns at p < 1e-3).
+// The sandwich frees ln tau_max too, so the spread partly counts the end's uncertainty twice; over
+// 78 simulated 4 h records with an end taken it calibrated best (rms z of B 1.00; the sandwich
+// alone 1.27, the end held plus the spread 1.22).
+// A term pinned at 0, or fitted within 1 sigma_c of 0 (where the delta method's +- would exceed it),
+// has no sigma; its `bound` is the term whose coefficient is c + sigma_c (c = 0 pinned: its sigma
+// with it freed), one-sided: ~84 % of such terms lie below it.
+// chi2 = r^T S^-1 r of the generalised least squares residuals (the fit's residuals r_i = s_i^2 -
+// m_i less their S-weighted projection on the free columns): ~ chi-square with `dof` degrees of
+// freedom when the model holds (fit_checks.hpp warns at p < 1e-3). S is filled on the worker
+// threads (io/worker_threads.hpp).
 // Units: those of the terms (noise_fit.hpp); band_end_factor dimensionless.
 #pragma once
 
@@ -32,7 +38,7 @@ namespace imucal::host::noise {
 
 struct TermSigma {
   double sigma = 0.0;       // 1-sigma of a fitted term (0 when pinned): sqrt(sigma_fit^2 + sigma_band^2)
-  double sigma_fit = 0.0;   // the sandwich's, for the fitted model (its band end held)
+  double sigma_fit = 0.0;   // the sandwich's (ln tau_max a free parameter when an end was taken)
   double sigma_band = 0.0;  // B only: half the spread of B over the band ends the curve allows
   double bound = 0.0;       // pinned term: the 1-sigma upper bound (0 when fitted, or none)
 };
