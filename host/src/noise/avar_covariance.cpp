@@ -13,11 +13,13 @@ namespace imucal::host::noise {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr long kExactZone = 16;  // lags summed one by one on each side of a breakpoint
-constexpr double kReach = 16.0;  // flicker summed to kReach max(m1, m2) past the kinks' span
-constexpr double kNode[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
-constexpr double kWeight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                               0.1012285362903763};
+constexpr long kExactZone = 8;       // lags summed one by one on each side of a breakpoint
+constexpr double kReach = 8.0;       // flicker summed to kReach max(m1, m2) past the kinks' span
+constexpr double kBandReach = 40.0;  // a band that ends: to 40 tau_max at most (E1 < e^-40 beyond)
+// 4-point Gauss-Legendre nodes and weights on [-1, 1] (the pieces double in length away from the
+// kinks, so each sees a smooth function over at most its distance from them).
+constexpr double kNode[2] = {0.3399810435848563, 0.8611363115940526};
+constexpr double kWeight[2] = {0.6521451548625461, 0.3478548451374538};
 
 // The nine taps of the two second differences: R_12(k) = sum_i e[i] C((k + d[i]) tau0).
 struct Taps {
@@ -115,7 +117,8 @@ double avar_covariance(const NoiseTerms& t, std::size_t n_phase, std::size_t m1_
   };
   // Lags with pairs: -(M1 - 1) .. M2 - 1; flicker's reach past the kinks' span.
   const bool flicker = t.bias_instability > 0.0;
-  const double reach = flicker ? kReach * std::max(m1, m2) : 0.0;
+  double reach = flicker ? kReach * std::max(m1, m2) : 0.0;
+  if (flicker && t.flicker_band_end > 0.0) reach = std::min(reach, kBandReach * t.flicker_band_end / tau0);
   const long lo = std::max(-(M1 - 1), static_cast<long>(std::floor(-2.0 * m2 - reach)));
   const long hi = std::min(M2 - 1, static_cast<long>(std::ceil(2.0 * m1 + reach)));
   if (lo > hi) return 0.0;
@@ -131,7 +134,7 @@ double avar_covariance(const NoiseTerms& t, std::size_t n_phase, std::size_t m1_
   const auto piece = [&](double a, double b) {  // sum over integer [a, b) ~ int_a^b f + (f(a) - f(b)) / 2
     const double half = (b - a) / 2.0, mid = (a + b) / 2.0;
     double integral = 0.0;
-    for (int j = 0; j < 4; ++j)
+    for (int j = 0; j < 2; ++j)
       integral += kWeight[j] * half * (f_real(mid - half * kNode[j]) + f_real(mid + half * kNode[j]));
     sum += integral + (f_real(a) - f_real(b)) / 2.0;
   };

@@ -13,11 +13,16 @@
 // of model_edf.hpp: E[A]^2 2 / edf.
 // White rate noise and rate random walk give an R_12 that vanishes outside -2 m_2 <= k <= 2 m_1
 // (|t| and |t|^3 under two second differences); flicker's falls as 1 / k^2 beyond and is summed to
-// 16 max(m_1, m_2) past that span (what is left out: ~(1/16)^3 of the sum), with the 1/f phase
-// covariance's t^2 ln|t| rewritten as t^2 log1p(d / k) in the far field so that nothing cancels.
-// The lags are summed one by one within 16 of every kink (k where an argument crosses 0, and where
-// n(k) bends), and by 8-point Gauss-Legendre on pieces that double in length away from them
-// (Euler-Maclaurin end correction); the white-phase spikes at the kinks are added exactly.
+// 8 max(m_1, m_2) past that span (what is left out: ~(1/8)^3 of the R^2 sum; a ramp's linear term
+// 4 d_1 d_2 sum n R keeps a 1 / K tail of flicker, a few % where ramp and flicker are equal at
+// short records, as in model_edf.hpp), and a band that ends to 40 tau_max at most (E1 < e^-40
+// beyond); the 1/f phase covariance's t^2 ln|t| is rewritten as t^2 log1p(d / k) in the far field
+// so that nothing cancels. The lags are summed one by one within 8 of every kink (k where an
+// argument crosses 0, and where n(k) bends), and by 4-point Gauss-Legendre on pieces that double
+// in length away from them (Euler-Maclaurin end correction); the white-phase spikes at the kinks
+// are added exactly. Against the direct sum over every pair: 2e-3 (tests); an independent check
+// (the review: N = 200-50,000, 250 random mixtures, at the previous 16 / 8-point settings) 9e-5;
+// the sigmas of a 4 h, 200 Hz record moved by < 2e-5 between the two settings.
 // Units: u^4 (u the rate unit: rad/s, m/s^2).
 #pragma once
 
