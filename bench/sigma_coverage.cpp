@@ -171,7 +171,7 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         upper = taken ? std::max(upper, f.flicker_band_end_upper) : -1.0;
         end = taken ? std::max(end, f.terms.flicker_band_end) : -1.0;
         const auto sg = taken ? noise::noise_term_sigmas(f) : std::nullopt;
-        if (sg && f.terms.bias_instability > 0.0) {
+        if (sg && f.terms.bias_instability > 0.0 && sg->bias_instability.sigma > 0.0) {  // as --noise-from
           const double k = noise::kBiasInstabilityFactor, b = f.terms.bias_instability;
           floor[sensor](axis) = k * b * b;
           floor_sigma[sensor](axis) = 2.0 * k * b * sg->bias_instability.sigma;
