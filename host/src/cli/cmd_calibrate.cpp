@@ -121,8 +121,9 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("--noise-from", args->req.noise_from,
                   "six-position, rate-test, lsq sigmas: take the four above from an imucal allan JSON of a\n"
                   "long static run of this sensor (SI): per sensor the largest fitted K, and (lsq) the\n"
-                  "largest flicker_band.end_s when every axis shows one (else the default rule);\n"
-                  "the recordings must be in SI; refused beside the four flags");
+                  "largest flicker_band.end_s when every axis shows one (else the default rule), with\n"
+                  "each axis' flicker floor from its B and B's sigma (not the few static segments'); the\n"
+                  "recordings must be in SI; refused beside the four flags (docs/calibration.md)");
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")
