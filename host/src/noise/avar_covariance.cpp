@@ -131,12 +131,14 @@ double avar_covariance(const NoiseTerms& t, std::size_t n_phase, std::size_t m1_
   const auto exact = [&](long a, long b) {  // sum over [a, b)
     for (long k = a; k < b; ++k) sum += f_of(k, r12(static_cast<double>(k)));
   };
-  const auto piece = [&](double a, double b) {  // sum over integer [a, b) ~ int_a^b f + (f(a) - f(b)) / 2
+  // int_a^b f by Gauss-Legendre; a run of contiguous pieces adds the Euler-Maclaurin correction
+  // (f(first) - f(last)) / 2 once, the pieces' own ends cancelling in pairs.
+  const auto piece = [&](double a, double b) {
     const double half = (b - a) / 2.0, mid = (a + b) / 2.0;
     double integral = 0.0;
     for (int j = 0; j < 2; ++j)
       integral += kWeight[j] * half * (f_real(mid - half * kNode[j]) + f_real(mid + half * kNode[j]));
-    sum += integral + (f_real(a) - f_real(b)) / 2.0;
+    sum += integral;
   };
   for (std::size_t i = 0; i + 1 < brk.size(); ++i) {
     const long a = std::max(brk[i], lo), b = std::min(brk[i + 1], hi + 1);
@@ -147,8 +149,10 @@ double avar_covariance(const NoiseTerms& t, std::size_t n_phase, std::size_t m1_
     }
     exact(a, a + kExactZone);
     exact(b - kExactZone, b);
-    // [a + E, b - E) in pieces doubling from both ends, meeting in the middle.
+    // [a + E, b - E) in pieces doubling from both ends, meeting in the middle: sum over its integers
+    // ~ int f + (f(a + E) - f(b - E)) / 2.
     long left = a + kExactZone, right = b - kExactZone, len = kExactZone;
+    sum += (f_real(static_cast<double>(left)) - f_real(static_cast<double>(right))) / 2.0;
     while (right - left > 2 * len) {
       piece(static_cast<double>(left), static_cast<double>(left + len));
       piece(static_cast<double>(right - len), static_cast<double>(right));
