@@ -125,7 +125,7 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
       out[j]->bound = std::sqrt((c[j] + sc) / per[j]);
   }
   if (banded) s.band_end_factor = std::exp(sigma_c(kBandColumn));
-  if (t.bias_instability > 0.0 && fit.band_searched) {
+  if (s.bias_instability.sigma_fit > 0.0 && fit.band_searched) {  // fitted and resolved from 0
     double lo = t.bias_instability, hi = lo;
     const auto take = [&](double b, double dev) {
       if (dev > kFlickerBandProfile || !(b > 0.0)) return;
