@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include "calib/calibrate.hpp"
@@ -267,16 +268,23 @@ CalibrateOutcome run_holds(const CalibrateRequest& req) {
   return out;
 }
 
-// --noise-from: the request with K and the band ends of the allan JSON, and the console line.
-CalibrateRequest with_allan_noise(const CalibrateRequest& req, const Recording& first, std::string& note) {
-  const std::string& path = req.noise_from;
+// --noise-from, before any recording is read: the file's terms (refused beside the flags it sets).
+AllanNoise read_noise_from(const CalibrateRequest& req) {
   if (req.gyro_rate_random_walk > 0.0 || req.accel_rate_random_walk > 0.0 ||
       req.gyro_flicker_tau_max_s > 0.0 || req.accel_flicker_tau_max_s > 0.0) {
     throw InputError(
-        "calibrate: --noise-from " + path +
+        "calibrate: --noise-from " + req.noise_from +
         " sets --gyro-/--accel-rate-random-walk and --gyro-/--accel-flicker-tau-max: give either the file or "
         "the flags");
   }
+  return read_allan_noise(req.noise_from);
+}
+
+// The request with the allan terms n (noise_from_allan.hpp: the floors are 0 without an end), once
+// the recordings are known to be in SI, and the console line.
+CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise& n, const Recording& first,
+                                  std::string& note) {
+  const std::string& path = req.noise_from;
   const std::string gu = first.metadata_or("gyro_units", "rad/s"),
                     au = first.metadata_or("accel_units", "m/s2");
   if (gu != "rad/s" || au != "m/s2") {
@@ -284,7 +292,6 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const Recording& 
                      first.source + " is held in " + gu + " / " + au +
                      ": give --gyro-counts-per-deg-s / --accel-counts-per-g to read counts as SI");
   }
-  const AllanNoise n = read_allan_noise(path);
   CalibrateRequest r = req;
   const bool lsq = req.method == "lsq";
   r.gyro_rate_random_walk = n.gyro.random_walk;
@@ -292,13 +299,10 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const Recording& 
   if (lsq) {
     r.gyro_flicker_tau_max_s = n.gyro.band_end_s;
     r.accel_flicker_tau_max_s = n.accel.band_end_s;
-    for (int i = 0; i < 3; ++i) {
-      const std::size_t u = static_cast<std::size_t>(i);
-      r.gyro_flicker_floor(i) = n.gyro.band_end_s > 0.0 ? n.gyro.floor[u] : 0.0;
-      r.gyro_flicker_floor_sigma(i) = n.gyro.band_end_s > 0.0 ? n.gyro.floor_sigma[u] : 0.0;
-      r.accel_flicker_floor(i) = n.accel.band_end_s > 0.0 ? n.accel.floor[u] : 0.0;
-      r.accel_flicker_floor_sigma(i) = n.accel.band_end_s > 0.0 ? n.accel.floor_sigma[u] : 0.0;
-    }
+    r.gyro_flicker_floor = Eigen::Vector3d(n.gyro.floor.data());
+    r.gyro_flicker_floor_sigma = Eigen::Vector3d(n.gyro.floor_sigma.data());
+    r.accel_flicker_floor = Eigen::Vector3d(n.accel.floor.data());
+    r.accel_flicker_floor_sigma = Eigen::Vector3d(n.accel.floor_sigma.data());
   }
   note = "  noise from " + path + (lsq ? "" : " (the band ends are for lsq only: not used)") + ": gyro " +
          (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +
@@ -327,9 +331,11 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");
   if (req.temp_degree != 0 && req.method != "lsq")
     throw InputError("calibrate: --temp-degree needs --method lsq or holds");
+  const std::optional<AllanNoise> allan =
+      req.noise_from.empty() ? std::nullopt : std::optional<AllanNoise>(read_noise_from(req));
   const std::vector<Recording> recs = read_inputs(req);
   std::string noise_note;
-  const CalibrateRequest r = req.noise_from.empty() ? req : with_allan_noise(req, recs.front(), noise_note);
+  const CalibrateRequest r = allan ? with_allan_noise(req, *allan, recs.front(), noise_note) : req;
   CalibrateOutcome out = r.method == "multi-position" ? run_multi_position(r, recs)
                          : r.method == "ferraris"     ? run_ferraris(r, recs)
                                                       : run_classical(r, recs);
