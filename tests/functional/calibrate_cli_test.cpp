@@ -157,8 +157,10 @@ namespace {
 // An imucal allan result of the shape `imucal allan -o` writes, reduced to what --noise-from reads:
 // gyro K on gy only, band ends 150 / 210 / 180 s, B 5e-5 +- 1e-5 rad/s; accel K 0 (pinned), ay
 // without an end, B 1e-3 m/s^2 without a sigma.
-std::string allan_json(const char* gyro_unit) {
-  std::string j = R"({"format": "imucal.allan", "version": 1, "axes": {)";
+std::string allan_json(const char* gyro_unit, const std::string& sensor_id = "") {
+  std::string j = R"({"format": "imucal.allan", "version": 1, )" +
+                  (sensor_id.empty() ? std::string() : "\"sensor_id\": \"" + sensor_id + "\", ") +
+                  R"("axes": {)";
   const char* axes[6] = {"gx", "gy", "gz", "ax", "ay", "az"};
   for (int a = 0; a < 6; ++a)
     j += std::string(a ? ", " : "") + "\"" + axes[a] + "\": {\"unit\": \"" + (a < 3 ? gyro_unit : "m/s^2") +
@@ -237,4 +239,48 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and f
   CHECK(bad.status == 1);
   CHECK_THAT(bad.err, Catch::Contains("axes.gx.unit is \"deg/s\", expected \"rad/s\""));
   CHECK_FALSE(fs::exists(d + "x.json"));
+
+  // The allan run's sensor against the recordings': a file without one is said, not passed over; another
+  // sensor's is refused with both named; the same sensor's is taken without a note.
+  CHECK_THAT(r.out, Catch::Contains("allan.json states no sensor_id: --noise-from not checked against " + d +
+                                    "six.csv's sensor 'mpu6050-class'"));
+  std::ofstream(d + "other.json") << allan_json("rad/s", "xsens-mti-g-710");
+  bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d + "other.json -o " + d + "x.json", tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("other.json is an allan run of sensor 'xsens-mti-g-710', but " + d +
+                                      "six.csv is sensor 'mpu6050-class'"));
+  CHECK_FALSE(fs::exists(d + "x.json"));
+  std::ofstream(d + "same.json") << allan_json("rad/s", "mpu6050-class");
+  const Result same =
+      cli::run("calibrate --method lsq" + in + " --noise-from " + d + "same.json -o " + d + "s.json", tmp);
+  CHECK(same.status == 0);
+  CHECK_THAT(same.out, !Catch::Contains("sensor_id"));
+  CHECK(read_calibration(d + "s.json").quality == n.quality);
+}
+
+TEST_CASE("imucal allan states the recording's sensor_id, which --noise-from checks",
+          "[cli][calibrate][allan]") {
+  const cli::TempDir tmp;
+  const std::string d = tmp.path().string() + "/";
+  REQUIRE(cli::run("simulate --preset mpu6050-class --scenario static --duration 120 --seed 3 -o " + d +
+                       "static.csv",
+                   tmp)
+              .status == 0);
+  const Result a = cli::run("allan -i " + d + "static.csv -o " + d + "allan.json", tmp);
+  INFO(a.err);
+  REQUIRE(a.status == 0);
+  std::ifstream f(d + "allan.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  CHECK(j["sensor_id"] == "mpu6050-class");
+  REQUIRE(
+      cli::run("simulate --preset xsens-mti-g-710 --scenario six-position --seed 4 --duration-scale 0.1 -o " +
+                   d + "six.csv",
+               tmp)
+          .status == 0);
+  const Result bad = cli::run("calibrate --method six-position -i " + d + "six.csv --noise-from " + d +
+                                  "allan.json -o " + d + "c.json",
+                              tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("is an allan run of sensor 'mpu6050-class', but " + d +
+                                      "six.csv is sensor 'xsens-mti-g-710'"));
 }

@@ -282,9 +282,37 @@ AllanNoise read_noise_from(const CalibrateRequest& req) {
 
 // The request with the allan terms n (noise_from_allan.hpp: the floors are 0 without an end), once
 // the recordings are known to be in SI, and the console line.
-CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise& n, const Recording& first,
-                                  std::string& note) {
+// The allan run must be of the recordings' sensor (a noise model of another part gives sigmas that
+// look right and are not): refused on a different sensor_id, said when one side states none.
+std::string check_allan_sensor(const std::string& path, const AllanNoise& n,
+                               const std::vector<Recording>& recs) {
+  const auto named = [](const std::string& id) { return id.empty() ? std::string() : " '" + id + "'"; };
+  for (const Recording& rec : recs) {
+    std::string id = rec.metadata_or("sensor_id", "");
+    if (id == "unknown") id.clear();
+    if (n.sensor_id.empty()) {
+      return "  note: " + path + " states no sensor_id: --noise-from not checked against " + rec.source +
+             "'s sensor" + named(id) + " (make sure the allan run is of this sensor)\n";
+    }
+    if (id.empty()) {
+      return "  note: " + rec.source + " states no sensor_id: --noise-from not checked against " + path +
+             "'s sensor" + named(n.sensor_id) + " (make sure the allan run is of this sensor)\n";
+    }
+    if (id != n.sensor_id) {
+      throw InputError("calibrate: --noise-from " + path + " is an allan run of sensor '" + n.sensor_id +
+                       "', but " + rec.source + " is sensor '" + id +
+                       "': run imucal allan on a long static record of this sensor (or give "
+                       "--gyro-/--accel-rate-random-walk by hand)");
+    }
+  }
+  return "";
+}
+
+CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise& n,
+                                  const std::vector<Recording>& recs, std::string& note) {
   const std::string& path = req.noise_from;
+  const Recording& first = recs.front();
+  const std::string unchecked = check_allan_sensor(path, n, recs);
   const std::string gu = first.metadata_or("gyro_units", "rad/s"),
                     au = first.metadata_or("accel_units", "m/s2");
   if (gu != "rad/s" || au != "m/s2") {
@@ -306,7 +334,7 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise&
   }
   note = "  noise from " + path + (lsq ? "" : " (the band ends are for lsq only: not used)") + ": gyro " +
          (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +
-         (n.accel.present ? n.accel.note : "no fitted axis (not modelled)") + "\n";
+         (n.accel.present ? n.accel.note : "no fitted axis (not modelled)") + "\n" + unchecked;
   return r;
 }
 
@@ -335,7 +363,7 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
       req.noise_from.empty() ? std::nullopt : std::optional<AllanNoise>(read_noise_from(req));
   const std::vector<Recording> recs = read_inputs(req);
   std::string noise_note;
-  const CalibrateRequest r = allan ? with_allan_noise(req, *allan, recs.front(), noise_note) : req;
+  const CalibrateRequest r = allan ? with_allan_noise(req, *allan, recs, noise_note) : req;
   CalibrateOutcome out = r.method == "multi-position" ? run_multi_position(r, recs)
                          : r.method == "ferraris"     ? run_ferraris(r, recs)
                                                       : run_classical(r, recs);

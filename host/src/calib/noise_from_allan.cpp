@@ -102,6 +102,11 @@ AllanNoise read_allan_noise(const std::string& path) {
   AllanNoise n;
   n.gyro = sensor(j, path, gyro, "rad/s", "rad/s/sqrt(s)");
   n.accel = sensor(j, path, accel, "m/s^2", "m/s^2/sqrt(s)");
+  if (j.contains("sensor_id")) {
+    if (!j["sensor_id"].is_string()) throw InputError(path + ": sensor_id: expected a string");
+    n.sensor_id = j["sensor_id"].get<std::string>();
+    if (n.sensor_id == "unknown") n.sensor_id.clear();
+  }
   if (!n.gyro.present && !n.accel.present) {
     throw InputError(path +
                      ": no fitted gx gy gz ax ay az axis (was imucal allan run with --no-fit, or on "

@@ -11,6 +11,8 @@
 //           2 (2 ln2 / pi) B sigma_B from .sigma (term_sigma.hpp), units^2: lsq's flicker level with
 //           the band's end, instead of the few static segments' (0: an axis with B pinned, no
 //           sigma, or no fit; its level is then measured as before)
+// sensor_id: the allan run's recording's (written since allan states it); calibrate refuses a
+// recording of another sensor and says when either side states none (not checked).
 // The file must be an imucal.allan JSON in SI (its axes' `unit` rad/s and m/s^2); the recordings
 // must then be held in SI too (calibrate_recordings.cpp checks).
 #pragma once
@@ -30,6 +32,7 @@ struct AllanSensorNoise {
 
 struct AllanNoise {
   AllanSensorNoise gyro, accel;
+  std::string sensor_id;  // the analysed recording's (the file's sensor_id); "" = not stated
 };
 
 // Throws InputError naming the file and the key on anything but an imucal.allan JSON with SI units.

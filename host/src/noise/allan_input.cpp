@@ -70,6 +70,8 @@ AllanInput load_allan_input(const std::string& path, const AllanInputOptions& op
   std::vector<std::string> warnings;
   ro.warn = [&warnings](const std::string& m) { warnings.push_back(m); };
   Recording rec = readers::read_recording(opt.format, path, ro);
+  in.sensor_id = rec.metadata_or("sensor_id", "");
+  if (in.sensor_id == "unknown") in.sensor_id.clear();
   const std::string dropped = rec.metadata_or("dropped_samples", "0");
   if (dropped != "0") {
     throw InputError(rec.source + ": " + dropped + " dropped samples (gaps in the sample counter, " +

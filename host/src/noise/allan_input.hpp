@@ -32,6 +32,7 @@ struct AllanInputOptions {
 
 struct AllanInput {
   std::string source;
+  std::string sensor_id;  // the recording's metadata sensor_id ("" when it states none or "unknown")
   double tau0 = 0.0;
   std::vector<std::pair<std::string, std::vector<double>>> axes;
   std::map<std::string, std::size_t> label_counts;  // the `label` column's labels (none: empty)

@@ -166,6 +166,7 @@ AllanOutput run_allan(const AllanPipelineOptions& a) {
 
   AllanRun run;
   run.source = input.source;
+  run.sensor_id = input.sensor_id;
   run.data_type = a.data_type;
   run.taus = opt.taus.kind == TauSpec::Kind::list ? "list" : a.taus;
   run.tau0 = input.tau0;

@@ -175,6 +175,7 @@ nlohmann::ordered_json allan_json(const AllanRun& run) {
   j["format"] = "imucal.allan";
   j["version"] = 1;
   j["source"] = run.source;
+  if (!run.sensor_id.empty()) j["sensor_id"] = run.sensor_id;
   j["data_type"] = run.data_type;
   j["tau0"] = run.tau0;
   j["rate_hz"] = 1.0 / run.tau0;

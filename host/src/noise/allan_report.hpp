@@ -40,6 +40,7 @@ namespace imucal::host::noise {
 
 struct AllanRun {
   std::string source;
+  std::string sensor_id;           // the recording's (metadata sensor_id); "" = none stated: not written
   std::string data_type = "rate";  // rate | angle
   std::string taus = "octave";
   double tau0 = 1.0;
