@@ -15,10 +15,16 @@
 //                                    on H-hour static records of the preset's noise, per axis
 //                                    and the fit's terms against their 1-sigma (noise/term_sigma.hpp:
 //                                    the sandwich over the correlated points)
-// Ferraris reports no 1-sigma (calib/ferraris.hpp), so it has no row.
+//   ferraris                         sim "ferraris" (seed s; calib/ferraris_sigma.hpp's noise-only
+//                                    sigma), against the truth and against the same session simulated
+//                                    without noise ("about the noise-free answer": the method's own
+//                                    error, the Earth's rate it ignores, taken out); its K the preset's
 // Usage: sigma_coverage [SEEDS (60)] [PRESETS, comma separated (xsens-mti-g-710,mpu6050-class)]
 //                       [--white]  (also print the white-noise-only sigmas, sigma_white)
-//                       [--rig-only]  (six-position, rate-test and lsq only)  [--mp-only]
+//                       [--rig-only]  (six-position, rate-test, lsq and ferraris only)  [--mp-only]
+//                       [--ferraris-only] [--ferraris-allan H]  (ferraris also with each axis' flicker
+//                                        floor from the allan fit of an H-hour static record, as
+//                                        calibrate --noise-from gives it)
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
@@ -53,6 +59,7 @@
 #include <vector>
 
 #include "calib/calibrate.hpp"
+#include "calib/ferraris.hpp"
 #include "calib/multi_position.hpp"
 #include "io/errors.hpp"
 #include "noise/edf.hpp"
@@ -82,9 +89,10 @@ double g_band_end = 0.0;    // --band-end S: give lsq S instead (s; sensitivity 
 double g_band_from_allan_h =
     0.0;  // --band-from-allan H: lsq given the allan fit's upper end of an H-hour record
 std::size_t g_band_from_allan_runs[2] = {0, 0}, g_band_from_allan_given[2] = {0, 0};  // gyro, accel
-bool g_err_diag = false;  // --err-diag: per group the errors' mean and sd beside the median sigma
-bool g_mp_diag = false;   // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
-double g_init_s = 0.0;    // --init-s S: the multi-position initial static period, s (0: its default)
+bool g_err_diag = false;          // --err-diag: per group the errors' mean and sd beside the median sigma
+bool g_mp_diag = false;           // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+double g_init_s = 0.0;            // --init-s S: the multi-position initial static period, s (0: its default)
+double g_ferraris_allan_h = 0.0;  // --ferraris-allan H: ferraris also with an H-hour allan fit's floors
 
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
@@ -217,6 +225,93 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
                 truth.accel.matrix, truth.accel.bias);
       }
     }
+  }
+}
+
+// One Ferraris result's rows: z against the truth and against the noise-free answer c0.
+void ferraris_rows(const std::string& prefix, const Calibration& c, const Calibration& c0,
+                   const sim::ImuSpec& spec, bool white) {
+  const Calibration truth = spec.truth();
+  const auto m3 = [](const nlohmann::json& j) {
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) m(r, k) = j[r][k].get<double>();
+    return m;
+  };
+  const auto v3 = [](const nlohmann::json& j) {
+    return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+  };
+  for (const char* kind : {"sigma", "sigma_white"}) {
+    if (std::string(kind) == "sigma_white" && !white) continue;
+    const std::string tag = std::string(kind) == "sigma" ? "" : " (white)";
+    const auto& gs = c.quality["gyro"][kind];
+    const auto& as = c.quality["accel"][kind];
+    for (int ref = 0; ref < 2; ++ref) {
+      const Calibration& t = ref == 0 ? truth : c0;
+      const std::string p = prefix + tag + (ref == 0 ? "" : " about the noise-free answer");
+      for (int i = 0; i < 3; ++i) {
+        add(p + " | gyro bias", c.gyro.bias(i) - t.gyro.bias(i), v3(gs["bias"])(i), i);
+        add(p + " | accel bias", c.accel.bias(i) - t.accel.bias(i), v3(as["bias"])(i), i);
+        for (int j = 0; j < 3; ++j) {
+          const char* part = i == j ? " scale" : " misalignment";
+          add(p + " | gyro" + part, c.gyro.matrix(i, j) - t.gyro.matrix(i, j), m3(gs["matrix"])(i, j), i);
+          add(p + " | accel" + part, c.accel.matrix(i, j) - t.accel.matrix(i, j), m3(as["matrix"])(i, j), i);
+          add(p + " | gyro g-sensitivity", c.g_sensitivity(i, j) - t.g_sensitivity(i, j),
+              m3(gs["g_sensitivity"])(i, j), i);
+        }
+      }
+    }
+  }
+}
+
+// Each axis' flicker floor (2 ln2 / pi) B^2 and its 1-sigma from the allan fit of an H-hour static
+// record (noise/term_sigma.hpp), as calibrate --noise-from gives ferraris them (0: B not fitted).
+void allan_floors(const sim::ImuSpec& spec, std::uint64_t seed, double hours, Eigen::Vector3d floor[2],
+                  Eigen::Vector3d floor_sigma[2]) {
+  for (int sensor = 0; sensor < 2; ++sensor) {
+    const sim::SensorSpec& ss = sensor == 0 ? spec.gyro : spec.accel;
+    std::vector<double> x(std::size_t(hours * 3600.0 * spec.rate_hz));
+    floor[sensor].setZero();
+    floor_sigma[sensor].setZero();
+    for (int axis = 0; axis < 3; ++axis) {
+      static_axis(ss, spec.rate_hz, seed, std::uint64_t(900 + 100 * sensor + 10 * axis), x);
+      const noise::NoiseFit f =
+          noise::fit_noise(noise::rate_to_phase(x, 1.0 / spec.rate_hz), 1.0 / spec.rate_hz);
+      const auto sg = noise::noise_term_sigmas(f);
+      if (sg && f.terms.bias_instability > 0.0 && sg->bias_instability.sigma > 0.0) {
+        const double k = noise::kBiasInstabilityFactor, b = f.terms.bias_instability;
+        floor[sensor](axis) = k * b * b;
+        floor_sigma[sensor](axis) = 2.0 * k * b * sg->bias_instability.sigma;
+      }
+    }
+  }
+}
+
+// Ferraris: every parameter's z against the truth and against the noise-free session's answer;
+// with --ferraris-allan H also with the floors of an H-hour allan fit (--noise-from's).
+void ferraris(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
+  calib::FerrarisOptions fo;
+  fo.gravity = spec.gravity();
+  if (g_walk_model) {
+    fo.gyro_random_walk = spec.gyro.rate_random_walk;
+    fo.accel_random_walk = spec.accel.rate_random_walk;
+  }
+  const Recording rec = sim::simulate(spec, "ferraris", seed);
+  sim::ScenarioOptions quiet;
+  quiet.noise = false;
+  const Recording clean = sim::simulate(spec, "ferraris", seed, quiet);
+  const Calibration c0 = calib::calibrate_ferraris(clean, calib::sections_from_labels(clean), fo);
+  Eigen::Vector3d floor[2], floor_sigma[2];
+  if (g_ferraris_allan_h > 0.0) allan_floors(spec, seed, g_ferraris_allan_h, floor, floor_sigma);
+  for (int variant = 0; variant < (g_ferraris_allan_h > 0.0 ? 2 : 1); ++variant) {
+    if (variant == 1) {
+      fo.gyro_flicker_floor = floor[0];
+      fo.gyro_flicker_floor_sigma = floor_sigma[0];
+      fo.accel_flicker_floor = floor[1];
+      fo.accel_flicker_floor_sigma = floor_sigma[1];
+    }
+    ferraris_rows(preset + " | ferraris" + (variant == 1 ? " (allan floors)" : ""),
+                  calib::calibrate_ferraris(rec, calib::sections_from_labels(rec), fo), c0, spec, white);
   }
 }
 
@@ -466,7 +561,7 @@ double median_abs(std::vector<double> z) {
 int main(int argc, char** argv) {
   int seeds = 60;
   std::vector<std::string> presets = {"xsens-mti-g-710", "mpu6050-class"};
-  bool white = false, rig_only = false, mp_only = false;
+  bool white = false, rig_only = false, mp_only = false, ferraris_only = false;
   double allan_hours = 0.0;      // --allan H: also the noise terms' intervals on H-hour static records
   std::vector<std::string> off;  // --off TERM: white | flicker | walk | quantisation (diagnostics)
   double flicker_tau_max =
@@ -481,6 +576,10 @@ int main(int argc, char** argv) {
       rig_only = true;
     } else if (s == "--mp-only") {
       mp_only = true;
+    } else if (s == "--ferraris-only") {
+      ferraris_only = true;
+    } else if (s == "--ferraris-allan" && a + 1 < argc) {
+      g_ferraris_allan_h = std::atof(argv[++a]);
     } else if (s == "--allan" && a + 1 < argc) {
       allan_hours = std::atof(argv[++a]);
     } else if (s == "--allan-only" && a + 1 < argc) {
@@ -549,7 +648,12 @@ int main(int argc, char** argv) {
         }
       }
       for (int s = 1; s <= seeds; ++s) {
+        if (ferraris_only) {
+          ferraris(preset, spec, std::uint64_t(s), white);
+          continue;
+        }
         if (!mp_only) rig_methods(preset, spec, std::uint64_t(s), white);
+        if (!mp_only && g_band_from_allan_h <= 0.0) ferraris(preset, spec, std::uint64_t(s), white);
         if (!rig_only) multi_position(preset, spec, std::uint64_t(s), white);
         if (allan_hours > 0.0) noise_terms(preset, spec, std::uint64_t(s), allan_hours);
       }

@@ -166,6 +166,12 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
   opt.gravity = gravity_for(req, rec, kStandardGravity);
   opt.rotation_rad = req.rotation_deg * M_PI / 180.0;
   if (req.rate_hz) opt.rate_hz = *req.rate_hz;
+  opt.gyro_random_walk = req.gyro_rate_random_walk;
+  opt.accel_random_walk = req.accel_rate_random_walk;
+  opt.gyro_flicker_floor = req.gyro_flicker_floor;
+  opt.gyro_flicker_floor_sigma = req.gyro_flicker_floor_sigma;
+  opt.accel_flicker_floor = req.accel_flicker_floor;
+  opt.accel_flicker_floor_sigma = req.accel_flicker_floor_sigma;
   const Sections sec = req.sections.empty() ? sections_from_labels(rec) : read_section_list(req.sections);
   CalibrateOutcome out{calibrate_ferraris(rec, sec, opt), {}};
   const Calibration& c = out.calibration;
@@ -324,6 +330,12 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise&
   const bool lsq = req.method == "lsq";
   r.gyro_rate_random_walk = n.gyro.random_walk;
   r.accel_rate_random_walk = n.accel.random_walk;
+  if (req.method == "ferraris") {  // the flicker level of its sections, with or without a band end
+    r.gyro_flicker_floor = Eigen::Vector3d(n.gyro.fit_floor.data());
+    r.gyro_flicker_floor_sigma = Eigen::Vector3d(n.gyro.fit_floor_sigma.data());
+    r.accel_flicker_floor = Eigen::Vector3d(n.accel.fit_floor.data());
+    r.accel_flicker_floor_sigma = Eigen::Vector3d(n.accel.fit_floor_sigma.data());
+  }
   if (lsq) {
     r.gyro_flicker_tau_max_s = n.gyro.band_end_s;
     r.accel_flicker_tau_max_s = n.accel.band_end_s;
@@ -332,8 +344,11 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise&
     r.accel_flicker_floor = Eigen::Vector3d(n.accel.floor.data());
     r.accel_flicker_floor_sigma = Eigen::Vector3d(n.accel.floor_sigma.data());
   }
-  note = "  noise from " + path + (lsq ? "" : " (the band ends are for lsq only: not used)") + ": gyro " +
-         (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +
+  note = "  noise from " + path +
+         (lsq                        ? ""
+          : req.method == "ferraris" ? " (ferraris: K and the flicker floors; the band ends are for lsq only)"
+                                     : " (the band ends are for lsq only: not used)") +
+         ": gyro " + (n.gyro.present ? n.gyro.note : "no fitted axis (not modelled)") + "; accel " +
          (n.accel.present ? n.accel.note : "no fitted axis (not modelled)") + "\n" + unchecked;
   return r;
 }
@@ -350,10 +365,18 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
         "methods' sigmas do not use the flicker band's end)");
   }
   if (!req.noise_from.empty() && req.method != "six-position" && req.method != "rate-test" &&
-      req.method != "lsq") {
+      req.method != "lsq" && req.method != "ferraris") {
     throw InputError(
-        "calibrate: --noise-from applies to --method six-position, rate-test and lsq (their sigmas "
-        "take the rate random walk; lsq also the flicker band's end)");
+        "calibrate: --noise-from applies to --method six-position, rate-test, lsq and ferraris (their "
+        "sigmas take the rate random walk; lsq also the flicker band's end, lsq and ferraris the flicker "
+        "floors)");
+  }
+  if ((req.gyro_rate_random_walk > 0.0 || req.accel_rate_random_walk > 0.0) &&
+      (req.method == "multi-position" || req.method == "holds")) {
+    throw InputError(
+        "calibrate: --gyro-/--accel-rate-random-walk apply to --method six-position, rate-test, "
+        "lsq and ferraris (the " +
+        req.method + " sigmas do not take it)");
   }
   if (req.method == "holds") return run_holds(req);
   if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");

@@ -1,9 +1,12 @@
 #include "calib/ferraris.hpp"
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "calib/ferraris_closed_form.hpp"
+#include "calib/ferraris_sigma.hpp"
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
@@ -35,11 +38,6 @@ std::string advice(const std::string& name) {
       {"z_rot", "add a full turn about Z"}};
   return a.at(name);
 }
-
-struct Mean {
-  Eigen::Vector3d accel = Eigen::Vector3d::Zero(), gyro = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-};
 
 }  // namespace
 
@@ -120,58 +118,62 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
 
   const std::vector<double>* g[3] = {&rec.col("gx"), &rec.col("gy"), &rec.col("gz")};
   const std::vector<double>* a[3] = {&rec.col("ax"), &rec.col("ay"), &rec.col("az")};
-  auto mean_of = [&](const std::string& name) {
-    Mean m;
-    const auto [b, e] = sec.at(name);
-    for (std::size_t k = b; k < e; ++k)
-      for (int i = 0; i < 3; ++i) {
-        m.accel(i) += (*a[i])[k];
-        m.gyro(i) += (*g[i])[k];
-      }
-    m.n = e - b;
-    m.accel /= double(m.n);
-    m.gyro /= double(m.n);
-    return m;
-  };
-  Eigen::Matrix3d up, ua, vp, va;
-  Eigen::Vector3d gyro_sum = Eigen::Vector3d::Zero();
+  const std::array<const std::vector<double>*, 6> channels = {a[0], a[1], a[2], g[0], g[1], g[2]};
+  const std::vector<double>& t = rec.col("t");
+  FerrarisSections fs;
+  std::array<std::pair<std::size_t, std::size_t>, 6> static_rows;
+  for (int j = 0; j < kFerrarisSections; ++j) {
+    const auto [b, e] = sec.at(j < 6 ? kStatic[j] : kRot[j - 6]);
+    for (int c = 0; c < 6; ++c) {
+      double sum = 0.0;
+      for (std::size_t k = b; k < e; ++k) sum += (*channels[static_cast<std::size_t>(c)])[k];
+      fs.mean(c, j) = sum / double(e - b);
+    }
+    fs.samples[static_cast<std::size_t>(j)] = double(e - b);
+    fs.t_start[static_cast<std::size_t>(j)] = t[b] - t.front();
+    fs.t_end[static_cast<std::size_t>(j)] = t[e - 1] - t.front();
+    if (j < 6) static_rows[static_cast<std::size_t>(j)] = {b, e};
+  }
+  bool singular = false;
+  const FerrarisParams p = ferraris_closed_form(fs, rate, opt.gravity, opt.rotation_rad, &singular);
+  if (singular) throw InputError(rec.source + ": ferraris: accel matrix singular");
+  Calibration cal;
+  cal.accel.matrix = p.accel_matrix;
+  cal.accel.bias = p.accel_bias;
+  cal.gyro.bias = p.gyro_bias;
+  cal.g_sensitivity = p.g_sensitivity;
+  cal.has_g_sensitivity = true;
+  cal.gyro.matrix = p.gyro_matrix;
+  const Eigen::Matrix3d ainv = cal.accel.matrix.inverse();
+  Eigen::Matrix3d up, ua;
   std::size_t static_n = 0;
   for (int ax = 0; ax < 3; ++ax) {
-    const Mean p = mean_of(kStatic[2 * ax]), m = mean_of(kStatic[2 * ax + 1]);
-    up.col(ax) = p.accel;
-    ua.col(ax) = m.accel;
-    vp.col(ax) = p.gyro;
-    va.col(ax) = m.gyro;
-    gyro_sum += p.gyro * double(p.n) + m.gyro * double(m.n);
-    static_n += p.n + m.n;
+    up.col(ax) = fs.mean.block<3, 1>(0, 2 * ax);
+    ua.col(ax) = fs.mean.block<3, 1>(0, 2 * ax + 1);
+    static_n += std::size_t(fs.samples[std::size_t(2 * ax)] + fs.samples[std::size_t(2 * ax + 1)]);
   }
-  const double g2 = 2.0 * opt.gravity;
-  Calibration cal;
-  cal.accel.matrix = (up - ua) / g2;
-  for (int i = 0; i < 3; ++i) cal.accel.bias(i) = (up(i, i) + ua(i, i)) / 2.0;
-  cal.gyro.bias = gyro_sum / double(static_n);
-  cal.g_sensitivity = (vp - va) / g2;
-  cal.has_g_sensitivity = true;
-  if (std::abs(cal.accel.matrix.determinant()) == 0.0)
-    throw InputError(rec.source + ": ferraris: accel matrix singular");
-  const Eigen::Matrix3d ainv = cal.accel.matrix.inverse();
-  Eigen::Matrix3d w;
-  for (int ax = 0; ax < 3; ++ax) {
-    const auto [b, e] = sec.at(kRot[ax]);
-    Eigen::Vector3d s = Eigen::Vector3d::Zero();
-    for (std::size_t k = b; k < e; ++k) {
-      const Eigen::Vector3d u((*a[0])[k], (*a[1])[k], (*a[2])[k]);
-      const Eigen::Vector3d y((*g[0])[k], (*g[1])[k], (*g[2])[k]);
-      const Eigen::Vector3d f = ainv * (u - cal.accel.bias);
-      s += y - cal.gyro.bias - cal.g_sensitivity * f;
-    }
-    w.col(ax) = s / rate;
-  }
-  cal.gyro.matrix = w / opt.rotation_rad;
   cal.accel.units = rec.metadata_or("accel_units", "m/s2");
   cal.gyro.units = rec.metadata_or("gyro_units", "rad/s");
   cal.sensor_id = rec.metadata_or("sensor_id", "unknown");
   cal.rate_hz = rate;
+  FerrarisNoise noise = ferraris_noise(channels, static_rows);
+  bool floors_given = false;
+  for (int i = 0; i < 3; ++i) {
+    FerrarisChannelNoise &na = noise[std::size_t(i)], &ng = noise[std::size_t(3 + i)];
+    na.random_walk = opt.accel_random_walk;
+    ng.random_walk = opt.gyro_random_walk;
+    if (opt.accel_flicker_floor(i) > 0.0) {
+      na.flicker_c = opt.accel_flicker_floor(i);
+      na.flicker_c_sigma = opt.accel_flicker_floor_sigma(i);
+      floors_given = true;
+    }
+    if (opt.gyro_flicker_floor(i) > 0.0) {
+      ng.flicker_c = opt.gyro_flicker_floor(i);
+      ng.flicker_c_sigma = opt.gyro_flicker_floor_sigma(i);
+      floors_given = true;
+    }
+  }
+  const FerrarisSigma sg = ferraris_sigma(fs, noise, rate, opt.gravity, opt.rotation_rad);
 
   // Quality: the closed form fits exactly, so report what it rests on and the static residuals.
   json q;
@@ -195,6 +197,64 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
                 {"residual_over", "| |M^-1 (mean - b)| - g | of each axis's +-g pair"}};
   q["gyro"] = {{"g_sensitivity_units", cal.gyro.units + " per m/s2"},
                {"bias_from", std::to_string(static_n) + " static samples (Earth's rate ignored)"}};
+  const auto v3 = [&](int at) { return Eigen::Vector3d(sg.sigma(at), sg.sigma(at + 1), sg.sigma(at + 2)); };
+  const auto v3w = [&](int at) {
+    return Eigen::Vector3d(sg.sigma_white(at), sg.sigma_white(at + 1), sg.sigma_white(at + 2));
+  };
+  const auto m3 = [](const Eigen::Matrix<double, kFerrarisParams, 1>& v, int at) {
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m(r, c) = v(at + 3 * r + c);
+    return m;
+  };
+  const std::string walk_note =
+      opt.gyro_random_walk > 0.0 || opt.accel_random_walk > 0.0
+          ? " + the bias's rate random walk K given (--gyro-/--accel-rate-random-walk or --noise-from)"
+          : "";
+  const std::string floor_note =
+      floors_given
+          ? " (the flicker level c of the axes with a floor from --noise-from: (2 ln2 / pi) B^2 of a "
+            "long static run, quality.noise)"
+          : "";
+  const std::string from =
+      "white + flicker of the nine section means (calib/ferraris_sigma.hpp: the white level and the "
+      "flicker excess from the six static sections, the flicker's 1/f covariance from where the sections "
+      "lie)" +
+      floor_note + walk_note +
+      ", propagated through the closed form; noise only: the Earth's rate, which the method ignores, and "
+      "a turn other than rotation_deg are not in it";
+  q["accel"]["sigma"] = {{"bias", vector3_json(v3(9))},
+                         {"bias_units", cal.accel.units},
+                         {"matrix", matrix3_json(m3(sg.sigma, 0))},
+                         {"matrix_units", cal.accel.units + " per m/s2"},
+                         {"from", from}};
+  q["accel"]["sigma_white"] = {{"bias", vector3_json(v3w(9))},
+                               {"matrix", matrix3_json(m3(sg.sigma_white, 0))},
+                               {"from", "white noise only (the same units)"}};
+  q["gyro"]["sigma"] = {{"bias", vector3_json(v3(12))},
+                        {"bias_units", cal.gyro.units},
+                        {"g_sensitivity", matrix3_json(m3(sg.sigma, 15))},
+                        {"g_sensitivity_units", cal.gyro.units + " per m/s2"},
+                        {"matrix", matrix3_json(m3(sg.sigma, 24))},
+                        {"matrix_units", cal.gyro.units + " per rad/s"},
+                        {"from", from}};
+  q["gyro"]["sigma_white"] = {{"bias", vector3_json(v3w(12))},
+                              {"g_sensitivity", matrix3_json(m3(sg.sigma_white, 15))},
+                              {"matrix", matrix3_json(m3(sg.sigma_white, 24))},
+                              {"from", "white noise only (the same units)"}};
+  json nj = json::object();
+  const char* names[6] = {"ax", "ay", "az", "gx", "gy", "gz"};
+  for (int c = 0; c < 6; ++c) {
+    const FerrarisChannelNoise& ch = noise[std::size_t(c)];
+    nj[names[c]] = {{"white_variance", ch.white},
+                    {"flicker_c", ch.flicker_c},
+                    {"flicker_c_sigma", ch.flicker_c_sigma},
+                    {"random_walk", ch.random_walk}};
+  }
+  q["noise"] = nj;
+  q["noise_units"] =
+      "white_variance per sample, flicker_c (a static section mean's excess) and its 1-sigma: the "
+      "channel's units^2; random_walk: units/sqrt(s)";
   q["notes"] = json::array({"peer mapping: M_a = K_a R_a, M_g = K_g R_g (per rad/s), G = K_ga"});
   cal.quality = q;
   return cal;

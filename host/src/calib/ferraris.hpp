@@ -12,8 +12,11 @@
 // measured gyro = M_g w + G f + b_g, accel = M_a f + b_a, in the recording's units (counts: M per
 // rad/s or per m/s^2). Section names: x_p x_a y_p y_a z_p z_a x_rot y_rot z_rot (the peer's) or
 // x_up x_down ... and rot_x... (ours).
+// The 1-sigma of every parameter (quality.<sensor>.sigma, noise only) is propagated from the section
+// means' white + flicker (+ K) noise: calib/ferraris_sigma.hpp.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -36,6 +39,15 @@ struct FerrarisOptions {
   double gravity = 9.81;            // m/s^2 (the peer's default)
   double rotation_rad = -2 * M_PI;  // the known angle of each rotation section
   double rate_hz = 0.0;             // 0: metadata rate_hz, else from t
+  // The bias's rate random walk K in the 1-sigma (calib/ferraris_sigma.hpp), recording units/sqrt(s);
+  // 0: not modelled.
+  double gyro_random_walk = 0.0, accel_random_walk = 0.0;
+  // The flicker level c per axis and its 1-sigma from a long static run (calibrate --noise-from:
+  // (2 ln2 / pi) B^2), recording units^2; an axis at 0 takes c from the static sections.
+  Eigen::Vector3d gyro_flicker_floor = Eigen::Vector3d::Zero(),
+                  gyro_flicker_floor_sigma = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_flicker_floor = Eigen::Vector3d::Zero(),
+                  accel_flicker_floor_sigma = Eigen::Vector3d::Zero();
 };
 
 // InputError naming the file and the missing sections ("no y_a section: add a pose with -Y up").

@@ -71,6 +71,8 @@ AllanSensorNoise sensor(const json& j, const std::string& path, const char* axes
   }
   if (!s.present) return s;
   s.band_end_s = without_end.empty() ? end : 0.0;
+  s.fit_floor = s.floor;
+  s.fit_floor_sigma = s.floor_sigma;
   if (!(s.band_end_s > 0.0)) s.floor = s.floor_sigma = {};
   s.note = fitted + ": K " +
            (s.random_walk > 0.0 ? num(s.random_walk) + " " + k_unit : "0 (pinned: not modelled)") +

@@ -10,7 +10,8 @@
 //   floor   per axis (2 ln2 / pi) B^2 from noise.<axis>.bias_instability.value, and its 1-sigma
 //           2 (2 ln2 / pi) B sigma_B from .sigma (term_sigma.hpp), units^2: lsq's flicker level with
 //           the band's end, instead of the few static segments' (0: an axis with B pinned, no
-//           sigma, or no fit; its level is then measured as before)
+//           sigma, or no fit; its level is then measured as before); ferraris takes it with or
+//           without an end (fit_floor: its sections' flicker level c, calib/ferraris_sigma.hpp)
 // sensor_id: the allan run's recording's (written since allan states it); calibrate refuses a
 // recording of another sensor and says when either side states none (not checked).
 // The file must be an imucal.allan JSON in SI (its axes' `unit` rad/s and m/s^2); the recordings
@@ -27,6 +28,8 @@ struct AllanSensorNoise {
   double random_walk = 0.0;                      // K, SI units / sqrt(s)
   double band_end_s = 0.0;                       // 0: none
   std::array<double, 3> floor{}, floor_sigma{};  // per axis x y z, SI units^2 (0: none)
+  // The same floors whether or not the band ends (ferraris takes them as the flicker level c).
+  std::array<double, 3> fit_floor{}, fit_floor_sigma{};
   std::string note;  // what was taken, for the console ("gx gy gz: K ..., end ...")
 };
 

@@ -175,8 +175,8 @@ void MotionEngine::hold(double seconds, const std::string& label) {
   rotate_about(kUp, Profile::kRamp, 0.0, 0.0, seconds, label);
 }
 
-void MotionEngine::turn(double angle, double seconds) {
-  rotate_about(kUp, Profile::kBump, angle, 0.0, seconds, "");
+void MotionEngine::turn(double angle, double seconds, const std::string& label) {
+  rotate_about(kUp, Profile::kBump, angle, 0.0, seconds, label);
 }
 
 void MotionEngine::ramp_rate(double w0, double w1, double seconds, const std::string& label) {

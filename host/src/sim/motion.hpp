@@ -71,8 +71,9 @@ class MotionEngine {
   // Rate about the body axis `axis` (0 x, 1 y, 2 z) as it points now, fixed in n (a table whose
   // axis is that direction, e.g. horizontal), going smoothly from w0 to w1 (rad/s) in `seconds`.
   void spin_about_body(int axis, double w0, double w1, double seconds, const std::string& label);
-  // Rotation about Up by `angle` (rad) with zero rate at both ends, in `seconds`. Label empty.
-  void turn(double angle, double seconds);
+  // Rotation about Up by `angle` (rad) with zero rate at both ends, in `seconds`. Label empty
+  // unless given (a Ferraris rotation section).
+  void turn(double angle, double seconds, const std::string& label = "");
   // Rate about Up going smoothly from w0 to w1 (rad/s) in `seconds`.
   void ramp_rate(double w0, double w1, double seconds, const std::string& label);
   // A hold at rate w about Up (or, axis >= 0, about that body axis as spin_about_body) whose

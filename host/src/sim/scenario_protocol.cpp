@@ -59,6 +59,11 @@ json scenario_protocol(const ImuSpec& spec, const std::string& name, const Scena
     }
   } else if (name == "static") {
     segs.push_back(static_seg("z_up", (o.duration_s > 0 ? o.duration_s : 3600.0) * k));
+  } else if (name == "ferraris") {
+    throw InputError(
+        "simulate: --protocol-out: the ferraris scenario has no bench protocol (its turns are "
+        "transitions, which imucal truth does not label as rotation sections); its recording's label column "
+        "is what calibrate --method ferraris reads");
   } else {
     scenario_truth(spec, name, o);  // an unknown name or option: the scenario's own message
     throw InputError("simulate: --protocol-out: the " + name +

@@ -26,6 +26,8 @@ const Scenario kScenarios[] = {
      "420 s of sinusoidal rates (3 axes) and linear accelerations (--motion-seed, --motion-amplitude)"},
     {"heading-steps", "z up: heading 0..360 deg in 10 deg steps, 120 s each"},
     {"static", "one z_up hold of --duration seconds (default 3600) for Allan analysis"},
+    {"ferraris",
+     "Ferraris session: six poses 30 s each, after each +axis pose a -360 deg turn about it (rot_<a>, 10 s)"},
 };
 
 std::string rate_label(char axis, double w) {
@@ -165,6 +167,25 @@ void check_options(const std::string& name, const ScenarioOptions& o) {
   }
 }
 
+// Ferraris et al. 1995's session (calib/ferraris.hpp): each pose held 30 k s; right after the
+// +axis pose, with that axis up, a full turn about Up by kFerrarisTurnRad (the calibration's default
+// -360 deg) in 8 s, 1 s at rest before and after it, all 10 s labelled rot_<axis> (one section:
+// the closed form integrates the gyro over it). Order z_up rot_z z_down x_up rot_x x_down y_up
+// rot_y y_down: every label one contiguous run.
+void ferraris(MotionEngine& e, double k) {
+  const Pose poses[6] = {Pose::kZUp, Pose::kZDown, Pose::kXUp, Pose::kXDown, Pose::kYUp, Pose::kYDown};
+  for (int i = 0; i < 6; ++i) {
+    e.move_to(poses[i]);
+    e.hold(30.0 * k, pose_label(poses[i]));
+    if (i % 2 == 0) {
+      const std::string label = std::string("rot_") + pose_label(poses[i])[0];
+      e.hold(1.0, label);
+      e.turn(kFerrarisTurnRad, 8.0, label);
+      e.hold(1.0, label);
+    }
+  }
+}
+
 void heading_steps(MotionEngine& e, double k) {
   e.hold(120.0 * k, "z_up");
   for (int step = 1; step <= 36; ++step) {
@@ -270,6 +291,7 @@ TruthTrack run_scenario(const ImuSpec& spec, const std::string& name, const Scen
   if (name == "step-rates") step_rates(e, k, step_rate_levels(o), o.up_axis, o);
   if (name == "dynamic") dynamic(e, k, dynamic_motion(o.motion_seed, o.motion_amplitude));
   if (name == "heading-steps") heading_steps(e, k);
+  if (name == "ferraris") ferraris(e, k);
   if (name == "static") e.hold((o.duration_s > 0 ? o.duration_s : 3600.0) * k, "z_up");
   if (count != nullptr) *count = e.samples();
   return std::move(e.track());

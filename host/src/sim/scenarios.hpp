@@ -20,6 +20,10 @@
 //   heading-steps  z up; heading = rig heading + 0, 10, ..., 360 deg, each held 120 s, 3 s smooth
 //                  turns between (thesis 5.5.2); holds labelled z_up
 //   static         one z_up hold of `duration_s` (default 3600 s), for Allan analysis
+//   ferraris       Ferraris et al. 1995 (calib/ferraris.hpp): z_up, z_down, x_up, x_down, y_up, y_down,
+//                  30 s each, smooth tips between; after each +axis pose, still with that axis up, a
+//                  smooth -360 deg turn about Up in 8 s with 1 s at rest on each side, the 10 s
+//                  labelled rot_<axis> (what `calibrate --method ferraris` reads as <axis>_rot)
 // Bench options (ScenarioOptions, off by default):
 //   rate_dither        each labelled rate hold at w runs at w (1 + d sq(f t)) (rate-test, step-rates)
 //   tilt_rate_deg_s    every pose change is a slow tilt at that rate (six-position, rate-test)
@@ -38,6 +42,8 @@
 #include "sim/motion.hpp"
 
 namespace imucal::host::sim {
+
+inline constexpr double kFerrarisTurnRad = -2.0 * 3.14159265358979323846;  // the ferraris scenario's turns
 
 struct ScenarioOptions {
   double duration_scale = 1.0;  // multiplies hold times (not transitions)
