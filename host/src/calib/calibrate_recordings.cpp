@@ -11,6 +11,7 @@
 #include "calib/hold_fit.hpp"
 #include "calib/multi_position.hpp"
 #include "calib/noise_from_allan.hpp"
+#include "calib/site.hpp"
 #include "calib/temperature_fit.hpp"
 #include "io/corrected_mark.hpp"
 #include "io/errors.hpp"
@@ -166,6 +167,8 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
   opt.gravity = gravity_for(req, rec, kStandardGravity);
   opt.rotation_rad = req.rotation_deg * M_PI / 180.0;
   if (req.rate_hz) opt.rate_hz = *req.rate_hz;
+  const Site site = resolve_site(req.latitude_deg, std::nullopt, recs);  // as the classical methods take it
+  opt.latitude_deg = site.latitude_deg;
   opt.gyro_random_walk = req.gyro_rate_random_walk;
   opt.accel_random_walk = req.accel_rate_random_walk;
   opt.gyro_flicker_floor = req.gyro_flicker_floor;
@@ -184,6 +187,16 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
   appendf(s, "  gyro: M diag %.6g %.6g %.6g, b %.6g %.6g %.6g (%s), g-sensitivity G in gyro units per m/s2\n",
           c.gyro.matrix(0, 0), c.gyro.matrix(1, 1), c.gyro.matrix(2, 2), c.gyro.bias(0), c.gyro.bias(1),
           c.gyro.bias(2), c.gyro.units.c_str());
+  appendf(s, "  Earth's rate: %s\n",
+          site.latitude_deg
+              ? ("vertical part removed at latitude " + format_number(*site.latitude_deg) + " deg (" +
+                 site.latitude_source + "); the horizontal part (heading unknown) is left in b_g and G")
+                    .c_str()
+              : "ignored (no --latitude, none in the recording), as the peer does: it is in b_g and G");
+  appendf(s, "  1-sigma: white + flicker of the section means%s (quality.<sensor>.sigma; noise only)\n",
+          req.noise_from.empty() ? " (the flicker level from the static sections; --noise-from ALLAN.json "
+                                   "gives it from a long static run)"
+                                 : "");
   appendf(s, "  -> %s\n", req.output.c_str());
   return out;
 }

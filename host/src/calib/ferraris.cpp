@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calib/ferraris_closed_form.hpp"
+#include "calib/ferraris_earth_rate.hpp"
 #include "calib/ferraris_sigma.hpp"
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
@@ -135,8 +136,20 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     if (j < 6) static_rows[static_cast<std::size_t>(j)] = {b, e};
   }
   bool singular = false;
-  const FerrarisParams p = ferraris_closed_form(fs, rate, opt.gravity, opt.rotation_rad, &singular);
+  FerrarisParams p = ferraris_closed_form(fs, rate, opt.gravity, opt.rotation_rad, &singular);
   if (singular) throw InputError(rec.source + ": ferraris: accel matrix singular");
+  const std::string gyro_units = rec.metadata_or("gyro_units", "rad/s");
+  if (opt.latitude_deg) {
+    if (gyro_units != "rad/s") {
+      throw InputError(
+          rec.source +
+          ": ferraris with a latitude needs the gyro in rad/s to remove the Earth's "
+          "rate (it is held in " +
+          gyro_units +
+          "): give --gyro-counts-per-deg-s, or drop --latitude (and the recording's latitude_deg)");
+    }
+    p = ferraris_without_earth_rate(fs, rate, opt.gravity, opt.rotation_rad, *opt.latitude_deg, rec.source);
+  }
   Calibration cal;
   cal.accel.matrix = p.accel_matrix;
   cal.accel.bias = p.accel_bias;
@@ -182,6 +195,17 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
   q["gravity_m_s2"] = opt.gravity;
   q["rotation_deg"] = opt.rotation_rad * 180.0 / M_PI;
   q["rate_hz"] = rate;
+  if (opt.latitude_deg) {
+    q["latitude_deg"] = *opt.latitude_deg;
+    q["earth_rate"] =
+        "the vertical part Omega sin(lat) removed from the static gyro means and added to each turn "
+        "(calib/ferraris_earth_rate.hpp); the horizontal part Omega cos(lat) (heading unknown) is left in "
+        "b_g "
+        "and G's off-diagonal entries";
+  } else {
+    q["latitude_deg"] = nullptr;
+    q["earth_rate"] = "ignored (no latitude), as the peer does: b_g and G carry it, up to Omega / g in G";
+  }
   json secs = json::object();
   for (const auto& [name, r] : sec) secs[name] = {{"start", r.first}, {"end", r.second}};
   q["sections"] = secs;
@@ -196,7 +220,9 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
                 {"residual_rms_units", "m/s2"},
                 {"residual_over", "| |M^-1 (mean - b)| - g | of each axis's +-g pair"}};
   q["gyro"] = {{"g_sensitivity_units", cal.gyro.units + " per m/s2"},
-               {"bias_from", std::to_string(static_n) + " static samples (Earth's rate ignored)"}};
+               {"bias_from",
+                std::to_string(static_n) + " static samples (" +
+                    (opt.latitude_deg ? "the Earth's vertical rate removed" : "Earth's rate ignored") + ")"}};
   const auto v3 = [&](int at) { return Eigen::Vector3d(sg.sigma(at), sg.sigma(at + 1), sg.sigma(at + 2)); };
   const auto v3w = [&](int at) {
     return Eigen::Vector3d(sg.sigma_white(at), sg.sigma_white(at + 1), sg.sigma_white(at + 2));
@@ -221,8 +247,8 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
       "flicker excess from the six static sections, the flicker's 1/f covariance from where the sections "
       "lie)" +
       floor_note + walk_note +
-      ", propagated through the closed form; noise only: the Earth's rate, which the method ignores, and "
-      "a turn other than rotation_deg are not in it";
+      ", propagated through the closed form; noise only: the Earth's rate (quality.earth_rate) and a turn "
+      "other than rotation_deg are not in it";
   q["accel"]["sigma"] = {{"bias", vector3_json(v3(9))},
                          {"bias_units", cal.accel.units},
                          {"matrix", matrix3_json(m3(sg.sigma, 0))},

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,9 @@ struct FerrarisOptions {
   // The bias's rate random walk K in the 1-sigma (calib/ferraris_sigma.hpp), recording units/sqrt(s);
   // 0: not modelled.
   double gyro_random_walk = 0.0, accel_random_walk = 0.0;
+  // The Earth's vertical rate Omega sin(lat), removed where it is known (calib/ferraris_earth_rate.hpp);
+  // unset: ignored, as the peer does. Needs the gyro in rad/s.
+  std::optional<double> latitude_deg;
   // The flicker level c per axis and its 1-sigma from a long static run (calibrate --noise-from:
   // (2 ln2 / pi) B^2), recording units^2; an axis at 0 takes c from the static sections.
   Eigen::Vector3d gyro_flicker_floor = Eigen::Vector3d::Zero(),

@@ -22,7 +22,7 @@ inline constexpr int kFerrarisParams = 33;   // M_a 9, b_a 3, b_g 3, G 9, M_g 9 
 
 struct FerrarisSections {
   Eigen::Matrix<double, 6, kFerrarisSections> mean = Eigen::Matrix<double, 6, kFerrarisSections>::Zero();
-  std::array<double, kFerrarisSections> samples{};        // n_j
+  std::array<double, kFerrarisSections> samples{};           // n_j
   std::array<double, kFerrarisSections> t_start{}, t_end{};  // s from the recording's first sample
 };
 

@@ -93,7 +93,8 @@ FerrarisSigma ferraris_sigma(const FerrarisSections& s, const FerrarisNoise& noi
   for (int c = 0; c < 6; ++c) {
     const FerrarisChannelNoise& ch = noise[static_cast<std::size_t>(c)];
     SectionCov white = SectionCov::Zero();
-    for (int k = 0; k < kFerrarisSections; ++k) white(k, k) = s.samples[k] > 0.0 ? ch.white / s.samples[k] : 0.0;
+    for (int k = 0; k < kFerrarisSections; ++k)
+      white(k, k) = s.samples[k] > 0.0 ? ch.white / s.samples[k] : 0.0;
     const auto jc = j.middleCols<kFerrarisSections>(c * kFerrarisSections);
     for (int p = 0; p < kFerrarisParams; ++p) {
       const auto row = jc.row(p);
