@@ -49,6 +49,7 @@ set(IMUCAL_TEST_LINKS
   experiment_cli_test                nlohmann_json::nlohmann_json
   experiment_config_test             imucal::experiment
   export_apply_cli_test              Eigen3::Eigen nlohmann_json::nlohmann_json
+  ferraris_sigma_test                imucal::calib imucal::sim
   ferraris_test                      imucal::calib
   flicker_band_kernel_test           imucal::calib imucal::sim
   flicker_kernel_test                imucal::calib imucal::sim

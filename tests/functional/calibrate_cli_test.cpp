@@ -233,7 +233,8 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and f
                      "allan.json -o " + d + "x.json",
                  tmp);
   CHECK(bad.status == 1);
-  CHECK_THAT(bad.err, Catch::Contains("--noise-from applies to --method six-position, rate-test and lsq"));
+  CHECK_THAT(bad.err,
+             Catch::Contains("--noise-from applies to --method six-position, rate-test, lsq and ferraris"));
   std::ofstream(d + "deg.json") << allan_json("deg/s");
   bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d + "deg.json -o " + d + "x.json", tmp);
   CHECK(bad.status == 1);
@@ -283,4 +284,53 @@ TEST_CASE("imucal allan states the recording's sensor_id, which --noise-from che
   CHECK(bad.status == 1);
   CHECK_THAT(bad.err, Catch::Contains("is an allan run of sensor 'mpu6050-class', but " + d +
                                       "six.csv is sensor 'xsens-mti-g-710'"));
+}
+
+TEST_CASE(
+    "imucal calibrate --method ferraris: every parameter's 1-sigma, the Earth's rate, --noise-from's floors",
+    "[cli][calibrate][ferraris]") {
+  const cli::TempDir tmp;
+  const std::string d = tmp.path().string() + "/";
+  REQUIRE(cli::run("simulate --preset mpu6050-class --scenario ferraris --seed 2 -o " + d + "f.csv", tmp)
+              .status == 0);
+  const Result r = cli::run("calibrate --method ferraris -i " + d + "f.csv -o " + d + "c.json", tmp);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Contains("Earth's rate: vertical part removed at latitude 48.08 deg (metadata)"));
+  CHECK_THAT(r.out, Catch::Contains("1-sigma: white + flicker of the section means"));
+  const Calibration c = read_calibration(d + "c.json");
+  for (const char* sensor : {"gyro", "accel"}) {
+    const auto& sg = c.quality[sensor]["sigma"];
+    for (int i = 0; i < 3; ++i) {
+      CHECK(sg["bias"][i].get<double>() > 0.0);
+      for (int j = 0; j < 3; ++j) CHECK(sg["matrix"][i][j].get<double>() > 0.0);
+    }
+  }
+  CHECK(c.quality["gyro"]["sigma"]["g_sensitivity"][0][0].get<double>() > 0.0);
+
+  // --noise-from: the allan run's floors become the sections' flicker level (with or without a band end)
+  std::ofstream(d + "allan.json") << allan_json("rad/s", "mpu6050-class");
+  const Result n = cli::run(
+      "calibrate --method ferraris -i " + d + "f.csv --noise-from " + d + "allan.json -o " + d + "n.json",
+      tmp);
+  INFO(n.err);
+  REQUIRE(n.status == 0);
+  CHECK_THAT(n.out, Catch::Contains("(ferraris: K and the flicker floors; the band ends are for lsq only)"));
+  const Calibration cn = read_calibration(d + "n.json");
+  const double k = 2.0 * std::log(2.0) / 3.14159265358979323846;
+  CHECK(cn.quality["noise"]["gx"]["flicker_c"].get<double>() == Approx(k * 5e-5 * 5e-5));
+  CHECK(cn.quality["noise"]["gy"]["random_walk"].get<double>() == Approx(3e-5));
+  CHECK(cn.quality["noise"]["ax"]["flicker_c"] ==
+        c.quality["noise"]["ax"]["flicker_c"]);  // B without a sigma
+  CHECK(cn.quality["gyro"]["sigma"]["bias"][0].get<double>() !=
+        c.quality["gyro"]["sigma"]["bias"][0].get<double>());
+  CHECK(cn.gyro.bias == c.gyro.bias);  // the estimate is the same; only its sigma moves
+
+  // A rate random walk for a method whose sigmas do not take it is refused, not ignored.
+  const Result bad = cli::run(
+      "calibrate --method multi-position -i " + d + "f.csv --gyro-rate-random-walk 1e-5 -o " + d + "x.json",
+      tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("--gyro-/--accel-rate-random-walk apply to --method six-position"));
+  CHECK_FALSE(fs::exists(d + "x.json"));
 }

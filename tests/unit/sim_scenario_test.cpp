@@ -34,7 +34,35 @@ const double kOmega = kEarthRateRadPerS;
 
 TEST_CASE("scenario names", "[sim][scenario]") {
   CHECK(scenario_names() == std::vector<std::string>{"six-position", "rate-test", "step-rates", "dynamic",
-                                                     "heading-steps", "static"});
+                                                     "heading-steps", "static", "ferraris"});
+}
+
+TEST_CASE("ferraris: six poses, each label one run, and after each +axis pose a -360 deg turn about it",
+          "[sim][scenario]") {
+  const ImuSpec spec = xsens_mti_g710();
+  const Recording rec = simulate(spec, "ferraris", 1, options(0.5));
+  const auto runs = labelled_runs(rec);
+  const std::vector<std::string> order = {"z_up",   "rot_z", "z_down", "x_up",  "rot_x",
+                                          "x_down", "y_up",  "rot_y",  "y_down"};
+  REQUIRE(runs.size() == order.size());
+  const double g = spec.gravity(), dt = 1.0 / spec.rate_hz;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    INFO(runs[i].label);
+    CHECK(runs[i].label == order[i]);
+    const bool turn = order[i].rfind("rot_", 0) == 0;
+    CHECK(runs[i].end - runs[i].begin == (turn ? 2000u : 3000u));  // 10 s; 30 s * 0.5 at 200 Hz
+    const int axis = (turn ? order[i][4] : order[i][0]) - 'x';
+    Eigen::Vector3d angle = Eigen::Vector3d::Zero();
+    for (std::size_t k = runs[i].begin; k < runs[i].end; ++k) {
+      const Eigen::Vector3d f = truth_f(rec, k);
+      REQUIRE(std::abs(f(axis)) == Approx(g).margin(1e-9));  // the turn axis stays vertical
+      angle += truth_w(rec, k) * dt;
+    }
+    if (turn) {  // -2 pi about the axis, plus the Earth's vertical rate over the 10 s
+      CHECK(angle(axis) == Approx(-2.0 * kPi + 10.0 * kOmega * std::sin(48.08 * kDegToRad)).margin(1e-9));
+      CHECK(std::abs(angle((axis + 1) % 3)) < 5e-4);  // the horizontal Earth rate, 10 s of it at most
+    }
+  }
 }
 
 TEST_CASE("six-position: poses in order, +-g on the labelled axis, smooth tips, heading unchanged",

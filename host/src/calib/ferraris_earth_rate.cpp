@@ -9,7 +9,8 @@
 namespace imucal::host::calib {
 
 FerrarisParams ferraris_without_earth_rate(FerrarisSections s, double rate_hz, double gravity,
-                                           double rotation_rad, double latitude_deg, const std::string& where) {
+                                           double rotation_rad, double latitude_deg,
+                                           const std::string& where) {
   const double omega_v = earth_rate_vertical(latitude_deg);
   FerrarisParams p = ferraris_closed_form(s, rate_hz, gravity, rotation_rad);
   const Eigen::Matrix3d ainv = p.accel_matrix.inverse();
@@ -19,11 +20,12 @@ FerrarisParams ferraris_without_earth_rate(FerrarisSections s, double rate_hz, d
     const Eigen::Vector3d f = ainv * (s.mean.block<3, 1>(0, j) - p.accel_bias);
     const double along = f(ax) / f.norm();
     if (!(std::abs(along) >= std::cos(30.0 * kDegToRad))) {
-      throw InputError(where + ": ferraris with a latitude: the " + std::string(1, "xyz"[ax]) +
-                       "_rot section's turn axis is " +
-                       std::to_string(int(std::lround(std::acos(std::min(1.0, std::abs(along))) / kDegToRad))) +
-                       " deg from vertical, so its Earth rate depends on the unknown heading: drop --latitude "
-                       "(the Earth's rate is then ignored, as the peer does) or turn about a vertical axis");
+      throw InputError(
+          where + ": ferraris with a latitude: the " + std::string(1, "xyz"[ax]) +
+          "_rot section's turn axis is " +
+          std::to_string(int(std::lround(std::acos(std::min(1.0, std::abs(along))) / kDegToRad))) +
+          " deg from vertical, so its Earth rate depends on the unknown heading: drop --latitude "
+          "(the Earth's rate is then ignored, as the peer does) or turn about a vertical axis");
     }
     turn(ax) = rotation_rad + (along > 0 ? 1.0 : -1.0) * omega_v * s.samples[std::size_t(j)] / rate_hz;
   }

@@ -25,6 +25,7 @@ namespace imucal::host::calib {
 // The closed form with the vertical Earth rate removed (see the header); `where` names the
 // recording in errors.
 FerrarisParams ferraris_without_earth_rate(FerrarisSections s, double rate_hz, double gravity,
-                                           double rotation_rad, double latitude_deg, const std::string& where);
+                                           double rotation_rad, double latitude_deg,
+                                           const std::string& where);
 
 }  // namespace imucal::host::calib
