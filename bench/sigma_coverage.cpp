@@ -292,6 +292,7 @@ void allan_floors(const sim::ImuSpec& spec, std::uint64_t seed, double hours, Ei
 void ferraris(const std::string& preset, const sim::ImuSpec& spec, std::uint64_t seed, bool white) {
   calib::FerrarisOptions fo;
   fo.gravity = spec.gravity();
+  fo.latitude_deg = spec.site.latitude_deg;  // as calibrate takes it from the recording's metadata
   if (g_walk_model) {
     fo.gyro_random_walk = spec.gyro.rate_random_walk;
     fo.accel_random_walk = spec.accel.rate_random_walk;

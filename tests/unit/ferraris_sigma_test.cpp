@@ -94,7 +94,7 @@ TEST_CASE("ferraris sigma: white noise alone gives the closed form's own varianc
       CHECK(sg.sigma(3 * i + ax) == Approx(diff / (2.0 * 9.81)).epsilon(1e-6));       // M_a(i, ax)
       CHECK(sg.sigma(15 + 3 * i + ax) == Approx(diff / (2.0 * 9.81)).epsilon(1e-6));  // G(i, ax)
     }
-    CHECK(sg.sigma(9 + ax) == Approx(diff / 2.0).epsilon(1e-6));                  // b_a
+    CHECK(sg.sigma(9 + ax) == Approx(diff / 2.0).epsilon(1e-6));                   // b_a
     CHECK(sg.sigma(12 + ax) == Approx(std::sqrt(4e-4 / n_static)).epsilon(1e-6));  // b_g
   }
   CHECK(sg.sigma == sg.sigma_white);
@@ -149,8 +149,7 @@ TEST_CASE("ferraris with a latitude removes the Earth's vertical rate from G", "
           Approx(omega_v * truth.gyro.matrix(a, a) / spec.gravity()).epsilon(0.02));
     CHECK(std::abs(removed.g_sensitivity(a, a) - truth.g_sensitivity(a, a)) < 2e-8);
     CHECK(std::abs(removed.gyro.matrix(a, a) - truth.gyro.matrix(a, a)) < 5e-5);
-    for (int j = 0; j < 3; ++j)
-      CHECK(std::abs(removed.accel.matrix(a, j) - truth.accel.matrix(a, j)) < 1e-9);
+    for (int j = 0; j < 3; ++j) CHECK(std::abs(removed.accel.matrix(a, j) - truth.accel.matrix(a, j)) < 1e-9);
   }
   CHECK(removed.quality["latitude_deg"] == spec.site.latitude_deg);
   CHECK(ignored.quality["latitude_deg"].is_null());

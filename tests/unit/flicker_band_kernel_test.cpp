@@ -7,15 +7,19 @@
 //   3. its Allan ratio: 1 far inside the band, 0.655 at tau_max, falling beyond;
 //   4. the simulator's pole sum (sim/noise.hpp; 2 per decade up to 100 s) with the continuum's
 //      equivalent end (FlickerNoise::continuum_band_end): the variance of a mean of 12 windows over
-//      720 s (what a bias is) and of one window, from 600 simulated records, within 15 % of h k.
+//      720 s (what a bias is) and of one window, from 600 simulated records, within 15 % of h k;
+//   5. g(u) without std::expint (noise/flicker_band_structure.hpp): mpmath's values, the std::expint
+//      form from 1e-7 to 300 and across the octave ends of its polynomials.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include "calib/flicker_kernel.hpp"
 #include "noise/flicker_band_kernel.hpp"
+#include "noise/flicker_band_structure.hpp"
 #include "sim/noise.hpp"
 
 using namespace imucal::host;
@@ -23,6 +27,21 @@ using namespace imucal::host;
 namespace {
 
 double e1(double u) { return -std::expint(-u); }
+
+// g(u) = u^2 E1(u) / 2 + ((1 - u) expm1(-u) + u) / 2 by std::expint, the second part by its series
+// below 0.5 (it cancels there): 1.8e-15 relative at most against mpmath.
+double g_by_expint(double u) {
+  double rest = ((1.0 - u) * std::expm1(-u) + u) / 2.0;
+  if (u < 0.5) {
+    rest = 0.0;
+    double term = u * u / 2.0;  // (-1)^n u^n / n! at n = 2
+    for (int n = 2; n < 24; ++n) {
+      rest += (n + 1) * term / 2.0;
+      term *= -u / (n + 1);
+    }
+  }
+  return u * u * e1(u) / 2.0 + rest;
+}
 
 // (1 / (T1 T2)) int_a^b int_c^d E1(|t - s| / tau) on an m x m grid: t at the cells' midpoints, s at
 // their quarter points.
@@ -120,4 +139,26 @@ TEST_CASE("flicker band kernel: the simulator's pole sum has the continuum's win
   CHECK(mean2 / records / predicted_mean == Approx(1.0).margin(0.15));
   INFO("one window: " << one2 / records << " predicted " << predicted_one);
   CHECK(one2 / records / predicted_one == Approx(1.0).margin(0.15));
+}
+
+TEST_CASE("flicker band kernel: g without std::expint", "[sigma][flicker]") {
+  using noise::flicker_band_structure;
+  // mpmath, 30 digits
+  CHECK(flicker_band_structure(1e-5) == Approx(6.2178565666989311e-10).epsilon(1e-15));
+  CHECK(flicker_band_structure(0.5) == Approx(0.22160436427517846).epsilon(1e-15));
+  CHECK(flicker_band_structure(1.0) == Approx(0.60969196719776014).epsilon(1e-15));
+  CHECK(flicker_band_structure(3.0) == Approx(2.5089306465560227).epsilon(1e-15));
+  CHECK(flicker_band_structure(20.0) == Approx(19.500000000090091).epsilon(1e-15));
+  CHECK(flicker_band_structure(50.0) == 49.5);
+  CHECK(flicker_band_structure(0.0) == 0.0);
+  CHECK(flicker_band_structure(-3.0) == flicker_band_structure(3.0));
+  double worst = 0.0;
+  for (double lg = -7.0; lg < std::log10(300.0); lg += 0.001) {
+    const double u = std::pow(10.0, lg);
+    worst = std::max(worst, std::abs(flicker_band_structure(u) / g_by_expint(u) - 1.0));
+  }
+  for (double end : {1.0, 2.0, 4.0, 8.0, 16.0, 32.0})
+    for (double u : {std::nextafter(end, 0.0), end, std::nextafter(end, 64.0)})
+      worst = std::max(worst, std::abs(flicker_band_structure(u) / g_by_expint(u) - 1.0));
+  CHECK(worst < 5e-15);
 }

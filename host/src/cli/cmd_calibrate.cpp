@@ -84,7 +84,8 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("-o,--output", args->req.output, "calibration JSON to write")->required();
   args->latitude_opt = cmd->add_option("--latitude", args->latitude,
                                        "site latitude, deg: models the vertical Earth rate and WGS84 gravity "
-                                       "(default: metadata latitude_deg, else none)")
+                                       "(ferraris: removes the vertical Earth rate; default: metadata "
+                                       "latitude_deg, else none)")
                            ->check(checks::in_range(-90.0, 90.0));
   args->gravity_opt =
       cmd->add_option("--gravity", args->gravity,
@@ -97,10 +98,10 @@ void register_calibrate(CLI::App& app) {
                   "classical: each rotation's bias-corrected rate must be within this fraction of K\n"
                   "(dimensionless, default 0.05; raise it for a gyro whose scale error is larger)")
       ->check(checks::in_range(0.0, 1.0));
-  cmd->add_option(
-         "--gyro-rate-random-walk", args->req.gyro_rate_random_walk,
-         "six-position, rate-test, lsq sigmas: the gyro bias's rate random walk K (imucal allan's K of\n"
-         "a long static run), rad/s/sqrt(s) or counts/sqrt(s); default 0: not in the sigmas")
+  cmd->add_option("--gyro-rate-random-walk", args->req.gyro_rate_random_walk,
+                  "six-position, rate-test, lsq, ferraris sigmas: the gyro bias's rate random walk K (imucal "
+                  "allan's K of\n"
+                  "a long static run), rad/s/sqrt(s) or counts/sqrt(s); default 0: not in the sigmas")
       ->check(checks::non_negative());
   cmd->add_option("--accel-rate-random-walk", args->req.accel_rate_random_walk,
                   "the same for the accelerometer, m/s^2/sqrt(s) or counts/sqrt(s)")
@@ -118,12 +119,14 @@ void register_calibrate(CLI::App& app) {
   cmd->add_option("--accel-flicker-tau-max", args->req.accel_flicker_tau_max_s,
                   "the same for the accelerometer, s")
       ->check(checks::non_negative());
-  cmd->add_option("--noise-from", args->req.noise_from,
-                  "six-position, rate-test, lsq sigmas: take the four above from an imucal allan JSON of a\n"
-                  "long static run of this sensor (SI): per sensor the largest fitted K, and (lsq) the\n"
-                  "largest flicker_band.end_s when every axis shows one (else the default rule), with\n"
-                  "each axis' flicker floor from its B and B's sigma (not the few static segments'); the\n"
-                  "recordings must be in SI; refused beside the four flags (docs/calibration.md)");
+  cmd->add_option(
+      "--noise-from", args->req.noise_from,
+      "six-position, rate-test, lsq, ferraris sigmas: take the four above from an imucal allan JSON of a\n"
+      "long static run of this sensor (SI): per sensor the largest fitted K, and (lsq) the\n"
+      "largest flicker_band.end_s when every axis shows one (else the default rule), with\n"
+      "each axis' flicker floor from its B and B's sigma (not the few static segments'; ferraris\n"
+      "takes K and the floors, with or without an end); the recordings must be in SI and of\n"
+      "the allan run's sensor_id; refused beside the four flags (docs/calibration.md)");
   cmd->add_option(
          "--segments", args->req.segments,
          "auto (detect, even when labels exist) | label (the label column); default: label if present")

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "noise/flicker_band_kernel.hpp"
+#include "noise/flicker_band_structure.hpp"
 
 namespace imucal::host::noise {
 namespace {
@@ -69,7 +69,7 @@ class CrossLag {
     double r = 0.0;
     if (band_ > 0.0) {
       for (std::size_t i = 0; i < 9; ++i)
-        r -= taps_.e[i] * flicker_band_double_integral((k + taps_.d[i]) * tau0_, band_);
+        r -= taps_.e[i] * band_ * band_ * flicker_band_structure((k + taps_.d[i]) * tau0_ / band_);
       return h_ * r;
     }
     if (std::abs(k) > 2.0 * span_) {

@@ -16,13 +16,14 @@
 // 8 max(m_1, m_2) past that span (what is left out: ~(1/8)^3 of the R^2 sum; a ramp's linear term
 // 4 d_1 d_2 sum n R keeps a 1 / K tail of flicker, a few % where ramp and flicker are equal at
 // short records, as in model_edf.hpp), and a band that ends to 40 tau_max at most (E1 < e^-40
-// beyond); the 1/f phase covariance's t^2 ln|t| is rewritten as t^2 log1p(d / k) in the far field
-// so that nothing cancels. The lags are summed one by one within 8 of every kink (k where an
-// argument crosses 0, and where n(k) bends), and by 4-point Gauss-Legendre on pieces that double
-// in length away from them (Euler-Maclaurin end correction); the white-phase spikes at the kinks
-// are added exactly. Against the direct sum over every pair: 2e-3 (tests); an independent check
-// (the review: N = 200-50,000, 250 random mixtures, at the previous 16 / 8-point settings) 9e-5;
-// the sigmas of a 4 h, 200 Hz record moved by < 2e-5 between the two settings.
+// beyond; g by flicker_band_structure.hpp); the 1/f phase covariance's t^2 ln|t| is rewritten as
+// t^2 log1p(d / k) in the far field so that nothing cancels. The lags are summed one by one within
+// 8 of every kink (k where an argument crosses 0, and where n(k) bends), and by 4-point
+// Gauss-Legendre on pieces that double in length away from them (Euler-Maclaurin end correction);
+// the white-phase spikes at the kinks are added exactly. Against the direct sum over every pair:
+// 2e-3 (tests); an independent check (the review: N = 200-50,000, 250 random mixtures, at the
+// previous 16 / 8-point settings) 9e-5; the sigmas of a 4 h, 200 Hz record moved by < 2e-5 between
+// the two settings.
 // Units: u^4 (u the rate unit: rad/s, m/s^2).
 #pragma once
 

@@ -9,6 +9,8 @@ namespace {
 // g(u) of flicker_band_kernel.hpp; E1(u) = -Ei(-u) (std::expint is Ei). Below u = 0.5 the second
 // part, ((1 - u) e^-u - 1 + 2 u) / 2, is its series sum_{n >= 2} (-1)^n (n + 1) u^n / (2 n!): the
 // closed form loses its leading terms to cancellation there (windows short against tau_max).
+// avar_covariance.cpp takes g from flicker_band_structure.hpp instead (6x faster, the same to 2e-15):
+// the fit keeps these bits.
 double g(double u) {
   u = std::abs(u);
   if (u == 0.0) return 0.0;
