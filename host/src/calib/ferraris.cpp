@@ -132,7 +132,7 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     }
     fs.samples[static_cast<std::size_t>(j)] = double(e - b);
     fs.t_start[static_cast<std::size_t>(j)] = t[b] - t.front();
-    fs.t_end[static_cast<std::size_t>(j)] = t[e - 1] - t.front();
+    fs.t_end[static_cast<std::size_t>(j)] = t[e - 1] - t.front() + 1.0 / rate;  // n samples span n / rate
     if (j < 6) static_rows[static_cast<std::size_t>(j)] = {b, e};
   }
   bool singular = false;
