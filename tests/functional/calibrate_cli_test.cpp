@@ -297,7 +297,9 @@ TEST_CASE(
   INFO(r.err);
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("Earth's rate: vertical part removed at latitude 48.08 deg (metadata)"));
-  CHECK_THAT(r.out, Catch::Contains("1-sigma: white + flicker of the section means"));
+  CHECK_THAT(
+      r.out,
+      Catch::Contains("1-sigma (noise only, quality.<sensor>.sigma): white + flicker of the section means"));
   const Calibration c = read_calibration(d + "c.json");
   for (const char* sensor : {"gyro", "accel"}) {
     const auto& sg = c.quality[sensor]["sigma"];

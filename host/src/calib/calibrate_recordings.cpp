@@ -193,10 +193,11 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
                  site.latitude_source + "); the horizontal part (heading unknown) is left in b_g and G")
                     .c_str()
               : "ignored (no --latitude, none in the recording), as the peer does: it is in b_g and G");
-  appendf(s, "  1-sigma: white + flicker of the section means%s (quality.<sensor>.sigma; noise only)\n",
-          req.noise_from.empty() ? " (the flicker level from the static sections; --noise-from ALLAN.json "
-                                   "gives it from a long static run)"
-                                 : "");
+  appendf(s, "  1-sigma (noise only, quality.<sensor>.sigma): white + flicker of the section means, %s\n",
+          req.noise_from.empty()
+              ? "the flicker level from the static sections (wide where white noise hides it: --noise-from "
+                "ALLAN.json takes it from a long static run)"
+              : "the flicker level from --noise-from on the axes it gives one for (quality.noise)");
   appendf(s, "  -> %s\n", req.output.c_str());
   return out;
 }
