@@ -243,8 +243,8 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and f
 
   // The allan run's sensor against the recordings': a file without one is said, not passed over; another
   // sensor's is refused with both named; the same sensor's is taken without a note.
-  CHECK_THAT(r.out, Catch::Contains("allan.json states no sensor_id: --noise-from not checked against " + d +
-                                    "six.csv's sensor 'mpu6050-class'"));
+  CHECK_THAT(r.out, Catch::Contains("allan.json states no sensor_id: --noise-from not checked against the "
+                                    "recordings' sensor 'mpu6050-class'"));
   std::ofstream(d + "other.json") << allan_json("rad/s", "xsens-mti-g-710");
   bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d + "other.json -o " + d + "x.json", tmp);
   CHECK(bad.status == 1);
@@ -257,6 +257,31 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and f
   CHECK(same.status == 0);
   CHECK_THAT(same.out, !Catch::Contains("sensor_id"));
   CHECK(read_calibration(d + "s.json").quality == n.quality);
+
+  // Every recording is checked, whatever the order: one without an id first (said) does not let a
+  // recording of another sensor after it through.
+  {
+    std::ifstream src(d + "six.csv");
+    std::ofstream dst(d + "noid.csv");
+    for (std::string line; std::getline(src, line);)
+      if (line.rfind("# sensor_id=", 0) != 0) dst << line << "\n";
+  }
+  REQUIRE(
+      cli::run("simulate --preset xsens-mti-g-710 --scenario rate-test --seed 5 --duration-scale 0.1 -o " +
+                   d + "xrate.csv",
+               tmp)
+          .status == 0);
+  bad = cli::run("calibrate --method lsq -i " + d + "noid.csv -i " + d + "xrate.csv --noise-from " + d +
+                     "same.json -o " + d + "x.json",
+                 tmp);
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.err, Catch::Contains("xrate.csv is sensor 'xsens-mti-g-710'"));
+  CHECK_FALSE(fs::exists(d + "x.json"));
+  const Result noid = cli::run("calibrate --method lsq -i " + d + "noid.csv -i " + d +
+                                   "rate.csv --noise-from " + d + "same.json -o " + d + "y.json",
+                               tmp);
+  CHECK(noid.status == 0);
+  CHECK_THAT(noid.out, Catch::Contains("noid.csv states no sensor_id: --noise-from not checked against"));
 }
 
 TEST_CASE("imucal allan states the recording's sensor_id, which --noise-from checks",
@@ -334,5 +359,39 @@ TEST_CASE(
       tmp);
   CHECK(bad.status == 1);
   CHECK_THAT(bad.err, Catch::Contains("--gyro-/--accel-rate-random-walk apply to --method six-position"));
+  CHECK_FALSE(fs::exists(d + "x.json"));
+  const Result holds = cli::run(
+      "calibrate --method holds -i " + d + "f.csv --accel-rate-random-walk 1e-4 -o " + d + "x.json", tmp);
+  CHECK(holds.status == 1);
+  CHECK_THAT(holds.err, Catch::Contains("(the holds sigmas do not take it)"));
+
+  // A gyro held in counts has no known Earth rate: the metadata's latitude is set aside (said), an
+  // explicit --latitude is refused; one-sample sections are refused.
+  {
+    std::ifstream src(d + "f.csv");
+    std::ofstream dst(d + "counts.csv");
+    for (std::string line; std::getline(src, line);)
+      dst << (line.rfind("# gyro_units=", 0) == 0 ? std::string("# gyro_units=counts") : line) << "\n";
+  }
+  const Result counts =
+      cli::run("calibrate --method ferraris -i " + d + "counts.csv -o " + d + "k.json", tmp);
+  INFO(counts.err);
+  CHECK(counts.status == 0);
+  CHECK_THAT(counts.out,
+             Catch::Contains("Earth's rate: ignored, as the peer does: the recording's latitude_deg is "
+                             "not used: its gyro is held in counts"));
+  const Result explicit_lat =
+      cli::run("calibrate --method ferraris -i " + d + "counts.csv --latitude 48 -o " + d + "x.json", tmp);
+  CHECK(explicit_lat.status == 1);
+  CHECK_THAT(explicit_lat.err, Catch::Contains("ferraris with a latitude needs the gyro in rad/s"));
+  CHECK_FALSE(fs::exists(d + "x.json"));
+  std::ofstream(d + "one.json") << R"({"x_p": {"start": 100, "end": 101}, "x_a": {"start": 200, "end": 300},
+      "y_p": {"start": 400, "end": 500}, "y_a": {"start": 600, "end": 700}, "z_p": {"start": 800, "end": 900},
+      "z_a": {"start": 1000, "end": 1100}, "x_rot": {"start": 1200, "end": 1300},
+      "y_rot": {"start": 1400, "end": 1500}, "z_rot": {"start": 1600, "end": 1700}})";
+  const Result one = cli::run(
+      "calibrate --method ferraris -i " + d + "f.csv --sections " + d + "one.json -o " + d + "x.json", tmp);
+  CHECK(one.status == 1);
+  CHECK_THAT(one.err, Catch::Contains("section 'x_p' has 1 sample: a section needs at least 2"));
   CHECK_FALSE(fs::exists(d + "x.json"));
 }

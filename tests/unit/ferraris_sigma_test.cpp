@@ -1,6 +1,7 @@
 // The Ferraris 1-sigma (calib/ferraris_sigma.hpp) and the Earth's rate (calib/ferraris_earth_rate.hpp):
 //   - white noise alone: the propagated sigmas equal the closed form's own (M_a and G: the +-g pair's
-//     difference over 2 g; b_a its half sum; b_g the static mean), so the Jacobian is right;
+//     difference over 2 g; b_a its half sum; b_g the static mean; M_g through the turn's mean, b_g
+//     and G), so the Jacobian is right;
 //   - Monte Carlo on the simulator's ferraris session (full noise model), errors about the
 //     noise-free session's answer: with the flicker floor given (the preset's (2 ln2 / pi) B^2, as
 //     --noise-from gives it) the scatter over the median sigma is 0.75-1.3 in every group; from the
@@ -8,6 +9,7 @@
 //   - with a latitude, the noise-free session's G has no Earth rate on its diagonal; without, Omega_v / g.
 #include <catch2/catch.hpp>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -96,6 +98,25 @@ TEST_CASE("ferraris sigma: white noise alone gives the closed form's own varianc
     }
     CHECK(sg.sigma(9 + ax) == Approx(diff / 2.0).epsilon(1e-6));                   // b_a
     CHECK(sg.sigma(12 + ax) == Approx(std::sqrt(4e-4 / n_static)).epsilon(1e-6));  // b_g
+  }
+  // M_g(i, a) = (n_r / (rate theta)) (ybar_i - b_g,i - (G fbar)_i): with G = 0 the gyro channel i
+  // alone, through the turn's mean, b_g (weights n_j / N) and G's row (weights +-fbar_k / 2 g on
+  // the +-g sections of axis k); fbar = M_a^-1 (ubar - b_a) of the turn.
+  const FerrarisParams p = ferraris_closed_form(s, 100.0, 9.81, -2.0 * M_PI);
+  REQUIRE(p.g_sensitivity.isZero());
+  for (int a = 0; a < 3; ++a) {
+    const double nr = s.samples[std::size_t(6 + a)], scale = nr / (100.0 * -2.0 * M_PI);
+    const Eigen::Vector3d fbar = p.accel_matrix.inverse() * (s.mean.block<3, 1>(0, 6 + a) - p.accel_bias);
+    double var = scale * scale / nr;
+    for (int j = 0; j < 6; ++j) {
+      const double w = scale * (s.samples[std::size_t(j)] / n_static +
+                                (j % 2 == 0 ? 1.0 : -1.0) * fbar(j / 2) / (2.0 * 9.81));
+      var += w * w / s.samples[std::size_t(j)];
+    }
+    for (int i = 0; i < 3; ++i) {
+      INFO("M_g(" << i << ", " << a << ")");
+      CHECK(sg.sigma(24 + 3 * i + a) == Approx(std::sqrt(4e-4 * var)).epsilon(1e-6));
+    }
   }
   CHECK(sg.sigma == sg.sigma_white);
 }

@@ -169,6 +169,13 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
   if (req.rate_hz) opt.rate_hz = *req.rate_hz;
   const Site site = resolve_site(req.latitude_deg, std::nullopt, recs);  // as the classical methods take it
   opt.latitude_deg = site.latitude_deg;
+  const std::string gyro_units = rec.metadata_or("gyro_units", "rad/s");
+  std::string earth_note;
+  if (site.latitude_source == "metadata" && gyro_units != "rad/s") {  // an explicit --latitude is refused
+    opt.latitude_deg.reset();
+    earth_note = "the recording's latitude_deg is not used: its gyro is held in " + gyro_units +
+                 ", whose Earth rate is unknown (read it in rad/s with --gyro-counts-per-deg-s to remove it)";
+  }
   opt.gyro_random_walk = req.gyro_rate_random_walk;
   opt.accel_random_walk = req.accel_rate_random_walk;
   opt.gyro_flicker_floor = req.gyro_flicker_floor;
@@ -188,11 +195,14 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
           c.gyro.matrix(0, 0), c.gyro.matrix(1, 1), c.gyro.matrix(2, 2), c.gyro.bias(0), c.gyro.bias(1),
           c.gyro.bias(2), c.gyro.units.c_str());
   appendf(s, "  Earth's rate: %s\n",
-          site.latitude_deg
-              ? ("vertical part removed at latitude " + format_number(*site.latitude_deg) + " deg (" +
-                 site.latitude_source + "); the horizontal part (heading unknown) is left in b_g and G")
+          opt.latitude_deg
+              ? ("vertical part removed at latitude " + format_number(*opt.latitude_deg) + " deg (" +
+                 site.latitude_source +
+                 "); the horizontal part (heading unknown) is left in b_g and G, and through b_g in M_g")
                     .c_str()
-              : "ignored (no --latitude, none in the recording), as the peer does: it is in b_g and G");
+          : earth_note.empty()
+              ? "ignored (no --latitude, none in the recording), as the peer does: it is in b_g and G"
+              : ("ignored, as the peer does: " + earth_note).c_str());
   appendf(s, "  1-sigma (noise only, quality.<sensor>.sigma): white + flicker of the section means, %s\n",
           req.noise_from.empty()
               ? "the flicker level from the static sections (wide where white noise hides it: --noise-from "
@@ -307,25 +317,31 @@ AllanNoise read_noise_from(const CalibrateRequest& req) {
 std::string check_allan_sensor(const std::string& path, const AllanNoise& n,
                                const std::vector<Recording>& recs) {
   const auto named = [](const std::string& id) { return id.empty() ? std::string() : " '" + id + "'"; };
-  for (const Recording& rec : recs) {
+  if (n.sensor_id.empty()) {
+    std::string ids;
+    for (const Recording& rec : recs) {
+      const std::string id = rec.metadata_or("sensor_id", "");
+      if (!id.empty() && id != "unknown" && ids.find(named(id)) == std::string::npos) ids += named(id);
+    }
+    return "  note: " + path +
+           " states no sensor_id: --noise-from not checked against the recordings' sensor" + ids +
+           " (make sure the allan run is of this sensor)\n";
+  }
+  std::string notes;
+  for (const Recording& rec : recs) {  // every recording: a mismatch anywhere is refused
     std::string id = rec.metadata_or("sensor_id", "");
     if (id == "unknown") id.clear();
-    if (n.sensor_id.empty()) {
-      return "  note: " + path + " states no sensor_id: --noise-from not checked against " + rec.source +
-             "'s sensor" + named(id) + " (make sure the allan run is of this sensor)\n";
-    }
     if (id.empty()) {
-      return "  note: " + rec.source + " states no sensor_id: --noise-from not checked against " + path +
-             "'s sensor" + named(n.sensor_id) + " (make sure the allan run is of this sensor)\n";
-    }
-    if (id != n.sensor_id) {
+      notes += "  note: " + rec.source + " states no sensor_id: --noise-from not checked against " + path +
+               "'s sensor" + named(n.sensor_id) + " (make sure the allan run is of this sensor)\n";
+    } else if (id != n.sensor_id) {
       throw InputError("calibrate: --noise-from " + path + " is an allan run of sensor '" + n.sensor_id +
                        "', but " + rec.source + " is sensor '" + id +
                        "': run imucal allan on a long static record of this sensor (or give "
                        "--gyro-/--accel-rate-random-walk by hand)");
     }
   }
-  return "";
+  return notes;
 }
 
 CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise& n,

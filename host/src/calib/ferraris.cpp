@@ -101,6 +101,11 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
       missing += (missing.empty() ? "" : "; ") + std::string("no ") + name + " section: " + advice(name);
   if (!missing.empty()) throw InputError(rec.source + ": ferraris: " + missing);
   for (const auto& [name, r] : sec) {
+    if (r.second - r.first < 2) {
+      throw InputError(rec.source + ": section '" + name + "' has " + std::to_string(r.second - r.first) +
+                       " sample: a section needs at least 2 (its noise is estimated from them); give it the "
+                       "rows of the whole pose or turn");
+    }
     if (r.second > n) {
       throw InputError(rec.source + ": section '" + name + "' ends at row " + std::to_string(r.second) +
                        " but the file has " + std::to_string(n) + " data rows");
@@ -187,6 +192,11 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     }
   }
   const FerrarisSigma sg = ferraris_sigma(fs, noise, rate, opt.gravity, opt.rotation_rad);
+  if (!sg.sigma.allFinite() || !sg.sigma_white.allFinite()) {
+    throw InputError(rec.source +
+                     ": ferraris: the 1-sigma came out non-finite (the section times in column t "
+                     "are not increasing?); check the sections");
+  }
 
   // Quality: the closed form fits exactly, so report what it rests on and the static residuals.
   json q;
@@ -200,8 +210,7 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     q["earth_rate"] =
         "the vertical part Omega sin(lat) removed from the static gyro means and added to each turn "
         "(calib/ferraris_earth_rate.hpp); the horizontal part Omega cos(lat) (heading unknown) is left in "
-        "b_g "
-        "and G's off-diagonal entries";
+        "b_g and G's off-diagonal entries, and through b_g in M_g (b_g's error over each turn's length)";
   } else {
     q["latitude_deg"] = nullptr;
     q["earth_rate"] = "ignored (no latitude), as the peer does: b_g and G carry it, up to Omega / g in G";

@@ -4,7 +4,8 @@
 //   static sections a_p / a_a (axis a along +g / -g): means U_p, U_a (columns x, y, z)
 //     accel  M_a = (U_p - U_a) / (2 g)                 (= K_a R_a of the peer)
 //            b_a,i = (U_p + U_a)_ii / 2                (each axis from its own pair)
-//     gyro   b_g = mean of all static samples (sample-weighted, the Earth's rate ignored)
+//     gyro   b_g = mean of all static samples (sample-weighted; the Earth's rate ignored unless a
+//            latitude is given, FerrarisOptions::latitude_deg)
 //            G   = (V_p - V_a) / (2 g)                 (V: gyro means; = K_ga, per m/s^2)
 //   rotation sections a_rot (a known angle theta about axis a, rad; e.g. -2 pi):
 //            W_:,a = (1 / rate) sum_k (y_k - b_g - G f_k),  f_k = M_a^-1 (u_k - b_a)

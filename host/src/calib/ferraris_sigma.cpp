@@ -100,7 +100,8 @@ FerrarisSigma ferraris_sigma(const FerrarisSections& s, const FerrarisNoise& noi
       const auto row = jc.row(p);
       const double w = (row * white * row.transpose()).value();
       const double rw = ch.random_walk * ch.random_walk * (row * walk * row.transpose()).value();
-      const double f = std::max(0.0, (row * flicker * row.transpose()).value());
+      const double f_raw = (row * flicker * row.transpose()).value();
+      const double f = std::isfinite(f_raw) ? std::max(0.0, f_raw) : f_raw;  // a NaN reaches the caller
       out.sigma_white(p) += w;
       out.sigma(p) += w + rw + flicker_excess_with_level_error(w + rw, ch.flicker_c, ch.flicker_c_sigma, f);
     }

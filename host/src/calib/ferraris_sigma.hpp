@@ -17,9 +17,12 @@
 //           which the sections' own scatter cannot show, is what limits b_g and b_a). c's own error is
 //           paid as flicker_excess_with_level_error does per parameter.
 //   walk    K^2 walk_window_cov (calib/random_walk_noise.hpp) when K is given (recording units/sqrt(s)).
-// What it leaves out (the closed form's model error, not noise): the Earth's rate, which the
-// method ignores (it enters b_g and the diagonal of G, ferraris.hpp), a turn that is not exactly
-// rotation_rad, and a sensor outside measured = M true + (G f) + b.
+// What it leaves out (the closed form's model error, not noise): the Earth's rate (ignored without a
+// latitude; with one its horizontal part, calib/ferraris_earth_rate.hpp), a turn that is not exactly
+// rotation_rad, and a sensor outside measured = M true + (G f) + b. The Jacobian is the closed form's
+// without the Earth-rate correction (which shifts the means by constants: 1e-4 relative).
+// c's own error is paid per channel, on that channel's share of a parameter's variance (for M_g's
+// small accel terms this errs wide).
 // Units: the recording's, squared for the variances; s for the times.
 #pragma once
 
