@@ -175,3 +175,24 @@ TEST_CASE("ferraris with a latitude removes the Earth's vertical rate from G", "
   CHECK(removed.quality["latitude_deg"] == spec.site.latitude_deg);
   CHECK(ignored.quality["latitude_deg"].is_null());
 }
+
+TEST_CASE("ferraris with a latitude refuses a turn axis far from vertical", "[ferraris][earth]") {
+  const sim::ImuSpec spec = sim::imu_preset("mpu6050-class");
+  sim::ScenarioOptions quiet;
+  quiet.noise = false;
+  Recording rec = sim::simulate(spec, "ferraris", 1, quiet);
+  // y_rot moved onto the end of the z_down hold: "turning" about y while y lies horizontal
+  std::vector<std::string>& label = rec.text.at("label");
+  std::size_t last_down = 0;
+  for (std::size_t k = 0; k < label.size(); ++k) {
+    if (label[k] == "rot_y") label[k] = "";
+    if (label[k] == "z_down") last_down = k;
+  }
+  for (std::size_t k = last_down - 199; k <= last_down; ++k) label[k] = "rot_y";
+  FerrarisOptions fo;
+  fo.gravity = spec.gravity();
+  CHECK_NOTHROW(calibrate_ferraris(rec, sections_from_labels(rec), fo));  // the peer's form takes it
+  fo.latitude_deg = spec.site.latitude_deg;
+  CHECK_THROWS_WITH(calibrate_ferraris(rec, sections_from_labels(rec), fo),
+                    Catch::Contains("the y_rot section's turn axis is 90 deg from vertical"));
+}
