@@ -196,3 +196,68 @@ TEST_CASE("ferraris with a latitude refuses a turn axis far from vertical", "[fe
   CHECK_THROWS_WITH(calibrate_ferraris(rec, sections_from_labels(rec), fo),
                     Catch::Contains("the y_rot section's turn axis is 90 deg from vertical"));
 }
+
+namespace {
+
+// Noise-free sections with the Earth's vertical rate only (no horizontal part): static a along
+// +-g sees +-Omega_v e_a; each turn by `angle` about a with a pointing up (u = +1) or down (u = -1)
+// sees (angle / T + u Omega_v) e_a, f = u g e_a.
+Recording earth_sections(const Eigen::Matrix3d& mg, const Eigen::Matrix3d& ma, double omega_v, int u) {
+  Recording r;
+  r.source = "synthetic.csv";
+  for (const char* c : {"t", "gx", "gy", "gz", "ax", "ay", "az"}) {
+    r.column_order.push_back(c);
+    r.numeric[c];
+  }
+  r.column_order.push_back("label");
+  const double g = 9.81, rate = 100.0;
+  const Eigen::Vector3d bg(0.01, -0.02, 0.03), ba(0.1, 0.2, -0.1);
+  auto push = [&](const Eigen::Vector3d& w, const Eigen::Vector3d& f, const std::string& l) {
+    const Eigen::Vector3d yg = mg * w + bg, ya = ma * f + ba;
+    r.numeric["t"].push_back(double(r.numeric["t"].size()) / rate);
+    const char* gn[3] = {"gx", "gy", "gz"};
+    const char* an[3] = {"ax", "ay", "az"};
+    for (int i = 0; i < 3; ++i) {
+      r.numeric[gn[i]].push_back(yg(i));
+      r.numeric[an[i]].push_back(ya(i));
+    }
+    r.text["label"].push_back(l);
+    r.line.push_back(r.line.size() + 2);
+  };
+  const char* names[6] = {"x_p", "x_a", "y_p", "y_a", "z_p", "z_a"};
+  for (int k = 0; k < 6; ++k) {
+    const double sign = k % 2 ? -1.0 : 1.0;
+    for (int n = 0; n < 300; ++n)
+      push(sign * omega_v * Eigen::Vector3d::Unit(k / 2), sign * g * Eigen::Vector3d::Unit(k / 2), names[k]);
+  }
+  const char* rot[3] = {"x_rot", "y_rot", "z_rot"};
+  for (int a = 0; a < 3; ++a) {
+    const int n = 400;
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(a);
+    for (int k = 0; k < n; ++k) push((-2.0 * M_PI * rate / n + u * omega_v) * e, u * g * e, rot[a]);
+  }
+  r.metadata["gyro_units"] = "rad/s";
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("ferraris' Earth-rate removal with each turn axis up and down", "[ferraris][earth]") {
+  Eigen::Matrix3d mg, ma;
+  mg << 1.02, 0.004, -0.003, 0.002, 0.97, 0.005, -0.004, 0.003, 1.01;
+  ma << 1.01, 0.002, -0.003, 0.001, 0.99, 0.004, -0.002, 0.003, 1.02;
+  const double lat = 48.08, omega_v = earth_rate_vertical(lat);
+  for (int u : {1, -1}) {
+    INFO("turn axis " << (u > 0 ? "up" : "down"));
+    const Recording rec = earth_sections(mg, ma, omega_v, u);
+    FerrarisOptions fo;
+    fo.gravity = 9.81;
+    fo.latitude_deg = lat;
+    const Calibration c = calibrate_ferraris(rec, sections_from_labels(rec), fo);
+    CHECK((c.gyro.matrix - mg).cwiseAbs().maxCoeff() < 1e-9);  // a wrong u: 7e-5
+    CHECK(c.g_sensitivity.cwiseAbs().maxCoeff() < 1e-9);       // without the removal: Omega_v / g
+    fo.latitude_deg.reset();
+    const Calibration peer = calibrate_ferraris(rec, sections_from_labels(rec), fo);
+    CHECK(peer.g_sensitivity.diagonal().minCoeff() > 0.5 * omega_v / 9.81);
+  }
+}
