@@ -1,5 +1,6 @@
 // The Ferraris closed form (calib/ferraris.hpp) on noise-free synthetic sections: it recovers
-// M_a, b_a, b_g, G and M_g exactly, and names the missing section with the pose to add.
+// M_a, b_a, b_g, G and M_g exactly, names the missing section with the pose to add, and with a
+// latitude removes the Earth's vertical rate whether a turn's axis points up or down.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -7,6 +8,7 @@
 
 #include "calib/ferraris.hpp"
 #include "io/errors.hpp"
+#include "model/earth.hpp"
 
 using namespace imucal::host;
 using namespace imucal::host::calib;
@@ -29,7 +31,10 @@ Truth truth() {
 }
 
 // Static sections then rotations of `angle` about each axis at a constant rate, sampled at `rate`.
-Recording make(const Truth& tr, double g, double angle, double rate, bool drop_y_a = false) {
+// omega_v: the Earth's vertical rate (no horizontal part): static a along +-g sees +-omega_v e_a;
+// each turn, its axis up (u = +1) or down (u = -1), sees angle / T + u omega_v about it, f = u g e_a.
+Recording make(const Truth& tr, double g, double angle, double rate, bool drop_y_a = false,
+               double omega_v = 0.0, int u = 1) {
   Recording r;
   r.source = "synthetic.csv";
   for (const char* c : {"t", "gx", "gy", "gz", "ax", "ay", "az"}) {
@@ -53,17 +58,18 @@ Recording make(const Truth& tr, double g, double angle, double rate, bool drop_y
   const char* names[6] = {"x_p", "x_a", "y_p", "y_a", "z_p", "z_a"};
   for (int k = 0; k < 6; ++k) {
     if (drop_y_a && k == 3) continue;
-    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
     f(k / 2) = k % 2 ? -g : g;
-    for (int s = 0; s < 50; ++s) push(Eigen::Vector3d::Zero(), f, names[k]);
+    w(k / 2) = k % 2 ? -omega_v : omega_v;
+    for (int s = 0; s < 50; ++s) push(w, f, names[k]);
   }
   const char* rot[3] = {"x_rot", "y_rot", "z_rot"};
   for (int a = 0; a < 3; ++a) {
     // Rotating about axis a with a vertical: f stays g e_a, w = angle / T e_a.
     const int n = 400;
     Eigen::Vector3d w = Eigen::Vector3d::Zero(), f = Eigen::Vector3d::Zero();
-    w(a) = angle / (double(n) / rate);
-    f(a) = g;
+    w(a) = angle / (double(n) / rate) + u * omega_v;
+    f(a) = u * g;
     for (int s = 0; s < n; ++s) push(w, f, rot[a]);
   }
   r.metadata["accel_units"] = "m/s2";
@@ -106,4 +112,23 @@ TEST_CASE("ferraris section list: our label names map to the peer's", "[ferraris
   CHECK(s.count("z_rot") == 1);
   CHECK(s.at("x_p").first == 0);
   CHECK(s.at("x_p").second == 50);
+}
+
+TEST_CASE("ferraris' Earth-rate removal with each turn axis up and down", "[ferraris][earth]") {
+  const Truth tr = truth();
+  const double lat = 48.08, omega_v = earth_rate_vertical(lat);
+  for (int u : {1, -1}) {
+    INFO("turn axis " << (u > 0 ? "up" : "down"));
+    const Recording rec = make(tr, 9.81, -2 * M_PI, 100.0, false, omega_v, u);
+    FerrarisOptions o;
+    o.rate_hz = 100.0;
+    o.gravity = 9.81;
+    o.latitude_deg = lat;
+    const Calibration c = calibrate_ferraris(rec, sections_from_labels(rec), o);
+    CHECK((c.gyro.matrix - tr.mg).cwiseAbs().maxCoeff() < 1e-9);   // a wrong u: 7e-5
+    CHECK((c.g_sensitivity - tr.g).cwiseAbs().maxCoeff() < 1e-9);  // without the removal: Omega_v / g
+    o.latitude_deg.reset();
+    const Calibration peer = calibrate_ferraris(rec, sections_from_labels(rec), o);
+    CHECK((peer.g_sensitivity - tr.g).diagonal().cwiseAbs().minCoeff() > 0.5 * omega_v / 9.81);
+  }
 }
