@@ -28,7 +28,7 @@
 //                       [--allan HOURS | --allan-only HOURS] (the noise terms' intervals too / only)
 //                       [--init-s S]  (the multi-position session's initial static period, default 30 s)
 //                       [--flicker-tau-max S]  (the flicker band's longest correlation time, default 100 s)
-//                       [--flicker-tau-min S]  (its shortest, default 0.1 s: no flicker above 1.6 Hz)
+//                       [--flicker-tau-min S]  (its shortest, default 10^-2.5 s: flicker up to 50 Hz)
 //                       [--band-model]  (lsq given where the flicker band ends:
 //                                        --gyro-/--accel-flicker-tau-max, the preset's as the continuum's)
 //                       [--band-end S]  (the same with S given instead: a wrong end)

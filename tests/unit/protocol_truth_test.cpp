@@ -36,8 +36,32 @@ nlohmann::json without_ramps(nlohmann::json j) {
   return j;
 }
 
+// A transition row (no label) still moving: its simulated rate more than kSettled from that of the
+// nearest labelled row. The last samples of a smooth ramp are within 1e-6 rad/s of the hold (the
+// step-rates s-curve 20 ms before its hold: 4e-7 rad/s, 1e-3 of one sample's white noise), which no
+// detector can tell from it; truth given there is checked by max_gyro like any other row.
+constexpr double kSettled = 1e-6;  // rad/s
+bool moving(const Recording& rec, const std::vector<std::string>& label, std::size_t i) {
+  std::size_t j = i;
+  for (std::size_t d = 1; d < label.size(); ++d) {
+    if (i + d < label.size() && !label[i + d].empty()) {
+      j = i + d;
+      break;
+    }
+    if (i >= d && !label[i - d].empty()) {
+      j = i - d;
+      break;
+    }
+  }
+  if (j == i) return true;
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(rec.col(kTruthColumns[c])[i] - rec.col(kTruthColumns[c])[j]) > kSettled) return true;
+  return false;
+}
+
 struct RoundTrip {
-  std::size_t truth_rows = 0, labelled_rows = 0, truth_on_transitions = 0, steady = 0;
+  std::size_t truth_rows = 0, labelled_rows = 0, steady = 0;
+  std::size_t truth_on_transitions = 0;  // truth given on a row still moving (moving())
   std::size_t labelled_without_truth = 0;
   std::size_t ramps = 0, ramp_rows = 0;  // rows between holds joined by a ramp, given truth
   double max_ramp_ratio = 0.0;           // |protocol - simulator| gyro / its tolerance there
@@ -89,7 +113,7 @@ RoundTrip round_trip(const std::string& scenario, const sim::ScenarioOptions& o,
             std::max(rt.max_accel, std::abs(out.col(kTruthColumns[c])[i] - rec.col(kTruthColumns[c])[i]));
       continue;
     }
-    rt.truth_on_transitions += label[i].empty() ? 1 : 0;
+    if (label[i].empty()) rt.truth_on_transitions += moving(rec, label, i) ? 1 : 0;
     for (int c = 0; c < 6; ++c) {
       const double d = std::abs(out.col(kTruthColumns[c])[i] - rec.col(kTruthColumns[c])[i]);
       if (c < 3) {

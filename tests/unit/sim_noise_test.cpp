@@ -72,15 +72,16 @@ TEST_CASE("white noise per-sample sigma is density * sqrt(rate)", "[sim][noise]"
 
 TEST_CASE("flicker Allan deviation is flat at 0.664 B over the middle of the band", "[sim][noise]") {
   const double b = 4.848e-5;  // 10 deg/h
-  FlickerBand band;           // defaults: 0.1 s .. 100 s, 2 poles per decade
-  REQUIRE(FlickerNoise::correlation_times(band).size() == 7);
-  const double fs = 50.0;
-  const std::size_t n = static_cast<std::size_t>(40000 * fs);
+  FlickerBand band;           // defaults: 10^-2.5 s .. 100 s, 2 poles per decade
+  REQUIRE(FlickerNoise::correlation_times(band).size() == 10);
+  REQUIRE(FlickerNoise::correlation_times(band).back() == Approx(100.0).epsilon(1e-12));
+  const double fs = 200.0;  // the presets' rate: the band reaches one sample
+  const std::size_t n = static_cast<std::size_t>(10000 * fs);
   for (std::uint64_t seed : {1u, 2u}) {
     FlickerNoise flicker(b, band, fs, GaussianRng(seed, 1));
     std::vector<double> v(n);
     for (auto& x : v) x = flicker.next();
-    for (double tau : {1.0, 3.0, 10.0, 30.0}) {
+    for (double tau : {0.02, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0}) {
       const double adev = overlapping_adev(v, fs, static_cast<std::size_t>(tau * fs));
       INFO("seed " << seed << " tau " << tau << " s: adev / B = " << adev / b);
       CHECK(adev == Approx(0.664 * b).epsilon(0.15));

@@ -20,7 +20,9 @@
 namespace imucal::host::sim {
 
 struct FlickerBand {
-  double tau_min_s = 0.1;
+  // 10^-2.5 s .. 100 s: the flicker reaches 50 Hz, past the mpu6050-class gyro's white/flicker
+  // crossing (2 s), so the curve below it holds the 1/f the fit's model assumes; 10 poles.
+  double tau_min_s = 0.0031622776601683794;
   double tau_max_s = 100.0;
   double poles_per_decade = 2.0;
 };
