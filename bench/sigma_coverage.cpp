@@ -409,8 +409,13 @@ struct IntervalGroup {
 
 // The simulator's exact Allan variance of one axis at tau (s), sensor units^2 (sim/noise.hpp):
 // white N^2 / tau + rounding to the LSB (white, lsb^2 / 12 per sample: lsb^2 tau0 / (12 tau)) +
-// each flicker pole (a Gauss-Markov process of variance s^2 and correlation time T, x = tau / T:
-// s^2 (2x - 3 + 4 e^-x - e^-2x) / x^2) + the random walk K^2 tau / 3.
+// each flicker pole as the simulator makes it, an AR(1) of variance s^2 sampled at tau0
+// (phi = e^(-tau0 / T), m = tau / tau0; blocks of m samples: V their sum's variance, C the
+// covariance of two adjacent ones, both / s^2):
+//   A = s^2 (V - C) / m^2,  V = m (1 + phi) / (1 - phi) - 2 phi (1 - phi^m) / (1 - phi)^2,
+//   C = phi (1 - phi^m)^2 / (1 - phi)^2
+// (session 17: the continuous Gauss-Markov form s^2 (2x - 3 + 4 e^-x - e^-2x) / x^2, x = tau / T,
+// is half the sampled one at tau0 for the poles shorter than a sample) + the random walk K^2 tau / 3.
 double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
   const sim::AxisNoiseParams p = ss.noise();
   const double lsb = ss.lsb();
@@ -419,9 +424,13 @@ double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
   if (p.bias_instability > 0.0) {
     const double s2 = p.bias_instability * p.bias_instability *
                       std::log(std::pow(10.0, 1.0 / p.band.poles_per_decade)) / 3.14159265358979323846;
+    const double m = std::round(tau * rate_hz);
     for (double tc : sim::FlickerNoise::correlation_times(p.band)) {
-      const double x = tau / tc;
-      v += s2 * (2.0 * x - 3.0 + 4.0 * std::exp(-x) - std::exp(-2.0 * x)) / (x * x);
+      const double a = 1.0 / (rate_hz * tc);
+      const double phi = std::exp(-a), one_minus = -std::expm1(-a), one_minus_m = -std::expm1(-m * a);
+      const double big_v = m * (1.0 + phi) / one_minus - 2.0 * phi * one_minus_m / (one_minus * one_minus);
+      const double big_c = phi * one_minus_m * one_minus_m / (one_minus * one_minus);
+      v += s2 * (big_v - big_c) / (m * m);
     }
   }
   return v;

@@ -43,6 +43,12 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
     CHECK(cal.quality["latitude_source"] == "metadata");
     CHECK(cal.quality["segment_detection"][0]["source"] == "auto");
     CHECK(cal.quality["segments"].size() == 12);
+    // Noise-free: no flicker excess anywhere, so every 1-sigma is a white-noise one, and it says so.
+    CHECK(r.out.find(
+              "note: sigma white only: gyro x, y, z: the static segments' flicker excess came out <= 0") !=
+          std::string::npos);
+    CHECK(r.out.find("note: sigma white only: accel x, y, z") != std::string::npos);
+    CHECK(cal.quality["gyro"]["sigma"]["white_only_axes"] == nlohmann::json::array({"x", "y", "z"}));
   }
 }
 

@@ -9,6 +9,8 @@
 // sigma_white), each with units.
 #pragma once
 
+#include <array>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,7 +65,13 @@ struct CalibrationResult {
   SensorEstimate gyro, accel;
   FitQuality gyro_quality, accel_quality;
   CorrelatedNoise correlated;  // the excess added to every pose mean's variance
+  // Output axes whose 1-sigma covers white noise only (quality.<sensor>.sigma.white_only_axes):
+  // the excess c came out <= 0 there and no band's end with a floor was given.
+  std::array<bool, 3> gyro_white_only{}, accel_white_only{};
 };
+
+// The prefix of the quality note that names them (calibrate_recordings prints it).
+inline constexpr const char* kWhiteOnlyNote = "sigma white only: ";
 
 // Throws InputError (one line naming the file(s)) on missing columns, missing poses, rates off the
 // reference or unobservable parameters.

@@ -238,6 +238,11 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
+  for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
+    const std::string prefix = calib::kWhiteOnlyNote;
+    if (note.is_string() && note.get<std::string>().rfind(prefix, 0) == 0)
+      appendf(out.summary, "  note: %s\n", note.get<std::string>().c_str());
+  }
   // Six-position without rotations: the gyro scale stays identity; say so, not only in the JSON.
   std::string axes;
   for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {

@@ -1,5 +1,6 @@
 #include "demo/demo.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -145,36 +146,38 @@ namespace {
 struct Row {
   std::string name, unit;
   double truth, classical, lsq, sigma, goal;
+  bool white_only = false;  // the 1-sigma covers white noise only (CalibrationResult::*_white_only)
 };
 
 void append_row(std::string& s, const Row& row) {
   char buf[256];
   const double err = row.lsq - row.truth;
-  std::snprintf(buf, sizeof buf, "  %-17s %-6s %11.3f %11.3f %11.3f %9.3f %8.3f %7.1f  %s\n",
+  std::snprintf(buf, sizeof buf, "  %-17s %-6s %11.3f %11.3f %11.3f %9.3f %8.3f%c%7.1f  %s\n",
                 row.name.c_str(), row.unit.c_str(), row.truth, row.classical, row.lsq, err, row.sigma,
-                row.goal, std::abs(err) <= row.goal ? "yes" : "NO");
+                row.white_only ? '*' : ' ', row.goal, std::abs(err) <= row.goal ? "yes" : "NO");
   s += buf;
 }
 
 void sensor_rows(std::string& s, const char* sensor, const SensorCal& t, const SensorCal& c,
-                 const SensorCal& l, const calib::SensorEstimate& est, double bias_scale,
-                 const char* bias_unit, double bias_goal) {
+                 const SensorCal& l, const calib::SensorEstimate& est, const std::array<bool, 3>& white_only,
+                 double bias_scale, const char* bias_unit, double bias_goal) {
   const char* ax = "xyz";
   for (int i = 0; i < 3; ++i) {
     append_row(
         s, {std::string(sensor) + " bias " + ax[i], bias_unit, t.bias(i) * bias_scale, c.bias(i) * bias_scale,
-            l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal});
+            l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal, white_only[std::size_t(i)]});
   }
   for (int i = 0; i < 3; ++i) {
-    append_row(s,
-               {std::string(sensor) + " scale " + ax[i], "ppm", (t.matrix(i, i) - 1) * 1e6,
-                (c.matrix(i, i) - 1) * 1e6, (l.matrix(i, i) - 1) * 1e6, est.matrix_sigma(i, i) * 1e6, 100.0});
+    append_row(s, {std::string(sensor) + " scale " + ax[i], "ppm", (t.matrix(i, i) - 1) * 1e6,
+                   (c.matrix(i, i) - 1) * 1e6, (l.matrix(i, i) - 1) * 1e6, est.matrix_sigma(i, i) * 1e6,
+                   100.0, white_only[std::size_t(i)]});
   }
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       if (i == j) continue;
-      append_row(s, {std::string(sensor) + " N_" + ax[i] + ax[j], "mrad", t.matrix(i, j) * 1e3,
-                     c.matrix(i, j) * 1e3, l.matrix(i, j) * 1e3, est.matrix_sigma(i, j) * 1e3, 0.2});
+      append_row(
+          s, {std::string(sensor) + " N_" + ax[i] + ax[j], "mrad", t.matrix(i, j) * 1e3, c.matrix(i, j) * 1e3,
+              l.matrix(i, j) * 1e3, est.matrix_sigma(i, j) * 1e3, 0.2, white_only[std::size_t(i)]});
     }
   }
 }
@@ -198,9 +201,18 @@ std::string format_report(const DemoResult& r) {
                 "classical", "lsq", "error", "1-sigma", "goal", "within");
   s += buf;
   sensor_rows(s, "gyro", r.truth.gyro, r.classical.calibration.gyro, r.lsq.calibration.gyro, r.lsq.gyro,
-              kRadSToDegH, "deg/h", 10.0);
+              r.lsq.gyro_white_only, kRadSToDegH, "deg/h", 10.0);
   sensor_rows(s, "accel", r.truth.accel, r.classical.calibration.accel, r.lsq.calibration.accel, r.lsq.accel,
-              kMs2ToUg, "ug", 50.0);
+              r.lsq.accel_white_only, kMs2ToUg, "ug", 50.0);
+  bool any_white = false;
+  for (int i = 0; i < 3; ++i)
+    any_white = any_white || r.lsq.gyro_white_only[std::size_t(i)] || r.lsq.accel_white_only[std::size_t(i)];
+  if (any_white) {
+    s += "  * white noise only: the static poses' flicker excess on that output axis came out <= 0 (not\n"
+         "    resolved from their white noise), so this 1-sigma leaves the flicker out and is too small;\n"
+         "    `imucal calibrate --noise-from ALLAN.json` (an allan run of a long static record) gives one\n"
+         "    that covers it.\n";
+  }
   std::snprintf(buf, sizeof buf,
                 "\nTarget runtime (x86 build, float32) on an unseen dynamic trajectory: %zu samples, %.0f s, "
                 "%zu flagged.\nRMS error against the true motion; floor = the simulator's true calibration "
