@@ -424,7 +424,7 @@ double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
   if (p.bias_instability > 0.0) {
     const double s2 = p.bias_instability * p.bias_instability *
                       std::log(std::pow(10.0, 1.0 / p.band.poles_per_decade)) / 3.14159265358979323846;
-    const double m = std::round(tau * rate_hz);
+    const double m = std::max(1.0, std::round(tau * rate_hz));
     for (double tc : sim::FlickerNoise::correlation_times(p.band)) {
       const double a = 1.0 / (rate_hz * tc);
       const double phi = std::exp(-a), one_minus = -std::expm1(-a), one_minus_m = -std::expm1(-m * a);

@@ -43,12 +43,13 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
     CHECK(cal.quality["latitude_source"] == "metadata");
     CHECK(cal.quality["segment_detection"][0]["source"] == "auto");
     CHECK(cal.quality["segments"].size() == 12);
-    // Noise-free: no flicker excess anywhere, so every 1-sigma is a white-noise one, and it says so.
-    CHECK(r.out.find(
-              "note: sigma white only: gyro x, y, z: the static segments' flicker excess came out <= 0") !=
-          std::string::npos);
-    CHECK(r.out.find("note: sigma white only: accel x, y, z") != std::string::npos);
-    CHECK(cal.quality["gyro"]["sigma"]["white_only_axes"] == nlohmann::json::array({"x", "y", "z"}));
+    // Noise-free: no flicker excess anywhere, so no 1-sigma covers flicker, and it says so.
+    CHECK(
+        r.out.find(
+            "note: sigma without flicker: gyro x, y, z: the static segments' flicker excess came out <= 0") !=
+        std::string::npos);
+    CHECK(r.out.find("note: sigma without flicker: accel x, y, z") != std::string::npos);
+    CHECK(cal.quality["gyro"]["sigma"]["no_flicker_axes"] == nlohmann::json::array({"x", "y", "z"}));
   }
 }
 
@@ -228,6 +229,9 @@ TEST_CASE("imucal calibrate --noise-from takes imucal allan's K, band ends and f
     CHECK(ng["flicker_floor_sigma"][i].get<double>() == Approx(2.0 * k * 5e-5 * 1e-5));
     CHECK(ng["bias"][i].get<double>() != Approx(f.quality["gyro"]["sigma"]["bias"][i].get<double>()));
   }
+  // The floors bring the flicker in on every gyro axis: none is named as leaving it out.
+  CHECK_FALSE(ng.contains("no_flicker_axes"));
+  CHECK(r.out.find("sigma without flicker: gyro") == std::string::npos);
 
   // Refused: beside the flags, with a method whose sigmas do not take them, a file not in SI.
   Result bad = cli::run("calibrate --method lsq" + in + " --noise-from " + d +

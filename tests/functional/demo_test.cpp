@@ -78,19 +78,19 @@ TEST_CASE("`imucal demo` prints the tables with units", "[demo][cli]") {
   CHECK(cli::exists(d / "xsens-mti-g-710-default.bin"));
 }
 
-TEST_CASE("a 1-sigma that covers white noise only is marked, in the demo and in CAL.json", "[demo][sigma]") {
+TEST_CASE("a 1-sigma that leaves the flicker out is marked, in the demo and in CAL.json", "[demo][sigma]") {
   // The default seed's static poses give the gyro y and z a flicker excess <= 0 (clipped at 0):
   // their sigmas are white-noise ones (gyro bias y: 1.6 deg/h against an error of 6.3).
   const demo::DemoResult r = demo::run_demo(demo::DemoOptions{});
   for (int i = 0; i < 3; ++i) {
-    CHECK(r.lsq.gyro_white_only[std::size_t(i)] == !(r.lsq.correlated.gyro(i) > 0.0));
-    CHECK(r.lsq.accel_white_only[std::size_t(i)] == !(r.lsq.correlated.accel(i) > 0.0));
+    CHECK(r.lsq.gyro_no_flicker[std::size_t(i)] == !(r.lsq.correlated.gyro(i) > 0.0));
+    CHECK(r.lsq.accel_no_flicker[std::size_t(i)] == !(r.lsq.correlated.accel(i) > 0.0));
   }
-  CHECK(r.lsq.gyro_white_only == (std::array<bool, 3>{false, true, true}));
+  CHECK(r.lsq.gyro_no_flicker == (std::array<bool, 3>{false, true, true}));
   const std::string report = demo::format_report(r);
   CHECK(report.find("1.595*") != std::string::npos);
-  CHECK(report.find("* white noise only") != std::string::npos);
-  const auto axes = r.lsq.calibration.quality.at("gyro").at("sigma").at("white_only_axes");
+  CHECK(report.find("* no flicker in this 1-sigma") != std::string::npos);
+  const auto axes = r.lsq.calibration.quality.at("gyro").at("sigma").at("no_flicker_axes");
   CHECK(axes == nlohmann::json::array({"y", "z"}));
-  CHECK_FALSE(r.lsq.calibration.quality.at("accel").at("sigma").contains("white_only_axes"));
+  CHECK_FALSE(r.lsq.calibration.quality.at("accel").at("sigma").contains("no_flicker_axes"));
 }

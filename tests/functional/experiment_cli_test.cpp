@@ -216,9 +216,9 @@ TEST_CASE(
   CHECK(cli::exists(dir / "fnn-lm/models/fnn-lm.bin"));
   const json model = json::parse(cli::slurp(dir / "fnn-lm/models/fnn-lm.json"));
   CHECK(model.at("nn").at("layers")[0].at("out") == 60);
-  // lsq's excess over the oracle on a window of 1.5 s (one realization of the noise's mean): within
-  // 1.5 oracle + 5, or within 3 of the calibration's own 1-sigma on that axis at a 1 g / 1 rad/s
-  // input (bias and the matrix row's largest entry, in quadrature); a wrong chain is 10-100x that.
+  // lsq's excess over the oracle on the RMS of 1 s error means of a short run (one realization of
+  // the noise): within 1.5 oracle + 5, or within 3 of the calibration's own 1-sigma on that axis
+  // at an assumed 1 g / 1 rad/s input (bias and the matrix row's largest entry, in quadrature).
   const json cal = json::parse(cli::slurp(dir / "fnn-lm/cal/classical-lsq.cal.json")).at("quality");
   const auto own_sigma = [&](const char* sensor, int axis, double input, double to_unit) {
     const json& s = cal.at(sensor).at("sigma");

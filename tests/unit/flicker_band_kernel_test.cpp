@@ -104,7 +104,7 @@ TEST_CASE("flicker band kernel: its Allan variance is the floor inside the band 
 
 TEST_CASE("flicker band kernel: the simulator's pole sum has the continuum's window variances",
           "[sigma][flicker]") {
-  const sim::FlickerBand band;  // 0.1 .. 100 s, 2 poles per decade
+  const sim::FlickerBand band;  // 10^-2.5 .. 100 s, 2 poles per decade (168.38 s as the continuum's)
   const double tau_max = sim::FlickerNoise::continuum_band_end(band);
   REQUIRE(tau_max == Approx(168.3).margin(0.5));
   const double b = 1.0, rate = 10.0, h = b * b / M_PI;  // sim: one-sided PSD B^2 / (pi f)

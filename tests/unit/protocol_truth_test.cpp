@@ -39,7 +39,8 @@ nlohmann::json without_ramps(nlohmann::json j) {
 // A transition row (no label) still moving: its simulated rate more than kSettled from that of the
 // nearest labelled row. The last samples of a smooth ramp are within 1e-6 rad/s of the hold (the
 // step-rates s-curve 20 ms before its hold: 4e-7 rad/s, 1e-3 of one sample's white noise), which no
-// detector can tell from it; truth given there is checked by max_gyro like any other row.
+// detector can tell from it; truth given there is held to max_gyro's tolerance, that of the rows
+// after a rate hold (the horizontal Earth rate + 1e-9 rad/s), not the known-heading 1e-9.
 constexpr double kSettled = 1e-6;  // rad/s
 bool moving(const Recording& rec, const std::vector<std::string>& label, std::size_t i) {
   std::size_t j = i;

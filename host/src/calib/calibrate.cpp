@@ -347,30 +347,34 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                               res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
                               accel_band, opt.accel_flicker_floor, opt.accel_flicker_floor_sigma);
   q["notes"] = notes;
-  // The output axes whose 1-sigma covers white noise only: no band's end and the static segments'
-  // excess c came out <= 0 there (correlated_noise.hpp clips it), or no static segment to take it
-  // from. Named in the JSON and in a note (calibrate_recordings prints it).
+  // The output axes whose 1-sigma covers white noise only: the static segments' excess c came out
+  // <= 0 there (correlated_noise.hpp clips it) or had no static segment to come from, and no band's
+  // end brings a floor or c's own error in. Named in the JSON and in a note (calibrate_recordings
+  // prints it).
   for (const bool gyro : {true, false}) {
     const double band = gyro ? gyro_band : accel_band;
     const Eigen::Vector3d& c = gyro ? res.correlated.gyro : res.correlated.accel;
+    const Eigen::Vector3d& c_sigma = gyro ? res.correlated.gyro_sigma : res.correlated.accel_sigma;
     const Eigen::Vector3d& floor = gyro ? opt.gyro_flicker_floor : opt.accel_flicker_floor;
     json axes = json::array();
     std::string list;
     for (int i = 0; i < 3; ++i) {
-      if (c(i) > 0.0 || (band > 0.0 && floor(i) > 0.0)) continue;
-      (gyro ? res.gyro_white_only : res.accel_white_only)[std::size_t(i)] = true;
+      // With the band's end, a floor replaces c, and c's own error is paid (linear_fit.hpp).
+      if (c(i) > 0.0 || (band > 0.0 && (floor(i) > 0.0 || c_sigma(i) > 0.0))) continue;
+      (gyro ? res.gyro_no_flicker : res.accel_no_flicker)[std::size_t(i)] = true;
       axes.push_back(std::string(1, "xyz"[i]));
       list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
     }
     if (axes.empty()) continue;
     const char* sensor = gyro ? "gyro" : "accel";
-    q[sensor]["sigma"]["white_only_axes"] = axes;
+    q[sensor]["sigma"]["no_flicker_axes"] = axes;
     q["notes"].push_back(
-        std::string(kWhiteOnlyNote) + sensor + " " + list +
+        std::string(kNoFlickerNote) + sensor + " " + list +
         ": the static segments' flicker excess came out <= 0 there (not resolved from the "
-        "white noise), so those output axes' bias, scale and cross-axis 1-sigma cover white "
-        "noise only and are too small if the sensor has flicker; for a 1-sigma that covers it "
-        "give --noise-from an allan run of a long static record (lsq)");
+        "white noise), so those output axes' bias, scale and cross-axis 1-sigma leave the flicker out "
+        "(white noise, and the random walk when given, only) and are too small if the sensor has "
+        "flicker; for a 1-sigma that covers it use --method lsq with --noise-from an allan run of a "
+        "long static record whose every axis shows a band end");
   }
   cal.quality = q;
   return res;

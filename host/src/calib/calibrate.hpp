@@ -65,13 +65,14 @@ struct CalibrationResult {
   SensorEstimate gyro, accel;
   FitQuality gyro_quality, accel_quality;
   CorrelatedNoise correlated;  // the excess added to every pose mean's variance
-  // Output axes whose 1-sigma covers white noise only (quality.<sensor>.sigma.white_only_axes):
-  // the excess c came out <= 0 there and no band's end with a floor was given.
-  std::array<bool, 3> gyro_white_only{}, accel_white_only{};
+  // Output axes whose 1-sigma leaves the flicker out, white noise (and a given random walk) only
+  // (quality.<sensor>.sigma.no_flicker_axes):
+  // the excess c came out <= 0 there and no band's end brings a floor or c's own error in.
+  std::array<bool, 3> gyro_no_flicker{}, accel_no_flicker{};
 };
 
 // The prefix of the quality note that names them (calibrate_recordings prints it).
-inline constexpr const char* kWhiteOnlyNote = "sigma white only: ";
+inline constexpr const char* kNoFlickerNote = "sigma without flicker: ";
 
 // Throws InputError (one line naming the file(s)) on missing columns, missing poses, rates off the
 // reference or unobservable parameters.

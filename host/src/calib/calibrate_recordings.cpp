@@ -239,7 +239,7 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
   for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
-    const std::string prefix = calib::kWhiteOnlyNote;
+    const std::string prefix = calib::kNoFlickerNote;
     if (note.is_string() && note.get<std::string>().rfind(prefix, 0) == 0)
       appendf(out.summary, "  note: %s\n", note.get<std::string>().c_str());
   }

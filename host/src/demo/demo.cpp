@@ -146,7 +146,7 @@ namespace {
 struct Row {
   std::string name, unit;
   double truth, classical, lsq, sigma, goal;
-  bool white_only = false;  // the 1-sigma covers white noise only (CalibrationResult::*_white_only)
+  bool white_only = false;  // the 1-sigma leaves the flicker out (CalibrationResult::*_no_flicker)
 };
 
 void append_row(std::string& s, const Row& row) {
@@ -201,17 +201,17 @@ std::string format_report(const DemoResult& r) {
                 "classical", "lsq", "error", "1-sigma", "goal", "within");
   s += buf;
   sensor_rows(s, "gyro", r.truth.gyro, r.classical.calibration.gyro, r.lsq.calibration.gyro, r.lsq.gyro,
-              r.lsq.gyro_white_only, kRadSToDegH, "deg/h", 10.0);
+              r.lsq.gyro_no_flicker, kRadSToDegH, "deg/h", 10.0);
   sensor_rows(s, "accel", r.truth.accel, r.classical.calibration.accel, r.lsq.calibration.accel, r.lsq.accel,
-              r.lsq.accel_white_only, kMs2ToUg, "ug", 50.0);
+              r.lsq.accel_no_flicker, kMs2ToUg, "ug", 50.0);
   bool any_white = false;
   for (int i = 0; i < 3; ++i)
-    any_white = any_white || r.lsq.gyro_white_only[std::size_t(i)] || r.lsq.accel_white_only[std::size_t(i)];
+    any_white = any_white || r.lsq.gyro_no_flicker[std::size_t(i)] || r.lsq.accel_no_flicker[std::size_t(i)];
   if (any_white) {
-    s += "  * white noise only: the static poses' flicker excess on that output axis came out <= 0 (not\n"
-         "    resolved from their white noise), so this 1-sigma leaves the flicker out and is too small;\n"
-         "    `imucal calibrate --noise-from ALLAN.json` (an allan run of a long static record) gives one\n"
-         "    that covers it.\n";
+    s += "  * no flicker in this 1-sigma: the static poses' flicker excess on that output axis came out\n"
+         "    <= 0 (not resolved from their white noise), so it covers white noise only and is too small;\n"
+         "    `imucal calibrate --method lsq --noise-from ALLAN.json` (an allan run of a long static\n"
+         "    record) gives one that covers it.\n";
   }
   std::snprintf(buf, sizeof buf,
                 "\nTarget runtime (x86 build, float32) on an unseen dynamic trajectory: %zu samples, %.0f s, "
