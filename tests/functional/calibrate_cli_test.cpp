@@ -51,6 +51,15 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
     CHECK(r.out.find("note: sigma without flicker: accel x, y, z") != std::string::npos);
     CHECK(cal.quality["gyro"]["sigma"]["no_flicker_axes"] == nlohmann::json::array({"x", "y", "z"}));
   }
+  // A random walk given does not bring the flicker in: still named, the note says what is covered.
+  const fs::path out = dir / "walk.json";
+  const Result r = cli::run("calibrate --method lsq -i " + (dir / "in.csv").string() + " -o " + out.string() +
+                                " --segments auto --gyro-rate-random-walk 1e-5",
+                            tmp);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Catch::Contains("note: sigma without flicker: gyro x, y, z") &&
+                        Catch::Contains("(white noise, and the random walk when given, only)"));
+  CHECK(read_calibration(out.string()).quality["gyro"]["sigma"]["no_flicker_axes"].size() == 3);
 }
 
 TEST_CASE("imucal calibrate on bad input: one line naming the file, no output", "[cli][calibrate]") {
