@@ -347,20 +347,15 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                               res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
                               accel_band, opt.accel_flicker_floor, opt.accel_flicker_floor_sigma);
   q["notes"] = notes;
-  // The output axes whose 1-sigma covers white noise only: the static segments' excess c came out
-  // <= 0 there (correlated_noise.hpp clips it) or had no static segment to come from, and no band's
-  // end brings a floor or c's own error in. Named in the JSON and in a note (calibrate_recordings
+  // The output axes whose 1-sigma leaves the flicker out (linear_fit.hpp sigma_has_flicker; the
+  // classical methods take the same c). Named in the JSON and in a note (calibrate_recordings
   // prints it).
   for (const bool gyro : {true, false}) {
-    const double band = gyro ? gyro_band : accel_band;
-    const Eigen::Vector3d& c = gyro ? res.correlated.gyro : res.correlated.accel;
-    const Eigen::Vector3d& c_sigma = gyro ? res.correlated.gyro_sigma : res.correlated.accel_sigma;
-    const Eigen::Vector3d& floor = gyro ? opt.gyro_flicker_floor : opt.accel_flicker_floor;
+    const SensorRows& rows = gyro ? grows : arows;
     json axes = json::array();
     std::string list;
     for (int i = 0; i < 3; ++i) {
-      // With the band's end, a floor replaces c, and c's own error is paid (linear_fit.hpp).
-      if (c(i) > 0.0 || (band > 0.0 && (floor(i) > 0.0 || c_sigma(i) > 0.0))) continue;
+      if (sigma_has_flicker(rows[std::size_t(i)])) continue;
       (gyro ? res.gyro_no_flicker : res.accel_no_flicker)[std::size_t(i)] = true;
       axes.push_back(std::string(1, "xyz"[i]));
       list += std::string(list.empty() ? "" : ", ") + "xyz"[i];

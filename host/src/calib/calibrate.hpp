@@ -10,7 +10,6 @@
 #pragma once
 
 #include <array>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,8 +65,7 @@ struct CalibrationResult {
   FitQuality gyro_quality, accel_quality;
   CorrelatedNoise correlated;  // the excess added to every pose mean's variance
   // Output axes whose 1-sigma leaves the flicker out, white noise (and a given random walk) only
-  // (quality.<sensor>.sigma.no_flicker_axes):
-  // the excess c came out <= 0 there and no band's end brings a floor or c's own error in.
+  // (quality.<sensor>.sigma.no_flicker_axes; linear_fit.hpp sigma_has_flicker).
   std::array<bool, 3> gyro_no_flicker{}, accel_no_flicker{};
 };
 

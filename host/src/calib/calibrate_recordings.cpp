@@ -238,17 +238,14 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
-  for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
-    const std::string prefix = calib::kNoFlickerNote;
-    if (note.is_string() && note.get<std::string>().rfind(prefix, 0) == 0)
-      appendf(out.summary, "  note: %s\n", note.get<std::string>().c_str());
-  }
-  // Six-position without rotations: the gyro scale stays identity; say so, not only in the JSON.
+  // Said on the console, not only in the JSON: a sigma without flicker, and six-position without
+  // rotations (the gyro scale stays identity).
   std::string axes;
   for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
-    const std::string prefix = "gyro scale factor ";
-    if (note.is_string() && note.get<std::string>().rfind(prefix, 0) == 0)
-      axes += (axes.empty() ? "" : ", ") + note.get<std::string>().substr(prefix.size(), 1);
+    if (!note.is_string()) continue;
+    const std::string text = note.get<std::string>(), scale = "gyro scale factor ";
+    if (text.rfind(calib::kNoFlickerNote, 0) == 0) appendf(out.summary, "  note: %s\n", text.c_str());
+    if (text.rfind(scale, 0) == 0) axes += (axes.empty() ? "" : ", ") + text.substr(scale.size(), 1);
   }
   if (!axes.empty()) {
     appendf(

@@ -165,6 +165,14 @@ SensorEstimate fit_rows(const SensorRows& rows) {
   return est;
 }
 
+bool sigma_has_flicker(const std::vector<FitRow>& rows) {
+  if (rows.empty()) return false;
+  if (rows.front().flicker_c > 0.0) return true;
+  bool banded_with_windows = rows.front().flicker_tau_max > 0.0;
+  for (const auto& r : rows) banded_with_windows = banded_with_windows && !r.windows.empty();
+  return banded_with_windows && rows.front().flicker_c_sigma > 0.0;
+}
+
 FitQuality assess(const SensorEstimate& est, const SensorRows& rows) {
   FitQuality q;
   for (int i = 0; i < 3; ++i) {

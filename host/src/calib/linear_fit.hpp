@@ -95,6 +95,10 @@ struct FitQuality {
 
 // Throws std::invalid_argument naming the output axis when its 4 parameters are not observable.
 SensorEstimate fit_rows(const SensorRows& rows);
+// Whether fit_rows' sigma of this output row has a flicker part: its c > 0 (the excess, or the
+// band's floor), or the band's end with every row's windows pays for c's own error (c_sigma > 0).
+// Else the sigma is white noise (and a given random walk) only: no_flicker_axes in CAL.json.
+bool sigma_has_flicker(const std::vector<FitRow>& rows);
 FitQuality assess(const SensorEstimate& est, const SensorRows& rows);
 
 }  // namespace imucal::host::calib
