@@ -45,6 +45,8 @@
 //                                    the mean bias over the session after the rest, the prior's
 //                                    reference)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
+//                                    [--b-dump FILE] (per allan record: preset sensor axis B_true B_fit
+//                                    sigma_fit sigma_band B_lo B_hi band_end unbanded_B end_upper)
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
 #include <algorithm>
@@ -437,7 +439,8 @@ double true_avar(const sim::SensorSpec& ss, double rate_hz, double tau) {
 }
 std::map<std::string, IntervalGroup> g_intervals;
 std::vector<std::string> g_interval_order;
-bool g_allan_band_end = true;  // --allan-no-band-end: the plain five-term fit
+bool g_allan_band_end = true;   // --allan-no-band-end: the plain five-term fit
+std::FILE* g_b_dump = nullptr;  // --b-dump FILE: per record, B's truth, fit, sigmas and band spread
 
 // Where the fit puts the flicker's band end (noise_fit.hpp) against the simulator's continuum end
 // (FlickerNoise::continuum_band_end): how often one is taken, its ratio to the truth, how often the
@@ -547,6 +550,22 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         };
         term("N", fit.terms.white, sg->white, n_out);
         term("B", fit.terms.bias_instability, sg->bias_instability, ss.bias_instability);
+        if (g_b_dump && fit.band_searched) {
+          // lo / hi: the B spread term_sigma.cpp takes (ends within kFlickerBandProfile, and none)
+          double lo = fit.terms.bias_instability, hi = lo;
+          const auto take = [&](double b, double dev) {
+            if (dev > noise::kFlickerBandProfile || !(b > 0.0)) return;
+            lo = std::min(lo, b);
+            hi = std::max(hi, b);
+          };
+          take(fit.unbanded_b, fit.unbanded_deviance);
+          for (std::size_t k = 0; k < fit.band_grid.size() && k < fit.band_b.size(); ++k)
+            take(fit.band_b[k], fit.band_deviance[k]);
+          std::fprintf(g_b_dump, "%s %s %d %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", preset.c_str(),
+                       sensor == 0 ? "gyro" : "accel", axis, ss.bias_instability, fit.terms.bias_instability,
+                       sg->bias_instability.sigma_fit, sg->bias_instability.sigma_band, lo, hi,
+                       fit.terms.flicker_band_end, fit.unbanded_b, fit.flicker_band_end_upper);
+        }
         term("K", fit.terms.random_walk, sg->random_walk, ss.rate_random_walk);
       }
     }
@@ -612,6 +631,12 @@ int main(int argc, char** argv) {
       flicker_tau_min = std::atof(argv[++a]);
     } else if (s == "--init-s" && a + 1 < argc) {
       g_init_s = std::atof(argv[++a]);
+    } else if (s == "--b-dump" && a + 1 < argc) {
+      g_b_dump = std::fopen(argv[++a], "w");
+      if (!g_b_dump) {
+        std::fprintf(stderr, "sigma_coverage: --b-dump %s: cannot open\n", argv[a]);
+        return 1;
+      }
     } else if (s == "--err-diag") {
       g_err_diag = true;
     } else if (s == "--mp-diag") {

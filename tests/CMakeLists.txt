@@ -80,6 +80,7 @@ set(IMUCAL_TEST_LINKS
   noise_fit_test                     imucal::noise
   npy_reader_test                    imucal::io
   plain_decimal_test                 imucal::io
+  pose_misfit_test                   imucal::calib
   random_walk_noise_test             imucal::calib imucal::sim
   readers_any_format_test            imucal::io
   protocol_parse_test                imucal::protocol

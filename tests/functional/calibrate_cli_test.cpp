@@ -168,6 +168,60 @@ TEST_CASE(
     CHECK(far.quality["gyro"]["sigma"]["bias"][i].get<double>() > sb["bias"][i].get<double>());
 }
 
+TEST_CASE("imucal calibrate warns when the poses miss the linear model by more than their noise",
+          "[cli][calibrate][misfit]") {
+  const cli::TempDir tmp;
+  const std::string d = tmp.path().string() + "/";
+  // The nonlinear preset: quadratic scale, g-sensitivity, temperature. The plain one: none.
+  for (const char* preset : {"xsens-mti-g-710-nonlinear", "xsens-mti-g-710"}) {
+    const std::string p = preset;
+    REQUIRE(cli::run("simulate --preset " + p + " --scenario six-position --seed 6 --duration-scale 0.3 -o " +
+                         d + p + "-six.csv",
+                     tmp)
+                .status == 0);
+    REQUIRE(cli::run("simulate --preset " + p + " --scenario rate-test --seed 1006 --duration-scale 0.3 -o " +
+                         d + p + "-rate.csv",
+                     tmp)
+                .status == 0);
+  }
+  const std::string nonlinear =
+      " -i " + d + "xsens-mti-g-710-nonlinear-six.csv -i " + d + "xsens-mti-g-710-nonlinear-rate.csv";
+  for (const char* method : {"six-position", "lsq"}) {
+    INFO(method);
+    const std::string out = d + method + ".json";
+    const Result r = cli::run(std::string("calibrate --method ") + method + nonlinear + " -o " + out, tmp);
+    REQUIRE(r.status == 0);  // the estimate is written; the warning says what it lacks
+    CHECK_THAT(r.out,
+               Catch::Contains("warning: pose misfit: gyro x, y, z: the pose means miss the best linear "
+                               "fit M x + b by ") &&
+                   Catch::Contains("warning: pose misfit: accel x, y, z") &&
+                   Catch::Contains("a systematic error the 1-sigma figures do not cover"));
+    const Calibration cal = read_calibration(out);
+    for (const char* sensor : {"gyro", "accel"}) {
+      for (int i = 0; i < 3; ++i) {
+        CHECK(cal.quality[sensor]["misfit_ratio"][i].get<double>() > 4.0);
+        CHECK(cal.quality[sensor]["misfit_p"][i].get<double>() < 1e-3);
+      }
+    }
+    bool noted = false;
+    for (const auto& n : cal.quality["notes"])
+      noted = noted || n.get<std::string>().rfind("pose misfit: ", 0) == 0;
+    CHECK(noted);
+  }
+  // Six-position leaves the cross-axis terms out by design: its own residuals (the Birge ratio) are
+  // large on the plain preset too, but the poses fit the linear model, and nothing is said.
+  const Result plain = cli::run("calibrate --method six-position -i " + d + "xsens-mti-g-710-six.csv -i " +
+                                    d + "xsens-mti-g-710-rate.csv -o " + d + "plain.json",
+                                tmp);
+  REQUIRE(plain.status == 0);
+  CHECK(plain.out.find("pose misfit") == std::string::npos);
+  const Calibration cal = read_calibration(d + "plain.json");
+  for (int i = 0; i < 3; ++i) {
+    CHECK(cal.quality["accel"]["birge_ratio"][i].get<double>() > 10.0);
+    CHECK(cal.quality["accel"]["misfit_ratio"][i].get<double>() < 4.0);
+  }
+}
+
 namespace {
 
 // An imucal allan result of the shape `imucal allan -o` writes, reduced to what --noise-from reads:

@@ -122,6 +122,22 @@ TEST_CASE("imucal-ferraris: the documented imucal calibrate commands (sessions A
   CHECK(b.gyro.units == "rad/s");
   CHECK(b.has_g_sensitivity);
 
+  // Six-position on session B: its poses are hand-held, not level, so the accel pose means miss
+  // any M x + b by tens of times their noise (pose misfit 50 / 29 / 18): said on the console, the
+  // sigmas being optimistic by that factor.
+  r = cli::run("calibrate --method six-position --format imucal -i '" + kDir +
+                   "example_ferraris_session.csv' --rate 102.4 --gyro-units deg/s --accel-units m/s2 "
+                   "--segments auto -o '" +
+                   d / "six.json" + "'",
+               d);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out,
+             Catch::Contains("warning: pose misfit: accel x, y, z: the pose means miss the best linear "
+                             "fit M x + b by "));
+  const Calibration six = read_calibration(d / "six.json");
+  for (int i = 0; i < 3; ++i) CHECK(six.quality["accel"]["misfit_ratio"][i].get<double>() > 10.0);
+
   // A missing section: one line naming the file and the pose to add, no output.
   r = cli::run("calibrate --method ferraris --format imucal -i '" + kDir +
                    "example_ferraris_session.csv' --rate 102.4 -o '" + d / "c.json" + "'",

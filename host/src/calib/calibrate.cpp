@@ -90,6 +90,15 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
   j["birge_ratio_note"] =
       "sqrt(chi2/dof) of the pose residuals: ~1 white noise; >1 unmodelled or correlated "
       "errors, the sigmas are then optimistic by about this factor";
+  j["misfit_ratio"] = vector3_json(q.misfit_ratio);
+  j["misfit_p"] = vector3_json(q.misfit_p);
+  j["misfit_note"] =
+      "sqrt(chi2/dof) of the pose residuals against each pose mean's full variance (white + "
+      "correlated_excess + a given random walk, what sigma propagates) and its chi-square p-value: "
+      "~1 and p not small when the poses fit M x + b within their noise (the least squares fit of the "
+      "same poses, for every method); ratio > 4 with p < 0.001 warns (quality.notes 'pose misfit'): a "
+      "systematic error (poses not level, wrong truth input, nonlinearity, temperature) that sigma "
+      "does not cover";
   j["condition_number"] = std::isfinite(q.condition) ? json(q.condition) : json(nullptr);
   j["condition_of"] = "W^1/2 [x, 1] per output row (largest), x in " + units;
   j["sigma"] = {{"bias", vector3_json(est.bias_sigma)},
@@ -370,6 +379,31 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
         "(white noise, and the random walk when given, only) and are too small if the sensor has "
         "flicker; for a 1-sigma that covers it use --method lsq with --noise-from an allan run of a "
         "long static record whose every axis shows a band end");
+  }
+  // The output axes whose pose means miss M x + b by more than their full noise (linear_fit.hpp
+  // misfit_p): named in a note that calibrate_recordings prints as a warning.
+  for (const bool gyro : {true, false}) {
+    const FitQuality& fq = gyro ? res.gyro_quality : res.accel_quality;
+    std::string list, ratios;
+    for (int i = 0; i < 3; ++i) {
+      if (!(fq.misfit_p(i) < kMisfitP && fq.misfit_ratio(i) > kMisfitRatio)) continue;
+      char r[32];
+      std::snprintf(r, sizeof r, "%.3g", fq.misfit_ratio(i));
+      list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
+      ratios += std::string(ratios.empty() ? "" : ", ") + r;
+    }
+    if (list.empty()) continue;
+    const char* sensor = gyro ? "gyro" : "accel";
+    q["notes"].push_back(std::string(kMisfitNote) + sensor + " " + list +
+                         ": the pose means miss the best linear fit M x + b by " + ratios +
+                         " x their noise (rms over the poses; chi-square p < 0.001, quality." + sensor +
+                         ".misfit_ratio): a systematic error the 1-sigma figures do not cover, optimistic "
+                         "by about that factor (poses not "
+                         "level or not at the labelled orientation, a rate off its reference, a nonlinear "
+                         "sensor or a gyro g-sensitivity, temperature drift); see each pose's residual in "
+                         "quality.poses; re-record the worst poses, use --method multi-position for "
+                         "hand-held poses, or --method holds (truth columns) to model g-sensitivity, "
+                         "quadratic scale and temperature");
   }
   cal.quality = q;
   return res;

@@ -238,13 +238,14 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
-  // Said on the console, not only in the JSON: a sigma without flicker, and six-position without
-  // rotations (the gyro scale stays identity).
+  // Said on the console, not only in the JSON: a sigma without flicker, poses that miss the model
+  // by more than their noise, and six-position without rotations (the gyro scale stays identity).
   std::string axes;
   for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
     if (!note.is_string()) continue;
     const std::string text = note.get<std::string>(), scale = "gyro scale factor ";
     if (text.rfind(calib::kNoFlickerNote, 0) == 0) appendf(out.summary, "  note: %s\n", text.c_str());
+    if (text.rfind(calib::kMisfitNote, 0) == 0) appendf(out.summary, "  warning: %s\n", text.c_str());
     if (text.rfind(scale, 0) == 0) axes += (axes.empty() ? "" : ", ") + text.substr(scale.size(), 1);
   }
   if (!axes.empty()) {

@@ -1,11 +1,13 @@
 #include "calib/linear_fit.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "calib/flicker_kernel.hpp"
+#include "noise/chi_squared.hpp"
 #include "noise/flicker_band_kernel.hpp"
 
 namespace imucal::host::calib {
@@ -187,6 +189,30 @@ FitQuality assess(const SensorEstimate& est, const SensorRows& rows) {
     if (rows[i].size() > 4) q.birge_ratio(i) = std::sqrt(chi2 / double(rows[i].size() - 4));
     q.poses[i] = static_cast<int>(rows[i].size());
     if (rows[i].empty()) continue;
+    // The misfit: the residuals of the least squares fit of these rows (the classical methods'
+    // estimate leaves terms out by design), against each pose mean's full variance.
+    if (rows[i].size() > 4) {
+      Eigen::VectorXd y;
+      const Eigen::MatrixXd a = weighted_design(rows[i], &y);
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+      qr.setThreshold(1e-10);
+      if (qr.rank() == 4) {
+        const Eigen::Vector4d theta = qr.solve(y);
+        double chi2_full = 0.0;
+        for (const auto& r : rows[i]) {
+          const double res = r.y - (theta.head<3>().dot(r.x) + theta(3));
+          const double walk = r.pose < r.walk_kernel.size() ? r.walk2 * r.walk_kernel[r.pose] : 0.0;
+          // + the mean's rounding (1e-12 of its value): a noise-free recording tests nothing
+          const double round = 1e-12 * std::abs(r.y);
+          const double v =
+              (r.n > 0.0 ? r.var / r.n : 0.0) + std::max(0.0, r.excess) + std::max(0.0, walk) + round * round;
+          if (v > 0.0) chi2_full += res * res / v;
+        }
+        const double dof = double(rows[i].size() - 4);
+        q.misfit_ratio(i) = std::sqrt(chi2_full / dof);
+        q.misfit_p(i) = 1.0 - noise::chi2_cdf(chi2_full, dof);
+      }
+    }
     const Eigen::MatrixXd a = weighted_design(rows[i], nullptr);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
     const auto& sv = svd.singularValues();

@@ -90,6 +90,18 @@ struct FitQuality {
   // sqrt(chi^2 / (K - 4)), chi^2 = sum_k r_k^2 n_k / sigma_k^2: ~1 when the residuals are white
   // noise; larger means unmodelled errors or correlated noise (then sigma is optimistic). 0: K <= 4.
   Eigen::Vector3d birge_ratio = Eigen::Vector3d::Zero();
+  // The residuals r_k of the least squares fit of the same rows (for every method: the classical
+  // ones leave terms out by design) against each pose mean's full variance,
+  // v_k = sigma_k^2 / n_k + excess_k + K^2 G_kk (white + the correlated excess + a given random
+  // walk: what `sigma` propagates):
+  //   chi2_full = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2_full / (K - 4)),
+  //   misfit_p = P(chi^2(K - 4) >= chi2_full)   (ratio 0, p 1: K <= 4 or rank < 4, nothing to test)
+  // A small p means the poses do not fit y = M x + b within their noise (poses not level, truth
+  // inputs wrong, a nonlinear sensor, temperature): the residual is a systematic error the
+  // sigmas do not cover. The poses of one recording share slow flicker, which the fit's bias
+  // absorbs, so the test is conservative there.
+  Eigen::Vector3d misfit_ratio = Eigen::Vector3d::Zero();
+  Eigen::Vector3d misfit_p = Eigen::Vector3d::Ones();
   std::array<int, 3> poses{{0, 0, 0}};
 };
 

@@ -1,0 +1,136 @@
+// The pose misfit of calib/linear_fit.hpp assess(): the residuals of the least squares fit of the
+// rows against each pose mean's full variance v_k = var_k / n_k + excess_k + K^2 G_kk,
+//   chi2_full = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2_full / (K - 4)),
+//   misfit_p = P(chi^2(K - 4) >= chi2_full).
+//   1. Pose means drawn from the linear model with v_k (equal per-sample variance and samples, no
+//      excess: the fit's weights are then 1 / v_k and chi2_full is exactly chi-square with K - 4
+//      degrees of freedom): its mean over 4000 draws is K - 4 and p is uniform.
+//   2. With an excess 9x the white variance (weights n_k, not 1 / v_k) the ratio stays near 1 (the
+//      Birge ratio, white alone, near 3); one pose 20 sigma off gives a ratio > 4 and p < 1e-3.
+//   3. The estimate passed in does not enter: a classical estimate without cross-axis terms (large
+//      Birge ratio) has the same misfit as the least squares one.
+//   4. K <= 4 poses, or a rank-deficient design: nothing to test (ratio 0, p 1); a noise-free row
+//      (var 0) gives ratio ~0, not a division by zero.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "calib/linear_fit.hpp"
+
+using namespace imucal::host;
+
+namespace {
+
+constexpr double kVar = 1e-4;  // per-sample variance, units^2
+constexpr double kN = 2000.0;  // samples per pose
+
+// Twelve poses: +-g along each axis (six-position) and +-1 about each axis with a small tilt.
+std::vector<Eigen::Vector3d> inputs() {
+  std::vector<Eigen::Vector3d> x;
+  for (int a = 0; a < 3; ++a) {
+    for (const double s : {1.0, -1.0}) {
+      Eigen::Vector3d v = Eigen::Vector3d::Zero();
+      v(a) = 9.81 * s;
+      x.push_back(v);
+      Eigen::Vector3d w = Eigen::Vector3d::Constant(0.05);
+      w(a) = s;
+      x.push_back(w);
+    }
+  }
+  return x;
+}
+
+Eigen::Vector4d truth_row() { return Eigen::Vector4d(1.01, 0.002, -0.001, 0.05); }  // M row 0, b
+
+calib::SensorRows draw_rows(std::mt19937_64& rng, double excess) {
+  std::normal_distribution<double> z(0.0, 1.0);
+  const Eigen::Vector4d t = truth_row();
+  calib::SensorRows rows;
+  std::size_t k = 0;
+  for (const Eigen::Vector3d& x : inputs()) {
+    calib::FitRow r;
+    r.x = x;
+    r.n = kN;
+    r.var = kVar;
+    r.excess = excess;
+    r.pose = k++;
+    r.y = t.head<3>().dot(x) + t(3) + std::sqrt(kVar / kN + excess) * z(rng);
+    for (auto& axis : rows) axis.push_back(r);  // the same row on every output axis: only axis 0 checked
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("pose misfit: chi2 against the full variance is chi-square with K - 4 dof", "[calib][misfit]") {
+  std::mt19937_64 rng(11);
+  const int draws = 4000;
+  const double dof = double(inputs().size()) - 4.0;
+  double mean_chi2 = 0.0;
+  int p_below_5pct = 0, p_below_50pct = 0;
+  for (int d = 0; d < draws; ++d) {
+    const calib::SensorRows rows = draw_rows(rng, 0.0);
+    const calib::FitQuality q = calib::assess(calib::fit_rows(rows), rows);
+    mean_chi2 += q.misfit_ratio(0) * q.misfit_ratio(0) * dof / draws;
+    p_below_5pct += q.misfit_p(0) < 0.05;
+    p_below_50pct += q.misfit_p(0) < 0.5;
+  }
+  // sd of the mean: sqrt(2 dof / draws) = 0.063 for dof 8
+  CHECK(mean_chi2 == Approx(dof).margin(0.25));
+  // binomial sd: 0.0034 at 5 %, 0.0079 at 50 %
+  CHECK(double(p_below_5pct) / draws == Approx(0.05).margin(0.015));
+  CHECK(double(p_below_50pct) / draws == Approx(0.5).margin(0.03));
+}
+
+TEST_CASE("pose misfit: a pose off the model by 20 sigma is named, the excess is in the variance",
+          "[calib][misfit]") {
+  std::mt19937_64 rng(12);
+  const double excess = 9.0 * kVar / kN;  // the correlated part 9x the white one
+  calib::SensorRows rows = draw_rows(rng, excess);
+  calib::FitQuality q = calib::assess(calib::fit_rows(rows), rows);
+  CHECK(q.misfit_ratio(0) < 2.0);
+  CHECK(q.misfit_p(0) > 1e-3);
+  // Against the white variance alone the same rows look misfit (the Birge ratio).
+  CHECK(q.birge_ratio(0) > 2.2);
+  rows[0][3].y += 20.0 * std::sqrt(kVar / kN + excess);
+  q = calib::assess(calib::fit_rows(rows), rows);
+  CHECK(q.misfit_ratio(0) > 4.0);
+  CHECK(q.misfit_p(0) < 1e-3);
+}
+
+TEST_CASE("pose misfit: the estimate passed in does not enter (classical methods leave terms out)",
+          "[calib][misfit]") {
+  std::mt19937_64 rng(13);
+  const calib::SensorRows rows = draw_rows(rng, 0.0);
+  const calib::SensorEstimate lsq = calib::fit_rows(rows);
+  calib::SensorEstimate diagonal = lsq;  // six-position: off-diagonals set to 0
+  diagonal.matrix(0, 1) = diagonal.matrix(0, 2) = 0.0;
+  const calib::FitQuality a = calib::assess(lsq, rows), b = calib::assess(diagonal, rows);
+  CHECK(b.birge_ratio(0) > 10.0 * a.birge_ratio(0));
+  CHECK(b.misfit_ratio(0) == a.misfit_ratio(0));
+  CHECK(b.misfit_p(0) == a.misfit_p(0));
+}
+
+TEST_CASE("pose misfit: nothing to test with K <= 4 poses; a noise-free row is not misfit",
+          "[calib][misfit]") {
+  std::mt19937_64 rng(14);
+  calib::SensorRows rows = draw_rows(rng, 0.0);
+  const calib::SensorEstimate est = calib::fit_rows(rows);
+  for (auto& axis : rows) axis.resize(4);  // rank 3 as well (x up and down, and about x)
+  calib::FitQuality q = calib::assess(est, rows);
+  CHECK(q.misfit_ratio(0) == 0.0);
+  CHECK(q.misfit_p(0) == 1.0);
+  // Noise-free: exact means, var 0 (the mean's rounding is the only variance left).
+  rows = draw_rows(rng, 0.0);
+  const Eigen::Vector4d t = truth_row();
+  for (auto& r : rows[0]) {
+    r.var = 0.0;
+    r.y = t.head<3>().dot(r.x) + t(3);
+  }
+  q = calib::assess(calib::fit_rows(rows), rows);
+  CHECK(std::isfinite(q.misfit_ratio(0)));
+  CHECK(q.misfit_ratio(0) < 1.0);
+  CHECK(q.misfit_p(0) > 1e-3);
+}
