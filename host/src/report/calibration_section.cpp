@@ -274,6 +274,12 @@ void calibration_section(ReportContext& c, const JsonInput& in) {
       facts.push_back({std::string(s) + " Birge ratio (x, y, z)",
                        num(el(at(sq, "birge_ratio"), 0)) + ", " + num(el(at(sq, "birge_ratio"), 1)) + ", " +
                            num(el(at(sq, "birge_ratio"), 2)) + " (dimensionless; ~1 = white noise)"});
+    if (at(sq, "misfit_ratio").is_array())
+      facts.push_back({std::string(s) + " pose misfit (x, y, z)",
+                       num(el(at(sq, "misfit_ratio"), 0)) + ", " + num(el(at(sq, "misfit_ratio"), 1)) + ", " +
+                           num(el(at(sq, "misfit_ratio"), 2)) +
+                           " (dimensionless; the poses' least squares fit against their full noise: ~1 fits, "
+                           "> 4 warns: an error no 1-sigma covers)"});
   }
   c.html.facts(facts);
   std::vector<std::vector<Cell>> rows;
