@@ -100,3 +100,47 @@ TEST_CASE("a rate ramp does not make the chi2 cry misfit", "[allan][sigma]") {
     }
   }
 }
+
+TEST_CASE("B's sigma reaches the highest B the allowed band ends give where the fit took none",
+          "[allan][sigma][band]") {
+  // 20 Hz, 1 h, the presets' band (poles 10^-2.5 .. 100 s, its continuum end 168 s) with white
+  // noise 1e-3 u/sqrt(Hz) and B 2e-4 u: the record shows the band's end only faintly, the fit
+  // mostly takes none and then sits low (an end can only raise B). Where it took none, sigma_band
+  // is at least B's distance to the highest B of the ends within the profile allowance, and the
+  // sigma covers the truth on more records than half the spread did (20 against 17 of 23 here).
+  const double rate = 20.0, tau0 = 1.0 / rate;
+  sim::AxisNoiseParams p;
+  p.white_density = 1e-3;
+  p.bias_instability = 2e-4;
+  const std::size_t samples = 72000, reps = 24;
+  std::vector<double> y(samples);
+  std::size_t none = 0, covered = 0, covered_half = 0;
+  for (std::size_t r = 0; r < reps; ++r) {
+    sim::AxisNoise an(p, rate, 21, 3000 + 10 * r);
+    for (double& v : y) v = an.next();
+    const noise::NoiseFit f = noise::fit_noise(noise::rate_to_phase(y, tau0), tau0);
+    const auto s = noise::noise_term_sigmas(f);
+    REQUIRE(s);
+    const double b = f.terms.bias_instability;
+    if (!(s->bias_instability.sigma_fit > 0.0) || !f.band_searched || f.terms.flicker_band_end > 0.0)
+      continue;
+    ++none;
+    double lo = b, hi = b;
+    const auto take = [&](double v, double dev) {
+      if (dev <= noise::kFlickerBandProfile && v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
+    };
+    take(f.unbanded_b, f.unbanded_deviance);
+    for (std::size_t k = 0; k < f.band_b.size(); ++k) take(f.band_b[k], f.band_deviance[k]);
+    CHECK(s->bias_instability.sigma_band == Approx(std::max(hi - b, (hi - lo) / 2.0)));
+    CHECK(s->bias_instability.sigma ==
+          Approx(std::hypot(s->bias_instability.sigma_fit, s->bias_instability.sigma_band)));
+    covered += std::abs(b - p.bias_instability) <= s->bias_instability.sigma;
+    covered_half +=
+        std::abs(b - p.bias_instability) <= std::hypot(s->bias_instability.sigma_fit, (hi - lo) / 2.0);
+  }
+  INFO(none << " fits without an end of " << reps << ": covered " << covered << ", with half the spread "
+            << covered_half);
+  REQUIRE(none >= reps / 2);
+  CHECK(double(covered) >= 0.55 * double(none));
+  CHECK(covered > covered_half);
+}

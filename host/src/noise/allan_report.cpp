@@ -43,7 +43,8 @@ nlohmann::ordered_json fit_json(const AxisResult& a) {
       {"sigma_of",
        "noise.<axis>.<term>.sigma: the sandwich over the Allan points' covariance under "
        "the fitted model (their correlation included), delta method; B's adds half the "
-       "spread of B over the band ends the curve allows (sigma_fit, sigma_band); a term "
+       "spread of B over the band ends the curve allows, or where no end was taken at least "
+       "B's distance to the highest B they give (sigma_fit, sigma_band); a term "
        "pinned at 0 or within 1 sigma of it has bound_1sigma instead (one-sided); chi2 "
        "of the generalised least squares residuals against that covariance, dof degrees "
        "of freedom"},

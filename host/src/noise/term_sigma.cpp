@@ -135,7 +135,10 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
     take(fit.unbanded_b, fit.unbanded_deviance);
     for (std::size_t k = 0; k < fit.band_grid.size() && k < fit.band_b.size(); ++k)
       take(fit.band_b[k], fit.band_deviance[k]);
-    s.bias_instability.sigma_band = (hi - lo) / 2.0;
+    // Half the spread; where no end was taken but ends are allowed, B's distance to the highest B
+    // they give, one-sided (term_sigma.hpp).
+    const double half = (hi - lo) / 2.0;
+    s.bias_instability.sigma_band = t.flicker_band_end > 0.0 ? half : std::max(half, hi - t.bias_instability);
     s.bias_instability.sigma = std::hypot(s.bias_instability.sigma_fit, s.bias_instability.sigma_band);
   }
   Eigen::VectorXd r(rows);

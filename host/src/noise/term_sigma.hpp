@@ -16,7 +16,11 @@
 // over none on a 1 h record whose curve cannot tell the two apart): sigma_band is half the spread
 // of B over the fit with no end and the searched ends (noise_fit.hpp) whose deviance is within
 // kFlickerBandProfile of the best (the allowance that bounds the end from above); B's sigma adds
-// it in quadrature.
+// it in quadrature. Where the fit took no end but ends are allowed, an unseen end can only raise B,
+// so sigma_band is at least B's distance to the highest B those ends give (session 18: on the
+// simulator's presets, band end 168 s, a fit without an end sat 1.0 sd low at 1 h and 2.6-4.9 sd
+// low at 4 h, and its B covered the truth within 1 sigma on 0-27 % at 4 h (n = 6-30); with the one-sided
+// distance 17-80 %, ends taken unchanged).
 // The sandwich frees ln tau_max too, so the spread partly counts the end's uncertainty twice; over
 // 78 simulated 4 h records with an end taken it calibrated best (rms z of B 1.00; the sandwich
 // alone 1.27, the end held plus the spread 1.22).
@@ -39,7 +43,8 @@ namespace imucal::host::noise {
 struct TermSigma {
   double sigma = 0.0;       // 1-sigma of a fitted term (0 when pinned): sqrt(sigma_fit^2 + sigma_band^2)
   double sigma_fit = 0.0;   // the sandwich's (ln tau_max a free parameter when an end was taken)
-  double sigma_band = 0.0;  // B only: half the spread of B over the band ends the curve allows
+  double sigma_band = 0.0;  // B only: half the spread of B over the band ends the curve allows (no end
+                            // taken: at least the distance to the highest)
   double bound = 0.0;       // pinned term: the 1-sigma upper bound (0 when fitted, or none)
 };
 
