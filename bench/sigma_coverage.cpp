@@ -36,8 +36,9 @@
 //                                        of an H-hour static record, the largest of the three axes,
 //                                        none where an axis shows none: rows for end_upper_s, end_s,
 //                                        and end_s with the fit's flicker floors, --noise-from's)
-//                       diagnostics: [--by-axis] (a group per output axis)  [--err-diag] (errors' mean and sd
-//                                    beside the median sigma)  [--mp-diag] (per seed the
+//                       diagnostics: [--by-axis] (a group per output axis)  [--by-flag] (rig rows split
+//                                    by whether the axis' flicker excess c came out <= 0)  [--err-diag]
+//                                    (errors' mean and sd beside the median sigma)  [--mp-diag] (per seed the
 //                                    multi-position gyro bias error beside the noise's mean over the
 //                                    initial period and over the motions, and the static poses'
 //                                    scatter about the initial period's noise mean; the pooled flicker
@@ -50,6 +51,7 @@
 // Each seed takes ~1 s per preset on one core.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -96,9 +98,13 @@ bool g_mp_diag = false;           // --mp-diag: per seed the multi-position gyro
 double g_init_s = 0.0;            // --init-s S: the multi-position initial static period, s (0: its default)
 double g_ferraris_allan_h = 0.0;  // --ferraris-allan H: ferraris also with an H-hour allan fit's floors
 
+bool g_by_flag = false;                        // --by-flag: rig rows split by no_flicker_axes
+const std::array<bool, 3>* g_flags = nullptr;  // the output axes flagged for the rows being added
+
 void add(std::string key, double err, double sigma, int axis) {
   if (!(sigma > 0.0)) return;  // not estimated
   if (g_by_axis) key += std::string(" ") + "xyz"[axis];
+  if (g_by_flag && g_flags) key += (*g_flags)[std::size_t(axis)] ? " [c <= 0]" : " [c > 0]";
   if (!g_groups.count(key)) g_order.push_back(key);
   g_groups[key].z.push_back(err / sigma);
   g_groups[key].err.push_back(err);
@@ -218,8 +224,17 @@ void rig_methods(const std::string& preset, const sim::ImuSpec& spec, std::uint6
       co.method = m;
       const calib::CalibrationResult r = calib::calibrate_detailed(recs, co);
       const std::string p = preset + tag + " | " + calib::method_name(m);
+      // --by-flag: the axes whose excess c came out <= 0 (at its bound, or none to bound it with)
+      std::array<bool, 3> gf{}, af{};
+      for (std::size_t i = 0; i < 3; ++i) {
+        gf[i] = r.gyro_no_flicker[i] || r.correlated.gyro_at_bound[i];
+        af[i] = r.accel_no_flicker[i] || r.correlated.accel_at_bound[i];
+      }
+      g_flags = &gf;
       collect(p + " | gyro", r.gyro, truth.gyro.matrix, truth.gyro.bias);
+      g_flags = &af;
       collect(p + " | accel", r.accel, truth.accel.matrix, truth.accel.bias);
+      g_flags = nullptr;
       if (white) {
         collect(p + " (white) | gyro", r.gyro, r.gyro.matrix_sigma_white, r.gyro.bias_sigma_white,
                 truth.gyro.matrix, truth.gyro.bias);
@@ -641,6 +656,8 @@ int main(int argc, char** argv) {
       g_err_diag = true;
     } else if (s == "--mp-diag") {
       g_mp_diag = true;
+    } else if (s == "--by-flag") {
+      g_by_flag = true;
     } else if (s == "--by-axis") {
       g_by_axis = true;
     } else if (s == "--off" && a + 1 < argc) {

@@ -117,7 +117,13 @@ TEST_CASE("imucal simulate -> imucal calibrate recovers the simulator's truth (n
     CHECK((cal.gyro.bias - truth.gyro.bias).cwiseAbs().maxCoeff() < 1e-7);
     CHECK(cal.quality["latitude_source"] == "metadata");
     CHECK(cal.quality["gravity_source"] == "metadata");
+    // No noise to test the poses against (var 0 on the static poses): no misfit is claimed.
+    CHECK(r.out.find("pose misfit") == std::string::npos);
   }
+  const Result six = cli::run(
+      "calibrate --method six-position -i " + d + "sp.csv -i " + d + "rt.csv -o " + d + "six.json", tmp);
+  REQUIRE(six.status == 0);
+  CHECK(six.out.find("pose misfit") == std::string::npos);
 }
 
 TEST_CASE(

@@ -4,10 +4,12 @@
 // <= 0.2 mrad, and the runtime's corrected error is at the noise floor.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "../functional/cli_run.hpp"
+#include "calib/calibrate.hpp"
 #include "demo/demo.hpp"
 #include "model/earth.hpp"
 
@@ -78,19 +80,32 @@ TEST_CASE("`imucal demo` prints the tables with units", "[demo][cli]") {
   CHECK(cli::exists(d / "xsens-mti-g-710-default.bin"));
 }
 
-TEST_CASE("a 1-sigma that leaves the flicker out is marked, in the demo and in CAL.json", "[demo][sigma]") {
-  // The default seed's static poses give the gyro y and z a flicker excess <= 0 (clipped at 0):
-  // their sigmas are white-noise ones (gyro bias y: 1.6 deg/h against an error of 6.3).
+TEST_CASE("a flicker excess not resolved from 0 is taken at its bound, marked in the demo and in CAL.json",
+          "[demo][sigma]") {
+  // The default seed's static poses give the gyro y and z a flicker excess <= 0: c is then its
+  // 1-sigma bound (calib/correlated_noise.hpp), not 0. With c = 0 their sigmas were white-noise ones
+  // (gyro bias y: 1.595 deg/h against an error of 6.335, 4.0 sigma); at the bound 4.183 (1.5 sigma).
   const demo::DemoResult r = demo::run_demo(demo::DemoOptions{});
-  for (int i = 0; i < 3; ++i) {
-    CHECK(r.lsq.gyro_no_flicker[std::size_t(i)] == !(r.lsq.correlated.gyro(i) > 0.0));
-    CHECK(r.lsq.accel_no_flicker[std::size_t(i)] == !(r.lsq.correlated.accel(i) > 0.0));
+  const calib::CorrelatedNoise& c = r.lsq.correlated;
+  CHECK(c.gyro_at_bound == (std::array<bool, 3>{false, true, true}));
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(c.gyro(Eigen::Index(i)) > 0.0);
+    CHECK(c.accel(Eigen::Index(i)) > 0.0);
+    if (c.gyro_at_bound[i]) CHECK(c.gyro(Eigen::Index(i)) == c.gyro_sigma(Eigen::Index(i)));
+    CHECK_FALSE(r.lsq.gyro_no_flicker[i]);  // every sigma has a flicker part now
+    CHECK_FALSE(r.lsq.accel_no_flicker[i]);
   }
-  CHECK(r.lsq.gyro_no_flicker == (std::array<bool, 3>{false, true, true}));
+  CHECK_FALSE(std::any_of(c.accel_at_bound.begin(), c.accel_at_bound.end(), [](bool b) { return b; }));
   const std::string report = demo::format_report(r);
-  CHECK(report.find("1.595*") != std::string::npos);
-  CHECK(report.find("* no flicker in this 1-sigma") != std::string::npos);
-  const auto axes = r.lsq.calibration.quality.at("gyro").at("sigma").at("no_flicker_axes");
-  CHECK(axes == nlohmann::json::array({"y", "z"}));
-  CHECK_FALSE(r.lsq.calibration.quality.at("accel").at("sigma").contains("no_flicker_axes"));
+  CHECK(report.find("4.183+") != std::string::npos);
+  CHECK(report.find("+ flicker at its bound in this 1-sigma") != std::string::npos);
+  CHECK(report.find("* no flicker") == std::string::npos);
+  const auto& q = r.lsq.calibration.quality;
+  CHECK(q.at("gyro").at("correlated_excess").at("at_bound_axes") == nlohmann::json::array({"y", "z"}));
+  CHECK_FALSE(q.at("accel").at("correlated_excess").contains("at_bound_axes"));
+  CHECK_FALSE(q.at("gyro").at("sigma").contains("no_flicker_axes"));
+  bool noted = false;
+  for (const auto& n : q.at("notes"))
+    noted = noted || n.get<std::string>().rfind(std::string(calib::kExcessBoundNote) + "gyro y, z", 0) == 0;
+  CHECK(noted);
 }

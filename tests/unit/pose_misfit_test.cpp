@@ -2,15 +2,16 @@
 // rows against each pose mean's full variance v_k = var_k / n_k + excess_k + K^2 G_kk,
 //   chi2_full = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2_full / (K - 4)),
 //   misfit_p = P(chi^2(K - 4) >= chi2_full).
-//   1. Pose means drawn from the linear model with v_k (equal per-sample variance and samples, no
-//      excess: the fit's weights are then 1 / v_k and chi2_full is exactly chi-square with K - 4
-//      degrees of freedom): its mean over 4000 draws is K - 4 and p is uniform.
-//   2. With an excess 9x the white variance (weights n_k, not 1 / v_k) the ratio stays near 1 (the
-//      Birge ratio, white alone, near 3); one pose 20 sigma off gives a ratio > 4 and p < 1e-3.
+//   1. Pose means drawn from the linear model with v_k, samples alternating 20000 / 2000 and an
+//      excess 4x the larger pose's white variance (so v_k is not proportional to 1 / n_k, and a fit
+//      weighted by n_k would not give a chi-square): chi2 over 4000 draws has mean K - 4 and p is
+//      uniform (the generalised least squares fit makes it exactly chi-square).
+//   2. With an excess 9x the white variance (equal samples) the ratio stays near 1 where the Birge
+//      ratio (white alone) is near 3; one pose 20 sigma off gives a ratio > 4 and p < 1e-3.
 //   3. The estimate passed in does not enter: a classical estimate without cross-axis terms (large
 //      Birge ratio) has the same misfit as the least squares one.
-//   4. K <= 4 poses, or a rank-deficient design: nothing to test (ratio 0, p 1); a noise-free row
-//      (var 0) gives ratio ~0, not a division by zero.
+//   4. Not tested (NaN): K <= 4 poses; more poses but a design of rank < 4; rows without a noise
+//      estimate (var 0: a noise-free recording), which are left out and not counted.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -44,7 +45,8 @@ std::vector<Eigen::Vector3d> inputs() {
 
 Eigen::Vector4d truth_row() { return Eigen::Vector4d(1.01, 0.002, -0.001, 0.05); }  // M row 0, b
 
-calib::SensorRows draw_rows(std::mt19937_64& rng, double excess) {
+// alternate: samples 20000 / 2000 from pose to pose; else 20000 on every pose.
+calib::SensorRows draw_rows(std::mt19937_64& rng, double excess, bool alternate = true) {
   std::normal_distribution<double> z(0.0, 1.0);
   const Eigen::Vector4d t = truth_row();
   calib::SensorRows rows;
@@ -52,11 +54,11 @@ calib::SensorRows draw_rows(std::mt19937_64& rng, double excess) {
   for (const Eigen::Vector3d& x : inputs()) {
     calib::FitRow r;
     r.x = x;
-    r.n = kN;
+    r.n = alternate && k % 2 ? kN / 10.0 : kN;
     r.var = kVar;
     r.excess = excess;
     r.pose = k++;
-    r.y = t.head<3>().dot(x) + t(3) + std::sqrt(kVar / kN + excess) * z(rng);
+    r.y = t.head<3>().dot(x) + t(3) + std::sqrt(kVar / r.n + excess) * z(rng);
     for (auto& axis : rows) axis.push_back(r);  // the same row on every output axis: only axis 0 checked
   }
   return rows;
@@ -71,7 +73,7 @@ TEST_CASE("pose misfit: chi2 against the full variance is chi-square with K - 4 
   double mean_chi2 = 0.0;
   int p_below_5pct = 0, p_below_50pct = 0;
   for (int d = 0; d < draws; ++d) {
-    const calib::SensorRows rows = draw_rows(rng, 0.0);
+    const calib::SensorRows rows = draw_rows(rng, 4.0 * kVar / kN);
     const calib::FitQuality q = calib::assess(calib::fit_rows(rows), rows);
     mean_chi2 += q.misfit_ratio(0) * q.misfit_ratio(0) * dof / draws;
     p_below_5pct += q.misfit_p(0) < 0.05;
@@ -87,14 +89,15 @@ TEST_CASE("pose misfit: chi2 against the full variance is chi-square with K - 4 
 TEST_CASE("pose misfit: a pose off the model by 20 sigma is named, the excess is in the variance",
           "[calib][misfit]") {
   std::mt19937_64 rng(12);
-  const double excess = 9.0 * kVar / kN;  // the correlated part 9x the white one
-  calib::SensorRows rows = draw_rows(rng, excess);
+  const double excess = 9.0 * kVar / kN;  // the correlated part 9x the white one (equal samples)
+  calib::SensorRows rows = draw_rows(rng, excess, false);
   calib::FitQuality q = calib::assess(calib::fit_rows(rows), rows);
   CHECK(q.misfit_ratio(0) < 2.0);
   CHECK(q.misfit_p(0) > 1e-3);
+  CHECK(q.misfit_poses[0] == 12);
   // Against the white variance alone the same rows look misfit (the Birge ratio).
   CHECK(q.birge_ratio(0) > 2.2);
-  rows[0][3].y += 20.0 * std::sqrt(kVar / kN + excess);
+  rows[0][4].y += 20.0 * std::sqrt(kVar / rows[0][4].n + excess);
   q = calib::assess(calib::fit_rows(rows), rows);
   CHECK(q.misfit_ratio(0) > 4.0);
   CHECK(q.misfit_p(0) < 1e-3);
@@ -113,24 +116,35 @@ TEST_CASE("pose misfit: the estimate passed in does not enter (classical methods
   CHECK(b.misfit_p(0) == a.misfit_p(0));
 }
 
-TEST_CASE("pose misfit: nothing to test with K <= 4 poses; a noise-free row is not misfit",
-          "[calib][misfit]") {
+TEST_CASE("pose misfit: not tested with K <= 4 poses, rank < 4, or rows without noise", "[calib][misfit]") {
   std::mt19937_64 rng(14);
   calib::SensorRows rows = draw_rows(rng, 0.0);
   const calib::SensorEstimate est = calib::fit_rows(rows);
-  for (auto& axis : rows) axis.resize(4);  // rank 3 as well (x up and down, and about x)
-  calib::FitQuality q = calib::assess(est, rows);
-  CHECK(q.misfit_ratio(0) == 0.0);
-  CHECK(q.misfit_p(0) == 1.0);
-  // Noise-free: exact means, var 0 (the mean's rounding is the only variance left).
-  rows = draw_rows(rng, 0.0);
+  calib::SensorRows four = rows;
+  for (auto& axis : four) axis.resize(4);
+  calib::FitQuality q = calib::assess(est, four);
+  CHECK(std::isnan(q.misfit_ratio(0)));
+  CHECK(std::isnan(q.misfit_p(0)));
+  // Eight poses whose inputs span only x and the bias (rank 2).
+  calib::SensorRows flat = rows;
+  for (auto& r : flat[0]) r.x = Eigen::Vector3d(r.x(0), 0.0, 0.0);
+  q = calib::assess(est, flat);
+  CHECK(q.misfit_poses[0] == 12);
+  CHECK(std::isnan(q.misfit_ratio(0)));
+  // A noise-free recording: exact means but for an unmodelled 1e-7 (the horizontal Earth rate of a
+  // gyro, say), var 0. Those rows have no noise to test against: left out, not counted.
+  calib::SensorRows exact = rows;
   const Eigen::Vector4d t = truth_row();
-  for (auto& r : rows[0]) {
-    r.var = 0.0;
-    r.y = t.head<3>().dot(r.x) + t(3);
+  for (std::size_t k = 0; k < exact[0].size(); ++k) {
+    calib::FitRow& r = exact[0][k];
+    r.y = t.head<3>().dot(r.x) + t(3) + (k % 3 == 0 ? 1e-7 : 0.0);
+    if (k < 9) r.var = 0.0;
   }
-  q = calib::assess(calib::fit_rows(rows), rows);
-  CHECK(std::isfinite(q.misfit_ratio(0)));
-  CHECK(q.misfit_ratio(0) < 1.0);
-  CHECK(q.misfit_p(0) > 1e-3);
+  q = calib::assess(est, exact);
+  CHECK(q.misfit_poses[0] == 3);
+  CHECK(std::isnan(q.misfit_ratio(0)));
+  for (auto& r : exact[0]) r.var = 0.0;
+  q = calib::assess(est, exact);
+  CHECK(q.misfit_poses[0] == 0);
+  CHECK(std::isnan(q.misfit_p(0)));
 }

@@ -90,15 +90,22 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
   j["birge_ratio_note"] =
       "sqrt(chi2/dof) of the pose residuals: ~1 white noise; >1 unmodelled or correlated "
       "errors, the sigmas are then optimistic by about this factor";
-  j["misfit_ratio"] = vector3_json(q.misfit_ratio);
-  j["misfit_p"] = vector3_json(q.misfit_p);
+  const auto or_null = [](const Eigen::Vector3d& v) {
+    json a = json::array();
+    for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v(i)) ? json(v(i)) : json(nullptr));
+    return a;
+  };
+  j["misfit_ratio"] = or_null(q.misfit_ratio);
+  j["misfit_p"] = or_null(q.misfit_p);
+  j["misfit_poses"] = {q.misfit_poses[0], q.misfit_poses[1], q.misfit_poses[2]};
   j["misfit_note"] =
-      "sqrt(chi2/dof) of the pose residuals against each pose mean's full variance (white + "
-      "correlated_excess + a given random walk, what sigma propagates) and its chi-square p-value: "
-      "~1 and p not small when the poses fit M x + b within their noise (the least squares fit of the "
-      "same poses, for every method); ratio > 4 with p < 0.001 warns (quality.notes 'pose misfit'): a "
-      "systematic error (poses not level, wrong truth input, nonlinearity, temperature) that sigma "
-      "does not cover";
+      "whether the poses fit y = M x + b at all, whatever the method: the generalised least squares fit "
+      "of the poses with a noise estimate (misfit_poses of them), each weighted by its mean's variance "
+      "(within-pose variance / samples + correlated_excess + a given random walk; not the band floors "
+      "of --noise-from), sqrt(chi2 / (misfit_poses - 4)) and its chi-square p-value; ~1 when it fits; "
+      "null: not tested (<= 4 poses or a rank below 4). Ratio > 4 with p < 0.001 warns (quality.notes "
+      "'pose misfit'): a systematic error (poses off level, wrong truth input, nonlinearity, "
+      "temperature) that no sigma covers";
   j["condition_number"] = std::isfinite(q.condition) ? json(q.condition) : json(nullptr);
   j["condition_of"] = "W^1/2 [x, 1] per output row (largest), x in " + units;
   j["sigma"] = {{"bias", vector3_json(est.bias_sigma)},
@@ -140,7 +147,9 @@ json sensor_quality(const SensorEstimate& est, const FitQuality& q, const std::s
                             {"from",
                              "static segments in 4 blocks: Allan variance of the block means minus its white "
                              "part (calib/correlated_noise.hpp), added to every pose mean's variance; "
-                             "variance_sigma: its standard error over the segments (0: fewer than 2)"}};
+                             "variance_sigma: its standard error over the segments (0: fewer than 2); "
+                             "where the mean came out <= 0, variance is variance_sigma (its 1-sigma upper "
+                             "bound; at_bound_axes)"}};
   if (!walk.isZero(0.0)) {
     j["rate_random_walk"] = {{"k", vector3_json(walk)},
                              {"k_units", units + "/sqrt(s)"},
@@ -356,6 +365,27 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                               res.correlated.accel, res.correlated.accel_sigma, opt.accel_rate_random_walk,
                               accel_band, opt.accel_flicker_floor, opt.accel_flicker_floor_sigma);
   q["notes"] = notes;
+  // The axes whose excess was not resolved from 0 and is taken at its 1-sigma bound
+  // (correlated_noise.hpp): named in the JSON and in a note.
+  for (const bool gyro : {true, false}) {
+    const auto& at = gyro ? res.correlated.gyro_at_bound : res.correlated.accel_at_bound;
+    json axes = json::array();
+    std::string list;
+    for (int i = 0; i < 3; ++i) {
+      if (!at[std::size_t(i)]) continue;
+      axes.push_back(std::string(1, "xyz"[i]));
+      list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
+    }
+    if (axes.empty()) continue;
+    const char* sensor = gyro ? "gyro" : "accel";
+    q[sensor]["correlated_excess"]["at_bound_axes"] = axes;
+    q["notes"].push_back(std::string(kExcessBoundNote) + sensor + " " + list +
+                         ": the static segments' flicker excess came out <= 0 there (not resolved from "
+                         "the white noise over so few segments), so its 1-sigma upper bound is taken "
+                         "(correlated_excess.variance_sigma): those axes' 1-sigma cover a flicker up to "
+                         "that level; for one measured, use --method lsq with --noise-from an allan run "
+                         "of a long static record");
+  }
   // The output axes whose 1-sigma leaves the flicker out (linear_fit.hpp sigma_has_flicker; the
   // classical methods take the same c). Named in the JSON and in a note (calibrate_recordings
   // prints it).
@@ -396,14 +426,13 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     const char* sensor = gyro ? "gyro" : "accel";
     q["notes"].push_back(std::string(kMisfitNote) + sensor + " " + list +
                          ": the pose means miss the best linear fit M x + b by " + ratios +
-                         " x their noise (rms over the poses; chi-square p < 0.001, quality." + sensor +
-                         ".misfit_ratio): a systematic error the 1-sigma figures do not cover, optimistic "
-                         "by about that factor (poses not "
+                         " x their noise (sqrt(chi2 / (poses - 4)), chi-square p < 0.001, quality." + sensor +
+                         ".misfit_ratio): a systematic error the 1-sigma figures do not cover (poses off "
                          "level or not at the labelled orientation, a rate off its reference, a nonlinear "
-                         "sensor or a gyro g-sensitivity, temperature drift); see each pose's residual in "
-                         "quality.poses; re-record the worst poses, use --method multi-position for "
-                         "hand-held poses, or --method holds (truth columns) to model g-sensitivity, "
-                         "quadratic scale and temperature");
+                         "sensor or a gyro g-sensitivity, temperature drift); --method lsq's "
+                         "quality.poses residuals show which poses; re-record those, use --method "
+                         "multi-position for hand-held poses, or --method holds (truth columns) to model "
+                         "g-sensitivity, quadratic scale and temperature");
   }
   cal.quality = q;
   return res;

@@ -71,13 +71,17 @@ struct CalibrationResult {
 
 // The prefix of the quality note that names them (calibrate_recordings prints it).
 inline constexpr const char* kNoFlickerNote = "sigma without flicker: ";
+// The prefix of the quality note naming the axes whose flicker excess is taken at its 1-sigma
+// bound (correlated_noise.hpp at_bound; calibrate_recordings prints it).
+inline constexpr const char* kExcessBoundNote = "flicker excess at its bound: ";
 // The prefix of the quality note naming the output axes whose pose means miss the linear model by
 // more than their noise: misfit_ratio > kMisfitRatio and misfit_p < kMisfitP (linear_fit.hpp;
 // calibrate_recordings prints it as a warning). The ratio's threshold, not p alone: the pose
-// means' variance model is ~1.1-1.2x optimistic on simulated sensors with nothing systematic
+// means' variance model is up to ~1.2x optimistic on simulated sensors with nothing systematic
 // (six-position + rate-test, lsq, 30 seeds x 3 axes each of the Xsens and mpu6050-class presets:
-// median ratio 1.07-1.20, largest 3.08, p < 1e-3 on 22 of 360), while the nonlinear preset gives
-// 8-47 and a real session with poses off level 230-314.
+// median ratio 1.00-1.17, largest 3.03, p < 1e-3 on 12 of 360, none above 4), while the nonlinear
+// preset gives 8.6-34 and a real session with hand-held poses (imucal-ferraris session B, accel)
+// 18-29.
 inline constexpr const char* kMisfitNote = "pose misfit: ";
 inline constexpr double kMisfitRatio = 4.0;
 inline constexpr double kMisfitP = 1e-3;

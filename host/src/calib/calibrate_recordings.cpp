@@ -244,7 +244,8 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
   for (const auto& note : res.calibration.quality.value("notes", nlohmann::json::array())) {
     if (!note.is_string()) continue;
     const std::string text = note.get<std::string>(), scale = "gyro scale factor ";
-    if (text.rfind(calib::kNoFlickerNote, 0) == 0) appendf(out.summary, "  note: %s\n", text.c_str());
+    if (text.rfind(calib::kNoFlickerNote, 0) == 0 || text.rfind(calib::kExcessBoundNote, 0) == 0)
+      appendf(out.summary, "  note: %s\n", text.c_str());
     if (text.rfind(calib::kMisfitNote, 0) == 0) appendf(out.summary, "  warning: %s\n", text.c_str());
     if (text.rfind(scale, 0) == 0) axes += (axes.empty() ? "" : ", ") + text.substr(scale.size(), 1);
   }

@@ -37,6 +37,16 @@ CorrelatedNoise correlated_noise(const std::vector<Recording>& recs, const std::
     };
     c.gyro_sigma = standard_error(gs, gss);
     c.accel_sigma = standard_error(as, ass);
+    for (int i = 0; i < 3; ++i) {  // not resolved from 0: its 1-sigma bound (correlated_noise.hpp)
+      if (!(c.gyro(i) > 0.0) && c.gyro_sigma(i) > 0.0) {
+        c.gyro(i) = c.gyro_sigma(i);
+        c.gyro_at_bound[std::size_t(i)] = true;
+      }
+      if (!(c.accel(i) > 0.0) && c.accel_sigma(i) > 0.0) {
+        c.accel(i) = c.accel_sigma(i);
+        c.accel_at_bound[std::size_t(i)] = true;
+      }
+    }
   }
   return c;
 }

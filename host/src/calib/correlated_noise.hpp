@@ -16,10 +16,17 @@
 // c's 1-sigma (sigma_c, for lsq with the flicker band's end, linear_fit.hpp): the standard error of
 // the mean over the k segments, sqrt(sum_s (e_s - ebar)^2 / (k (k - 1))), e_s a segment's excess
 // (0 for k < 2).
+// Where the mean comes out <= 0 (the flicker not resolved from the white noise: on the Xsens
+// preset's gyro sigma_c is as large as c from six segments) c is taken at its 1-sigma upper bound,
+// c = sigma_c (at_bound), as a term of imucal allan within 1 sigma of 0 is (noise/term_sigma.hpp):
+// with c = 0 those axes' sigmas were white noise alone and covered the simulated errors within
+// 1 sigma on 43-53 % (session 18, bench/sigma_coverage --rig-only --by-flag). sigma_c = 0 (fewer
+// than two segments, or a noise-free recording) leaves c = 0.
 // Units: (rad/s)^2 for the gyro, (m/s^2)^2 for the accel (or counts^2).
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -35,6 +42,7 @@ struct CorrelatedNoise {
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();        // (m/s^2)^2
   Eigen::Vector3d gyro_sigma = Eigen::Vector3d::Zero();   // sigma_c per axis, (rad/s)^2
   Eigen::Vector3d accel_sigma = Eigen::Vector3d::Zero();  // (m/s^2)^2
+  std::array<bool, 3> gyro_at_bound{}, accel_at_bound{};  // c <= 0 measured: c = sigma_c taken
   std::size_t segments = 0;                               // static segments it was estimated from
   double block_s = 0.0;                                   // mean block length tau, s
 };

@@ -13,6 +13,9 @@
 namespace imucal::host::calib {
 namespace {
 
+// The misfit's resolution, a fraction of the rows' largest input (linear_fit.hpp FitQuality).
+constexpr double kMisfitResolution = 1e-6;
+
 Eigen::MatrixXd weighted_design(const std::vector<FitRow>& rows, Eigen::VectorXd* y) {
   Eigen::MatrixXd a(rows.size(), 4);
   if (y) y->resize(rows.size());
@@ -77,6 +80,38 @@ bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat, bool* 
     meat += v * sigma * v.transpose();
   }
   return true;
+}
+
+// The pose misfit of one output row (linear_fit.hpp FitQuality): the generalised least squares fit
+// of the rows with a noise estimate (var > 0) on the design scaled by 1 / sqrt(v_k), its chi2.
+void pose_misfit(const std::vector<FitRow>& rows, FitQuality& q, int i) {
+  std::vector<const FitRow*> used;
+  std::vector<double> v;
+  double input = 0.0;  // the largest input, units
+  for (const auto& r : rows) input = std::max(input, r.x.cwiseAbs().maxCoeff());
+  const double resolution = kMisfitResolution * input;
+  for (const auto& r : rows) {
+    if (!(r.var > 0.0) || !(r.n > 0.0)) continue;  // no noise estimate: nothing to test it against
+    const double walk = r.pose < r.walk_kernel.size() ? r.walk2 * r.walk_kernel[r.pose] : 0.0;
+    used.push_back(&r);
+    v.push_back(r.var / r.n + std::max(0.0, r.excess) + std::max(0.0, walk) + resolution * resolution);
+  }
+  q.misfit_poses[i] = static_cast<int>(used.size());
+  if (used.size() <= 4) return;
+  Eigen::MatrixXd a(used.size(), 4);
+  Eigen::VectorXd y(used.size());
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    const double w = 1.0 / std::sqrt(v[k]);
+    a.row(Eigen::Index(k)) << w * used[k]->x.transpose(), w;
+    y(Eigen::Index(k)) = w * used[k]->y;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  qr.setThreshold(1e-10);
+  if (qr.rank() < 4) return;
+  const double chi2 = (y - a * qr.solve(y)).squaredNorm();
+  const double dof = double(used.size() - 4);
+  q.misfit_ratio(i) = std::sqrt(chi2 / dof);
+  q.misfit_p(i) = 1.0 - noise::chi2_cdf(chi2, dof);
 }
 
 }  // namespace
@@ -189,30 +224,7 @@ FitQuality assess(const SensorEstimate& est, const SensorRows& rows) {
     if (rows[i].size() > 4) q.birge_ratio(i) = std::sqrt(chi2 / double(rows[i].size() - 4));
     q.poses[i] = static_cast<int>(rows[i].size());
     if (rows[i].empty()) continue;
-    // The misfit: the residuals of the least squares fit of these rows (the classical methods'
-    // estimate leaves terms out by design), against each pose mean's full variance.
-    if (rows[i].size() > 4) {
-      Eigen::VectorXd y;
-      const Eigen::MatrixXd a = weighted_design(rows[i], &y);
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-      qr.setThreshold(1e-10);
-      if (qr.rank() == 4) {
-        const Eigen::Vector4d theta = qr.solve(y);
-        double chi2_full = 0.0;
-        for (const auto& r : rows[i]) {
-          const double res = r.y - (theta.head<3>().dot(r.x) + theta(3));
-          const double walk = r.pose < r.walk_kernel.size() ? r.walk2 * r.walk_kernel[r.pose] : 0.0;
-          // + the mean's rounding (1e-12 of its value): a noise-free recording tests nothing
-          const double round = 1e-12 * std::abs(r.y);
-          const double v =
-              (r.n > 0.0 ? r.var / r.n : 0.0) + std::max(0.0, r.excess) + std::max(0.0, walk) + round * round;
-          if (v > 0.0) chi2_full += res * res / v;
-        }
-        const double dof = double(rows[i].size() - 4);
-        q.misfit_ratio(i) = std::sqrt(chi2_full / dof);
-        q.misfit_p(i) = 1.0 - noise::chi2_cdf(chi2_full, dof);
-      }
-    }
+    pose_misfit(rows[i], q, i);
     const Eigen::MatrixXd a = weighted_design(rows[i], nullptr);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
     const auto& sv = svd.singularValues();

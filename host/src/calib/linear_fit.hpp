@@ -41,6 +41,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,18 +91,24 @@ struct FitQuality {
   // sqrt(chi^2 / (K - 4)), chi^2 = sum_k r_k^2 n_k / sigma_k^2: ~1 when the residuals are white
   // noise; larger means unmodelled errors or correlated noise (then sigma is optimistic). 0: K <= 4.
   Eigen::Vector3d birge_ratio = Eigen::Vector3d::Zero();
-  // The residuals r_k of the least squares fit of the same rows (for every method: the classical
-  // ones leave terms out by design) against each pose mean's full variance,
-  // v_k = sigma_k^2 / n_k + excess_k + K^2 G_kk (white + the correlated excess + a given random
-  // walk: what `sigma` propagates):
-  //   chi2_full = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2_full / (K - 4)),
-  //   misfit_p = P(chi^2(K - 4) >= chi2_full)   (ratio 0, p 1: K <= 4 or rank < 4, nothing to test)
-  // A small p means the poses do not fit y = M x + b within their noise (poses not level, truth
-  // inputs wrong, a nonlinear sensor, temperature): the residual is a systematic error the
-  // sigmas do not cover. The poses of one recording share slow flicker, which the fit's bias
-  // absorbs, so the test is conservative there.
-  Eigen::Vector3d misfit_ratio = Eigen::Vector3d::Zero();
-  Eigen::Vector3d misfit_p = Eigen::Vector3d::Ones();
+  // Whether the poses fit y = M x + b at all, whatever the method (the classical ones leave terms
+  // out by design): the generalised least squares fit of the rows that carry a noise estimate
+  // (var > 0), each weighted by its pose mean's variance
+  //   v_k = var_k / n_k + excess_k + K^2 G_kk + (1e-6 max_l |x_l|)^2
+  // (white + the correlated excess of correlated_noise.hpp + a given random walk, G_kk its pose's
+  // own term from the recording's start (random_walk_noise.hpp), + a resolution of 1 ppm of the
+  // largest input: 1e-6 rad/s at a 1 rad/s table, 1e-5 m/s^2 under gravity; a misfit below it is
+  // none anyone can act on, and a noise-free recording's deterministic 1e-8 is not one), units^2;
+  //   chi2 = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2 / (K' - 4)),
+  //   misfit_p = P(chi^2(K' - 4) >= chi2),   K' = misfit_poses, the rows used.
+  // NaN (not tested) when K' <= 4 or the design has rank < 4. A small p means the poses miss the
+  // linear model by more than their noise (poses off level, truth inputs wrong, a nonlinear sensor,
+  // temperature): a systematic error no sigma covers. Conservative where the poses of one recording
+  // share slow flicker or a walk (the fit's bias absorbs their common part, G_kk counts it); the
+  // band floors of --noise-from / --*-flicker-tau-max are not in v_k.
+  Eigen::Vector3d misfit_ratio = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d misfit_p = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::array<int, 3> misfit_poses{{0, 0, 0}};
   std::array<int, 3> poses{{0, 0, 0}};
 };
 

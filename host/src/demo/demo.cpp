@@ -146,7 +146,8 @@ namespace {
 struct Row {
   std::string name, unit;
   double truth, classical, lsq, sigma, goal;
-  bool no_flicker = false;  // the 1-sigma leaves the flicker out (CalibrationResult::*_no_flicker)
+  char mark = ' ';  // '*': the 1-sigma leaves the flicker out (CalibrationResult::*_no_flicker);
+                    // '+': its flicker excess at its 1-sigma bound (CorrelatedNoise::*_at_bound)
 };
 
 void append_row(std::string& s, const Row& row) {
@@ -154,30 +155,32 @@ void append_row(std::string& s, const Row& row) {
   const double err = row.lsq - row.truth;
   std::snprintf(buf, sizeof buf, "  %-17s %-6s %11.3f %11.3f %11.3f %9.3f %8.3f%c%7.1f  %s\n",
                 row.name.c_str(), row.unit.c_str(), row.truth, row.classical, row.lsq, err, row.sigma,
-                row.no_flicker ? '*' : ' ', row.goal, std::abs(err) <= row.goal ? "yes" : "NO");
+                row.mark, row.goal, std::abs(err) <= row.goal ? "yes" : "NO");
   s += buf;
 }
 
 void sensor_rows(std::string& s, const char* sensor, const SensorCal& t, const SensorCal& c,
                  const SensorCal& l, const calib::SensorEstimate& est, const std::array<bool, 3>& no_flicker,
-                 double bias_scale, const char* bias_unit, double bias_goal) {
+                 const std::array<bool, 3>& at_bound, double bias_scale, const char* bias_unit,
+                 double bias_goal) {
   const char* ax = "xyz";
+  char mark[3];
+  for (std::size_t i = 0; i < 3; ++i) mark[i] = no_flicker[i] ? '*' : at_bound[i] ? '+' : ' ';
   for (int i = 0; i < 3; ++i) {
     append_row(
         s, {std::string(sensor) + " bias " + ax[i], bias_unit, t.bias(i) * bias_scale, c.bias(i) * bias_scale,
-            l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal, no_flicker[std::size_t(i)]});
+            l.bias(i) * bias_scale, est.bias_sigma(i) * bias_scale, bias_goal, mark[i]});
   }
   for (int i = 0; i < 3; ++i) {
     append_row(s, {std::string(sensor) + " scale " + ax[i], "ppm", (t.matrix(i, i) - 1) * 1e6,
                    (c.matrix(i, i) - 1) * 1e6, (l.matrix(i, i) - 1) * 1e6, est.matrix_sigma(i, i) * 1e6,
-                   100.0, no_flicker[std::size_t(i)]});
+                   100.0, mark[i]});
   }
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       if (i == j) continue;
-      append_row(
-          s, {std::string(sensor) + " N_" + ax[i] + ax[j], "mrad", t.matrix(i, j) * 1e3, c.matrix(i, j) * 1e3,
-              l.matrix(i, j) * 1e3, est.matrix_sigma(i, j) * 1e3, 0.2, no_flicker[std::size_t(i)]});
+      append_row(s, {std::string(sensor) + " N_" + ax[i] + ax[j], "mrad", t.matrix(i, j) * 1e3,
+                     c.matrix(i, j) * 1e3, l.matrix(i, j) * 1e3, est.matrix_sigma(i, j) * 1e3, 0.2, mark[i]});
     }
   }
 }
@@ -201,13 +204,20 @@ std::string format_report(const DemoResult& r) {
                 "classical", "lsq", "error", "1-sigma", "goal", "within");
   s += buf;
   sensor_rows(s, "gyro", r.truth.gyro, r.classical.calibration.gyro, r.lsq.calibration.gyro, r.lsq.gyro,
-              r.lsq.gyro_no_flicker, kRadSToDegH, "deg/h", 10.0);
+              r.lsq.gyro_no_flicker, r.lsq.correlated.gyro_at_bound, kRadSToDegH, "deg/h", 10.0);
   sensor_rows(s, "accel", r.truth.accel, r.classical.calibration.accel, r.lsq.calibration.accel, r.lsq.accel,
-              r.lsq.accel_no_flicker, kMs2ToUg, "ug", 50.0);
-  bool any_no_flicker = false;
-  for (int i = 0; i < 3; ++i)
-    any_no_flicker =
-        any_no_flicker || r.lsq.gyro_no_flicker[std::size_t(i)] || r.lsq.accel_no_flicker[std::size_t(i)];
+              r.lsq.accel_no_flicker, r.lsq.correlated.accel_at_bound, kMs2ToUg, "ug", 50.0);
+  bool any_no_flicker = false, any_at_bound = false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    any_no_flicker = any_no_flicker || r.lsq.gyro_no_flicker[i] || r.lsq.accel_no_flicker[i];
+    any_at_bound = any_at_bound || r.lsq.correlated.gyro_at_bound[i] || r.lsq.correlated.accel_at_bound[i];
+  }
+  if (any_at_bound) {
+    s += "  + flicker at its bound in this 1-sigma: the static poses' flicker excess on that output axis\n"
+         "    came out <= 0 (not resolved from their white noise), so its 1-sigma upper bound is taken;\n"
+         "    `imucal calibrate --method lsq --noise-from ALLAN.json` (an allan run of a long static\n"
+         "    record) gives one from the measured flicker.\n";
+  }
   if (any_no_flicker) {
     s += "  * no flicker in this 1-sigma: the static poses' flicker excess on that output axis came out\n"
          "    <= 0 (not resolved from their white noise), so it covers white noise only and is too small;\n"

@@ -279,7 +279,7 @@ void calibration_section(ReportContext& c, const JsonInput& in) {
                        num(el(at(sq, "misfit_ratio"), 0)) + ", " + num(el(at(sq, "misfit_ratio"), 1)) + ", " +
                            num(el(at(sq, "misfit_ratio"), 2)) +
                            " (dimensionless; the poses' least squares fit against their full noise: ~1 fits, "
-                           "> 4 warns: an error no 1-sigma covers)"});
+                           "> 4 warns: an error no 1-sigma covers; n/a: not tested)"});
   }
   c.html.facts(facts);
   std::vector<std::vector<Cell>> rows;
