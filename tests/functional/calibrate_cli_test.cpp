@@ -44,10 +44,9 @@ TEST_CASE("imucal calibrate writes CAL.json for every method", "[cli][calibrate]
     CHECK(cal.quality["segment_detection"][0]["source"] == "auto");
     CHECK(cal.quality["segments"].size() == 12);
     // Noise-free: no flicker excess anywhere, so no 1-sigma covers flicker, and it says so.
-    CHECK(
-        r.out.find(
-            "note: sigma without flicker: gyro x, y, z: the static segments' flicker excess came out <= 0") !=
-        std::string::npos);
+    CHECK(r.out.find(
+              "note: sigma without flicker: gyro x, y, z: the static segments' flicker excess came out <= 0 "
+              "there with no spread to bound it") != std::string::npos);
     CHECK(r.out.find("note: sigma without flicker: accel x, y, z") != std::string::npos);
     CHECK(cal.quality["gyro"]["sigma"]["no_flicker_axes"] == nlohmann::json::array({"x", "y", "z"}));
   }

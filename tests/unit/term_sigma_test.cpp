@@ -107,7 +107,7 @@ TEST_CASE("B's sigma reaches the highest B the allowed band ends give where the 
   // noise 1e-3 u/sqrt(Hz) and B 2e-4 u: the record shows the band's end only faintly, the fit
   // mostly takes none and then sits low (an end can only raise B). Where it took none, sigma_band
   // is at least B's distance to the highest B of the ends within the profile allowance, and the
-  // sigma covers the truth on more records than half the spread did (20 against 17 of 23 here).
+  // sigma covers the truth on most records (20 of 23 here; half the spread: 17).
   const double rate = 20.0, tau0 = 1.0 / rate;
   sim::AxisNoiseParams p;
   p.white_density = 1e-3;
@@ -141,6 +141,6 @@ TEST_CASE("B's sigma reaches the highest B the allowed band ends give where the 
   INFO(none << " fits without an end of " << reps << ": covered " << covered << ", with half the spread "
             << covered_half);
   REQUIRE(none >= reps / 2);
-  CHECK(double(covered) >= 0.55 * double(none));
-  CHECK(covered > covered_half);
+  CHECK(double(covered) >= 0.75 * double(none));
+  CHECK(covered_half < covered);  // the one-sided reach covers records half the spread missed
 }

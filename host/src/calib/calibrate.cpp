@@ -404,8 +404,9 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     q[sensor]["sigma"]["no_flicker_axes"] = axes;
     q["notes"].push_back(
         std::string(kNoFlickerNote) + sensor + " " + list +
-        ": the static segments' flicker excess came out <= 0 there (not resolved from the "
-        "white noise), so those output axes' bias, scale and cross-axis 1-sigma leave the flicker out "
+        ": the static segments' flicker excess came out <= 0 there with no spread to bound it (fewer "
+        "than two static segments, or no noise), so those output axes' bias, scale and cross-axis "
+        "1-sigma leave the flicker out "
         "(white noise, and the random walk when given, only) and are too small if the sensor has "
         "flicker; for a 1-sigma that covers it use --method lsq with --noise-from an allan run of a "
         "long static record whose every axis shows a band end");
