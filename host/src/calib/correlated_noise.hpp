@@ -20,7 +20,7 @@
 // preset's gyro sigma_c is as large as c from six segments) c is taken at its 1-sigma upper bound,
 // c = sigma_c (at_bound), as a term of imucal allan within 1 sigma of 0 is (noise/term_sigma.hpp):
 // with c = 0 those axes' sigmas were white noise alone and their six-position / rate-test rows
-// covered the simulated errors within 1 sigma on 36-59 % (72-90 % within 2); at the bound 45-77 %
+// covered the simulated errors within 1 sigma on 36-67 % (64-91 % within 2); at the bound 45-77 %
 // (86-100 %), lsq's bias rows there wide (85-88 %) (session 18, bench/sigma_coverage 60 --rig-only
 // --by-flag). sigma_c = 0 (fewer than two segments, or a noise-free recording) leaves c = 0.
 // Units: (rad/s)^2 for the gyro, (m/s^2)^2 for the accel (or counts^2).
