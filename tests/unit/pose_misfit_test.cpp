@@ -2,7 +2,7 @@
 // rows against each pose mean's full variance v_k = var_k / n_k + excess_k + K^2 G_kk,
 //   chi2_full = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2_full / (K - 4)),
 //   misfit_p = P(chi^2(K - 4) >= chi2_full).
-//   1. Pose means drawn from the linear model with v_k, samples alternating 20000 / 2000 and an
+//   1. Pose means drawn from the linear model with v_k, samples alternating 2000 / 200 and an
 //      excess 4x the larger pose's white variance (so v_k is not proportional to 1 / n_k, and a fit
 //      weighted by n_k would not give a chi-square): chi2 over 4000 draws has mean K - 4 and p is
 //      uniform (the generalised least squares fit makes it exactly chi-square).
@@ -11,7 +11,8 @@
 //   3. The estimate passed in does not enter: a classical estimate without cross-axis terms (large
 //      Birge ratio) has the same misfit as the least squares one.
 //   4. Not tested (NaN): K <= 4 poses; more poses but a design of rank < 4; rows without a noise
-//      estimate (var 0: a noise-free recording), which are left out and not counted.
+//      estimate (var 0), which are left out and not counted. A noise-free recording's rounding
+//      variance (1e-30) against a deterministic 1e-7 is no misfit: the 1 ppm resolution holds it.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -45,7 +46,7 @@ std::vector<Eigen::Vector3d> inputs() {
 
 Eigen::Vector4d truth_row() { return Eigen::Vector4d(1.01, 0.002, -0.001, 0.05); }  // M row 0, b
 
-// alternate: samples 20000 / 2000 from pose to pose; else 20000 on every pose.
+// alternate: samples 2000 / 200 from pose to pose; else 2000 on every pose.
 calib::SensorRows draw_rows(std::mt19937_64& rng, double excess, bool alternate = true) {
   std::normal_distribution<double> z(0.0, 1.0);
   const Eigen::Vector4d t = truth_row();
@@ -125,26 +126,34 @@ TEST_CASE("pose misfit: not tested with K <= 4 poses, rank < 4, or rows without 
   calib::FitQuality q = calib::assess(est, four);
   CHECK(std::isnan(q.misfit_ratio(0)));
   CHECK(std::isnan(q.misfit_p(0)));
-  // Eight poses whose inputs span only x and the bias (rank 2).
+  // Twelve poses whose inputs span only x and the bias (rank 2).
   calib::SensorRows flat = rows;
   for (auto& r : flat[0]) r.x = Eigen::Vector3d(r.x(0), 0.0, 0.0);
   q = calib::assess(est, flat);
   CHECK(q.misfit_poses[0] == 12);
   CHECK(std::isnan(q.misfit_ratio(0)));
-  // A noise-free recording: exact means but for an unmodelled 1e-7 (the horizontal Earth rate of a
-  // gyro, say), var 0. Those rows have no noise to test against: left out, not counted.
+  // Rows without a noise estimate (var 0) are left out and not counted: 3 left, not tested.
+  calib::SensorRows some = rows;
+  for (std::size_t k = 0; k < 9; ++k) some[0][k].var = 0.0;
+  q = calib::assess(est, some);
+  CHECK(q.misfit_poses[0] == 3);
+  CHECK(std::isnan(q.misfit_ratio(0)));
+  for (auto& r : some[0]) r.var = 0.0;
+  q = calib::assess(est, some);
+  CHECK(q.misfit_poses[0] == 0);
+  CHECK(std::isnan(q.misfit_p(0)));
+  // A noise-free recording: exact means but for an unmodelled 1e-7 on every third pose (the
+  // horizontal Earth rate of a gyro, say), and only the arithmetic's variance (1e-30): tested
+  // against the 1 ppm resolution (1e-5 here), not a misfit. Without it the ratio would be ~1e8.
   calib::SensorRows exact = rows;
   const Eigen::Vector4d t = truth_row();
   for (std::size_t k = 0; k < exact[0].size(); ++k) {
     calib::FitRow& r = exact[0][k];
     r.y = t.head<3>().dot(r.x) + t(3) + (k % 3 == 0 ? 1e-7 : 0.0);
-    if (k < 9) r.var = 0.0;
+    r.var = 1e-30;
   }
   q = calib::assess(est, exact);
-  CHECK(q.misfit_poses[0] == 3);
-  CHECK(std::isnan(q.misfit_ratio(0)));
-  for (auto& r : exact[0]) r.var = 0.0;
-  q = calib::assess(est, exact);
-  CHECK(q.misfit_poses[0] == 0);
-  CHECK(std::isnan(q.misfit_p(0)));
+  CHECK(q.misfit_poses[0] == 12);
+  CHECK(q.misfit_ratio(0) < 0.1);
+  CHECK(q.misfit_p(0) > 0.5);
 }

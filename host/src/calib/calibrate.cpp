@@ -32,8 +32,11 @@ std::string file_list(const std::vector<Recording>& recs) {
 // flicker_tau_max_s > 0: the band's end (flicker_band_kernel.hpp); the excess c, measured at the
 // blocks' length block_s, is then lifted to the band's floor (c / its Allan ratio at block_s).
 // floor(i) > 0 (with the band's end): that axis' floor and its 1-sigma instead (CalibrateOptions).
+// at_bound(i): that axis' c is its 1-sigma bound (correlated_noise.hpp); with the band's end the
+// measured c (0) goes in instead, since the band's level error (c_sigma) pays for it already.
 SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s,
-                       const Eigen::Vector3d& floor, const Eigen::Vector3d& floor_sigma) {
+                       const Eigen::Vector3d& floor, const Eigen::Vector3d& floor_sigma,
+                       const std::array<bool, 3>& at_bound) {
   const double lift = flicker_tau_max_s > 0.0 && block_s > 0.0
                           ? 1.0 / noise::flicker_band_allan_ratio(block_s, flicker_tau_max_s)
                           : 1.0;
@@ -54,6 +57,7 @@ SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker
       r.walk2 = gyro ? p.gyro_walk2(i) : p.accel_walk2(i);
       for (const auto& w : p.windows) r.windows.push_back({w.file, w.t_start, w.t_end, w.samples});
       r.flicker_c = (gyro ? p.gyro_flicker_c(i) : p.accel_flicker_c(i)) * lift;
+      if (flicker_tau_max_s > 0.0 && at_bound[std::size_t(i)]) r.flicker_c = 0.0;
       r.flicker_tau_max = flicker_tau_max_s;
       r.flicker_c_sigma = (gyro ? p.gyro_flicker_c_sigma(i) : p.accel_flicker_c_sigma(i)) * lift;
       if (flicker_tau_max_s > 0.0 && floor(i) > 0.0) {
@@ -291,10 +295,10 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   const double block_s = res.correlated.block_s;
   check_flicker_band(files, "--gyro-flicker-tau-max", gyro_band, block_s, res.correlated.segments);
   check_flicker_band(files, "--accel-flicker-tau-max", accel_band, block_s, res.correlated.segments);
-  const SensorRows grows =
-      sensor_rows(res.poses, true, gyro_band, block_s, opt.gyro_flicker_floor, opt.gyro_flicker_floor_sigma);
+  const SensorRows grows = sensor_rows(res.poses, true, gyro_band, block_s, opt.gyro_flicker_floor,
+                                       opt.gyro_flicker_floor_sigma, res.correlated.gyro_at_bound);
   const SensorRows arows = sensor_rows(res.poses, false, accel_band, block_s, opt.accel_flicker_floor,
-                                       opt.accel_flicker_floor_sigma);
+                                       opt.accel_flicker_floor_sigma, res.correlated.accel_at_bound);
   std::vector<std::string> notes;
   if (opt.method == Method::kLsq) {
     res.accel = lsq_fit(arows, res.poses, false, files);
@@ -369,10 +373,12 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   // (correlated_noise.hpp): named in the JSON and in a note.
   for (const bool gyro : {true, false}) {
     const auto& at = gyro ? res.correlated.gyro_at_bound : res.correlated.accel_at_bound;
+    const double band = gyro ? gyro_band : accel_band;
+    const Eigen::Vector3d& fl = gyro ? opt.gyro_flicker_floor : opt.accel_flicker_floor;
     json axes = json::array();
     std::string list;
     for (int i = 0; i < 3; ++i) {
-      if (!at[std::size_t(i)]) continue;
+      if (!at[std::size_t(i)] || (band > 0.0 && fl(i) > 0.0)) continue;  // a --noise-from floor replaces c
       axes.push_back(std::string(1, "xyz"[i]));
       list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
     }
@@ -384,7 +390,7 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                          "the white noise over so few segments), so its 1-sigma upper bound is taken "
                          "(correlated_excess.variance_sigma): those axes' 1-sigma cover a flicker up to "
                          "that level; for one measured, use --method lsq with --noise-from an allan run "
-                         "of a long static record");
+                         "of a long static record whose every axis shows a band end");
   }
   // The output axes whose 1-sigma leaves the flicker out (linear_fit.hpp sigma_has_flicker; the
   // classical methods take the same c). Named in the JSON and in a note (calibrate_recordings

@@ -13,7 +13,7 @@
 namespace imucal::host::calib {
 namespace {
 
-// The misfit's resolution, a fraction of the rows' largest input (linear_fit.hpp FitQuality).
+// The misfit's resolution, a fraction of the rows' largest pose mean (linear_fit.hpp FitQuality).
 constexpr double kMisfitResolution = 1e-6;
 
 Eigen::MatrixXd weighted_design(const std::vector<FitRow>& rows, Eigen::VectorXd* y) {
@@ -87,9 +87,9 @@ bool flicker_meat(const std::vector<FitRow>& rows, Eigen::Matrix4d& meat, bool* 
 void pose_misfit(const std::vector<FitRow>& rows, FitQuality& q, int i) {
   std::vector<const FitRow*> used;
   std::vector<double> v;
-  double input = 0.0;  // the largest input, units
-  for (const auto& r : rows) input = std::max(input, r.x.cwiseAbs().maxCoeff());
-  const double resolution = kMisfitResolution * input;
+  double output = 0.0;  // the largest pose mean, the output's units (SI or counts)
+  for (const auto& r : rows) output = std::max(output, std::abs(r.y));
+  const double resolution = kMisfitResolution * output;
   for (const auto& r : rows) {
     if (!(r.var > 0.0) || !(r.n > 0.0)) continue;  // no noise estimate: nothing to test it against
     const double walk = r.pose < r.walk_kernel.size() ? r.walk2 * r.walk_kernel[r.pose] : 0.0;

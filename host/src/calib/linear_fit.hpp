@@ -94,11 +94,12 @@ struct FitQuality {
   // Whether the poses fit y = M x + b at all, whatever the method (the classical ones leave terms
   // out by design): the generalised least squares fit of the rows that carry a noise estimate
   // (var > 0), each weighted by its pose mean's variance
-  //   v_k = var_k / n_k + excess_k + K^2 G_kk + (1e-6 max_l |x_l|)^2
+  //   v_k = var_k / n_k + excess_k + K^2 G_kk + (1e-6 max_l |y_l|)^2
   // (white + the correlated excess of correlated_noise.hpp + a given random walk, G_kk its pose's
   // own term from the recording's start (random_walk_noise.hpp), + a resolution of 1 ppm of the
-  // largest input: 1e-6 rad/s at a 1 rad/s table, 1e-5 m/s^2 under gravity; a misfit below it is
-  // none anyone can act on, and a noise-free recording's deterministic 1e-8 is not one), units^2;
+  // largest pose mean, in the output's units: ~1e-6 rad/s at a 1 rad/s table, ~1e-5 m/s^2 under
+  // gravity, 0.016 counts at 16384 counts/g; a misfit below it is none anyone can act on, and a
+  // noise-free recording's deterministic 1e-8 is not one), units^2;
   //   chi2 = sum_k r_k^2 / v_k,  misfit_ratio = sqrt(chi2 / (K' - 4)),
   //   misfit_p = P(chi^2(K' - 4) >= chi2),   K' = misfit_poses, the rows used.
   // NaN (not tested) when K' <= 4 or the design has rank < 4. A small p means the poses miss the
