@@ -137,10 +137,19 @@ TEST_CASE(
       cli::run("simulate --preset mpu6050-class --scenario rate-test --seed 1003 -o " + d + "rate.csv", tmp)
           .status == 0);
   const std::string in = " -i " + d + "six.csv -i " + d + "rate.csv";
-  REQUIRE(cli::run("calibrate --method lsq" + in + " -o " + d + "plain.json", tmp).status == 0);
+  const Result plain_run = cli::run("calibrate --method lsq" + in + " -o " + d + "plain.json", tmp);
+  REQUIRE(plain_run.status == 0);
   REQUIRE(cli::run("calibrate --method lsq" + in + " --gyro-flicker-tau-max 168 -o " + d + "band.json", tmp)
               .status == 0);
   const Calibration plain = read_calibration(d + "plain.json"), band = read_calibration(d + "band.json");
+  // This seed's accel y excess comes out <= 0: taken at its 1-sigma bound, named and said.
+  CHECK(plain.quality["accel"]["correlated_excess"]["at_bound_axes"] == nlohmann::json::array({"y"}));
+  CHECK_FALSE(plain.quality["gyro"]["correlated_excess"].contains("at_bound_axes"));
+  CHECK(plain.quality["accel"]["correlated_excess"]["variance"][1] ==
+        plain.quality["accel"]["correlated_excess"]["variance_sigma"][1]);
+  CHECK_THAT(plain_run.out,
+             Catch::Contains("note: flicker excess at its bound: accel y: the static segments' "
+                             "flicker excess came out <= 0 there"));
   CHECK(band.gyro.bias == plain.gyro.bias);  // the estimates are the same; only the sigmas move
   CHECK(band.gyro.matrix == plain.gyro.matrix);
   const auto& sb = band.quality["gyro"]["sigma"];
