@@ -565,21 +565,12 @@ void noise_terms(const std::string& preset, const sim::ImuSpec& spec, std::uint6
         };
         term("N", fit.terms.white, sg->white, n_out);
         term("B", fit.terms.bias_instability, sg->bias_instability, ss.bias_instability);
-        if (g_b_dump && fit.band_searched) {
-          // lo / hi: the B spread term_sigma.cpp takes (ends within kFlickerBandProfile, and none)
-          double lo = fit.terms.bias_instability, hi = lo;
-          const auto take = [&](double b, double dev) {
-            if (dev > noise::kFlickerBandProfile || !(b > 0.0)) return;
-            lo = std::min(lo, b);
-            hi = std::max(hi, b);
-          };
-          take(fit.unbanded_b, fit.unbanded_deviance);
-          for (std::size_t k = 0; k < fit.band_grid.size() && k < fit.band_b.size(); ++k)
-            take(fit.band_b[k], fit.band_deviance[k]);
+        const noise::TermSigma& bs = sg->bias_instability;
+        if (g_b_dump && bs.band_hi > 0.0) {
           std::fprintf(g_b_dump, "%s %s %d %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", preset.c_str(),
                        sensor == 0 ? "gyro" : "accel", axis, ss.bias_instability, fit.terms.bias_instability,
-                       sg->bias_instability.sigma_fit, sg->bias_instability.sigma_band, lo, hi,
-                       fit.terms.flicker_band_end, fit.unbanded_b, fit.flicker_band_end_upper);
+                       bs.sigma_fit, bs.sigma_band, bs.band_lo, bs.band_hi, fit.terms.flicker_band_end,
+                       fit.unbanded_b, fit.flicker_band_end_upper);
         }
         term("K", fit.terms.random_walk, sg->random_walk, ss.rate_random_walk);
       }

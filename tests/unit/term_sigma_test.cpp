@@ -125,12 +125,15 @@ TEST_CASE("B's sigma reaches the highest B the allowed band ends give where the 
     if (!(s->bias_instability.sigma_fit > 0.0) || !f.band_searched || f.terms.flicker_band_end > 0.0)
       continue;
     ++none;
+    // The spread over the fit with no end and the searched ends within the allowance.
     double lo = b, hi = b;
-    const auto take = [&](double v, double dev) {
-      if (dev <= noise::kFlickerBandProfile && v > 0.0) lo = std::min(lo, v), hi = std::max(hi, v);
-    };
-    take(f.unbanded_b, f.unbanded_deviance);
-    for (std::size_t k = 0; k < f.band_b.size(); ++k) take(f.band_b[k], f.band_deviance[k]);
+    if (f.unbanded_deviance <= noise::kFlickerBandProfile)
+      lo = std::min(lo, f.unbanded_b), hi = std::max(hi, f.unbanded_b);
+    for (std::size_t k = 0; k < f.band_b.size(); ++k)
+      if (f.band_deviance[k] <= noise::kFlickerBandProfile && f.band_b[k] > 0.0)
+        lo = std::min(lo, f.band_b[k]), hi = std::max(hi, f.band_b[k]);
+    CHECK(s->bias_instability.band_lo == Approx(lo));
+    CHECK(s->bias_instability.band_hi == Approx(hi));
     CHECK(s->bias_instability.sigma_band == Approx(std::max(hi - b, (hi - lo) / 2.0)));
     CHECK(s->bias_instability.sigma ==
           Approx(std::hypot(s->bias_instability.sigma_fit, s->bias_instability.sigma_band)));

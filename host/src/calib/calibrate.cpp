@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -21,6 +22,23 @@ namespace {
 constexpr double kMaxFlickerTauMaxS = 1e9;
 
 using nlohmann::json;
+
+// The output axes where `pick(i)` holds, as CAL.json names them (["y", "z"]) and as a note lists
+// them ("y, z").
+struct AxisList {
+  json names = json::array();
+  std::string text;
+};
+template <typename Pick>
+AxisList axes_where(Pick pick) {
+  AxisList a;
+  for (int i = 0; i < 3; ++i) {
+    if (!pick(i)) continue;
+    a.names.push_back(std::string(1, "xyz"[i]));
+    a.text += std::string(a.text.empty() ? "" : ", ") + "xyz"[i];
+  }
+  return a;
+}
 
 std::string file_list(const std::vector<Recording>& recs) {
   std::string s;
@@ -375,17 +393,13 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
     const auto& at = gyro ? res.correlated.gyro_at_bound : res.correlated.accel_at_bound;
     const double band = gyro ? gyro_band : accel_band;
     const Eigen::Vector3d& fl = gyro ? opt.gyro_flicker_floor : opt.accel_flicker_floor;
-    json axes = json::array();
-    std::string list;
-    for (int i = 0; i < 3; ++i) {
-      if (!at[std::size_t(i)] || (band > 0.0 && fl(i) > 0.0)) continue;  // a --noise-from floor replaces c
-      axes.push_back(std::string(1, "xyz"[i]));
-      list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
-    }
-    if (axes.empty()) continue;
+    // a --noise-from floor replaces c
+    const AxisList axes =
+        axes_where([&](int i) { return at[std::size_t(i)] && !(band > 0.0 && fl(i) > 0.0); });
+    if (axes.text.empty()) continue;
     const char* sensor = gyro ? "gyro" : "accel";
-    q[sensor]["correlated_excess"]["at_bound_axes"] = axes;
-    q["notes"].push_back(std::string(kExcessBoundNote) + sensor + " " + list +
+    q[sensor]["correlated_excess"]["at_bound_axes"] = axes.names;
+    q["notes"].push_back(std::string(kExcessBoundNote) + sensor + " " + axes.text +
                          ": the static segments' flicker excess came out <= 0 there (not resolved from "
                          "the white noise over so few segments), so its 1-sigma upper bound is taken "
                          "(correlated_excess.variance_sigma): those axes' 1-sigma cover a flicker up to "
@@ -397,19 +411,14 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   // prints it).
   for (const bool gyro : {true, false}) {
     const SensorRows& rows = gyro ? grows : arows;
-    json axes = json::array();
-    std::string list;
-    for (int i = 0; i < 3; ++i) {
-      if (sigma_has_flicker(rows[std::size_t(i)])) continue;
-      (gyro ? res.gyro_no_flicker : res.accel_no_flicker)[std::size_t(i)] = true;
-      axes.push_back(std::string(1, "xyz"[i]));
-      list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
-    }
-    if (axes.empty()) continue;
+    std::array<bool, 3>& no_flicker = gyro ? res.gyro_no_flicker : res.accel_no_flicker;
+    for (std::size_t i = 0; i < 3; ++i) no_flicker[i] = !sigma_has_flicker(rows[i]);
+    const AxisList axes = axes_where([&](int i) { return no_flicker[std::size_t(i)]; });
+    if (axes.text.empty()) continue;
     const char* sensor = gyro ? "gyro" : "accel";
-    q[sensor]["sigma"]["no_flicker_axes"] = axes;
+    q[sensor]["sigma"]["no_flicker_axes"] = axes.names;
     q["notes"].push_back(
-        std::string(kNoFlickerNote) + sensor + " " + list +
+        std::string(kNoFlickerNote) + sensor + " " + axes.text +
         ": the static segments' flicker excess came out <= 0 there with no spread to bound it (fewer "
         "than two static segments, or no noise), so those output axes' bias, scale and cross-axis "
         "1-sigma leave the flicker out "
@@ -421,17 +430,17 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
   // misfit_p): named in a note that calibrate_recordings prints as a warning.
   for (const bool gyro : {true, false}) {
     const FitQuality& fq = gyro ? res.gyro_quality : res.accel_quality;
-    std::string list, ratios;
-    for (int i = 0; i < 3; ++i) {
-      if (!(fq.misfit_p(i) < kMisfitP && fq.misfit_ratio(i) > kMisfitRatio)) continue;
+    std::string ratios;
+    const AxisList axes = axes_where([&](int i) {
+      if (!(fq.misfit_p(i) < kMisfitP && fq.misfit_ratio(i) > kMisfitRatio)) return false;
       char r[32];
       std::snprintf(r, sizeof r, "%.3g", fq.misfit_ratio(i));
-      list += std::string(list.empty() ? "" : ", ") + "xyz"[i];
       ratios += std::string(ratios.empty() ? "" : ", ") + r;
-    }
-    if (list.empty()) continue;
+      return true;
+    });
+    if (axes.text.empty()) continue;
     const char* sensor = gyro ? "gyro" : "accel";
-    q["notes"].push_back(std::string(kMisfitNote) + sensor + " " + list +
+    q["notes"].push_back(std::string(kMisfitNote) + sensor + " " + axes.text +
                          ": the pose means miss the best linear fit M x + b by " + ratios +
                          " x their noise (sqrt(chi2 / (poses - 4)), chi-square p < 0.001, quality." + sensor +
                          ".misfit_ratio): a systematic error the 1-sigma figures do not cover (poses off "

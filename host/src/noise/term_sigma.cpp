@@ -137,6 +137,8 @@ std::optional<NoiseTermSigmas> noise_term_sigmas(const NoiseFit& fit) {
       take(fit.band_b[k], fit.band_deviance[k]);
     // Half the spread; where no end was taken but ends are allowed, B's distance to the highest B
     // they give, one-sided (term_sigma.hpp).
+    s.bias_instability.band_lo = lo;
+    s.bias_instability.band_hi = hi;
     const double half = (hi - lo) / 2.0;
     s.bias_instability.sigma_band = t.flicker_band_end > 0.0 ? half : std::max(half, hi - t.bias_instability);
     s.bias_instability.sigma = std::hypot(s.bias_instability.sigma_fit, s.bias_instability.sigma_band);

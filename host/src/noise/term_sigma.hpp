@@ -46,6 +46,7 @@ struct TermSigma {
   double sigma_band = 0.0;  // B only: half the spread of B over the band ends the curve allows (no end
                             // taken: at least the distance to the highest)
   double bound = 0.0;       // pinned term: the 1-sigma upper bound (0 when fitted, or none)
+  double band_lo = 0.0, band_hi = 0.0;  // B only: the lowest / highest B over the allowed ends (u; 0: none)
 };
 
 struct NoiseTermSigmas {
