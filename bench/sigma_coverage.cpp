@@ -45,6 +45,9 @@
 //                                    level c against the simulator's floor, F_s, and the error about
 //                                    the mean bias over the session after the rest, the prior's
 //                                    reference)
+//                                    [--mp-synth] (also the multi-position accel fit alone on the
+//                                    detected poses' exact means plus white noise of variance N^2 rate /
+//                                    n: the fit's own covariance, without the detector or correlated noise)
 //                                    [--off white|flicker|walk|quantisation] (that noise term zeroed)
 //                                    [--b-dump FILE] (per allan record: preset sensor axis B_true B_fit
 //                                    sigma_fit sigma_band B_lo B_hi band_end unbanded_B end_upper)
@@ -58,6 +61,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,6 +69,7 @@
 #include "calib/calibrate.hpp"
 #include "calib/ferraris.hpp"
 #include "calib/multi_position.hpp"
+#include "calib/multi_position_accel.hpp"
 #include "io/errors.hpp"
 #include "noise/edf.hpp"
 #include "noise/noise_fit.hpp"
@@ -95,6 +100,7 @@ double g_band_from_allan_h =
 std::size_t g_band_from_allan_runs[2] = {0, 0}, g_band_from_allan_given[2] = {0, 0};  // gyro, accel
 bool g_err_diag = false;          // --err-diag: per group the errors' mean and sd beside the median sigma
 bool g_mp_diag = false;           // --mp-diag: per seed the multi-position gyro noise means (diagnostics)
+bool g_mp_synth = false;          // --mp-synth: the accel fit alone on exact pose means + white noise
 double g_init_s = 0.0;            // --init-s S: the multi-position initial static period, s (0: its default)
 double g_ferraris_allan_h = 0.0;  // --ferraris-allan H: ferraris also with an H-hour allan fit's floors
 
@@ -346,7 +352,26 @@ void multi_position(const std::string& preset, const sim::ImuSpec& spec, std::ui
   const std::string p = preset + " | multi-position";
   collect(p + " | gyro", r.gyro, spec.gyro.matrix() * q, spec.gyro.bias);
   collect(p + " | accel", r.accel, u.inverse(), spec.accel.bias);
-  (void)white;      // its sigmas are residual-scaled (no white-only variant)
+  (void)white;       // its sigmas are residual-scaled (no white-only variant)
+  if (g_mp_synth) {  // the accel fit alone: each pose mean M f + b + white noise of variance N^2 rate / n
+    std::mt19937_64 gen(seed * 7919 + 1);
+    std::normal_distribution<double> nd;
+    const double per_sample = spec.accel.white_density * std::sqrt(spec.rate_hz);
+    std::vector<calib::StaticPose> ps = r.poses;
+    for (auto& pq : ps) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero();  // the pose's true specific force, |f| = g
+      for (std::size_t k = pq.begin; k < pq.end; ++k)
+        f += Eigen::Vector3d(rec.col("true_ax")[k], rec.col("true_ay")[k], rec.col("true_az")[k]);
+      f *= spec.gravity() / f.norm();
+      const double sd = per_sample / std::sqrt(double(pq.samples()));
+      pq.accel_mean =
+          spec.accel.matrix() * f + spec.accel.bias + sd * Eigen::Vector3d(nd(gen), nd(gen), nd(gen));
+    }
+    calib::AccelFit start;
+    if (calib::fit_accel(ps, spec.gravity(), start))
+      collect(p + " (synthetic means) | accel",
+              calib::fit_accel_with_sigma(ps, spec.gravity(), start).estimate, u.inverse(), spec.accel.bias);
+  }
   if (g_mp_diag) {  // the gyro noise e = y - (M w_true + b) averaged over the init period, the motions
     const Eigen::Matrix3d mg = spec.gyro.matrix();
     const std::size_t n = rec.rows();
@@ -647,6 +672,8 @@ int main(int argc, char** argv) {
       g_err_diag = true;
     } else if (s == "--mp-diag") {
       g_mp_diag = true;
+    } else if (s == "--mp-synth") {
+      g_mp_synth = true;
     } else if (s == "--by-flag") {
       g_by_flag = true;
     } else if (s == "--by-axis") {

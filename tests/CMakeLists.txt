@@ -59,6 +59,7 @@ set(IMUCAL_TEST_LINKS
   imucal_ferraris_ext_test           imucal::calib
   imutk_xsens_ext_test               imucal::calib
   input_formats_cli_test             nlohmann_json::nlohmann_json
+  lsq_band_at_bound_test             imucal::calib imucal::sim
   lsq_flicker_kernel_test            imucal::calib
   model_edf_test                     imucal::noise imucal::sim
   multi_position_common_offset_test  imucal::calib imucal::sim
