@@ -30,6 +30,7 @@ set(IMUCAL_TEST_LINKS
   avar_covariance_test               imucal::noise imucal::sim
   blob_format_freeze_test            imucal::runtime
   blob_test                          imucal::runtime
+  bench_mistakes_cli_test            imucal::model
   calib_ceres_test                   imucal::calib
   calib_errors_test                  imucal::calib
   calib_methods_test                 imucal::calib

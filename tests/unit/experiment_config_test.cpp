@@ -89,9 +89,11 @@ TEST_CASE("window means average runs of constant truth and drop the rest") {
   CHECK(c.at("gx")[2] == Approx(3.0));
   CHECK(c.at("true_gx")[2] == Approx(3.0));
   std::ifstream in(d / "out.csv");
-  std::string first;
+  std::string first, second;
   std::getline(in, first);
-  CHECK(first == "# rate_hz=200");
+  std::getline(in, second);
+  CHECK(first == "# rate_hz=50");  // the means' nominal rate: one per 4 samples of 200 Hz
+  CHECK(second == "# window_means_samples=4");
   fs::remove_all(d);
 }
 

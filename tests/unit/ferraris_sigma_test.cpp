@@ -191,7 +191,9 @@ TEST_CASE("ferraris with a latitude refuses a turn axis far from vertical", "[fe
   for (std::size_t k = last_down - 199; k <= last_down; ++k) label[k] = "rot_y";
   FerrarisOptions fo;
   fo.gravity = spec.gravity();
-  CHECK_NOTHROW(calibrate_ferraris(rec, sections_from_labels(rec), fo));  // the peer's form takes it
+  // The peer's form takes it and gives a y scale of ~0; the SI scale check refuses that.
+  CHECK_THROWS_WITH(calibrate_ferraris(rec, sections_from_labels(rec), fo),
+                    Catch::Contains("the gyro matrix diagonal is") && Catch::Contains("--rotation-deg"));
   fo.latitude_deg = spec.site.latitude_deg;
   CHECK_THROWS_WITH(calibrate_ferraris(rec, sections_from_labels(rec), fo),
                     Catch::Contains("the y_rot section's turn axis is 90 deg from vertical"));

@@ -1,5 +1,6 @@
 #include "calib/calibrate_recordings.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -208,6 +209,9 @@ CalibrateOutcome run_ferraris(const CalibrateRequest& req, const std::vector<Rec
               ? "the flicker level from the static sections (wide where white noise hides it: --noise-from "
                 "ALLAN.json takes it from a long static run)"
               : "the flicker level from --noise-from on the axes it gives one for (quality.noise)");
+  for (const auto& note : c.quality.value("notes", nlohmann::json::array()))
+    if (note.is_string() && note.get<std::string>().rfind(kFerrarisGapNote, 0) == 0)
+      appendf(s, "  note: %s\n", note.get<std::string>().c_str());
   appendf(s, "  -> %s\n", req.output.c_str());
   return out;
 }
@@ -389,6 +393,28 @@ CalibrateRequest with_allan_noise(const CalibrateRequest& req, const AllanNoise&
 
 }  // namespace
 
+// The gyro and the accel of one IMU share a right-handed body frame, so det M_g and det M_a have
+// the same sign (in counts too, unless one chip's axes are wired reversed). Opposite signs: most
+// often a turn recorded the other way round than its label or --rotation-deg says, whose
+// corrected rates would come out mirrored. Said on the console and in quality.notes.
+void warn_handedness(CalibrateOutcome& out) {
+  Calibration& c = out.calibration;
+  const double dg = c.gyro.matrix.determinant(), da = c.accel.matrix.determinant();
+  if (!(dg * da < 0.0)) return;
+  char b[640];
+  std::snprintf(b, sizeof b,
+                "%sdet M_g = %.4g, det M_a = %.4g: the gyro and accel axes come out of opposite "
+                "handedness, where one IMU's share a right-handed frame: most likely the turns went the "
+                "other way round than their labels (rot_<axis>_cw / _ccw) or --rotation-deg say "
+                "(ferraris: -360 is clockwise, 360 counter-clockwise), and corrected rates would come out "
+                "mirrored; if one sensor's axes really are wired reversed, this is expected",
+                kHandednessNote, dg, da);
+  if (!c.quality.is_object()) c.quality = nlohmann::json::object();
+  if (!c.quality.contains("notes")) c.quality["notes"] = nlohmann::json::array();
+  c.quality["notes"].push_back(b);
+  appendf(out.summary, "  warning: %s\n", b);
+}
+
 CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
   if (req.format != "imutk" && req.inputs.empty()) {
     throw InputError("calibrate: needs -i FILE (--format " + req.format + ")");
@@ -412,7 +438,11 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
         "lsq and ferraris (the " +
         req.method + " sigmas do not take it)");
   }
-  if (req.method == "holds") return run_holds(req);
+  if (req.method == "holds") {
+    CalibrateOutcome out = run_holds(req);
+    warn_handedness(out);
+    return out;
+  }
   if (!req.accel_from.empty()) throw InputError("calibrate: --accel-from applies to --method holds only");
   if (req.temp_degree != 0 && req.method != "lsq")
     throw InputError("calibrate: --temp-degree needs --method lsq or holds");
@@ -426,6 +456,7 @@ CalibrateOutcome calibrate_recordings(const CalibrateRequest& req) {
                                                       : run_classical(r, recs);
   out.summary += noise_note;
   carry_ranges(r, recs.front(), out);
+  warn_handedness(out);
   return out;
 }
 

@@ -62,7 +62,12 @@ struct CalibrateOutcome {
   std::string summary;      // the lines to print once it is written
 };
 
+// The prefix of the warning (console and quality.notes) when det M_g and det M_a have opposite
+// signs: the gyro and accel axes of opposite handedness, most often a turn's direction mislabelled.
+inline constexpr const char* kHandednessNote = "opposite handedness: ";
+
 // Throws InputError (one line naming the file) on unreadable input or a failed calibration.
+// Every method's result is checked for opposite handedness (kHandednessNote).
 CalibrateOutcome calibrate_recordings(const CalibrateRequest& req);
 
 }  // namespace imucal::host::calib

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "calib/ferraris_closed_form.hpp"
@@ -11,6 +12,7 @@
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/units.hpp"
 
 namespace imucal::host::calib {
 namespace {
@@ -38,6 +40,81 @@ std::string advice(const std::string& name) {
       {"x_rot", "add a full turn about X"}, {"y_rot", "add a full turn about Y"},
       {"z_rot", "add a full turn about Z"}};
   return a.at(name);
+}
+
+// A rotation section's samples weighted by the time each stands for (trapezoid: half the step to
+// either neighbour, half a nominal period T outward at the ends), so that a gap in t (dropped
+// samples) is bridged by the samples either side instead of shortening the turn. missing = 0 (every
+// step at most 1.5 T): equal weights, the plain mean and D = n T are used instead.
+struct TurnWeights {
+  std::vector<double> weight;
+  double duration = 0.0;    // s, the weights' sum: t_last - t_first + T
+  std::size_t missing = 0;  // samples the steps above 1.5 T would hold, round(step / T) - 1 summed
+  std::size_t gaps = 0;
+  double longest_s = 0.0;
+};
+
+TurnWeights turn_weights(const std::vector<double>& t, std::size_t b, std::size_t e, double period) {
+  TurnWeights w;
+  for (std::size_t k = b + 1; k < e; ++k) {
+    const double step = t[k] - t[k - 1];
+    if (step > 1.5 * period) {
+      w.missing += static_cast<std::size_t>(std::llround(step / period)) - 1;
+      ++w.gaps;
+      w.longest_s = std::max(w.longest_s, step);
+    }
+  }
+  if (w.missing == 0) return w;
+  w.weight.resize(e - b);
+  for (std::size_t k = b; k < e; ++k) {
+    const double before = k == b ? period : t[k] - t[k - 1];
+    const double after = k + 1 == e ? period : t[k + 1] - t[k];
+    w.weight[k - b] = (before + after) / 2.0;
+    w.duration += w.weight[k - b];
+  }
+  return w;
+}
+
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+// In SI every scale is within a few % of 1: a diagonal outside [0.5, 2] is a unit mistake (g-scaled
+// accel ~0.102, deg/s gyro ~57.3) or wrong labels / --gravity / --rotation-deg (ferraris.hpp).
+void check_si_scale(const Recording& rec, const FerrarisParams& p) {
+  const auto diag = [](const Eigen::Matrix3d& m) {
+    return short_number(m(0, 0)) + " " + short_number(m(1, 1)) + " " + short_number(m(2, 2));
+  };
+  const auto implausible = [](const Eigen::Matrix3d& m, double& typical) {
+    bool bad = false;
+    typical = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::abs(m(i, i));
+      bad = bad || !(d >= 0.5 && d <= 2.0);
+      typical += d / 3.0;
+    }
+    return bad;
+  };
+  double typical = 0.0;
+  if (rec.metadata_or("accel_units", "m/s2") == "m/s2" && implausible(p.accel_matrix, typical)) {
+    const bool in_g = std::abs(typical * kStandardGravity - 1.0) < 0.2;
+    throw InputError(
+        rec.source + ": ferraris: the accel matrix diagonal is " + diag(p.accel_matrix) +
+        " where an accel in m/s2 gives ~1 (a real sensor's scale is within a few %): " +
+        (in_g ? "the file's accel reads g, not m/s2: give --accel-units g"
+              : "check the accel units (--accel-units), the static sections' labels and --gravity"));
+  }
+  if (rec.metadata_or("gyro_units", "rad/s") == "rad/s" && implausible(p.gyro_matrix, typical)) {
+    const bool in_deg = std::abs(typical * M_PI / 180.0 - 1.0) < 0.2;
+    throw InputError(
+        rec.source + ": ferraris: the gyro matrix diagonal is " + diag(p.gyro_matrix) +
+        " where a gyro in rad/s gives ~1 (a real sensor's scale is within a few %): " +
+        (in_deg ? "the file's gyro reads deg/s, not rad/s (180 / pi = 57.3): give --gyro-units deg/s"
+                : "check the gyro units (--gyro-units), the rotation sections and --rotation-deg "
+                  "(the angle each turns, deg)"));
+  }
 }
 
 }  // namespace
@@ -128,16 +205,30 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
   const std::vector<double>& t = rec.col("t");
   FerrarisSections fs;
   std::array<std::pair<std::size_t, std::size_t>, 6> static_rows;
+  std::string gap_note;
   for (int j = 0; j < kFerrarisSections; ++j) {
     const auto [b, e] = sec.at(j < 6 ? kStatic[j] : kRot[j - 6]);
+    const TurnWeights tw = j < 6 ? TurnWeights{} : turn_weights(t, b, e, 1.0 / rate);
     for (int c = 0; c < 6; ++c) {
+      const std::vector<double>& x = *channels[static_cast<std::size_t>(c)];
       double sum = 0.0;
-      for (std::size_t k = b; k < e; ++k) sum += (*channels[static_cast<std::size_t>(c)])[k];
-      fs.mean(c, j) = sum / double(e - b);
+      if (tw.missing == 0) {
+        for (std::size_t k = b; k < e; ++k) sum += x[k];
+        fs.mean(c, j) = sum / double(e - b);
+      } else {  // bridged gaps: each sample weighted by the time it stands for
+        for (std::size_t k = b; k < e; ++k) sum += tw.weight[k - b] * x[k];
+        fs.mean(c, j) = sum / tw.duration;
+      }
     }
     fs.samples[static_cast<std::size_t>(j)] = double(e - b);
     fs.t_start[static_cast<std::size_t>(j)] = t[b] - t.front();
     fs.t_end[static_cast<std::size_t>(j)] = t[e - 1] - t.front() + 1.0 / rate;  // n samples span n / rate
+    if (tw.missing > 0) {
+      fs.duration[static_cast<std::size_t>(j)] = tw.duration;
+      gap_note += std::string(gap_note.empty() ? "" : "; ") + kRot[j - 6] + ": " +
+                  std::to_string(tw.missing) + " samples missing over " + std::to_string(tw.gaps) +
+                  " gaps, the longest " + short_number(tw.longest_s) + " s";
+    }
     if (j < 6) static_rows[static_cast<std::size_t>(j)] = {b, e};
   }
   bool singular = false;
@@ -155,6 +246,7 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     }
     p = ferraris_without_earth_rate(fs, rate, opt.gravity, opt.rotation_rad, *opt.latitude_deg, rec.source);
   }
+  check_si_scale(rec, p);
   Calibration cal;
   cal.accel.matrix = p.accel_matrix;
   cal.accel.bias = p.accel_bias;
@@ -291,6 +383,13 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
       "white_variance per sample, flicker_c (a static section mean's excess) and its 1-sigma: the "
       "channel's units^2; random_walk: units/sqrt(s)";
   q["notes"] = json::array({"peer mapping: M_a = K_a R_a, M_g = K_g R_g (per rad/s), G = K_ga"});
+  if (!gap_note.empty()) {
+    q["notes"].push_back(std::string(kFerrarisGapNote) + gap_note +
+                         " (t steps above 1.5 sample periods: dropped samples): each turn integrated over "
+                         "its t span, every sample weighted by the time it stands for (trapezoid), not n / "
+                         "rate; a gap inside a fast part of the turn leaves an error the 1-sigma does not "
+                         "cover: re-record it if the gaps are long");
+  }
   cal.quality = q;
   return cal;
 }

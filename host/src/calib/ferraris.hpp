@@ -10,6 +10,12 @@
 //   rotation sections a_rot (a known angle theta about axis a, rad; e.g. -2 pi):
 //            W_:,a = (1 / rate) sum_k (y_k - b_g - G f_k),  f_k = M_a^-1 (u_k - b_a)
 //            M_g = W / theta                           (= K_g R_g of the peer)
+//            A rotation whose t steps by more than 1.5 periods (dropped samples) is integrated
+//            over t instead: sum_k w_k (y_k - b_g - G f_k), w_k the time sample k stands for
+//            (trapezoid), and said in a note (kFerrarisGapNote). The rate only sets T = 1 / rate.
+// Plausibility (InputError): in SI (accel m/s2, gyro rad/s) every diagonal of M_a and M_g must lie
+// in [0.5, 2] (a real sensor's scale error is a few %): a g-scaled accel gives ~0.102, a deg/s gyro
+// ~57.3 (180 / pi), and the message names --accel-units / --gyro-units.
 // measured gyro = M_g w + G f + b_g, accel = M_a f + b_a, in the recording's units (counts: M per
 // rad/s or per m/s^2). Section names: x_p x_a y_p y_a z_p z_a x_rot y_rot z_rot (the peer's) or
 // x_up x_down ... and rot_x... (ours).
@@ -54,6 +60,9 @@ struct FerrarisOptions {
   Eigen::Vector3d accel_flicker_floor = Eigen::Vector3d::Zero(),
                   accel_flicker_floor_sigma = Eigen::Vector3d::Zero();
 };
+
+// The prefix of the quality note naming the rotations integrated over gaps in t (calibrate prints it).
+inline constexpr const char* kFerrarisGapNote = "turn with gaps in t: ";
 
 // InputError naming the file and the missing sections ("no y_a section: add a pose with -Y up").
 Calibration calibrate_ferraris(const Recording& rec, const Sections& sections, const FerrarisOptions& opt);

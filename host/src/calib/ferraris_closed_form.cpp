@@ -34,7 +34,8 @@ FerrarisParams ferraris_closed_form(const FerrarisSections& s, double rate_hz, d
   for (int ax = 0; ax < 3; ++ax) {
     const int j = 6 + ax;
     const Eigen::Vector3d f = ainv * (s.mean.block<3, 1>(0, j) - p.accel_bias);
-    w.col(ax) = (s.samples[j] / rate_hz) * (s.mean.block<3, 1>(3, j) - p.gyro_bias - p.g_sensitivity * f);
+    w.col(ax) =
+        section_duration(s, j, rate_hz) * (s.mean.block<3, 1>(3, j) - p.gyro_bias - p.g_sensitivity * f);
   }
   p.gyro_matrix = w / rotation_rad;
   return p;

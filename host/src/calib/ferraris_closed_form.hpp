@@ -6,14 +6,18 @@
 //   b_a,i   = (U_p + U_a)_ii / 2
 //   b_g     = sum_j n_j V_j / sum_j n_j            over the six static sections (V: gyro means)
 //   G       = (V_p - V_a) / (2 g)
-//   W_:,a   = (n_rot / rate) (ybar - b_g - G M_a^-1 (ubar - b_a))   (the per-sample sum of the
-//             gyro over the rotation, f_k = M_a^-1 (u_k - b_a), is n times its value at the means)
+//   W_:,a   = D_rot (ybar - b_g - G M_a^-1 (ubar - b_a))   (the integral of the gyro over the
+//             rotation, f_k = M_a^-1 (u_k - b_a), is D times its value at the means)
+//             D_rot the rotation's duration: `duration` when set (> 0), else n_rot / rate; a
+//             rotation with gaps in t has time-weighted means (trapezoid weights) and D the weights'
+//             sum (calib/ferraris.cpp)
 //   M_g     = W / theta
 // Units: the recording's (m/s^2 or counts, rad/s or counts), g m/s^2, rate Hz, theta rad.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 
 namespace imucal::host::calib {
 
@@ -24,7 +28,14 @@ struct FerrarisSections {
   Eigen::Matrix<double, 6, kFerrarisSections> mean = Eigen::Matrix<double, 6, kFerrarisSections>::Zero();
   std::array<double, kFerrarisSections> samples{};           // n_j
   std::array<double, kFerrarisSections> t_start{}, t_end{};  // s from the recording's first sample
+  std::array<double, kFerrarisSections> duration{};          // s the section spans (0: n / rate)
 };
+
+// D of section j: its duration when set, else n_j / rate, s.
+inline double section_duration(const FerrarisSections& s, int j, double rate_hz) {
+  const auto k = static_cast<std::size_t>(j);
+  return s.duration[k] > 0.0 ? s.duration[k] : s.samples[k] / rate_hz;
+}
 
 struct FerrarisParams {
   Eigen::Matrix3d accel_matrix, g_sensitivity, gyro_matrix;

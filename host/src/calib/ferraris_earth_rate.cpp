@@ -27,7 +27,7 @@ FerrarisParams ferraris_without_earth_rate(FerrarisSections s, double rate_hz, d
           " deg from vertical, so its Earth rate depends on the unknown heading: drop --latitude "
           "(the Earth's rate is then ignored, as the peer does) or turn about a vertical axis");
     }
-    turn(ax) = rotation_rad + (along > 0 ? 1.0 : -1.0) * omega_v * s.samples[std::size_t(j)] / rate_hz;
+    turn(ax) = rotation_rad + (along > 0 ? 1.0 : -1.0) * omega_v * section_duration(s, j, rate_hz);
   }
   const FerrarisSections measured = s;
   for (int pass = 0; pass < 2; ++pass) {

@@ -27,7 +27,7 @@ namespace {
 
 struct AlignArgs {
   std::string input, reference, output, json;
-  std::string reference_format = "csv", reference_time_unit = "s", time_unit = "s", axis, frame = "same";
+  std::string reference_format = "csv", reference_time_unit = "s", axis, frame = "same";
   std::vector<std::string> reference_columns;
   double offset_guess = 0.0, max_offset = 0.0, skew_ppm = 0.0, latitude = 0.0;
   double smooth = 0.0;
@@ -49,10 +49,6 @@ void run_align(AlignArgs& a) {
   ro.need_sensors = false;  // a gyro-only IMU recording is enough to align
   Recording imu = readers::read_recording(a.in.format, a.input, ro);
   imu.require({kTimeColumn, kGyroColumns[0], kGyroColumns[1], kGyroColumns[2]});
-  if (a.time_unit != "s") {
-    const double k = seconds_per(a.time_unit);
-    for (double& v : imu.col(kTimeColumn)) v *= k;
-  }
   align::ReferenceOptions ref_opt;
   ref_opt.format = a.reference_format;
   ref_opt.column_names = a.reference_columns;
@@ -119,8 +115,6 @@ void register_align(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--reference-time-unit", a->reference_time_unit,
                   "unit of the reference's t: s (default) | ms | us | ns")
-      ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
-  cmd->add_option("--time-unit", a->time_unit, "unit of the IMU's t column: s (default) | ms | us | ns")
       ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
   cmd->add_option("--axis", a->axis,
                   "angle reference: the IMU body axis the table turns about, pointing up (x|y|z|-x|-y|-z)");

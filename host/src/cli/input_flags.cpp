@@ -55,6 +55,11 @@ void add_input_flags(CLI::App* cmd, InputFlags& f, const std::string& rate_help)
                       "columns), comma separated, '-' skips one (default by count: 1 value,\n"
                       "6 gx..az, 7 t,gx..az; a structured .npy: its field names)")
           ->delimiter(',');
+  f.time_unit_opt =
+      cmd->add_option("--time-unit", f.time_unit,
+                      "unit of the file's t column: s (default) | ms | us | ns (converted to s;\n"
+                      "a t stepping by 0.5 or more is refused as likely ms unless this is given)")
+          ->check(CLI::IsMember({"s", "ms", "us", "ns"}));
 }
 
 readers::ReadOptions read_options(const InputFlags& f) {
@@ -67,6 +72,8 @@ readers::ReadOptions read_options(const InputFlags& f) {
   o.acc_path = f.acc;
   o.gyro_path = f.gyro;
   o.column_names = f.column_names;
+  o.time_scale = f.time_unit == "ms" ? 1e-3 : f.time_unit == "us" ? 1e-6 : f.time_unit == "ns" ? 1e-9 : 1.0;
+  o.time_unit_given = f.time_unit_opt && f.time_unit_opt->count() > 0;
   const std::string cmd = f.command;
   o.warn = [cmd](const std::string& m) { print_read_warning(cmd, m); };
   return o;

@@ -5,6 +5,7 @@
 //   --rate HZ   --gyro-units rad/s|deg/s|counts   --accel-units m/s2|g|counts
 //   --gyro-counts-per-deg-s N   --accel-counts-per-g N   (nominal sensitivity: counts -> SI)
 //   --column-names a,b,...      (column / npy formats: the fields' names, '-' skips one)
+//   --time-unit s|ms|us|ns      (the file's t column; given, the slow-rate check below is off)
 // Reader warnings (dropped samples, gaps in t) go to stderr as "imucal CMD: warning: ...".
 #pragma once
 
@@ -28,9 +29,10 @@ struct InputFlags {
   std::string gyro_units, accel_units;  // "": the format's default
   double gyro_counts_per_deg_s = 0.0, accel_counts_per_g = 0.0;
   std::vector<std::string> column_names;
+  std::string time_unit = "s";
   CLI::Option *format_opt = nullptr, *rate_opt = nullptr, *gyro_units_opt = nullptr,
               *accel_units_opt = nullptr, *gyro_scale_opt = nullptr, *accel_scale_opt = nullptr,
-              *acc_opt = nullptr, *gyro_opt = nullptr, *column_names_opt = nullptr;
+              *acc_opt = nullptr, *gyro_opt = nullptr, *column_names_opt = nullptr, *time_unit_opt = nullptr;
 
   // Whether any of the flags was given (train: they override the config's data keys).
   bool format_given() const;

@@ -9,6 +9,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
+#include "io/recording.hpp"
 
 namespace imucal::host::experiment {
 
@@ -89,7 +90,15 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
     ++ln;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    if (line[0] == '#') {
+    if (line[0] == '#') {  // metadata kept; the rate becomes the means' (one per w samples)
+      const std::string key = "# rate_hz=";
+      if (line.rfind(key, 0) == 0) {
+        double r = 0.0;
+        if (parse(line.substr(key.size()), r) && r > 0.0) {
+          out << key << format_number(r / double(w)) << '\n' << "# window_means_samples=" << w << '\n';
+          continue;
+        }
+      }
       out << line << '\n';
       continue;
     }

@@ -148,6 +148,8 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
   int ig[3], ia[3], ipart = -1, isamp = -1;
   std::unique_ptr<RecordingBuilder> b;
   std::size_t row = 0;
+  double ticks = 0.0, last_count = 0.0;  // t = ticks / rate
+  std::string last_part;
   while (src.next(line)) {
     const std::string_view t = trim_view(line);
     if (skip_line(t)) continue;
@@ -168,9 +170,18 @@ Recording read_imucal(const std::string& path, std::optional<double> rate_hz, co
       g[i] = parse_number(src, f[ig[i]], h.names[ig[i]], ig[i]);
       a[i] = parse_number(src, f[ia[i]], h.names[ia[i]], ia[i]);
     }
-    if (isamp >= 0) parse_number(src, f[isamp], h.names[isamp], isamp);  // checked, not used (see header)
-    b->add(double(row) / rate, g, a, src.line_number(), src.here(), 0.0,
-           ipart >= 0 ? f[ipart] : std::string_view{});
+    // t: +1 / rate a row, or + (counter step) / rate where the counter steps forward within one
+    // section (rows dropped there); a new section, or a counter going back, starts 1 / rate on.
+    const std::string_view part = ipart >= 0 ? f[ipart] : std::string_view{};
+    double step = 1.0;
+    if (isamp >= 0) {
+      const double c = parse_number(src, f[isamp], h.names[isamp], isamp);
+      if (row > 0 && part == last_part && c - last_count >= 1.0) step = c - last_count;
+      last_count = c;
+    }
+    if (row > 0) ticks += step;
+    last_part.assign(part);
+    b->add(ticks / rate, g, a, src.line_number(), src.here(), 0.0, part);
     ++row;
   }
   if (!b) throw InputError(path + ": no header row (empty file?)");

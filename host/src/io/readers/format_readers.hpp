@@ -4,9 +4,12 @@
 //   imutk   two files `t x y z` (blank-separated; MATLAB save -ascii), accel and gyro sharing
 //           their timestamps row by row. Default units: counts (imu_tk's data are raw ADC counts).
 //   imucal  header with acc_x..acc_z, gyr_x..gyr_z (any order), optional `part` (section label,
-//           becomes `label`) and `samples` / `n_samples` (checked as numbers; not time: the peer's
-//           annotated sessions list sections out of recording order); t = row / rate (rate
-//           required). Default units: counts.
+//           becomes `label`) and `samples` / `n_samples` (a sample counter; not the time itself:
+//           the peer's annotated sessions list sections out of recording order); t advances by
+//           1 / rate a row, by (counter step) / rate where the counter steps forward by more than
+//           one within a section (rows dropped there: a gap in t, which the readers' time base
+//           reports and ferraris bridges), and 1 / rate at a new section or where the counter
+//           goes back (rate required). Default units: counts.
 //   cuyo    rows `key,value` (Fs, Logging Type, Initialization time, Waiting time) then the header
 //           ax,ay,az,gx,gy,gz; t = row / Fs. Metadata init_static_s, pose_wait_s. Default: counts.
 //   xsens   MT Manager ASCII export: `//` comment lines ("Update Rate: 100.0Hz"), a header naming

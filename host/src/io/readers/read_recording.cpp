@@ -1,7 +1,10 @@
 #include "io/readers/read_recording.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
+#include <cstdlib>
 
 #include "io/channels.hpp"
 #include "io/errors.hpp"
@@ -116,6 +119,32 @@ Recording read_text_table(const std::string& format, const std::string& path, co
   return r;
 }
 
+// An IMU's t (a recording with gyro or accel columns) stepping by 0.5 or more (2 Hz or less; the median step,
+// so dropped samples do not count): most likely milliseconds (or us, ns) read as seconds, which would scale
+// every rate-based quantity by 1000. Refused, naming --time-unit (given, even as s, it is not checked),
+// unless the file's rate_hz metadata states that slow rate, or its window_means_samples metadata says it
+// holds window means (imucal experiment's, experiment/csv_columns.hpp).
+void refuse_slow_time(const Recording& r) {
+  const std::vector<double>& t = r.col(kTimeColumn);
+  if (t.size() < 3) return;
+  std::vector<double> d(t.size() - 1);
+  for (std::size_t i = 1; i < t.size(); ++i) d[i - 1] = t[i] - t[i - 1];
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+  const double step = d[d.size() / 2];
+  if (!(step >= 0.5)) return;
+  if (r.metadata.count("window_means_samples")) return;     // a file of window means says so
+  const std::string stated = r.metadata_or("rate_hz", "");  // a slow rate the file states is meant
+  char* end = nullptr;
+  const double rate = stated.empty() ? 0.0 : std::strtod(stated.c_str(), &end);
+  if (rate > 0.0 && std::abs(step * rate - 1.0) <= kRateAgreement) return;
+  char b[200];
+  std::snprintf(b, sizeof b, "column t steps by %.4g (the median step) = %.4g Hz if it is in seconds, ", step,
+                1.0 / step);
+  const char* unit = step >= 5e5 ? "ns" : step >= 500.0 ? "us" : "ms";
+  throw InputError(r.source + ": " + b + "slow for an IMU: is t in " + unit + "? give --time-unit " + unit +
+                   " (or --time-unit s if it really is seconds)");
+}
+
 }  // namespace
 
 std::vector<std::string> format_names() {
@@ -142,6 +171,12 @@ Recording read_recording(const std::string& format, const std::string& path, con
   else
     throw InputError("unknown --format '" + format + "' (expected " + format_names_text() + ")");
   apply_nominal_scale(r, u);
+  const bool file_time = r.has(kTimeColumn);
+  if (file_time && opt.time_scale != 1.0)
+    for (double& v : r.col(kTimeColumn)) v *= opt.time_scale;
+  bool imu = false;  // IMU columns (not a clock's `value`): the slow-t check applies
+  for (int i = 0; i < 3; ++i) imu = imu || r.has(kGyroColumns[i]) || r.has(kAccelColumns[i]);
+  if (file_time && imu && !opt.time_unit_given) refuse_slow_time(r);
   if (r.has(kTimeColumn) || r.has(kCounterColumn) || opt.rate_hz || opt.need_sensors)
     settle_time_base(r, opt.rate_hz, opt.warn, opt.make_time);
   return r;

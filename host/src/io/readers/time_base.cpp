@@ -120,6 +120,17 @@ TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
   if (rate) rec.metadata["rate_hz"] = format_number(*rate);
   const std::vector<double>& t = rec.col(kTimeColumn);
   r.period_s = rate ? 1.0 / *rate : median_step(t);
+  if (rate_hz && r.time_source == "t" && n > 2) {  // --rate beside the file's own t: they must agree
+    const double step = median_step(t);
+    if (!(std::abs(step * *rate_hz - 1.0) <= kRateAgreement)) {
+      char b[256];
+      std::snprintf(b, sizeof b,
+                    ": --rate %.6g Hz disagrees with the file's t column (median step %.6g s = %.6g Hz); "
+                    "t is the file's own clock: drop --rate, or correct t",
+                    *rate_hz, step, 1.0 / step);
+      throw InputError(rec.source + b);
+    }
+  }
   const double T = r.period_s;
   if (r.time_source == "t" && T > 0.0) {
     for (std::size_t i = 1; i < n; ++i) {

@@ -9,6 +9,7 @@
 // nominal periods T (T = 1 / rate when the rate is known, else the median step) is a gap of
 // round(step / T) - 1 samples. With both t and a counter, a row whose t step differs from
 // k T by more than T / 2 is a disagreement (reported; t is kept).
+// An explicit rate_hz beside the file's t is refused when the two differ (kRateAgreement).
 // Metadata set: time_source (counter | row: when t was made here), dropped_samples, dropped_gaps,
 // longest_gap_samples, first_gap_line (with a counter), time_gaps (when t has gaps), rate_hz when a rate was
 // given.
@@ -24,6 +25,9 @@
 namespace imucal::host::readers {
 
 inline constexpr const char* kCounterColumn = "counter";
+// An explicit rate (--rate) beside the file's t must match its median step within this fraction
+// (2 %: a crystal is off by 1e-4; a wrong --rate by a factor); else InputError naming both.
+inline constexpr double kRateAgreement = 0.02;
 
 struct TimeBaseReport {
   std::string time_source;             // t | counter | row
