@@ -92,8 +92,9 @@ TEST_CASE("ferraris bridges dropped samples in a turn, in the csv and in the pee
                        d / "truth.json" + "'",
                    d)
               .status == 0);
-  REQUIRE(cli::run("simulate --scenario ferraris --seed 11 --drop-fraction 0.1 -o '" + d / "drop.csv" + "'", d)
-              .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario ferraris --seed 11 --drop-fraction 0.1 -o '" + d / "drop.csv" + "'", d)
+          .status == 0);
   const Calibration truth = read_calibration(d / "truth.json");
   REQUIRE(cli::run("calibrate --method ferraris -i '" + d / "full.csv" + "' -o '" + d / "full.json" + "'", d)
               .status == 0);
@@ -108,16 +109,17 @@ TEST_CASE("ferraris bridges dropped samples in a turn, in the csv and in the pee
   CHECK(max_diag_error(drop, truth) < 2e-3);
   CHECK(has(r.out, "note: turn with gaps in t: x_rot: "));
   CHECK(has(drop.quality["notes"].dump(), "turn with gaps in t"));
-  CHECK_FALSE(has(cli::run("calibrate --method ferraris -i '" + d / "full.csv" + "' -o '" + d / "f2.json" + "'", d)
-                      .out,
-                  "gaps in t"));
+  CHECK_FALSE(has(
+      cli::run("calibrate --method ferraris -i '" + d / "full.csv" + "' -o '" + d / "f2.json" + "'", d).out,
+      "gaps in t"));
 
   // The peer's format: t from its `samples` counter within each section.
   to_peer_format(d / "drop.csv", d / "peer.csv");
-  const cli::Result p = cli::run("calibrate --method ferraris --format imucal --rate 200 --gyro-units rad/s "
-                                 "--accel-units m/s2 --gravity 9.808980817947601 -i '" +
-                                     d / "peer.csv" + "' -o '" + d / "peer.json" + "'",
-                                 d);
+  const cli::Result p = cli::run(
+      "calibrate --method ferraris --format imucal --rate 200 --gyro-units rad/s "
+      "--accel-units m/s2 --gravity 9.808980817947601 -i '" +
+          d / "peer.csv" + "' -o '" + d / "peer.json" + "'",
+      d);
   REQUIRE(p.status == 0);
   CHECK(max_diag_error(read_calibration(d / "peer.json"), truth) < 2e-3);
   CHECK(has(p.err, "gaps in t"));  // the reader says so too
@@ -127,22 +129,25 @@ TEST_CASE("ferraris bridges dropped samples in a turn, in the csv and in the pee
 TEST_CASE("a --rate that disagrees with the file's t is refused", "[cli][bench][rate]") {
   const cli::TempDir d;
   REQUIRE(cli::run("simulate --scenario ferraris --seed 11 -o '" + d / "f.csv" + "'", d).status == 0);
-  const cli::Result r =
-      cli::run("calibrate --method ferraris --rate 100 -i '" + d / "f.csv" + "' -o '" + d / "x.json" + "'", d);
+  const cli::Result r = cli::run(
+      "calibrate --method ferraris --rate 100 -i '" + d / "f.csv" + "' -o '" + d / "x.json" + "'", d);
   CHECK(r.status != 0);
   CHECK(has(r.err, "--rate 100 Hz disagrees with the file's t column (median step 0.005 s = 200 Hz)"));
   CHECK_FALSE(cli::exists(d / "x.json"));
-  CHECK(cli::run("calibrate --method ferraris --rate 200 -i '" + d / "f.csv" + "' -o '" + d / "y.json" + "'", d)
-            .status == 0);
+  CHECK(
+      cli::run("calibrate --method ferraris --rate 200 -i '" + d / "f.csv" + "' -o '" + d / "y.json" + "'", d)
+          .status == 0);
 }
 
 TEST_CASE("t in milliseconds is refused, naming --time-unit, which then gives the seconds answer",
           "[cli][bench][time]") {
   const cli::TempDir d;
-  REQUIRE(cli::run("simulate --scenario six-position --seed 3 --duration-scale 0.3 -o '" + d / "s.csv" + "'", d)
-              .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 3 --duration-scale 0.3 -o '" + d / "s.csv" + "'", d)
+          .status == 0);
   scale_column(d / "s.csv", d / "ms.csv", 0, 1000.0);  // t,gx,...: t in ms
-  cli::Result r = cli::run("calibrate --method six-position -i '" + d / "ms.csv" + "' -o '" + d / "x.json" + "'", d);
+  cli::Result r =
+      cli::run("calibrate --method six-position -i '" + d / "ms.csv" + "' -o '" + d / "x.json" + "'", d);
   CHECK(r.status != 0);
   CHECK(has(r.err, "column t steps by 5 (the median step) = 0.2 Hz if it is in seconds"));
   CHECK(has(r.err, "give --time-unit ms"));
@@ -162,7 +167,8 @@ TEST_CASE("t in milliseconds is refused, naming --time-unit, which then gives th
   CHECK(ms.rate_hz == Approx(200.0));
 }
 
-TEST_CASE("ferraris refuses a deg/s gyro or a g accel read as SI, naming the units flag", "[cli][bench][units]") {
+TEST_CASE("ferraris refuses a deg/s gyro or a g accel read as SI, naming the units flag",
+          "[cli][bench][units]") {
   const cli::TempDir d;
   REQUIRE(cli::run("simulate --scenario ferraris --seed 11 -o '" + d / "f.csv" + "'", d).status == 0);
   scale_column(d / "f.csv", d / "deg.csv", 1, 180.0 / M_PI, 3);  // t,gx,gy,gz,...: the gyro in deg/s
@@ -177,8 +183,9 @@ TEST_CASE("ferraris refuses a deg/s gyro or a g accel read as SI, naming the uni
   CHECK(r.status != 0);
   CHECK(has(r.err, "the accel matrix diagonal is 0.10"));
   CHECK(has(r.err, "give --accel-units g"));
-  REQUIRE(cli::run("calibrate --method ferraris -i '" + d / "f.csv" + "' -o '" + d / "si.json" + "'", d).status ==
-          0);
+  REQUIRE(
+      cli::run("calibrate --method ferraris -i '" + d / "f.csv" + "' -o '" + d / "si.json" + "'", d).status ==
+      0);
   REQUIRE(cli::run("calibrate --method ferraris --gyro-units deg/s -i '" + d / "deg.csv" + "' -o '" +
                        d / "deg.json" + "'",
                    d)
@@ -202,4 +209,81 @@ TEST_CASE("a turn given the wrong way round (opposite handedness) warns", "[cli]
   const Calibration c = read_calibration(d / "x.json");
   CHECK(c.gyro.matrix.determinant() < 0.0);
   CHECK(has(c.quality["notes"].dump(), "opposite handedness"));
+}
+
+TEST_CASE("several rates under one label are refused, and --rate-tolerance is not offered for them",
+          "[cli][bench][rates]") {
+  const cli::TempDir d;
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
+          .status == 0);
+  // Five levels about x, labelled rot_x_cw / rot_x_ccw by sign: 0.2 .. 1 rad/s under one label.
+  REQUIRE(
+      cli::run("simulate --scenario step-rates --up x --rates -1:1:11 --duration-scale 0.1 --seed 2 -o '" +
+                   d / "st.csv" + "'",
+               d)
+          .status == 0);
+  const std::string in = " -i '" + d / "six.csv" + "' -i '" + d / "st.csv" + "'";
+  cli::Result r = cli::run("calibrate --method lsq" + in + " -o '" + d / "x.json" + "'", d);
+  CHECK(r.status != 0);
+  CHECK(has(r.err, "is no sensor's: the labels rot_<axis>_cw / _ccw mean turns at the one rate reference"));
+  CHECK_FALSE(has(r.err, "--rate-tolerance"));
+  // Past the tolerance (the advice of old), the pooling of the levels is refused.
+  r = cli::run("calibrate --method lsq --rate-tolerance 0.96" + in + " -o '" + d / "x.json" + "'", d);
+  CHECK(r.status != 0);
+  CHECK(has(r.err, "segments of one label must turn at one rate"));
+  CHECK(has(r.err, "--method holds"));
+  CHECK_FALSE(cli::exists(d / "x.json"));
+}
+
+TEST_CASE("apply warns when the input looks like other units than the blob's", "[cli][bench][apply]") {
+  const cli::TempDir d;
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
+          .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario rate-test --seed 2 --duration-scale 0.2 -o '" + d / "rate.csv" + "'", d)
+          .status == 0);
+  REQUIRE(cli::run("simulate --scenario dynamic --seed 3 --duration-scale 0.1 -o '" + d / "dyn.csv" + "'", d)
+              .status == 0);
+  REQUIRE(cli::run("calibrate --method lsq -i '" + d / "six.csv" + "' -i '" + d / "rate.csv" + "' -o '" +
+                       d / "c.json" + "'",
+                   d)
+              .status == 0);
+  REQUIRE(cli::run("export -i '" + d / "c.json" + "' -o '" + d / "c.bin" + "'", d).status == 0);
+  scale_column(d / "dyn.csv", d / "g.csv", 4, 1.0 / 9.80665, 3);   // t,gx,gy,gz,ax,ay,az: accel in g
+  scale_column(d / "dyn.csv", d / "deg.csv", 1, 180.0 / M_PI, 3);  // gyro in deg/s
+  cli::Result r =
+      cli::run("apply -m '" + d / "c.bin" + "' -i '" + d / "dyn.csv" + "' -o '" + d / "o.csv" + "'", d);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(has(r.err, "warning"));
+  r = cli::run("apply -m '" + d / "c.bin" + "' -i '" + d / "g.csv" + "' -o '" + d / "o.csv" + "'", d);
+  REQUIRE(r.status == 0);  // a file may be so: said, not refused
+  CHECK(has(r.err, "warning: the corrected accel's median |a| is 1.0"));
+  CHECK(has(r.err, "--accel-units g"));
+  r = cli::run("apply -m '" + d / "c.bin" + "' -i '" + d / "deg.csv" + "' -o '" + d / "o.csv" + "'", d);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.err, "samples ("));
+  CHECK(has(r.err, "flagged (the status column"));
+  CHECK(has(r.err, "--gyro-units deg/s"));
+}
+
+TEST_CASE("a deg/s gyro on a rate table and a dead gyro axis are named as such", "[cli][bench][rates]") {
+  const cli::TempDir d;
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
+          .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario rate-test --seed 2 --duration-scale 0.2 -o '" + d / "rate.csv" + "'", d)
+          .status == 0);
+  scale_column(d / "rate.csv", d / "deg.csv", 1, 180.0 / M_PI, 3);
+  scale_column(d / "rate.csv", d / "dead.csv", 3, 0.0, 1);  // gz reads 0
+  cli::Result r =
+      cli::run("calibrate --method rate-test -i '" + d / "deg.csv" + "' -o '" + d / "x.json" + "'", d);
+  CHECK(r.status != 0);
+  CHECK(has(r.err, "the file's gyro reads deg/s, not rad/s? give --gyro-units deg/s"));
+  r = cli::run("calibrate --method rate-test -i '" + d / "dead.csv" + "' -o '" + d / "x.json" + "'", d);
+  CHECK(r.status != 0);
+  CHECK(has(r.err, "no turn on the gyro's z axis: a dead axis"));
+  CHECK_FALSE(cli::exists(d / "x.json"));
 }

@@ -19,6 +19,9 @@ struct ApplyFileResult {
   std::string input_summary;        // readers::describe_recording of the input
   std::vector<std::string> forced;  // pairing faults let through by `force` (to print as such)
   std::vector<std::string> notes;   // pairing checks that could not be made (blob_pairing.hpp)
+  // After the run: warnings that the input is likely in other units than the blob's (more than half
+  // the samples flagged; the corrected accel's median |a| outside 0.5 .. 2 g).
+  std::vector<std::string> notes_after;
 };
 
 // Throws InputError naming the file on a refused blob, an unreadable recording or a pairing fault

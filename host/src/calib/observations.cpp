@@ -54,7 +54,8 @@ bool adjacent_static_bias(const Segment& s, const std::vector<Segment>& segs, Ei
 
 // The true inputs of one segment (see the header).
 void segment_truth(const Segment& s, const std::vector<Segment>& segs, const Site& site, double rate_ref,
-                   double tol, Eigen::Vector3d& w, Eigen::Vector3d& f) {
+                   double tol, Eigen::Vector3d& w, Eigen::Vector3d& f, double& measured_rate) {
+  measured_rate = 0.0;
   const int a = s.label.axis;
   w.setZero();
   f.setZero();
@@ -80,6 +81,7 @@ void segment_truth(const Segment& s, const std::vector<Segment>& segs, const Sit
   const bool have_bias = adjacent_static_bias(s, segs, bias, from);
   const double raw = s.gyro_mean(a);
   const double rate = raw - bias(a);
+  measured_rate = rate;
   if (rate * s.label.sign <= 0 || std::abs(std::abs(rate) - rate_ref) > tol * rate_ref) {
     const double needed = std::abs(std::abs(rate) - rate_ref) / rate_ref;
     const double suggest = std::ceil(needed * 120.0) / 100.0;  // 20 % above what this segment needs
@@ -90,8 +92,20 @@ void segment_truth(const Segment& s, const std::vector<Segment>& segs, const Sit
                        "or after the rotation)";
     msg += ", not within " + fmt(100 * tol) + " % of the rate reference " + (s.label.sign > 0 ? "+" : "-") +
            fmt(rate_ref) + " rad/s: set --rate-ref to the table's rate";
-    if (rate * s.label.sign > 0 && suggest < 1.0) {
+    const double ratio = std::abs(rate) / rate_ref;
+    if (std::abs(ratio * M_PI / 180.0 - 1.0) < 0.1) {
+      msg += " (" + fmt(ratio) +
+             " x the reference: the file's gyro reads deg/s, not rad/s? give --gyro-units "
+             "deg/s)";
+    } else if (ratio < 0.01) {
+      msg += " (no turn on the gyro's " + std::string(1, char('x' + a)) +
+             " axis: a dead axis, or the turn was about another one: check the label and the gyro column)";
+    } else if (rate * s.label.sign > 0 && needed <= kPlausibleScaleError) {
       msg += ", or, if the gyro's scale error is that large, --rate-tolerance " + fmt(suggest);
+    } else if (rate * s.label.sign > 0) {
+      msg += " (a gyro scale error of " + fmt(100 * needed) +
+             " % is no sensor's: the labels rot_<axis>_cw / _ccw mean turns at the one rate reference; a "
+             "recording at several rates, such as step-rates, needs --method holds with truth columns)";
     }
     throw InputError(msg);
   }
@@ -121,10 +135,17 @@ std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site,
     Eigen::Vector3d gss = Eigen::Vector3d::Zero(), ass = Eigen::Vector3d::Zero();
     Eigen::Vector3d wsum = Eigen::Vector3d::Zero(), fsum = Eigen::Vector3d::Zero();
     double dof = 0.0;
+    const Segment *slowest = nullptr, *fastest = nullptr;
+    double lo = 0.0, hi = 0.0;
     for (const auto& s : segs) {
       if (s.label != label) continue;
       Eigen::Vector3d w, f;
-      segment_truth(s, segs, site, rate_ref, rate_tolerance, w, f);
+      double rate = 0.0;
+      segment_truth(s, segs, site, rate_ref, rate_tolerance, w, f, rate);
+      if (label.motion != Motion::kStatic) {
+        if (!slowest || std::abs(rate) < lo) slowest = &s, lo = std::abs(rate);
+        if (!fastest || std::abs(rate) > hi) fastest = &s, hi = std::abs(rate);
+      }
       if (s.horizontal_axis) p.accel_usable = false;
       const double n = double(s.samples());
       gsum += n * s.gyro_mean;
@@ -138,6 +159,17 @@ std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site,
       ++p.segments;
     }
     if (p.samples == 0) continue;
+    if (slowest && hi > (1.0 + kSameLabelRateSpread) * lo) {
+      throw InputError(where_segment(*slowest) + "turns at " + fmt(lo) +
+                       " rad/s, but the one at t=" + fmt(fastest->t_start) + ".." + fmt(fastest->t_end) +
+                       " s" + (fastest->source == slowest->source ? "" : " of " + fastest->source) + " at " +
+                       fmt(hi) +
+                       " rad/s (each less the gyro bias of its static neighbours): segments of one label "
+                       "must turn at one rate (the rate reference), these differ by " +
+                       fmt(100 * (hi / lo - 1.0)) +
+                       " %: label each rate's segments apart, or, for a recording at several rates (such as "
+                       "step-rates), use --method holds with truth columns");
+    }
     const double n = double(p.samples);
     p.gyro_mean = gsum / n;
     p.accel_mean = asum / n;

@@ -11,7 +11,12 @@
 // Rate check: the segment's gyro mean along its axis minus the gyro bias of the nearest static
 // segments before and after it in the same file (a cheap part's bias, 20 deg/s, is a third of
 // 1 rad/s) must be within rate_tolerance of K, else an error naming the segment, the raw and the
-// corrected rate and the flags to change (--rate-ref, --rate-tolerance with a value that passes it).
+// corrected rate and the flags to change (--rate-ref, and --rate-tolerance with a value that passes
+// it where the scale error that needs is at most kPlausibleScaleError; beyond, no sensor's: the
+// labels are wrong, and the message says so). Segments of one rotation label must turn at one rate:
+// their corrected rates may differ by at most kSameLabelRateSpread, else an error naming the
+// slowest and the fastest (several rates under one label, which a --rate-tolerance near 1 let
+// through before, pooled into one pose at the mean rate: gyro scale 40 % off with a small residual).
 // Omega_v = Omega sin(lat) (site.hpp, 0 without a latitude). The horizontal Earth rate averages out
 // over a rotation about the vertical; in a static pose it depends on the unknown heading, so when
 // the Earth rate is modelled a static pose only constrains the gyro row of its vertical axis.
@@ -29,6 +34,9 @@
 #include "calib/site.hpp"
 
 namespace imucal::host::calib {
+
+inline constexpr double kPlausibleScaleError = 0.2;   // a gyro's scale error a --rate-tolerance may cover
+inline constexpr double kSameLabelRateSpread = 0.02;  // segments of one label: largest / smallest rate - 1
 
 // One segment of a pose, where it lies in its recording (flicker_kernel.hpp).
 struct PoseWindow {

@@ -27,6 +27,7 @@ void run_apply(const ApplyArgs& a) {
   for (const std::string& m : r.forced)
     std::fprintf(stderr, "imucal apply: --force: applied despite: %s\n", m.c_str());
   for (const std::string& m : r.notes) std::fprintf(stderr, "imucal apply: %s\n", m.c_str());
+  for (const std::string& m : r.notes_after) std::fprintf(stderr, "imucal apply: %s\n", m.c_str());
   // With -o - the corrected csv is stdout: the count goes to stderr.
   std::fprintf(a.output == "-" ? stderr : stdout,
                "corrected %zu samples (%zu flagged: see the status column) -> %s\n", r.stats.samples,

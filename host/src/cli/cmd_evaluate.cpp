@@ -11,6 +11,8 @@
 #include "cli/numeric_checks.hpp"
 #include "cli/std_streams.hpp"
 #include "eval/evaluate_files.hpp"
+#include "io/units.hpp"
+#include "protocol/match_protocol.hpp"
 
 namespace imucal::host {
 namespace {
@@ -23,6 +25,8 @@ struct EvaluateArgs {
   InputFlags in;
   std::string protocol;  // truth-less checks (eval/truthless_checks.hpp)
   bool force = false;
+  protocol::MatchOptions match;  // --protocol's segmentation (as imucal truth's)
+  double static_rate_deg_s = 0.1 / kDegToRad;
 };
 
 void run_evaluate(const EvaluateArgs& a) {
@@ -39,6 +43,8 @@ void run_evaluate(const EvaluateArgs& a) {
   opt.eval.classical_part = !a.no_classical;
   opt.eval.oracle = !a.no_oracle;
   opt.protocol = a.protocol;
+  opt.match = a.match;
+  opt.match.static_rate = a.static_rate_deg_s * kDegToRad;
   opt.force = a.force;
   opt.warn = [](const std::string& m) { std::fprintf(stderr, "imucal evaluate: %s\n", m.c_str()); };
   eval::evaluate_files(opt, [](const std::string& text) { std::fputs(text.c_str(), stdout); });
@@ -78,6 +84,21 @@ void register_evaluate(CLI::App& app) {
          "(|a| = g, |w| = Earth rate on statics, commanded rates, known angles); a recording without\n"
          "truth columns gets those checks only (statics only without --protocol)")
       ->check(CLI::ExistingFile);
+  // --protocol's matching, as imucal truth's (its messages name these flags; --window is ours).
+  cmd->add_option(
+         "--steady-factor", args->match.steady_factor,
+         "--protocol: steady where the 1 s window std is below this times the noise floor (default 4)")
+      ->check(checks::positive());
+  cmd->add_option("--static-rate", args->static_rate_deg_s,
+                  "--protocol: a steady segment with |mean gyro| below this is static, deg/s (default 5.73)")
+      ->check(checks::positive());
+  cmd->add_option("--split-fraction", args->match.split_fraction,
+                  "--protocol: cut a steady segment where the gyro level changes by more than this fraction\n"
+                  "of the smallest step between consecutive holds (default 0.5)")
+      ->check(checks::positive());
+  cmd->add_option("--min-segment", args->match.min_segment_s,
+                  "--protocol: drop steady segments shorter than this, s (default 1)")
+      ->check(checks::non_negative());
   cmd->add_option("--json", args->json, "also write the figures as imucal.evaluation v1 JSON");
   cmd->add_option("--series", args->series,
                   "also write every row's corrected and true samples averaged over --window (t_s in s,\n"
