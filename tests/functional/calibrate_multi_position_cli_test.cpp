@@ -43,3 +43,23 @@ TEST_CASE("imucal calibrate --method multi-position with too few orientations: o
   CHECK_THAT(r.err, Catch::Contains("six.csv") && Catch::Contains("add a pose with"));
   CHECK_FALSE(cli::exists(d / "cal.json"));
 }
+
+TEST_CASE("imucal calibrate --method multi-position refuses an --init-static that runs into the motion",
+          "[cli][multi_position]") {
+  cli::TempDir d;
+  sim::MultiPositionScenario sc;  // a 30 s rest, then turns
+  sc.poses = 14;
+  write_csv(d / "mp.csv", sim::simulate_multi_position(sim::xsens_mti_g710(), 9, sc));
+  const std::string in =
+      "calibrate --method multi-position -i '" + d / "mp.csv" + "' -o '" + d / "cal.json" + "'";
+  cli::Result r = cli::run(in + " --init-static 29", d);
+  INFO(r.err);
+  REQUIRE(r.status == 0);  // inside the rest: taken
+  // 4 s into the motion (took its variance into every threshold before: motion in the poses).
+  r = cli::run(in + " --init-static 34", d);
+  CHECK(r.status != 0);
+  CHECK(cli::lines(r.err) == 1);
+  CHECK_THAT(r.err,
+             Catch::Contains("the initial static period (--init-static 34 s) moves from about t = 29.") &&
+                 Catch::Contains("give --init-static"));
+}

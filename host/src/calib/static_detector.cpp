@@ -1,7 +1,10 @@
 #include "calib/static_detector.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdio>
 #include <limits>
 
 #include "io/channels.hpp"
@@ -43,6 +46,46 @@ Eigen::Matrix<double, 1, 9> geometry_row(const Eigen::Vector3d& u) {
 
 std::string cardinal_name(int axis, int sign) {
   return std::string(sign > 0 ? "+" : "-") + "XYZ"[axis] + " up";
+}
+
+}  // namespace
+
+namespace {
+
+// The initial period must be static: a window inside it whose variance is above kInitMotionFactor
+// times the period's median window (at least (LSB / 2)^2, for quantised records whose windows are
+// mostly 0) means the motion started before --init-static ended, and s0 (every threshold) would
+// take the motion's variance. InputError naming where, with an --init-static that ends before it.
+void refuse_motion_in_init(const Recording& rec, const StaticNoise& s, std::size_t half, double init_s) {
+  if (s.init_end < 2 * half + 3) return;  // too short for whole windows: nothing to compare
+  std::vector<double> inside(s.moving.begin() + std::ptrdiff_t(half),
+                             s.moving.begin() + std::ptrdiff_t(s.init_end - half));
+  std::nth_element(inside.begin(), inside.begin() + std::ptrdiff_t(inside.size() / 2), inside.end());
+  // A quantised record's windows are mostly 0 but may reach (LSB / 2)^2 per axis when static: the
+  // level is at least that, the LSB the smallest step between the period's distinct values.
+  double floor2 = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const auto& a = rec.col(kAccelColumns[i]);
+    std::vector<double> v(a.begin(), a.begin() + std::ptrdiff_t(s.init_end));
+    std::sort(v.begin(), v.end());
+    double lsb = 0.0;
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (v[k] > v[k - 1] && (lsb == 0.0 || v[k] - v[k - 1] < lsb)) lsb = v[k] - v[k - 1];
+    floor2 += std::pow(lsb * lsb / 4.0, 2);
+  }
+  const double level = std::max(inside[inside.size() / 2], std::sqrt(floor2));
+  const auto& t = rec.col("t");
+  for (std::size_t k = half; k + half < s.init_end; ++k) {
+    if (!(s.moving[k] > kInitMotionFactor * level)) continue;
+    const double at = t[k - half] - t[0];  // the first window that sees it starts here
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  ": the initial static period (--init-static %.6g s) moves from about t = %.4g s (its 1 s "
+                  "window's accel variance is %.3g x the period's median): the rest ended before it; give "
+                  "--init-static %.4g or less",
+                  init_s, at, s.moving[k] / level, std::max(0.0, std::floor(at) - 1.0));
+    throw InputError(rec.source + b);
+  }
 }
 
 }  // namespace
@@ -108,6 +151,7 @@ StaticNoise static_noise(const Recording& rec, const StaticDetectOptions& opt) {
     }
   }
   for (double& v : s.moving) v = std::sqrt(v);
+  refuse_motion_in_init(rec, s, half, opt.init_static_s);
   return s;
 }
 

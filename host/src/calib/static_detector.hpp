@@ -3,6 +3,9 @@
 //   sliding variance  v_k = |(var_x, var_y, var_z)| of the accel over a centred window of W s
 //   noise level       s0 = |var| of the accel over the initial static period [t_0, t_0 + T_init]
 //                     (at least (1e-6 |mean accel|)^2, so noise-free data still segment)
+//                     The period must be static: a whole window inside it with v_k above
+//                     kInitMotionFactor x the period's median (at least (LSB / 2)^2 per axis) is refused,
+//                     naming where the motion starts and an --init-static that ends before it.
 //   static            v_k <= k s0 (threshold multiplier k); a pose is a run of static samples
 //                     lasting >= min_pose_s; the initial static period is the first pose.
 // The multiplier k is not fixed: multi_position.hpp searches it, keeping the accel fit well
@@ -22,6 +25,8 @@
 #include "io/recording.hpp"
 
 namespace imucal::host::calib {
+
+inline constexpr double kInitMotionFactor = 10.0;  // a window in the initial period above this x its median
 
 struct StaticPose {
   std::size_t begin = 0, end = 0;                        // rows [begin, end)
