@@ -27,8 +27,10 @@ namespace {
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-// The csv with every data row's field `col` (0-based) multiplied by k (the header and # lines kept).
-void scale_column(const std::string& in, const std::string& out, int col, double k, int count = 1) {
+// The csv with every data row's fields col .. col + count - 1 (0-based) multiplied by k, then
+// rounded to a multiple of `step` when step > 0 (the header and # lines kept).
+void scale_column(const std::string& in, const std::string& out, int col, double k, int count = 1,
+                  double step = 0.0) {
   std::ifstream f(in);
   std::ofstream o(out);
   std::string line;
@@ -45,7 +47,8 @@ void scale_column(const std::string& in, const std::string& out, int col, double
       if (i >= col && i < col + count) {
         std::ostringstream v;
         v.precision(17);
-        v << std::stod(field) * k;
+        const double x = std::stod(field) * k;
+        v << (step > 0.0 ? step * std::round(x / step) : x);
         field = v.str();
       }
       row += (i ? "," : "") + field;
@@ -286,4 +289,24 @@ TEST_CASE("a deg/s gyro on a rate table and a dead gyro axis are named as such",
   CHECK(r.status != 0);
   CHECK(has(r.err, "no turn on the gyro's z axis: a dead axis"));
   CHECK_FALSE(cli::exists(d / "x.json"));
+}
+
+TEST_CASE("an accel quantised coarser than its noise warns; the gravity used is said",
+          "[cli][bench][quantised]") {
+  const cli::TempDir d;
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
+          .status == 0);
+  scale_column(d / "six.csv", d / "q.csv", 4, 1.0, 3, 0.1);  // ax ay az rounded to 0.1 m/s2
+  cli::Result r =
+      cli::run("calibrate --method six-position -i '" + d / "six.csv" + "' -o '" + d / "a.json" + "'", d);
+  REQUIRE(r.status == 0);
+  CHECK_FALSE(has(r.out, "quantised"));
+  CHECK(has(r.out, "gravity 9.808981 m/s2 (metadata)"));
+  r = cli::run("calibrate --method six-position -i '" + d / "q.csv" + "' -o '" + d / "q.json" + "'", d);
+  REQUIRE(r.status == 0);
+  CHECK(has(r.out, "warning: quantised coarser than the noise: accel x, y, z"));
+  CHECK(has(r.out, "(up to 0.1 m/s2)"));
+  CHECK_FALSE(has(r.out, "quantised coarser than the noise: gyro"));
+  CHECK(has(read_calibration(d / "q.json").quality["notes"].dump(), "quantised coarser than the noise"));
 }

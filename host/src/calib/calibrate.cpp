@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
 #include "calib/random_walk_noise.hpp"
+#include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "noise/flicker_band_kernel.hpp"
 
@@ -52,6 +54,23 @@ std::string file_list(const std::vector<Recording>& recs) {
 // floor(i) > 0 (with the band's end): that axis' floor and its 1-sigma instead (CalibrateOptions).
 // at_bound(i): that axis' c is its 1-sigma bound (correlated_noise.hpp); with the band's end the
 // measured c (0) goes in instead, since the band's level error (c_sigma) pays for it already.
+// Per axis the smallest positive step between the sorted distinct values of the sensor's column,
+// the largest over the recordings (the quantisation step, or ~0 for unquantised data).
+std::array<double, 3> value_steps(const std::vector<Recording>& recs, bool gyro) {
+  std::array<double, 3> step{};
+  for (const auto& r : recs) {
+    for (int i = 0; i < 3; ++i) {
+      std::vector<double> v = r.col(gyro ? kGyroColumns[std::size_t(i)] : kAccelColumns[std::size_t(i)]);
+      std::sort(v.begin(), v.end());
+      double s = 0.0;
+      for (std::size_t k = 1; k < v.size(); ++k)
+        if (v[k] > v[k - 1] && (s == 0.0 || v[k] - v[k - 1] < s)) s = v[k] - v[k - 1];
+      step[std::size_t(i)] = std::max(step[std::size_t(i)], s);
+    }
+  }
+  return step;
+}
+
 SensorRows sensor_rows(const std::vector<Pose>& poses, bool gyro, double flicker_tau_max_s, double block_s,
                        const Eigen::Vector3d& floor, const Eigen::Vector3d& floor_sigma,
                        const std::array<bool, 3>& at_bound) {
@@ -449,6 +468,33 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                          "quality.poses residuals show which poses; re-record those, use --method "
                          "multi-position for hand-held poses, or --method holds (truth columns) to model "
                          "g-sensitivity, quadratic scale and temperature");
+  }
+  // Quantised coarser than the noise: where a pose's spread is below half the step between the
+  // samples' values, rounding is not dithered away and the mean carries up to half a step of error
+  // the 1-sigma does not see. Warned (calibrate_recordings prints it).
+  for (const bool gyro : {true, false}) {
+    const std::array<double, 3> lsb = value_steps(recs, gyro);
+    double worst = 0.0;
+    const AxisList axes = axes_where([&](int i) {
+      if (!(lsb[std::size_t(i)] > 0.0)) return false;
+      bool coarse = false;
+      for (const auto& p : res.poses) {
+        const double var = gyro ? p.gyro_var(i) : p.accel_var(i);
+        if (p.samples > 1 && std::sqrt(var) < 0.5 * lsb[std::size_t(i)]) coarse = true;
+      }
+      if (coarse) worst = std::max(worst, lsb[std::size_t(i)]);
+      return coarse;
+    });
+    if (axes.text.empty()) continue;
+    const char* sensor = gyro ? "gyro" : "accel";
+    char b[96];
+    std::snprintf(b, sizeof b, "%.3g %s", worst, gyro ? cal.gyro.units.c_str() : cal.accel.units.c_str());
+    q["notes"].push_back(std::string(kQuantisedNote) + sensor + " " + axes.text +
+                         ": a pose's samples spread less than half the step between their values (up to " +
+                         b +
+                         "), so rounding is not averaged out: each mean may be off by up to half a step, "
+                         "which the 1-sigma does not cover; record at a finer resolution (a smaller range "
+                         "or more bits), or with the sensor's noise left in (no filtering before rounding)");
   }
   cal.quality = q;
   return res;

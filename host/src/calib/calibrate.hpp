@@ -83,6 +83,10 @@ inline constexpr const char* kExcessBoundNote = "flicker excess at its bound: ";
 // preset gives 8.6-34 and a real session with hand-held poses (imucal-ferraris session B, accel)
 // 18-29.
 inline constexpr const char* kMisfitNote = "pose misfit: ";
+// The prefix of the quality note naming the sensor axes quantised coarser than a pose's noise (its
+// spread below half the step between the samples' values; calibrate_recordings prints it as a
+// warning): the means carry up to half a step of rounding error the 1-sigma does not cover.
+inline constexpr const char* kQuantisedNote = "quantised coarser than the noise: ";
 inline constexpr double kMisfitRatio = 4.0;
 inline constexpr double kMisfitP = 1e-3;
 

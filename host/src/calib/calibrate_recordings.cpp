@@ -242,6 +242,11 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
           method_name(opt.method).c_str(), res.segments.size(), g(0), g(1), g(2),
           res.calibration.gyro.units.c_str(), f(0), f(1), f(2), res.calibration.accel.units.c_str(),
           req.output.c_str());
+  appendf(out.summary, "  gravity %.7g m/s2 (%s)%s\n", res.site.gravity, res.site.gravity_source.c_str(),
+          res.site.gravity_source == "standard"
+              ? ": no --gravity, latitude or gravity_m_s2 metadata; local gravity is 9.78-9.83 m/s2, up to "
+                "0.3 % from this, and the accel scale takes the difference: give --gravity or --latitude"
+              : "");
   // Said on the console, not only in the JSON: a sigma without flicker, poses that miss the model
   // by more than their noise, and six-position without rotations (the gyro scale stays identity).
   std::string axes;
@@ -250,7 +255,8 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
     const std::string text = note.get<std::string>(), scale = "gyro scale factor ";
     if (text.rfind(calib::kNoFlickerNote, 0) == 0 || text.rfind(calib::kExcessBoundNote, 0) == 0)
       appendf(out.summary, "  note: %s\n", text.c_str());
-    if (text.rfind(calib::kMisfitNote, 0) == 0) appendf(out.summary, "  warning: %s\n", text.c_str());
+    if (text.rfind(calib::kMisfitNote, 0) == 0 || text.rfind(calib::kQuantisedNote, 0) == 0)
+      appendf(out.summary, "  warning: %s\n", text.c_str());
     if (text.rfind(scale, 0) == 0) axes += (axes.empty() ? "" : ", ") + text.substr(scale.size(), 1);
   }
   if (!axes.empty()) {
