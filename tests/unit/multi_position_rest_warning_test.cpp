@@ -44,7 +44,8 @@ TEST_CASE("multi-position warns when the initial rest is too short for the gyro 
   const auto short_rest = session(30.0);
   INFO(short_rest.rest_warning);
   REQUIRE_FALSE(short_rest.rest_warning.empty());
-  REQUIRE(short_rest.rest_warning.find("record an initial rest of >= 100 s") != std::string::npos);
+  REQUIRE(short_rest.rest_warning.find("hold the sensor still for >= 100 s before the first turn") !=
+          std::string::npos);
   REQUIRE(short_rest.rest_warning.find("degrees of freedom") != std::string::npos);
   REQUIRE(notes_have(short_rest, "initial rest"));
   const auto long_rest = session(120.0);

@@ -56,15 +56,18 @@ MultiPositionResult calibrate_multi_position(const Recording& rec, const MultiPo
   res.gyro_white_share = gyro.white_share;
   const double rest_s = init.t_end - init.t_start;
   if (rest_s < kMinRestForBiasSigmaS) {
-    char buf[480];
-    std::snprintf(buf, sizeof buf,
-                  "initial rest %.3g s is shorter than %.0f s: the flicker (bias instability) level in the "
-                  "gyro bias 1-sigma rests on %.2g degrees of freedom (the fewest of the axes, "
-                  "quality.gyro.bias_prior.flicker_c_dof; 0 where it is not resolved from the white noise; "
-                  "~9 at 120 s on a simulated MPU-6050), so the "
-                  "1-sigma is widened for that level's own scatter and the bias is less certain than a "
-                  "longer rest makes it; record an initial rest of >= %.0f s (--init-static)",
-                  rest_s, kMinRestForBiasSigmaS, res.gyro_flicker.c_dof.minCoeff(), kMinRestForBiasSigmaS);
+    char buf[640];
+    std::snprintf(
+        buf, sizeof buf,
+        "initial rest %.3g s is shorter than %.0f s: the flicker (bias instability) level in the "
+        "gyro bias 1-sigma rests on %.2g degrees of freedom (the fewest of the axes, "
+        "quality.gyro.bias_prior.flicker_c_dof; 0 where it is not resolved from the white noise; "
+        "~9 at 120 s on a simulated MPU-6050), so the "
+        "1-sigma is widened for that level's own scatter and the bias is less certain than a "
+        "longer rest makes it; for the next session, hold the sensor still for >= %.0f s before the "
+        "first turn (and give that as --init-static); a larger --init-static on this recording "
+        "would run into its motion",
+        rest_s, kMinRestForBiasSigmaS, res.gyro_flicker.c_dof.minCoeff(), kMinRestForBiasSigmaS);
     res.rest_warning = buf;
   }
 
