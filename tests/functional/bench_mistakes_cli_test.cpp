@@ -112,6 +112,29 @@ TEST_CASE("ferraris bridges dropped samples in a turn, in the csv and in the pee
   CHECK(max_diag_error(drop, truth) < 2e-3);
   CHECK(has(r.out, "note: turn with gaps in t: x_rot: "));
   CHECK(has(drop.quality["notes"].dump(), "turn with gaps in t"));
+  // A gap in a static pose, no rate given: the rate is the median step's, not n / span.
+  REQUIRE(cli::run("simulate --scenario ferraris --seed 11 --drop-gaps 50:20 -o '" + d / "gap.csv" + "'", d)
+              .status == 0);
+  {
+    std::ifstream in(d / "gap.csv");
+    std::ofstream out(d / "gap_norate.csv");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("# rate_hz=", 0) != 0) out << line << '\n';
+  }
+  REQUIRE(
+      cli::run("calibrate --method ferraris -i '" + d / "gap_norate.csv" + "' -o '" + d / "g.json" + "'", d)
+          .status == 0);
+  CHECK(max_diag_error(read_calibration(d / "g.json"), truth) < 1e-3);  // (n - 1) / span gave 1.088
+  // A 2 s gap inside a 10 s turn is too much to bridge.
+  REQUIRE(cli::run("simulate --scenario ferraris --seed 11 --drop-gaps 119:2 -o '" + d / "long.csv" + "'", d)
+              .status == 0);
+  const cli::Result lg =
+      cli::run("calibrate --method ferraris -i '" + d / "long.csv" + "' -o '" + d / "l.json" + "'", d);
+  CHECK(lg.status != 0);
+  CHECK(has(lg.err, "x_rot has a gap of 2"));
+  CHECK(has(lg.err, "re-record the turn"));
+  CHECK_FALSE(cli::exists(d / "l.json"));
   CHECK_FALSE(has(
       cli::run("calibrate --method ferraris -i '" + d / "full.csv" + "' -o '" + d / "f2.json" + "'", d).out,
       "gaps in t"));
@@ -135,7 +158,7 @@ TEST_CASE("a --rate that disagrees with the file's t is refused", "[cli][bench][
   const cli::Result r = cli::run(
       "calibrate --method ferraris --rate 100 -i '" + d / "f.csv" + "' -o '" + d / "x.json" + "'", d);
   CHECK(r.status != 0);
-  CHECK(has(r.err, "--rate 100 Hz disagrees with the file's t column (median step 0.005 s = 200 Hz)"));
+  CHECK(has(r.err, "--rate 100 Hz disagrees with the file's t column (mean step 0.005 s = 200 Hz)"));
   CHECK_FALSE(cli::exists(d / "x.json"));
   CHECK(
       cli::run("calibrate --method ferraris --rate 200 -i '" + d / "f.csv" + "' -o '" + d / "y.json" + "'", d)
@@ -152,12 +175,21 @@ TEST_CASE("t in milliseconds is refused, naming --time-unit, which then gives th
   cli::Result r =
       cli::run("calibrate --method six-position -i '" + d / "ms.csv" + "' -o '" + d / "x.json" + "'", d);
   CHECK(r.status != 0);
-  CHECK(has(r.err, "column t steps by 5 (the median step) = 0.2 Hz if it is in seconds"));
-  CHECK(has(r.err, "give --time-unit ms"));
+  CHECK(has(r.err,
+            "column t steps by 5 (the median step): 0.2 Hz if it is in s, slow for an IMU; 200 Hz if in ms"));
+  CHECK(has(r.err, "give --time-unit ms, us or ns"));
   CHECK_FALSE(cli::exists(d / "x.json"));
   r = cli::run("allan -i '" + d / "ms.csv" + "' -o '" + d / "a.json" + "'", d);
   CHECK(r.status != 0);
-  CHECK(has(r.err, "give --time-unit ms"));
+  CHECK(has(r.err, "give --time-unit ms, us or ns"));
+  // A format that makes its own t in seconds takes no --time-unit.
+  cli::write_text(d / "peer.csv",
+                  "acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n1,2,3,4,5,6\n1,2,3,4,5,6\n1,2,3,4,5,6\n");
+  r = cli::run("convert --format imucal --rate 200 --time-unit ms -i '" + d / "peer.csv" + "' -o '" +
+                   d / "c.csv" + "'",
+               d);
+  CHECK(r.status != 0);
+  CHECK(has(r.err, "--time-unit applies to a t column of the file's own numbers"));
   REQUIRE(cli::run("calibrate --method six-position -i '" + d / "s.csv" + "' -o '" + d / "s.json" + "'", d)
               .status == 0);
   REQUIRE(cli::run("calibrate --method six-position --time-unit ms -i '" + d / "ms.csv" + "' -o '" +
@@ -193,6 +225,12 @@ TEST_CASE("ferraris refuses a deg/s gyro or a g accel read as SI, naming the uni
                        d / "deg.json" + "'",
                    d)
               .status == 0);
+  r = cli::run(
+      "calibrate --method ferraris --rotation-deg -720 -i '" + d / "f.csv" + "' -o '" + d / "x.json" + "'",
+      d);
+  CHECK(r.status != 0);  // one turn given as two: M_g 0.5
+  CHECK(has(r.err, "the gyro matrix diagonal is 0.50"));
+  CHECK(has(r.err, "--rotation-deg"));
   const Calibration si = read_calibration(d / "si.json"), deg = read_calibration(d / "deg.json");
   CHECK((si.gyro.matrix - deg.gyro.matrix).cwiseAbs().maxCoeff() < 1e-9);
 }
@@ -267,7 +305,7 @@ TEST_CASE("apply warns when the input looks like other units than the blob's", "
   r = cli::run("apply -m '" + d / "c.bin" + "' -i '" + d / "deg.csv" + "' -o '" + d / "o.csv" + "'", d);
   REQUIRE(r.status == 0);
   CHECK(has(r.err, "samples ("));
-  CHECK(has(r.err, "flagged (the status column"));
+  CHECK(has(r.err, "flagged at the blob's range or not finite (the status column)"));
   CHECK(has(r.err, "--gyro-units deg/s"));
 }
 

@@ -15,19 +15,28 @@
 namespace imucal::host {
 namespace {
 
-// Signs of an input in other units than the blob's (apply_file.hpp): most samples flagged, or a
+// Signs of an input in other units than the blob's (apply_file.hpp): most samples at the range or
+// not finite (the advisory temperature clipping is warned apart), or a
 // corrected accel whose median |a| is far from 1 g (an IMU on Earth reads ~9.8 m/s2 on average
 // whatever it does, short of free fall or a centrifuge).
 std::vector<std::string> unit_warnings(const Recording& out, const ApplyStats& st) {
   std::vector<std::string> w;
   char b[400];
-  if (st.samples > 0 && 2 * st.flagged > st.samples) {
+  if (st.samples > 0 && 2 * st.out_of_range > st.samples) {
     std::snprintf(
         b, sizeof b,
-        "warning: %zu of %zu samples (%.0f %%) flagged (the status column: beyond the blob's range, "
-        "or not finite): is the input in the blob's units? (a gyro in deg/s read as rad/s is 57x "
-        "too large: --gyro-units deg/s; an accel in g: --accel-units g)",
-        st.flagged, st.samples, 100.0 * double(st.flagged) / double(st.samples));
+        "warning: %zu of %zu samples (%.0f %%) flagged at the blob's range or not finite (the status "
+        "column): is the input in the blob's units? (a gyro in deg/s read as rad/s is 57x too "
+        "large: --gyro-units deg/s; an accel in g: --accel-units g)",
+        st.out_of_range, st.samples, 100.0 * double(st.out_of_range) / double(st.samples));
+    w.push_back(b);
+  }
+  if (st.samples > 0 && 2 * st.temp_clipped > st.samples) {
+    std::snprintf(b, sizeof b,
+                  "warning: %zu of %zu samples (%.0f %%) outside the calibration's temperature range (status "
+                  "TEMP_CLIPPED: its temperature terms held at the range's end): calibrate over the "
+                  "temperatures the sensor sees, or check the temp column's units (deg C)",
+                  st.temp_clipped, st.samples, 100.0 * double(st.temp_clipped) / double(st.samples));
     w.push_back(b);
   }
   std::vector<double> mag;

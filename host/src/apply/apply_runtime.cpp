@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "imucal/status.h"
 #include "io/channels.hpp"
 
 namespace imucal::host {
@@ -48,6 +49,10 @@ Recording apply_runtime(Runtime& rt, const Recording& in, ApplyStats* stats) {
     status[r] = static_cast<double>(flags);
     ++st.samples;
     if (flags != 0) ++st.flagged;
+    if ((flags & (IMUCAL_SAMPLE_GYRO_NON_FINITE | IMUCAL_SAMPLE_ACCEL_NON_FINITE |
+                  IMUCAL_SAMPLE_GYRO_SATURATED | IMUCAL_SAMPLE_ACCEL_SATURATED)) != 0)
+      ++st.out_of_range;
+    if ((flags & IMUCAL_SAMPLE_TEMP_CLIPPED) != 0) ++st.temp_clipped;
   }
   for (int k = 0; k < 6; ++k) out.float32_columns.insert(names[k]);
   out.set_numeric("status", std::move(status));

@@ -12,7 +12,9 @@ namespace imucal::host {
 
 struct ApplyStats {
   std::size_t samples = 0;
-  std::size_t flagged = 0;  // samples with any flag set
+  std::size_t flagged = 0;       // samples with any flag set
+  std::size_t out_of_range = 0;  // of those: an input non-finite or at the blob's range (flags 0x0f)
+  std::size_t temp_clipped = 0;  // of those: the temperature outside the calibration's range (0x20)
 };
 
 Recording apply_runtime(Runtime& rt, const Recording& in, ApplyStats* stats = nullptr);

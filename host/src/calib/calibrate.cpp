@@ -316,7 +316,7 @@ CalibrationResult calibrate_detailed(const std::vector<Recording>& recs, const C
                      ": no static or constant-rate segments found (need holds of several seconds "
                      "with each axis up and down, and rotations at the rate reference)");
   }
-  res.poses = make_poses(res.segments, res.site, opt.rate_ref_rad_s, opt.rate_tolerance);
+  res.poses = make_poses(res.segments, res.site, opt.rate_ref_rad_s, opt.rate_tolerance, opt.rate_spread);
   res.correlated = correlated_noise(recs, res.segments);
   add_correlated_noise(res.poses, res.segments, res.correlated);
   {

@@ -31,10 +31,11 @@ SegmentSource parse_segment_source(const std::string& name);  // "auto" | "label
 
 struct CalibrateOptions {
   Method method = Method::kLsq;
-  std::optional<double> latitude_deg;  // deg; unset: metadata latitude_deg, else no Earth rate
-  std::optional<double> gravity_m_s2;  // m/s^2; unset: metadata, else WGS84(lat), else 9.80665
-  double rate_ref_rad_s = 1.0;         // K of the rate test
-  double rate_tolerance = 0.05;        // detected rates must be within this fraction of K
+  std::optional<double> latitude_deg;         // deg; unset: metadata latitude_deg, else no Earth rate
+  std::optional<double> gravity_m_s2;         // m/s^2; unset: metadata, else WGS84(lat), else 9.80665
+  double rate_ref_rad_s = 1.0;                // K of the rate test
+  double rate_tolerance = 0.05;               // detected rates must be within this fraction of K
+  double rate_spread = kSameLabelRateSpread;  // segments of one label: largest / smallest rate - 1
   SegmentSource segments = SegmentSource::kDefault;
   double window_s = 1.0;  // detection window
   // The bias's rate random walk K per axis (imucal allan's K of a long static run), for the sigmas

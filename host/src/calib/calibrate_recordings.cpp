@@ -223,6 +223,7 @@ CalibrateOutcome run_classical(const CalibrateRequest& req, const std::vector<Re
   opt.gravity_m_s2 = req.gravity_m_s2;
   opt.rate_ref_rad_s = req.rate_ref_rad_s;
   opt.rate_tolerance = req.rate_tolerance;
+  if (req.temp_degree != 0) opt.rate_spread = kSameLabelRateSpreadTemperature;  // rates move with T
   if (!req.segments.empty()) opt.segments = parse_segment_source(req.segments);
   opt.gyro_rate_random_walk = Eigen::Vector3d::Constant(req.gyro_rate_random_walk);
   opt.accel_rate_random_walk = Eigen::Vector3d::Constant(req.accel_rate_random_walk);

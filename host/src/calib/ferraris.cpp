@@ -1,6 +1,7 @@
 #include "calib/ferraris.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -81,8 +82,9 @@ std::string short_number(double v) {
   return b;
 }
 
-// In SI every scale is within a few % of 1: a diagonal outside [0.5, 2] is a unit mistake (g-scaled
-// accel ~0.102, deg/s gyro ~57.3) or wrong labels / --gravity / --rotation-deg (ferraris.hpp).
+// In SI every scale is within a few % of 1: a diagonal outside [0.8, 1.25] is a unit mistake
+// (g-scaled accel ~0.102, deg/s gyro ~57.3, a counts sensitivity of another range: 2x) or wrong
+// labels / --gravity / --rotation-deg (-720 for one turn: 0.5) (ferraris.hpp).
 void check_si_scale(const Recording& rec, const FerrarisParams& p) {
   const auto diag = [](const Eigen::Matrix3d& m) {
     return short_number(m(0, 0)) + " " + short_number(m(1, 1)) + " " + short_number(m(2, 2));
@@ -92,7 +94,7 @@ void check_si_scale(const Recording& rec, const FerrarisParams& p) {
     typical = 0.0;
     for (int i = 0; i < 3; ++i) {
       const double d = std::abs(m(i, i));
-      bad = bad || !(d >= 0.5 && d <= 2.0);
+      bad = bad || !(d >= kFerrarisScaleLow && d <= kFerrarisScaleHigh);
       typical += d / 3.0;
     }
     return bad;
@@ -102,18 +104,24 @@ void check_si_scale(const Recording& rec, const FerrarisParams& p) {
     const bool in_g = std::abs(typical * kStandardGravity - 1.0) < 0.2;
     throw InputError(
         rec.source + ": ferraris: the accel matrix diagonal is " + diag(p.accel_matrix) +
-        " where an accel in m/s2 gives ~1 (a real sensor's scale is within a few %): " +
+        " where an accel in m/s2 gives ~1 (a real sensor's scale is within a few %; 0.8-1.25 accepted): " +
         (in_g ? "the file's accel reads g, not m/s2: give --accel-units g"
-              : "check the accel units (--accel-units), the static sections' labels and --gravity"));
+         : rec.metadata.count("accel_counts_per_g")
+             ? "check --accel-counts-per-g (the sensitivity of the range the sensor was set to), the "
+               "static sections' labels and --gravity"
+             : "check the accel units (--accel-units), the static sections' labels and --gravity"));
   }
   if (rec.metadata_or("gyro_units", "rad/s") == "rad/s" && implausible(p.gyro_matrix, typical)) {
     const bool in_deg = std::abs(typical * M_PI / 180.0 - 1.0) < 0.2;
     throw InputError(
         rec.source + ": ferraris: the gyro matrix diagonal is " + diag(p.gyro_matrix) +
-        " where a gyro in rad/s gives ~1 (a real sensor's scale is within a few %): " +
+        " where a gyro in rad/s gives ~1 (a real sensor's scale is within a few %; 0.8-1.25 accepted): " +
         (in_deg ? "the file's gyro reads deg/s, not rad/s (180 / pi = 57.3): give --gyro-units deg/s"
-                : "check the gyro units (--gyro-units), the rotation sections and --rotation-deg "
-                  "(the angle each turns, deg)"));
+         : rec.metadata.count("gyro_counts_per_deg_s")
+             ? "check --gyro-counts-per-deg-s (the sensitivity of the range the sensor was set to), "
+               "the rotation sections and --rotation-deg (the angle each turns, deg)"
+             : "check the gyro units (--gyro-units), the rotation sections and --rotation-deg "
+               "(the angle each turns, deg)"));
   }
 }
 
@@ -195,7 +203,12 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     auto it = rec.metadata.find("rate_hz");
     if (it != rec.metadata.end()) rate = std::stod(it->second);
     const auto& t = rec.col("t");
-    if (!(rate > 0) && n > 1) rate = double(n - 1) / (t.back() - t.front());
+    if (!(rate > 0) && n > 2) {  // the median step: dropped samples do not slow it
+      std::vector<double> d(n - 1);
+      for (std::size_t k = 1; k < n; ++k) d[k - 1] = t[k] - t[k - 1];
+      std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+      rate = 1.0 / d[d.size() / 2];
+    }
   }
   if (!(rate > 0)) throw InputError(rec.source + ": ferraris needs the sample rate (--rate HZ)");
 
@@ -223,6 +236,12 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     fs.samples[static_cast<std::size_t>(j)] = double(e - b);
     fs.t_start[static_cast<std::size_t>(j)] = t[b] - t.front();
     fs.t_end[static_cast<std::size_t>(j)] = t[e - 1] - t.front() + 1.0 / rate;  // n samples span n / rate
+    if (tw.missing > 0 && tw.longest_s > kFerrarisLongestGap * tw.duration) {
+      throw InputError(rec.source + ": ferraris: " + kRot[j - 6] + " has a gap of " +
+                       short_number(tw.longest_s) + " s in t in a turn of " + short_number(tw.duration) +
+                       " s: more than 5 % of it, too much of the turn to bridge (the rate across a gap is "
+                       "interpolated): re-record the turn");
+    }
     if (tw.missing > 0) {
       fs.duration[static_cast<std::size_t>(j)] = tw.duration;
       gap_note += std::string(gap_note.empty() ? "" : "; ") + kRot[j - 6] + ": " +

@@ -13,9 +13,14 @@
 //            A rotation whose t steps by more than 1.5 periods (dropped samples) is integrated
 //            over t instead: sum_k w_k (y_k - b_g - G f_k), w_k the time sample k stands for
 //            (trapezoid), and said in a note (kFerrarisGapNote). The rate only sets T = 1 / rate.
+//            A gap longer than kFerrarisLongestGap of the turn's duration is refused (too much of
+//            the turn to interpolate across). Without --rate or rate_hz metadata the rate is
+//            1 / the median step of t (dropped samples do not lower it).
 // Plausibility (InputError): in SI (accel m/s2, gyro rad/s) every diagonal of M_a and M_g must lie
-// in [0.5, 2] (a real sensor's scale error is a few %): a g-scaled accel gives ~0.102, a deg/s gyro
-// ~57.3 (180 / pi), and the message names --accel-units / --gyro-units.
+// in [kFerrarisScaleLow, kFerrarisScaleHigh] = [0.8, 1.25] (a real sensor's scale error is a few
+// %): a g-scaled accel gives ~0.102, a deg/s gyro ~57.3 (180 / pi), a nominal sensitivity of
+// another range 0.5 or 2, --rotation-deg -720 for one turn 0.5; the message names --accel-units /
+// --gyro-units (or the counts-per flag when one was given).
 // measured gyro = M_g w + G f + b_g, accel = M_a f + b_a, in the recording's units (counts: M per
 // rad/s or per m/s^2). Section names: x_p x_a y_p y_a z_p z_a x_rot y_rot z_rot (the peer's) or
 // x_up x_down ... and rot_x... (ours).
@@ -63,6 +68,8 @@ struct FerrarisOptions {
 
 // The prefix of the quality note naming the rotations integrated over gaps in t (calibrate prints it).
 inline constexpr const char* kFerrarisGapNote = "turn with gaps in t: ";
+inline constexpr double kFerrarisLongestGap = 0.05;                          // of a turn's duration
+inline constexpr double kFerrarisScaleLow = 0.8, kFerrarisScaleHigh = 1.25;  // SI diagonal accepted
 
 // InputError naming the file and the missing sections ("no y_a section: add a pose with -Y up").
 Calibration calibrate_ferraris(const Recording& rec, const Sections& sections, const FerrarisOptions& opt);

@@ -124,7 +124,7 @@ void segment_truth(const Segment& s, const std::vector<Segment>& segs, const Sit
 }  // namespace
 
 std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site, double rate_ref,
-                             double rate_tolerance) {
+                             double rate_tolerance, double rate_spread) {
   std::vector<SegmentLabel> order = all_static_labels();
   for (const auto& l : all_rate_labels()) order.push_back(l);
   std::vector<Pose> out;
@@ -159,7 +159,7 @@ std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site,
       ++p.segments;
     }
     if (p.samples == 0) continue;
-    if (slowest && hi > (1.0 + kSameLabelRateSpread) * lo) {
+    if (slowest && hi > (1.0 + rate_spread) * lo) {
       throw InputError(where_segment(*slowest) + "turns at " + fmt(lo) +
                        " rad/s, but the one at t=" + fmt(fastest->t_start) + ".." + fmt(fastest->t_end) +
                        " s" + (fastest->source == slowest->source ? "" : " of " + fastest->source) + " at " +

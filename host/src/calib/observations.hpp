@@ -37,6 +37,8 @@ namespace imucal::host::calib {
 
 inline constexpr double kPlausibleScaleError = 0.2;   // a gyro's scale error a --rate-tolerance may cover
 inline constexpr double kSameLabelRateSpread = 0.02;  // segments of one label: largest / smallest rate - 1
+// With temperature terms: a cheap gyro's scale tempco (800 ppm/K) over a 100 K chamber run is 8 %.
+inline constexpr double kSameLabelRateSpreadTemperature = 0.1;
 
 // One segment of a pose, where it lies in its recording (flicker_kernel.hpp).
 struct PoseWindow {
@@ -79,9 +81,11 @@ struct Pose {
 
 // Pools by label (in the order x_up .. z_down, rot_x_ccw .. rot_z_cw). Throws InputError naming the
 // file when a rotation is not about the vertical, its rate is not within rate_tolerance of K, or
-// a static pose's |accel| is not within 10 % of g.
+// a static pose's |accel| is not within 10 % of g, or the segments of one rotation label differ in
+// rate by more than rate_spread (kSameLabelRateSpread; calibrate widens it to
+// kSameLabelRateSpreadTemperature with --temp-degree, whose recordings differ by the scale's tempco).
 std::vector<Pose> make_poses(const std::vector<Segment>& segs, const Site& site, double rate_ref,
-                             double rate_tolerance = 0.05);
+                             double rate_tolerance = 0.05, double rate_spread = kSameLabelRateSpread);
 
 const Pose* find_pose(const std::vector<Pose>& poses, const SegmentLabel& label);
 

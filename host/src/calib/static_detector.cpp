@@ -79,6 +79,14 @@ void refuse_motion_in_init(const Recording& rec, const StaticNoise& s, std::size
     if (!(s.moving[k] > kInitMotionFactor * level)) continue;
     const double at = t[k - half] - t[0];  // the first window that sees it starts here
     char b[400];
+    if (k <= 3 * half) {  // at the very start: a start-up glitch or a record begun in motion
+      std::snprintf(b, sizeof b,
+                    ": the initial static period (--init-static %.6g s) is not static from its start (its "
+                    "first 1 s windows' accel variance is %.3g x the period's median): an outlier or "
+                    "motion in the first rows (t < %.3g s); drop those rows",
+                    init_s, s.moving[k] / level, t[std::min(s.init_end - 1, k + half)] - t[0]);
+      throw InputError(rec.source + b);
+    }
     std::snprintf(b, sizeof b,
                   ": the initial static period (--init-static %.6g s) moves from about t = %.4g s (its 1 s "
                   "window's accel variance is %.3g x the period's median): the rest ended before it; give "

@@ -96,6 +96,9 @@ void register_evaluate(CLI::App& app) {
                   "--protocol: cut a steady segment where the gyro level changes by more than this fraction\n"
                   "of the smallest step between consecutive holds (default 0.5)")
       ->check(checks::positive());
+  cmd->add_option("--guard", args->match.guard_s,
+                  "--protocol: left out at each end of a steady segment, s (default one window, 1 s)")
+      ->check(checks::non_negative());
   cmd->add_option("--min-segment", args->match.min_segment_s,
                   "--protocol: drop steady segments shorter than this, s (default 1)")
       ->check(checks::non_negative());

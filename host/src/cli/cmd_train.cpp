@@ -51,8 +51,13 @@ void apply_input_flags(const InputFlags& f, train::TrainConfig& cfg) {
         ": --format imutk needs --acc FILE --gyro FILE, or data.train entries {\"acc\": ..., \"gyro\": ...}");
   }
   if (f.units_given()) cfg.read.units = ro.units;
-  if (f.rate_given()) cfg.read.rate_hz = ro.rate_hz;
+  if (f.rate_given()) {  // --rate: as on every command, checked against a file's own t
+    cfg.read.rate_hz = ro.rate_hz;
+    cfg.read.rate_for_untimed_only = false;
+  }
   if (!f.column_names.empty()) cfg.read.column_names = f.column_names;
+  cfg.read.time_scale = ro.time_scale;
+  cfg.read.time_unit_given = ro.time_unit_given;
   cfg.read.warn = ro.warn;
 }
 

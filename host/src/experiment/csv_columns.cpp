@@ -86,6 +86,7 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
   std::vector<double> sum, first;
   std::vector<std::string> first_text;
   std::size_t n = 0, rows = 0, ln = 0;
+  bool rate_written = false;  // window_means_samples written beside rate_hz, else before the header
   while (std::getline(in, line)) {
     ++ln;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -96,6 +97,7 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
         double r = 0.0;
         if (parse(line.substr(key.size()), r) && r > 0.0) {
           out << key << format_number(r / double(w)) << '\n' << "# window_means_samples=" << w << '\n';
+          rate_written = true;
           continue;
         }
       }
@@ -105,6 +107,7 @@ std::size_t write_window_means(const std::string& in_path, const std::string& ou
     const auto f = split(line);
     if (header.empty()) {
       header = f;
+      if (!rate_written) out << "# window_means_samples=" << w << '\n';
       out << line << '\n';
       tol.assign(f.size(), 0.0);
       text.assign(f.size(), false);

@@ -63,7 +63,10 @@ void parse_data(const JsonReader& r, const json& d, TrainConfig& c) {
     c.read.units.gyro_counts_per_deg_s = r.positive(d["gyro_counts_per_deg_s"], "data.gyro_counts_per_deg_s");
   if (d.contains("accel_counts_per_g"))
     c.read.units.accel_counts_per_g = r.positive(d["accel_counts_per_g"], "data.accel_counts_per_g");
-  if (d.contains("rate_hz")) c.read.rate_hz = r.positive(d["rate_hz"], "data.rate_hz");
+  if (d.contains("rate_hz")) {  // for recordings without t (a file's own t is kept)
+    c.read.rate_hz = r.positive(d["rate_hz"], "data.rate_hz");
+    c.read.rate_for_untimed_only = true;
+  }
   if (d.contains("column_names")) c.read.column_names = r.strings(d["column_names"], "data.column_names");
 }
 

@@ -112,7 +112,10 @@ TrainResult train_network(const TrainConfig& cfg, const std::vector<Recording>& 
 
 std::vector<Recording> read_training_recordings(const TrainConfig& cfg) {
   readers::ReadOptions ro = cfg.read;
-  if (!ro.rate_hz && cfg.rate_hz > 0) ro.rate_hz = cfg.rate_hz;  // recordings without t
+  if (!ro.rate_hz && cfg.rate_hz > 0) {  // training.rate_hz: for recordings without t
+    ro.rate_hz = cfg.rate_hz;
+    ro.rate_for_untimed_only = true;
+  }
   ro.allow_non_finite = true;  // NaN truth = masked rows (`imucal truth`), skipped by the dataset
   std::vector<Recording> recs;
   if (cfg.format == "imutk") {

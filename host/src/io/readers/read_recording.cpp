@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "io/channels.hpp"
 #include "io/errors.hpp"
@@ -137,12 +138,13 @@ void refuse_slow_time(const Recording& r) {
   char* end = nullptr;
   const double rate = stated.empty() ? 0.0 : std::strtod(stated.c_str(), &end);
   if (rate > 0.0 && std::abs(step * rate - 1.0) <= kRateAgreement) return;
-  char b[200];
-  std::snprintf(b, sizeof b, "column t steps by %.4g (the median step) = %.4g Hz if it is in seconds, ", step,
-                1.0 / step);
-  const char* unit = step >= 5e5 ? "ns" : step >= 500.0 ? "us" : "ms";
-  throw InputError(r.source + ": " + b + "slow for an IMU: is t in " + unit + "? give --time-unit " + unit +
-                   " (or --time-unit s if it really is seconds)");
+  char b[320];
+  std::snprintf(b, sizeof b,
+                "column t steps by %.4g (the median step): %.4g Hz if it is in s, slow for an IMU; %.4g Hz "
+                "if in ms, %.4g Hz if in us, %.4g Hz if in ns: give --time-unit ms, us or ns, the one "
+                "that gives the sensor's rate (or --time-unit s if it really is seconds)",
+                step, 1.0 / step, 1e3 / step, 1e6 / step, 1e9 / step);
+  throw InputError(r.source + ": " + b);
 }
 
 }  // namespace
@@ -171,14 +173,22 @@ Recording read_recording(const std::string& format, const std::string& path, con
   else
     throw InputError("unknown --format '" + format + "' (expected " + format_names_text() + ")");
   apply_nominal_scale(r, u);
+  const bool own_t = format == "csv" || format == "column" || format == "npy" || format == "imutk";
+  if (opt.time_scale != 1.0 && !own_t) {
+    throw InputError(path +
+                     ": --time-unit applies to a t column of the file's own numbers (csv, column, npy, "
+                     "imutk); --format " +
+                     format + " makes its t in seconds itself");
+  }
   const bool file_time = r.has(kTimeColumn);
   if (file_time && opt.time_scale != 1.0)
     for (double& v : r.col(kTimeColumn)) v *= opt.time_scale;
   bool imu = false;  // IMU columns (not a clock's `value`): the slow-t check applies
   for (int i = 0; i < 3; ++i) imu = imu || r.has(kGyroColumns[i]) || r.has(kAccelColumns[i]);
   if (file_time && imu && !opt.time_unit_given) refuse_slow_time(r);
-  if (r.has(kTimeColumn) || r.has(kCounterColumn) || opt.rate_hz || opt.need_sensors)
-    settle_time_base(r, opt.rate_hz, opt.warn, opt.make_time);
+  const std::optional<double> rate = opt.rate_for_untimed_only && file_time ? std::nullopt : opt.rate_hz;
+  if (r.has(kTimeColumn) || r.has(kCounterColumn) || rate || opt.need_sensors)
+    settle_time_base(r, rate, opt.warn, opt.make_time);
   return r;
 }
 

@@ -37,12 +37,16 @@ struct ReadOptions {
   // false: a file with neither t nor a counter gets no t column made from the rate (only the
   // rate_hz metadata): for commands that need the sample interval alone (allan).
   bool make_time = true;
-  // The file's t column in s per unit (--time-unit: ms 1e-3, us 1e-6, ns 1e-9), applied before the
+  // The file's t column in s per unit (--time-unit: ms 1e-3, us 1e-6, ns 1e-9; formats whose t is the
+  // file's own numbers only: csv, column, npy, imutk; refused with the others), applied before the
   // time base is checked. Not given (time_unit_given false), a recording with gyro or accel columns
   // whose t has a median step
   // is 0.5 or more (an IMU at 2 Hz or less: most likely t in ms) is refused, naming --time-unit.
   double time_scale = 1.0;
   bool time_unit_given = false;
+  // true: rate_hz is for recordings without a t column only (train's data.rate_hz /
+  // training.rate_hz); a file with its own t keeps it, unchecked against the rate.
+  bool rate_for_untimed_only = false;
   // Warnings (dropped samples, gaps in t, t and counter disagreeing): one line each, no prefix.
   // Unset: they are dropped (the metadata keeps the counts).
   std::function<void(const std::string&)> warn;

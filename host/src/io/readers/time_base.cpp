@@ -121,11 +121,20 @@ TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
   const std::vector<double>& t = rec.col(kTimeColumn);
   r.period_s = rate ? 1.0 / *rate : median_step(t);
   if (rate_hz && r.time_source == "t" && n > 2) {  // --rate beside the file's own t: they must agree
-    const double step = median_step(t);
+    // The mean of the steps within 1.5 median steps (gaps left out): timestamps rounded coarser
+    // than the period (104 Hz in ms: steps of 9 and 10 ms) average to the period, a median does not.
+    const double med = median_step(t);
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double d = t[i] - t[i - 1];
+      if (d > 0.0 && d <= 1.5 * med) sum += d, ++count;
+    }
+    const double step = count > 0 ? sum / double(count) : med;
     if (!(std::abs(step * *rate_hz - 1.0) <= kRateAgreement)) {
       char b[256];
       std::snprintf(b, sizeof b,
-                    ": --rate %.6g Hz disagrees with the file's t column (median step %.6g s = %.6g Hz); "
+                    ": --rate %.6g Hz disagrees with the file's t column (mean step %.6g s = %.6g Hz); "
                     "t is the file's own clock: drop --rate, or correct t",
                     *rate_hz, step, 1.0 / step);
       throw InputError(rec.source + b);

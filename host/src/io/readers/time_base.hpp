@@ -25,7 +25,8 @@
 namespace imucal::host::readers {
 
 inline constexpr const char* kCounterColumn = "counter";
-// An explicit rate (--rate) beside the file's t must match its median step within this fraction
+// An explicit rate (--rate) beside the file's t must match its mean step (the steps within 1.5
+// median steps: gaps left out) within this fraction
 // (2 %: a crystal is off by 1e-4; a wrong --rate by a factor); else InputError naming both.
 inline constexpr double kRateAgreement = 0.02;
 
