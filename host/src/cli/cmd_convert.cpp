@@ -39,7 +39,9 @@ void register_convert(CLI::App& app) {
   cmd->add_option("-i,--input", args->input, "recording to convert (not with --format imutk); - reads stdin")
       ->check(existing_path_or_stdin());
   cmd->add_option("-o,--output", args->output, "csv to write; - writes stdout")->required();
-  add_input_flags(cmd, args->in, "sample rate, Hz: formats without time, or overriding the file's");
+  add_input_flags(cmd, args->in,
+                  "sample rate, Hz: formats without time, or overriding the file's stated rate\n"
+                  "(cuyo's Fs, xsens' Update Rate); beside a t column it must agree with t");
   cmd->callback([args] { run_convert(*args); });
 }
 
