@@ -80,6 +80,16 @@ void to_peer_format(const std::string& in, const std::string& out) {
   }
 }
 
+// A short simulated rig (Xsens default): six.csv (six-position, seed 1) and rate.csv (rate-test, seed 2).
+void simulate_rig(const cli::TempDir& d) {
+  REQUIRE(
+      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
+          .status == 0);
+  REQUIRE(
+      cli::run("simulate --scenario rate-test --seed 2 --duration-scale 0.2 -o '" + d / "rate.csv" + "'", d)
+          .status == 0);
+}
+
 double max_diag_error(const Calibration& c, const Calibration& truth) {
   double e = 0.0;
   for (int i = 0; i < 3; ++i) e = std::max(e, std::abs(c.gyro.matrix(i, i) - truth.gyro.matrix(i, i)));
@@ -279,12 +289,7 @@ TEST_CASE("several rates under one label are refused, and --rate-tolerance is no
 
 TEST_CASE("apply warns when the input looks like other units than the blob's", "[cli][bench][apply]") {
   const cli::TempDir d;
-  REQUIRE(
-      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
-          .status == 0);
-  REQUIRE(
-      cli::run("simulate --scenario rate-test --seed 2 --duration-scale 0.2 -o '" + d / "rate.csv" + "'", d)
-          .status == 0);
+  simulate_rig(d);  // six.csv, rate.csv
   REQUIRE(cli::run("simulate --scenario dynamic --seed 3 --duration-scale 0.1 -o '" + d / "dyn.csv" + "'", d)
               .status == 0);
   REQUIRE(cli::run("calibrate --method lsq -i '" + d / "six.csv" + "' -i '" + d / "rate.csv" + "' -o '" +
@@ -311,12 +316,7 @@ TEST_CASE("apply warns when the input looks like other units than the blob's", "
 
 TEST_CASE("a deg/s gyro on a rate table and a dead gyro axis are named as such", "[cli][bench][rates]") {
   const cli::TempDir d;
-  REQUIRE(
-      cli::run("simulate --scenario six-position --seed 1 --duration-scale 0.2 -o '" + d / "six.csv" + "'", d)
-          .status == 0);
-  REQUIRE(
-      cli::run("simulate --scenario rate-test --seed 2 --duration-scale 0.2 -o '" + d / "rate.csv" + "'", d)
-          .status == 0);
+  simulate_rig(d);  // six.csv, rate.csv
   scale_column(d / "rate.csv", d / "deg.csv", 1, 180.0 / M_PI, 3);
   scale_column(d / "rate.csv", d / "dead.csv", 3, 0.0, 1);  // gz reads 0
   cli::Result r =
