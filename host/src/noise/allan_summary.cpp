@@ -56,7 +56,7 @@ std::string allan_summary(const AllanRun& run) {
   std::ostringstream o;
   std::string checked;
   for (const auto& c : run.static_check.checked) checked += (checked.empty() ? "" : ", ") + c;
-  o << "imucal allan: " << run.source << ", tau0 " << format_number(run.tau0) << " s; static check ("
+  o << "imucal allan: " << run.source << ", tau0 " << num(run.tau0) << " s; static check ("
     << (checked.empty() ? "nothing to check" : checked)
     << "): " << (run.static_check.moving ? "MOTION (allowed by --allow-motion)" : "static") << "\n";
   for (const AxisResult& a : run.axes) {

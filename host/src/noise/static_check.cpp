@@ -27,6 +27,12 @@ std::string g3(double v) {
   return b;
 }
 
+std::string g6(double v) {  // a time for the console: 6 digits, not the round-trip 17
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
   return v[v.size() / 2];
@@ -75,8 +81,8 @@ StaticCheck check_static(const std::vector<std::pair<std::string, std::vector<do
     const double limit = gyro ? kGyroMotionRadS : kAccelMotionMS2;
     if (dev > limit) {
       c.moving = true;
-      c.findings.push_back(name + ": the " + format_number(window_s) +
-                           " s mean at t = " + format_number(static_cast<double>(at) * window_s) + " s is " +
+      c.findings.push_back(name + ": the " + g6(window_s) +
+                           " s mean at t = " + g6(static_cast<double>(at) * window_s) + " s is " +
                            (gyro ? g3(dev * 180.0 / 3.14159265358979323846) + " deg/s" : g3(dev) + " m/s^2") +
                            " from the record's median (at rest it stays within " +
                            (gyro ? std::string("2 deg/s") : std::string("0.3 m/s^2")) + ")");
@@ -90,9 +96,9 @@ StaticCheck check_static(const std::vector<std::pair<std::string, std::vector<do
     const auto [dev, at] = max_excursion(mag);
     if (dev > kAccelMotionMS2) {
       c.moving = true;
-      c.findings.push_back("accel magnitude: the " + format_number(window_s) +
-                           " s mean at t = " + format_number(static_cast<double>(at) * window_s) + " s is " +
-                           g3(dev) + " m/s^2 from the record's median (at rest it stays within 0.3 m/s^2)");
+      c.findings.push_back("accel magnitude: the " + g6(window_s) +
+                           " s mean at t = " + g6(static_cast<double>(at) * window_s) + " s is " + g3(dev) +
+                           " m/s^2 from the record's median (at rest it stays within 0.3 m/s^2)");
     }
   }
   if (checked_gyro) c.checked.emplace_back("gyro");
