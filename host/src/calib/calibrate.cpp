@@ -12,6 +12,7 @@
 #include "calib/classical.hpp"
 #include "calib/correlated_noise.hpp"
 #include "calib/random_walk_noise.hpp"
+#include "calib/resolution.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 #include "noise/flicker_band_kernel.hpp"
@@ -54,20 +55,12 @@ std::string file_list(const std::vector<Recording>& recs) {
 // floor(i) > 0 (with the band's end): that axis' floor and its 1-sigma instead (CalibrateOptions).
 // at_bound(i): that axis' c is its 1-sigma bound (correlated_noise.hpp); with the band's end the
 // measured c (0) goes in instead, since the band's level error (c_sigma) pays for it already.
-// Per axis the smallest positive step between the sorted distinct values of the sensor's column,
-// the largest over the recordings (the quantisation step, or ~0 for unquantised data).
+// Per axis the quantisation step (calib/resolution.hpp), the largest over the recordings.
 std::array<double, 3> value_steps(const std::vector<Recording>& recs, bool gyro) {
   std::array<double, 3> step{};
-  for (const auto& r : recs) {
-    for (int i = 0; i < 3; ++i) {
-      std::vector<double> v = r.col(gyro ? kGyroColumns[std::size_t(i)] : kAccelColumns[std::size_t(i)]);
-      std::sort(v.begin(), v.end());
-      double s = 0.0;
-      for (std::size_t k = 1; k < v.size(); ++k)
-        if (v[k] > v[k - 1] && (s == 0.0 || v[k] - v[k - 1] < s)) s = v[k] - v[k - 1];
-      step[std::size_t(i)] = std::max(step[std::size_t(i)], s);
-    }
-  }
+  for (const auto& r : recs)
+    for (std::size_t i = 0; i < 3; ++i)
+      step[i] = std::max(step[i], data_resolution(r.col(gyro ? kGyroColumns[i] : kAccelColumns[i])));
   return step;
 }
 

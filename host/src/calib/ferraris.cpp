@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
+#include "io/readers/time_base.hpp"
 #include "io/units.hpp"
 
 namespace imucal::host::calib {
@@ -203,12 +204,7 @@ Calibration calibrate_ferraris(const Recording& rec, const Sections& sec, const 
     auto it = rec.metadata.find("rate_hz");
     if (it != rec.metadata.end()) rate = std::stod(it->second);
     const auto& t = rec.col("t");
-    if (!(rate > 0) && n > 2) {  // the median step: dropped samples do not slow it
-      std::vector<double> d(n - 1);
-      for (std::size_t k = 1; k < n; ++k) d[k - 1] = t[k] - t[k - 1];
-      std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-      rate = 1.0 / d[d.size() / 2];
-    }
+    if (!(rate > 0) && n > 2) rate = 1.0 / readers::median_step(t);  // dropped samples do not slow it
   }
   if (!(rate > 0)) throw InputError(rec.source + ": ferraris needs the sample rate (--rate HZ)");
 

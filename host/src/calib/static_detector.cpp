@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "calib/resolution.hpp"
 #include "io/channels.hpp"
 #include "io/errors.hpp"
 
@@ -65,12 +66,7 @@ void refuse_motion_in_init(const Recording& rec, const StaticNoise& s, std::size
   // level is at least that, the LSB the smallest step between the period's distinct values.
   double floor2 = 0.0;
   for (int i = 0; i < 3; ++i) {
-    const auto& a = rec.col(kAccelColumns[i]);
-    std::vector<double> v(a.begin(), a.begin() + std::ptrdiff_t(s.init_end));
-    std::sort(v.begin(), v.end());
-    double lsb = 0.0;
-    for (std::size_t k = 1; k < v.size(); ++k)
-      if (v[k] > v[k - 1] && (lsb == 0.0 || v[k] - v[k - 1] < lsb)) lsb = v[k] - v[k - 1];
+    const double lsb = data_resolution(rec.col(kAccelColumns[i]), 0, s.init_end);
     floor2 += std::pow(lsb * lsb / 4.0, 2);
   }
   const double level = std::max(inside[inside.size() / 2], std::sqrt(floor2));

@@ -128,10 +128,7 @@ Recording read_text_table(const std::string& format, const std::string& path, co
 void refuse_slow_time(const Recording& r) {
   const std::vector<double>& t = r.col(kTimeColumn);
   if (t.size() < 3) return;
-  std::vector<double> d(t.size() - 1);
-  for (std::size_t i = 1; i < t.size(); ++i) d[i - 1] = t[i] - t[i - 1];
-  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-  const double step = d[d.size() / 2];
+  const double step = median_step(t);
   if (!(step >= 0.5)) return;
   if (r.metadata.count("window_means_samples")) return;     // a file of window means says so
   const std::string stated = r.metadata_or("rate_hz", "");  // a slow rate the file states is meant

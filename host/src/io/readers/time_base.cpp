@@ -50,6 +50,14 @@ std::vector<double> unwrap_counter(const Recording& rec) {
   return u;
 }
 
+std::string seconds(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+}  // namespace
+
 double median_step(const std::vector<double>& t) {
   std::vector<double> d;
   d.reserve(t.size());
@@ -58,14 +66,6 @@ double median_step(const std::vector<double>& t) {
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
-
-std::string seconds(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
-}  // namespace
 
 TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
                                 const std::function<void(const std::string&)>& warn, bool make_time) {

@@ -19,6 +19,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "io/recording.hpp"
 
@@ -48,6 +49,9 @@ struct TimeBaseReport {
 // goes back or repeats, or a missing rate. make_time false: a recording with neither t nor a
 // counter gets no t column (8 bytes a row that a command needing only the rate would not read),
 // only its rate_hz and time_source = row metadata.
+// The median of t's steps, s (0 for fewer than two samples): the sample period, whatever gaps hold.
+double median_step(const std::vector<double>& t);
+
 TimeBaseReport settle_time_base(Recording& rec, std::optional<double> rate_hz,
                                 const std::function<void(const std::string&)>& warn, bool make_time = true);
 
